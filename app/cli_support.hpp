@@ -1,0 +1,20 @@
+#pragma once
+// What every micro3d subcommand shares: exit codes and option helpers.
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace micro3d {
+
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitFailure = 1,   // the program itself failed (I/O error, internal error)
+  kExitBadInput = 2,  // the user's input was wrong: options, files, values
+};
+
+// Adds --config-dir to `app`, storing into `dir`.
+void add_config_dir_option(CLI::App& app, std::string& dir);
+
+}  // namespace micro3d

@@ -1,0 +1,36 @@
+// micro3d: the simulator and evolution command line. Each subcommand lives in
+// its own *_command.cpp; this file only dispatches and maps errors to exit codes.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "app/cli_support.hpp"
+#include "app/simulate_command.hpp"
+#include "sim/input_error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"micro3d: multi-objective evolution of 3D RTS micro (Louis and Liu)"};
+  app.set_version_flag("--version", "micro3d " MICRO3D_VERSION);
+  app.require_subcommand(1);
+  micro3d::register_simulate_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "micro3d: %s (see --help)\n", e.what());
+    return micro3d::kExitBadInput;
+  } catch (const micro3d::InputError& e) {
+    std::fprintf(stderr, "micro3d: %s\n", e.what());
+    return micro3d::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "micro3d: error: %s\n", e.what());
+    return micro3d::kExitFailure;
+  }
+  return micro3d::kExitOk;
+}

@@ -1,0 +1,185 @@
+#include "loaders/sim_config.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+
+#include "loaders/yaml_reader.hpp"
+#include "sim/chromosome.hpp"
+#include "sim/input_error.hpp"
+
+namespace micro3d {
+namespace {
+
+constexpr double kHuge = 1e9;
+
+}  // namespace
+
+WorldSpec load_world(const std::string& path) {
+  MapReader root(path, load_yaml_file(path), "");
+  WorldSpec w;
+  {
+    MapReader world = root.map("world");
+    w.min = world.vector3("min");
+    w.max = world.vector3("max");
+    for (int a = 0; a < 3; ++a)
+      if (!(w.max[a] > w.min[a])) world.fail("max", "must exceed min on every axis");
+    w.dt = world.number("dt", 1e-4, 10);
+    w.tick_limit = world.integer("tick_limit", 1, 100000000);
+    world.finish();
+  }
+  {
+    MapReader im = root.map("influence_map");
+    w.im_cell_size = im.number("cell_size", 1e-3, kHuge);
+    w.im_rebuild_interval = im.integer("rebuild_interval", 1, 1000000);
+    im.finish();
+    for (int a = 0; a < 3; ++a) {
+      if ((w.max[a] - w.min[a]) / w.im_cell_size > 4096)
+        im.fail("cell_size", "gives more than 4096 cells along an axis");
+    }
+  }
+  root.finish();
+  return w;
+}
+
+UnitCatalog load_units(const std::string& path) {
+  MapReader root(path, load_yaml_file(path), "");
+  MapReader units = root.map("units");
+  UnitCatalog catalog;
+  for (const std::string& name : units.keys()) {
+    MapReader u = units.map(name);
+    UnitType t;
+    t.name = name;
+    t.max_hp = u.number("hp", 1e-9, kHuge);
+    t.max_speed = u.number("max_speed", 0, kHuge);
+    t.acceleration = u.number("acceleration", 0, kHuge);
+    t.turn_rate = u.number("turn_rate", 0, 1e6) * std::numbers::pi / 180.0;
+    t.climb_rate = u.number("climb_rate", 0, kHuge);
+    t.damage_per_hit = u.number("damage", 0, kHuge);
+    t.hits_per_attack = u.integer("hits", 1, 1000);
+    t.weapon_range = u.number("range", 0, kHuge);
+    t.weapon_cooldown = u.number("cooldown", 1e-6, kHuge);
+    u.finish();
+    catalog.push_back(t);
+  }
+  units.finish();
+  root.finish();
+  if (catalog.empty()) root.fail("units", "no unit types defined");
+  return catalog;
+}
+
+std::vector<ScenarioSpec> load_scenarios(const std::string& path, const UnitCatalog& catalog) {
+  MapReader root(path, load_yaml_file(path), "");
+  MapReader all = root.map("scenarios");
+  std::vector<ScenarioSpec> scenarios;
+  for (const std::string& name : all.keys()) {
+    MapReader sc = all.map(name);
+    ScenarioSpec spec;
+    spec.name = name;
+    YAML::Node groups = sc.node("groups");
+    if (!groups.IsSequence() || groups.size() == 0)
+      sc.fail("groups", "expected a list of unit groups");
+    std::array<int, kSideCount> per_side{};
+    for (std::size_t k = 0; k < groups.size(); ++k) {
+      MapReader g(path, groups[k], sc.path_of("groups") + "[" + std::to_string(k) + "]");
+      GroupSpec group;
+      group.side = g.choice("side", {"player", "opponent"}) == "player" ? kPlayer : kOpponent;
+      const std::string type = g.string("type");
+      group.unit_type = find_unit_type(catalog, type);
+      if (group.unit_type < 0) g.fail("type", "unknown unit type '" + type + "'");
+      group.count = g.integer("count", 1, 100000);
+      const std::string shape = g.choice("shape", {"clump", "cloud"});
+      group.shape = shape == "clump" ? Shape::kClump : Shape::kCloud;
+      group.center = g.vector3("center");
+      group.radius = g.number("radius", 0, kHuge);
+      if (group.shape == Shape::kCloud) group.shell_half_width = g.number("thickness", 0, kHuge);
+      if (g.has("heading")) {
+        YAML::Node h = g.node("heading");
+        if (h.IsScalar() && h.Scalar() == "random") {
+          group.random_heading = true;
+        } else {
+          group.heading = g.vector3("heading");
+          if (group.heading.norm() == 0) g.fail("heading", "must not be the zero vector");
+          group.random_heading = false;
+        }
+      }
+      g.finish();
+      per_side[group.side] += group.count;
+      spec.groups.push_back(group);
+    }
+    if (per_side[kPlayer] == 0 || per_side[kOpponent] == 0)
+      sc.fail("groups", "needs units on both sides (player and opponent)");
+    sc.finish();
+    scenarios.push_back(spec);
+  }
+  all.finish();
+  root.finish();
+  return scenarios;
+}
+
+ControllerParams load_controller(const std::string& path) {
+  MapReader root(path, load_yaml_file(path), "");
+  ControllerParams p;
+  if (root.has("chromosome")) {
+    const std::string bits = root.string("chromosome");
+    try {
+      p = decode(parse_chromosome(bits));
+    } catch (const InputError& e) {
+      root.fail("chromosome", e.what());
+    }
+    if (root.has("target"))
+      p.target = root.choice("target", {"influence-map", "nearest-enemy"}) == "influence-map"
+                     ? TargetRule::kInfluenceMap
+                     : TargetRule::kNearestEnemy;
+    root.finish();
+    return p;
+  }
+  p.target = root.choice("target", {"influence-map", "nearest-enemy"}) == "influence-map"
+                 ? TargetRule::kInfluenceMap
+                 : TargetRule::kNearestEnemy;
+  MapReader fields = root.map("fields");
+  for (int f = 0; f < kFieldCount; ++f) {
+    MapReader field = fields.map(std::string(kFieldNames[f]));
+    p.fields[f].c = field.number("c", -kMaxCoefficient, kMaxCoefficient);
+    p.fields[f].e = field.integer("e", kMinExponent, kMaxExponent);
+    field.finish();
+  }
+  fields.finish();
+  MapReader im = root.map("influence_map");
+  p.im.radius = im.integer("radius", 0, 8);
+  p.im.falloff = im.number("falloff", 0, 1);
+  p.im.w_health = im.number("w_health", 0, 1);
+  p.im.w_cooldown = im.number("w_cooldown", 0, 1);
+  p.im.w_const = im.number("w_const", 0, 8);
+  im.finish();
+  root.finish();
+  return p;
+}
+
+SimConfig load_sim_config(const std::string& dir) {
+  SimConfig c;
+  c.dir = dir;
+  c.world = load_world(dir + "/world.yaml");
+  c.units = load_units(dir + "/units.yaml");
+  c.scenarios = load_scenarios(dir + "/scenarios.yaml", c.units);
+  c.baseline = load_controller(dir + "/baseline.yaml");
+  return c;
+}
+
+const ScenarioSpec& find_scenario(const SimConfig& config, const std::string& name) {
+  std::string known;
+  for (const auto& s : config.scenarios) {
+    if (s.name == name) return s;
+    known += (known.empty() ? "" : ", ") + s.name;
+  }
+  throw InputError("unknown scenario '" + name + "' (known in " + config.dir +
+                   "/scenarios.yaml: " + known + ")");
+}
+
+std::string resolve_config_dir(const std::string& explicit_dir) {
+  if (!explicit_dir.empty()) return explicit_dir;
+  if (const char* env = std::getenv("MICRO3D_CONFIG_DIR"); env && *env) return env;
+  return MICRO3D_DEFAULT_CONFIG_DIR;
+}
+
+}  // namespace micro3d

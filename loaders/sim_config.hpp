@@ -1,0 +1,38 @@
+#pragma once
+// Loading the simulator's YAML configuration (configs/) into sim's types.
+#include <string>
+#include <vector>
+
+#include "sim/controller.hpp"
+#include "sim/scenario.hpp"
+#include "sim/unit_type.hpp"
+#include "sim/world.hpp"
+
+namespace micro3d {
+
+WorldSpec load_world(const std::string& path);
+UnitCatalog load_units(const std::string& path);
+std::vector<ScenarioSpec> load_scenarios(const std::string& path, const UnitCatalog& units);
+// A parameter file: either `chromosome: <226 bits>` or explicit `target`,
+// all 13 `fields` and `influence_map` (configs/baseline.yaml is one).
+ControllerParams load_controller(const std::string& path);
+
+// The whole simulator configuration of a configs/ directory.
+struct SimConfig {
+  std::string dir;
+  WorldSpec world;
+  UnitCatalog units;
+  std::vector<ScenarioSpec> scenarios;
+  ControllerParams baseline;
+};
+
+SimConfig load_sim_config(const std::string& dir);
+
+// The scenario called `name`; throws InputError listing the known names.
+const ScenarioSpec& find_scenario(const SimConfig& config, const std::string& name);
+
+// The configs/ directory to use: `explicit_dir` if given, else the
+// MICRO3D_CONFIG_DIR environment variable, else the one compiled in.
+std::string resolve_config_dir(const std::string& explicit_dir);
+
+}  // namespace micro3d

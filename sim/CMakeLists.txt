@@ -1,0 +1,12 @@
+# The model: depends on Eigen and the standard library only.
+add_library(micro3d_sim STATIC
+  chromosome.cpp
+  influence_map.cpp
+  movement.cpp
+  potential_fields.cpp
+  scenario.cpp
+  skirmish.cpp
+  unit_type.cpp
+  weapons.cpp)
+target_include_directories(micro3d_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(micro3d_sim PUBLIC Eigen3::Eigen)

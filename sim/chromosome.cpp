@@ -1,0 +1,118 @@
+#include "sim/chromosome.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/input_error.hpp"
+
+namespace micro3d {
+namespace {
+
+class BitReader {
+ public:
+  explicit BitReader(const Chromosome& c) : c_(c) {}
+  unsigned take(int bits) {
+    unsigned v = 0;
+    for (int k = 0; k < bits; ++k) v = (v << 1) | c_[pos_++];
+    return v;
+  }
+
+ private:
+  const Chromosome& c_;
+  int pos_ = 0;
+};
+
+class BitWriter {
+ public:
+  explicit BitWriter(Chromosome& c) : c_(c) {}
+  void put(unsigned value, int bits) {
+    for (int k = bits - 1; k >= 0; --k) c_[pos_++] = static_cast<std::uint8_t>((value >> k) & 1u);
+  }
+
+ private:
+  Chromosome& c_;
+  int pos_ = 0;
+};
+
+constexpr unsigned max_code(int bits) { return (1u << bits) - 1u; }
+
+// Linear map of a code onto [lo, hi]; code 0 gives lo and the top code gives hi exactly.
+double unit_map(unsigned code, int bits, double lo, double hi) {
+  return lo + (hi - lo) * static_cast<double>(code) / static_cast<double>(max_code(bits));
+}
+
+unsigned nearest_code(double value, int bits, double lo, double hi) {
+  const double t = (value - lo) / (hi - lo) * static_cast<double>(max_code(bits));
+  return static_cast<unsigned>(std::clamp(std::lround(t), 0l, static_cast<long>(max_code(bits))));
+}
+
+}  // namespace
+
+Chromosome parse_chromosome(std::string_view text) {
+  if (text.size() != static_cast<std::size_t>(kChromosomeBits)) {
+    throw InputError("chromosome: expected " + std::to_string(kChromosomeBits) +
+                     " characters of 0/1, got " + std::to_string(text.size()));
+  }
+  Chromosome c{};
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '0' && text[i] != '1') {
+      throw InputError("chromosome: character " + std::to_string(i + 1) +
+                       " is not 0 or 1");
+    }
+    c[i] = static_cast<std::uint8_t>(text[i] - '0');
+  }
+  return c;
+}
+
+std::string to_string(const Chromosome& chromosome) {
+  std::string s(chromosome.size(), '0');
+  for (std::size_t i = 0; i < chromosome.size(); ++i) s[i] = chromosome[i] ? '1' : '0';
+  return s;
+}
+
+ControllerParams decode(const Chromosome& chromosome) {
+  BitReader in(chromosome);
+  ControllerParams p;
+  for (auto& f : p.fields) {
+    f.c = unit_map(in.take(kCoefficientBits), kCoefficientBits, -kMaxCoefficient, kMaxCoefficient);
+    f.e = kMinExponent + static_cast<int>(in.take(kExponentBits));
+  }
+  // r: 0..15 onto 0..8 cells, rounded half up (15 codes do not divide 8 evenly).
+  const unsigned r_code = in.take(kRadiusBits);
+  p.im.radius = static_cast<int>((r_code * 8u * 2u + max_code(kRadiusBits)) / (2u * max_code(kRadiusBits)));
+  p.im.falloff = unit_map(in.take(kFalloffBits), kFalloffBits, 0, 1);
+  p.im.w_health = unit_map(in.take(kWeightBits), kWeightBits, 0, 1);
+  p.im.w_cooldown = unit_map(in.take(kWeightBits), kWeightBits, 0, 1);
+  p.im.w_const = unit_map(in.take(kConstBits), kConstBits, 0, 8);
+  p.target = TargetRule::kInfluenceMap;
+  return p;
+}
+
+Chromosome encode(const ControllerParams& params) {
+  Chromosome c{};
+  BitWriter out(c);
+  for (const auto& f : params.fields) {
+    out.put(nearest_code(f.c, kCoefficientBits, -kMaxCoefficient, kMaxCoefficient), kCoefficientBits);
+    out.put(static_cast<unsigned>(std::clamp(f.e, kMinExponent, kMaxExponent) - kMinExponent),
+            kExponentBits);
+  }
+  // The radius code whose decoding is nearest (ties to the smaller code).
+  unsigned best = 0;
+  for (unsigned code = 0; code <= max_code(kRadiusBits); ++code) {
+    const int r = static_cast<int>((code * 16u + 15u) / 30u);
+    const int rb = static_cast<int>((best * 16u + 15u) / 30u);
+    if (std::abs(r - params.im.radius) < std::abs(rb - params.im.radius)) best = code;
+  }
+  out.put(best, kRadiusBits);
+  out.put(nearest_code(params.im.falloff, kFalloffBits, 0, 1), kFalloffBits);
+  out.put(nearest_code(params.im.w_health, kWeightBits, 0, 1), kWeightBits);
+  out.put(nearest_code(params.im.w_cooldown, kWeightBits, 0, 1), kWeightBits);
+  out.put(nearest_code(params.im.w_const, kConstBits, 0, 8), kConstBits);
+  return c;
+}
+
+std::string_view target_rule_name(TargetRule rule) {
+  return rule == TargetRule::kInfluenceMap ? "influence-map" : "nearest-enemy";
+}
+
+}  // namespace micro3d

@@ -1,0 +1,23 @@
+#pragma once
+// RTS-style steering: the heading turns toward the desired direction at a
+// bounded rate, speed follows max_speed (1 + cos theta) / 2 at a bounded
+// acceleration, and the vertical rate is bounded by the climb rate.
+#include "sim/skirmish_state.hpp"
+#include "sim/world.hpp"
+
+namespace micro3d {
+
+struct MotionLimits {
+  double max_speed = 0;
+  double speed_step = 0;  // acceleration * dt
+  double cos_turn = 1;    // cos(turn_rate * dt)
+  double sin_turn = 0;    // sin(turn_rate * dt)
+  double climb_rate = 0;  // units per second
+};
+
+// Moves unit i one tick of `dt` seconds along the desired direction
+// (fx, fy, fz); a zero vector keeps the heading and asks for speed 0.
+void steer_and_move(SkirmishState& s, int i, const MotionLimits& limits, double fx, double fy,
+                    double fz, const WorldSpec& world);
+
+}  // namespace micro3d

@@ -1,0 +1,57 @@
+#include "sim/scenario.hpp"
+
+#include <cmath>
+
+#include "sim/rng.hpp"
+
+namespace micro3d {
+namespace {
+
+// Uniform in the unit ball by rejection from the cube: exact and portable.
+Eigen::Vector3d in_unit_ball(Rng& rng) {
+  for (;;) {
+    const Eigen::Vector3d p(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    if (p.squaredNorm() <= 1.0) return p;
+  }
+}
+
+Eigen::Vector3d on_unit_sphere(Rng& rng) {
+  for (;;) {
+    const Eigen::Vector3d p = in_unit_ball(rng);
+    const double n2 = p.squaredNorm();
+    if (n2 > 1e-12) return p / std::sqrt(n2);
+  }
+}
+
+Eigen::Vector3d place_one(const GroupSpec& g, Rng& rng) {
+  if (g.shape == Shape::kClump) return g.center + g.radius * in_unit_ball(rng);
+  // Uniform in the shell's volume: radius with density proportional to r^2.
+  const double lo = std::max(0.0, g.radius - g.shell_half_width);
+  const double hi = g.radius + g.shell_half_width;
+  const double u = rng.uniform();
+  const double r = std::cbrt(lo * lo * lo + u * (hi * hi * hi - lo * lo * lo));
+  return g.center + r * on_unit_sphere(rng);
+}
+
+}  // namespace
+
+std::vector<UnitPlacement> place_units(const ScenarioSpec& scenario, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<UnitPlacement> units;
+  for (int side = 0; side < kSideCount; ++side) {
+    for (const GroupSpec& g : scenario.groups) {
+      if (g.side != side) continue;
+      for (int k = 0; k < g.count; ++k) {
+        UnitPlacement u;
+        u.side = side;
+        u.unit_type = g.unit_type;
+        u.position = place_one(g, rng);
+        u.heading = g.random_heading ? on_unit_sphere(rng) : g.heading.normalized();
+        units.push_back(u);
+      }
+    }
+  }
+  return units;
+}
+
+}  // namespace micro3d

@@ -1,0 +1,52 @@
+#pragma once
+// Scenarios (configs/scenarios.yaml): groups of units placed at random in a
+// ball (clump) or a spherical shell (cloud), drawn from a seed.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim/unit_type.hpp"
+
+namespace micro3d {
+
+inline constexpr int kSideCount = 2;
+// Side 0 is the player (the controller under test, vultures in the paper's
+// first experiment); side 1 is the opponent.
+enum Side : int { kPlayer = 0, kOpponent = 1 };
+
+enum class Shape {
+  kClump,  // uniform in the ball of `radius` around `center`
+  kCloud,  // uniform in the shell radius +/- shell_half_width around `center`
+};
+
+struct GroupSpec {
+  int side = kPlayer;
+  int unit_type = -1;  // index into the unit catalog
+  int count = 0;
+  Shape shape = Shape::kClump;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 0;
+  double shell_half_width = 0;  // clouds only
+  bool random_heading = true;   // otherwise `heading`
+  Eigen::Vector3d heading = Eigen::Vector3d::UnitX();
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::vector<GroupSpec> groups;
+};
+
+struct UnitPlacement {
+  int side = kPlayer;
+  int unit_type = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d heading = Eigen::Vector3d::UnitX();  // unit length
+};
+
+// Places every unit of `scenario`, side 0 first, then side 1, each side's
+// groups in file order. The same (scenario, seed) always gives the same units.
+std::vector<UnitPlacement> place_units(const ScenarioSpec& scenario, std::uint64_t seed);
+
+}  // namespace micro3d

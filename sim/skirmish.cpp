@@ -1,0 +1,236 @@
+#include "sim/skirmish.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "sim/input_error.hpp"
+
+namespace micro3d {
+
+Skirmish::Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> units)
+    : model_(model), influence_map_(model.world) {
+  SkirmishState& s = state_;
+  const int n = static_cast<int>(units.size());
+  s.unit_count = n;
+  for (auto* v : {&s.px, &s.py, &s.pz, &s.vx, &s.vy, &s.vz, &s.hx, &s.hy, &s.hz, &s.speed, &s.hp,
+                  &s.cooldown})
+    v->assign(n, 0.0);
+  s.alive.assign(n, 1);
+  s.side.assign(n, 0);
+  s.type.assign(n, 0);
+  s.side_begin = {0, n};
+  s.side_end = {n, n};
+  motion_.resize(n);
+  weapons_.resize(n);
+  max_hp_.resize(n);
+
+  int previous_side = 0;
+  for (int i = 0; i < n; ++i) {
+    const UnitPlacement& u = units[i];
+    if (u.side < 0 || u.side >= kSideCount)
+      throw InputError("unit " + std::to_string(i) + ": side must be 0 or 1");
+    if (u.unit_type < 0 || u.unit_type >= static_cast<int>(model.types.size()))
+      throw InputError("unit " + std::to_string(i) + ": unknown unit type");
+    if (u.side < previous_side)
+      throw InputError("units must be ordered side 0 first, then side 1");
+    if (u.side != previous_side) s.side_end[0] = s.side_begin[1] = i;
+    previous_side = u.side;
+    const UnitType& t = model.types[u.unit_type];
+    const Eigen::Vector3d h = u.heading.normalized();
+    s.px[i] = u.position.x(), s.py[i] = u.position.y(), s.pz[i] = u.position.z();
+    s.hx[i] = h.x(), s.hy[i] = h.y(), s.hz[i] = h.z();
+    s.hp[i] = t.max_hp;
+    s.side[i] = u.side;
+    s.type[i] = u.unit_type;
+    s.total_hp[u.side] += t.max_hp;
+    s.alive_count[u.side] += 1;
+    const double turn = t.turn_rate * model.world.dt;
+    motion_[i] = {t.max_speed, t.acceleration * model.world.dt, std::cos(turn), std::sin(turn),
+                  t.climb_rate};
+    weapons_[i] = {t.weapon_range * t.weapon_range, t.weapon_cooldown, t.damage_per_hit,
+                   t.hits_per_attack};
+    max_hp_[i] = t.max_hp;
+  }
+
+  for (int side = 0; side < kSideCount; ++side) {
+    const int count = s.side_end[side] - s.side_begin[side];
+    blocks_[side].reserve(count);
+  }
+  sources_.reserve(n);
+  for (auto* v : {&fx_, &fy_, &fz_, &nearest_d2_}) v->assign(n, 0.0);
+  nearest_.assign(n, -1);
+  d2_friend_.assign(n + kLanes, 0.0);
+  d2_enemy_.assign(n + kLanes, 0.0);
+  s.shots.reserve(n);
+  s.deaths.reserve(n);
+}
+
+bool Skirmish::finished() const {
+  const SkirmishState& s = state_;
+  return s.tick >= model_.world.tick_limit || s.alive_count[0] == 0 || s.alive_count[1] == 0;
+}
+
+void Skirmish::update_influence_targets() {
+  SkirmishState& s = state_;
+  for (int side = 0; side < kSideCount; ++side) {
+    if (model_.controllers[side].target != TargetRule::kInfluenceMap) continue;
+    const int enemy = 1 - side;
+    sources_.clear();
+    for (int j = s.side_begin[enemy]; j < s.side_end[enemy]; ++j) {
+      if (!s.alive[j]) continue;
+      sources_.push_back({Eigen::Vector3d(s.px[j], s.py[j], s.pz[j]), s.hp[j] / max_hp_[j],
+                          std::max(0.0, s.cooldown[j]) / weapons_[j].cooldown});
+    }
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    int own = 0;
+    for (int i = s.side_begin[side]; i < s.side_end[side]; ++i) {
+      if (!s.alive[i]) continue;
+      centroid += Eigen::Vector3d(s.px[i], s.py[i], s.pz[i]);
+      ++own;
+    }
+    if (own > 0) centroid /= own;
+    influence_map_.build(sources_, model_.controllers[side].im);
+    const int cell = influence_map_.lowest_cell(centroid);
+    s.im_target_cell[side] = cell;
+    if (cell >= 0) s.im_target[side] = influence_map_.cell_center(cell);
+  }
+}
+
+void Skirmish::gather_blocks() {
+  const SkirmishState& s = state_;
+  for (int side = 0; side < kSideCount; ++side) {
+    FieldBlock& b = blocks_[side];
+    const ControllerParams& own = model_.controllers[side];
+    const ControllerParams& other = model_.controllers[1 - side];
+    b.x.clear(), b.y.clear(), b.z.clear();
+    b.friend_terms.clear(), b.enemy_terms.clear(), b.mask.clear(), b.unit.clear();
+    for (int j = s.side_begin[side]; j < s.side_end[side]; ++j) {
+      if (!s.alive[j]) continue;
+      const double h = s.hp[j] / max_hp_[j];
+      const double w = std::max(0.0, s.cooldown[j]) / weapons_[j].cooldown;
+      b.x.push_back(s.px[j]), b.y.push_back(s.py[j]), b.z.push_back(s.pz[j]);
+      b.friend_terms.push_back(friend_terms(own, h, w));
+      b.enemy_terms.push_back(enemy_terms(other, h, w));
+      b.mask.push_back(1.0);
+      b.unit.push_back(j);
+    }
+    b.count = static_cast<int>(b.unit.size());
+    while (b.unit.size() % kLanes != 0) {
+      b.x.push_back(0), b.y.push_back(0), b.z.push_back(0);
+      b.friend_terms.push_back(0), b.enemy_terms.push_back(0), b.mask.push_back(0);
+      b.unit.push_back(-1);
+    }
+    b.padded = static_cast<int>(b.unit.size());
+  }
+}
+
+void Skirmish::compute_fields() {
+  const SkirmishState& s = state_;
+  for (int side = 0; side < kSideCount; ++side) {
+    const ControllerParams& c = model_.controllers[side];
+    const PairLaw friend_law{c.fields[kFriendDistanceAttract], c.fields[kFriendDistanceRepel]};
+    const PairLaw enemy_law{c.fields[kEnemyDistanceAttract], c.fields[kEnemyDistanceRepel]};
+    const FieldParam& target_field = c.fields[kTarget];
+    const FieldBlock& friends = blocks_[side];
+    const FieldBlock& enemies = blocks_[1 - side];
+    for (int i = s.side_begin[side]; i < s.side_end[side]; ++i) {
+      if (!s.alive[i]) continue;
+      const double px = s.px[i], py = s.py[i], pz = s.pz[i];
+      const BlockSum f =
+          accumulate_block(friends, friends.friend_terms, px, py, pz, friend_law, d2_friend_.data());
+      const BlockSum e =
+          accumulate_block(enemies, enemies.enemy_terms, px, py, pz, enemy_law, d2_enemy_.data());
+      int nearest = -1;
+      double nearest_d2 = 0;
+      for (int j = 0; j < enemies.count; ++j) {
+        if (nearest < 0 || d2_enemy_[j] < nearest_d2) nearest = j, nearest_d2 = d2_enemy_[j];
+      }
+      nearest_[i] = nearest < 0 ? -1 : enemies.unit[nearest];
+      nearest_d2_[i] = nearest_d2;
+
+      double tx = 0, ty = 0, tz = 0;
+      bool has_target = false;
+      if (c.target == TargetRule::kNearestEnemy && nearest >= 0) {
+        tx = enemies.x[nearest], ty = enemies.y[nearest], tz = enemies.z[nearest];
+        has_target = true;
+      } else if (c.target == TargetRule::kInfluenceMap && s.im_target_cell[side] >= 0) {
+        tx = s.im_target[side].x(), ty = s.im_target[side].y(), tz = s.im_target[side].z();
+        has_target = true;
+      }
+      double Tx = 0, Ty = 0, Tz = 0;
+      if (has_target) {
+        const double dx = tx - px, dy = ty - py, dz = tz - pz;
+        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+        if (d > 0) {
+          const double scale = distance_law(target_field, d) / d;
+          Tx = scale * dx, Ty = scale * dy, Tz = scale * dz;
+        }
+      }
+      fx_[i] = Tx + (f.fx + e.fx);
+      fy_[i] = Ty + (f.fy + e.fy);
+      fz_[i] = Tz + (f.fz + e.fz);
+    }
+  }
+}
+
+void Skirmish::move_units() {
+  SkirmishState& s = state_;
+  for (int i = 0; i < s.unit_count; ++i) {
+    if (!s.alive[i]) {
+      s.vx[i] = s.vy[i] = s.vz[i] = s.speed[i] = 0;
+      continue;
+    }
+    steer_and_move(s, i, motion_[i], fx_[i], fy_[i], fz_[i], model_.world);
+  }
+}
+
+void Skirmish::step() {
+  if (finished()) return;
+  SkirmishState& s = state_;
+  s.shots.clear();
+  s.deaths.clear();
+  if (s.tick % model_.world.im_rebuild_interval == 0) update_influence_targets();
+  gather_blocks();
+  compute_fields();
+  fire_weapons(s, weapons_, nearest_, nearest_d2_, model_.world.dt);
+  move_units();
+  s.tick += 1;
+}
+
+Outcome Skirmish::outcome() const {
+  const SkirmishState& s = state_;
+  Outcome o;
+  o.ticks = s.tick;
+  for (int side = 0; side < kSideCount; ++side) {
+    o.units[side] = s.side_end[side] - s.side_begin[side];
+    o.alive[side] = s.alive_count[side];
+    o.damage_dealt[side] = s.damage_dealt[side];
+    o.total_hp[side] = s.total_hp[side];
+  }
+  if (o.alive[0] > 0 && o.alive[1] == 0) o.winner = 0;
+  if (o.alive[1] > 0 && o.alive[0] == 0) o.winner = 1;
+  o.damage_done = o.total_hp[1] > 0 ? o.damage_dealt[0] / o.total_hp[1] : 0.0;
+  o.survival = o.total_hp[0] > 0 ? 1.0 - o.damage_dealt[1] / o.total_hp[0] : 1.0;
+  return o;
+}
+
+Outcome Skirmish::run(SkirmishObserver* observer) {
+  if (observer) observer->on_start(model_, state_);
+  while (!finished()) {
+    step();
+    if (observer) observer->on_tick(model_, state_);
+  }
+  const Outcome o = outcome();
+  if (observer) observer->on_end(model_, state_, o);
+  return o;
+}
+
+Outcome run_skirmish(const SkirmishModel& model, const ScenarioSpec& scenario, std::uint64_t seed,
+                     SkirmishObserver* observer) {
+  const std::vector<UnitPlacement> units = place_units(scenario, seed);
+  Skirmish skirmish(model, units);
+  return skirmish.run(observer);
+}
+
+}  // namespace micro3d

@@ -1,0 +1,78 @@
+#pragma once
+// One skirmish: a model, the per-tick state, and the stages of a tick
+// (influence maps, potential fields, weapons, movement) in that order.
+#include <array>
+#include <span>
+#include <vector>
+
+#include "sim/influence_map.hpp"
+#include "sim/movement.hpp"
+#include "sim/potential_fields.hpp"
+#include "sim/skirmish_model.hpp"
+#include "sim/skirmish_state.hpp"
+#include "sim/weapons.hpp"
+
+namespace micro3d {
+
+struct Outcome {
+  int ticks = 0;
+  std::array<int, kSideCount> units{}, alive{};
+  std::array<double, kSideCount> damage_dealt{}, total_hp{};
+  int winner = -1;          // the side with units left when the other has none; -1: none
+  double damage_done = 0;   // side 0's damage dealt / side 1's total hp
+  double survival = 0;      // 1 - side 0's damage taken / side 0's total hp
+};
+
+// Sees the skirmish after its start and after every tick (the recorder of
+// replays is one). state.shots and state.deaths hold that tick's events.
+class SkirmishObserver {
+ public:
+  virtual ~SkirmishObserver() = default;
+  virtual void on_start(const SkirmishModel&, const SkirmishState&) {}
+  virtual void on_tick(const SkirmishModel&, const SkirmishState&) {}
+  virtual void on_end(const SkirmishModel&, const SkirmishState&, const Outcome&) {}
+};
+
+class Skirmish {
+ public:
+  // `model` must outlive the skirmish. Throws InputError for a placement of an
+  // unknown unit type or side, or units not ordered side 0 then side 1.
+  Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> units);
+
+  void step();
+  bool finished() const;
+  // Steps until finished, telling `observer` (may be null) about each tick.
+  Outcome run(SkirmishObserver* observer = nullptr);
+
+  const SkirmishState& state() const { return state_; }
+  Outcome outcome() const;
+
+ private:
+  void update_influence_targets();
+  void gather_blocks();
+  void compute_fields();
+  void move_units();
+
+  const SkirmishModel& model_;
+  SkirmishState state_;
+  InfluenceMap influence_map_;
+
+  // Per-unit constants, copied out of the unit types once.
+  std::vector<MotionLimits> motion_;
+  std::vector<WeaponSpec> weapons_;
+  std::vector<double> max_hp_;
+
+  // Scratch reused every tick (no allocation once constructed).
+  std::array<FieldBlock, kSideCount> blocks_;
+  std::vector<InfluenceSource> sources_;
+  std::vector<double> fx_, fy_, fz_;
+  std::vector<int> nearest_;
+  std::vector<double> nearest_d2_;
+  std::vector<double> d2_friend_, d2_enemy_;
+};
+
+// Convenience: place the scenario's units and run to the end.
+Outcome run_skirmish(const SkirmishModel& model, const ScenarioSpec& scenario, std::uint64_t seed,
+                     SkirmishObserver* observer = nullptr);
+
+}  // namespace micro3d

@@ -1,0 +1,39 @@
+#include "sim/weapons.hpp"
+
+#include <algorithm>
+
+namespace micro3d {
+
+void fire_weapons(SkirmishState& s, const std::vector<WeaponSpec>& weapons,
+                  const std::vector<int>& nearest, const std::vector<double>& nearest_d2,
+                  double dt) {
+  for (int i = 0; i < s.unit_count; ++i) {
+    if (!s.alive[i]) continue;
+    if (s.cooldown[i] > 0) s.cooldown[i] -= dt;
+    const WeaponSpec& w = weapons[i];
+    const int target = nearest[i];
+    if (s.cooldown[i] > kReadyEpsilon || target < 0 || nearest_d2[i] > w.range2) continue;
+    // Overkill is wasted: each hit takes at most what the target has left.
+    double dealt = 0;
+    for (int h = 0; h < w.hits; ++h) {
+      const double hit = std::min(w.damage_per_hit, s.hp[target]);
+      s.hp[target] -= hit;
+      dealt += hit;
+    }
+    s.damage_dealt[s.side[i]] += dealt;
+    // Carry the part of a tick by which the weapon was late, so the mean
+    // period is the cooldown itself and not a whole number of ticks.
+    s.cooldown[i] = std::max(s.cooldown[i], -dt) + w.cooldown;
+    s.shots.push_back({s.tick, i, target, dealt});
+  }
+  for (int i = 0; i < s.unit_count; ++i) {
+    if (s.alive[i] && s.hp[i] <= 0) {
+      s.hp[i] = 0;
+      s.alive[i] = 0;
+      s.alive_count[s.side[i]] -= 1;
+      s.deaths.push_back({s.tick, i});
+    }
+  }
+}
+
+}  // namespace micro3d

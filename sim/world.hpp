@@ -1,0 +1,16 @@
+#pragma once
+// The static description of the arena and the clock (configs/world.yaml).
+#include <Eigen/Core>
+
+namespace micro3d {
+
+struct WorldSpec {
+  Eigen::Vector3d min = Eigen::Vector3d::Zero();  // lower corner; z is altitude
+  Eigen::Vector3d max = Eigen::Vector3d::Zero();  // upper corner
+  double dt = 0;                                  // seconds per tick
+  int tick_limit = 0;                             // a skirmish is a draw after this many ticks
+  double im_cell_size = 0;                        // edge of an influence-map cell
+  int im_rebuild_interval = 0;                    // ticks between influence-map rebuilds
+};
+
+}  // namespace micro3d
