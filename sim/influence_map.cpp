@@ -3,20 +3,35 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 namespace micro3d {
+namespace {
+
+using Cell = std::array<int, 3>;
+
+bool overlap(const Cell& alo, const Cell& ahi, const Cell& blo, const Cell& bhi) {
+  for (int a = 0; a < 3; ++a)
+    if (ahi[a] < blo[a] || bhi[a] < alo[a]) return false;
+  return true;
+}
+
+int find_root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+}  // namespace
 
 InfluenceMap::InfluenceMap(const WorldSpec& world)
     : origin_(world.min), cell_size_(world.im_cell_size) {
   for (int a = 0; a < 3; ++a) {
     dims_[a] = std::max(1, static_cast<int>(std::ceil((world.max[a] - world.min[a]) / cell_size_)));
   }
-  lo_ = {0, 0, 0};
-  hi_ = {-1, -1, -1};
 }
 
-std::array<int, 3> InfluenceMap::cell_of(const Eigen::Vector3d& p) const {
-  std::array<int, 3> c{};
+Cell InfluenceMap::cell_of(const Eigen::Vector3d& p) const {
+  Cell c{};
   for (int a = 0; a < 3; ++a) {
     const int i = static_cast<int>(std::floor((p[a] - origin_[a]) / cell_size_));
     c[a] = std::clamp(i, 0, dims_[a] - 1);
@@ -24,7 +39,7 @@ std::array<int, 3> InfluenceMap::cell_of(const Eigen::Vector3d& p) const {
   return c;
 }
 
-int InfluenceMap::linear_index(const std::array<int, 3>& c) const {
+int InfluenceMap::linear_index(const Cell& c) const {
   return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0];
 }
 
@@ -35,87 +50,227 @@ Eigen::Vector3d InfluenceMap::cell_center(int linear) const {
   return origin_ + cell_size_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
 }
 
-int InfluenceMap::region_offset(const std::array<int, 3>& c) const {
-  for (int a = 0; a < 3; ++a)
-    if (c[a] < lo_[a] || c[a] > hi_[a]) return -1;
-  const int wx = hi_[0] - lo_[0] + 1, wy = hi_[1] - lo_[1] + 1;
-  return ((c[2] - lo_[2]) * wy + (c[1] - lo_[1])) * wx + (c[0] - lo_[0]);
+long InfluenceMap::stored_index(const Cell& c, const Box** found) const {
+  for (const Box& b : boxes_) {
+    bool inside = true;
+    for (int a = 0; a < 3; ++a) inside = inside && c[a] >= b.lo[a] && c[a] <= b.hi[a];
+    if (!inside) continue;
+    const Cell d = b.dim();
+    *found = &b;
+    return static_cast<long>(b.offset) +
+           ((static_cast<long>(c[2] - b.lo[2]) * d[1] + (c[1] - b.lo[1])) * d[0] + (c[0] - b.lo[0]));
+  }
+  return -1;
 }
 
-double InfluenceMap::value(const std::array<int, 3>& c) const {
-  const int o = region_offset(c);
-  return o < 0 ? 0.0 : values_[o];
+double InfluenceMap::value(const Cell& c) const {
+  const Box* box = nullptr;
+  const long i = stored_index(c, &box);
+  return i < 0 ? 0.0 : static_cast<double>(value_[i]) * kResolution;
 }
 
-bool InfluenceMap::covered(const std::array<int, 3>& c) const {
-  const int o = region_offset(c);
-  return o >= 0 && coverage_[o] > 0;
+bool InfluenceMap::covered(const Cell& c) const {
+  const Box* box = nullptr;
+  const long i = stored_index(c, &box);
+  return i >= 0 && count_[i] > 0;
 }
 
-void InfluenceMap::build(const std::vector<InfluenceSource>& sources,
-                         const InfluenceMapParams& params) {
-  lo_ = {0, 0, 0};
-  hi_ = {-1, -1, -1};
-  if (sources.empty()) return;
-  const int r = params.radius;
-  lo_ = dims_;
-  hi_ = {-1, -1, -1};
-  for (const auto& s : sources) {
-    const auto c = cell_of(s.position);
+void InfluenceMap::group_sources(int r) {
+  // Sources whose cubes overlap must share a box; boxes that grow into each
+  // other merge too, until the boxes are disjoint.
+  const int n = static_cast<int>(cell_.size());
+  group_.resize(n);
+  for (int i = 0; i < n; ++i) group_[i] = i;
+  std::vector<Cell>& lo = box_lo_scratch_;
+  std::vector<Cell>& hi = box_hi_scratch_;
+  lo.resize(n), hi.resize(n);
+  for (int i = 0; i < n; ++i) {
     for (int a = 0; a < 3; ++a) {
-      lo_[a] = std::min(lo_[a], std::max(0, c[a] - r));
-      hi_[a] = std::max(hi_[a], std::min(dims_[a] - 1, c[a] + r));
+      lo[i][a] = std::max(0, cell_[i][a] - r);
+      hi[i][a] = std::min(dims_[a] - 1, cell_[i][a] + r);
     }
   }
-  const int wx = hi_[0] - lo_[0] + 1, wy = hi_[1] - lo_[1] + 1, wz = hi_[2] - lo_[2] + 1;
-  const std::size_t n = static_cast<std::size_t>(wx) * wy * wz;
-  values_.assign(n, 0.0);  // capacity is kept: no allocation once warmed up
-  coverage_.assign(n, 0);
-  profile_.resize(static_cast<std::size_t>(r) + 1);
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (int i = 0; i < n; ++i) {
+      if (find_root(group_, i) != i) continue;
+      for (int j = i + 1; j < n; ++j) {
+        if (find_root(group_, j) != j || !overlap(lo[i], hi[i], lo[j], hi[j])) continue;
+        group_[j] = i;
+        for (int a = 0; a < 3; ++a) lo[i][a] = std::min(lo[i][a], lo[j][a]), hi[i][a] = std::max(hi[i][a], hi[j][a]);
+        merged = true;
+      }
+    }
+  }
+  boxes_.clear();
+  order_.clear();
+  std::size_t offset = 0;
+  for (int i = 0; i < n; ++i) {
+    if (find_root(group_, i) != i) continue;
+    Box b;
+    b.lo = lo[i], b.hi = hi[i];
+    b.first = static_cast<int>(order_.size());
+    for (int j = i; j < n; ++j)
+      if (find_root(group_, j) == i) order_.push_back(j);
+    b.count = static_cast<int>(order_.size()) - b.first;
+    b.offset = offset;
+    const Cell d = b.dim();
+    offset += static_cast<std::size_t>(d[0]) * d[1] * d[2];
+    boxes_.push_back(b);
+  }
+  value_.assign(offset, 0);  // capacity is kept: no allocation once warmed up
+  count_.assign(offset, 0);
+}
 
-  for (const auto& s : sources) {
-    const double start = params.w_health * s.health_fraction +
-                         params.w_cooldown * s.cooldown_fraction + params.w_const;
-    const double decrease = start * params.falloff;
-    for (int d = 0; d <= r; ++d) profile_[d] = start - d * decrease;
-    const auto c = cell_of(s.position);
-    const int x0 = std::max(lo_[0], c[0] - r), x1 = std::min(hi_[0], c[0] + r);
-    const int y0 = std::max(lo_[1], c[1] - r), y1 = std::min(hi_[1], c[1] + r);
-    const int z0 = std::max(lo_[2], c[2] - r), z1 = std::min(hi_[2], c[2] + r);
+void InfluenceMap::fill_by_cells(const Box& box, int r) {
+  // Along a row (fixed y, z) the Chebyshev distance is max(|dx|, m) with
+  // m = max(|dy|, |dz|): each row of a cube is one of r + 1 patterns.
+  const int span = 2 * r + 1;
+  pattern_.resize(static_cast<std::size_t>(r + 1) * span);
+  const Cell d = box.dim();
+  for (int k = box.first; k < box.first + box.count; ++k) {
+    const int s = order_[k];
+    const Cell& c = cell_[s];
+    for (int m = 0; m <= r; ++m)
+      for (int x = -r; x <= r; ++x)
+        pattern_[m * span + x + r] = start_[s] - std::max(std::abs(x), m) * decrease_[s];
+    const int x0 = std::max(box.lo[0], c[0] - r), x1 = std::min(box.hi[0], c[0] + r);
+    const int y0 = std::max(box.lo[1], c[1] - r), y1 = std::min(box.hi[1], c[1] + r);
+    const int z0 = std::max(box.lo[2], c[2] - r), z1 = std::min(box.hi[2], c[2] + r);
+    const int len = x1 - x0 + 1;
     for (int iz = z0; iz <= z1; ++iz) {
       for (int iy = y0; iy <= y1; ++iy) {
         const int m = std::max(std::abs(iy - c[1]), std::abs(iz - c[2]));
-        const std::size_t row = (static_cast<std::size_t>(iz - lo_[2]) * wy + (iy - lo_[1])) * wx;
-        for (int ix = x0; ix <= x1; ++ix) {
-          const int d = std::max(std::abs(ix - c[0]), m);
-          values_[row + (ix - lo_[0])] += profile_[d];
-          coverage_[row + (ix - lo_[0])] += 1;
-        }
+        const std::size_t row = box.offset + (static_cast<std::size_t>(iz - box.lo[2]) * d[1] + (iy - box.lo[1])) * d[0] + (x0 - box.lo[0]);
+        const std::int64_t* __restrict p = &pattern_[m * span + (x0 - c[0] + r)];
+        std::int64_t* __restrict v = &value_[row];
+        std::int32_t* __restrict n = &count_[row];
+        for (int x = 0; x < len; ++x) v[x] += p[x];
+        for (int x = 0; x < len; ++x) n[x] += 1;
       }
     }
   }
 }
 
+void InfluenceMap::fill_by_prefix_sums(const Box& box, int r) {
+  // f(d) = I_s - d I_d for d <= r is sum_k w_k [d <= k] with w_k = I_d for
+  // k < r and w_r = I_s - r I_d: r + 1 cube indicators per source, each 8
+  // signed corners of a difference array whose prefix sums give the values.
+  const Cell d = box.dim();
+  auto corner = [&](int x, int y, int z) {
+    return box.offset + (static_cast<std::size_t>(z - box.lo[2]) * d[1] + (y - box.lo[1])) * d[0] + (x - box.lo[0]);
+  };
+  auto add_cube = [&](const Cell& c, int k, std::int64_t w, std::int32_t n) {
+    const int x0 = std::max(box.lo[0], c[0] - k), x1 = std::min(box.hi[0], c[0] + k) + 1;
+    const int y0 = std::max(box.lo[1], c[1] - k), y1 = std::min(box.hi[1], c[1] + k) + 1;
+    const int z0 = std::max(box.lo[2], c[2] - k), z1 = std::min(box.hi[2], c[2] + k) + 1;
+    const std::size_t i000 = corner(x0, y0, z0), i100 = corner(x1, y0, z0);
+    const std::size_t i010 = corner(x0, y1, z0), i110 = corner(x1, y1, z0);
+    const std::size_t i001 = corner(x0, y0, z1), i101 = corner(x1, y0, z1);
+    const std::size_t i011 = corner(x0, y1, z1), i111 = corner(x1, y1, z1);
+    value_[i000] += w, value_[i110] += w, value_[i101] += w, value_[i011] += w;
+    value_[i100] -= w, value_[i010] -= w, value_[i001] -= w, value_[i111] -= w;
+    count_[i000] += n, count_[i110] += n, count_[i101] += n, count_[i011] += n;
+    count_[i100] -= n, count_[i010] -= n, count_[i001] -= n, count_[i111] -= n;
+  };
+  for (int k = box.first; k < box.first + box.count; ++k) {
+    const int s = order_[k];
+    for (int j = 0; j < r; ++j) add_cube(cell_[s], j, decrease_[s], 0);
+    add_cube(cell_[s], r, start_[s] - r * decrease_[s], 1);
+  }
+  // Prefix sums along x, then y, then z (exact integer arithmetic).
+  const std::size_t row = d[0], slab = static_cast<std::size_t>(d[0]) * d[1];
+  std::int64_t* v = &value_[box.offset];
+  std::int32_t* n = &count_[box.offset];
+  const std::size_t total = slab * d[2];
+  for (std::size_t o = 0; o < total; o += row) {
+    for (std::size_t x = 1; x < row; ++x) v[o + x] += v[o + x - 1], n[o + x] += n[o + x - 1];
+  }
+  for (std::size_t z = 0; z < static_cast<std::size_t>(d[2]); ++z) {
+    for (std::size_t y = 1; y < static_cast<std::size_t>(d[1]); ++y) {
+      std::int64_t* __restrict vr = v + z * slab + y * row;
+      std::int32_t* __restrict nr = n + z * slab + y * row;
+      for (std::size_t x = 0; x < row; ++x) vr[x] += vr[x - row], nr[x] += nr[x - row];
+    }
+  }
+  for (std::size_t z = 1; z < static_cast<std::size_t>(d[2]); ++z) {
+    std::int64_t* __restrict vs = v + z * slab;
+    std::int32_t* __restrict ns = n + z * slab;
+    for (std::size_t x = 0; x < slab; ++x) vs[x] += vs[x - slab], ns[x] += ns[x - slab];
+  }
+}
+
+void InfluenceMap::build(const std::vector<InfluenceSource>& sources,
+                         const InfluenceMapParams& params) {
+  const int r = std::max(0, params.radius);
+  const std::size_t n = sources.size();
+  cell_.resize(n), start_.resize(n), decrease_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const InfluenceSource& s = sources[i];
+    const double start = params.w_health * s.health_fraction +
+                         params.w_cooldown * s.cooldown_fraction + params.w_const;
+    cell_[i] = cell_of(s.position);
+    start_[i] = std::llround(start / kResolution);
+    decrease_[i] = std::llround(start * params.falloff / kResolution);
+  }
+  group_sources(r);
+  for (const Box& box : boxes_) {
+    // Both fills give identical integers; pick the cheaper by counting cells
+    // written (the prefix sums pass over the box six times).
+    const Cell d = box.dim();
+    const double box_cells = static_cast<double>(d[0]) * d[1] * d[2];
+    const double cube = static_cast<double>(2 * r + 1) * (2 * r + 1) * std::min(2 * r + 1, dims_[2]);
+    if (box.count * cube * 2 <= box_cells * 6) {
+      fill_by_cells(box, r);
+    } else {
+      fill_by_prefix_sums(box, r);
+    }
+  }
+}
+
 int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
+  // Pass 1: the lowest value over covered cells (integer min, vectorises).
+  constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();
+  std::int64_t lowest = kNone;
+  for (const Box& b : boxes_) {
+    const Cell d = b.dim();
+    for (int iz = 0; iz <= b.hi[2] - b.lo[2]; ++iz) {
+      for (int iy = 0; iy <= b.hi[1] - b.lo[1]; ++iy) {
+        const std::size_t row = b.offset + (static_cast<std::size_t>(iz) * d[1] + iy) * d[0];
+        const std::int64_t* v = &value_[row];
+        const std::int32_t* n = &count_[row];
+        for (int ix = 0; ix < d[0] - 1; ++ix) {
+          const std::int64_t x = n[ix] > 0 ? v[ix] : kNone;
+          lowest = x < lowest ? x : lowest;
+        }
+      }
+    }
+  }
+  if (lowest == kNone) return -1;
+  // Pass 2: among the cells holding it, the one nearest the centroid, then
+  // the lowest linear index. Per-axis squared offsets make a candidate's
+  // distance two additions.
+  for (int a = 0; a < 3; ++a) {
+    axis_d2_[a].resize(dims_[a]);
+    for (int i = 0; i < dims_[a]; ++i) {
+      const double off = origin_[a] + cell_size_ * (i + 0.5) - centroid[a];
+      axis_d2_[a][i] = off * off;
+    }
+  }
   int best = -1;
-  double best_value = 0, best_d2 = 0;
-  const int wx = hi_[0] - lo_[0] + 1, wy = hi_[1] - lo_[1] + 1;
-  for (int iz = lo_[2]; iz <= hi_[2]; ++iz) {
-    for (int iy = lo_[1]; iy <= hi_[1]; ++iy) {
-      for (int ix = lo_[0]; ix <= hi_[0]; ++ix) {
-        const std::size_t o =
-            (static_cast<std::size_t>(iz - lo_[2]) * wy + (iy - lo_[1])) * wx + (ix - lo_[0]);
-        if (coverage_[o] == 0) continue;
-        const double v = values_[o];
-        if (best >= 0 && v > best_value) continue;
-        const int linear = linear_index({ix, iy, iz});
-        const double d2 = (cell_center(linear) - centroid).squaredNorm();
-        // Cells are visited in increasing linear order, so "strictly better"
-        // leaves equal (value, distance) ties with the lowest index.
-        if (best < 0 || v < best_value || d2 < best_d2) {
-          best = linear;
-          best_value = v;
-          best_d2 = d2;
+  double best_d2 = 0;
+  for (const Box& b : boxes_) {
+    const Cell d = b.dim();
+    for (int iz = b.lo[2]; iz <= b.hi[2]; ++iz) {
+      for (int iy = b.lo[1]; iy <= b.hi[1]; ++iy) {
+        const std::size_t row = b.offset + (static_cast<std::size_t>(iz - b.lo[2]) * d[1] + (iy - b.lo[1])) * d[0];
+        const double dyz = axis_d2_[1][iy] + axis_d2_[2][iz];
+        for (int ix = b.lo[0]; ix <= b.hi[0]; ++ix) {
+          const std::size_t o = row + (ix - b.lo[0]);
+          if (value_[o] != lowest || count_[o] <= 0) continue;
+          const double d2 = axis_d2_[0][ix] + dyz;
+          const int linear = linear_index({ix, iy, iz});
+          if (best < 0 || d2 < best_d2 || (d2 == best_d2 && linear < best)) best = linear, best_d2 = d2;
         }
       }
     }

@@ -1,11 +1,19 @@
 #pragma once
 // The paper's 3D influence map over one side's enemies. A source with health
 // fraction R_h and remaining-cooldown fraction R_c starts at
-// I_s = w1 R_h + w2 R_c + w3 and gives I_s - d I_s I_f to every cell at
-// Chebyshev distance d <= r (cells); values are summed, never clamped.
-// Only the box around the sources is stored, so a rebuild costs what the
-// sources touch, not the whole world.
+// I_s = w1 R_h + w2 R_c + w3 and gives I_s - d I_d, I_d = I_s I_f, to every
+// cell at Chebyshev distance d <= r (cells); values are summed, never clamped.
+//
+// Values are held in fixed point (I_s and I_d rounded to multiples of
+// 2^-40), so every sum is exact: the result does not depend on the order in
+// which sources are added or on the algorithm that adds them, and ties
+// between cells are real ties. That freedom is used for speed: sources whose
+// cubes overlap are grouped into boxes, and each box is filled either cell by
+// cell or, when r is large, by adding r + 1 cube indicators to a 3D
+// difference array and taking prefix sums (8 corner updates per cube instead
+// of (2r + 1)^3 cells), whichever costs less.
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,7 +30,11 @@ struct InfluenceSource {
 };
 
 class InfluenceMap {
+  using Cell3 = std::array<int, 3>;
+
  public:
+  static constexpr double kResolution = 0x1p-40;  // fixed-point step of I_s and I_d
+
   explicit InfluenceMap(const WorldSpec& world);
 
   void build(const std::vector<InfluenceSource>& sources, const InfluenceMapParams& params);
@@ -36,20 +48,43 @@ class InfluenceMap {
   std::array<int, 3> cell_of(const Eigen::Vector3d& p) const;
   int linear_index(const std::array<int, 3>& cell) const;
   Eigen::Vector3d cell_center(int linear) const;
-  // Value and coverage of a cell of the full grid (0 / false outside the built box).
+  // Value and coverage of a cell after the last build (0 / false when no
+  // source reaches it).
   double value(const std::array<int, 3>& cell) const;
   bool covered(const std::array<int, 3>& cell) const;
 
  private:
-  int region_offset(const std::array<int, 3>& cell) const;
+  // Cells [lo, hi] (inclusive) and the sources reaching them. Storage has
+  // one extra slab per axis for the difference array.
+  struct Box {
+    std::array<int, 3> lo{}, hi{};
+    std::size_t offset = 0;
+    int first = 0, count = 0;  // range of order_
+    std::array<int, 3> dim() const { return {hi[0] - lo[0] + 2, hi[1] - lo[1] + 2, hi[2] - lo[2] + 2}; }
+  };
+
+  void group_sources(int r);
+  void fill_by_cells(const Box& box, int r);
+  void fill_by_prefix_sums(const Box& box, int r);
+  // Index of the stored cell in `box`, or -1 outside it.
+  long stored_index(const std::array<int, 3>& cell, const Box** box) const;
 
   Eigen::Vector3d origin_;
   double cell_size_;
   std::array<int, 3> dims_{};
-  std::array<int, 3> lo_{}, hi_{};  // built box, inclusive; empty when lo > hi
-  std::vector<double> values_;
-  std::vector<int> coverage_;
-  std::vector<double> profile_;  // per-source value at each Chebyshev distance
+
+  // Per source of the last build.
+  std::vector<std::array<int, 3>> cell_;
+  std::vector<std::int64_t> start_, decrease_;  // I_s and I_d in fixed point
+  std::vector<int> group_;                      // union-find parents while grouping
+  std::vector<Cell3> box_lo_scratch_, box_hi_scratch_;
+  std::vector<int> order_;                      // sources, box by box
+
+  std::vector<Box> boxes_;
+  std::vector<std::int64_t> value_;  // all boxes' cells, box after box
+  std::vector<std::int32_t> count_;  // sources reaching each cell
+  std::vector<std::int64_t> pattern_;
+  mutable std::array<std::vector<double>, 3> axis_d2_;  // lowest_cell scratch
 };
 
 }  // namespace micro3d

@@ -1,70 +1,200 @@
 #include "sim/potential_fields.hpp"
 
 #include <cmath>
+#include <cstring>
+#include <limits>
 
 namespace micro3d {
 namespace {
 
-double ratio_law(const FieldParam& f, double fraction) {
-  const double x = 1.0 + fraction;
-  return f.c * integer_power(x, 1.0 / x, f.e);
+// c (1 + f)^e for a health or cooldown fraction f, with x = 1 + f and 1 / x.
+double ratio_law(const FieldParam& f, double x, double inv_x) {
+  return f.c * integer_power(x, inv_x, f.e);
+}
+
+// Four lanes of doubles (GCC/Clang vector extension): one AVX register, or two
+// SSE2 registers. Lane-wise +, -, *, / and sqrt are IEEE-exact, so the kernels
+// give the same bits whatever the instruction set.
+using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
+static_assert(kLanes == 4);
+
+inline Lanes load(const double* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline void store(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
+
+inline Lanes splat(double v) { return Lanes{v, v, v, v}; }
+
+inline double lane_sum(Lanes v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+
+inline Lanes lane_sqrt(Lanes v) {
+  for (int k = 0; k < kLanes; ++k) v[k] = std::sqrt(v[k]);
+  return v;
+}
+
+// The same products as integer_power(), lane by lane.
+inline Lanes lane_power(Lanes x, Lanes inv_x, int e) {
+  const Lanes b = e < 0 ? inv_x : x;
+  const unsigned k = static_cast<unsigned>(e < 0 ? -e : e);
+  const Lanes b2 = b * b, b4 = b2 * b2;
+  Lanes r = (k & 1u) ? b : splat(1.0);
+  if (k & 2u) r *= b2;
+  if (k & 4u) r *= b4;
+  if (k & 8u) r *= b4 * b4;
+  return r;
+}
+
+// What a pair's two directions share: offsets, 1/d (0 for coincident units)
+// and the distance base with its reciprocal.
+struct PairGeometry {
+  Lanes dx, dy, dz, d2, inv_d, x, inv_x;
+};
+
+inline PairGeometry pair_geometry(const FieldBlock& other, int j, double px, double py,
+                                  double pz) {
+  PairGeometry g;
+  g.dx = load(&other.x[j]) - px;
+  g.dy = load(&other.y[j]) - py;
+  g.dz = load(&other.z[j]) - pz;
+  g.d2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz;
+  const Lanes d = lane_sqrt(g.d2);
+  g.x = 1.0 + d * 1e-3;
+  // One division serves both reciprocals: 1/(d x) times x or d.
+  const Lanes q = 1.0 / (d * g.x);
+  const auto apart = g.d2 > Lanes{};
+  g.inv_d = apart ? g.x * q : Lanes{};
+  g.inv_x = apart ? d * q : splat(1.0);
+  return g;
+}
+
+// A law's value; a field whose coefficient is 0 costs nothing (the baseline
+// leaves most of them off).
+inline Lanes law_value(const PairLaw& law, const PairGeometry& g) {
+  Lanes v{};
+  if (law.attract.c != 0) v = law.attract.c * lane_power(g.x, g.inv_x, law.attract.e);
+  if (law.repel.c != 0) v -= law.repel.c * lane_power(g.x, g.inv_x, law.repel.e);
+  return v;
 }
 
 }  // namespace
 
-void FieldBlock::reserve(int capacity) {
-  const int padded_capacity = (capacity + kLanes - 1) / kLanes * kLanes;
-  for (auto* v : {&x, &y, &z, &friend_terms, &enemy_terms, &mask}) v->reserve(padded_capacity);
-  unit.reserve(padded_capacity);
-}
-
 double friend_terms(const ControllerParams& p, double h, double w) {
   const auto& f = p.fields;
-  return ratio_law(f[kFriendHealthAttract], h) - ratio_law(f[kFriendHealthRepel], h) +
-         ratio_law(f[kFriendCooldownAttract], w) - ratio_law(f[kFriendCooldownRepel], w);
+  const double xh = 1.0 + h, xw = 1.0 + w, ih = 1.0 / xh, iw = 1.0 / xw;
+  return ratio_law(f[kFriendHealthAttract], xh, ih) - ratio_law(f[kFriendHealthRepel], xh, ih) +
+         ratio_law(f[kFriendCooldownAttract], xw, iw) - ratio_law(f[kFriendCooldownRepel], xw, iw);
 }
 
 double enemy_terms(const ControllerParams& p, double h, double w) {
   const auto& f = p.fields;
-  return ratio_law(f[kEnemyHealthAttract], h) - ratio_law(f[kEnemyHealthRepel], h) +
-         ratio_law(f[kEnemyCooldownAttract], w) - ratio_law(f[kEnemyCooldownRepel], w);
+  const double xh = 1.0 + h, xw = 1.0 + w, ih = 1.0 / xh, iw = 1.0 / xw;
+  return ratio_law(f[kEnemyHealthAttract], xh, ih) - ratio_law(f[kEnemyHealthRepel], xh, ih) +
+         ratio_law(f[kEnemyCooldownAttract], xw, iw) - ratio_law(f[kEnemyCooldownRepel], xw, iw);
 }
 
-BlockSum accumulate_block(const FieldBlock& block, const std::vector<double>& terms, double px,
-                          double py, double pz, const PairLaw& law, double* d2_out) {
-  // kLanes independent partial sums, combined in a fixed order at the end: the
-  // result does not depend on how the compiler vectorises the lane loop.
-  double ax[kLanes] = {}, ay[kLanes] = {}, az[kLanes] = {};
-  const double ca = law.attract.c, cr = law.repel.c;
-  const int ea = law.attract.e, er = law.repel.e;
-  const double* bx = block.x.data();
-  const double* by = block.y.data();
-  const double* bz = block.z.data();
-  const double* bt = terms.data();
-  const double* bm = block.mask.data();
-  for (int j0 = 0; j0 < block.padded; j0 += kLanes) {
-    for (int k = 0; k < kLanes; ++k) {
-      const int j = j0 + k;
-      const double dx = bx[j] - px, dy = by[j] - py, dz = bz[j] - pz;
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      const double d = std::sqrt(d2);
-      const double x = 1.0 + d * 1e-3;
-      const double inv_x = 1.0 / x;
-      const double inv_d = d2 > 0.0 ? 1.0 / d : 0.0;
-      const double magnitude =
-          ca * integer_power(x, inv_x, ea) - cr * integer_power(x, inv_x, er) + bt[j];
-      const double scale = magnitude * inv_d * bm[j];
-      ax[k] += scale * dx;
-      ay[k] += scale * dy;
-      az[k] += scale * dz;
-      d2_out[j] = d2;
-    }
+void FieldBlock::reserve(int capacity) {
+  const std::size_t n = static_cast<std::size_t>(capacity) + kLanes;
+  for (auto* v : {&x, &y, &z, &friend_terms, &enemy_terms, &mask, &fx, &fy, &fz, &nearest_d2,
+                  &nearest})
+    v->reserve(n);
+  unit.reserve(n);
+}
+
+void FieldBlock::clear() {
+  count = 0;
+  for (auto* v : {&x, &y, &z, &friend_terms, &enemy_terms, &mask}) v->clear();
+  unit.clear();
+}
+
+void FieldBlock::push(int unit_index, double px, double py, double pz, double friend_t,
+                      double enemy_t) {
+  x.push_back(px), y.push_back(py), z.push_back(pz);
+  friend_terms.push_back(friend_t), enemy_terms.push_back(enemy_t);
+  mask.push_back(1.0);
+  unit.push_back(unit_index);
+  ++count;
+}
+
+void FieldBlock::seal() {
+  // kLanes padding entries beyond count: a run of lanes starting at any
+  // entry < count stays inside the arrays.
+  for (int k = 0; k < kLanes; ++k) {
+    x.push_back(0), y.push_back(0), z.push_back(0);
+    friend_terms.push_back(0), enemy_terms.push_back(0), mask.push_back(0);
+    unit.push_back(-1);
   }
-  BlockSum s;
-  s.fx = (ax[0] + ax[1]) + (ax[2] + ax[3]);
-  s.fy = (ay[0] + ay[1]) + (ay[2] + ay[3]);
-  s.fz = (az[0] + az[1]) + (az[2] + az[3]);
-  return s;
+  const std::size_t n = x.size();
+  fx.assign(n, 0.0), fy.assign(n, 0.0), fz.assign(n, 0.0);
+  nearest_d2.assign(n, std::numeric_limits<double>::infinity());
+  nearest.assign(n, -1.0);
+}
+
+void accumulate_friend_pairs(FieldBlock& b, const PairLaw& law) {
+  // Row i meets j > i only; the pair's force on j is written into j's
+  // accumulator directly. Order of additions is fixed: deterministic.
+  for (int i = 0; i < b.count; ++i) {
+    const double px = b.x[i], py = b.y[i], pz = b.z[i];
+    const Lanes terms_i = splat(b.friend_terms[i]);
+    Lanes ax{}, ay{}, az{};
+    for (int j = i + 1; j < b.count; j += kLanes) {
+      const PairGeometry g = pair_geometry(b, j, px, py, pz);
+      const Lanes law_d = law_value(law, g);
+      const Lanes m = load(&b.mask[j]) * g.inv_d;
+      const Lanes on_i = (law_d + load(&b.friend_terms[j])) * m;
+      const Lanes on_j = (law_d + terms_i) * m;
+      ax += on_i * g.dx, ay += on_i * g.dy, az += on_i * g.dz;
+      store(&b.fx[j], load(&b.fx[j]) - on_j * g.dx);
+      store(&b.fy[j], load(&b.fy[j]) - on_j * g.dy);
+      store(&b.fz[j], load(&b.fz[j]) - on_j * g.dz);
+    }
+    b.fx[i] += lane_sum(ax), b.fy[i] += lane_sum(ay), b.fz[i] += lane_sum(az);
+  }
+}
+
+void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& law_a,
+                            const PairLaw& law_b) {
+  for (int i = 0; i < a.count; ++i) {
+    const double px = a.x[i], py = a.y[i], pz = a.z[i];
+    const Lanes terms_i = splat(a.enemy_terms[i]);
+    const Lanes index_i = splat(static_cast<double>(i));
+    Lanes ax{}, ay{}, az{};
+    Lanes row_d2 = splat(std::numeric_limits<double>::infinity());
+    Lanes row_j = splat(-1.0);
+    for (int j = 0; j < b.count; j += kLanes) {
+      const PairGeometry g = pair_geometry(b, j, px, py, pz);
+      const Lanes mask = load(&b.mask[j]);
+      const Lanes m = mask * g.inv_d;
+      const Lanes on_i = (law_value(law_a, g) + load(&b.enemy_terms[j])) * m;
+      const Lanes on_j = (law_value(law_b, g) + terms_i) * m;
+      ax += on_i * g.dx, ay += on_i * g.dy, az += on_i * g.dz;
+      store(&b.fx[j], load(&b.fx[j]) - on_j * g.dx);
+      store(&b.fy[j], load(&b.fy[j]) - on_j * g.dy);
+      store(&b.fz[j], load(&b.fz[j]) - on_j * g.dz);
+      // Nearest enemy of each j: strict < keeps the lowest i on ties.
+      const Lanes col_d2 = load(&b.nearest_d2[j]);
+      const auto closer = g.d2 < col_d2;
+      store(&b.nearest_d2[j], closer ? g.d2 : col_d2);
+      store(&b.nearest[j], closer ? index_i : load(&b.nearest[j]));
+      // Nearest enemy of i, per lane; padding never wins.
+      const Lanes lane_j = Lanes{0, 1, 2, 3} + static_cast<double>(j);
+      const auto row_closer = (g.d2 < row_d2) & (mask > Lanes{});
+      row_d2 = row_closer ? g.d2 : row_d2;
+      row_j = row_closer ? lane_j : row_j;
+    }
+    a.fx[i] += lane_sum(ax), a.fy[i] += lane_sum(ay), a.fz[i] += lane_sum(az);
+    // Lanes hold the first minimum of their own stride; the lowest (d2, j) wins.
+    double best_d2 = std::numeric_limits<double>::infinity(), best_j = -1;
+    for (int k = 0; k < kLanes; ++k) {
+      if (row_j[k] < 0) continue;
+      if (best_j < 0 || row_d2[k] < best_d2 || (row_d2[k] == best_d2 && row_j[k] < best_j))
+        best_d2 = row_d2[k], best_j = row_j[k];
+    }
+    a.nearest_d2[i] = best_d2;
+    a.nearest[i] = best_j;
+  }
 }
 
 }  // namespace micro3d

@@ -60,8 +60,6 @@ Skirmish::Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> un
   sources_.reserve(n);
   for (auto* v : {&fx_, &fy_, &fz_, &nearest_d2_}) v->assign(n, 0.0);
   nearest_.assign(n, -1);
-  d2_friend_.assign(n + kLanes, 0.0);
-  d2_enemy_.assign(n + kLanes, 0.0);
   s.shots.reserve(n);
   s.deaths.reserve(n);
 }
@@ -103,52 +101,40 @@ void Skirmish::gather_blocks() {
     FieldBlock& b = blocks_[side];
     const ControllerParams& own = model_.controllers[side];
     const ControllerParams& other = model_.controllers[1 - side];
-    b.x.clear(), b.y.clear(), b.z.clear();
-    b.friend_terms.clear(), b.enemy_terms.clear(), b.mask.clear(), b.unit.clear();
+    b.clear();
     for (int j = s.side_begin[side]; j < s.side_end[side]; ++j) {
       if (!s.alive[j]) continue;
       const double h = s.hp[j] / max_hp_[j];
       const double w = std::max(0.0, s.cooldown[j]) / weapons_[j].cooldown;
-      b.x.push_back(s.px[j]), b.y.push_back(s.py[j]), b.z.push_back(s.pz[j]);
-      b.friend_terms.push_back(friend_terms(own, h, w));
-      b.enemy_terms.push_back(enemy_terms(other, h, w));
-      b.mask.push_back(1.0);
-      b.unit.push_back(j);
+      b.push(j, s.px[j], s.py[j], s.pz[j], friend_terms(own, h, w), enemy_terms(other, h, w));
     }
-    b.count = static_cast<int>(b.unit.size());
-    while (b.unit.size() % kLanes != 0) {
-      b.x.push_back(0), b.y.push_back(0), b.z.push_back(0);
-      b.friend_terms.push_back(0), b.enemy_terms.push_back(0), b.mask.push_back(0);
-      b.unit.push_back(-1);
-    }
-    b.padded = static_cast<int>(b.unit.size());
+    b.seal();
   }
 }
 
 void Skirmish::compute_fields() {
   const SkirmishState& s = state_;
+  std::array<PairLaw, kSideCount> friend_law, enemy_law;
+  for (int side = 0; side < kSideCount; ++side) {
+    const auto& f = model_.controllers[side].fields;
+    friend_law[side] = {f[kFriendDistanceAttract], f[kFriendDistanceRepel]};
+    enemy_law[side] = {f[kEnemyDistanceAttract], f[kEnemyDistanceRepel]};
+    accumulate_friend_pairs(blocks_[side], friend_law[side]);
+  }
+  accumulate_enemy_pairs(blocks_[0], blocks_[1], enemy_law[0], enemy_law[1]);
+
+  std::fill(nearest_.begin(), nearest_.end(), -1);
   for (int side = 0; side < kSideCount; ++side) {
     const ControllerParams& c = model_.controllers[side];
-    const PairLaw friend_law{c.fields[kFriendDistanceAttract], c.fields[kFriendDistanceRepel]};
-    const PairLaw enemy_law{c.fields[kEnemyDistanceAttract], c.fields[kEnemyDistanceRepel]};
     const FieldParam& target_field = c.fields[kTarget];
-    const FieldBlock& friends = blocks_[side];
+    const FieldBlock& own = blocks_[side];
     const FieldBlock& enemies = blocks_[1 - side];
-    for (int i = s.side_begin[side]; i < s.side_end[side]; ++i) {
-      if (!s.alive[i]) continue;
-      const double px = s.px[i], py = s.py[i], pz = s.pz[i];
-      const BlockSum f =
-          accumulate_block(friends, friends.friend_terms, px, py, pz, friend_law, d2_friend_.data());
-      const BlockSum e =
-          accumulate_block(enemies, enemies.enemy_terms, px, py, pz, enemy_law, d2_enemy_.data());
-      int nearest = -1;
-      double nearest_d2 = 0;
-      for (int j = 0; j < enemies.count; ++j) {
-        if (nearest < 0 || d2_enemy_[j] < nearest_d2) nearest = j, nearest_d2 = d2_enemy_[j];
-      }
+    for (int k = 0; k < own.count; ++k) {
+      const int i = own.unit[k];
+      const int nearest = static_cast<int>(own.nearest[k]);
       nearest_[i] = nearest < 0 ? -1 : enemies.unit[nearest];
-      nearest_d2_[i] = nearest_d2;
-
+      nearest_d2_[i] = own.nearest_d2[k];
+      const double px = own.x[k], py = own.y[k], pz = own.z[k];
       double tx = 0, ty = 0, tz = 0;
       bool has_target = false;
       if (c.target == TargetRule::kNearestEnemy && nearest >= 0) {
@@ -167,9 +153,9 @@ void Skirmish::compute_fields() {
           Tx = scale * dx, Ty = scale * dy, Tz = scale * dz;
         }
       }
-      fx_[i] = Tx + (f.fx + e.fx);
-      fy_[i] = Ty + (f.fy + e.fy);
-      fz_[i] = Tz + (f.fz + e.fz);
+      fx_[i] = Tx + own.fx[k];
+      fy_[i] = Ty + own.fy[k];
+      fz_[i] = Tz + own.fz[k];
     }
   }
 }

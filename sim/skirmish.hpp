@@ -68,7 +68,6 @@ class Skirmish {
   std::vector<double> fx_, fy_, fz_;
   std::vector<int> nearest_;
   std::vector<double> nearest_d2_;
-  std::vector<double> d2_friend_, d2_enemy_;
 };
 
 // Convenience: place the scenario's units and run to the end.
