@@ -14,6 +14,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "micro3d " MICRO3D_VERSION);
   app.require_subcommand(1);
   micro3d::register_simulate_command(app);
+  // CLI11 would only say "a subcommand is required"; name what was typed.
+  if (argc > 1 && argv[1][0] != '-' &&
+      app.get_subcommands([&](CLI::App* sub) { return sub->check_name(argv[1]); }).empty()) {
+    std::fprintf(stderr, "micro3d: unknown command '%s' (see --help)\n", argv[1]);
+    return micro3d::kExitBadInput;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -81,9 +81,11 @@ void run_simulate(const SimulateOptions& opt) {
   if (opt.ticks > 0) model.world.tick_limit = opt.ticks;
   model.types = config.units;
   model.controllers[kPlayer] = config.baseline;
-  if (!opt.chromosome.empty()) model.controllers[kPlayer] = decode(parse_chromosome(opt.chromosome));
+  if (!opt.chromosome.empty())
+    model.controllers[kPlayer] = decode(parse_chromosome(opt.chromosome));
   if (!opt.params.empty()) model.controllers[kPlayer] = load_controller(opt.params);
-  model.controllers[kOpponent] = opt.opponent.empty() ? config.baseline : load_controller(opt.opponent);
+  model.controllers[kOpponent] =
+      opt.opponent.empty() ? config.baseline : load_controller(opt.opponent);
   const Outcome o = run_skirmish(model, scenario, opt.seed);
   print_outcome(opt, model, scenario, o);
 }
@@ -96,7 +98,9 @@ void register_simulate_command(CLI::App& parent) {
       "simulate",
       "Run one skirmish: the player (default: the baseline AI) against the baseline opponent");
   cmd->add_option("--scenario", opt->scenario, "Scenario name from scenarios.yaml")->required();
-  cmd->add_option("--seed", opt->seed, "Seed of the unit placement")->capture_default_str();
+  cmd->add_option("--seed", opt->seed, "Seed of the unit placement")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   auto* chromo = cmd->add_option("--chromosome", opt->chromosome,
                                  "The player's controller as a 226-character 0/1 string");
   cmd->add_option("--params", opt->params, "The player's controller as a parameter file (YAML)")

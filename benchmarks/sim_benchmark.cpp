@@ -71,10 +71,14 @@ void BM_BaselineVsBaseline(benchmark::State& state, const char* scenario) {
   run_skirmishes(state, scenario, [](std::uint64_t) { return config().baseline; });
 }
 
-BENCHMARK_CAPTURE(BM_RandomChromosomes, clump_vs_clump, "clump-vs-clump")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RandomChromosomes, zealot_cloud, "zealot-cloud")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_RandomChromosomes, vulture_cloud, "vulture-cloud")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_BaselineVsBaseline, clump_vs_clump, "clump-vs-clump")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RandomChromosomes, clump_vs_clump, "clump-vs-clump")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RandomChromosomes, zealot_cloud, "zealot-cloud")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_RandomChromosomes, vulture_cloud, "vulture-cloud")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_BaselineVsBaseline, clump_vs_clump, "clump-vs-clump")
+    ->Unit(benchmark::kMillisecond);
 
 // The pair loop alone: one tick's potential fields with every unit alive and
 // no movement, isolating the kernel from skirmish length.

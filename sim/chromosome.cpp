@@ -34,7 +34,9 @@ class BitWriter {
   int pos_ = 0;
 };
 
-constexpr unsigned max_code(int bits) { return (1u << bits) - 1u; }
+constexpr unsigned max_code(int bits) {
+  return (1u << bits) - 1u;
+}
 
 // Linear map of a code onto [lo, hi]; code 0 gives lo and the top code gives hi exactly.
 double unit_map(unsigned code, int bits, double lo, double hi) {
@@ -56,8 +58,7 @@ Chromosome parse_chromosome(std::string_view text) {
   Chromosome c{};
   for (std::size_t i = 0; i < text.size(); ++i) {
     if (text[i] != '0' && text[i] != '1') {
-      throw InputError("chromosome: character " + std::to_string(i + 1) +
-                       " is not 0 or 1");
+      throw InputError("chromosome: character " + std::to_string(i + 1) + " is not 0 or 1");
     }
     c[i] = static_cast<std::uint8_t>(text[i] - '0');
   }
@@ -79,7 +80,8 @@ ControllerParams decode(const Chromosome& chromosome) {
   }
   // r: 0..15 onto 0..8 cells, rounded half up (15 codes do not divide 8 evenly).
   const unsigned r_code = in.take(kRadiusBits);
-  p.im.radius = static_cast<int>((r_code * 8u * 2u + max_code(kRadiusBits)) / (2u * max_code(kRadiusBits)));
+  p.im.radius =
+      static_cast<int>((r_code * 8u * 2u + max_code(kRadiusBits)) / (2u * max_code(kRadiusBits)));
   p.im.falloff = unit_map(in.take(kFalloffBits), kFalloffBits, 0, 1);
   p.im.w_health = unit_map(in.take(kWeightBits), kWeightBits, 0, 1);
   p.im.w_cooldown = unit_map(in.take(kWeightBits), kWeightBits, 0, 1);
@@ -92,7 +94,8 @@ Chromosome encode(const ControllerParams& params) {
   Chromosome c{};
   BitWriter out(c);
   for (const auto& f : params.fields) {
-    out.put(nearest_code(f.c, kCoefficientBits, -kMaxCoefficient, kMaxCoefficient), kCoefficientBits);
+    out.put(nearest_code(f.c, kCoefficientBits, -kMaxCoefficient, kMaxCoefficient),
+            kCoefficientBits);
     out.put(static_cast<unsigned>(std::clamp(f.e, kMinExponent, kMaxExponent) - kMinExponent),
             kExponentBits);
   }

@@ -8,29 +8,36 @@ namespace micro3d {
 
 // The paper's order: c1/e1 .. c13/e13 (odd: attraction, even: repulsion).
 enum Field : int {
-  kFriendDistanceAttract,   // c1
-  kFriendDistanceRepel,     // c2
-  kEnemyDistanceAttract,    // c3
-  kEnemyDistanceRepel,      // c4
-  kFriendHealthAttract,     // c5
-  kFriendHealthRepel,       // c6
-  kEnemyHealthAttract,      // c7
-  kEnemyHealthRepel,        // c8
-  kFriendCooldownAttract,   // c9
-  kFriendCooldownRepel,     // c10
-  kEnemyCooldownAttract,    // c11
-  kEnemyCooldownRepel,      // c12
-  kTarget,                  // c13
+  kFriendDistanceAttract,  // c1
+  kFriendDistanceRepel,    // c2
+  kEnemyDistanceAttract,   // c3
+  kEnemyDistanceRepel,     // c4
+  kFriendHealthAttract,    // c5
+  kFriendHealthRepel,      // c6
+  kEnemyHealthAttract,     // c7
+  kEnemyHealthRepel,       // c8
+  kFriendCooldownAttract,  // c9
+  kFriendCooldownRepel,    // c10
+  kEnemyCooldownAttract,   // c11
+  kEnemyCooldownRepel,     // c12
+  kTarget,                 // c13
   kFieldCount
 };
 
 // The names used in parameter files and reports, in Field order.
-inline constexpr std::array<std::string_view, kFieldCount> kFieldNames = {
-    "friend_distance_attract", "friend_distance_repel", "enemy_distance_attract",
-    "enemy_distance_repel",    "friend_health_attract", "friend_health_repel",
-    "enemy_health_attract",    "enemy_health_repel",    "friend_cooldown_attract",
-    "friend_cooldown_repel",   "enemy_cooldown_attract", "enemy_cooldown_repel",
-    "target"};
+inline constexpr std::array<std::string_view, kFieldCount> kFieldNames = {"friend_distance_attract",
+                                                                          "friend_distance_repel",
+                                                                          "enemy_distance_attract",
+                                                                          "enemy_distance_repel",
+                                                                          "friend_health_attract",
+                                                                          "friend_health_repel",
+                                                                          "enemy_health_attract",
+                                                                          "enemy_health_repel",
+                                                                          "friend_cooldown_attract",
+                                                                          "friend_cooldown_repel",
+                                                                          "enemy_cooldown_attract",
+                                                                          "enemy_cooldown_repel",
+                                                                          "target"};
 
 // One field of the form c x^e.
 struct FieldParam {
@@ -45,11 +52,11 @@ inline constexpr double kMaxCoefficient = 10000;
 // I_s = w_health R_h + w_cooldown R_c + w_const; I_d = I_s falloff; a cell at
 // Chebyshev distance d <= radius (cells) receives I_s - d I_d.
 struct InfluenceMapParams {
-  int radius = 0;          // r, cells, 0..8
-  double falloff = 0;      // I_f, 0..1
-  double w_health = 0;     // w1, 0..1
-  double w_cooldown = 0;   // w2, 0..1
-  double w_const = 0;      // w3, 0..8
+  int radius = 0;         // r, cells, 0..8
+  double falloff = 0;     // I_f, 0..1
+  double w_health = 0;    // w1, 0..1
+  double w_cooldown = 0;  // w2, 0..1
+  double w_const = 0;     // w3, 0..8
 };
 
 enum class TargetRule {

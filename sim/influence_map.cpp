@@ -58,7 +58,8 @@ long InfluenceMap::stored_index(const Cell& c, const Box** found) const {
     const Cell d = b.dim();
     *found = &b;
     return static_cast<long>(b.offset) +
-           ((static_cast<long>(c[2] - b.lo[2]) * d[1] + (c[1] - b.lo[1])) * d[0] + (c[0] - b.lo[0]));
+           ((static_cast<long>(c[2] - b.lo[2]) * d[1] + (c[1] - b.lo[1])) * d[0] +
+            (c[0] - b.lo[0]));
   }
   return -1;
 }
@@ -97,7 +98,8 @@ void InfluenceMap::group_sources(int r) {
       for (int j = i + 1; j < n; ++j) {
         if (find_root(group_, j) != j || !overlap(lo[i], hi[i], lo[j], hi[j])) continue;
         group_[j] = i;
-        for (int a = 0; a < 3; ++a) lo[i][a] = std::min(lo[i][a], lo[j][a]), hi[i][a] = std::max(hi[i][a], hi[j][a]);
+        for (int a = 0; a < 3; ++a)
+          lo[i][a] = std::min(lo[i][a], lo[j][a]), hi[i][a] = std::max(hi[i][a], hi[j][a]);
         merged = true;
       }
     }
@@ -141,7 +143,10 @@ void InfluenceMap::fill_by_cells(const Box& box, int r) {
     for (int iz = z0; iz <= z1; ++iz) {
       for (int iy = y0; iy <= y1; ++iy) {
         const int m = std::max(std::abs(iy - c[1]), std::abs(iz - c[2]));
-        const std::size_t row = box.offset + (static_cast<std::size_t>(iz - box.lo[2]) * d[1] + (iy - box.lo[1])) * d[0] + (x0 - box.lo[0]);
+        const std::size_t row =
+            box.offset +
+            (static_cast<std::size_t>(iz - box.lo[2]) * d[1] + (iy - box.lo[1])) * d[0] +
+            (x0 - box.lo[0]);
         const std::int64_t* __restrict p = &pattern_[m * span + (x0 - c[0] + r)];
         std::int64_t* __restrict v = &value_[row];
         std::int32_t* __restrict n = &count_[row];
@@ -158,7 +163,8 @@ void InfluenceMap::fill_by_prefix_sums(const Box& box, int r) {
   // signed corners of a difference array whose prefix sums give the values.
   const Cell d = box.dim();
   auto corner = [&](int x, int y, int z) {
-    return box.offset + (static_cast<std::size_t>(z - box.lo[2]) * d[1] + (y - box.lo[1])) * d[0] + (x - box.lo[0]);
+    return box.offset + (static_cast<std::size_t>(z - box.lo[2]) * d[1] + (y - box.lo[1])) * d[0] +
+           (x - box.lo[0]);
   };
   auto add_cube = [&](const Cell& c, int k, std::int64_t w, std::int32_t n) {
     const int x0 = std::max(box.lo[0], c[0] - k), x1 = std::min(box.hi[0], c[0] + k) + 1;
@@ -219,7 +225,8 @@ void InfluenceMap::build(const std::vector<InfluenceSource>& sources,
     // written (the prefix sums pass over the box six times).
     const Cell d = box.dim();
     const double box_cells = static_cast<double>(d[0]) * d[1] * d[2];
-    const double cube = static_cast<double>(2 * r + 1) * (2 * r + 1) * std::min(2 * r + 1, dims_[2]);
+    const double cube =
+        static_cast<double>(2 * r + 1) * (2 * r + 1) * std::min(2 * r + 1, dims_[2]);
     if (box.count * cube * 2 <= box_cells * 6) {
       fill_by_cells(box, r);
     } else {
@@ -263,14 +270,16 @@ int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
     const Cell d = b.dim();
     for (int iz = b.lo[2]; iz <= b.hi[2]; ++iz) {
       for (int iy = b.lo[1]; iy <= b.hi[1]; ++iy) {
-        const std::size_t row = b.offset + (static_cast<std::size_t>(iz - b.lo[2]) * d[1] + (iy - b.lo[1])) * d[0];
+        const std::size_t row =
+            b.offset + (static_cast<std::size_t>(iz - b.lo[2]) * d[1] + (iy - b.lo[1])) * d[0];
         const double dyz = axis_d2_[1][iy] + axis_d2_[2][iz];
         for (int ix = b.lo[0]; ix <= b.hi[0]; ++ix) {
           const std::size_t o = row + (ix - b.lo[0]);
           if (value_[o] != lowest || count_[o] <= 0) continue;
           const double d2 = axis_d2_[0][ix] + dyz;
           const int linear = linear_index({ix, iy, iz});
-          if (best < 0 || d2 < best_d2 || (d2 == best_d2 && linear < best)) best = linear, best_d2 = d2;
+          if (best < 0 || d2 < best_d2 || (d2 == best_d2 && linear < best))
+            best = linear, best_d2 = d2;
         }
       }
     }

@@ -60,7 +60,9 @@ class InfluenceMap {
     std::array<int, 3> lo{}, hi{};
     std::size_t offset = 0;
     int first = 0, count = 0;  // range of order_
-    std::array<int, 3> dim() const { return {hi[0] - lo[0] + 2, hi[1] - lo[1] + 2, hi[2] - lo[2] + 2}; }
+    std::array<int, 3> dim() const {
+      return {hi[0] - lo[0] + 2, hi[1] - lo[1] + 2, hi[2] - lo[2] + 2};
+    }
   };
 
   void group_sources(int r);
@@ -78,7 +80,7 @@ class InfluenceMap {
   std::vector<std::int64_t> start_, decrease_;  // I_s and I_d in fixed point
   std::vector<int> group_;                      // union-find parents while grouping
   std::vector<Cell3> box_lo_scratch_, box_hi_scratch_;
-  std::vector<int> order_;                      // sources, box by box
+  std::vector<int> order_;  // sources, box by box
 
   std::vector<Box> boxes_;
   std::vector<std::int64_t> value_;  // all boxes' cells, box after box

@@ -24,11 +24,17 @@ inline Lanes load(const double* p) {
   return v;
 }
 
-inline void store(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
+inline void store(double* p, Lanes v) {
+  std::memcpy(p, &v, sizeof v);
+}
 
-inline Lanes splat(double v) { return Lanes{v, v, v, v}; }
+inline Lanes splat(double v) {
+  return Lanes{v, v, v, v};
+}
 
-inline double lane_sum(Lanes v) { return (v[0] + v[1]) + (v[2] + v[3]); }
+inline double lane_sum(Lanes v) {
+  return (v[0] + v[1]) + (v[2] + v[3]);
+}
 
 inline Lanes lane_sqrt(Lanes v) {
   for (int k = 0; k < kLanes; ++k) v[k] = std::sqrt(v[k]);
@@ -53,8 +59,7 @@ struct PairGeometry {
   Lanes dx, dy, dz, d2, inv_d, x, inv_x;
 };
 
-inline PairGeometry pair_geometry(const FieldBlock& other, int j, double px, double py,
-                                  double pz) {
+inline PairGeometry pair_geometry(const FieldBlock& other, int j, double px, double py, double pz) {
   PairGeometry g;
   g.dx = load(&other.x[j]) - px;
   g.dy = load(&other.y[j]) - py;
@@ -97,8 +102,8 @@ double enemy_terms(const ControllerParams& p, double h, double w) {
 
 void FieldBlock::reserve(int capacity) {
   const std::size_t n = static_cast<std::size_t>(capacity) + kLanes;
-  for (auto* v : {&x, &y, &z, &friend_terms, &enemy_terms, &mask, &fx, &fy, &fz, &nearest_d2,
-                  &nearest})
+  for (auto* v :
+       {&x, &y, &z, &friend_terms, &enemy_terms, &mask, &fx, &fy, &fz, &nearest_d2, &nearest})
     v->reserve(n);
   unit.reserve(n);
 }

@@ -32,8 +32,7 @@ Skirmish::Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> un
       throw InputError("unit " + std::to_string(i) + ": side must be 0 or 1");
     if (u.unit_type < 0 || u.unit_type >= static_cast<int>(model.types.size()))
       throw InputError("unit " + std::to_string(i) + ": unknown unit type");
-    if (u.side < previous_side)
-      throw InputError("units must be ordered side 0 first, then side 1");
+    if (u.side < previous_side) throw InputError("units must be ordered side 0 first, then side 1");
     if (u.side != previous_side) s.side_end[0] = s.side_begin[1] = i;
     previous_side = u.side;
     const UnitType& t = model.types[u.unit_type];

@@ -18,9 +18,9 @@ struct Outcome {
   int ticks = 0;
   std::array<int, kSideCount> units{}, alive{};
   std::array<double, kSideCount> damage_dealt{}, total_hp{};
-  int winner = -1;          // the side with units left when the other has none; -1: none
-  double damage_done = 0;   // side 0's damage dealt / side 1's total hp
-  double survival = 0;      // 1 - side 0's damage taken / side 0's total hp
+  int winner = -1;         // the side with units left when the other has none; -1: none
+  double damage_done = 0;  // side 0's damage dealt / side 1's total hp
+  double survival = 0;     // 1 - side 0's damage taken / side 0's total hp
 };
 
 // Sees the skirmish after its start and after every tick (the recorder of

@@ -37,16 +37,17 @@ struct SkirmishState {
   std::vector<double> hx, hy, hz;  // heading, unit length
   std::vector<double> speed;       // along the heading, before the climb-rate bound
   std::vector<double> hp;
-  std::vector<double> cooldown;    // seconds until the weapon is ready (<= 0: ready)
+  std::vector<double> cooldown;  // seconds until the weapon is ready (<= 0: ready)
   std::vector<std::uint8_t> alive;
   std::vector<int> side, type;
 
   // Per side.
-  std::array<double, kSideCount> total_hp{};       // at the start
-  std::array<double, kSideCount> damage_dealt{};   // to the other side, so far
+  std::array<double, kSideCount> total_hp{};      // at the start
+  std::array<double, kSideCount> damage_dealt{};  // to the other side, so far
   std::array<int, kSideCount> alive_count{};
   // The influence-map target of each side using that rule (cell centre).
-  std::array<Eigen::Vector3d, kSideCount> im_target{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, kSideCount> im_target{Eigen::Vector3d::Zero(),
+                                                    Eigen::Vector3d::Zero()};
   std::array<int, kSideCount> im_target_cell{-1, -1};  // linear cell index, -1: none
 
   // Events of the last tick only; cleared at the start of each tick.

@@ -1,1 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(micro3d_test_support STATIC test_support.cpp)
+target_link_libraries(micro3d_test_support PUBLIC micro3d_loaders micro3d_sim GTest::gtest)
+target_compile_definitions(micro3d_test_support PUBLIC
+  MICRO3D_TEST_CONFIG_DIR="${MICRO3D_CONFIG_DIR}"
+  MICRO3D_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  MICRO3D_BINARY="$<TARGET_FILE:micro3d>")
+
+set(MICRO3D_TESTS
+  chromosome_test
+  potential_fields_test
+  movement_test
+  weapons_test
+  influence_map_test
+  scenario_test
+  skirmish_test
+  config_test
+  cli_test)
+foreach(test ${MICRO3D_TESTS})
+  add_executable(${test} ${test}.cpp)
+  target_link_libraries(${test} PRIVATE micro3d_test_support GTest::gtest_main)
+  gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60)
+endforeach()
+add_dependencies(cli_test micro3d)
+
+# Formatting is part of the suite: a file clang-format would change fails it.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME clang_format
+           COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+endif()

@@ -1,0 +1,118 @@
+// The micro3d command line, run as a user would: help, version, output, and
+// bad input answered with one line on stderr and exit code 2.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct CommandResult {
+  int code = -1;
+  std::string out, err;
+};
+
+CommandResult run(const std::string& args) {
+  const std::string err_path =
+      (std::filesystem::temp_directory_path() / ("micro3d_cli_test_" + std::to_string(::getpid())))
+          .string();
+  const std::string command = std::string(MICRO3D_BINARY) + " " + args + " 2>" + err_path;
+  CommandResult r;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
+    r.out.append(buffer.data(), n);
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.err = ss.str();
+  std::filesystem::remove(err_path);
+  return r;
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+void expect_bad_input(const std::string& args, const std::string& part) {
+  const CommandResult r = run(args);
+  EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+  EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(part), std::string::npos) << args << "\n" << r.err;
+  EXPECT_TRUE(r.out.empty()) << args;
+}
+
+TEST(Cli, HelpAndVersion) {
+  const CommandResult help = run("--help");
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("simulate"), std::string::npos);
+  const CommandResult sim_help = run("simulate --help");
+  EXPECT_EQ(sim_help.code, 0);
+  EXPECT_NE(sim_help.out.find("--scenario"), std::string::npos);
+  const CommandResult version = run("--version");
+  EXPECT_EQ(version.code, 0);
+  EXPECT_NE(version.out.find("micro3d "), std::string::npos);
+}
+
+TEST(Cli, SimulatePrintsTheOutcome) {
+  const CommandResult r = run("simulate --scenario zealot-cloud --seed 3");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("damage done"), std::string::npos);
+  EXPECT_NE(r.out.find("survival"), std::string::npos);
+}
+
+TEST(Cli, SimulateJsonIsOneObjectAndDeterministic) {
+  const CommandResult a = run("simulate --scenario random --seed 4 --json");
+  const CommandResult b = run("simulate --scenario random --seed 4 --json");
+  EXPECT_EQ(a.code, 0) << a.err;
+  EXPECT_EQ(lines(a.out), 1);
+  EXPECT_EQ(a.out.front(), '{');
+  EXPECT_NE(a.out.find("\"damage_done\""), std::string::npos);
+  EXPECT_NE(a.out.find("\"kills\""), std::string::npos);
+  EXPECT_EQ(a.out, b.out);
+}
+
+TEST(Cli, ChromosomeAndTickLimit) {
+  const CommandResult r = run("simulate --scenario clump-vs-clump --ticks 5 --json --chromosome " +
+                              std::string(226, '1'));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"ticks\":5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("influence-map"), std::string::npos) << r.out;
+}
+
+TEST(Cli, BadInputIsOneLineAndExitTwo) {
+  expect_bad_input("simulate --scenario nowhere", "unknown scenario 'nowhere'");
+  expect_bad_input("simulate", "--scenario");
+  expect_bad_input("simulate --scenario random --chromosome 0101", "expected 226 characters");
+  expect_bad_input("simulate --scenario random --chromosome " + std::string(225, '0') + "x",
+                   "character 226 is not 0 or 1");
+  expect_bad_input("simulate --scenario random --params /no/such/file.yaml",
+                   "/no/such/file.yaml: cannot open");
+  expect_bad_input("simulate --scenario random --opponent /no/such/file.yaml", "cannot open");
+  expect_bad_input("simulate --scenario random --ticks 0", "--ticks");
+  expect_bad_input("simulate --scenario random --seed -3", "--seed");
+  expect_bad_input("simulate --scenario random --bogus", "--bogus");
+  expect_bad_input("frobnicate", "frobnicate");
+  expect_bad_input("simulate --scenario random --config-dir /no/such/dir",
+                   "/no/such/dir/world.yaml");
+  expect_bad_input("simulate --scenario random --chromosome " + std::string(226, '0') +
+                       " --params " MICRO3D_TEST_CONFIG_DIR "/baseline.yaml",
+                   "excludes");
+}
+
+TEST(Cli, NoSubcommandIsBadInput) {
+  const CommandResult r = run("");
+  EXPECT_EQ(r.code, 2);
+}
+
+}  // namespace

@@ -1,0 +1,214 @@
+// Configuration files: the shipped ones load; every kind of bad input is one
+// InputError naming the file, the line and the key.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "loaders/sim_config.hpp"
+#include "sim/input_error.hpp"
+#include "tests/test_support.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+class TempFile {
+ public:
+  explicit TempFile(const std::string& text) {
+    static int counter = 0;
+    path_ = (fs::temp_directory_path() / ("micro3d_config_test_" + std::to_string(::getpid()) +
+                                          "_" + std::to_string(counter++) + ".yaml"))
+                .string();
+    std::ofstream(path_) << text;
+  }
+  ~TempFile() { fs::remove(path_); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// Runs `load` and returns the error message, failing if nothing was thrown.
+template <typename F>
+std::string error_of(F load) {
+  try {
+    load();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError";
+  return "";
+}
+
+void expect_contains(const std::string& text, const std::string& part) {
+  EXPECT_NE(text.find(part), std::string::npos) << "'" << part << "' not in: " << text;
+}
+
+const char* kGoodUnits = R"(units:
+  FVulture:
+    hp: 80
+    max_speed: 64
+    acceleration: 64
+    turn_rate: 180
+    climb_rate: 20
+    damage: 20
+    hits: 1
+    range: 256
+    cooldown: 1.1
+)";
+
+TEST(Config, ShippedConfigsLoad) {
+  const SimConfig& c = test::paper_config();
+  EXPECT_EQ(c.world.dt, 0.1);
+  EXPECT_EQ(c.world.tick_limit, 3000);
+  EXPECT_EQ(c.world.max.z(), 1000.0);
+  ASSERT_EQ(c.units.size(), 2u);
+  const UnitType& v = c.units[find_unit_type(c.units, "FVulture")];
+  const UnitType& z = c.units[find_unit_type(c.units, "FZealot")];
+  EXPECT_EQ(v.max_hp, 80);
+  EXPECT_EQ(v.max_speed, 64);
+  EXPECT_EQ(v.damage_per_hit * v.hits_per_attack, 20);
+  EXPECT_EQ(v.weapon_range, 256);
+  EXPECT_EQ(v.weapon_cooldown, 1.1);
+  EXPECT_EQ(z.max_hp, 160);
+  EXPECT_EQ(z.max_speed, 40);
+  EXPECT_EQ(z.damage_per_hit, 16);
+  EXPECT_EQ(z.hits_per_attack, 2);
+  EXPECT_EQ(z.weapon_range, 224);
+  EXPECT_EQ(z.weapon_cooldown, 1.24);
+  EXPECT_EQ(v.climb_rate * c.world.dt, 2.0);  // the paper's r_c = 2 per tick
+  EXPECT_GE(c.scenarios.size(), 4u);
+  load_controller(c.dir + "/controllers/kiting.yaml");
+}
+
+TEST(Config, MissingFile) {
+  expect_contains(error_of([] { load_units("/nonexistent/units.yaml"); }),
+                  "/nonexistent/units.yaml: cannot open file");
+}
+
+TEST(Config, SyntaxErrorNamesTheLine) {
+  TempFile f("units:\n  FVulture: {hp: 80\n  FZealot: [\n");
+  const std::string e = error_of([&] { load_units(f.path()); });
+  expect_contains(e, f.path() + ":");
+  expect_contains(e, "YAML syntax error");
+}
+
+TEST(Config, UnknownKeyIsATypoNotIgnored) {
+  std::string text = kGoodUnits;
+  text.replace(text.find("max_speed"), 9, "max_sped");
+  TempFile f(text);
+  const std::string e = error_of([&] { load_units(f.path()); });
+  expect_contains(e, f.path() + ":");
+  expect_contains(e, "units.FVulture");
+  // The typo is either reported as missing max_speed or as the unknown key; the
+  // loader reads known keys first, so the missing one comes first, on line 2.
+  expect_contains(e, "max_speed");
+}
+
+TEST(Config, ExtraKeyIsRejectedWithItsLine) {
+  std::string text = kGoodUnits;
+  text += "    armor: 1\n";
+  TempFile f(text);
+  const std::string e = error_of([&] { load_units(f.path()); });
+  expect_contains(e, f.path() + ":12:");
+  expect_contains(e, "units.FVulture.armor: unknown key");
+}
+
+TEST(Config, ValueOutOfRange) {
+  std::string text = kGoodUnits;
+  text.replace(text.find("hp: 80"), 6, "hp: -5");
+  TempFile f(text);
+  const std::string e = error_of([&] { load_units(f.path()); });
+  expect_contains(e, f.path() + ":3:");
+  expect_contains(e, "units.FVulture.hp: must be in");
+}
+
+TEST(Config, WrongType) {
+  std::string text = kGoodUnits;
+  text.replace(text.find("hits: 1"), 7, "hits: 1.5");
+  TempFile f(text);
+  expect_contains(error_of([&] { load_units(f.path()); }),
+                  "units.FVulture.hits: expected an integer");
+  TempFile g(
+      "world: {min: [0, 0], max: [1, 1, 1], dt: 0.1, tick_limit: 5}\n"
+      "influence_map: {cell_size: 1, rebuild_interval: 1}\n");
+  expect_contains(error_of([&] { load_world(g.path()); }), "world.min: expected [x, y, z]");
+}
+
+TEST(Config, DuplicateKey) {
+  TempFile f(
+      "world: {min: [0, 0, 0], max: [1, 1, 1], dt: 0.1, dt: 0.2, tick_limit: 5}\n"
+      "influence_map: {cell_size: 1, rebuild_interval: 1}\n");
+  expect_contains(error_of([&] { load_world(f.path()); }), "world.dt: duplicate key");
+}
+
+TEST(Config, ScenarioWithUnknownUnitType) {
+  TempFile f(
+      "scenarios:\n  s:\n    groups:\n"
+      "      - {side: player, type: FVulture, count: 3, shape: clump, center: [1, 1, 1], radius: "
+      "4}\n"
+      "      - {side: opponent, type: Zealot, count: 3, shape: clump, center: [1, 1, 1], radius: "
+      "4}\n");
+  const std::string e = error_of([&] { load_scenarios(f.path(), test::paper_config().units); });
+  expect_contains(e, f.path() + ":5:");
+  expect_contains(e, "scenarios.s.groups[1].type: unknown unit type 'Zealot'");
+}
+
+TEST(Config, ScenarioNeedsBothSidesAndAKnownShape) {
+  TempFile f(
+      "scenarios:\n  s:\n    groups:\n"
+      "      - {side: player, type: FVulture, count: 3, shape: clump, center: [1, 1, 1], radius: "
+      "4}\n");
+  expect_contains(error_of([&] { load_scenarios(f.path(), test::paper_config().units); }),
+                  "needs units on both sides");
+  TempFile g(
+      "scenarios:\n  s:\n    groups:\n"
+      "      - {side: player, type: FVulture, count: 3, shape: blob, center: [1, 1, 1], radius: "
+      "4}\n");
+  expect_contains(error_of([&] { load_scenarios(g.path(), test::paper_config().units); }),
+                  "shape: 'blob' is not one of: clump, cloud");
+  TempFile h(
+      "scenarios:\n  s:\n    groups:\n"
+      "      - {side: player, type: FVulture, count: 3, shape: cloud, center: [1, 1, 1], radius: "
+      "4}\n");
+  expect_contains(error_of([&] { load_scenarios(h.path(), test::paper_config().units); }),
+                  "missing key 'thickness'");
+}
+
+TEST(Config, ControllerErrors) {
+  TempFile f("target: nearest\nfields: {}\ninfluence_map: {}\n");
+  expect_contains(error_of([&] { load_controller(f.path()); }),
+                  "target: 'nearest' is not one of: influence-map, nearest-enemy");
+  TempFile g("target: nearest-enemy\nfields: {target: {c: 1, e: 0}}\ninfluence_map: {}\n");
+  expect_contains(error_of([&] { load_controller(g.path()); }),
+                  "missing key 'friend_distance_attract'");
+  TempFile h("chromosome: \"0101\"\n");
+  const std::string e = error_of([&] { load_controller(h.path()); });
+  expect_contains(e, h.path() + ":1:");
+  expect_contains(e, "expected 226 characters");
+  std::string big = "target: nearest-enemy\nfields:\n";
+  for (auto name : kFieldNames) big += "  " + std::string(name) + ": {c: 0, e: 0}\n";
+  big += "influence_map: {radius: 9, falloff: 0, w_health: 0, w_cooldown: 0, w_const: 0}\n";
+  TempFile k(big);
+  expect_contains(error_of([&] { load_controller(k.path()); }),
+                  "influence_map.radius: must be in [0, 8], got 9");
+}
+
+TEST(Config, ChromosomeParameterFile) {
+  TempFile f("chromosome: \"" + std::string(226, '1') + "\"\n");
+  const ControllerParams p = load_controller(f.path());
+  EXPECT_EQ(p.fields[kTarget].c, 10000.0);
+  EXPECT_EQ(p.target, TargetRule::kInfluenceMap);
+}
+
+TEST(Config, UnknownScenarioListsTheKnownOnes) {
+  const std::string e = error_of([] { find_scenario(test::paper_config(), "clump"); });
+  expect_contains(e, "unknown scenario 'clump'");
+  expect_contains(e, "clump-vs-clump");
+}
+
+}  // namespace
+}  // namespace micro3d

@@ -1,0 +1,198 @@
+// The influence map against hand-computed cases and a brute-force reference,
+// and the target rule (lowest cell, ties to the centroid, then lowest index).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/influence_map.hpp"
+#include "sim/rng.hpp"
+#include "tests/test_support.hpp"
+
+namespace micro3d {
+namespace {
+
+using Cell = std::array<int, 3>;
+
+const WorldSpec& world() {
+  return test::paper_config().world;
+}
+
+Eigen::Vector3d center_of(const Cell& c) {
+  return Eigen::Vector3d(c[0] + 0.5, c[1] + 0.5, c[2] + 0.5) * 100.0;
+}
+
+TEST(InfluenceMap, GridIsOneHundredByOneHundredByTen) {
+  InfluenceMap map(world());
+  EXPECT_EQ(map.dims(), (Cell{100, 100, 10}));
+  EXPECT_EQ(map.cell_of({0, 0, 0}), (Cell{0, 0, 0}));
+  EXPECT_EQ(map.cell_of({10000, 10000, 1000}),
+            (Cell{99, 99, 9}));  // the far faces belong to the last cells
+  EXPECT_EQ(map.cell_of({150, 250, 999}), (Cell{1, 2, 9}));
+}
+
+TEST(InfluenceMap, OneSourceFollowsThePaperFormula) {
+  InfluenceMap map(world());
+  // I_s = 0.5 * 1 + 0.25 * 0.5 + 1 = 1.625, I_d = 0.25 I_s = 0.40625.
+  map.build({{center_of({50, 50, 5}), 1.0, 0.5}}, {2, 0.25, 0.5, 0.25, 1.0});
+  EXPECT_DOUBLE_EQ(map.value({50, 50, 5}), 1.625);
+  EXPECT_DOUBLE_EQ(map.value({51, 50, 5}), 1.625 - 0.40625);
+  EXPECT_DOUBLE_EQ(map.value({49, 51, 4}), 1.625 - 0.40625);  // a corner neighbour: distance 1
+  EXPECT_DOUBLE_EQ(map.value({52, 48, 6}), 1.625 - 2 * 0.40625);
+  EXPECT_DOUBLE_EQ(map.value({50, 50, 7}), 1.625 - 2 * 0.40625);
+  EXPECT_TRUE(map.covered({52, 52, 7}));
+  EXPECT_FALSE(map.covered({53, 50, 5}));
+  EXPECT_EQ(map.value({53, 50, 5}), 0.0);
+  EXPECT_FALSE(map.covered({50, 50, 8}));
+}
+
+TEST(InfluenceMap, ValuesAreNotClampedAtZero) {
+  InfluenceMap map(world());
+  // I_f = 1: distance 2 gives I_s - 2 I_s = -I_s.
+  map.build({{center_of({50, 50, 5}), 1.0, 0.0}}, {3, 1.0, 1.0, 0.0, 0.0});
+  EXPECT_DOUBLE_EQ(map.value({50, 50, 5}), 1.0);
+  EXPECT_DOUBLE_EQ(map.value({51, 50, 5}), 0.0);
+  EXPECT_TRUE(map.covered({51, 50, 5}));
+  EXPECT_DOUBLE_EQ(map.value({52, 50, 5}), -1.0);
+  EXPECT_DOUBLE_EQ(map.value({53, 50, 5}), -2.0);
+}
+
+TEST(InfluenceMap, OverlappingSourcesAdd) {
+  InfluenceMap map(world());
+  // Two sources two cells apart, r = 2, I_s = 2 (w3), I_f = 0.5.
+  map.build({{center_of({50, 50, 5}), 1.0, 0.0}, {center_of({52, 50, 5}), 1.0, 0.0}},
+            {2, 0.5, 0.0, 0.0, 2.0});
+  EXPECT_DOUBLE_EQ(map.value({51, 50, 5}), 1.0 + 1.0);  // distance 1 from both
+  EXPECT_DOUBLE_EQ(map.value({50, 50, 5}), 2.0 + 0.0);  // 0 from one, 2 from the other
+  EXPECT_DOUBLE_EQ(map.value({54, 50, 5}), 0.0);        // distance 2 from the second only
+  EXPECT_TRUE(map.covered({54, 50, 5}));
+  EXPECT_FALSE(map.covered({55, 50, 5}));
+}
+
+TEST(InfluenceMap, HealthAndCooldownWeightTheStart) {
+  InfluenceMap map(world());
+  map.build({{center_of({10, 10, 1}), 0.25, 0.75}}, {0, 0.0, 0.8, 0.4, 0.5});
+  EXPECT_NEAR(map.value({10, 10, 1}), 0.8 * 0.25 + 0.4 * 0.75 + 0.5, InfluenceMap::kResolution);
+  EXPECT_FALSE(map.covered({11, 10, 1}));  // r = 0: only the source's own cell
+}
+
+TEST(InfluenceMap, LowestCellPicksTheMinimum) {
+  InfluenceMap map(world());
+  // I_f = 1, r = 3: the farthest ring is lowest (-2 I_s); the centroid far
+  // along +x picks the cell of that ring nearest to it.
+  map.build({{center_of({50, 50, 5}), 1.0, 0.0}}, {3, 1.0, 1.0, 0.0, 0.0});
+  const int cell = map.lowest_cell(Eigen::Vector3d(9000, 5050, 550));
+  EXPECT_EQ(cell, map.linear_index({53, 50, 5}));
+  EXPECT_TRUE(map.cell_center(cell).isApprox(center_of({53, 50, 5})));
+}
+
+TEST(InfluenceMap, TiesGoToTheCellNearestTheCentroidThenTheLowestIndex) {
+  InfluenceMap map(world());
+  // I_f = 0: every covered cell has the same value.
+  map.build({{center_of({50, 50, 5}), 1.0, 0.0}}, {2, 0.0, 1.0, 0.0, 0.0});
+  EXPECT_EQ(map.lowest_cell(center_of({50, 50, 5})), map.linear_index({50, 50, 5}));
+  EXPECT_EQ(map.lowest_cell(center_of({40, 50, 5})), map.linear_index({48, 50, 5}));
+  // Two covered cells equidistant from the centroid: the lower index wins.
+  map.build({{center_of({50, 50, 5}), 1.0, 0.0}, {center_of({52, 50, 5}), 1.0, 0.0}},
+            {0, 0.0, 1.0, 0.0, 0.0});
+  EXPECT_EQ(map.lowest_cell(center_of({51, 50, 5})), map.linear_index({50, 50, 5}));
+}
+
+TEST(InfluenceMap, NoSourcesNoTarget) {
+  InfluenceMap map(world());
+  map.build({}, {2, 0.5, 0.5, 0.5, 1.0});
+  EXPECT_EQ(map.lowest_cell({5000, 5000, 500}), -1);
+}
+
+TEST(InfluenceMap, SourcesAtTheWorldsCornersAreClipped) {
+  InfluenceMap map(world());
+  map.build({{{0, 0, 0}, 1.0, 0.0}, {{10000, 10000, 1000}, 1.0, 0.0}}, {8, 0.1, 0.0, 0.0, 1.0});
+  EXPECT_DOUBLE_EQ(map.value({0, 0, 0}), 1.0);
+  EXPECT_NEAR(map.value({8, 8, 8}), 1.0 - 8 * 0.1, 1e-10);
+  EXPECT_NEAR(map.value({91, 99, 9}), 1.0 - 8 * 0.1, 1e-10);
+  EXPECT_FALSE(map.covered({9, 0, 0}));
+  EXPECT_GE(map.lowest_cell({5000, 5000, 500}), 0);
+}
+
+// Brute force over the whole grid in double precision.
+struct Reference {
+  std::vector<double> value;
+  std::vector<int> count;
+};
+
+Reference brute_force(const InfluenceMap& map, const std::vector<InfluenceSource>& sources,
+                      const InfluenceMapParams& p) {
+  const Cell d = map.dims();
+  Reference ref{std::vector<double>(d[0] * d[1] * d[2], 0.0),
+                std::vector<int>(d[0] * d[1] * d[2], 0)};
+  for (const auto& s : sources) {
+    const Cell c = map.cell_of(s.position);
+    const double start =
+        p.w_health * s.health_fraction + p.w_cooldown * s.cooldown_fraction + p.w_const;
+    for (int z = 0; z < d[2]; ++z)
+      for (int y = 0; y < d[1]; ++y)
+        for (int x = 0; x < d[0]; ++x) {
+          const int cheb = std::max({std::abs(x - c[0]), std::abs(y - c[1]), std::abs(z - c[2])});
+          if (cheb > p.radius) continue;
+          const int i = map.linear_index({x, y, z});
+          ref.value[i] += start - cheb * start * p.falloff;
+          ref.count[i] += 1;
+        }
+  }
+  return ref;
+}
+
+TEST(InfluenceMap, AgreesWithBruteForceOnRandomCases) {
+  Rng rng(2024);
+  InfluenceMap map(world());
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 1 + static_cast<int>(rng.below(40));
+    const bool spread = rng.below(2) == 0;  // exercises both ways of filling a box
+    std::vector<InfluenceSource> sources;
+    for (int k = 0; k < n; ++k) {
+      const double r = spread ? 4000 : 400;
+      sources.push_back({Eigen::Vector3d(rng.uniform(5000 - r, 5000 + r),
+                                         rng.uniform(5000 - r, 5000 + r), rng.uniform(0, 1000)),
+                         rng.uniform(), rng.uniform()});
+    }
+    const InfluenceMapParams p{static_cast<int>(rng.below(9)), rng.uniform(), rng.uniform(),
+                               rng.uniform(), rng.uniform(0, 8)};
+    map.build(sources, p);
+    const Reference ref = brute_force(map, sources, p);
+    const Cell d = map.dims();
+    double lowest = INFINITY;
+    for (int z = 0; z < d[2]; ++z)
+      for (int y = 0; y < d[1]; ++y)
+        for (int x = 0; x < d[0]; ++x) {
+          const int i = map.linear_index({x, y, z});
+          ASSERT_EQ(map.covered({x, y, z}), ref.count[i] > 0) << "trial " << trial;
+          ASSERT_NEAR(map.value({x, y, z}), ref.value[i], 1e-9) << "trial " << trial;
+          if (ref.count[i] > 0) lowest = std::min(lowest, ref.value[i]);
+        }
+    const int best = map.lowest_cell({5000, 5000, 500});
+    ASSERT_GE(best, 0);
+    EXPECT_NEAR(ref.value[best], lowest, 1e-9) << "trial " << trial;
+  }
+}
+
+TEST(InfluenceMap, SourceOrderDoesNotChangeAnything) {
+  Rng rng(5);
+  std::vector<InfluenceSource> sources;
+  for (int k = 0; k < 30; ++k)
+    sources.push_back(
+        {Eigen::Vector3d(rng.uniform(4600, 5400), rng.uniform(4600, 5400), rng.uniform(100, 900)),
+         rng.uniform(), rng.uniform()});
+  const InfluenceMapParams p{5, 0.3, 0.7, 0.2, 3.1};
+  InfluenceMap a(world()), b(world());
+  a.build(sources, p);
+  std::reverse(sources.begin(), sources.end());
+  b.build(sources, p);
+  const Eigen::Vector3d centroid(4000, 5000, 500);
+  EXPECT_EQ(a.lowest_cell(centroid), b.lowest_cell(centroid));
+  for (int x = 40; x < 60; ++x)
+    for (int y = 40; y < 60; ++y)
+      for (int z = 0; z < 10; ++z) ASSERT_EQ(a.value({x, y, z}), b.value({x, y, z}));
+}
+
+}  // namespace
+}  // namespace micro3d

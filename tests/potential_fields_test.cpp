@@ -1,0 +1,179 @@
+// The pair kernels against a plain reference loop, and the sign of every one
+// of the 13 fields: attraction moves a unit toward the other, repulsion away.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/potential_fields.hpp"
+#include "sim/rng.hpp"
+#include "tests/test_support.hpp"
+
+namespace micro3d {
+namespace {
+
+using test::distance;
+using test::place;
+
+double reference_power(double x, int e) {
+  return std::pow(x, e);
+}
+
+double reference_law(const PairLaw& law, double d) {
+  const double x = 1.0 + d / 1000.0;
+  return law.attract.c * reference_power(x, law.attract.e) -
+         law.repel.c * reference_power(x, law.repel.e);
+}
+
+TEST(IntegerPower, MatchesPowOverTheExponentRange) {
+  for (int e = kMinExponent; e <= kMaxExponent; ++e) {
+    for (double x : {1.0, 1.001, 1.5, 2.0, 7.3, 15.1}) {
+      EXPECT_NEAR(integer_power(x, 1.0 / x, e), std::pow(x, e), 1e-12 * std::pow(x, e))
+          << "x " << x << " e " << e;
+    }
+  }
+}
+
+struct RefUnit {
+  double x, y, z, friend_t, enemy_t;
+};
+
+// Random blocks; the kernels must agree with the obvious double loop.
+TEST(PairKernels, AgreeWithAReferenceLoop) {
+  Rng rng(11);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int na = 1 + static_cast<int>(rng.below(9));
+    const int nb = 1 + static_cast<int>(rng.below(35));
+    std::vector<RefUnit> a(na), b(nb);
+    for (auto* side : {&a, &b}) {
+      for (auto& u : *side) {
+        u = {rng.uniform(4000, 6000), rng.uniform(4000, 6000), rng.uniform(0, 1000),
+             rng.uniform(-500, 500), rng.uniform(-500, 500)};
+      }
+    }
+    if (nb > 2) b[1] = b[0];  // coincident units exert nothing on each other
+    auto law = [&] {
+      return PairLaw{{rng.uniform(-1e4, 1e4), static_cast<int>(rng.below(16)) - 7},
+                     {rng.uniform(-1e4, 1e4), static_cast<int>(rng.below(16)) - 7}};
+    };
+    const PairLaw fa = law(), fb = law(), ea = law(), eb = law();
+    FieldBlock ba, bb;
+    for (int i = 0; i < na; ++i) ba.push(i, a[i].x, a[i].y, a[i].z, a[i].friend_t, a[i].enemy_t);
+    for (int j = 0; j < nb; ++j)
+      bb.push(100 + j, b[j].x, b[j].y, b[j].z, b[j].friend_t, b[j].enemy_t);
+    ba.seal(), bb.seal();
+    accumulate_friend_pairs(ba, fa);
+    accumulate_friend_pairs(bb, fb);
+    accumulate_enemy_pairs(ba, bb, ea, eb);
+
+    auto check = [&](const std::vector<RefUnit>& own, const std::vector<RefUnit>& other,
+                     const PairLaw& friend_law, const PairLaw& enemy_law, const FieldBlock& out) {
+      for (std::size_t i = 0; i < own.size(); ++i) {
+        double fx = 0, fy = 0, fz = 0, best = INFINITY;
+        int nearest = -1;
+        auto add = [&](const RefUnit& o, double magnitude_extra, const PairLaw& l) {
+          const double dx = o.x - own[i].x, dy = o.y - own[i].y, dz = o.z - own[i].z;
+          const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+          if (d == 0) return;
+          const double m = reference_law(l, d) + magnitude_extra;
+          fx += m * dx / d, fy += m * dy / d, fz += m * dz / d;
+        };
+        for (std::size_t j = 0; j < own.size(); ++j)
+          if (j != i) add(own[j], own[j].friend_t, friend_law);
+        for (std::size_t j = 0; j < other.size(); ++j) {
+          add(other[j], other[j].enemy_t, enemy_law);
+          const double d2 = std::pow(other[j].x - own[i].x, 2) +
+                            std::pow(other[j].y - own[i].y, 2) + std::pow(other[j].z - own[i].z, 2);
+          if (d2 < best) best = d2, nearest = static_cast<int>(j);
+        }
+        const double scale = 1e-9 * (1 + std::abs(fx) + std::abs(fy) + std::abs(fz)) * 1e3;
+        EXPECT_NEAR(out.fx[i], fx, scale);
+        EXPECT_NEAR(out.fy[i], fy, scale);
+        EXPECT_NEAR(out.fz[i], fz, scale);
+        EXPECT_EQ(static_cast<int>(out.nearest[i]), nearest);
+        EXPECT_NEAR(out.nearest_d2[i], best, 1e-6);
+      }
+    };
+    check(a, b, fa, ea, ba);
+    check(b, a, fb, eb, bb);
+  }
+}
+
+// One field switched on; where does the mover go relative to the other unit?
+struct FieldCase {
+  Field field;
+  bool friend_field;  // the other unit is a friend (else an enemy)
+  bool attract;
+};
+
+class FieldSign : public ::testing::TestWithParam<FieldCase> {};
+
+TEST_P(FieldSign, AttractionApproachesRepulsionRetreats) {
+  const FieldCase fc = GetParam();
+  ControllerParams mover = test::zero_controller(TargetRule::kNearestEnemy);
+  mover.fields[fc.field] = {1000, 0};
+  SkirmishModel model = test::paper_model(mover, test::zero_controller());
+  model.types.push_back(test::dummy_type(1e9));
+  const int vulture = find_unit_type(model.types, "FVulture");
+  const int dummy = static_cast<int>(model.types.size()) - 1;
+  std::vector<UnitPlacement> units;
+  units.push_back(place(kPlayer, vulture, 5000, 5000, 500));
+  if (fc.friend_field) {
+    units.push_back(place(kPlayer, dummy, 5300, 5400, 600));
+    units.push_back(place(kOpponent, dummy, 9000, 9000, 500));  // exerts nothing
+  } else {
+    units.push_back(place(kOpponent, dummy, 5300, 5400, 600));
+  }
+  Skirmish skirmish(model, units);
+  const double before = distance(skirmish.state(), 0, 1);
+  for (int t = 0; t < 50; ++t) skirmish.step();
+  const double after = distance(skirmish.state(), 0, 1);
+  if (fc.attract) {
+    EXPECT_LT(after, before - 100) << kFieldNames[fc.field];
+  } else {
+    EXPECT_GT(after, before + 100) << kFieldNames[fc.field];
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllThirteen, FieldSign,
+    ::testing::Values(
+        FieldCase{kFriendDistanceAttract, true, true}, FieldCase{kFriendDistanceRepel, true, false},
+        FieldCase{kEnemyDistanceAttract, false, true}, FieldCase{kEnemyDistanceRepel, false, false},
+        FieldCase{kFriendHealthAttract, true, true}, FieldCase{kFriendHealthRepel, true, false},
+        FieldCase{kEnemyHealthAttract, false, true}, FieldCase{kEnemyHealthRepel, false, false},
+        FieldCase{kFriendCooldownAttract, true, true}, FieldCase{kFriendCooldownRepel, true, false},
+        FieldCase{kEnemyCooldownAttract, false, true}, FieldCase{kEnemyCooldownRepel, false, false},
+        FieldCase{kTarget, false, true}),
+    [](const auto& info) { return std::string(kFieldNames[info.param.field]); });
+
+TEST(FieldSign, NegativeTargetCoefficientRepels) {
+  ControllerParams mover = test::zero_controller(TargetRule::kNearestEnemy);
+  mover.fields[kTarget] = {-1000, 0};
+  SkirmishModel model = test::paper_model(mover, test::zero_controller());
+  model.types.push_back(test::dummy_type(1e9));
+  const int dummy = static_cast<int>(model.types.size()) - 1;
+  const std::vector<UnitPlacement> units = {place(kPlayer, 0, 5000, 5000, 500),
+                                            place(kOpponent, dummy, 5300, 5400, 600)};
+  Skirmish skirmish(model, units);
+  const double before = distance(skirmish.state(), 0, 1);
+  for (int t = 0; t < 50; ++t) skirmish.step();
+  EXPECT_GT(distance(skirmish.state(), 0, 1), before + 100);
+}
+
+TEST(FieldTerms, HealthAndCooldownUseBoundedBases) {
+  ControllerParams p = test::zero_controller();
+  p.fields[kFriendHealthAttract] = {3, 2};    // 3 (1 + h)^2
+  p.fields[kFriendCooldownRepel] = {5, -1};   // - 5 (1 + w)^-1
+  p.fields[kEnemyHealthRepel] = {7, 1};       // - 7 (1 + h)
+  p.fields[kEnemyCooldownAttract] = {11, 3};  // 11 (1 + w)^3
+  EXPECT_NEAR(friend_terms(p, 0.5, 0.25), 3 * 2.25 - 5 / 1.25, 1e-12);
+  EXPECT_NEAR(enemy_terms(p, 0.5, 0.25), -7 * 1.5 + 11 * std::pow(1.25, 3), 1e-12);
+}
+
+TEST(FieldTerms, DistanceLawUsesOnePlusDOverAThousand) {
+  EXPECT_NEAR(distance_law({2, 3}, 500), 2 * std::pow(1.5, 3), 1e-12);
+  EXPECT_NEAR(distance_law({-4, -7}, 0), -4, 1e-12);
+}
+
+}  // namespace
+}  // namespace micro3d

@@ -1,0 +1,166 @@
+// Weapons: range, nearest target, cooldown period, the damage cap, the
+// zealot's two hits and simultaneous fire.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "tests/test_support.hpp"
+
+namespace micro3d {
+namespace {
+
+using test::place;
+
+// A recorder of shots and deaths, tick by tick.
+struct Events : SkirmishObserver {
+  std::vector<ShotEvent> shots;
+  std::vector<DeathEvent> deaths;
+  void on_tick(const SkirmishModel&, const SkirmishState& s) override {
+    shots.insert(shots.end(), s.shots.begin(), s.shots.end());
+    deaths.insert(deaths.end(), s.deaths.begin(), s.deaths.end());
+  }
+};
+
+// Units that stand still (zero controllers) next to dummies.
+struct Range {
+  SkirmishModel model = test::paper_model(test::zero_controller(), test::zero_controller());
+  int vulture = find_unit_type(model.types, "FVulture");
+  int zealot = find_unit_type(model.types, "FZealot");
+  int dummy;
+  Range(double dummy_hp = 1e9) {
+    model.types.push_back(test::dummy_type(dummy_hp));
+    dummy = static_cast<int>(model.types.size()) - 1;
+  }
+  Events run(const std::vector<UnitPlacement>& units, int ticks) {
+    model.world.tick_limit = ticks;
+    Skirmish skirmish(model, units);
+    Events e;
+    skirmish.run(&e);
+    return e;
+  }
+};
+
+TEST(Weapons, FiresInsideRangeOnly) {
+  Range r;
+  Events in = r.run(
+      {place(kPlayer, r.vulture, 5000, 5000, 500), place(kOpponent, r.dummy, 5255.9, 5000, 500)},
+      1);
+  ASSERT_EQ(in.shots.size(), 1u);
+  EXPECT_EQ(in.shots[0].damage, 20.0);
+  Events out = r.run(
+      {place(kPlayer, r.vulture, 5000, 5000, 500), place(kOpponent, r.dummy, 5256.1, 5000, 500)},
+      20);
+  EXPECT_TRUE(out.shots.empty());
+}
+
+TEST(Weapons, RangeIsThreeDimensional) {
+  Range r;
+  // 200 across and 160 up: 256.1 apart.
+  Events e = r.run(
+      {place(kPlayer, r.vulture, 5000, 5000, 500), place(kOpponent, r.dummy, 5200, 5000, 660.1)},
+      5);
+  EXPECT_TRUE(e.shots.empty());
+}
+
+TEST(Weapons, TargetsTheNearestLivingEnemyInAnyDirection) {
+  Range r;
+  Events e =
+      r.run({place(kPlayer, r.vulture, 5000, 5000, 500), place(kOpponent, r.dummy, 5200, 5000, 500),
+             place(kOpponent, r.dummy, 4850, 5000, 500),  // behind, nearer
+             place(kOpponent, r.dummy, 5000, 5220, 500)},
+            1);
+  ASSERT_EQ(e.shots.size(), 1u);
+  EXPECT_EQ(e.shots[0].target, 2);
+}
+
+TEST(Weapons, VultureCooldownIsElevenTicks) {
+  Range r;
+  Events e = r.run(
+      {place(kPlayer, r.vulture, 5000, 5000, 500), place(kOpponent, r.dummy, 5100, 5000, 500)},
+      100);
+  ASSERT_GE(e.shots.size(), 9u);
+  for (std::size_t k = 0; k < e.shots.size(); ++k) EXPECT_EQ(e.shots[k].tick, 11 * k);
+}
+
+TEST(Weapons, ZealotCooldownAveragesOnePointTwoFourSeconds) {
+  Range r;
+  Events e =
+      r.run({place(kPlayer, r.dummy, 5000, 5000, 500), place(kOpponent, r.zealot, 5100, 5000, 500)},
+            1300);
+  std::vector<int> ticks;
+  for (const auto& s : e.shots)
+    if (s.shooter == 1) ticks.push_back(s.tick);
+  ASSERT_GE(ticks.size(), 100u);
+  // 100 attacks take 99 periods of 12.4 ticks on average (each 12 or 13).
+  EXPECT_NEAR(ticks[99] - ticks[0], 99 * 12.4, 1.0);
+  for (std::size_t k = 1; k < ticks.size(); ++k) {
+    EXPECT_GE(ticks[k] - ticks[k - 1], 12);
+    EXPECT_LE(ticks[k] - ticks[k - 1], 13);
+  }
+}
+
+TEST(Weapons, ZealotDeliversTwoHitsOfSixteen) {
+  Range r;
+  Events e = r.run(
+      {place(kPlayer, r.dummy, 5000, 5000, 500), place(kOpponent, r.zealot, 5100, 5000, 500)}, 1);
+  ASSERT_EQ(e.shots.size(), 1u);
+  EXPECT_EQ(e.shots[0].damage, 32.0);
+}
+
+TEST(Weapons, DamageCountsOnlyUpToRemainingHitPoints) {
+  Range r(20);  // dummies with 20 hp
+  Events e = r.run(
+      {place(kPlayer, r.dummy, 5000, 5000, 500), place(kOpponent, r.zealot, 5100, 5000, 500)}, 3);
+  ASSERT_EQ(e.shots.size(), 1u);
+  EXPECT_EQ(e.shots[0].damage, 20.0);  // 16 + 4, not 32
+  ASSERT_EQ(e.deaths.size(), 1u);
+  EXPECT_EQ(e.deaths[0].unit, 0);
+  Range r2(10);
+  SkirmishModel& m = r2.model;
+  m.world.tick_limit = 5;
+  Skirmish s(m, std::vector<UnitPlacement>{place(kPlayer, r2.vulture, 5000, 5000, 500),
+                                           place(kOpponent, r2.dummy, 5100, 5000, 500)});
+  const Outcome o = s.run();
+  EXPECT_EQ(o.damage_dealt[kPlayer], 10.0);
+  EXPECT_EQ(o.damage_done, 1.0);
+  EXPECT_EQ(o.winner, kPlayer);
+}
+
+TEST(Weapons, SimultaneousShotsShareTheCap) {
+  Range r(30);
+  // Two vultures fire at one 30 hp dummy on the same tick: 20 + 10.
+  Events e =
+      r.run({place(kPlayer, r.vulture, 5000, 5000, 500), place(kPlayer, r.vulture, 5000, 5010, 500),
+             place(kOpponent, r.dummy, 5100, 5000, 500)},
+            3);
+  ASSERT_EQ(e.shots.size(), 2u);
+  EXPECT_EQ(e.shots[0].damage + e.shots[1].damage, 30.0);
+  EXPECT_EQ(e.shots[0].damage, 20.0);
+  EXPECT_EQ(e.deaths.size(), 1u);
+}
+
+TEST(Weapons, AUnitKilledThisTickStillFires) {
+  Range r;
+  r.model.types[r.vulture].max_hp = 20;  // one zealot hit... two hits kill it
+  Events e = r.run(
+      {place(kPlayer, r.vulture, 5000, 5000, 500), place(kOpponent, r.zealot, 5100, 5000, 500)}, 3);
+  ASSERT_EQ(e.shots.size(), 2u);
+  EXPECT_EQ(e.shots[0].shooter, 0);
+  EXPECT_EQ(e.shots[1].shooter, 1);
+  EXPECT_EQ(e.deaths.size(), 1u);
+}
+
+TEST(Weapons, DeadUnitsAreNotTargets) {
+  Range r(20);
+  // The near dummy dies on tick 0; later shots go to the far one.
+  Events e =
+      r.run({place(kPlayer, r.vulture, 5000, 5000, 500), place(kOpponent, r.dummy, 5100, 5000, 500),
+             place(kOpponent, r.dummy, 5200, 5000, 500)},
+            30);
+  ASSERT_GE(e.shots.size(), 2u);
+  EXPECT_EQ(e.shots[0].target, 1);
+  for (std::size_t k = 1; k < e.shots.size(); ++k) EXPECT_EQ(e.shots[k].target, 2);
+}
+
+}  // namespace
+}  // namespace micro3d
