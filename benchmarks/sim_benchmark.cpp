@@ -105,9 +105,10 @@ void BM_FieldsOnlyTick(benchmark::State& state) {
 BENCHMARK(BM_FieldsOnlyTick);
 
 // One influence-map rebuild over 30 clumped zealots, by radius r (cells).
-void BM_InfluenceMapBuild(benchmark::State& state) {
+void BM_InfluenceMapBuild(benchmark::State& state, InfluenceMap::FillPolicy policy) {
   const SimConfig& c = config();
   InfluenceMap map(c.world);
+  map.set_fill_policy(policy);
   std::vector<InfluenceSource> sources;
   for (const UnitPlacement& u : place_units(find_scenario(c, "clump-vs-clump"), 5)) {
     if (u.side == kOpponent) sources.push_back({u.position, 0.75, 0.25});
@@ -119,7 +120,12 @@ void BM_InfluenceMapBuild(benchmark::State& state) {
     benchmark::DoNotOptimize(map.lowest_cell(centroid));
   }
 }
-BENCHMARK(BM_InfluenceMapBuild)->DenseRange(0, 8, 2);
+BENCHMARK_CAPTURE(BM_InfluenceMapBuild, cheaper, InfluenceMap::FillPolicy::kCheaper)
+    ->DenseRange(0, 8, 1);
+BENCHMARK_CAPTURE(BM_InfluenceMapBuild, cells, InfluenceMap::FillPolicy::kCells)
+    ->DenseRange(0, 8, 1);
+BENCHMARK_CAPTURE(BM_InfluenceMapBuild, prefix_sums, InfluenceMap::FillPolicy::kPrefixSums)
+    ->DenseRange(0, 8, 1);
 
 }  // namespace
 

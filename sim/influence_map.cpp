@@ -16,6 +16,26 @@ bool overlap(const Cell& alo, const Cell& ahi, const Cell& blo, const Cell& bhi)
   return true;
 }
 
+// In-place running sums of `rows` consecutive rows of `len` values. Four rows
+// advance together so that four independent addition chains overlap.
+template <typename T>
+void running_sums_along_rows(T* a, std::size_t rows, std::size_t len) {
+  std::size_t r = 0;
+  for (; r + 4 <= rows; r += 4) {
+    T* __restrict a0 = a + r * len;
+    T* __restrict a1 = a0 + len;
+    T* __restrict a2 = a1 + len;
+    T* __restrict a3 = a2 + len;
+    for (std::size_t x = 1; x < len; ++x) {
+      a0[x] += a0[x - 1], a1[x] += a1[x - 1], a2[x] += a2[x - 1], a3[x] += a3[x - 1];
+    }
+  }
+  for (; r < rows; ++r) {
+    T* a0 = a + r * len;
+    for (std::size_t x = 1; x < len; ++x) a0[x] += a0[x - 1];
+  }
+}
+
 int find_root(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
@@ -176,6 +196,7 @@ void InfluenceMap::fill_by_prefix_sums(const Box& box, int r) {
     const std::size_t i011 = corner(x0, y1, z1), i111 = corner(x1, y1, z1);
     value_[i000] += w, value_[i110] += w, value_[i101] += w, value_[i011] += w;
     value_[i100] -= w, value_[i010] -= w, value_[i001] -= w, value_[i111] -= w;
+    if (n == 0) return;
     count_[i000] += n, count_[i110] += n, count_[i101] += n, count_[i011] += n;
     count_[i100] -= n, count_[i010] -= n, count_[i001] -= n, count_[i111] -= n;
   };
@@ -188,10 +209,9 @@ void InfluenceMap::fill_by_prefix_sums(const Box& box, int r) {
   const std::size_t row = d[0], slab = static_cast<std::size_t>(d[0]) * d[1];
   std::int64_t* v = &value_[box.offset];
   std::int32_t* n = &count_[box.offset];
-  const std::size_t total = slab * d[2];
-  for (std::size_t o = 0; o < total; o += row) {
-    for (std::size_t x = 1; x < row; ++x) v[o + x] += v[o + x - 1], n[o + x] += n[o + x - 1];
-  }
+  const std::size_t rows = static_cast<std::size_t>(d[1]) * d[2];
+  running_sums_along_rows(v, rows, row);
+  running_sums_along_rows(n, rows, row);
   for (std::size_t z = 0; z < static_cast<std::size_t>(d[2]); ++z) {
     for (std::size_t y = 1; y < static_cast<std::size_t>(d[1]); ++y) {
       std::int64_t* __restrict vr = v + z * slab + y * row;
@@ -227,7 +247,10 @@ void InfluenceMap::build(const std::vector<InfluenceSource>& sources,
     const double box_cells = static_cast<double>(d[0]) * d[1] * d[2];
     const double cube =
         static_cast<double>(2 * r + 1) * (2 * r + 1) * std::min(2 * r + 1, dims_[2]);
-    if (box.count * cube * 2 <= box_cells * 6) {
+    const bool by_cells = fill_policy_ == FillPolicy::kCells ||
+                          (fill_policy_ == FillPolicy::kCheaper &&
+                           box.count * cube * kCellCost <= box_cells * kPrefixCost);
+    if (by_cells) {
       fill_by_cells(box, r);
     } else {
       fill_by_prefix_sums(box, r);
@@ -236,9 +259,11 @@ void InfluenceMap::build(const std::vector<InfluenceSource>& sources,
 }
 
 int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
-  // Pass 1: the lowest value over covered cells (integer min, vectorises).
+  // Pass 1: the lowest value over covered cells, row by row (integer min,
+  // vectorises); remember each row's minimum.
   constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();
   std::int64_t lowest = kNone;
+  row_lowest_.clear();
   for (const Box& b : boxes_) {
     const Cell d = b.dim();
     for (int iz = 0; iz <= b.hi[2] - b.lo[2]; ++iz) {
@@ -246,17 +271,20 @@ int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
         const std::size_t row = b.offset + (static_cast<std::size_t>(iz) * d[1] + iy) * d[0];
         const std::int64_t* v = &value_[row];
         const std::int32_t* n = &count_[row];
+        std::int64_t row_min = kNone;
         for (int ix = 0; ix < d[0] - 1; ++ix) {
           const std::int64_t x = n[ix] > 0 ? v[ix] : kNone;
-          lowest = x < lowest ? x : lowest;
+          row_min = x < row_min ? x : row_min;
         }
+        row_lowest_.push_back(row_min);
+        lowest = std::min(lowest, row_min);
       }
     }
   }
   if (lowest == kNone) return -1;
-  // Pass 2: among the cells holding it, the one nearest the centroid, then
-  // the lowest linear index. Per-axis squared offsets make a candidate's
-  // distance two additions.
+  // Pass 2: in the rows holding it, the cell nearest the centroid, then the
+  // lowest linear index. Per-axis squared offsets make a candidate's distance
+  // two additions.
   for (int a = 0; a < 3; ++a) {
     axis_d2_[a].resize(dims_[a]);
     for (int i = 0; i < dims_[a]; ++i) {
@@ -266,10 +294,12 @@ int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
   }
   int best = -1;
   double best_d2 = 0;
+  std::size_t row_index = 0;
   for (const Box& b : boxes_) {
     const Cell d = b.dim();
     for (int iz = b.lo[2]; iz <= b.hi[2]; ++iz) {
       for (int iy = b.lo[1]; iy <= b.hi[1]; ++iy) {
+        if (row_lowest_[row_index++] != lowest) continue;
         const std::size_t row =
             b.offset + (static_cast<std::size_t>(iz - b.lo[2]) * d[1] + (iy - b.lo[1])) * d[0];
         const double dyz = axis_d2_[1][iy] + axis_d2_[2][iz];

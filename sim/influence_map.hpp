@@ -37,6 +37,11 @@ class InfluenceMap {
 
   explicit InfluenceMap(const WorldSpec& world);
 
+  // How boxes are filled; both ways give identical values (tests and
+  // benchmarks pin one to compare them).
+  enum class FillPolicy { kCheaper, kCells, kPrefixSums };
+  void set_fill_policy(FillPolicy policy) { fill_policy_ = policy; }
+
   void build(const std::vector<InfluenceSource>& sources, const InfluenceMapParams& params);
 
   // The lowest-valued cell among those within r of at least one source; ties
@@ -71,6 +76,11 @@ class InfluenceMap {
   // Index of the stored cell in `box`, or -1 outside it.
   long stored_index(const std::array<int, 3>& cell, const Box** box) const;
 
+  // Relative costs per cell written (filling cell by cell) and per cell of
+  // the box (prefix sums), measured with benchmarks/sim_benchmark.
+  static constexpr double kCellCost = 1.0, kPrefixCost = 1.2;
+
+  FillPolicy fill_policy_ = FillPolicy::kCheaper;
   Eigen::Vector3d origin_;
   double cell_size_;
   std::array<int, 3> dims_{};
@@ -87,6 +97,7 @@ class InfluenceMap {
   std::vector<std::int32_t> count_;  // sources reaching each cell
   std::vector<std::int64_t> pattern_;
   mutable std::array<std::vector<double>, 3> axis_d2_;  // lowest_cell scratch
+  mutable std::vector<std::int64_t> row_lowest_;
 };
 
 }  // namespace micro3d

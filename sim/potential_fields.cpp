@@ -1,6 +1,7 @@
 #include "sim/potential_fields.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 
@@ -41,17 +42,51 @@ inline Lanes lane_sqrt(Lanes v) {
   return v;
 }
 
-// The same products as integer_power(), lane by lane.
-inline Lanes lane_power(Lanes x, Lanes inv_x, int e) {
-  const Lanes b = e < 0 ? inv_x : x;
-  const unsigned k = static_cast<unsigned>(e < 0 ? -e : e);
-  const Lanes b2 = b * b, b4 = b2 * b2;
-  Lanes r = (k & 1u) ? b : splat(1.0);
-  if (k & 2u) r *= b2;
-  if (k & 4u) r *= b4;
-  if (k & 8u) r *= b4 * b4;
-  return r;
-}
+// x^e lane by lane, prepared once per law: the same products as
+// integer_power() (a factor that is skipped there is a multiplication by 1.0
+// here, which is exact), but without branches in the pair loop.
+using LaneMask = std::int64_t __attribute__((vector_size(kLanes * sizeof(double))));
+
+struct LanePower {
+  bool negative = false;
+  LaneMask use1{}, use2{}, use4{}, use8{};
+
+  explicit LanePower(int e) {
+    const unsigned k = static_cast<unsigned>(e < 0 ? -e : e);
+    negative = e < 0;
+    use1 = LaneMask{} - static_cast<std::int64_t>(k & 1u);
+    use2 = LaneMask{} - static_cast<std::int64_t>((k >> 1) & 1u);
+    use4 = LaneMask{} - static_cast<std::int64_t>((k >> 2) & 1u);
+    use8 = LaneMask{} - static_cast<std::int64_t>((k >> 3) & 1u);
+  }
+
+  Lanes operator()(Lanes x, Lanes inv_x) const {
+    const Lanes one = splat(1.0);
+    const Lanes b = negative ? inv_x : x;
+    const Lanes b2 = b * b, b4 = b2 * b2, b8 = b4 * b4;
+    Lanes r = use1 ? b : one;
+    r *= use2 ? b2 : one;
+    r *= use4 ? b4 : one;
+    r *= use8 ? b8 : one;
+    return r;
+  }
+};
+
+// A pair law ready for the lanes; a field whose coefficient is 0 costs
+// nothing (the baseline leaves most of them off).
+struct LaneLaw {
+  Lanes attract_c, repel_c;
+  LanePower attract_e, repel_e;
+  bool has_attract, has_repel;
+
+  explicit LaneLaw(const PairLaw& law)
+      : attract_c(splat(law.attract.c)),
+        repel_c(splat(law.repel.c)),
+        attract_e(law.attract.e),
+        repel_e(law.repel.e),
+        has_attract(law.attract.c != 0),
+        has_repel(law.repel.c != 0) {}
+};
 
 // What a pair's two directions share: offsets, 1/d (0 for coincident units)
 // and the distance base with its reciprocal.
@@ -75,12 +110,10 @@ inline PairGeometry pair_geometry(const FieldBlock& other, int j, double px, dou
   return g;
 }
 
-// A law's value; a field whose coefficient is 0 costs nothing (the baseline
-// leaves most of them off).
-inline Lanes law_value(const PairLaw& law, const PairGeometry& g) {
+inline Lanes law_value(const LaneLaw& law, const PairGeometry& g) {
   Lanes v{};
-  if (law.attract.c != 0) v = law.attract.c * lane_power(g.x, g.inv_x, law.attract.e);
-  if (law.repel.c != 0) v -= law.repel.c * lane_power(g.x, g.inv_x, law.repel.e);
+  if (law.has_attract) v = law.attract_c * law.attract_e(g.x, g.inv_x);
+  if (law.has_repel) v -= law.repel_c * law.repel_e(g.x, g.inv_x);
   return v;
 }
 
@@ -137,7 +170,8 @@ void FieldBlock::seal() {
   nearest.assign(n, -1.0);
 }
 
-void accumulate_friend_pairs(FieldBlock& b, const PairLaw& law) {
+void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {
+  const LaneLaw law(pair_law);
   // Row i meets j > i only; the pair's force on j is written into j's
   // accumulator directly. Order of additions is fixed: deterministic.
   for (int i = 0; i < b.count; ++i) {
@@ -159,8 +193,9 @@ void accumulate_friend_pairs(FieldBlock& b, const PairLaw& law) {
   }
 }
 
-void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& law_a,
-                            const PairLaw& law_b) {
+void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& pair_law_a,
+                            const PairLaw& pair_law_b) {
+  const LaneLaw law_a(pair_law_a), law_b(pair_law_b);
   for (int i = 0; i < a.count; ++i) {
     const double px = a.x[i], py = a.y[i], pz = a.z[i];
     const Lanes terms_i = splat(a.enemy_terms[i]);
