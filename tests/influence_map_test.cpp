@@ -175,6 +175,33 @@ TEST(InfluenceMap, AgreesWithBruteForceOnRandomCases) {
   }
 }
 
+TEST(InfluenceMap, BothWaysOfFillingGiveIdenticalValues) {
+  Rng rng(99);
+  InfluenceMap cells(world()), sums(world());
+  cells.set_fill_policy(InfluenceMap::FillPolicy::kCells);
+  sums.set_fill_policy(InfluenceMap::FillPolicy::kPrefixSums);
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<InfluenceSource> sources;
+    const int n = 1 + static_cast<int>(rng.below(35));
+    for (int k = 0; k < n; ++k)
+      sources.push_back(
+          {Eigen::Vector3d(rng.uniform(0, 10000), rng.uniform(4000, 6000), rng.uniform(0, 1000)),
+           rng.uniform(), rng.uniform()});
+    const InfluenceMapParams p{static_cast<int>(rng.below(9)), rng.uniform(), rng.uniform(),
+                               rng.uniform(), rng.uniform(0, 8)};
+    cells.build(sources, p);
+    sums.build(sources, p);
+    const Eigen::Vector3d centroid(rng.uniform(0, 10000), 5000, 500);
+    ASSERT_EQ(cells.lowest_cell(centroid), sums.lowest_cell(centroid));
+    for (int x = 0; x < 100; ++x)
+      for (int y = 30; y < 70; ++y)
+        for (int z = 0; z < 10; ++z) {
+          ASSERT_EQ(cells.value({x, y, z}), sums.value({x, y, z}));
+          ASSERT_EQ(cells.covered({x, y, z}), sums.covered({x, y, z}));
+        }
+  }
+}
+
 TEST(InfluenceMap, SourceOrderDoesNotChangeAnything) {
   Rng rng(5);
   std::vector<InfluenceSource> sources;
