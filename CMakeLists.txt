@@ -37,6 +37,7 @@ set(MICRO3D_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/configs" CACHE PATH "Default
 
 add_subdirectory(sim)
 add_subdirectory(loaders)
+add_subdirectory(evolve)
 add_subdirectory(app)
 
 if(MICRO3D_BUILD_TESTS)

@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
+#include "app/evolve_command.hpp"
+#include "app/nsga2_bench_command.hpp"
 #include "app/simulate_command.hpp"
 #include "sim/input_error.hpp"
 
@@ -14,6 +16,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "micro3d " MICRO3D_VERSION);
   app.require_subcommand(1);
   micro3d::register_simulate_command(app);
+  micro3d::register_evolve_command(app);
+  micro3d::register_nsga2_bench_command(app);
   // CLI11 would only say "a subcommand is required"; name what was typed.
   if (argc > 1 && argv[1][0] != '-' &&
       app.get_subcommands([&](CLI::App* sub) { return sub->check_name(argv[1]); }).empty()) {
@@ -28,6 +32,8 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a subcommand's own exit code (already reported)
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "micro3d: %s (see --help)\n", e.what());
     return micro3d::kExitBadInput;

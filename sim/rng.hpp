@@ -3,6 +3,7 @@
 // splitmix64. Its output sequence is fixed by its definition (unlike the
 // distributions of <random>, whose algorithms differ between standard
 // libraries), so a seed gives the same scenario on every platform.
+#include <array>
 #include <cstdint>
 
 namespace micro3d {
@@ -28,6 +29,15 @@ class Rng {
   explicit constexpr Rng(std::uint64_t seed) {
     std::uint64_t sm = seed;
     for (auto& word : s_) word = splitmix64(sm);
+  }
+
+  // The full generator state, to checkpoint and restore a stream exactly.
+  using State = std::array<std::uint64_t, 4>;
+  constexpr State state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  static constexpr Rng from_state(const State& state) {
+    Rng r(0);
+    for (int k = 0; k < 4; ++k) r.s_[k] = state[k];
+    return r;
   }
 
   constexpr std::uint64_t next() {

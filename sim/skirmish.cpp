@@ -195,9 +195,18 @@ Outcome Skirmish::outcome() const {
   }
   if (o.alive[0] > 0 && o.alive[1] == 0) o.winner = 0;
   if (o.alive[1] > 0 && o.alive[0] == 0) o.winner = 1;
-  o.damage_done = o.total_hp[1] > 0 ? o.damage_dealt[0] / o.total_hp[1] : 0.0;
-  o.survival = o.total_hp[0] > 0 ? 1.0 - o.damage_dealt[1] / o.total_hp[0] : 1.0;
+  const SideObjectives player = objectives_of(o, kPlayer);
+  o.damage_done = player.damage_done;
+  o.survival = player.survival;
   return o;
+}
+
+SideObjectives objectives_of(const Outcome& o, int side) {
+  const int other = 1 - side;
+  SideObjectives r;
+  r.damage_done = o.total_hp[other] > 0 ? o.damage_dealt[side] / o.total_hp[other] : 0.0;
+  r.survival = o.total_hp[side] > 0 ? 1.0 - o.damage_dealt[other] / o.total_hp[side] : 1.0;
+  return r;
 }
 
 Outcome Skirmish::run(SkirmishObserver* observer) {

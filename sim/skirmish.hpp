@@ -23,6 +23,14 @@ struct Outcome {
   double survival = 0;     // 1 - side 0's damage taken / side 0's total hp
 };
 
+// The two objectives from one side's point of view: damage dealt over the
+// other side's starting hp, and 1 - damage taken over its own starting hp.
+struct SideObjectives {
+  double damage_done = 0;
+  double survival = 0;
+};
+SideObjectives objectives_of(const Outcome& outcome, int side);
+
 // Sees the skirmish after its start and after every tick (the recorder of
 // replays is one). state.shots and state.deaths hold that tick's events.
 class SkirmishObserver {

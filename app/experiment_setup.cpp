@@ -1,0 +1,156 @@
+#include "app/experiment_setup.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <charconv>
+
+#include "evolve/run_files.hpp"
+#include "sim/chromosome.hpp"
+#include "sim/input_error.hpp"
+
+namespace micro3d {
+namespace {
+
+std::string exact(double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, r.ptr);
+}
+
+void emit_controller(YAML::Emitter& out, const ControllerParams& p) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "target" << YAML::Value << std::string(target_rule_name(p.target));
+  out << YAML::Key << "fields" << YAML::Value << YAML::BeginMap;
+  for (int f = 0; f < kFieldCount; ++f) {
+    out << YAML::Key << std::string(kFieldNames[f]) << YAML::Value << YAML::Flow << YAML::BeginMap
+        << YAML::Key << "c" << YAML::Value << exact(p.fields[f].c) << YAML::Key << "e"
+        << YAML::Value << p.fields[f].e << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "influence_map" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "radius" << YAML::Value << p.im.radius;
+  out << YAML::Key << "falloff" << YAML::Value << exact(p.im.falloff);
+  out << YAML::Key << "w_health" << YAML::Value << exact(p.im.w_health);
+  out << YAML::Key << "w_cooldown" << YAML::Value << exact(p.im.w_cooldown);
+  out << YAML::Key << "w_const" << YAML::Value << exact(p.im.w_const);
+  out << YAML::EndMap << YAML::EndMap;
+}
+
+// FNV-1a over the simulator's configuration files: a changed unit or
+// scenario definition is a different experiment.
+std::string config_digest(const SimConfig& sim) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const char* name : {"world.yaml", "units.yaml", "scenarios.yaml", "baseline.yaml"}) {
+    for (unsigned char c : read_file(sim.dir + "/" + name)) h = (h ^ c) * 0x100000001b3ull;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+}  // namespace
+
+ControllerParams front_member_controller(const std::string& path, const std::string& member) {
+  const std::vector<Individual> front = read_population_csv(path, {"damage_done", "survival"});
+  if (front.empty()) throw InputError(path + ": the front is empty");
+  const Individual* chosen = nullptr;
+  auto better = [](const Individual& a, const Individual& b, int first) {
+    const int second = 1 - first;
+    if (a.objectives[first] != b.objectives[first])
+      return a.objectives[first] > b.objectives[first];
+    if (a.objectives[second] != b.objectives[second])
+      return a.objectives[second] > b.objectives[second];
+    return a.id < b.id;
+  };
+  if (member == "most-damage-done" || member == "most-survival") {
+    const int first = member == "most-damage-done" ? 0 : 1;
+    for (const auto& ind : front)
+      if (!chosen || better(ind, *chosen, first)) chosen = &ind;
+  } else {
+    std::uint64_t id = 0;
+    const auto r = std::from_chars(member.data(), member.data() + member.size(), id);
+    if (r.ec != std::errc() || r.ptr != member.data() + member.size())
+      throw InputError("front member '" + member +
+                       "': expected an id, most-damage-done or most-survival");
+    for (const auto& ind : front)
+      if (ind.id == id) chosen = &ind;
+    if (!chosen) throw InputError(path + ": no member with id " + member);
+  }
+  if (static_cast<int>(chosen->genome.size()) != kChromosomeBits)
+    throw InputError(path + ": member " + std::to_string(chosen->id) +
+                     " is not a 226-bit chromosome");
+  Chromosome c{};
+  std::copy(chosen->genome.begin(), chosen->genome.end(), c.begin());
+  return decode(c);
+}
+
+MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& e,
+                                   std::uint64_t seed, int threads) {
+  MicroProblemSpec spec;
+  spec.model.world = sim.world;
+  if (e.tick_limit > 0) spec.model.world.tick_limit = e.tick_limit;
+  spec.model.types = sim.units;
+  spec.evolving_side = e.evolving_side;
+  const int fixed_side = 1 - e.evolving_side;
+  ControllerParams fixed = sim.baseline;
+  switch (e.fixed.kind) {
+    case FixedController::Kind::kBaseline:
+      break;
+    case FixedController::Kind::kParams:
+      fixed = load_controller(e.fixed.path);
+      break;
+    case FixedController::Kind::kChromosome:
+      try {
+        fixed = decode(parse_chromosome(e.fixed.bits));
+      } catch (const InputError& err) {
+        throw InputError(e.file + ": experiment.fixed_controller.chromosome: " + err.what());
+      }
+      break;
+    case FixedController::Kind::kFront:
+      fixed = front_member_controller(e.fixed.path, e.fixed.member);
+      break;
+  }
+  spec.model.controllers[fixed_side] = fixed;
+  spec.model.controllers[e.evolving_side] = sim.baseline;  // replaced by each genome
+  for (const auto& name : e.scenarios) {
+    try {
+      spec.scenarios.push_back(find_scenario(sim, name));
+    } catch (const InputError& err) {
+      throw InputError(e.file + ": experiment.scenarios: " + err.what());
+    }
+  }
+  spec.seed = seed;
+  spec.redraw_placements = e.redraw_placements;
+  spec.threads = threads;
+  return spec;
+}
+
+std::string effective_config_yaml(const SimConfig& sim, const ExperimentSpec& e,
+                                  const MicroProblemSpec& problem) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "experiment" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << e.name;
+  out << YAML::Key << "evolving_side" << YAML::Value
+      << (e.evolving_side == 0 ? "player" : "opponent");
+  out << YAML::Key << "scenarios" << YAML::Value << YAML::Flow << e.scenarios;
+  out << YAML::Key << "placements" << YAML::Value
+      << (e.redraw_placements ? "every-generation" : "once");
+  out << YAML::Key << "tick_limit" << YAML::Value << problem.model.world.tick_limit;
+  out << YAML::Key << "fixed_controller" << YAML::Value;
+  emit_controller(out, problem.model.controllers[1 - e.evolving_side]);
+  out << YAML::EndMap;
+  out << YAML::Key << "ga" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "population" << YAML::Value << e.population;
+  out << YAML::Key << "crossover_probability" << YAML::Value << exact(e.crossover_probability);
+  out << YAML::Key << "mutation_probability" << YAML::Value << exact(e.mutation_probability);
+  out << YAML::EndMap;
+  out << YAML::Key << "simulator" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "config_digest" << YAML::Value << config_digest(sim);
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace micro3d

@@ -1,0 +1,95 @@
+#include "evolve/evolution_run.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+
+#include "evolve/progress.hpp"
+#include "evolve/run_files.hpp"
+#include "sim/rng.hpp"
+
+namespace micro3d {
+namespace {
+
+std::atomic<bool> stop_requested{false};
+
+extern "C" void on_interrupt(int) {
+  stop_requested = true;
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+}
+
+struct InterruptGuard {
+  InterruptGuard() {
+    stop_requested = false;
+    previous = std::signal(SIGINT, on_interrupt);
+  }
+  ~InterruptGuard() { std::signal(SIGINT, previous); }
+  void (*previous)(int) = SIG_DFL;
+};
+
+}  // namespace
+
+std::uint64_t algorithm_seed(std::uint64_t run_seed) {
+  return derive_seed(run_seed, 1);
+}
+
+RunResult run_evolution(Problem& problem, const RunSettings& settings) {
+  namespace fs = std::filesystem;
+  const fs::path dir(settings.dir);
+  const std::string checkpoint_path = (dir / "checkpoint.json").string();
+  const std::vector<std::string> names = problem.objective_names();
+  const std::vector<double> reference = problem.reference_point();
+  InterruptGuard guard;
+
+  Checkpoint state;
+  std::unique_ptr<Nsga2> ga;
+  const auto started = std::chrono::steady_clock::now();
+  double seconds_before = 0;
+  auto elapsed = [&] {
+    return seconds_before +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  auto record = [&] {
+    // Data files first, the checkpoint last: a run killed in between redoes
+    // this generation and rewrites the same bytes.
+    const GenerationRecord r = summarise(*ga, reference, elapsed());
+    state.history.push_back(r);
+    write_file_atomic((dir / generation_file_name(r.generation)).string(),
+                      population_csv(ga->population(), names));
+    write_file_atomic((dir / "front.csv").string(), population_csv(ga->first_front(), names));
+    write_file_atomic((dir / "generations.csv").string(), generations_csv(state.history, names));
+    state.snapshot = ga->snapshot();
+    write_file_atomic(checkpoint_path, checkpoint_json(state));
+    return r;
+  };
+
+  GenerationProgress progress(settings.generations, names);
+  if (settings.resume && fs::exists(checkpoint_path)) {
+    state = read_checkpoint(checkpoint_path, problem.genome_bits(), problem.objective_count());
+    seconds_before = state.history.back().seconds;
+    ga = std::make_unique<Nsga2>(problem, settings.ga, state.snapshot);
+  } else {
+    fs::create_directories(dir / "population");
+    write_file_atomic((dir / "run.yaml").string(), settings.run_yaml);
+    ga = std::make_unique<Nsga2>(problem, settings.ga, algorithm_seed(settings.seed));
+    ga->initialize();
+    const GenerationRecord r = record();
+    if (settings.progress) progress.update(r, ga->cache().hits());
+  }
+  RunResult result = RunResult::kFinished;
+  while (ga->generation() + 1 < settings.generations) {
+    if (stop_requested) {
+      result = RunResult::kInterrupted;
+      break;
+    }
+    ga->advance();
+    const GenerationRecord r = record();
+    if (settings.progress) progress.update(r, ga->cache().hits());
+  }
+  if (stop_requested) result = RunResult::kInterrupted;
+  if (settings.progress) progress.finish();
+  return result;
+}
+
+}  // namespace micro3d

@@ -1,0 +1,57 @@
+#include "evolve/micro_problem.hpp"
+
+#include "evolve/parallel.hpp"
+#include "sim/chromosome.hpp"
+#include "sim/rng.hpp"
+
+namespace micro3d {
+namespace {
+
+// Stream indices below this are reserved for the algorithm's own generators.
+constexpr std::uint64_t kPlacementStreams = 1000;
+
+}  // namespace
+
+MicroProblem::MicroProblem(MicroProblemSpec spec) : spec_(std::move(spec)) {}
+
+int MicroProblem::genome_bits() const {
+  return kChromosomeBits;
+}
+
+std::uint64_t MicroProblem::evaluation_epoch(int generation) const {
+  return spec_.redraw_placements ? static_cast<std::uint64_t>(generation) : 0;
+}
+
+std::uint64_t MicroProblem::placement_seed(int index, int generation) const {
+  const std::uint64_t epoch = evaluation_epoch(generation);
+  return derive_seed(spec_.seed, kPlacementStreams + epoch * spec_.scenarios.size() + index);
+}
+
+void MicroProblem::evaluate(std::span<const Genome> genomes, int generation,
+                            std::span<double> out) {
+  const int scenarios = static_cast<int>(spec_.scenarios.size());
+  std::vector<std::vector<UnitPlacement>> placements(scenarios);
+  for (int s = 0; s < scenarios; ++s)
+    placements[s] = place_units(spec_.scenarios[s], placement_seed(s, generation));
+  // One task per (genome, scenario): better balance than per genome.
+  const int tasks = static_cast<int>(genomes.size()) * scenarios;
+  std::vector<SideObjectives> results(tasks);
+  parallel_for(tasks, spec_.threads, [&](int t) {
+    const int g = t / scenarios, s = t % scenarios;
+    Chromosome c{};
+    std::copy(genomes[g].begin(), genomes[g].end(), c.begin());
+    SkirmishModel model = spec_.model;
+    model.controllers[spec_.evolving_side] = decode(c);
+    Skirmish skirmish(model, placements[s]);
+    results[t] = objectives_of(skirmish.run(), spec_.evolving_side);
+  });
+  for (std::size_t g = 0; g < genomes.size(); ++g) {
+    double dd = 0, sv = 0;
+    for (int s = 0; s < scenarios; ++s)
+      dd += results[g * scenarios + s].damage_done, sv += results[g * scenarios + s].survival;
+    out[2 * g] = dd / scenarios;
+    out[2 * g + 1] = sv / scenarios;
+  }
+}
+
+}  // namespace micro3d

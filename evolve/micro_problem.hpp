@@ -1,0 +1,42 @@
+#pragma once
+// The paper's problem: a genome decodes (sim/chromosome.hpp) into the
+// controller of the evolving side, which plays every scenario against the
+// fixed controller of the other side; the objectives are the means of damage
+// done and survival over the scenarios, from the evolving side's view.
+#include <cstdint>
+#include <vector>
+
+#include "evolve/problem.hpp"
+#include "sim/skirmish.hpp"
+
+namespace micro3d {
+
+struct MicroProblemSpec {
+  SkirmishModel model;  // world, unit types; the fixed side's controller is set
+  int evolving_side = kPlayer;
+  std::vector<ScenarioSpec> scenarios;
+  std::uint64_t seed = 1;          // the run's seed: placements derive from it
+  bool redraw_placements = false;  // new placements every generation
+  int threads = 1;
+};
+
+class MicroProblem : public Problem {
+ public:
+  explicit MicroProblem(MicroProblemSpec spec);
+
+  int genome_bits() const override;
+  int objective_count() const override { return 2; }
+  std::vector<std::string> objective_names() const override { return {"damage_done", "survival"}; }
+  std::vector<double> reference_point() const override { return {0.0, 0.0}; }
+  void evaluate(std::span<const Genome> genomes, int generation, std::span<double> out) override;
+  std::uint64_t evaluation_epoch(int generation) const override;
+
+  // The seed of scenario `index`'s placement in `generation`.
+  std::uint64_t placement_seed(int index, int generation) const;
+  const MicroProblemSpec& spec() const { return spec_; }
+
+ private:
+  MicroProblemSpec spec_;
+};
+
+}  // namespace micro3d

@@ -1,0 +1,179 @@
+#include "evolve/nsga2.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+
+#include "evolve/pareto.hpp"
+#include "evolve/variation.hpp"
+
+namespace micro3d {
+namespace {
+
+std::string key_of(const Genome& g) {
+  return std::string(g.begin(), g.end());
+}
+
+std::vector<double> objective_rows(const std::vector<Individual>& v, int m) {
+  std::vector<double> rows;
+  rows.reserve(v.size() * m);
+  for (const auto& ind : v) rows.insert(rows.end(), ind.objectives.begin(), ind.objectives.end());
+  return rows;
+}
+
+// Members of each front, in input order.
+std::vector<std::vector<int>> fronts_of(const std::vector<int>& rank) {
+  std::vector<std::vector<int>> fronts;
+  for (int i = 0; i < static_cast<int>(rank.size()); ++i) {
+    if (rank[i] >= static_cast<int>(fronts.size())) fronts.resize(rank[i] + 1);
+    fronts[rank[i]].push_back(i);
+  }
+  return fronts;
+}
+
+}  // namespace
+
+void EvaluationCache::evaluate(Problem& problem, const std::vector<Genome>& genomes, int generation,
+                               std::vector<double>& out) {
+  const int m = problem.objective_count();
+  const std::uint64_t epoch = problem.evaluation_epoch(generation);
+  if (epoch != epoch_) known_.clear(), epoch_ = epoch;
+  std::vector<Genome> todo;
+  std::unordered_map<std::string, std::size_t> todo_index;
+  for (const auto& g : genomes) {
+    const std::string key = key_of(g);
+    if (known_.count(key) || todo_index.count(key)) continue;
+    todo_index.emplace(key, todo.size());
+    todo.push_back(g);
+  }
+  hits_ += genomes.size() - todo.size();
+  misses_ += todo.size();
+  std::vector<double> fresh(todo.size() * m);
+  if (!todo.empty()) problem.evaluate(todo, generation, fresh);
+  for (std::size_t k = 0; k < todo.size(); ++k)
+    known_.emplace(key_of(todo[k]),
+                   std::vector<double>(fresh.begin() + k * m, fresh.begin() + (k + 1) * m));
+  out.resize(genomes.size() * m);
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    const auto& v = known_.at(key_of(genomes[i]));
+    std::copy(v.begin(), v.end(), out.begin() + i * m);
+  }
+}
+
+Nsga2::Nsga2(Problem& problem, const Nsga2Settings& settings, std::uint64_t seed)
+    : problem_(problem), settings_(settings), rng_(seed) {
+  if (settings.population < 2)
+    throw std::invalid_argument("NSGA-II needs a population of at least 2");
+}
+
+Nsga2::Nsga2(Problem& problem, const Nsga2Settings& settings, const Snapshot& s)
+    : problem_(problem),
+      settings_(settings),
+      rng_(Rng::from_state(s.rng)),
+      generation_(s.generation),
+      next_id_(s.next_id),
+      evaluations_(s.evaluations),
+      population_(s.population) {
+  rank_and_crowd(population_, problem_.objective_count());
+}
+
+Nsga2::Snapshot Nsga2::snapshot() const {
+  return {generation_, next_id_, evaluations_, rng_.state(), population_};
+}
+
+void Nsga2::evaluate(std::vector<Individual>& individuals) {
+  std::vector<Genome> genomes;
+  genomes.reserve(individuals.size());
+  for (const auto& ind : individuals) genomes.push_back(ind.genome);
+  std::vector<double> out;
+  cache_.evaluate(problem_, genomes, generation_, out);
+  const int m = problem_.objective_count();
+  for (std::size_t i = 0; i < individuals.size(); ++i)
+    individuals[i].objectives.assign(out.begin() + i * m, out.begin() + (i + 1) * m);
+  evaluations_ += individuals.size();
+}
+
+void Nsga2::rank_and_crowd(std::vector<Individual>& v, int m) {
+  const std::vector<double> rows = objective_rows(v, m);
+  const std::vector<int> rank = nondominated_ranks(rows, m);
+  for (const auto& front : fronts_of(rank)) {
+    const std::vector<double> crowd = crowding_distances(rows, m, front);
+    for (std::size_t k = 0; k < front.size(); ++k) {
+      v[front[k]].rank = rank[front[k]];
+      v[front[k]].crowding = crowd[k];
+    }
+  }
+}
+
+void Nsga2::initialize() {
+  generation_ = 0;
+  population_.assign(settings_.population, Individual{});
+  for (auto& ind : population_) {
+    ind.id = next_id_++;
+    ind.genome.resize(problem_.genome_bits());
+    for (auto& bit : ind.genome) bit = static_cast<std::uint8_t>(rng_.next() >> 63);
+  }
+  evaluate(population_);
+  rank_and_crowd(population_, problem_.objective_count());
+}
+
+void Nsga2::advance() {
+  const int n = settings_.population;
+  const int m = problem_.objective_count();
+  std::vector<int> rank(n);
+  std::vector<double> crowding(n);
+  for (int i = 0; i < n; ++i) rank[i] = population_[i].rank, crowding[i] = population_[i].crowding;
+
+  ++generation_;
+  std::vector<Individual> offspring;
+  offspring.reserve(n + 1);
+  while (static_cast<int>(offspring.size()) < n) {
+    Individual a, b;
+    a.genome = population_[crowded_tournament(rank, crowding, rng_)].genome;
+    b.genome = population_[crowded_tournament(rank, crowding, rng_)].genome;
+    two_point_crossover(a.genome, b.genome, settings_.crossover_probability, rng_);
+    bit_flip_mutation(a.genome, settings_.mutation_probability, rng_);
+    bit_flip_mutation(b.genome, settings_.mutation_probability, rng_);
+    a.id = next_id_++;
+    offspring.push_back(std::move(a));
+    if (static_cast<int>(offspring.size()) < n) {
+      b.id = next_id_++;
+      offspring.push_back(std::move(b));
+    }
+  }
+  evaluate(offspring);
+
+  // Parents and offspring compete; fill by fronts, the last by crowding.
+  std::vector<Individual> all = std::move(population_);
+  for (auto& o : offspring) all.push_back(std::move(o));
+  const std::vector<double> rows = objective_rows(all, m);
+  const std::vector<int> all_rank = nondominated_ranks(rows, m);
+  std::vector<Individual> next;
+  next.reserve(n);
+  for (auto& front : fronts_of(all_rank)) {
+    if (static_cast<int>(next.size() + front.size()) > n) {
+      const std::vector<double> crowd = crowding_distances(rows, m, front);
+      std::vector<int> order(front.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int a, int b) { return crowd[a] > crowd[b]; });
+      for (int k = 0; static_cast<int>(next.size()) < n; ++k)
+        next.push_back(std::move(all[front[order[k]]]));
+      break;
+    }
+    for (const int i : front) next.push_back(std::move(all[i]));
+    if (static_cast<int>(next.size()) == n) break;
+  }
+  population_ = std::move(next);
+  // Ranks and crowding of the new population itself drive the next tournaments.
+  rank_and_crowd(population_, m);
+}
+
+std::vector<Individual> Nsga2::first_front() const {
+  std::vector<Individual> front;
+  for (const auto& ind : population_)
+    if (ind.rank == 0) front.push_back(ind);
+  return front;
+}
+
+}  // namespace micro3d

@@ -1,0 +1,262 @@
+#include "evolve/run_files.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "evolve/pareto.hpp"
+#include "sim/input_error.hpp"
+
+namespace micro3d {
+namespace {
+
+std::string number(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round trip
+  return std::string(buffer, r.ptr);
+}
+
+std::string bits_to_string(const Genome& g) {
+  std::string s(g.size(), '0');
+  for (std::size_t i = 0; i < g.size(); ++i) s[i] = g[i] ? '1' : '0';
+  return s;
+}
+
+bool parse_bits(const std::string& s, Genome& g) {
+  g.resize(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != '0' && s[i] != '1') return false;
+    g[i] = static_cast<std::uint8_t>(s[i] - '0');
+  }
+  return true;
+}
+
+bool parse_double(const std::string& s, double& v) {
+  if (s == "inf") return v = std::numeric_limits<double>::infinity(), true;
+  if (s == "-inf") return v = -std::numeric_limits<double>::infinity(), true;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+template <typename T>
+bool parse_integer(const std::string& s, T& v) {
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, sep)) out.push_back(cell);
+  if (!line.empty() && line.back() == sep) out.emplace_back();
+  return out;
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw std::runtime_error(tmp + ": cannot create: " + std::strerror(errno));
+  const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size() &&
+                       std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
+  const int saved = errno;
+  std::fclose(f);
+  if (!written) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(tmp + ": cannot write: " + std::strerror(saved));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot rename into place: " + std::strerror(e));
+  }
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string generation_file_name(int generation) {
+  char name[32];
+  std::snprintf(name, sizeof name, "population/gen-%03d.csv", generation);
+  return name;
+}
+
+GenerationRecord summarise(const Nsga2& ga, const std::vector<double>& reference, double seconds) {
+  GenerationRecord r;
+  r.generation = ga.generation();
+  r.evaluations = ga.evaluations();
+  r.seconds = seconds;
+  const auto& pop = ga.population();
+  const std::size_t m = pop.empty() ? 0 : pop.front().objectives.size();
+  r.best.assign(m, -std::numeric_limits<double>::infinity());
+  std::vector<double> front;
+  for (const auto& ind : pop) {
+    for (std::size_t k = 0; k < m; ++k) r.best[k] = std::max(r.best[k], ind.objectives[k]);
+    if (ind.rank == 0) {
+      ++r.front_size;
+      front.insert(front.end(), ind.objectives.begin(), ind.objectives.end());
+    }
+  }
+  if (m == 2) {
+    const double ref[2] = {reference[0], reference[1]};
+    r.hypervolume = hypervolume_2d(front, ref);
+  }
+  return r;
+}
+
+std::string population_csv(const std::vector<Individual>& individuals,
+                           const std::vector<std::string>& names) {
+  // Appends piece by piece (GCC 12 warns falsely on "," + string).
+  std::string out = "id,rank,crowding";
+  for (const auto& n : names) out.append(",").append(n);
+  out.append(",chromosome\n");
+  for (const auto& ind : individuals) {
+    out.append(std::to_string(ind.id)).append(",").append(std::to_string(ind.rank));
+    out.append(",").append(number(ind.crowding));
+    for (double v : ind.objectives) out.append(",").append(number(v));
+    out.append(",").append(bits_to_string(ind.genome)).append("\n");
+  }
+  return out;
+}
+
+std::string generations_csv(const std::vector<GenerationRecord>& records,
+                            const std::vector<std::string>& names) {
+  std::string out = "generation,evaluations,hypervolume";
+  for (const auto& n : names) out.append(",best_").append(n);
+  out.append(",front_size,seconds\n");
+  for (const auto& r : records) {
+    out.append(std::to_string(r.generation)).append(",").append(std::to_string(r.evaluations));
+    out.append(",").append(number(r.hypervolume));
+    for (double v : r.best) out.append(",").append(number(v));
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.3f", r.seconds);
+    out.append(",").append(std::to_string(r.front_size)).append(",").append(seconds).append("\n");
+  }
+  return out;
+}
+
+std::string checkpoint_json(const Checkpoint& c) {
+  nlohmann::json j;
+  j["format"] = "micro3d-checkpoint";
+  j["version"] = 1;
+  const Nsga2::Snapshot& s = c.snapshot;
+  j["generation"] = s.generation;
+  j["next_id"] = s.next_id;
+  j["evaluations"] = s.evaluations;
+  // 64-bit words as decimal strings: JSON readers lose integers above 2^53.
+  for (auto w : s.rng) j["rng"].push_back(std::to_string(w));
+  for (const auto& ind : s.population) {
+    j["population"].push_back(
+        {{"id", ind.id}, {"genome", bits_to_string(ind.genome)}, {"objectives", ind.objectives}});
+  }
+  for (const auto& r : c.history) {
+    j["history"].push_back({{"generation", r.generation},
+                            {"evaluations", r.evaluations},
+                            {"hypervolume", r.hypervolume},
+                            {"best", r.best},
+                            {"front_size", r.front_size},
+                            {"seconds", r.seconds}});
+  }
+  return j.dump() + "\n";
+}
+
+Checkpoint read_checkpoint(const std::string& path, int genome_bits, int objective_count) {
+  const std::string text = read_file(path);
+  try {
+    const nlohmann::json j = nlohmann::json::parse(text);
+    if (j.at("format") != "micro3d-checkpoint" || j.at("version") != 1)
+      throw InputError(path + ": not a micro3d checkpoint (format/version)");
+    Checkpoint c;
+    Nsga2::Snapshot& s = c.snapshot;
+    s.generation = j.at("generation").get<int>();
+    s.next_id = j.at("next_id").get<std::uint64_t>();
+    s.evaluations = j.at("evaluations").get<std::uint64_t>();
+    const auto& rng = j.at("rng");
+    if (!rng.is_array() || rng.size() != 4) throw InputError(path + ": rng: expected 4 words");
+    for (int k = 0; k < 4; ++k) {
+      if (!parse_integer(rng[k].get<std::string>(), s.rng[k]))
+        throw InputError(path + ": rng: bad word");
+    }
+    for (const auto& p : j.at("population")) {
+      Individual ind;
+      ind.id = p.at("id").get<std::uint64_t>();
+      if (!parse_bits(p.at("genome").get<std::string>(), ind.genome) ||
+          static_cast<int>(ind.genome.size()) != genome_bits)
+        throw InputError(path + ": population: genome of " + std::to_string(genome_bits) +
+                         " bits expected");
+      ind.objectives = p.at("objectives").get<std::vector<double>>();
+      if (static_cast<int>(ind.objectives.size()) != objective_count)
+        throw InputError(path + ": population: wrong number of objectives");
+      s.population.push_back(std::move(ind));
+    }
+    for (const auto& h : j.at("history")) {
+      GenerationRecord r;
+      r.generation = h.at("generation").get<int>();
+      r.evaluations = h.at("evaluations").get<std::uint64_t>();
+      r.hypervolume = h.at("hypervolume").get<double>();
+      r.best = h.at("best").get<std::vector<double>>();
+      r.front_size = h.at("front_size").get<int>();
+      r.seconds = h.at("seconds").get<double>();
+      c.history.push_back(std::move(r));
+    }
+    if (s.population.empty() || c.history.empty() || c.history.back().generation != s.generation)
+      throw InputError(path + ": inconsistent checkpoint");
+    return c;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": malformed checkpoint: " + e.what());
+  }
+}
+
+std::vector<Individual> read_population_csv(const std::string& path,
+                                            const std::vector<std::string>& names) {
+  std::istringstream in(read_file(path));
+  std::string line;
+  std::string expected = "id,rank,crowding";
+  for (const auto& n : names) expected.append(",").append(n);
+  expected.append(",chromosome");
+  if (!std::getline(in, line) || line != expected)
+    throw InputError(path + ":1: expected the header '" + expected + "'");
+  std::vector<Individual> out;
+  const std::size_t columns = 4 + names.size();
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const auto cells = split(line, ',');
+    const std::string where = path + ":" + std::to_string(number) + ": ";
+    if (cells.size() != columns)
+      throw InputError(where + "expected " + std::to_string(columns) + " columns");
+    Individual ind;
+    if (!parse_integer(cells[0], ind.id)) throw InputError(where + "id: not an integer");
+    if (!parse_integer(cells[1], ind.rank)) throw InputError(where + "rank: not an integer");
+    if (!parse_double(cells[2], ind.crowding)) throw InputError(where + "crowding: not a number");
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      double v = 0;
+      if (!parse_double(cells[3 + k], v)) throw InputError(where + names[k] + ": not a number");
+      ind.objectives.push_back(v);
+    }
+    if (!parse_bits(cells.back(), ind.genome))
+      throw InputError(where + "chromosome: not a 0/1 string");
+    out.push_back(std::move(ind));
+  }
+  return out;
+}
+
+}  // namespace micro3d

@@ -1,0 +1,52 @@
+#pragma once
+// The files of an evolution run directory (docs/EVOLUTION.md): each written
+// whole under a temporary name and renamed, so a reader never sees half a
+// file and a killed run leaves its last complete state.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "evolve/nsga2.hpp"
+
+namespace micro3d {
+
+// Writes `content` to `path` atomically (temporary file in the same
+// directory, flushed, then renamed). Throws std::runtime_error on failure.
+void write_file_atomic(const std::string& path, const std::string& content);
+std::string read_file(const std::string& path);  // throws InputError if unreadable
+
+struct GenerationRecord {
+  int generation = 0;
+  std::uint64_t evaluations = 0;  // genomes scored so far (cache hits included)
+  double hypervolume = 0;
+  std::vector<double> best;  // best value of each objective in the population
+  int front_size = 0;
+  double seconds = 0;  // wall time since the run began, across resumes
+};
+
+GenerationRecord summarise(const Nsga2& ga, const std::vector<double>& reference, double seconds);
+
+// `id,rank,crowding,<objective names>,chromosome`, one row per individual;
+// numbers printed so that they read back to the same double.
+std::string population_csv(const std::vector<Individual>& individuals,
+                           const std::vector<std::string>& objective_names);
+std::string generations_csv(const std::vector<GenerationRecord>& records,
+                            const std::vector<std::string>& objective_names);
+
+struct Checkpoint {
+  Nsga2::Snapshot snapshot;
+  std::vector<GenerationRecord> history;
+};
+
+std::string checkpoint_json(const Checkpoint& checkpoint);
+// Throws InputError naming the file for anything malformed.
+Checkpoint read_checkpoint(const std::string& path, int genome_bits, int objective_count);
+
+// A population or front file as written by population_csv. Throws
+// InputError naming the file and line.
+std::vector<Individual> read_population_csv(const std::string& path,
+                                            const std::vector<std::string>& objective_names);
+
+std::string generation_file_name(int generation);  // population/gen-NNN.csv
+
+}  // namespace micro3d

@@ -1,0 +1,69 @@
+#include "loaders/experiment_spec.hpp"
+
+#include <filesystem>
+
+#include "loaders/yaml_reader.hpp"
+
+namespace micro3d {
+
+ExperimentSpec load_experiment(const std::string& path) {
+  MapReader root(path, load_yaml_file(path), "");
+  ExperimentSpec e;
+  e.file = path;
+  const std::filesystem::path base = std::filesystem::path(path).parent_path();
+  auto resolve = [&](const std::string& p) {
+    return std::filesystem::path(p).is_absolute() ? p : (base / p).lexically_normal().string();
+  };
+  {
+    MapReader x = root.map("experiment");
+    e.name = x.string("name");
+    if (x.has("description")) e.description = x.string("description");
+    e.evolving_side = x.choice("evolving_side", {"player", "opponent"}) == "player" ? 0 : 1;
+    YAML::Node list = x.node("scenarios");
+    if (!list.IsSequence() || list.size() == 0)
+      x.fail("scenarios", "expected a list of scenario names");
+    for (const auto& item : list) {
+      if (!item.IsScalar()) x.fail("scenarios", "expected a list of scenario names");
+      e.scenarios.push_back(item.Scalar());
+    }
+    YAML::Node fixed = x.node("fixed_controller");
+    if (fixed.IsScalar()) {
+      if (fixed.Scalar() != "baseline")
+        x.fail("fixed_controller",
+               "expected baseline, {params: FILE}, {chromosome: BITS} or {front: FILE, member: M}");
+      e.fixed.kind = FixedController::Kind::kBaseline;
+    } else {
+      MapReader f = x.map("fixed_controller");
+      if (f.has("params")) {
+        e.fixed.kind = FixedController::Kind::kParams;
+        e.fixed.path = resolve(f.string("params"));
+      } else if (f.has("chromosome")) {
+        e.fixed.kind = FixedController::Kind::kChromosome;
+        e.fixed.bits = f.string("chromosome");
+      } else if (f.has("front")) {
+        e.fixed.kind = FixedController::Kind::kFront;
+        e.fixed.path = resolve(f.string("front"));
+        e.fixed.member = f.string("member");
+      } else {
+        f.fail_here("expected one of params, chromosome, front");
+      }
+      f.finish();
+    }
+    e.redraw_placements =
+        x.choice("placements", {"once", "every-generation"}) == "every-generation";
+    e.tick_limit = x.has("tick_limit") ? x.integer("tick_limit", 1, 100000000) : 0;
+    x.finish();
+  }
+  {
+    MapReader ga = root.map("ga");
+    e.population = ga.integer("population", 2, 1000000);
+    e.generations = ga.integer("generations", 1, 1000000);
+    e.crossover_probability = ga.number("crossover_probability", 0, 1);
+    e.mutation_probability = ga.number("mutation_probability", 0, 1);
+    ga.finish();
+  }
+  root.finish();
+  return e;
+}
+
+}  // namespace micro3d
