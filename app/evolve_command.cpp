@@ -10,8 +10,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
-#include "app/experiment_setup.hpp"
 #include "evolve/evolution_run.hpp"
+#include "evolve/experiment_setup.hpp"
 #include "evolve/parallel.hpp"
 #include "evolve/run_files.hpp"
 #include "sim/input_error.hpp"

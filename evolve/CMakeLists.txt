@@ -7,6 +7,7 @@ target_include_directories(micro3d_nsga2 PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(micro3d_nsga2 PUBLIC Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 
-# The paper's problem: joins the simulator to the engine.
-add_library(micro3d_evolve STATIC micro_problem.cpp)
-target_link_libraries(micro3d_evolve PUBLIC micro3d_nsga2 micro3d_sim)
+# The paper's problem and experiments: join the configuration and the
+# simulator to the engine.
+add_library(micro3d_evolve STATIC experiment_setup.cpp micro_problem.cpp)
+target_link_libraries(micro3d_evolve PUBLIC micro3d_nsga2 micro3d_loaders micro3d_sim PRIVATE yaml-cpp)

@@ -17,13 +17,21 @@ set(MICRO3D_TESTS
   scenario_test
   skirmish_test
   config_test
-  cli_test)
+  cli_test
+  pareto_test
+  variation_test
+  nsga2_test
+  evolve_test)
 foreach(test ${MICRO3D_TESTS})
   add_executable(${test} ${test}.cpp)
   target_link_libraries(${test} PRIVATE micro3d_test_support GTest::gtest_main)
   gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60)
 endforeach()
 add_dependencies(cli_test micro3d)
+target_link_libraries(pareto_test PRIVATE micro3d_nsga2)
+target_link_libraries(variation_test PRIVATE micro3d_nsga2)
+target_link_libraries(nsga2_test PRIVATE micro3d_nsga2)
+target_link_libraries(evolve_test PRIVATE micro3d_evolve)
 
 # Formatting is part of the suite: a file clang-format would change fails it.
 find_program(CLANG_FORMAT clang-format)

@@ -1,4 +1,4 @@
-#include "app/experiment_setup.hpp"
+#include "evolve/experiment_setup.hpp"
 
 #include <yaml-cpp/yaml.h>
 

@@ -1,0 +1,184 @@
+// The micro problem and whole runs: objectives, thread-count invariance,
+// resume equivalence (also after a kill), and a short run that improves.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "evolve/evolution_run.hpp"
+#include "evolve/experiment_setup.hpp"
+#include "evolve/micro_problem.hpp"
+#include "evolve/run_files.hpp"
+#include "sim/chromosome.hpp"
+#include "sim/input_error.hpp"
+#include "tests/test_support.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+MicroProblemSpec quick_spec(int threads, std::uint64_t seed = 1) {
+  const ExperimentSpec e = load_experiment(MICRO3D_TEST_CONFIG_DIR "/experiments/quick.yaml");
+  return make_problem_spec(test::paper_config(), e, seed, threads);
+}
+
+std::string temp_dir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() /
+                     ("micro3d_evolve_test_" + std::to_string(::getpid()) + "_" + name);
+  fs::remove_all(p);
+  return p.string();
+}
+
+std::string slurp(const std::string& path) {
+  return read_file(path);
+}
+
+TEST(MicroProblem, ObjectivesAreScenarioMeansFromTheEvolvingSide) {
+  MicroProblemSpec spec = quick_spec(1);
+  MicroProblem problem(spec);
+  Genome g(kChromosomeBits, 0);
+  for (int i = 0; i < kChromosomeBits; i += 3) g[i] = 1;
+  std::vector<double> out(2);
+  problem.evaluate(std::vector<Genome>{g}, 0, out);
+  double dd = 0, sv = 0;
+  Chromosome c{};
+  std::copy(g.begin(), g.end(), c.begin());
+  for (int s = 0; s < 3; ++s) {
+    SkirmishModel model = spec.model;
+    model.controllers[kPlayer] = decode(c);
+    const Outcome o = run_skirmish(model, spec.scenarios[s], problem.placement_seed(s, 0));
+    dd += o.damage_done / 3, sv += o.survival / 3;
+  }
+  EXPECT_DOUBLE_EQ(out[0], dd);
+  EXPECT_DOUBLE_EQ(out[1], sv);
+}
+
+TEST(MicroProblem, PlacementsAreFixedOrRedrawn) {
+  MicroProblemSpec spec = quick_spec(1);
+  MicroProblem fixed(spec);
+  EXPECT_EQ(fixed.placement_seed(0, 0), fixed.placement_seed(0, 5));
+  EXPECT_NE(fixed.placement_seed(0, 0), fixed.placement_seed(1, 0));
+  spec.redraw_placements = true;
+  MicroProblem redrawn(spec);
+  EXPECT_NE(redrawn.placement_seed(0, 0), redrawn.placement_seed(0, 5));
+  EXPECT_EQ(redrawn.evaluation_epoch(5), 5u);
+}
+
+TEST(MicroProblem, ThreadCountDoesNotChangeABit) {
+  std::vector<Genome> genomes;
+  Rng rng(17);
+  for (int k = 0; k < 9; ++k) {
+    Genome g(kChromosomeBits);
+    for (auto& b : g) b = static_cast<std::uint8_t>(rng.next() >> 63);
+    genomes.push_back(g);
+  }
+  MicroProblem one(quick_spec(1)), two(quick_spec(2)), five(quick_spec(5));
+  std::vector<double> a(18), b(18), c(18);
+  one.evaluate(genomes, 0, a);
+  two.evaluate(genomes, 0, b);
+  five.evaluate(genomes, 0, c);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a, c);
+}
+
+RunSettings settings_for(const std::string& dir, int generations, bool resume) {
+  const ExperimentSpec e = load_experiment(MICRO3D_TEST_CONFIG_DIR "/experiments/quick.yaml");
+  RunSettings s;
+  s.dir = dir;
+  s.generations = generations;
+  s.resume = resume;
+  s.run_yaml = "run: {}\n";
+  s.ga = {e.population, e.crossover_probability, e.mutation_probability};
+  s.seed = 1;
+  s.progress = false;
+  return s;
+}
+
+TEST(EvolutionRun, ResumedRunEndsIdenticalToAStraightOne) {
+  const std::string straight = temp_dir("straight"), split = temp_dir("split");
+  MicroProblem p1(quick_spec(2)), p2(quick_spec(1)), p3(quick_spec(2));
+  run_evolution(p1, settings_for(straight, 6, false));
+  run_evolution(p2, settings_for(split, 3, false));
+  run_evolution(p3, settings_for(split, 6, true));
+  for (const char* f : {"front.csv", "population/gen-005.csv", "population/gen-002.csv"})
+    EXPECT_EQ(slurp(straight + "/" + f), slurp(split + "/" + f)) << f;
+  // The table matches but for the wall-clock column.
+  auto without_seconds = [](const std::string& csv) {
+    std::string out;
+    std::istringstream in(csv);
+    for (std::string line; std::getline(in, line);) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  };
+  EXPECT_EQ(without_seconds(slurp(straight + "/generations.csv")),
+            without_seconds(slurp(split + "/generations.csv")));
+  fs::remove_all(straight);
+  fs::remove_all(split);
+}
+
+TEST(EvolutionRun, ResumesFromTheLastCheckpointAfterAKill) {
+  // A kill between a generation's data files and its checkpoint leaves the
+  // files of generation g + 1 and the checkpoint of g: resuming redoes g + 1.
+  const std::string straight = temp_dir("straight2"), killed = temp_dir("killed");
+  MicroProblem p1(quick_spec(2)), p2(quick_spec(2)), p3(quick_spec(2));
+  run_evolution(p1, settings_for(straight, 5, false));
+  run_evolution(p2, settings_for(killed, 3, false));
+  const std::string checkpoint = slurp(killed + "/checkpoint.json");
+  MicroProblem p4(quick_spec(2));
+  run_evolution(p4, settings_for(killed, 4, true));
+  write_file_atomic(killed + "/checkpoint.json", checkpoint);  // as if killed before it was written
+  run_evolution(p3, settings_for(killed, 5, true));
+  EXPECT_EQ(slurp(straight + "/front.csv"), slurp(killed + "/front.csv"));
+  EXPECT_EQ(slurp(straight + "/population/gen-004.csv"), slurp(killed + "/population/gen-004.csv"));
+  fs::remove_all(straight);
+  fs::remove_all(killed);
+}
+
+TEST(EvolutionRun, WritesEveryFileAndAShortRunImproves) {
+  const std::string dir = temp_dir("files");
+  MicroProblem p(quick_spec(2));
+  run_evolution(p, settings_for(dir, 8, false));
+  for (const char* f : {"run.yaml", "generations.csv", "front.csv", "checkpoint.json",
+                        "population/gen-000.csv", "population/gen-007.csv"})
+    EXPECT_TRUE(fs::exists(dir + "/" + f)) << f;
+  for (const auto& entry : fs::recursive_directory_iterator(dir))
+    EXPECT_EQ(entry.path().string().find(".tmp."), std::string::npos)
+        << "leftover " << entry.path();
+  const auto front = read_population_csv(dir + "/front.csv", {"damage_done", "survival"});
+  ASSERT_FALSE(front.empty());
+  for (const auto& ind : front) {
+    EXPECT_EQ(ind.rank, 0);
+    EXPECT_EQ(ind.genome.size(), static_cast<std::size_t>(kChromosomeBits));
+  }
+  const auto gen7 =
+      read_population_csv(dir + "/population/gen-007.csv", {"damage_done", "survival"});
+  EXPECT_EQ(gen7.size(), 16u);
+  const Checkpoint c = read_checkpoint(dir + "/checkpoint.json", kChromosomeBits, 2);
+  ASSERT_EQ(c.history.size(), 8u);
+  EXPECT_GT(c.history.back().hypervolume, c.history.front().hypervolume);
+  EXPECT_EQ(c.history.back().evaluations, 8u * 16u);
+  fs::remove_all(dir);
+}
+
+TEST(FrontMember, ChosenByIdOrExtreme) {
+  const std::string dir = temp_dir("front");
+  fs::create_directories(dir);
+  std::vector<Individual> front(3);
+  for (int k = 0; k < 3; ++k) {
+    front[k].id = 10 + k;
+    front[k].genome.assign(kChromosomeBits, static_cast<std::uint8_t>(k == 1));
+  }
+  front[0].objectives = {0.9, 0.1};
+  front[1].objectives = {0.2, 1.0};
+  front[2].objectives = {0.5, 0.5};
+  write_file_atomic(dir + "/front.csv", population_csv(front, {"damage_done", "survival"}));
+  EXPECT_EQ(front_member_controller(dir + "/front.csv", "most-damage-done").fields[0].c, -10000.0);
+  EXPECT_EQ(front_member_controller(dir + "/front.csv", "most-survival").fields[0].c, 10000.0);
+  EXPECT_EQ(front_member_controller(dir + "/front.csv", "11").fields[0].c, 10000.0);
+  EXPECT_THROW(front_member_controller(dir + "/front.csv", "99"), InputError);
+  EXPECT_THROW(front_member_controller(dir + "/front.csv", "best"), InputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace micro3d
