@@ -63,9 +63,37 @@ bool MapReader::has(const std::string& key) const {
   return static_cast<bool>(node_[key]);
 }
 
+namespace {
+
+// Levenshtein distance, for "did you mean" hints on misspelt keys.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
 YAML::Node MapReader::node(const std::string& key) {
   YAML::Node n = node_[key];
-  if (!n) fail_here("missing key '" + key + "'");
+  if (!n) {
+    for (const auto& kv : node_) {
+      const std::string present = kv.first.Scalar();
+      if (edit_distance(present, key) <= 2)
+        throw InputError(where(file_, kv.first) + path_of(present) +
+                         ": unknown key (did you mean '" + key + "'?)");
+    }
+    fail_here("missing key '" + key + "'");
+  }
   used_.push_back(key);
   return n;
 }

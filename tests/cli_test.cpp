@@ -56,6 +56,11 @@ TEST(Cli, HelpAndVersion) {
   const CommandResult help = run("--help");
   EXPECT_EQ(help.code, 0);
   EXPECT_NE(help.out.find("simulate"), std::string::npos);
+  for (const char* sub : {"evolve", "nsga2-bench"}) {
+    const CommandResult h = run(std::string(sub) + " --help");
+    EXPECT_EQ(h.code, 0) << sub;
+    EXPECT_NE(h.out.find("--"), std::string::npos) << sub;
+  }
   const CommandResult sim_help = run("simulate --help");
   EXPECT_EQ(sim_help.code, 0);
   EXPECT_NE(sim_help.out.find("--scenario"), std::string::npos);
@@ -108,6 +113,106 @@ TEST(Cli, BadInputIsOneLineAndExitTwo) {
   expect_bad_input("simulate --scenario random --chromosome " + std::string(226, '0') +
                        " --params " MICRO3D_TEST_CONFIG_DIR "/baseline.yaml",
                    "excludes");
+}
+
+std::string temp_path(const std::string& name) {
+  const auto p = std::filesystem::temp_directory_path() /
+                 ("micro3d_cli_" + std::to_string(::getpid()) + "_" + name);
+  std::filesystem::remove_all(p);
+  return p.string();
+}
+
+const std::string kQuick = MICRO3D_TEST_CONFIG_DIR "/experiments/quick.yaml";
+
+TEST(Cli, Nsga2BenchWritesTheFront) {
+  const std::string out = temp_path("zdt1.csv");
+  const CommandResult r =
+      run("nsga2-bench --problem zdt1 --pop 20 --gens 10 --seed 2 --out " + out);
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("hypervolume"), std::string::npos);
+  std::ifstream in(out);
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_EQ(header, "f1,f2");
+  int rows = 0;
+  while (std::getline(in, row)) {
+    ++rows;
+    EXPECT_NE(row.find(','), std::string::npos);
+  }
+  EXPECT_GE(rows, 1);
+  std::filesystem::remove(out);
+  expect_bad_input("nsga2-bench --problem zdt4 --out " + out, "zdt4");
+  expect_bad_input("nsga2-bench --problem zdt1 --pop 1 --out " + out, "--pop");
+}
+
+TEST(Cli, EvolveRunsAndRefusesToOverwrite) {
+  const std::string dir = temp_path("run");
+  const CommandResult r =
+      run("evolve --config " + kQuick + " --out " + dir + " --generations 3 --quiet");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/front.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir + "/population/gen-002.csv"));
+  expect_bad_input("evolve --config " + kQuick + " --out " + dir, "already holds a run");
+  expect_bad_input("evolve --config " MICRO3D_TEST_CONFIG_DIR
+                   "/experiments/paper-vultures.yaml --out " +
+                       dir + " --resume",
+                   "different configuration");
+  expect_bad_input("evolve --config " + kQuick + " --out " + dir + " --resume --seed 9", "seed");
+  const CommandResult more =
+      run("evolve --config " + kQuick + " --out " + dir + " --resume --generations 4 --quiet");
+  EXPECT_EQ(more.code, 0) << more.err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/population/gen-003.csv"));
+
+  // Zealots evolving against a member of that front.
+  const std::string zealots = temp_path("zealots.yaml");
+  std::ofstream(zealots) << "experiment:\n  name: z\n  evolving_side: opponent\n"
+                            "  scenarios: [clump-vs-clump]\n"
+                            "  fixed_controller: {front: "
+                         << dir
+                         << "/front.csv, member: most-damage-done}\n"
+                            "  placements: once\n  tick_limit: 100\n"
+                            "ga: {population: 4, generations: 2, crossover_probability: 0.9, "
+                            "mutation_probability: 0.05}\n";
+  const std::string zdir = temp_path("zrun");
+  const CommandResult z = run("evolve --config " + zealots + " --out " + zdir + " --quiet");
+  EXPECT_EQ(z.code, 0) << z.err;
+  std::ofstream(zealots) << "experiment:\n  name: z\n  evolving_side: opponent\n"
+                            "  scenarios: [clump-vs-clump]\n"
+                            "  fixed_controller: {front: "
+                         << dir
+                         << "/front.csv, member: 123456}\n"
+                            "  placements: once\n"
+                            "ga: {population: 4, generations: 2, crossover_probability: 0.9, "
+                            "mutation_probability: 0.05}\n";
+  expect_bad_input("evolve --config " + zealots + " --out " + temp_path("zrun2"),
+                   "no member with id 123456");
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(zdir);
+  std::filesystem::remove(zealots);
+}
+
+TEST(Cli, EvolveBadInput) {
+  const std::string typo = temp_path("typo.yaml");
+  std::ofstream(typo) << "experiment:\n  name: t\n  evolving_side: player\n  scenarios: [random]\n"
+                         "  fixed_controller: baseline\n  placements: once\n"
+                         "ga: {population: 4, generations: 2, crossover_probability: 0.9, "
+                         "mutaton_probability: 0.05}\n";
+  expect_bad_input("evolve --config " + typo + " --out " + temp_path("x"),
+                   "ga.mutaton_probability: unknown key (did you mean 'mutation_probability'?)");
+  std::ofstream(typo) << "experiment:\n  name: t\n  evolving_side: player\n  scenarios: [nowhere]\n"
+                         "  fixed_controller: baseline\n  placements: once\n"
+                         "ga: {population: 4, generations: 2, crossover_probability: 0.9, "
+                         "mutation_probability: 0.05}\n";
+  expect_bad_input("evolve --config " + typo + " --out " + temp_path("x"),
+                   "unknown scenario 'nowhere'");
+  expect_bad_input("evolve --config /no/such.yaml --out " + temp_path("x"),
+                   "/no/such.yaml: cannot open");
+  expect_bad_input("evolve --config " + kQuick + " --out " + typo, "not an empty directory");
+  expect_bad_input("evolve --config " + kQuick + " --out " + temp_path("none") + " --resume",
+                   "no run to resume");
+  expect_bad_input("evolve --config " + kQuick + " --out " + temp_path("x") + " --threads 0",
+                   "--threads");
+  std::filesystem::remove(typo);
 }
 
 TEST(Cli, NoSubcommandIsBadInput) {

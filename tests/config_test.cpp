@@ -103,9 +103,8 @@ TEST(Config, UnknownKeyIsATypoNotIgnored) {
   const std::string e = error_of([&] { load_units(f.path()); });
   expect_contains(e, f.path() + ":");
   expect_contains(e, "units.FVulture");
-  // The typo is either reported as missing max_speed or as the unknown key; the
-  // loader reads known keys first, so the missing one comes first, on line 2.
-  expect_contains(e, "max_speed");
+  expect_contains(e, f.path() + ":4:");
+  expect_contains(e, "units.FVulture.max_sped: unknown key (did you mean 'max_speed'?)");
 }
 
 TEST(Config, ExtraKeyIsRejectedWithItsLine) {
