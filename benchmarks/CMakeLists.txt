@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(sim_benchmark sim_benchmark.cpp)
 target_link_libraries(sim_benchmark PRIVATE micro3d_loaders micro3d_sim benchmark::benchmark)
 target_compile_definitions(sim_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
+
+add_executable(nsga2_benchmark nsga2_benchmark.cpp)
+target_link_libraries(nsga2_benchmark PRIVATE micro3d_evolve benchmark::benchmark)
+target_compile_definitions(nsga2_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")

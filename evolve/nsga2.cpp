@@ -37,27 +37,36 @@ void EvaluationCache::evaluate(Problem& problem, const std::vector<Genome>& geno
                                std::vector<double>& out) {
   const int m = problem.objective_count();
   const std::uint64_t epoch = problem.evaluation_epoch(generation);
-  if (epoch != epoch_) known_.clear(), epoch_ = epoch;
+  if (epoch != epoch_ || known_.size() + genomes.size() > limit_) {
+    known_.clear(), values_.clear();
+    epoch_ = epoch;
+  }
+  // Each genome's slot in values_; a new distinct genome gets the next one.
+  std::vector<std::size_t> slot(genomes.size());
   std::vector<Genome> todo;
-  std::unordered_map<std::string, std::size_t> todo_index;
-  for (const auto& g : genomes) {
-    const std::string key = key_of(g);
-    if (known_.count(key) || todo_index.count(key)) continue;
-    todo_index.emplace(key, todo.size());
-    todo.push_back(g);
+  const std::size_t first_new = values_.size() / m;
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    const auto [it, inserted] = known_.try_emplace(key_of(genomes[i]), first_new + todo.size());
+    if (inserted) todo.push_back(genomes[i]);
+    slot[i] = it->second;
   }
   hits_ += genomes.size() - todo.size();
   misses_ += todo.size();
-  std::vector<double> fresh(todo.size() * m);
-  if (!todo.empty()) problem.evaluate(todo, generation, fresh);
-  for (std::size_t k = 0; k < todo.size(); ++k)
-    known_.emplace(key_of(todo[k]),
-                   std::vector<double>(fresh.begin() + k * m, fresh.begin() + (k + 1) * m));
-  out.resize(genomes.size() * m);
-  for (std::size_t i = 0; i < genomes.size(); ++i) {
-    const auto& v = known_.at(key_of(genomes[i]));
-    std::copy(v.begin(), v.end(), out.begin() + i * m);
+  values_.resize((first_new + todo.size()) * m);
+  if (!todo.empty()) {
+    try {
+      problem.evaluate(todo, generation, std::span<double>(values_).subspan(first_new * m));
+    } catch (...) {
+      // Forget the genomes of the failed batch.
+      for (auto it = known_.begin(); it != known_.end();)
+        it = it->second >= first_new ? known_.erase(it) : std::next(it);
+      values_.resize(first_new * m);
+      throw;
+    }
   }
+  out.resize(genomes.size() * m);
+  for (std::size_t i = 0; i < genomes.size(); ++i)
+    std::copy_n(values_.begin() + slot[i] * m, m, out.begin() + i * m);
 }
 
 Nsga2::Nsga2(Problem& problem, const Nsga2Settings& settings, std::uint64_t seed)
@@ -86,7 +95,12 @@ void Nsga2::evaluate(std::vector<Individual>& individuals) {
   genomes.reserve(individuals.size());
   for (const auto& ind : individuals) genomes.push_back(ind.genome);
   std::vector<double> out;
-  cache_.evaluate(problem_, genomes, generation_, out);
+  if (settings_.cache) {
+    cache_.evaluate(problem_, genomes, generation_, out);
+  } else {
+    out.resize(genomes.size() * problem_.objective_count());
+    problem_.evaluate(genomes, generation_, out);
+  }
   const int m = problem_.objective_count();
   for (std::size_t i = 0; i < individuals.size(); ++i)
     individuals[i].objectives.assign(out.begin() + i * m, out.begin() + (i + 1) * m);

@@ -18,6 +18,7 @@ struct Nsga2Settings {
   int population = 50;
   double crossover_probability = 0.9;
   double mutation_probability = 0.05;  // per bit
+  bool cache = true;                   // never evaluate a genome twice (deterministic problems)
 };
 
 struct Individual {
@@ -29,8 +30,13 @@ struct Individual {
 };
 
 // Remembers objectives per (epoch, genome) so a genome is simulated once.
+// Past `limit` distinct genomes it starts afresh, bounding memory in very
+// long runs (results never depend on what the cache holds).
 class EvaluationCache {
  public:
+  static constexpr std::size_t kDefaultLimit = 4'000'000;  // about 0.5 GB
+  explicit EvaluationCache(std::size_t limit = kDefaultLimit) : limit_(limit) {}
+
   // Evaluates what is not cached (each distinct genome once) and fills `out`.
   void evaluate(Problem& problem, const std::vector<Genome>& genomes, int generation,
                 std::vector<double>& out);
@@ -38,8 +44,10 @@ class EvaluationCache {
   std::uint64_t misses() const { return misses_; }
 
  private:
+  std::size_t limit_;
   std::uint64_t epoch_ = 0;
-  std::unordered_map<std::string, std::vector<double>> known_;
+  std::unordered_map<std::string, std::size_t> known_;  // packed genome -> slot
+  std::vector<double> values_;                          // objectives, slot by slot
   std::uint64_t hits_ = 0, misses_ = 0;
 };
 

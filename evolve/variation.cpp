@@ -15,8 +15,19 @@ void two_point_crossover(Genome& a, Genome& b, double p, Rng& rng) {
 }
 
 void bit_flip_mutation(Genome& g, double p, Rng& rng) {
-  for (auto& bit : g)
-    if (rng.uniform() < p) bit ^= 1u;
+  // Each 64-bit draw decides two bits, each by a 32-bit uniform compared with
+  // p scaled to 2^32 (p is applied with a resolution of 2^-32).
+  if (p <= 0) return;
+  const std::uint64_t threshold =
+      p >= 1 ? (1ull << 32) : static_cast<std::uint64_t>(p * 4294967296.0);
+  const std::size_t n = g.size();
+  std::size_t i = 0;
+  for (; i + 1 < n; i += 2) {
+    const std::uint64_t r = rng.next();
+    g[i] ^= static_cast<std::uint8_t>((r & 0xffffffffu) < threshold);
+    g[i + 1] ^= static_cast<std::uint8_t>((r >> 32) < threshold);
+  }
+  if (i < n) g[i] ^= static_cast<std::uint8_t>((rng.next() & 0xffffffffu) < threshold);
 }
 
 int crowded_tournament(const std::vector<int>& rank, const std::vector<double>& crowding,

@@ -10,7 +10,7 @@ namespace micro3d {
 // each parent at the ends); otherwise the children are copies.
 void two_point_crossover(Genome& a, Genome& b, double p, Rng& rng);
 
-// Flips each bit independently with probability `p`.
+// Flips each bit independently with probability `p` (to within 2^-32).
 void bit_flip_mutation(Genome& g, double p, Rng& rng);
 
 // Tournament of two distinct individuals: the lower rank wins, then the

@@ -1,0 +1,76 @@
+// NSGA-II's own work per generation (sorting, crowding, selection, variation;
+// the problem is nearly free) at large populations, and evaluations per
+// second of the paper's problem on all cores.
+// Run: build/benchmarks/nsga2_benchmark
+#include <benchmark/benchmark.h>
+
+#include "evolve/experiment_setup.hpp"
+#include "evolve/micro_problem.hpp"
+#include "evolve/nsga2.hpp"
+#include "evolve/parallel.hpp"
+#include "sim/chromosome.hpp"
+
+namespace {
+
+using namespace micro3d;
+
+// Two objectives read off 20 bits each of a 226-bit genome: costs almost
+// nothing and, like game outcomes, produces ties.
+class NearlyFreeProblem : public Problem {
+ public:
+  int genome_bits() const override { return kChromosomeBits; }
+  int objective_count() const override { return 2; }
+  std::vector<std::string> objective_names() const override { return {"a", "b"}; }
+  std::vector<double> reference_point() const override { return {0, 0}; }
+  void evaluate(std::span<const Genome> genomes, int, std::span<double> out) override {
+    for (std::size_t i = 0; i < genomes.size(); ++i) {
+      unsigned a = 0, b = 0;
+      for (int k = 0; k < 20; ++k) a = 2 * a + genomes[i][k], b = 2 * b + genomes[i][100 + k];
+      out[2 * i] = a / double(1 << 20);
+      out[2 * i + 1] = 1 - out[2 * i] * (b / double(1 << 20));
+    }
+  }
+};
+
+// range(1): 1 with the evaluation cache (as evolve runs), 0 without.
+void BM_Nsga2GenerationOwnWork(benchmark::State& state) {
+  NearlyFreeProblem problem;
+  Nsga2 ga(problem, {static_cast<int>(state.range(0)), 0.9, 0.05, state.range(1) != 0}, 1);
+  ga.initialize();
+  for (auto _ : state) ga.advance();
+  state.counters["generations_per_s"] =
+      benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_Nsga2GenerationOwnWork)
+    ->ArgsProduct({{50, 1000, 10000}, {0, 1}})
+    ->ArgNames({"population", "cache"})
+    ->Unit(benchmark::kMillisecond);
+
+// The paper's problem: 50 random genomes on the three training scenarios
+// against the baseline zealots, 3000-tick limit, all cores.
+void BM_PaperEvaluations(benchmark::State& state) {
+  const SimConfig sim = load_sim_config(MICRO3D_CONFIG_DIR);
+  const ExperimentSpec e = load_experiment(MICRO3D_CONFIG_DIR "/experiments/paper-vultures.yaml");
+  MicroProblem problem(make_problem_spec(sim, e, 1, static_cast<int>(state.range(0))));
+  Rng rng(5);
+  std::vector<Genome> genomes(50, Genome(kChromosomeBits));
+  std::vector<double> out(100);
+  std::uint64_t evaluations = 0;
+  for (auto _ : state) {
+    for (auto& g : genomes)
+      for (auto& bit : g) bit = static_cast<std::uint8_t>(rng.next() >> 63);
+    problem.evaluate(genomes, 0, out);
+    evaluations += genomes.size();
+  }
+  state.counters["evaluations_per_s"] =
+      benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PaperEvaluations)
+    ->Arg(1)
+    ->Arg(default_thread_count())
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
