@@ -20,6 +20,19 @@ double decode_unit(const Genome& g, int first) {
   return v / (std::ldexp(1.0, kBitsPerVariable) - 1);
 }
 
+// f2 of ZDT1-3 for a given f1 and g (g = 1 on the Pareto front).
+double zdt_f2(Zdt which, double f1, double g) {
+  const double ratio = f1 / g;
+  switch (which) {
+    case Zdt::k1:
+      return g * (1 - std::sqrt(ratio));
+    case Zdt::k2:
+      return g * (1 - ratio * ratio);
+    default:
+      return g * (1 - std::sqrt(ratio) - ratio * std::sin(10 * std::numbers::pi * f1));
+  }
+}
+
 int ones(const Genome& g, int first, int count) {
   int n = 0;
   for (int k = 0; k < count; ++k) n += g[first + k];
@@ -59,21 +72,7 @@ std::array<double, 2> ZdtProblem::minimised(const Genome& g) const {
   const double f1 = decode_unit(g, 0);
   double sum = 0;
   for (int i = 1; i < kVariables; ++i) sum += decode_unit(g, i * kBitsPerVariable);
-  const double gv = 1 + 9 * sum / (kVariables - 1);
-  const double ratio = f1 / gv;
-  double h = 0;
-  switch (which_) {
-    case Zdt::k1:
-      h = 1 - std::sqrt(ratio);
-      break;
-    case Zdt::k2:
-      h = 1 - ratio * ratio;
-      break;
-    default:
-      h = 1 - std::sqrt(ratio) - ratio * std::sin(10 * std::numbers::pi * f1);
-      break;
-  }
-  return {f1, gv * h};
+  return {f1, zdt_f2(which_, f1, 1 + 9 * sum / (kVariables - 1))};
 }
 
 void ZdtProblem::evaluate(std::span<const Genome> genomes, int, std::span<double> out) {
@@ -92,19 +91,7 @@ double ZdtProblem::optimal_hypervolume() const {
     const int samples = 100000;
     for (int k = 0; k <= samples; ++k) {
       const double f1 = static_cast<double>(k) / samples;
-      double f2 = 0;
-      switch (which_) {
-        case Zdt::k1:
-          f2 = 1 - std::sqrt(f1);
-          break;
-        case Zdt::k2:
-          f2 = 1 - f1 * f1;
-          break;
-        default:
-          f2 = 1 - std::sqrt(f1) - f1 * std::sin(10 * std::numbers::pi * f1);
-          break;
-      }
-      points.push_back(-f1), points.push_back(-f2);
+      points.push_back(-f1), points.push_back(-zdt_f2(which_, f1, 1.0));
     }
   }
   const std::vector<double> r = reference_point();
