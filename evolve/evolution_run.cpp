@@ -64,18 +64,21 @@ RunResult run_evolution(Problem& problem, const RunSettings& settings) {
     return r;
   };
 
-  GenerationProgress progress(settings.generations, names);
+  std::unique_ptr<GenerationProgress> progress;
   if (settings.resume && fs::exists(checkpoint_path)) {
     state = read_checkpoint(checkpoint_path, problem.genome_bits(), problem.objective_count());
     seconds_before = state.history.back().seconds;
     ga = std::make_unique<Nsga2>(problem, settings.ga, state.snapshot);
+    progress = std::make_unique<GenerationProgress>(settings.generations, names,
+                                                    ga->generation() + 1, ga->evaluations());
   } else {
+    progress = std::make_unique<GenerationProgress>(settings.generations, names);
     fs::create_directories(dir / "population");
     write_file_atomic((dir / "run.yaml").string(), settings.run_yaml);
     ga = std::make_unique<Nsga2>(problem, settings.ga, algorithm_seed(settings.seed));
     ga->initialize();
     const GenerationRecord r = record();
-    if (settings.progress) progress.update(r, ga->cache().hits());
+    if (settings.progress) progress->update(r, ga->cache().hits());
   }
   RunResult result = RunResult::kFinished;
   while (ga->generation() + 1 < settings.generations) {
@@ -85,10 +88,10 @@ RunResult run_evolution(Problem& problem, const RunSettings& settings) {
     }
     ga->advance();
     const GenerationRecord r = record();
-    if (settings.progress) progress.update(r, ga->cache().hits());
+    if (settings.progress) progress->update(r, ga->cache().hits());
   }
   if (stop_requested) result = RunResult::kInterrupted;
-  if (settings.progress) progress.finish();
+  if (settings.progress) progress->finish();
   return result;
 }
 

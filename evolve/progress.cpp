@@ -20,19 +20,21 @@ std::string clock_text(double seconds) {
 
 }  // namespace
 
-GenerationProgress::GenerationProgress(int total, std::vector<std::string> names, std::FILE* out)
-    : total_(total), names_(std::move(names)), out_(out), terminal_(::isatty(::fileno(out)) != 0) {}
+GenerationProgress::GenerationProgress(int total, std::vector<std::string> names,
+                                       int done_generations, std::uint64_t done_evaluations,
+                                       std::FILE* out)
+    : total_(total),
+      names_(std::move(names)),
+      out_(out),
+      terminal_(::isatty(::fileno(out)) != 0),
+      done_generations_(done_generations),
+      done_evaluations_(done_evaluations) {}
 
 void GenerationProgress::update(const GenerationRecord& r, std::uint64_t cache_hits) {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  if (first_generation_ < 0) {
-    first_generation_ = r.generation;
-    first_evaluations_ = r.evaluations;
-    start_ = std::chrono::steady_clock::now();
-  }
-  const int done_here = r.generation - first_generation_;
-  const double rate = elapsed > 0 ? (r.evaluations - first_evaluations_) / elapsed : 0;
+  const int done_here = r.generation + 1 - done_generations_;
+  const double rate = elapsed > 0 ? (r.evaluations - done_evaluations_) / elapsed : 0;
   const int left = total_ - 1 - r.generation;
   const double eta = done_here > 0 ? elapsed / done_here * left : 0;
   std::string best;

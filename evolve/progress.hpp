@@ -12,7 +12,11 @@ namespace micro3d {
 
 class GenerationProgress {
  public:
+  // `done_generations` and `done_evaluations`: what was already done before
+  // this process started (a resumed run), so rates and time left count only
+  // this process's work.
   GenerationProgress(int total_generations, std::vector<std::string> objective_names,
+                     int done_generations = 0, std::uint64_t done_evaluations = 0,
                      std::FILE* out = stderr);
   void update(const GenerationRecord& record, std::uint64_t cache_hits);
   // Ends the bar's line on a terminal.
@@ -25,8 +29,8 @@ class GenerationProgress {
   bool terminal_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-  int first_generation_ = -1;
-  std::uint64_t first_evaluations_ = 0;
+  int done_generations_;
+  std::uint64_t done_evaluations_;
 };
 
 }  // namespace micro3d

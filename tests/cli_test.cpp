@@ -2,7 +2,13 @@
 // bad input answered with one line on stderr and exit code 2.
 #include <gtest/gtest.h>
 
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
 
 #include <array>
 #include <cstdio>
@@ -189,6 +195,44 @@ TEST(Cli, EvolveRunsAndRefusesToOverwrite) {
   std::filesystem::remove_all(dir);
   std::filesystem::remove_all(zdir);
   std::filesystem::remove(zealots);
+}
+
+TEST(Cli, InterruptStopsAtAConsistentCheckpoint) {
+  const std::string dir = temp_path("interrupted"), straight = temp_path("straight");
+  const std::string generations = "40";
+  std::vector<std::string> args = {MICRO3D_BINARY,  "evolve",    "--config", kQuick, "--out", dir,
+                                   "--generations", generations, "--quiet"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(::posix_spawn(&pid, MICRO3D_BINARY, nullptr, nullptr, argv.data(), environ), 0);
+  // Wait until a few generations are on disk, then press Ctrl-C.
+  for (int k = 0; k < 200 && !std::filesystem::exists(dir + "/population/gen-002.csv"); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  const int code = WEXITSTATUS(status);
+  if (code == 0) GTEST_SKIP() << "the run finished before the interrupt arrived";
+  EXPECT_EQ(code, 130);
+  const CommandResult resumed = run("evolve --config " + kQuick + " --out " + dir +
+                                    " --resume --generations " + generations + " --quiet");
+  EXPECT_EQ(resumed.code, 0) << resumed.err;
+  const CommandResult whole = run("evolve --config " + kQuick + " --out " + straight +
+                                  " --generations " + generations + " --quiet");
+  EXPECT_EQ(whole.code, 0) << whole.err;
+  auto slurp = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  EXPECT_EQ(slurp(dir + "/front.csv"), slurp(straight + "/front.csv"));
+  EXPECT_FALSE(slurp(dir + "/front.csv").empty());
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(straight);
 }
 
 TEST(Cli, EvolveBadInput) {
