@@ -17,4 +17,9 @@ enum ExitCode : int {
 // Adds --config-dir to `app`, storing into `dir`.
 void add_config_dir_option(CLI::App& app, std::string& dir);
 
+// Throws InputError unless a file can be created at `path` (its directory
+// exists and is writable): checked before long work starts, so a typo in an
+// output path costs nothing.
+void require_writable_location(const std::string& path);
+
 }  // namespace micro3d

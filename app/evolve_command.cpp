@@ -112,6 +112,12 @@ int run_evolve(EvolveOptions opt) {
   }
   const int generations = opt.generations > 0 ? opt.generations : experiment.generations;
 
+  if (!has_run) {
+    // Only now that every input checked out, so a failed start leaves nothing.
+    std::error_code ec;
+    fs::create_directories(dir / "population", ec);
+    if (ec) throw InputError(opt.out + ": cannot create the run directory: " + ec.message());
+  }
   MicroProblem problem(spec);
   RunSettings settings;
   settings.dir = opt.out;

@@ -23,6 +23,7 @@ struct BenchOptions {
 };
 
 void run_bench(const BenchOptions& opt) {
+  require_writable_location(opt.out);
   ZdtProblem problem(parse_zdt(opt.problem));
   const double pm = opt.pm >= 0 ? opt.pm : 1.0 / problem.genome_bits();
   Nsga2 ga(problem, {opt.population, opt.pc, pm}, opt.seed);
