@@ -2,6 +2,8 @@
 // RTS-style steering: the heading turns toward the desired direction at a
 // bounded rate, speed follows max_speed (1 + cos theta) / 2 at a bounded
 // acceleration, and the vertical rate is bounded by the climb rate.
+#include <vector>
+
 #include "sim/skirmish_state.hpp"
 #include "sim/world.hpp"
 
@@ -19,5 +21,19 @@ struct MotionLimits {
 // (fx, fy, fz); a zero vector keeps the heading and asks for speed 0.
 void steer_and_move(SkirmishState& s, int i, const MotionLimits& limits, double fx, double fy,
                     double fz, const WorldSpec& world);
+
+// Every unit's limits, as structure of arrays.
+struct MotionTable {
+  std::vector<double> max_speed, speed_step, cos_turn, sin_turn, climb_rate;
+  void assign(const std::vector<MotionLimits>& limits);
+  MotionLimits at(int i) const;
+};
+
+// Moves every living unit along (fx[i], fy[i], fz[i]), four at a time, with
+// exactly the arithmetic of steer_and_move (so the same bits); dead units
+// stay where they are with zero velocity and speed.
+void steer_and_move_all(SkirmishState& s, const MotionTable& limits, const std::vector<double>& fx,
+                        const std::vector<double>& fy, const std::vector<double>& fz,
+                        const WorldSpec& world);
 
 }  // namespace micro3d

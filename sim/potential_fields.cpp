@@ -1,8 +1,9 @@
 #include "sim/potential_fields.hpp"
 
+#include "sim/lanes.hpp"
+
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 
 namespace micro3d {
@@ -13,39 +14,23 @@ double ratio_law(const FieldParam& f, double x, double inv_x) {
   return f.c * integer_power(x, inv_x, f.e);
 }
 
-// Four lanes of doubles (GCC/Clang vector extension): one AVX register, or two
-// SSE2 registers. Lane-wise +, -, *, / and sqrt are IEEE-exact, so the kernels
-// give the same bits whatever the instruction set.
-using Lanes = double __attribute__((vector_size(kLanes * sizeof(double))));
-static_assert(kLanes == 4);
-
-inline Lanes load(const double* p) {
-  Lanes v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-
-inline void store(double* p, Lanes v) {
-  std::memcpy(p, &v, sizeof v);
-}
-
-inline Lanes splat(double v) {
-  return Lanes{v, v, v, v};
-}
+using lanes::Lanes;
+using lanes::load;
+using lanes::splat;
+using lanes::store;
+static_assert(kLanes == lanes::kWidth);
 
 inline double lane_sum(Lanes v) {
-  return (v[0] + v[1]) + (v[2] + v[3]);
+  return lanes::sum(v);
 }
-
 inline Lanes lane_sqrt(Lanes v) {
-  for (int k = 0; k < kLanes; ++k) v[k] = std::sqrt(v[k]);
-  return v;
+  return lanes::sqrt(v);
 }
 
 // x^e lane by lane, prepared once per law: the same products as
 // integer_power() (a factor that is skipped there is a multiplication by 1.0
 // here, which is exact), but without branches in the pair loop.
-using LaneMask = std::int64_t __attribute__((vector_size(kLanes * sizeof(double))));
+using LaneMask = lanes::Mask;
 
 struct LanePower {
   bool negative = false;
@@ -135,36 +120,74 @@ double enemy_terms(const ControllerParams& p, double h, double w) {
 
 void FieldBlock::reserve(int capacity) {
   const std::size_t n = static_cast<std::size_t>(capacity) + kLanes;
-  for (auto* v :
-       {&x, &y, &z, &friend_terms, &enemy_terms, &mask, &fx, &fy, &fz, &nearest_d2, &nearest})
+  for (auto* v : {&x, &y, &z, &health, &cooldown, &friend_terms, &enemy_terms, &mask, &fx, &fy, &fz,
+                  &nearest_d2, &nearest})
     v->reserve(n);
   unit.reserve(n);
 }
 
 void FieldBlock::clear() {
   count = 0;
-  for (auto* v : {&x, &y, &z, &friend_terms, &enemy_terms, &mask}) v->clear();
+  for (auto* v : {&x, &y, &z, &health, &cooldown, &friend_terms, &enemy_terms, &mask}) v->clear();
   unit.clear();
 }
 
-void FieldBlock::push(int unit_index, double px, double py, double pz, double friend_t,
-                      double enemy_t) {
+void FieldBlock::push(int unit_index, double px, double py, double pz, double health_fraction,
+                      double cooldown_fraction) {
   x.push_back(px), y.push_back(py), z.push_back(pz);
-  friend_terms.push_back(friend_t), enemy_terms.push_back(enemy_t);
+  health.push_back(health_fraction), cooldown.push_back(cooldown_fraction);
   mask.push_back(1.0);
   unit.push_back(unit_index);
   ++count;
 }
 
-void FieldBlock::seal() {
+namespace {
+
+// Four ratio laws, attract_h - repel_h + attract_w - repel_w, on lanes of
+// health and cooldown fractions: ratio_law's arithmetic, lane by lane.
+struct LaneTerms {
+  LanePower pa, pb, pc, pd;
+  Lanes ca, cb, cc, cd;
+  LaneTerms(const FieldParam& a, const FieldParam& b, const FieldParam& c, const FieldParam& d)
+      : pa(a.e),
+        pb(b.e),
+        pc(c.e),
+        pd(d.e),
+        ca(splat(a.c)),
+        cb(splat(b.c)),
+        cc(splat(c.c)),
+        cd(splat(d.c)) {}
+  Lanes operator()(Lanes h, Lanes w) const {
+    const Lanes one = splat(1.0);
+    const Lanes xh = one + h, xw = one + w, ih = one / xh, iw = one / xw;
+    return ca * pa(xh, ih) - cb * pb(xh, ih) + cc * pc(xw, iw) - cd * pd(xw, iw);
+  }
+};
+
+}  // namespace
+
+void FieldBlock::seal(const ControllerParams& own, const ControllerParams& other) {
   // kLanes padding entries beyond count: a run of lanes starting at any
   // entry < count stays inside the arrays.
   for (int k = 0; k < kLanes; ++k) {
     x.push_back(0), y.push_back(0), z.push_back(0);
-    friend_terms.push_back(0), enemy_terms.push_back(0), mask.push_back(0);
+    health.push_back(0), cooldown.push_back(0), mask.push_back(0);
     unit.push_back(-1);
   }
   const std::size_t n = x.size();
+  friend_terms.assign(n, 0.0), enemy_terms.assign(n, 0.0);
+  const auto& f = own.fields;
+  const auto& g = other.fields;
+  const LaneTerms felt_by_friend(f[kFriendHealthAttract], f[kFriendHealthRepel],
+                                 f[kFriendCooldownAttract], f[kFriendCooldownRepel]);
+  const LaneTerms felt_by_enemy(g[kEnemyHealthAttract], g[kEnemyHealthRepel],
+                                g[kEnemyCooldownAttract], g[kEnemyCooldownRepel]);
+  for (int j = 0; j < count; j += kLanes) {
+    const Lanes h = load(&health[j]), w = load(&cooldown[j]), m = load(&mask[j]);
+    const auto real = m > Lanes{};
+    store(&friend_terms[j], real ? felt_by_friend(h, w) : Lanes{});
+    store(&enemy_terms[j], real ? felt_by_enemy(h, w) : Lanes{});
+  }
   fx.assign(n, 0.0), fy.assign(n, 0.0), fz.assign(n, 0.0);
   nearest_d2.assign(n, std::numeric_limits<double>::infinity());
   nearest.assign(n, -1.0);

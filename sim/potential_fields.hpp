@@ -57,10 +57,11 @@ struct PairLaw {
 struct FieldBlock {
   int count = 0;
   std::vector<double> x, y, z;
-  std::vector<double> friend_terms;  // H + W felt by a friend (this side's controller)
-  std::vector<double> enemy_terms;   // H + W felt by an enemy (the other side's controller)
-  std::vector<double> mask;          // 1 for a unit, 0 for padding
-  std::vector<int> unit;             // unit index of each entry, -1 for padding
+  std::vector<double> friend_terms;      // H + W felt by a friend (this side's controller)
+  std::vector<double> enemy_terms;       // H + W felt by an enemy (the other side's controller)
+  std::vector<double> health, cooldown;  // the unit's fractions, inputs of the terms
+  std::vector<double> mask;              // 1 for a unit, 0 for padding
+  std::vector<int> unit;                 // unit index of each entry, -1 for padding
   // Outputs: D + H + W on each entry, and its nearest enemy (entry index in
   // the other block, -1 if none) with the squared distance.
   std::vector<double> fx, fy, fz;
@@ -69,9 +70,13 @@ struct FieldBlock {
 
   void reserve(int capacity);
   void clear();
-  void push(int unit_index, double px, double py, double pz, double friend_t, double enemy_t);
-  // Pads and zeroes the outputs; call after the last push.
-  void seal();
+  // A living unit with its health and remaining-cooldown fractions.
+  void push(int unit_index, double px, double py, double pz, double health_fraction,
+            double cooldown_fraction);
+  // Pads the block, evaluates every entry's terms (four at a time, the same
+  // bits as friend_terms() and enemy_terms()) and zeroes the outputs; call
+  // after the last push. `own` is this side's controller.
+  void seal(const ControllerParams& own, const ControllerParams& other);
 };
 
 // Adds the friend fields between every pair of entries of `block`.

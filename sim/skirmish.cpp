@@ -52,6 +52,7 @@ Skirmish::Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> un
     max_hp_[i] = t.max_hp;
   }
 
+  motion_table_.assign(motion_);
   for (int side = 0; side < kSideCount; ++side) {
     const int count = s.side_end[side] - s.side_begin[side];
     blocks_[side].reserve(count);
@@ -105,9 +106,9 @@ void Skirmish::gather_blocks() {
       if (!s.alive[j]) continue;
       const double h = s.hp[j] / max_hp_[j];
       const double w = std::max(0.0, s.cooldown[j]) / weapons_[j].cooldown;
-      b.push(j, s.px[j], s.py[j], s.pz[j], friend_terms(own, h, w), enemy_terms(other, h, w));
+      b.push(j, s.px[j], s.py[j], s.pz[j], h, w);
     }
-    b.seal();
+    b.seal(own, other);
   }
 }
 
@@ -160,14 +161,7 @@ void Skirmish::compute_fields() {
 }
 
 void Skirmish::move_units() {
-  SkirmishState& s = state_;
-  for (int i = 0; i < s.unit_count; ++i) {
-    if (!s.alive[i]) {
-      s.vx[i] = s.vy[i] = s.vz[i] = s.speed[i] = 0;
-      continue;
-    }
-    steer_and_move(s, i, motion_[i], fx_[i], fy_[i], fz_[i], model_.world);
-  }
+  steer_and_move_all(state_, motion_table_, fx_, fy_, fz_, model_.world);
 }
 
 void Skirmish::step() {

@@ -67,6 +67,7 @@ class Skirmish {
 
   // Per-unit constants, copied out of the unit types once.
   std::vector<MotionLimits> motion_;
+  MotionTable motion_table_;
   std::vector<WeaponSpec> weapons_;
   std::vector<double> max_hp_;
 

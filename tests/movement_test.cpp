@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "sim/movement.hpp"
+#include "sim/rng.hpp"
 #include "tests/test_support.hpp"
 
 namespace micro3d {
@@ -131,6 +132,61 @@ TEST(Movement, ZeroFieldKeepsHeadingAndStops) {
   for (int t = 0; t < 10; ++t) u.step({0, 0, 0});
   EXPECT_EQ(u.heading(), h);
   EXPECT_EQ(u.s.speed[0], 0.0);
+}
+
+// The four-lane version used by skirmishes must give the scalar's bits,
+// including dead units, exact reversals and vertical headings.
+TEST(Movement, LaneVersionMatchesTheScalarBitForBit) {
+  const SimConfig& c = test::paper_config();
+  Rng rng(44);
+  const int n = 23;  // not a multiple of four: the tail goes the scalar way
+  std::vector<MotionLimits> limits(n);
+  SkirmishState s;
+  s.unit_count = n;
+  for (auto* v : {&s.px, &s.py, &s.pz, &s.vx, &s.vy, &s.vz, &s.hx, &s.hy, &s.hz, &s.speed})
+    v->assign(n, 0.0);
+  s.alive.assign(n, 1);
+  std::vector<double> fx(n), fy(n), fz(n);
+  for (int i = 0; i < n; ++i) {
+    const UnitType& t = c.units[i % 2];
+    const double turn = t.turn_rate * c.world.dt;
+    limits[i] = {t.max_speed, t.acceleration * c.world.dt, std::cos(turn), std::sin(turn),
+                 t.climb_rate};
+    Eigen::Vector3d h(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    if (i == 5) h = Eigen::Vector3d(0, 0, 1);  // vertical, then asked to reverse
+    h.normalize();
+    s.hx[i] = h.x(), s.hy[i] = h.y(), s.hz[i] = h.z();
+    s.px[i] = rng.uniform(0, 10000), s.py[i] = rng.uniform(0, 10000),
+    s.pz[i] = rng.uniform(0, 1000);
+    if (i == 7) s.px[i] = 9999.5;  // about to hit a wall
+    s.speed[i] = rng.uniform(0, t.max_speed);
+    fx[i] = rng.uniform(-5, 5), fy[i] = rng.uniform(-5, 5), fz[i] = rng.uniform(-5, 5);
+    if (i % 6 == 1) fx[i] = -3 * h.x(), fy[i] = -3 * h.y(), fz[i] = -3 * h.z();  // exactly reversed
+    if (i % 6 == 2) fx[i] = fy[i] = fz[i] = 0;                                   // no field
+    if (i % 6 == 3) fx[i] = 2 * h.x(), fy[i] = 2 * h.y(), fz[i] = 2 * h.z();     // aligned
+    if (i % 5 == 4) s.alive[i] = 0;
+  }
+  s.hx[5] = 0, s.hy[5] = 0, s.hz[5] = 1, fx[5] = 0, fy[5] = 0, fz[5] = -1;
+  SkirmishState scalar = s, lanes = s;
+  MotionTable table;
+  table.assign(limits);
+  for (int tick = 0; tick < 30; ++tick) {
+    for (int i = 0; i < n; ++i) {
+      if (!scalar.alive[i]) {
+        scalar.vx[i] = scalar.vy[i] = scalar.vz[i] = scalar.speed[i] = 0;
+        continue;
+      }
+      steer_and_move(scalar, i, limits[i], fx[i], fy[i], fz[i], c.world);
+    }
+    steer_and_move_all(lanes, table, fx, fy, fz, c.world);
+    for (auto member :
+         {&SkirmishState::px, &SkirmishState::py, &SkirmishState::pz, &SkirmishState::vx,
+          &SkirmishState::vy, &SkirmishState::vz, &SkirmishState::hx, &SkirmishState::hy,
+          &SkirmishState::hz, &SkirmishState::speed}) {
+      for (int i = 0; i < n; ++i)
+        ASSERT_EQ((lanes.*member)[i], (scalar.*member)[i]) << "unit " << i << " tick " << tick;
+    }
+  }
 }
 
 }  // namespace

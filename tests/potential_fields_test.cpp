@@ -34,33 +34,50 @@ TEST(IntegerPower, MatchesPowOverTheExponentRange) {
 }
 
 struct RefUnit {
-  double x, y, z, friend_t, enemy_t;
+  double x, y, z, h, w;
+  double friend_t = 0, enemy_t = 0;
 };
 
-// Random blocks; the kernels must agree with the obvious double loop.
+ControllerParams random_controller(Rng& rng) {
+  ControllerParams p;
+  for (auto& f : p.fields) f = {rng.uniform(-1e4, 1e4), static_cast<int>(rng.below(16)) - 7};
+  return p;
+}
+
+// Random blocks; the kernels must agree with the obvious double loop, and the
+// per-unit terms computed in lanes must equal the scalar functions exactly.
 TEST(PairKernels, AgreeWithAReferenceLoop) {
   Rng rng(11);
   for (int trial = 0; trial < 40; ++trial) {
     const int na = 1 + static_cast<int>(rng.below(9));
     const int nb = 1 + static_cast<int>(rng.below(35));
+    const ControllerParams ca = random_controller(rng), cb = random_controller(rng);
     std::vector<RefUnit> a(na), b(nb);
     for (auto* side : {&a, &b}) {
       for (auto& u : *side) {
-        u = {rng.uniform(4000, 6000), rng.uniform(4000, 6000), rng.uniform(0, 1000),
-             rng.uniform(-500, 500), rng.uniform(-500, 500)};
+        u = {rng.uniform(4000, 6000), rng.uniform(4000, 6000), rng.uniform(0, 1000), rng.uniform(),
+             rng.uniform()};
       }
     }
     if (nb > 2) b[1] = b[0];  // coincident units exert nothing on each other
-    auto law = [&] {
-      return PairLaw{{rng.uniform(-1e4, 1e4), static_cast<int>(rng.below(16)) - 7},
-                     {rng.uniform(-1e4, 1e4), static_cast<int>(rng.below(16)) - 7}};
+    for (auto& u : a)
+      u.friend_t = friend_terms(ca, u.h, u.w), u.enemy_t = enemy_terms(cb, u.h, u.w);
+    for (auto& u : b)
+      u.friend_t = friend_terms(cb, u.h, u.w), u.enemy_t = enemy_terms(ca, u.h, u.w);
+    auto law = [&](const ControllerParams& c, bool friends) {
+      return friends ? PairLaw{c.fields[kFriendDistanceAttract], c.fields[kFriendDistanceRepel]}
+                     : PairLaw{c.fields[kEnemyDistanceAttract], c.fields[kEnemyDistanceRepel]};
     };
-    const PairLaw fa = law(), fb = law(), ea = law(), eb = law();
+    const PairLaw fa = law(ca, true), fb = law(cb, true), ea = law(ca, false), eb = law(cb, false);
     FieldBlock ba, bb;
-    for (int i = 0; i < na; ++i) ba.push(i, a[i].x, a[i].y, a[i].z, a[i].friend_t, a[i].enemy_t);
-    for (int j = 0; j < nb; ++j)
-      bb.push(100 + j, b[j].x, b[j].y, b[j].z, b[j].friend_t, b[j].enemy_t);
-    ba.seal(), bb.seal();
+    for (int i = 0; i < na; ++i) ba.push(i, a[i].x, a[i].y, a[i].z, a[i].h, a[i].w);
+    for (int j = 0; j < nb; ++j) bb.push(100 + j, b[j].x, b[j].y, b[j].z, b[j].h, b[j].w);
+    ba.seal(ca, cb), bb.seal(cb, ca);
+    for (int i = 0; i < na; ++i) {
+      ASSERT_EQ(ba.friend_terms[i], a[i].friend_t);
+      ASSERT_EQ(ba.enemy_terms[i], a[i].enemy_t);
+    }
+    for (int j = 0; j < nb; ++j) ASSERT_EQ(bb.enemy_terms[j], b[j].enemy_t);
     accumulate_friend_pairs(ba, fa);
     accumulate_friend_pairs(bb, fb);
     accumulate_enemy_pairs(ba, bb, ea, eb);
