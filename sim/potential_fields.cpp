@@ -121,7 +121,7 @@ double enemy_terms(const ControllerParams& p, double h, double w) {
 void FieldBlock::reserve(int capacity) {
   const std::size_t n = static_cast<std::size_t>(capacity) + kLanes;
   for (auto* v : {&x, &y, &z, &health, &cooldown, &friend_terms, &enemy_terms, &mask, &fx, &fy, &fz,
-                  &nearest_d2, &nearest})
+                  &target_x, &target_y, &target_z, &target_on, &nearest_d2, &nearest})
     v->reserve(n);
   unit.reserve(n);
 }
@@ -189,6 +189,7 @@ void FieldBlock::seal(const ControllerParams& own, const ControllerParams& other
     store(&enemy_terms[j], real ? felt_by_enemy(h, w) : Lanes{});
   }
   fx.assign(n, 0.0), fy.assign(n, 0.0), fz.assign(n, 0.0);
+  for (auto* v : {&target_x, &target_y, &target_z, &target_on}) v->assign(n, 0.0);
   nearest_d2.assign(n, std::numeric_limits<double>::infinity());
   nearest.assign(n, -1.0);
 }
@@ -257,6 +258,24 @@ void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& pair_la
     }
     a.nearest_d2[i] = best_d2;
     a.nearest[i] = best_j;
+  }
+}
+
+void add_target_field(FieldBlock& b, const FieldParam& target) {
+  // distance_law(target, d) / d, lane by lane, as the scalar would do it.
+  const LanePower power(target.e);
+  const Lanes c = splat(target.c), one = splat(1.0), zero{};
+  for (int k = 0; k < b.count; k += kLanes) {
+    const Lanes dx = load(&b.target_x[k]) - load(&b.x[k]);
+    const Lanes dy = load(&b.target_y[k]) - load(&b.y[k]);
+    const Lanes dz = load(&b.target_z[k]) - load(&b.z[k]);
+    const Lanes d = lane_sqrt(dx * dx + dy * dy + dz * dz);
+    const Lanes x = one + d * 1e-3;
+    const Lanes scale = c * power(x, one / x) / d;
+    const auto pulled = (load(&b.target_on[k]) > zero) & (d > zero);
+    store(&b.fx[k], (pulled ? scale * dx : zero) + load(&b.fx[k]));
+    store(&b.fy[k], (pulled ? scale * dy : zero) + load(&b.fy[k]));
+    store(&b.fz[k], (pulled ? scale * dz : zero) + load(&b.fz[k]));
   }
 }
 

@@ -65,6 +65,8 @@ struct FieldBlock {
   // Outputs: D + H + W on each entry, and its nearest enemy (entry index in
   // the other block, -1 if none) with the squared distance.
   std::vector<double> fx, fy, fz;
+  // The point each entry's target field pulls toward; target_on 0: none.
+  std::vector<double> target_x, target_y, target_z, target_on;
   std::vector<double> nearest_d2;
   std::vector<double> nearest;  // held as double so lanes can select it
 
@@ -87,5 +89,10 @@ void accumulate_friend_pairs(FieldBlock& block, const PairLaw& law);
 // enemy; ties go to the lowest index.
 void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& law_a,
                             const PairLaw& law_b);
+
+// F = T + (D + H + W): adds the target field c x^e toward each entry's target
+// point in front of the sums already in (fx, fy, fz), four entries at a time
+// (an entry at its target, or without one, gets T = 0).
+void add_target_field(FieldBlock& block, const FieldParam& target);
 
 }  // namespace micro3d

@@ -126,36 +126,24 @@ void Skirmish::compute_fields() {
   std::fill(nearest_.begin(), nearest_.end(), -1);
   for (int side = 0; side < kSideCount; ++side) {
     const ControllerParams& c = model_.controllers[side];
-    const FieldParam& target_field = c.fields[kTarget];
-    const FieldBlock& own = blocks_[side];
+    FieldBlock& own = blocks_[side];
     const FieldBlock& enemies = blocks_[1 - side];
     for (int k = 0; k < own.count; ++k) {
-      const int i = own.unit[k];
       const int nearest = static_cast<int>(own.nearest[k]);
-      nearest_[i] = nearest < 0 ? -1 : enemies.unit[nearest];
-      nearest_d2_[i] = own.nearest_d2[k];
-      const double px = own.x[k], py = own.y[k], pz = own.z[k];
-      double tx = 0, ty = 0, tz = 0;
-      bool has_target = false;
+      nearest_[own.unit[k]] = nearest < 0 ? -1 : enemies.unit[nearest];
+      nearest_d2_[own.unit[k]] = own.nearest_d2[k];
       if (c.target == TargetRule::kNearestEnemy && nearest >= 0) {
-        tx = enemies.x[nearest], ty = enemies.y[nearest], tz = enemies.z[nearest];
-        has_target = true;
+        own.target_x[k] = enemies.x[nearest], own.target_y[k] = enemies.y[nearest];
+        own.target_z[k] = enemies.z[nearest], own.target_on[k] = 1;
       } else if (c.target == TargetRule::kInfluenceMap && s.im_target_cell[side] >= 0) {
-        tx = s.im_target[side].x(), ty = s.im_target[side].y(), tz = s.im_target[side].z();
-        has_target = true;
+        own.target_x[k] = s.im_target[side].x(), own.target_y[k] = s.im_target[side].y();
+        own.target_z[k] = s.im_target[side].z(), own.target_on[k] = 1;
       }
-      double Tx = 0, Ty = 0, Tz = 0;
-      if (has_target) {
-        const double dx = tx - px, dy = ty - py, dz = tz - pz;
-        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
-        if (d > 0) {
-          const double scale = distance_law(target_field, d) / d;
-          Tx = scale * dx, Ty = scale * dy, Tz = scale * dz;
-        }
-      }
-      fx_[i] = Tx + own.fx[k];
-      fy_[i] = Ty + own.fy[k];
-      fz_[i] = Tz + own.fz[k];
+    }
+    add_target_field(own, c.fields[kTarget]);
+    for (int k = 0; k < own.count; ++k) {
+      const int i = own.unit[k];
+      fx_[i] = own.fx[k], fy_[i] = own.fy[k], fz_[i] = own.fz[k];
     }
   }
 }
