@@ -151,7 +151,9 @@ void register_evolve_command(CLI::App& parent) {
       ->required();
   cmd->add_option("--out", opt->out, "Run directory (created; must be new unless --resume)")
       ->required();
-  cmd->add_option("--seed", opt->seed, "Seed of the run (placements and the GA)")
+  cmd->add_option(
+         "--seed", opt->seed,
+         "Seed of the run (placements and the GA); default 1, or the run's own with --resume")
       ->check(CLI::NonNegativeNumber)
       ->each([opt](const std::string&) { opt->seed_given = true; });
   cmd->add_option("--generations", opt->generations,
