@@ -36,6 +36,23 @@ void running_sums_along_rows(T* a, std::size_t rows, std::size_t len) {
   }
 }
 
+// 3D prefix sums over a box of dim d (x fastest), in place.
+template <typename T>
+void prefix_sums(T* a, const Cell& d) {
+  const std::size_t row = d[0], slab = static_cast<std::size_t>(d[0]) * d[1];
+  running_sums_along_rows(a, static_cast<std::size_t>(d[1]) * d[2], row);
+  for (std::size_t z = 0; z < static_cast<std::size_t>(d[2]); ++z) {
+    for (std::size_t y = 1; y < static_cast<std::size_t>(d[1]); ++y) {
+      T* __restrict r = a + z * slab + y * row;
+      for (std::size_t x = 0; x < row; ++x) r[x] += r[x - row];
+    }
+  }
+  for (std::size_t z = 1; z < static_cast<std::size_t>(d[2]); ++z) {
+    T* __restrict s = a + z * slab;
+    for (std::size_t x = 0; x < slab; ++x) s[x] += s[x - slab];
+  }
+}
+
 int find_root(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
   return i;
@@ -84,16 +101,26 @@ long InfluenceMap::stored_index(const Cell& c, const Box** found) const {
   return -1;
 }
 
+std::int64_t InfluenceMap::value_at(std::size_t i) const {
+  if (!packed_) return value_[i];
+  const std::int64_t word = value_[i];
+  return word - (((word + kHalfCountUnit) >> kCountShift) << kCountShift);
+}
+
+bool InfluenceMap::covered_at(std::size_t i) const {
+  return packed_ ? value_[i] >= kHalfCountUnit : count_[i] > 0;
+}
+
 double InfluenceMap::value(const Cell& c) const {
   const Box* box = nullptr;
   const long i = stored_index(c, &box);
-  return i < 0 ? 0.0 : static_cast<double>(value_[i]) * kResolution;
+  return i < 0 ? 0.0 : static_cast<double>(value_at(i)) * kResolution;
 }
 
 bool InfluenceMap::covered(const Cell& c) const {
   const Box* box = nullptr;
   const long i = stored_index(c, &box);
-  return i >= 0 && count_[i] > 0;
+  return i >= 0 && covered_at(i);
 }
 
 void InfluenceMap::group_sources(int r) {
@@ -141,7 +168,7 @@ void InfluenceMap::group_sources(int r) {
     boxes_.push_back(b);
   }
   value_.assign(offset, 0);  // capacity is kept: no allocation once warmed up
-  count_.assign(offset, 0);
+  count_.assign(packed_ ? 0 : offset, 0);
 }
 
 void InfluenceMap::fill_by_cells(const Box& box, int r) {
@@ -153,9 +180,10 @@ void InfluenceMap::fill_by_cells(const Box& box, int r) {
   for (int k = box.first; k < box.first + box.count; ++k) {
     const int s = order_[k];
     const Cell& c = cell_[s];
+    const std::int64_t unit = packed_ ? kCountUnit : 0;
     for (int m = 0; m <= r; ++m)
       for (int x = -r; x <= r; ++x)
-        pattern_[m * span + x + r] = start_[s] - std::max(std::abs(x), m) * decrease_[s];
+        pattern_[m * span + x + r] = start_[s] - std::max(std::abs(x), m) * decrease_[s] + unit;
     const int x0 = std::max(box.lo[0], c[0] - r), x1 = std::min(box.hi[0], c[0] + r);
     const int y0 = std::max(box.lo[1], c[1] - r), y1 = std::min(box.hi[1], c[1] + r);
     const int z0 = std::max(box.lo[2], c[2] - r), z1 = std::min(box.hi[2], c[2] + r);
@@ -169,8 +197,9 @@ void InfluenceMap::fill_by_cells(const Box& box, int r) {
             (x0 - box.lo[0]);
         const std::int64_t* __restrict p = &pattern_[m * span + (x0 - c[0] + r)];
         std::int64_t* __restrict v = &value_[row];
-        std::int32_t* __restrict n = &count_[row];
         for (int x = 0; x < len; ++x) v[x] += p[x];
+        if (packed_) continue;
+        std::int32_t* __restrict n = &count_[row];
         for (int x = 0; x < len; ++x) n[x] += 1;
       }
     }
@@ -203,27 +232,15 @@ void InfluenceMap::fill_by_prefix_sums(const Box& box, int r) {
   for (int k = box.first; k < box.first + box.count; ++k) {
     const int s = order_[k];
     for (int j = 0; j < r; ++j) add_cube(cell_[s], j, decrease_[s], 0);
-    add_cube(cell_[s], r, start_[s] - r * decrease_[s], 1);
-  }
-  // Prefix sums along x, then y, then z (exact integer arithmetic).
-  const std::size_t row = d[0], slab = static_cast<std::size_t>(d[0]) * d[1];
-  std::int64_t* v = &value_[box.offset];
-  std::int32_t* n = &count_[box.offset];
-  const std::size_t rows = static_cast<std::size_t>(d[1]) * d[2];
-  running_sums_along_rows(v, rows, row);
-  running_sums_along_rows(n, rows, row);
-  for (std::size_t z = 0; z < static_cast<std::size_t>(d[2]); ++z) {
-    for (std::size_t y = 1; y < static_cast<std::size_t>(d[1]); ++y) {
-      std::int64_t* __restrict vr = v + z * slab + y * row;
-      std::int32_t* __restrict nr = n + z * slab + y * row;
-      for (std::size_t x = 0; x < row; ++x) vr[x] += vr[x - row], nr[x] += nr[x - row];
+    if (packed_) {
+      add_cube(cell_[s], r, start_[s] - r * decrease_[s] + kCountUnit, 0);
+    } else {
+      add_cube(cell_[s], r, start_[s] - r * decrease_[s], 1);
     }
   }
-  for (std::size_t z = 1; z < static_cast<std::size_t>(d[2]); ++z) {
-    std::int64_t* __restrict vs = v + z * slab;
-    std::int32_t* __restrict ns = n + z * slab;
-    for (std::size_t x = 0; x < slab; ++x) vs[x] += vs[x - slab], ns[x] += ns[x - slab];
-  }
+  // Prefix sums along x, then y, then z (exact integer arithmetic).
+  prefix_sums(&value_[box.offset], d);
+  if (!packed_) prefix_sums(&count_[box.offset], d);
 }
 
 void InfluenceMap::build(const std::vector<InfluenceSource>& sources,
@@ -239,6 +256,16 @@ void InfluenceMap::build(const std::vector<InfluenceSource>& sources,
     start_[i] = std::llround(start / kResolution);
     decrease_[i] = std::llround(start * params.falloff / kResolution);
   }
+  // Counts ride in the high bits of the value words when no cell's value can
+  // reach 2^52 in magnitude: one array and one set of prefix sums instead of
+  // two. Otherwise a separate count array. The integers are the same.
+  std::int64_t bound = 0;
+  bool fits = n < 1024;
+  for (std::size_t i = 0; i < n && fits; ++i) {
+    bound += std::max(std::llabs(start_[i]), std::llabs(start_[i] - r * decrease_[i]));
+    fits = bound < kHalfCountUnit;
+  }
+  packed_ = fits;
   group_sources(r);
   for (const Box& box : boxes_) {
     // Both fills give identical integers; pick the cheaper by counting cells
@@ -270,11 +297,20 @@ int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
       for (int iy = 0; iy <= b.hi[1] - b.lo[1]; ++iy) {
         const std::size_t row = b.offset + (static_cast<std::size_t>(iz) * d[1] + iy) * d[0];
         const std::int64_t* v = &value_[row];
-        const std::int32_t* n = &count_[row];
         std::int64_t row_min = kNone;
-        for (int ix = 0; ix < d[0] - 1; ++ix) {
-          const std::int64_t x = n[ix] > 0 ? v[ix] : kNone;
-          row_min = x < row_min ? x : row_min;
+        if (packed_) {
+          for (int ix = 0; ix < d[0] - 1; ++ix) {
+            const std::int64_t w = v[ix];
+            const std::int64_t value = w - (((w + kHalfCountUnit) >> kCountShift) << kCountShift);
+            const std::int64_t x = w >= kHalfCountUnit ? value : kNone;
+            row_min = x < row_min ? x : row_min;
+          }
+        } else {
+          const std::int32_t* n = &count_[row];
+          for (int ix = 0; ix < d[0] - 1; ++ix) {
+            const std::int64_t x = n[ix] > 0 ? v[ix] : kNone;
+            row_min = x < row_min ? x : row_min;
+          }
         }
         row_lowest_.push_back(row_min);
         lowest = std::min(lowest, row_min);
@@ -305,7 +341,7 @@ int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
         const double dyz = axis_d2_[1][iy] + axis_d2_[2][iz];
         for (int ix = b.lo[0]; ix <= b.hi[0]; ++ix) {
           const std::size_t o = row + (ix - b.lo[0]);
-          if (value_[o] != lowest || count_[o] <= 0) continue;
+          if (!covered_at(o) || value_at(o) != lowest) continue;
           const double d2 = axis_d2_[0][ix] + dyz;
           const int linear = linear_index({ix, iy, iz});
           if (best < 0 || d2 < best_d2 || (d2 == best_d2 && linear < best))

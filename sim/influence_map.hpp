@@ -73,6 +73,8 @@ class InfluenceMap {
   void group_sources(int r);
   void fill_by_cells(const Box& box, int r);
   void fill_by_prefix_sums(const Box& box, int r);
+  std::int64_t value_at(std::size_t i) const;  // decoded value of a stored cell
+  bool covered_at(std::size_t i) const;
   // Index of the stored cell in `box`, or -1 outside it.
   long stored_index(const std::array<int, 3>& cell, const Box** box) const;
 
@@ -94,7 +96,12 @@ class InfluenceMap {
 
   std::vector<Box> boxes_;
   std::vector<std::int64_t> value_;  // all boxes' cells, box after box
-  std::vector<std::int32_t> count_;  // sources reaching each cell
+  std::vector<std::int32_t> count_;  // sources reaching each cell, unless packed_
+  // Packed words: value + count * 2^53, for |value| < 2^52 and count < 1024.
+  static constexpr int kCountShift = 53;
+  static constexpr std::int64_t kCountUnit = std::int64_t{1} << kCountShift;
+  static constexpr std::int64_t kHalfCountUnit = kCountUnit / 2;
+  bool packed_ = false;
   std::vector<std::int64_t> pattern_;
   mutable std::array<std::vector<double>, 3> axis_d2_;  // lowest_cell scratch
   mutable std::vector<std::int64_t> row_lowest_;

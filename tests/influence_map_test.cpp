@@ -202,6 +202,38 @@ TEST(InfluenceMap, BothWaysOfFillingGiveIdenticalValues) {
   }
 }
 
+// Past 1023 sources the counts no longer fit beside the values in one word
+// and a separate count array takes over: the same answers.
+TEST(InfluenceMap, ManySourcesUseSeparateCountsAndStillAgree) {
+  Rng rng(123);
+  std::vector<InfluenceSource> sources;
+  for (int k = 0; k < 1100; ++k)
+    sources.push_back(
+        {Eigen::Vector3d(rng.uniform(2000, 8000), rng.uniform(2000, 8000), rng.uniform(0, 1000)),
+         rng.uniform(), rng.uniform()});
+  const InfluenceMapParams p{3, 0.4, 0.6, 0.3, 2.0};
+  InfluenceMap map(world());
+  map.build(sources, p);
+  for (int trial = 0; trial < 3000; ++trial) {
+    const Cell c{static_cast<int>(rng.below(100)), static_cast<int>(rng.below(100)),
+                 static_cast<int>(rng.below(10))};
+    double expected = 0;
+    int count = 0;
+    for (const auto& s : sources) {
+      const Cell u = map.cell_of(s.position);
+      const int cheb =
+          std::max({std::abs(c[0] - u[0]), std::abs(c[1] - u[1]), std::abs(c[2] - u[2])});
+      if (cheb > p.radius) continue;
+      const double start =
+          p.w_health * s.health_fraction + p.w_cooldown * s.cooldown_fraction + p.w_const;
+      expected += start - cheb * start * p.falloff;
+      ++count;
+    }
+    ASSERT_EQ(map.covered(c), count > 0);
+    ASSERT_NEAR(map.value(c), expected, 1e-8);
+  }
+}
+
 TEST(InfluenceMap, SourceOrderDoesNotChangeAnything) {
   Rng rng(5);
   std::vector<InfluenceSource> sources;
