@@ -51,34 +51,26 @@ struct StoredRun {
   std::string config;  // everything but the `run` block, re-emitted
 };
 
+// The `experiment`, `ga` and `simulator` blocks of a run.yaml text, re-emitted
+// in one canonical form so that two texts can be compared.
+std::string comparable_config(const YAML::Node& root, const std::string& path) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  for (const char* key : {"experiment", "ga", "simulator"}) {
+    if (!root[key]) throw InputError(path + ": missing '" + key + "'");
+    out << YAML::Key << key << YAML::Value << root[key];
+  }
+  out << YAML::EndMap;
+  return out.c_str();
+}
+
 StoredRun read_stored_run(const std::string& path) {
   try {
-    YAML::Node root = YAML::Load(read_file(path));
-    StoredRun s;
-    s.seed = root["run"]["seed"].as<std::uint64_t>();
-    YAML::Emitter out;
-    out << YAML::BeginMap;
-    for (const char* key : {"experiment", "ga", "simulator"}) {
-      if (!root[key]) throw InputError(path + ": missing '" + key + "'");
-      out << YAML::Key << key << YAML::Value << root[key];
-    }
-    out << YAML::EndMap;
-    s.config = out.c_str();
-    return s;
+    const YAML::Node root = YAML::Load(read_file(path));
+    return {root["run"]["seed"].as<std::uint64_t>(), comparable_config(root, path)};
   } catch (const YAML::Exception& e) {
     throw InputError(path + ": not a readable run.yaml: " + e.msg);
   }
-}
-
-// Normalises a config text the same way read_stored_run does.
-std::string normalised(const std::string& config) {
-  YAML::Node root = YAML::Load(config);
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  for (const char* key : {"experiment", "ga", "simulator"})
-    out << YAML::Key << key << YAML::Value << root[key];
-  out << YAML::EndMap;
-  return out.c_str();
 }
 
 int run_evolve(EvolveOptions opt) {
@@ -88,9 +80,10 @@ int run_evolve(EvolveOptions opt) {
   const std::string run_file = (dir / "run.yaml").string();
   const bool has_run = fs::exists(run_file);
 
+  StoredRun stored;
   if (opt.resume) {
     if (!has_run) throw InputError(opt.out + ": no run to resume (no run.yaml)");
-    const StoredRun stored = read_stored_run(run_file);
+    stored = read_stored_run(run_file);
     if (opt.seed_given && opt.seed != stored.seed)
       throw InputError(opt.out + ": the run has seed " + std::to_string(stored.seed) + ", not " +
                        std::to_string(opt.seed));
@@ -105,7 +98,7 @@ int run_evolve(EvolveOptions opt) {
   const int threads = opt.threads > 0 ? opt.threads : default_thread_count();
   const MicroProblemSpec spec = make_problem_spec(sim, experiment, opt.seed, threads);
   const std::string config = effective_config_yaml(sim, experiment, spec);
-  if (opt.resume && normalised(config) != read_stored_run(run_file).config) {
+  if (opt.resume && comparable_config(YAML::Load(config), run_file) != stored.config) {
     throw InputError(opt.out +
                      ": the run was made with a different configuration (experiment, GA "
                      "settings or simulator files differ); it cannot be resumed with this one");

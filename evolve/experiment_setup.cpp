@@ -12,28 +12,22 @@
 namespace micro3d {
 namespace {
 
-std::string exact(double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, r.ptr);
-}
-
 void emit_controller(YAML::Emitter& out, const ControllerParams& p) {
   out << YAML::BeginMap;
   out << YAML::Key << "target" << YAML::Value << std::string(target_rule_name(p.target));
   out << YAML::Key << "fields" << YAML::Value << YAML::BeginMap;
   for (int f = 0; f < kFieldCount; ++f) {
     out << YAML::Key << std::string(kFieldNames[f]) << YAML::Value << YAML::Flow << YAML::BeginMap
-        << YAML::Key << "c" << YAML::Value << exact(p.fields[f].c) << YAML::Key << "e"
+        << YAML::Key << "c" << YAML::Value << exact_decimal(p.fields[f].c) << YAML::Key << "e"
         << YAML::Value << p.fields[f].e << YAML::EndMap;
   }
   out << YAML::EndMap;
   out << YAML::Key << "influence_map" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "radius" << YAML::Value << p.im.radius;
-  out << YAML::Key << "falloff" << YAML::Value << exact(p.im.falloff);
-  out << YAML::Key << "w_health" << YAML::Value << exact(p.im.w_health);
-  out << YAML::Key << "w_cooldown" << YAML::Value << exact(p.im.w_cooldown);
-  out << YAML::Key << "w_const" << YAML::Value << exact(p.im.w_const);
+  out << YAML::Key << "falloff" << YAML::Value << exact_decimal(p.im.falloff);
+  out << YAML::Key << "w_health" << YAML::Value << exact_decimal(p.im.w_health);
+  out << YAML::Key << "w_cooldown" << YAML::Value << exact_decimal(p.im.w_cooldown);
+  out << YAML::Key << "w_const" << YAML::Value << exact_decimal(p.im.w_const);
   out << YAML::EndMap << YAML::EndMap;
 }
 
@@ -143,8 +137,10 @@ std::string effective_config_yaml(const SimConfig& sim, const ExperimentSpec& e,
   out << YAML::EndMap;
   out << YAML::Key << "ga" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "population" << YAML::Value << e.population;
-  out << YAML::Key << "crossover_probability" << YAML::Value << exact(e.crossover_probability);
-  out << YAML::Key << "mutation_probability" << YAML::Value << exact(e.mutation_probability);
+  out << YAML::Key << "crossover_probability" << YAML::Value
+      << exact_decimal(e.crossover_probability);
+  out << YAML::Key << "mutation_probability" << YAML::Value
+      << exact_decimal(e.mutation_probability);
   out << YAML::EndMap;
   out << YAML::Key << "simulator" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "config_digest" << YAML::Value << config_digest(sim);

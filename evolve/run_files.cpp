@@ -19,13 +19,19 @@
 #include "sim/input_error.hpp"
 
 namespace micro3d {
-namespace {
+namespace {}  // namespace
 
-std::string number(double v) {
+std::string exact_decimal(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   char buffer[32];
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round trip
   return std::string(buffer, r.ptr);
+}
+
+namespace {
+
+std::string number(double v) {
+  return exact_decimal(v);
 }
 
 std::string bits_to_string(const Genome& g) {

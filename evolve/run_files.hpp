@@ -15,6 +15,9 @@ namespace micro3d {
 void write_file_atomic(const std::string& path, const std::string& content);
 std::string read_file(const std::string& path);  // throws InputError if unreadable
 
+// The shortest decimal that reads back to the same double ("inf", "-inf").
+std::string exact_decimal(double v);
+
 struct GenerationRecord {
   int generation = 0;
   std::uint64_t evaluations = 0;  // genomes scored so far (cache hits included)

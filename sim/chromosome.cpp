@@ -43,6 +43,11 @@ double unit_map(unsigned code, int bits, double lo, double hi) {
   return lo + (hi - lo) * static_cast<double>(code) / static_cast<double>(max_code(bits));
 }
 
+// r: codes 0..15 onto 0..8 cells, rounded half up (15 does not divide 8).
+int radius_of_code(unsigned code) {
+  return static_cast<int>((code * 16u + max_code(kRadiusBits)) / (2u * max_code(kRadiusBits)));
+}
+
 unsigned nearest_code(double value, int bits, double lo, double hi) {
   const double t = (value - lo) / (hi - lo) * static_cast<double>(max_code(bits));
   return static_cast<unsigned>(std::clamp(std::lround(t), 0l, static_cast<long>(max_code(bits))));
@@ -78,10 +83,7 @@ ControllerParams decode(const Chromosome& chromosome) {
     f.c = unit_map(in.take(kCoefficientBits), kCoefficientBits, -kMaxCoefficient, kMaxCoefficient);
     f.e = kMinExponent + static_cast<int>(in.take(kExponentBits));
   }
-  // r: 0..15 onto 0..8 cells, rounded half up (15 codes do not divide 8 evenly).
-  const unsigned r_code = in.take(kRadiusBits);
-  p.im.radius =
-      static_cast<int>((r_code * 8u * 2u + max_code(kRadiusBits)) / (2u * max_code(kRadiusBits)));
+  p.im.radius = radius_of_code(in.take(kRadiusBits));
   p.im.falloff = unit_map(in.take(kFalloffBits), kFalloffBits, 0, 1);
   p.im.w_health = unit_map(in.take(kWeightBits), kWeightBits, 0, 1);
   p.im.w_cooldown = unit_map(in.take(kWeightBits), kWeightBits, 0, 1);
@@ -102,9 +104,9 @@ Chromosome encode(const ControllerParams& params) {
   // The radius code whose decoding is nearest (ties to the smaller code).
   unsigned best = 0;
   for (unsigned code = 0; code <= max_code(kRadiusBits); ++code) {
-    const int r = static_cast<int>((code * 16u + 15u) / 30u);
-    const int rb = static_cast<int>((best * 16u + 15u) / 30u);
-    if (std::abs(r - params.im.radius) < std::abs(rb - params.im.radius)) best = code;
+    if (std::abs(radius_of_code(code) - params.im.radius) <
+        std::abs(radius_of_code(best) - params.im.radius))
+      best = code;
   }
   out.put(best, kRadiusBits);
   out.put(nearest_code(params.im.falloff, kFalloffBits, 0, 1), kFalloffBits);

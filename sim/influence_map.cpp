@@ -87,13 +87,12 @@ Eigen::Vector3d InfluenceMap::cell_center(int linear) const {
   return origin_ + cell_size_ * Eigen::Vector3d(ix + 0.5, iy + 0.5, iz + 0.5);
 }
 
-long InfluenceMap::stored_index(const Cell& c, const Box** found) const {
+long InfluenceMap::stored_index(const Cell& c) const {
   for (const Box& b : boxes_) {
     bool inside = true;
     for (int a = 0; a < 3; ++a) inside = inside && c[a] >= b.lo[a] && c[a] <= b.hi[a];
     if (!inside) continue;
     const Cell d = b.dim();
-    *found = &b;
     return static_cast<long>(b.offset) +
            ((static_cast<long>(c[2] - b.lo[2]) * d[1] + (c[1] - b.lo[1])) * d[0] +
             (c[0] - b.lo[0]));
@@ -101,10 +100,12 @@ long InfluenceMap::stored_index(const Cell& c, const Box** found) const {
   return -1;
 }
 
-std::int64_t InfluenceMap::value_at(std::size_t i) const {
-  if (!packed_) return value_[i];
-  const std::int64_t word = value_[i];
+std::int64_t InfluenceMap::unpack_value(std::int64_t word) {
   return word - (((word + kHalfCountUnit) >> kCountShift) << kCountShift);
+}
+
+std::int64_t InfluenceMap::value_at(std::size_t i) const {
+  return packed_ ? unpack_value(value_[i]) : value_[i];
 }
 
 bool InfluenceMap::covered_at(std::size_t i) const {
@@ -112,14 +113,12 @@ bool InfluenceMap::covered_at(std::size_t i) const {
 }
 
 double InfluenceMap::value(const Cell& c) const {
-  const Box* box = nullptr;
-  const long i = stored_index(c, &box);
+  const long i = stored_index(c);
   return i < 0 ? 0.0 : static_cast<double>(value_at(i)) * kResolution;
 }
 
 bool InfluenceMap::covered(const Cell& c) const {
-  const Box* box = nullptr;
-  const long i = stored_index(c, &box);
+  const long i = stored_index(c);
   return i >= 0 && covered_at(i);
 }
 
@@ -300,9 +299,7 @@ int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
         std::int64_t row_min = kNone;
         if (packed_) {
           for (int ix = 0; ix < d[0] - 1; ++ix) {
-            const std::int64_t w = v[ix];
-            const std::int64_t value = w - (((w + kHalfCountUnit) >> kCountShift) << kCountShift);
-            const std::int64_t x = w >= kHalfCountUnit ? value : kNone;
+            const std::int64_t x = v[ix] >= kHalfCountUnit ? unpack_value(v[ix]) : kNone;
             row_min = x < row_min ? x : row_min;
           }
         } else {

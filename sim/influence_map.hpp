@@ -73,10 +73,11 @@ class InfluenceMap {
   void group_sources(int r);
   void fill_by_cells(const Box& box, int r);
   void fill_by_prefix_sums(const Box& box, int r);
-  std::int64_t value_at(std::size_t i) const;  // decoded value of a stored cell
+  static std::int64_t unpack_value(std::int64_t word);  // the value part of a packed word
+  std::int64_t value_at(std::size_t i) const;           // decoded value of a stored cell
   bool covered_at(std::size_t i) const;
   // Index of the stored cell in `box`, or -1 outside it.
-  long stored_index(const std::array<int, 3>& cell, const Box** box) const;
+  long stored_index(const std::array<int, 3>& cell) const;
 
   // Relative costs per cell written (filling cell by cell) and per cell of
   // the box (prefix sums), measured with benchmarks/sim_benchmark.

@@ -20,13 +20,6 @@ using lanes::splat;
 using lanes::store;
 static_assert(kLanes == lanes::kWidth);
 
-inline double lane_sum(Lanes v) {
-  return lanes::sum(v);
-}
-inline Lanes lane_sqrt(Lanes v) {
-  return lanes::sqrt(v);
-}
-
 // x^e lane by lane, prepared once per law: the same products as
 // integer_power() (a factor that is skipped there is a multiplication by 1.0
 // here, which is exact), but without branches in the pair loop.
@@ -85,7 +78,7 @@ inline PairGeometry pair_geometry(const FieldBlock& other, int j, double px, dou
   g.dy = load(&other.y[j]) - py;
   g.dz = load(&other.z[j]) - pz;
   g.d2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz;
-  const Lanes d = lane_sqrt(g.d2);
+  const Lanes d = lanes::sqrt(g.d2);
   g.x = 1.0 + d * 1e-3;
   // One division serves both reciprocals: 1/(d x) times x or d.
   const Lanes q = 1.0 / (d * g.x);
@@ -213,7 +206,7 @@ void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {
       store(&b.fy[j], load(&b.fy[j]) - on_j * g.dy);
       store(&b.fz[j], load(&b.fz[j]) - on_j * g.dz);
     }
-    b.fx[i] += lane_sum(ax), b.fy[i] += lane_sum(ay), b.fz[i] += lane_sum(az);
+    b.fx[i] += lanes::sum(ax), b.fy[i] += lanes::sum(ay), b.fz[i] += lanes::sum(az);
   }
 }
 
@@ -248,7 +241,7 @@ void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& pair_la
       row_d2 = row_closer ? g.d2 : row_d2;
       row_j = row_closer ? lane_j : row_j;
     }
-    a.fx[i] += lane_sum(ax), a.fy[i] += lane_sum(ay), a.fz[i] += lane_sum(az);
+    a.fx[i] += lanes::sum(ax), a.fy[i] += lanes::sum(ay), a.fz[i] += lanes::sum(az);
     // Lanes hold the first minimum of their own stride; the lowest (d2, j) wins.
     double best_d2 = std::numeric_limits<double>::infinity(), best_j = -1;
     for (int k = 0; k < kLanes; ++k) {
@@ -269,7 +262,7 @@ void add_target_field(FieldBlock& b, const FieldParam& target) {
     const Lanes dx = load(&b.target_x[k]) - load(&b.x[k]);
     const Lanes dy = load(&b.target_y[k]) - load(&b.y[k]);
     const Lanes dz = load(&b.target_z[k]) - load(&b.z[k]);
-    const Lanes d = lane_sqrt(dx * dx + dy * dy + dz * dz);
+    const Lanes d = lanes::sqrt(dx * dx + dy * dy + dz * dz);
     const Lanes x = one + d * 1e-3;
     const Lanes scale = c * power(x, one / x) / d;
     const auto pulled = (load(&b.target_on[k]) > zero) & (d > zero);
