@@ -36,6 +36,7 @@ find_package(Threads REQUIRED)
 set(MICRO3D_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/configs" CACHE PATH "Default configs directory")
 
 add_subdirectory(sim)
+add_subdirectory(replays)
 add_subdirectory(loaders)
 add_subdirectory(evolve)
 add_subdirectory(app)

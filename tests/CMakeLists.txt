@@ -40,3 +40,8 @@ if(CLANG_FORMAT)
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
 endif()
+
+# The replay format and its analyses depend on the standard library only.
+add_executable(behaviour_test behaviour_test.cpp)
+target_link_libraries(behaviour_test PRIVATE micro3d_replays GTest::gtest_main)
+gtest_discover_tests(behaviour_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,6 @@
+# The replay format: depends on the standard library only (no sim, no
+# evolve), so that the renderer can read replays and nothing else.
+add_library(micro3d_replays STATIC
+  behaviour.cpp
+  replay.cpp)
+target_include_directories(micro3d_replays PUBLIC ${PROJECT_SOURCE_DIR})
