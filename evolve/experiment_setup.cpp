@@ -6,37 +6,20 @@
 #include <charconv>
 
 #include "evolve/run_files.hpp"
+#include "loaders/controller_writer.hpp"
 #include "sim/chromosome.hpp"
 #include "sim/input_error.hpp"
 
 namespace micro3d {
 namespace {
 
-void emit_controller(YAML::Emitter& out, const ControllerParams& p) {
-  out << YAML::BeginMap;
-  out << YAML::Key << "target" << YAML::Value << std::string(target_rule_name(p.target));
-  out << YAML::Key << "fields" << YAML::Value << YAML::BeginMap;
-  for (int f = 0; f < kFieldCount; ++f) {
-    out << YAML::Key << std::string(kFieldNames[f]) << YAML::Value << YAML::Flow << YAML::BeginMap
-        << YAML::Key << "c" << YAML::Value << exact_decimal(p.fields[f].c) << YAML::Key << "e"
-        << YAML::Value << p.fields[f].e << YAML::EndMap;
-  }
-  out << YAML::EndMap;
-  out << YAML::Key << "influence_map" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  out << YAML::Key << "radius" << YAML::Value << p.im.radius;
-  out << YAML::Key << "falloff" << YAML::Value << exact_decimal(p.im.falloff);
-  out << YAML::Key << "w_health" << YAML::Value << exact_decimal(p.im.w_health);
-  out << YAML::Key << "w_cooldown" << YAML::Value << exact_decimal(p.im.w_cooldown);
-  out << YAML::Key << "w_const" << YAML::Value << exact_decimal(p.im.w_const);
-  out << YAML::EndMap << YAML::EndMap;
-}
-
 // FNV-1a over the simulator's configuration files: a changed unit or
 // scenario definition is a different experiment.
 std::string config_digest(const SimConfig& sim) {
   std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const char* name : {"world.yaml", "units.yaml", "scenarios.yaml", "baseline.yaml"}) {
-    for (unsigned char c : read_file(sim.dir + "/" + name)) h = (h ^ c) * 0x100000001b3ull;
+  for (const std::string* text :
+       {&sim.world_text, &sim.units_text, &sim.scenarios_text, &sim.baseline_text}) {
+    for (unsigned char c : *text) h = (h ^ c) * 0x100000001b3ull;
   }
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));

@@ -15,8 +15,8 @@ constexpr double kHuge = 1e9;
 
 }  // namespace
 
-WorldSpec load_world(const std::string& path) {
-  MapReader root(path, load_yaml_file(path), "");
+WorldSpec parse_world(const std::string& path, const std::string& text) {
+  MapReader root(path, parse_yaml(path, text), "");
   WorldSpec w;
   {
     MapReader world = root.map("world");
@@ -42,8 +42,8 @@ WorldSpec load_world(const std::string& path) {
   return w;
 }
 
-UnitCatalog load_units(const std::string& path) {
-  MapReader root(path, load_yaml_file(path), "");
+UnitCatalog parse_units(const std::string& path, const std::string& text) {
+  MapReader root(path, parse_yaml(path, text), "");
   MapReader units = root.map("units");
   UnitCatalog catalog;
   for (const std::string& name : units.keys()) {
@@ -68,8 +68,9 @@ UnitCatalog load_units(const std::string& path) {
   return catalog;
 }
 
-std::vector<ScenarioSpec> load_scenarios(const std::string& path, const UnitCatalog& catalog) {
-  MapReader root(path, load_yaml_file(path), "");
+std::vector<ScenarioSpec> parse_scenarios(const std::string& path, const std::string& text,
+                                          const UnitCatalog& catalog) {
+  MapReader root(path, parse_yaml(path, text), "");
   MapReader all = root.map("scenarios");
   std::vector<ScenarioSpec> scenarios;
   for (const std::string& name : all.keys()) {
@@ -117,8 +118,8 @@ std::vector<ScenarioSpec> load_scenarios(const std::string& path, const UnitCata
   return scenarios;
 }
 
-ControllerParams load_controller(const std::string& path) {
-  MapReader root(path, load_yaml_file(path), "");
+ControllerParams parse_controller(const std::string& path, const std::string& text) {
+  MapReader root(path, parse_yaml(path, text), "");
   ControllerParams p;
   if (root.has("chromosome")) {
     const std::string bits = root.string("chromosome");
@@ -156,13 +157,33 @@ ControllerParams load_controller(const std::string& path) {
   return p;
 }
 
+WorldSpec load_world(const std::string& path) {
+  return parse_world(path, read_text_file(path));
+}
+
+UnitCatalog load_units(const std::string& path) {
+  return parse_units(path, read_text_file(path));
+}
+
+std::vector<ScenarioSpec> load_scenarios(const std::string& path, const UnitCatalog& units) {
+  return parse_scenarios(path, read_text_file(path), units);
+}
+
+ControllerParams load_controller(const std::string& path) {
+  return parse_controller(path, read_text_file(path));
+}
+
 SimConfig load_sim_config(const std::string& dir) {
   SimConfig c;
   c.dir = dir;
-  c.world = load_world(dir + "/world.yaml");
-  c.units = load_units(dir + "/units.yaml");
-  c.scenarios = load_scenarios(dir + "/scenarios.yaml", c.units);
-  c.baseline = load_controller(dir + "/baseline.yaml");
+  c.world_text = read_text_file(dir + "/world.yaml");
+  c.units_text = read_text_file(dir + "/units.yaml");
+  c.scenarios_text = read_text_file(dir + "/scenarios.yaml");
+  c.baseline_text = read_text_file(dir + "/baseline.yaml");
+  c.world = parse_world(dir + "/world.yaml", c.world_text);
+  c.units = parse_units(dir + "/units.yaml", c.units_text);
+  c.scenarios = parse_scenarios(dir + "/scenarios.yaml", c.scenarios_text, c.units);
+  c.baseline = parse_controller(dir + "/baseline.yaml", c.baseline_text);
   return c;
 }
 

@@ -17,6 +17,13 @@ std::vector<ScenarioSpec> load_scenarios(const std::string& path, const UnitCata
 // all 13 `fields` and `influence_map` (configs/baseline.yaml is one).
 ControllerParams load_controller(const std::string& path);
 
+// The same from text already read; `name` is the file named in messages.
+WorldSpec parse_world(const std::string& name, const std::string& text);
+UnitCatalog parse_units(const std::string& name, const std::string& text);
+std::vector<ScenarioSpec> parse_scenarios(const std::string& name, const std::string& text,
+                                          const UnitCatalog& units);
+ControllerParams parse_controller(const std::string& name, const std::string& text);
+
 // The whole simulator configuration of a configs/ directory.
 struct SimConfig {
   std::string dir;
@@ -24,6 +31,8 @@ struct SimConfig {
   UnitCatalog units;
   std::vector<ScenarioSpec> scenarios;
   ControllerParams baseline;
+  // The files' texts as read, so that a replay can carry its exact inputs.
+  std::string world_text, units_text, scenarios_text, baseline_text;
 };
 
 SimConfig load_sim_config(const std::string& dir);

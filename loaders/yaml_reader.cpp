@@ -15,21 +15,29 @@ std::string where(const std::string& file, const YAML::Node& node) {
   return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
 }
 
-YAML::Node load_yaml_file(const std::string& path) {
+std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   std::stringstream text;
   text << in.rdbuf();
+  return text.str();
+}
+
+YAML::Node parse_yaml(const std::string& name, const std::string& text) {
   try {
-    YAML::Node root = YAML::Load(text.str());
-    if (!root.IsDefined() || root.IsNull()) throw InputError(path + ": file is empty");
+    YAML::Node root = YAML::Load(text);
+    if (!root.IsDefined() || root.IsNull()) throw InputError(name + ": file is empty");
     return root;
   } catch (const YAML::ParserException& e) {
-    throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ":" +
                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
   } catch (const YAML::Exception& e) {
-    throw InputError(path + ": YAML error: " + e.msg);
+    throw InputError(name + ": YAML error: " + e.msg);
   }
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  return parse_yaml(path, read_text_file(path));
 }
 
 MapReader::MapReader(std::string file, YAML::Node node, std::string path)

@@ -10,8 +10,12 @@
 
 namespace micro3d {
 
-// Parses a whole file; throws InputError "FILE: ..." or "FILE:LINE:COL: ...".
-YAML::Node load_yaml_file(const std::string& path);
+// A whole file as text; throws InputError "FILE: cannot open file".
+std::string read_text_file(const std::string& path);
+// Parses YAML text called `name` in messages; throws InputError "NAME: ..."
+// or "NAME:LINE:COL: ...".
+YAML::Node parse_yaml(const std::string& name, const std::string& text);
+YAML::Node load_yaml_file(const std::string& path);  // parse_yaml(path, read_text_file(path))
 
 // A YAML mapping whose keys are read one by one and then checked with finish().
 class MapReader {

@@ -2,5 +2,11 @@
 # evolve), so that the renderer can read replays and nothing else.
 add_library(micro3d_replays STATIC
   behaviour.cpp
-  replay.cpp)
+  byte_io.cpp
+  frame_codec.cpp
+  quantisation.cpp
+  replay.cpp
+  replay_format.cpp
+  replay_reader.cpp
+  replay_writer.cpp)
 target_include_directories(micro3d_replays PUBLIC ${PROJECT_SOURCE_DIR})

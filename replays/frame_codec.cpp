@@ -1,0 +1,269 @@
+#include "replays/frame_codec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+namespace micro3d::replay {
+namespace {
+
+constexpr std::int64_t kLimit = static_cast<std::int64_t>(kMaxQuantised);
+
+std::int64_t checked_quantise(double x, int bits, const char* what) {
+  const double scaled = std::ldexp(x, bits);
+  if (!(std::fabs(scaled) < kMaxQuantised))
+    throw std::invalid_argument(std::string("replay writer: ") + what +
+                                " is not finite or too large");
+  return std::llround(scaled);
+}
+
+// residual + prediction without signed overflow; a result past 2^53 can only
+// come from a damaged file.
+std::int64_t add_checked(ByteReader& in, std::uint64_t at, std::int64_t prediction,
+                         std::int64_t residual) {
+  const std::int64_t v = static_cast<std::int64_t>(static_cast<std::uint64_t>(prediction) +
+                                                   static_cast<std::uint64_t>(residual));
+  if (v >= kLimit || v <= -kLimit) in.fail_at(at, "value out of range");
+  return v;
+}
+
+}  // namespace
+
+// Position steps a unit moves in one tick at quantised velocity `v`; nullopt
+// when a damaged file makes it absurd.
+std::optional<std::int64_t> FrameCodec::displacement(std::int64_t v) const {
+  const double d = static_cast<double>(v) * displacement_per_velocity_;
+  if (!(std::fabs(d) < kMaxQuantised)) return std::nullopt;
+  return std::llround(d);
+}
+
+FrameCodec::FrameCodec(int units, const Quantisation& q, double dt)
+    : units_(units),
+      q_(q),
+      displacement_per_velocity_(dt * std::ldexp(1.0, q.position_bits - q.velocity_bits)) {
+  for (auto& c : last_) c.assign(units, 0);
+  for (auto& c : before_) c.assign(units, 0);
+  alive_.assign(units, 1);
+}
+
+int FrameCodec::alive_count() const {
+  return static_cast<int>(std::count(alive_.begin(), alive_.end(), 1));
+}
+
+int FrameCodec::bits_of(int channel) const {
+  switch (channel) {
+    case kVx:
+    case kVy:
+    case kVz:
+      return q_.velocity_bits;
+    case kPx:
+    case kPy:
+    case kPz:
+      return q_.position_bits;
+    case kHx:
+    case kHy:
+    case kHz:
+      return q_.heading_bits;
+    case kHp:
+      return q_.hp_bits;
+    default:
+      return q_.cooldown_bits;
+  }
+}
+
+// Velocity, heading and cooldown change smoothly: extrapolate the last two
+// frames. hp changes only when hit: repeat it. Position follows this tick's
+// velocity exactly in the simulator, so it is predicted from it (the caller
+// passes the velocity already coded).
+std::int64_t FrameCodec::predict(int channel, int i) const {
+  const std::int64_t a = last_[channel][i], b = before_[channel][i];
+  if (channel == kHp) return a;
+  const std::int64_t linear = 2 * a - b;
+  if (channel == kCooldown) return std::clamp<std::int64_t>(linear, 0, 1ll << q_.cooldown_bits);
+  return linear;
+}
+
+void FrameCodec::shift(int i, const std::array<std::int64_t, kChannels>& now) {
+  for (int c = 0; c < kChannels; ++c) {
+    before_[c][i] = last_[c][i];
+    last_[c][i] = now[c];
+  }
+}
+
+void FrameCodec::encode(const Frame& f, std::span<const Shot> shots, std::span<const Death> deaths,
+                        bool key, ByteWriter& out) {
+  if (f.unit_count() != units_) throw std::invalid_argument("replay writer: frame unit count");
+  if (key) {
+    for (int byte = 0; byte < (units_ + 7) / 8; ++byte) {
+      std::uint8_t bits = 0;
+      for (int k = 0; k < 8 && byte * 8 + k < units_; ++k)
+        bits |= static_cast<std::uint8_t>(alive_[byte * 8 + k] << k);
+      out.u8(bits);
+    }
+  }
+  const std::vector<std::uint8_t> alive_before = alive_;
+  out.varint(shots.size());
+  for (const Shot& s : shots) {
+    if (s.shooter < 0 || s.shooter >= units_ || s.target < 0 || s.target >= units_ ||
+        !alive_before[s.shooter] || !alive_before[s.target])
+      throw std::invalid_argument("replay writer: shot by or at a unit not alive");
+    out.varint(s.shooter);
+    out.varint(s.target);
+    out.svarint(checked_quantise(s.damage, q_.hp_bits, "shot damage"));
+  }
+  out.varint(deaths.size());
+  for (const Death& d : deaths) {
+    if (d.unit < 0 || d.unit >= units_ || !alive_[d.unit])
+      throw std::invalid_argument("replay writer: death of a unit not alive");
+    alive_[d.unit] = 0;
+    out.varint(d.unit);
+  }
+  for (int i = 0; i < units_; ++i)
+    if ((f.alive[i] != 0) != (alive_[i] != 0))
+      throw std::invalid_argument("replay writer: alive flags disagree with the deaths");
+
+  std::array<std::array<std::int64_t, 4>, kSides> im{};
+  std::uint8_t changed = 0;
+  for (int s = 0; s < kSides; ++s) {
+    im[s][0] = f.im_cell[s];
+    for (int a = 0; a < 3; ++a)
+      im[s][a + 1] = checked_quantise(f.im_target[s][a], q_.position_bits, "target");
+    if (im[s][0] != im_cell_[s] ||
+        !std::equal(im_target_[s].begin(), im_target_[s].end(), im[s].begin() + 1))
+      changed |= static_cast<std::uint8_t>(1 << s);
+  }
+  if (!key) out.u8(changed);
+  for (int s = 0; s < kSides; ++s) {
+    if (key || (changed >> s & 1)) {
+      for (std::int64_t v : im[s]) out.svarint(v);
+      im_cell_[s] = im[s][0];
+      std::copy(im[s].begin() + 1, im[s].end(), im_target_[s].begin());
+    }
+  }
+
+  const std::array<const std::vector<double>*, kChannels> source = {
+      &f.vx, &f.vy, &f.vz, &f.px, &f.py, &f.pz, &f.hx, &f.hy, &f.hz, &f.hp, &f.cooldown};
+  std::array<std::int64_t, kChannels> now{};
+  for (int i = 0; i < units_; ++i) {
+    if (!alive_before[i]) {
+      if (key)
+        for (int c = 0; c < kChannels; ++c) out.svarint(last_[c][i]);
+      continue;
+    }
+    for (int c = 0; c < kChannels; ++c) {
+      now[c] = checked_quantise((*source[c])[i], bits_of(c), "unit value");
+      std::int64_t prediction = 0;
+      if (!key) {
+        prediction = predict(c, i);
+        if (c >= kPx && c <= kPz) prediction = last_[c][i] + displacement(now[c - kPx]).value();
+      }
+      out.svarint(now[c] - prediction);
+    }
+    if (key) {
+      // No history before a key frame: the next prediction extrapolates nothing.
+      for (int c = 0; c < kChannels; ++c) last_[c][i] = now[c];
+    }
+    shift(i, now);
+  }
+}
+
+void FrameCodec::decode(ByteReader& in, bool key, int tick, Frame& f, std::vector<Shot>& shots,
+                        std::vector<Death>& deaths) {
+  if (key) {
+    for (int byte = 0; byte < (units_ + 7) / 8; ++byte) {
+      const std::uint64_t at = in.offset();
+      const std::uint8_t bits = in.u8();
+      for (int k = 0; k < 8; ++k) {
+        const int i = byte * 8 + k;
+        if (i >= units_) {
+          if (bits >> k & 1) in.fail_at(at, "alive bit set for a unit that does not exist");
+          continue;
+        }
+        alive_[i] = bits >> k & 1;
+      }
+    }
+  }
+  const std::vector<std::uint8_t> alive_before = alive_;
+  const std::int64_t shot_count = in.count(0, units_, "shot count");
+  for (std::int64_t k = 0; k < shot_count; ++k) {
+    const std::uint64_t at = in.offset();
+    Shot s;
+    s.tick = tick;
+    s.shooter = static_cast<int>(in.count(0, units_ - 1, "shooter"));
+    s.target = static_cast<int>(in.count(0, units_ - 1, "target"));
+    if (!alive_before[s.shooter] || !alive_before[s.target])
+      in.fail_at(at, "shot by or at a unit that is not alive");
+    const std::uint64_t damage_at = in.offset();
+    const std::int64_t damage = in.svarint();
+    if (damage < 0 || damage >= kLimit) in.fail_at(damage_at, "shot damage out of range");
+    s.damage = dequantise(damage, q_.hp_bits);
+    shots.push_back(s);
+  }
+  const std::int64_t death_count = in.count(0, units_, "death count");
+  for (std::int64_t k = 0; k < death_count; ++k) {
+    const std::uint64_t at = in.offset();
+    const int unit = static_cast<int>(in.count(0, units_ - 1, "dead unit"));
+    if (!alive_[unit]) in.fail_at(at, "death of a unit that is not alive");
+    alive_[unit] = 0;
+    deaths.push_back({tick, unit});
+  }
+
+  std::uint8_t changed = 0x3;
+  if (!key) {
+    const std::uint64_t at = in.offset();
+    changed = in.u8();
+    if (changed > 0x3) in.fail_at(at, "unknown influence-map flags");
+  }
+  for (int s = 0; s < kSides; ++s) {
+    if (!(changed >> s & 1)) continue;
+    std::array<std::int64_t, 4> v{};
+    for (auto& x : v) {
+      const std::uint64_t at = in.offset();
+      x = in.svarint();
+      if (x >= kLimit || x <= -kLimit) in.fail_at(at, "influence-map target out of range");
+    }
+    if (v[0] < -1 || v[0] > 0x7FFFFFFF) in.fail("influence-map cell out of range");
+    im_cell_[s] = v[0];
+    std::copy(v.begin() + 1, v.end(), im_target_[s].begin());
+  }
+
+  std::array<std::int64_t, kChannels> now{};
+  for (int i = 0; i < units_; ++i) {
+    if (!alive_before[i] && !key) continue;
+    for (int c = 0; c < kChannels; ++c) {
+      const std::uint64_t at = in.offset();
+      const std::int64_t residual = in.svarint();
+      std::int64_t prediction = 0;
+      if (!key) {
+        prediction = predict(c, i);
+        if (c >= kPx && c <= kPz) {
+          const auto d = displacement(now[c - kPx]);
+          if (!d) in.fail_at(at, "velocity out of range");
+          prediction = last_[c][i] + *d;
+        }
+      }
+      now[c] = add_checked(in, at, prediction, residual);
+    }
+    if (key)
+      for (int c = 0; c < kChannels; ++c) last_[c][i] = now[c];
+    shift(i, now);
+  }
+  to_frame(tick, f);
+}
+
+void FrameCodec::to_frame(int tick, Frame& f) const {
+  f.resize(units_);
+  f.tick = tick;
+  std::array<std::vector<double>*, kChannels> dest = {&f.vx, &f.vy, &f.vz, &f.px, &f.py,      &f.pz,
+                                                      &f.hx, &f.hy, &f.hz, &f.hp, &f.cooldown};
+  for (int c = 0; c < kChannels; ++c)
+    for (int i = 0; i < units_; ++i) (*dest[c])[i] = dequantise(last_[c][i], bits_of(c));
+  f.alive = alive_;
+  for (int s = 0; s < kSides; ++s) {
+    f.im_cell[s] = static_cast<int>(im_cell_[s]);
+    for (int a = 0; a < 3; ++a) f.im_target[s][a] = dequantise(im_target_[s][a], q_.position_bits);
+  }
+}
+
+}  // namespace micro3d::replay

@@ -1,0 +1,55 @@
+#pragma once
+// The tick records of the format (docs/REPLAY_FORMAT.md, "Frame records"):
+// each value is predicted from the previous frames and only the residual is
+// stored, as a zigzag varint. A key frame stores absolute values so that every
+// chunk decodes on its own. The encoder and the decoder share this state, so
+// they cannot disagree on a prediction.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "replays/byte_io.hpp"
+#include "replays/quantisation.hpp"
+#include "replays/replay.hpp"
+
+namespace micro3d::replay {
+
+class FrameCodec {
+ public:
+  FrameCodec(int units, const Quantisation& q, double dt);
+
+  // Appends the record of `frame` (whose tick follows the previous frame's)
+  // and its events. Values of units dead before this tick are not stored:
+  // they keep the values they had when they died.
+  void encode(const Frame& frame, std::span<const Shot> shots, std::span<const Death> deaths,
+              bool key, ByteWriter& out);
+
+  // Reads one record into `frame` (tick `tick`), appending its events.
+  // Throws ReplayError for anything inconsistent.
+  void decode(ByteReader& in, bool key, int tick, Frame& frame, std::vector<Shot>& shots,
+              std::vector<Death>& deaths);
+
+  // Number of units alive after the last frame coded.
+  int alive_count() const;
+
+ private:
+  enum Channel { kVx, kVy, kVz, kPx, kPy, kPz, kHx, kHy, kHz, kHp, kCooldown, kChannels };
+  std::int64_t predict(int channel, int unit) const;
+  int bits_of(int channel) const;
+  std::optional<std::int64_t> displacement(std::int64_t velocity) const;
+  void shift(int unit, const std::array<std::int64_t, kChannels>& now);
+  void to_frame(int tick, Frame& frame) const;
+
+  int units_;
+  Quantisation q_;
+  double displacement_per_velocity_;  // position steps per velocity step over one tick
+  std::array<std::vector<std::int64_t>, kChannels> last_, before_;  // the previous two frames
+  std::vector<std::uint8_t> alive_;                                 // after the previous frame
+  std::array<std::int64_t, kSides> im_cell_{-1, -1};
+  std::array<std::array<std::int64_t, 3>, kSides> im_target_{};
+};
+
+}  // namespace micro3d::replay

@@ -1,0 +1,153 @@
+#include "replays/replay_format.hpp"
+
+#include <set>
+
+namespace micro3d::replay::format {
+
+void encode_metadata(const Metadata& m, const Quantisation& q, int chunk_frames, ByteWriter& out) {
+  out.string(m.program);
+  out.string(m.scenario);
+  out.u64(m.seed);
+  out.f64(m.dt);
+  out.varint(m.tick_limit);
+  for (double v : m.world_min) out.f64(v);
+  for (double v : m.world_max) out.f64(v);
+  for (int bits : {q.position_bits, q.velocity_bits, q.heading_bits, q.hp_bits, q.cooldown_bits})
+    out.varint(bits);
+  out.varint(chunk_frames);
+  out.varint(m.types.size());
+  for (const UnitTypeInfo& t : m.types) {
+    out.string(t.name);
+    for (double v : {t.max_hp, t.max_speed, t.weapon_range, t.weapon_cooldown, t.damage_per_attack})
+      out.f64(v);
+  }
+  out.varint(m.units.size());
+  for (const UnitInfo& u : m.units) {
+    out.varint(u.type);
+    out.u8(static_cast<std::uint8_t>(u.side));
+  }
+  for (const SideInfo& s : m.sides) {
+    out.string(s.name);
+    out.string(s.controller);
+    out.string(s.controller_text);
+  }
+  out.u8(m.member.present ? 1 : 0);
+  if (m.member.present) {
+    out.string(m.member.run);
+    out.string(m.member.role);
+    out.u64(m.member.id);
+    out.f64(m.member.damage_done);
+    out.f64(m.member.survival);
+    out.varint(m.member.front_index);
+    out.varint(m.member.front_size);
+  }
+  out.varint(m.inputs.size());
+  for (const auto& [name, text] : m.inputs) {
+    out.string(name);
+    out.string(text);
+  }
+}
+
+void decode_metadata(ByteReader& in, Metadata& m, Quantisation& q) {
+  m.program = in.string();
+  m.scenario = in.string();
+  m.seed = in.u64();
+  {
+    const std::uint64_t at = in.offset();
+    m.dt = in.f64();
+    if (!(m.dt > 0)) in.fail_at(at, "dt must be positive");
+  }
+  m.tick_limit = static_cast<int>(in.count(0, kMaxTicks, "tick limit"));
+  for (double& v : m.world_min) v = in.f64();
+  for (double& v : m.world_max) v = in.f64();
+  for (int* bits :
+       {&q.position_bits, &q.velocity_bits, &q.heading_bits, &q.hp_bits, &q.cooldown_bits})
+    *bits = static_cast<int>(in.count(0, Quantisation::kMaxBits, "quantisation bits"));
+  in.count(1, kMaxTicks, "frames per chunk");
+  const int types = static_cast<int>(in.count(1, kMaxTypes, "unit type count"));
+  m.types.resize(types);
+  for (UnitTypeInfo& t : m.types) {
+    t.name = in.string();
+    for (double* v :
+         {&t.max_hp, &t.max_speed, &t.weapon_range, &t.weapon_cooldown, &t.damage_per_attack}) {
+      const std::uint64_t at = in.offset();
+      *v = in.f64();
+      if (*v < 0) in.fail_at(at, "negative unit type value");
+    }
+  }
+  const std::uint64_t units_at = in.offset();
+  const int units = static_cast<int>(in.count(1, kMaxUnits, "unit count"));
+  // Each unit takes at least two bytes: a count larger than what is left is damage.
+  if (static_cast<std::uint64_t>(units) * 2 > in.remaining())
+    in.fail_at(units_at, "unit count larger than the metadata");
+  m.units.resize(units);
+  int previous_side = 0;
+  for (UnitInfo& u : m.units) {
+    const std::uint64_t at = in.offset();
+    u.type = static_cast<int>(in.count(0, types - 1, "unit type"));
+    u.side = in.u8();
+    if (u.side >= kSides || u.side < previous_side)
+      in.fail_at(at, "units must be side 0 first, then side 1");
+    previous_side = u.side;
+  }
+  for (SideInfo& s : m.sides) {
+    s.name = in.string();
+    s.controller = in.string();
+    s.controller_text = in.string();
+  }
+  const std::uint64_t member_at = in.offset();
+  const std::uint8_t present = in.u8();
+  if (present > 1) in.fail_at(member_at, "bad member flag");
+  m.member = {};
+  m.member.present = present == 1;
+  if (m.member.present) {
+    m.member.run = in.string();
+    m.member.role = in.string();
+    m.member.id = in.u64();
+    m.member.damage_done = in.f64();
+    m.member.survival = in.f64();
+    m.member.front_size = 0;
+    m.member.front_index = static_cast<int>(in.count(0, 1 << 30, "front index"));
+    m.member.front_size = static_cast<int>(in.count(0, 1 << 30, "front size"));
+  }
+  const int inputs = static_cast<int>(in.count(0, 1 << 16, "input count"));
+  m.inputs.clear();
+  std::set<std::string> names;
+  for (int k = 0; k < inputs; ++k) {
+    const std::uint64_t at = in.offset();
+    std::string name = in.string();
+    if (!names.insert(name).second) in.fail_at(at, "duplicate input '" + name + "'");
+    m.inputs.emplace_back(std::move(name), in.string());
+  }
+  if (!in.at_end()) in.fail("unexpected bytes after the metadata");
+}
+
+void encode_summary(const Summary& s, ByteWriter& out) {
+  out.varint(s.ticks);
+  for (int side = 0; side < kSides; ++side) {
+    out.varint(s.alive[side]);
+    out.f64(s.damage_dealt[side]);
+    out.f64(s.total_hp[side]);
+  }
+  out.svarint(s.winner);
+  out.f64(s.damage_done);
+  out.f64(s.survival);
+}
+
+void decode_summary(ByteReader& in, Summary& s) {
+  s.ticks = static_cast<int>(in.count(0, kMaxTicks, "tick count"));
+  for (int side = 0; side < kSides; ++side) {
+    s.alive[side] = static_cast<int>(in.count(0, kMaxUnits, "alive count"));
+    s.damage_dealt[side] = in.f64();
+    s.total_hp[side] = in.f64();
+  }
+  const std::uint64_t at = in.offset();
+  const std::int64_t winner = in.svarint();
+  if (winner < -1 || winner >= kSides) in.fail_at(at, "bad winner");
+  s.winner = static_cast<int>(winner);
+  s.damage_done = in.f64();
+  s.survival = in.f64();
+  if (!in.at_end()) in.fail("unexpected bytes after the summary");
+}
+
+}  // namespace micro3d::replay::format

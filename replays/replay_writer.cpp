@@ -1,0 +1,137 @@
+#include "replays/replay_writer.hpp"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+
+#include "replays/replay_error.hpp"
+
+namespace micro3d::replay {
+namespace {
+
+std::string temporary_name(const std::string& path) {
+  static std::atomic<unsigned> counter{0};
+  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+}
+
+}  // namespace
+
+ReplayWriter::ReplayWriter(std::string path, Metadata meta, int chunk_frames)
+    : path_(std::move(path)),
+      tmp_(temporary_name(path_)),
+      meta_(std::move(meta)),
+      codec_(static_cast<int>(meta_.units.size()), q_, meta_.dt),
+      chunk_frames_(chunk_frames) {
+  if (chunk_frames_ < 1) throw std::invalid_argument("replay writer: chunk_frames < 1");
+  if (meta_.units.empty()) throw std::invalid_argument("replay writer: no units");
+  file_ = std::fopen(tmp_.c_str(), "wb");
+  if (!file_) throw ReplayError(tmp_, std::string("cannot create: ") + std::strerror(errno));
+  scratch_.raw(format::kMagic);
+  scratch_.u32(format::kVersion);
+  scratch_.u32(crc32(scratch_.bytes()));
+  write_bytes(scratch_.bytes());
+  scratch_.clear();
+  format::encode_metadata(meta_, q_, chunk_frames_, scratch_);
+  write_chunk(format::kMetaTag, scratch_.bytes());
+}
+
+ReplayWriter::~ReplayWriter() {
+  if (file_) abandon();
+}
+
+void ReplayWriter::abandon() {
+  std::fclose(file_);
+  file_ = nullptr;
+  std::remove(tmp_.c_str());
+}
+
+void ReplayWriter::write_bytes(const std::vector<std::uint8_t>& bytes) {
+  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
+    const int e = errno;
+    abandon();
+    throw ReplayError(tmp_, std::string("cannot write: ") + std::strerror(e));
+  }
+  offset_ += bytes.size();
+}
+
+void ReplayWriter::write_chunk(std::uint32_t tag, const std::vector<std::uint8_t>& payload) {
+  ByteWriter head;
+  head.u32(tag);
+  head.u32(static_cast<std::uint32_t>(payload.size()));
+  std::uint32_t crc = crc32(head.bytes());
+  crc = crc32(payload, crc);
+  ByteWriter tail;
+  tail.u32(crc);
+  write_bytes(head.bytes());
+  write_bytes(payload);
+  write_bytes(tail.bytes());
+}
+
+void ReplayWriter::add_frame(const Frame& frame, std::span<const Shot> shots,
+                             std::span<const Death> deaths) {
+  if (!file_) throw std::logic_error("replay writer: add_frame after finish");
+  if (frame.tick != next_tick_) throw std::invalid_argument("replay writer: frames out of order");
+  const bool key = next_tick_ == chunk_first_;
+  codec_.encode(frame, shots, deaths, key, frames_);
+  ++next_tick_;
+  if (next_tick_ - chunk_first_ == chunk_frames_) flush_ticks();
+}
+
+void ReplayWriter::flush_ticks() {
+  const int count = next_tick_ - chunk_first_;
+  if (count == 0) return;
+  scratch_.clear();
+  scratch_.varint(chunk_first_);
+  scratch_.varint(count);
+  scratch_.raw(frames_.bytes());
+  index_.push_back({chunk_first_, count, offset_});
+  write_chunk(format::kTicksTag, scratch_.bytes());
+  frames_.clear();
+  chunk_first_ = next_tick_;
+}
+
+void ReplayWriter::finish(const Summary& summary) {
+  if (!file_) throw std::logic_error("replay writer: finish twice");
+  if (next_tick_ == 0) throw std::invalid_argument("replay writer: no frames");
+  if (summary.ticks + 1 != next_tick_)
+    throw std::invalid_argument("replay writer: summary ticks disagree with the frames");
+  flush_ticks();
+  const std::uint64_t summary_offset = offset_;
+  scratch_.clear();
+  format::encode_summary(summary, scratch_);
+  write_chunk(format::kSummaryTag, scratch_.bytes());
+  const std::uint64_t index_offset = offset_;
+  scratch_.clear();
+  scratch_.varint(summary_offset);
+  scratch_.varint(index_.size());
+  for (const auto& e : index_) {
+    scratch_.varint(e.first_tick);
+    scratch_.varint(e.frames);
+    scratch_.varint(e.offset);
+  }
+  write_chunk(format::kIndexTag, scratch_.bytes());
+  scratch_.clear();
+  scratch_.u64(index_offset);
+  scratch_.raw(format::kFooterMagic);
+  scratch_.u32(crc32(scratch_.bytes()));
+  write_bytes(scratch_.bytes());
+
+  const bool flushed = std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
+  const int e = errno;
+  if (!flushed) {
+    abandon();
+    throw ReplayError(tmp_, std::string("cannot write: ") + std::strerror(e));
+  }
+  std::fclose(file_);
+  file_ = nullptr;
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    const int r = errno;
+    std::remove(tmp_.c_str());
+    throw ReplayError(path_, std::string("cannot rename into place: ") + std::strerror(r));
+  }
+}
+
+}  // namespace micro3d::replay
