@@ -38,6 +38,7 @@ set(MICRO3D_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/configs" CACHE PATH "Default
 add_subdirectory(sim)
 add_subdirectory(replays)
 add_subdirectory(loaders)
+add_subdirectory(recorder)
 add_subdirectory(evolve)
 add_subdirectory(app)
 

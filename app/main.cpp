@@ -8,7 +8,10 @@
 #include "app/cli_support.hpp"
 #include "app/evolve_command.hpp"
 #include "app/nsga2_bench_command.hpp"
+#include "app/record_command.hpp"
+#include "app/replay_command.hpp"
 #include "app/simulate_command.hpp"
+#include "replays/replay_error.hpp"
 #include "sim/input_error.hpp"
 
 int main(int argc, char** argv) {
@@ -18,6 +21,8 @@ int main(int argc, char** argv) {
   micro3d::register_simulate_command(app);
   micro3d::register_evolve_command(app);
   micro3d::register_nsga2_bench_command(app);
+  micro3d::register_record_command(app);
+  micro3d::register_replay_command(app);
   // CLI11 would only say "a subcommand is required"; name what was typed.
   if (argc > 1 && argv[1][0] != '-' &&
       app.get_subcommands([&](CLI::App* sub) { return sub->check_name(argv[1]); }).empty()) {
@@ -36,6 +41,9 @@ int main(int argc, char** argv) {
     return e.get_exit_code();  // a subcommand's own exit code (already reported)
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "micro3d: %s (see --help)\n", e.what());
+    return micro3d::kExitBadInput;
+  } catch (const micro3d::replay::ReplayError& e) {
+    std::fprintf(stderr, "micro3d: %s\n", e.what());
     return micro3d::kExitBadInput;
   } catch (const micro3d::InputError& e) {
     std::fprintf(stderr, "micro3d: %s\n", e.what());

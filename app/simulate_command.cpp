@@ -10,6 +10,8 @@
 
 #include "app/cli_support.hpp"
 #include "loaders/sim_config.hpp"
+#include "recorder/replay_recorder.hpp"
+#include "recorder/skirmish_inputs.hpp"
 #include "sim/chromosome.hpp"
 #include "sim/skirmish.hpp"
 
@@ -25,6 +27,7 @@ struct SimulateOptions {
   std::string opponent;
   int ticks = 0;
   bool json = false;
+  std::string record;
 };
 
 std::string side_units(const SkirmishModel& model, const ScenarioSpec& sc, int side) {
@@ -75,19 +78,31 @@ void print_outcome(const SimulateOptions& opt, const SkirmishModel& model, const
 
 void run_simulate(const SimulateOptions& opt) {
   const SimConfig config = load_sim_config(resolve_config_dir(opt.config_dir));
-  const ScenarioSpec& scenario = find_scenario(config, opt.scenario);
-  SkirmishModel model;
-  model.world = config.world;
-  if (opt.ticks > 0) model.world.tick_limit = opt.ticks;
-  model.types = config.units;
-  model.controllers[kPlayer] = config.baseline;
-  if (!opt.chromosome.empty())
-    model.controllers[kPlayer] = decode(parse_chromosome(opt.chromosome));
-  if (!opt.params.empty()) model.controllers[kPlayer] = load_controller(opt.params);
-  model.controllers[kOpponent] =
-      opt.opponent.empty() ? config.baseline : load_controller(opt.opponent);
-  const Outcome o = run_skirmish(model, scenario, opt.seed);
-  print_outcome(opt, model, scenario, o);
+  find_scenario(config, opt.scenario);
+  // Each controller is read here first so that its errors name its file.
+  ControllerSource player = baseline_source(config);
+  if (!opt.chromosome.empty()) {
+    parse_chromosome(opt.chromosome);
+    player = chromosome_source(opt.chromosome);
+  }
+  if (!opt.params.empty()) {
+    load_controller(opt.params);
+    player = params_source(opt.params);
+  }
+  ControllerSource opponent = baseline_source(config);
+  if (!opt.opponent.empty()) {
+    load_controller(opt.opponent);
+    opponent = params_source(opt.opponent);
+  }
+  if (!opt.record.empty()) require_writable_location(opt.record);
+  const SkirmishSetup setup =
+      setup_from_config(config, opt.scenario, opt.seed, opt.ticks, {player, opponent});
+  const PreparedSkirmish p = prepare(setup, config.dir);
+  std::unique_ptr<ReplayRecorder> recorder;
+  if (!opt.record.empty())
+    recorder = std::make_unique<ReplayRecorder>(opt.record, metadata_of(setup));
+  const Outcome o = run_skirmish(p.model, p.scenario, p.seed, recorder.get());
+  print_outcome(opt, p.model, p.scenario, o);
 }
 
 }  // namespace
@@ -110,6 +125,7 @@ void register_simulate_command(CLI::App& parent) {
   cmd->add_option("--ticks", opt->ticks, "Tick limit (default: world.yaml's tick_limit)")
       ->check(CLI::Range(1, 100000000));
   cmd->add_flag("--json", opt->json, "Print the outcome as one JSON object");
+  cmd->add_option("--record", opt->record, "Write the skirmish's replay to this file (.m3r)");
   add_config_dir_option(*cmd, opt->config_dir);
   cmd->callback([opt] { run_simulate(*opt); });
 }

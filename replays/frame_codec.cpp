@@ -145,6 +145,7 @@ void FrameCodec::encode(const Frame& f, std::span<const Shot> shots, std::span<c
   const std::array<const std::vector<double>*, kChannels> source = {
       &f.vx, &f.vy, &f.vz, &f.px, &f.py, &f.pz, &f.hx, &f.hy, &f.hz, &f.hp, &f.cooldown};
   std::array<std::int64_t, kChannels> now{};
+  residuals_.clear();
   for (int i = 0; i < units_; ++i) {
     if (!alive_before[i]) {
       if (key)
@@ -158,7 +159,10 @@ void FrameCodec::encode(const Frame& f, std::span<const Shot> shots, std::span<c
         prediction = predict(c, i);
         if (c >= kPx && c <= kPz) prediction = last_[c][i] + displacement(now[c - kPx]).value();
       }
-      out.svarint(now[c] - prediction);
+      if (key)
+        out.svarint(now[c]);
+      else
+        residuals_.push_back(now[c] - prediction);
     }
     if (key) {
       // No history before a key frame: the next prediction extrapolates nothing.
@@ -166,6 +170,15 @@ void FrameCodec::encode(const Frame& f, std::span<const Shot> shots, std::span<c
     }
     shift(i, now);
   }
+  if (key) return;
+  // Most residuals are zero (straight flight, hp and cooldown untouched): one
+  // bit per residual says which are stored.
+  const std::size_t mask_at = out.size();
+  out.bytes().resize(mask_at + (residuals_.size() + 7) / 8, 0);
+  for (std::size_t k = 0; k < residuals_.size(); ++k)
+    if (residuals_[k] != 0) out.bytes()[mask_at + k / 8] |= static_cast<std::uint8_t>(1 << (k % 8));
+  for (std::int64_t r : residuals_)
+    if (r != 0) out.svarint(r);
 }
 
 void FrameCodec::decode(ByteReader& in, bool key, int tick, Frame& f, std::vector<Shot>& shots,
@@ -228,12 +241,33 @@ void FrameCodec::decode(ByteReader& in, bool key, int tick, Frame& f, std::vecto
     std::copy(v.begin() + 1, v.end(), im_target_[s].begin());
   }
 
+  std::size_t stored = 0;  // residuals this record holds, alive units times channels
+  for (int i = 0; i < units_; ++i) stored += alive_before[i] ? kChannels : 0;
+  std::span<const std::uint8_t> mask;
+  const std::uint64_t mask_at = in.offset();
+  if (!key) {
+    const std::size_t bytes = (stored + 7) / 8;
+    if (bytes > in.remaining()) in.fail("truncated residual mask");
+    mask_.resize(bytes);
+    for (auto& b : mask_) b = in.u8();
+    if (stored % 8 && (mask_.back() >> (stored % 8)))
+      in.fail_at(mask_at + bytes - 1, "residual mask has bits past its last residual");
+    mask = mask_;
+  }
   std::array<std::int64_t, kChannels> now{};
+  std::size_t k = 0;
   for (int i = 0; i < units_; ++i) {
     if (!alive_before[i] && !key) continue;
     for (int c = 0; c < kChannels; ++c) {
       const std::uint64_t at = in.offset();
-      const std::int64_t residual = in.svarint();
+      std::int64_t residual = 0;
+      if (key) {
+        residual = in.svarint();
+      } else if (mask[k / 8] >> (k % 8) & 1) {
+        residual = in.svarint();
+        if (residual == 0) in.fail_at(at, "a residual marked as stored is zero");
+      }
+      if (!key) ++k;
       std::int64_t prediction = 0;
       if (!key) {
         prediction = predict(c, i);

@@ -49,6 +49,8 @@ class FrameCodec {
   std::array<std::vector<std::int64_t>, kChannels> last_, before_;  // the previous two frames
   std::vector<std::uint8_t> alive_;                                 // after the previous frame
   std::array<std::int64_t, kSides> im_cell_{-1, -1};
+  std::vector<std::int64_t> residuals_;  // scratch of encode()
+  std::vector<std::uint8_t> mask_;       // scratch of decode()
   std::array<std::array<std::int64_t, 3>, kSides> im_target_{};
 };
 

@@ -1,0 +1,275 @@
+#include "app/replay_command.hpp"
+
+#include <charconv>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app/cli_support.hpp"
+#include "app/output_file.hpp"
+#include "recorder/replay_verify.hpp"
+#include "replays/behaviour.hpp"
+#include "replays/replay_reader.hpp"
+
+namespace micro3d {
+namespace {
+
+using replay::Replay;
+
+struct ReplayOptions {
+  std::string file;
+  bool json = false;
+  bool csv = false;
+  std::string out;
+};
+
+std::string side_units(const Replay& r, int side) {
+  std::vector<int> counts(r.meta.types.size(), 0);
+  for (const auto& u : r.meta.units)
+    if (u.side == side) ++counts[u.type];
+  std::string text;
+  for (std::size_t t = 0; t < counts.size(); ++t) {
+    if (!counts[t]) continue;
+    if (!text.empty()) text += " + ";
+    text += std::to_string(counts[t]) + " " + r.meta.types[t].name;
+  }
+  return text;
+}
+
+int side_shots(const Replay& r, int side) {
+  int n = 0;
+  for (const auto& s : r.shots) n += r.meta.units[s.shooter].side == side;
+  return n;
+}
+
+nlohmann::json behaviour_json(const replay::SideBehaviour& b) {
+  return {{"label", b.label},
+          {"labels", b.labels},
+          {"shots", b.shots},
+          {"outranging_share", b.outranging_share},
+          {"shots_moving_away", b.shots_moving_away},
+          {"nearest_over_own_range", b.nearest_over_own_range},
+          {"nearest_over_enemy_range", b.nearest_over_enemy_range},
+          {"retreat_share", b.retreat_share},
+          {"surround", b.surround},
+          {"spread_ratio", b.spread_ratio}};
+}
+
+void print_info_json(const std::string& file, std::uint64_t bytes, const Replay& r,
+                     const replay::Behaviour& behaviour) {
+  const auto& m = r.meta;
+  const std::uint64_t unit_ticks = static_cast<std::uint64_t>(r.frames.size()) * m.units.size();
+  nlohmann::json j;
+  j["file"] = file;
+  j["bytes"] = bytes;
+  j["bytes_per_unit_tick"] = unit_ticks ? static_cast<double>(bytes) / unit_ticks : 0.0;
+  j["program"] = m.program;
+  j["scenario"] = m.scenario;
+  j["seed"] = m.seed;
+  j["dt"] = m.dt;
+  j["tick_limit"] = m.tick_limit;
+  j["frames"] = r.frames.size();
+  j["seconds"] = r.summary.ticks * m.dt;
+  j["world"] = {{"min", m.world_min}, {"max", m.world_max}};
+  for (const auto& t : m.types)
+    j["unit_types"].push_back({{"name", t.name},
+                               {"hp", t.max_hp},
+                               {"max_speed", t.max_speed},
+                               {"weapon_range", t.weapon_range},
+                               {"weapon_cooldown", t.weapon_cooldown},
+                               {"damage_per_attack", t.damage_per_attack}});
+  for (int side = 0; side < replay::kSides; ++side) {
+    int units = 0;
+    for (const auto& u : m.units) units += u.side == side;
+    j["sides"].push_back({{"name", m.sides[side].name},
+                          {"units", units},
+                          {"composition", side_units(r, side)},
+                          {"controller", m.sides[side].controller},
+                          {"alive", r.summary.alive[side]},
+                          {"damage_dealt", r.summary.damage_dealt[side]},
+                          {"total_hp", r.summary.total_hp[side]},
+                          {"shots", side_shots(r, side)},
+                          {"behaviour", behaviour_json(behaviour.sides[side])}});
+  }
+  if (m.member.present)
+    j["member"] = {{"run", m.member.run},
+                   {"role", m.member.role},
+                   {"id", m.member.id},
+                   {"damage_done", m.member.damage_done},
+                   {"survival", m.member.survival},
+                   {"front_index", m.member.front_index},
+                   {"front_size", m.member.front_size}};
+  j["outcome"] = {{"ticks", r.summary.ticks},
+                  {"winner", r.summary.winner < 0 ? nlohmann::json(nullptr)
+                                                  : nlohmann::json(m.sides[r.summary.winner].name)},
+                  {"damage_done", r.summary.damage_done},
+                  {"survival", r.summary.survival}};
+  std::printf("%s\n", j.dump().c_str());
+}
+
+void print_info_text(const std::string& file, std::uint64_t bytes, const Replay& r,
+                     const replay::Behaviour& behaviour) {
+  const auto& m = r.meta;
+  const std::uint64_t unit_ticks = static_cast<std::uint64_t>(r.frames.size()) * m.units.size();
+  std::printf("%s: %s replay, %llu bytes (%.2f bytes per unit-tick)\n", file.c_str(),
+              m.program.c_str(), static_cast<unsigned long long>(bytes),
+              unit_ticks ? static_cast<double>(bytes) / unit_ticks : 0.0);
+  std::printf("  scenario  %s, seed %llu: %d ticks (%.1f s, tick limit %d)\n", m.scenario.c_str(),
+              static_cast<unsigned long long>(m.seed), r.summary.ticks, r.summary.ticks * m.dt,
+              m.tick_limit);
+  std::printf("  world     [%g, %g, %g] to [%g, %g, %g]\n", m.world_min[0], m.world_min[1],
+              m.world_min[2], m.world_max[0], m.world_max[1], m.world_max[2]);
+  if (m.member.present)
+    std::printf(
+        "  member    %llu (%s, %d of %d on the front of %s): damage done %.4f, survival "
+        "%.4f\n",
+        static_cast<unsigned long long>(m.member.id), m.member.role.c_str(),
+        m.member.front_index + 1, m.member.front_size, m.member.run.c_str(), m.member.damage_done,
+        m.member.survival);
+  for (int side = 0; side < replay::kSides; ++side) {
+    const auto& b = behaviour.sides[side];
+    std::printf("  %-9s %s, controller %s: alive %d, damage dealt %.1f, %d shots\n",
+                m.sides[side].name.c_str(), side_units(r, side).c_str(),
+                m.sides[side].controller.c_str(), r.summary.alive[side],
+                r.summary.damage_dealt[side], side_shots(r, side));
+    std::printf(
+        "            behaviour %s: outranging %.2f, shots moving away %.2f, nearest "
+        "enemy %.2f x own range (%.2f x its range), retreating %.2f, surround %.2f, "
+        "spread x%.2f\n",
+        b.label.c_str(), b.outranging_share, b.shots_moving_away, b.nearest_over_own_range,
+        b.nearest_over_enemy_range, b.retreat_share, b.surround, b.spread_ratio);
+  }
+  const int w = r.summary.winner;
+  std::printf("  outcome   %s; damage done %.4f, survival %.4f\n",
+              w < 0 ? "no winner" : (m.sides[w].name + " wins").c_str(), r.summary.damage_done,
+              r.summary.survival);
+}
+
+void run_info(const ReplayOptions& opt) {
+  std::uint64_t bytes = 0;
+  {
+    replay::ReplayReader reader(opt.file);
+    bytes = reader.file_size();
+  }
+  const Replay r = replay::load_replay(opt.file);
+  const replay::Behaviour behaviour = replay::analyse_behaviour(r);
+  if (opt.json)
+    print_info_json(opt.file, bytes, r, behaviour);
+  else
+    print_info_text(opt.file, bytes, r, behaviour);
+}
+
+int run_verify(const ReplayOptions& opt) {
+  const VerifyResult v = verify_replay(opt.file);
+  if (v.matches) {
+    std::printf("%s: matches the simulation at every one of its %d frames\n", opt.file.c_str(),
+                v.frames_checked);
+    return kExitOk;
+  }
+  std::fprintf(stderr, "micro3d: %s: differs from the simulation: %s\n", opt.file.c_str(),
+               v.difference.c_str());
+  return kExitFailure;
+}
+
+std::string number(double v) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return std::string(buffer, r.ptr);
+}
+
+// One row per unit and tick, streamed chunk by chunk so that memory stays
+// flat however long the replay.
+void run_export(const ReplayOptions& opt) {
+  replay::ReplayReader reader(opt.file);
+  const auto& m = reader.metadata();
+  OutputFile out(opt.out);
+  if (opt.csv)
+    out.write("tick,time,unit,type,side,x,y,z,vx,vy,vz,hp,cooldown,alive\n");
+  else
+    out.write("[");
+  std::vector<replay::Frame> frames;
+  std::vector<replay::Shot> shots;
+  std::vector<replay::Death> deaths;
+  bool first = true;
+  std::string row;
+  for (int c = 0; c < reader.chunk_count(); ++c) {
+    shots.clear();
+    deaths.clear();
+    reader.read_chunk(c, frames, shots, deaths);
+    for (const replay::Frame& f : frames) {
+      char time[32];
+      std::snprintf(time, sizeof time, "%.10g", f.tick * m.dt);
+      for (int i = 0; i < f.unit_count(); ++i) {
+        const std::string& type = m.types[m.units[i].type].name;
+        const std::string& side = m.sides[m.units[i].side].name;
+        const double values[] = {f.px[i], f.py[i], f.pz[i], f.vx[i],
+                                 f.vy[i], f.vz[i], f.hp[i], f.cooldown[i]};
+        if (opt.csv) {
+          row = std::to_string(f.tick) + "," + time + "," + std::to_string(i) + "," + type + "," +
+                side;
+          for (double v : values) row.append(",").append(number(v));
+          row.append(f.alive[i] ? ",1\n" : ",0\n");
+        } else {
+          static const char* names[] = {"x", "y", "z", "vx", "vy", "vz", "hp", "cooldown"};
+          row = std::string(first ? "\n" : ",\n") + "{\"tick\":" + std::to_string(f.tick) +
+                ",\"time\":" + time + ",\"unit\":" + std::to_string(i) +
+                ",\"type\":" + nlohmann::json(type).dump() +
+                ",\"side\":" + nlohmann::json(side).dump();
+          for (int k = 0; k < 8; ++k)
+            row += ",\"" + std::string(names[k]) + "\":" + number(values[k]);
+          row += std::string(",\"alive\":") + (f.alive[i] ? "1" : "0") + "}";
+        }
+        out.write(row);
+        first = false;
+      }
+    }
+  }
+  if (!opt.csv) out.write("\n]\n");
+  out.commit();
+}
+
+}  // namespace
+
+void register_replay_command(CLI::App& parent) {
+  CLI::App* cmd = parent.add_subcommand("replay", "Read replay files (.m3r)");
+  cmd->require_subcommand(1);
+
+  auto info_opt = std::make_shared<ReplayOptions>();
+  CLI::App* info =
+      cmd->add_subcommand("info", "Metadata, length, outcome and behaviour metrics of a replay");
+  info->add_option("FILE", info_opt->file, "Replay file")->required();
+  info->add_flag("--json", info_opt->json, "Print one JSON object");
+  info->callback([info_opt] { run_info(*info_opt); });
+
+  auto verify_opt = std::make_shared<ReplayOptions>();
+  CLI::App* verify = cmd->add_subcommand(
+      "verify",
+      "Simulate the replay's skirmish again from the inputs it carries and check that every "
+      "tick matches; exit 0 only if it does (1 if it differs, 2 if the file is damaged)");
+  verify->add_option("FILE", verify_opt->file, "Replay file")->required();
+  verify->callback([verify_opt] {
+    const int code = run_verify(*verify_opt);
+    if (code != kExitOk) throw CLI::RuntimeError(code);
+  });
+
+  auto export_opt = std::make_shared<ReplayOptions>();
+  CLI::App* exp = cmd->add_subcommand(
+      "export",
+      "One row per unit and tick: tick, time, unit, type, side, x, y, z, vx, vy, vz, hp, "
+      "cooldown, alive");
+  exp->add_option("FILE", export_opt->file, "Replay file")->required();
+  auto* csv = exp->add_flag("--csv", export_opt->csv, "CSV with a header line");
+  auto* json = exp->add_flag("--json", export_opt->json, "A JSON array of row objects");
+  csv->excludes(json);
+  exp->add_option("-o,--out", export_opt->out, "Output file (default: standard output)");
+  exp->callback([export_opt] {
+    if (!export_opt->csv && !export_opt->json)
+      throw CLI::ValidationError("export", "choose --csv or --json");
+    run_export(*export_opt);
+  });
+}
+
+}  // namespace micro3d

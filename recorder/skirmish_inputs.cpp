@@ -1,0 +1,92 @@
+#include "recorder/skirmish_inputs.hpp"
+
+#include "loaders/yaml_reader.hpp"
+#include "sim/input_error.hpp"
+
+namespace micro3d {
+namespace {
+
+constexpr const char* kSideNames[kSideCount] = {"player", "opponent"};
+
+std::string controller_input_name(int side) {
+  return std::string(kSideNames[side]) + ".yaml";
+}
+
+}  // namespace
+
+ControllerSource chromosome_source(const std::string& bits) {
+  return {"chromosome", "chromosome: " + bits + "\n"};
+}
+
+ControllerSource baseline_source(const SimConfig& config) {
+  return {"baseline", config.baseline_text};
+}
+
+ControllerSource params_source(const std::string& path) {
+  return {"params", read_text_file(path)};
+}
+
+SkirmishSetup setup_from_config(const SimConfig& config, const std::string& scenario,
+                                std::uint64_t seed, int tick_limit,
+                                const std::array<ControllerSource, kSideCount>& controllers) {
+  SkirmishSetup s;
+  s.world_text = config.world_text;
+  s.units_text = config.units_text;
+  s.scenarios_text = config.scenarios_text;
+  s.tick_limit = tick_limit;
+  s.scenario = scenario;
+  s.seed = seed;
+  s.controllers = controllers;
+  return s;
+}
+
+PreparedSkirmish prepare(const SkirmishSetup& setup, const std::string& origin) {
+  PreparedSkirmish p;
+  p.model.world = parse_world(origin + ":world.yaml", setup.world_text);
+  if (setup.tick_limit > 0) p.model.world.tick_limit = setup.tick_limit;
+  p.model.types = parse_units(origin + ":units.yaml", setup.units_text);
+  SimConfig scenarios;
+  scenarios.dir = origin;
+  scenarios.scenarios =
+      parse_scenarios(origin + ":scenarios.yaml", setup.scenarios_text, p.model.types);
+  p.scenario = find_scenario(scenarios, setup.scenario);
+  p.seed = setup.seed;
+  for (int side = 0; side < kSideCount; ++side)
+    p.model.controllers[side] =
+        parse_controller(origin + ":" + controller_input_name(side), setup.controllers[side].text);
+  return p;
+}
+
+replay::Metadata metadata_of(const SkirmishSetup& setup) {
+  replay::Metadata m;
+  m.program = "micro3d " MICRO3D_VERSION;
+  m.scenario = setup.scenario;
+  m.seed = setup.seed;
+  for (int side = 0; side < kSideCount; ++side)
+    m.sides[side] = {kSideNames[side], setup.controllers[side].kind, setup.controllers[side].text};
+  m.inputs = {{"world.yaml", setup.world_text},
+              {"units.yaml", setup.units_text},
+              {"scenarios.yaml", setup.scenarios_text}};
+  return m;
+}
+
+SkirmishSetup setup_of(const replay::Metadata& meta, const std::string& file) {
+  auto input = [&](const std::string& name) -> const std::string& {
+    for (const auto& [n, text] : meta.inputs)
+      if (n == name) return text;
+    throw InputError(file + ": the replay does not carry its input '" + name +
+                     "', so it cannot be simulated again");
+  };
+  SkirmishSetup s;
+  s.world_text = input("world.yaml");
+  s.units_text = input("units.yaml");
+  s.scenarios_text = input("scenarios.yaml");
+  s.tick_limit = meta.tick_limit;
+  s.scenario = meta.scenario;
+  s.seed = meta.seed;
+  for (int side = 0; side < kSideCount; ++side)
+    s.controllers[side] = {meta.sides[side].controller, meta.sides[side].controller_text};
+  return s;
+}
+
+}  // namespace micro3d

@@ -1,0 +1,54 @@
+#pragma once
+// Everything a skirmish is simulated from, as the texts it was read from:
+// a replay carries these (Metadata::inputs) so that `replay verify` can run
+// the same skirmish again, bit for bit, without the configs/ it came from.
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "loaders/sim_config.hpp"
+#include "replays/replay.hpp"
+#include "sim/skirmish_model.hpp"
+
+namespace micro3d {
+
+struct ControllerSource {
+  std::string kind;  // "chromosome", "params" or "baseline"
+  std::string text;  // a parameter file's contents
+};
+
+ControllerSource chromosome_source(const std::string& bits);
+ControllerSource baseline_source(const SimConfig& config);
+// A parameter file as read from disk (throws InputError if unreadable).
+ControllerSource params_source(const std::string& path);
+
+struct SkirmishSetup {
+  std::string world_text, units_text, scenarios_text;
+  int tick_limit = 0;  // 0: world.yaml's
+  std::string scenario;
+  std::uint64_t seed = 0;
+  std::array<ControllerSource, kSideCount> controllers;
+};
+
+SkirmishSetup setup_from_config(const SimConfig& config, const std::string& scenario,
+                                std::uint64_t seed, int tick_limit,
+                                const std::array<ControllerSource, kSideCount>& controllers);
+
+struct PreparedSkirmish {
+  SkirmishModel model;
+  ScenarioSpec scenario;
+  std::uint64_t seed = 0;
+};
+
+// Parses every text; errors name `origin` and the input (e.g.
+// "run.m3r:units.yaml:3:5: ..."), as InputError.
+PreparedSkirmish prepare(const SkirmishSetup& setup, const std::string& origin);
+
+// The replay metadata of a setup (program, scenario, seed, sides, inputs);
+// the unit facts are added by the recorder.
+replay::Metadata metadata_of(const SkirmishSetup& setup);
+// The setup a replay was recorded from; throws InputError naming `file`
+// when its inputs are missing.
+SkirmishSetup setup_of(const replay::Metadata& meta, const std::string& file);
+
+}  // namespace micro3d
