@@ -14,6 +14,7 @@
 #include "evolve/experiment_setup.hpp"
 #include "evolve/parallel.hpp"
 #include "evolve/run_files.hpp"
+#include "evolve/run_yaml.hpp"
 #include "sim/input_error.hpp"
 
 namespace micro3d {
@@ -30,48 +31,6 @@ struct EvolveOptions {
   bool resume = false;
   bool quiet = false;
 };
-
-std::string run_yaml(const std::string& config, std::uint64_t seed, int generations,
-                     const std::string& experiment_file, const std::string& config_dir) {
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "program" << YAML::Value << "micro3d " MICRO3D_VERSION;
-  out << YAML::Key << "seed" << YAML::Value << seed;
-  out << YAML::Key << "generations" << YAML::Value << generations;
-  out << YAML::Key << "experiment_file" << YAML::Value << experiment_file;
-  out << YAML::Key << "config_dir" << YAML::Value << config_dir;
-  out << YAML::EndMap << YAML::EndMap;
-  return std::string(out.c_str()) + "\n" + config;
-}
-
-// The parts of an existing run.yaml that a resumed run must agree with.
-struct StoredRun {
-  std::uint64_t seed = 0;
-  std::string config;  // everything but the `run` block, re-emitted
-};
-
-// The `experiment`, `ga` and `simulator` blocks of a run.yaml text, re-emitted
-// in one canonical form so that two texts can be compared.
-std::string comparable_config(const YAML::Node& root, const std::string& path) {
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  for (const char* key : {"experiment", "ga", "simulator"}) {
-    if (!root[key]) throw InputError(path + ": missing '" + key + "'");
-    out << YAML::Key << key << YAML::Value << root[key];
-  }
-  out << YAML::EndMap;
-  return out.c_str();
-}
-
-StoredRun read_stored_run(const std::string& path) {
-  try {
-    const YAML::Node root = YAML::Load(read_file(path));
-    return {root["run"]["seed"].as<std::uint64_t>(), comparable_config(root, path)};
-  } catch (const YAML::Exception& e) {
-    throw InputError(path + ": not a readable run.yaml: " + e.msg);
-  }
-}
 
 int run_evolve(EvolveOptions opt) {
   const SimConfig sim = load_sim_config(resolve_config_dir(opt.config_dir));
@@ -116,7 +75,7 @@ int run_evolve(EvolveOptions opt) {
   settings.dir = opt.out;
   settings.generations = generations;
   settings.resume = opt.resume;
-  settings.run_yaml = run_yaml(config, opt.seed, generations, opt.experiment, sim.dir);
+  settings.run_yaml = run_yaml_text(config, opt.seed, generations, opt.experiment, sim.dir);
   settings.ga = {experiment.population, experiment.crossover_probability,
                  experiment.mutation_probability};
   settings.seed = opt.seed;

@@ -9,5 +9,7 @@ target_link_libraries(micro3d_nsga2 PUBLIC Threads::Threads PRIVATE nlohmann_jso
 
 # The paper's problem and experiments: join the configuration and the
 # simulator to the engine.
-add_library(micro3d_evolve STATIC experiment_setup.cpp micro_problem.cpp)
+add_library(micro3d_evolve STATIC experiment_setup.cpp front_selection.cpp micro_problem.cpp
+  run_yaml.cpp)
+target_compile_definitions(micro3d_evolve PRIVATE MICRO3D_VERSION="${PROJECT_VERSION}")
 target_link_libraries(micro3d_evolve PUBLIC micro3d_nsga2 micro3d_loaders micro3d_sim PRIVATE yaml-cpp)

@@ -28,7 +28,7 @@ std::string config_digest(const SimConfig& sim) {
 
 }  // namespace
 
-ControllerParams front_member_controller(const std::string& path, const std::string& member) {
+Chromosome front_member_chromosome(const std::string& path, const std::string& member) {
   const std::vector<Individual> front = read_population_csv(path, {"damage_done", "survival"});
   if (front.empty()) throw InputError(path + ": the front is empty");
   const Individual* chosen = nullptr;
@@ -59,7 +59,11 @@ ControllerParams front_member_controller(const std::string& path, const std::str
                      " is not a 226-bit chromosome");
   Chromosome c{};
   std::copy(chosen->genome.begin(), chosen->genome.end(), c.begin());
-  return decode(c);
+  return c;
+}
+
+ControllerParams front_member_controller(const std::string& path, const std::string& member) {
+  return decode(front_member_chromosome(path, member));
 }
 
 MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& e,

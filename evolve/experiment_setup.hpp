@@ -6,11 +6,13 @@
 #include "evolve/micro_problem.hpp"
 #include "loaders/experiment_spec.hpp"
 #include "loaders/sim_config.hpp"
+#include "sim/chromosome.hpp"
 
 namespace micro3d {
 
 // The controller of a front member: an id, "most-damage-done" or
 // "most-survival" (ties: the other objective, then the lowest id).
+Chromosome front_member_chromosome(const std::string& front_path, const std::string& member);
 ControllerParams front_member_controller(const std::string& front_path, const std::string& member);
 
 MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& experiment,
