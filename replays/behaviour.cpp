@@ -1,9 +1,292 @@
 #include "replays/behaviour.hpp"
 
-namespace micro3d::replay {
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <numbers>
 
-Behaviour analyse_behaviour(const Replay&) {
-  return {};  // placeholder until the metrics land (issue 4, in progress)
+namespace micro3d::replay {
+namespace {
+
+// Thresholds of the labels; docs/BEHAVIOUR.md gives the reasoning at length.
+
+// A unit counts as moving away from a point when its velocity's component
+// away from it exceeds this fraction of its top speed: a unit crossing in
+// front of its target, or drifting at rest, has a tiny component of either
+// sign, and that is not retreating.
+constexpr double kAwaySpeedFraction = 0.1;
+
+// Whether a side fights: it fires at a tenth or more of what its weapons
+// allow. Kiting is a way of fighting, fleeing a way of not fighting (the
+// paper's fleeing "simply minimizes damage to friendly units"), so this one
+// rate keeps the two apart: a runner's rare parting shot is not kiting.
+constexpr double kFightFireRate = 0.1;
+
+// Kiting: more often than not, shots are fired while backing off, and in
+// contact the unit can hit without being hit. The minima keep a side that
+// fired a few times or touched the enemy for a moment from being labelled by
+// chance.
+constexpr int kMinShots = 10;         // three or four volleys of a group of three
+constexpr int kMinContactTicks = 20;  // unit-ticks; 2 s of one unit at dt = 0.1
+constexpr double kKiteAwayShare = 0.5;
+constexpr double kKiteOutrangingShare = 0.5;
+
+// Englobing: a hemisphere shell of attackers has a balance of 0.5 (its mean
+// direction has length 1/2), so above it the victim is more than half
+// enclosed. The 3D term rules out a pincer or a ring in one plane, which
+// balance alone cannot tell from a sphere; 0.25 is a ring thickened into a
+// band of elevations from -30 to +30 degrees.
+constexpr int kMinSurroundSamples = 10;
+constexpr double kEnglobeSurround = 0.5;
+constexpr double kEnglobe3d = 0.25;
+
+// Fleeing: more often than not running from the nearest enemy with nothing
+// to shoot at (a unit wandering far from the enemy moves away from it about
+// half the time by chance), and not fighting.
+constexpr int kMinUnitTicks = 50;
+constexpr double kFleeRetreatShare = 0.5;
+
+// Dispersing: on average half as spread again as at the start.
+constexpr int kMinSpreadFrames = 50;
+constexpr double kDisperseRatio = 1.5;
+
+double ratio(double part, double whole) {
+  return whole > 0 ? part / whole : 0;
+}
+
+bool complete(const Frame& f, std::size_t n) {
+  for (const auto* v : {&f.px, &f.py, &f.pz, &f.vx, &f.vy, &f.vz})
+    if (v->size() < n) return false;
+  return f.alive.size() >= n;
+}
+
+// Closed form for symmetric 3x3 matrices (Smith 1961): the moment matrices
+// here are tiny and well scaled, so an iterative solver buys nothing.
+double smallest_eigenvalue(double xx, double yy, double zz, double xy, double xz, double yz) {
+  const double off = xy * xy + xz * xz + yz * yz;
+  if (off == 0) return std::max(0.0, std::min({xx, yy, zz}));
+  const double q = (xx + yy + zz) / 3;
+  const double p2 = (xx - q) * (xx - q) + (yy - q) * (yy - q) + (zz - q) * (zz - q) + 2 * off;
+  const double p = std::sqrt(p2 / 6);
+  const double b00 = (xx - q) / p, b11 = (yy - q) / p, b22 = (zz - q) / p;
+  const double b01 = xy / p, b02 = xz / p, b12 = yz / p;
+  const double det =
+      b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02);
+  const double phi = std::acos(std::clamp(det / 2, -1.0, 1.0)) / 3;
+  // M is positive semi-definite; rounding may still dip a hair below zero.
+  return std::max(0.0, q + 2 * p * std::cos(phi + 2 * std::numbers::pi / 3));
+}
+
+struct UnitConstants {
+  int side = -1;  // -1: a unit the metrics ignore (bad side or type)
+  double range = 0, range2 = 0;
+  double away_speed = 0;      // the radial speed above which it is moving away
+  double shots_per_tick = 0;  // its weapon's top rate
+};
+
+// Directions from one victim to the units that have it in range.
+struct VictimSums {
+  int count = 0;
+  double x = 0, y = 0, z = 0;
+  double xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;
+};
+
+struct SideSums {
+  int unit_ticks = 0, contact = 0, outranging = 0, retreat = 0;
+  double possible_shots = 0;
+  double own_sum = 0, enemy_sum = 0;
+  int own_n = 0, enemy_n = 0;
+  int away_shots = 0, geometry_shots = 0;
+  int surround_n = 0;
+  double surround_sum = 0, surround_3d_sum = 0;
+  int spread_n = 0;
+  double spread_sum = 0;
+};
+
+bool moving_away(double vx, double vy, double vz, double ax, double ay, double az, double dist,
+                 double threshold) {
+  return dist > 0 && (vx * ax + vy * ay + vz * az) / dist > threshold;
+}
+
+}  // namespace
+
+Behaviour analyse_behaviour(const Replay& replay) {
+  const Metadata& meta = replay.meta;
+  const std::size_t n = meta.units.size();
+  const double inf = std::numeric_limits<double>::infinity();
+
+  std::vector<UnitConstants> unit(n);
+  std::array<std::vector<int>, kSides> members;
+  Behaviour out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const UnitInfo& u = meta.units[i];
+    if (u.side < 0 || u.side >= kSides || u.type < 0 ||
+        u.type >= static_cast<int>(meta.types.size()))
+      continue;
+    const UnitTypeInfo& t = meta.types[u.type];
+    UnitConstants& c = unit[i];
+    c.side = u.side;
+    c.range = std::max(0.0, t.weapon_range);
+    c.range2 = c.range * c.range;
+    c.away_speed = kAwaySpeedFraction * std::max(0.0, t.max_speed);
+    c.shots_per_tick = meta.dt > 0 && t.weapon_cooldown > 0 ? meta.dt / t.weapon_cooldown : 0;
+    members[u.side].push_back(static_cast<int>(i));
+    ++out.sides[u.side].units;
+  }
+
+  std::array<SideSums, kSides> sums;
+  // Scratch for the frame loop, sized once.
+  std::vector<double> nearest_d2(n);
+  std::vector<int> nearest(n);
+  std::vector<std::uint8_t> can_hit(n), threatened(n);
+  std::vector<VictimSums> victims(n);
+
+  for (std::size_t fi = 0; fi < replay.frames.size(); ++fi) {
+    const Frame& f = replay.frames[fi];
+    if (!complete(f, n)) continue;
+    std::fill(nearest_d2.begin(), nearest_d2.end(), inf);
+    std::fill(nearest.begin(), nearest.end(), -1);
+    std::fill(can_hit.begin(), can_hit.end(), 0);
+    std::fill(threatened.begin(), threatened.end(), 0);
+    std::fill(victims.begin(), victims.end(), VictimSums{});
+
+    // Every cross-side pair once; ascending indices with a strict < keep the
+    // simulator's tie rule (the lower index is the nearer).
+    for (int i : members[0]) {
+      if (!f.alive[i]) continue;
+      for (int j : members[1]) {
+        if (!f.alive[j]) continue;
+        const double dx = f.px[j] - f.px[i], dy = f.py[j] - f.py[i], dz = f.pz[j] - f.pz[i];
+        const double d2 = dx * dx + dy * dy + dz * dz;
+        if (d2 < nearest_d2[i]) nearest_d2[i] = d2, nearest[i] = j;
+        if (d2 < nearest_d2[j]) nearest_d2[j] = d2, nearest[j] = i;
+        const bool i_hits = d2 <= unit[i].range2, j_hits = d2 <= unit[j].range2;
+        if (!i_hits && !j_hits) continue;
+        const double d = std::sqrt(d2);
+        // Coincident units give no direction; they still count as in range.
+        const double ux = d > 0 ? dx / d : 0, uy = d > 0 ? dy / d : 0, uz = d > 0 ? dz / d : 0;
+        auto add = [&](VictimSums& v, double sx, double sy, double sz) {
+          if (d == 0) return;
+          ++v.count;
+          v.x += sx, v.y += sy, v.z += sz;
+          v.xx += sx * sx, v.yy += sy * sy, v.zz += sz * sz;
+          v.xy += sx * sy, v.xz += sx * sz, v.yz += sy * sz;
+        };
+        if (i_hits) can_hit[i] = 1, threatened[j] = 1, add(victims[j], -ux, -uy, -uz);
+        if (j_hits) can_hit[j] = 1, threatened[i] = 1, add(victims[i], ux, uy, uz);
+      }
+    }
+
+    for (std::size_t i = 0; i < n; ++i) {
+      const int side = unit[i].side;
+      if (side < 0 || !f.alive[i]) continue;
+      SideSums& s = sums[side];
+
+      const VictimSums& v = victims[i];
+      if (v.count >= 2) {
+        const double k = v.count;
+        const double m = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z) / k;
+        SideSums& attackers = sums[1 - side];
+        ++attackers.surround_n;
+        attackers.surround_sum += std::max(0.0, 1 - m);
+        attackers.surround_3d_sum +=
+            3 * smallest_eigenvalue(v.xx / k, v.yy / k, v.zz / k, v.xy / k, v.xz / k, v.yz / k);
+      }
+
+      const int e = nearest[i];
+      if (e < 0) continue;  // no living enemy: nothing to be near or far from
+      ++s.unit_ticks;
+      s.possible_shots += unit[i].shots_per_tick;
+      if (can_hit[i] || threatened[i]) ++s.contact;
+      if (can_hit[i] && !threatened[i]) ++s.outranging;
+      const double d = std::sqrt(nearest_d2[i]);
+      if (unit[i].range > 0) s.own_sum += d / unit[i].range, ++s.own_n;
+      if (unit[e].range > 0) s.enemy_sum += d / unit[e].range, ++s.enemy_n;
+      if (!can_hit[i] && moving_away(f.vx[i], f.vy[i], f.vz[i], f.px[i] - f.px[e],
+                                     f.py[i] - f.py[e], f.pz[i] - f.pz[e], d, unit[i].away_speed))
+        ++s.retreat;
+    }
+
+    for (int side = 0; side < kSides; ++side) {
+      int alive = 0;
+      double cx = 0, cy = 0, cz = 0;
+      for (int i : members[side])
+        if (f.alive[i]) ++alive, cx += f.px[i], cy += f.py[i], cz += f.pz[i];
+      if (alive < 2) continue;
+      cx /= alive, cy /= alive, cz /= alive;
+      double sq = 0;
+      for (int i : members[side]) {
+        if (!f.alive[i]) continue;
+        const double dx = f.px[i] - cx, dy = f.py[i] - cy, dz = f.pz[i] - cz;
+        sq += dx * dx + dy * dy + dz * dz;
+      }
+      const double spread = std::sqrt(sq / alive);
+      if (fi == 0) out.sides[side].spread_start = spread;
+      ++sums[side].spread_n;
+      sums[side].spread_sum += spread;
+    }
+  }
+
+  // The geometry of a shot is the state its target was chosen from (the frame
+  // before its tick); the velocity is the move made in its tick, or the one
+  // before if the shooter died in it and did not move.
+  const auto frame_at = [&](int tick) -> const Frame* {
+    if (tick < 0 || tick >= static_cast<int>(replay.frames.size())) return nullptr;
+    const Frame& f = replay.frames[tick];
+    return complete(f, n) ? &f : nullptr;
+  };
+  for (const Shot& shot : replay.shots) {
+    if (shot.shooter < 0 || shot.shooter >= static_cast<int>(n)) continue;
+    const int side = unit[shot.shooter].side;
+    if (side < 0) continue;
+    ++out.sides[side].shots;
+    const Frame* before = frame_at(shot.tick - 1);
+    if (!before || shot.target < 0 || shot.target >= static_cast<int>(n)) continue;
+    const Frame* during = frame_at(shot.tick);
+    const Frame& vel = during && during->alive[shot.shooter] ? *during : *before;
+    const int a = shot.shooter, b = shot.target;
+    const double ax = before->px[a] - before->px[b], ay = before->py[a] - before->py[b],
+                 az = before->pz[a] - before->pz[b];
+    const double d = std::sqrt(ax * ax + ay * ay + az * az);
+    ++sums[side].geometry_shots;
+    if (moving_away(vel.vx[a], vel.vy[a], vel.vz[a], ax, ay, az, d, unit[a].away_speed))
+      ++sums[side].away_shots;
+  }
+
+  for (int side = 0; side < kSides; ++side) {
+    SideBehaviour& b = out.sides[side];
+    const SideSums& s = sums[side];
+    b.unit_ticks = s.unit_ticks;
+    // Capped: the cooldown's carried remainder and short samples can push the
+    // raw ratio past 1, which would say nothing more.
+    b.fire_rate = s.possible_shots > 0 ? std::min(1.0, b.shots / s.possible_shots)
+                                       : (b.shots > 0 ? 1.0 : 0.0);
+    b.contact_share = ratio(s.contact, s.unit_ticks);
+    b.outranging_share = ratio(s.outranging, s.contact);
+    b.shots_moving_away = ratio(s.away_shots, s.geometry_shots);
+    b.nearest_over_own_range = ratio(s.own_sum, s.own_n);
+    b.nearest_over_enemy_range = ratio(s.enemy_sum, s.enemy_n);
+    b.retreat_share = ratio(s.retreat, s.unit_ticks);
+    b.surround_samples = s.surround_n;
+    b.surround = ratio(s.surround_sum, s.surround_n);
+    b.surround_3d = ratio(s.surround_3d_sum, s.surround_n);
+    b.spread_ratio = ratio(ratio(s.spread_sum, s.spread_n), b.spread_start);
+
+    const bool fights = b.fire_rate >= kFightFireRate;
+    if (fights && b.shots >= kMinShots && s.contact >= kMinContactTicks &&
+        b.shots_moving_away >= kKiteAwayShare && b.outranging_share >= kKiteOutrangingShare)
+      b.labels.push_back("kiting");
+    if (b.surround_samples >= kMinSurroundSamples && b.surround >= kEnglobeSurround &&
+        b.surround_3d >= kEnglobe3d)
+      b.labels.push_back("englobing");
+    if (!fights && b.unit_ticks >= kMinUnitTicks && b.retreat_share >= kFleeRetreatShare)
+      b.labels.push_back("fleeing");
+    if (s.spread_n >= kMinSpreadFrames && b.spread_ratio >= kDisperseRatio)
+      b.labels.push_back("dispersing");
+    b.label = b.labels.empty() ? "none" : b.labels.front();
+  }
+  return out;
 }
 
 }  // namespace micro3d::replay

@@ -13,6 +13,14 @@ namespace micro3d::replay {
 
 using format::ChunkEntry;
 
+// A fuzzer cannot forge CRC-32s; built for fuzzing, the reader skips the
+// chunk checksums so that the decoders behind them are exercised too.
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+constexpr bool kCheckChecksums = false;
+#else
+constexpr bool kCheckChecksums = true;
+#endif
+
 ReplayReader::ReplayReader(std::string path) : path_(std::move(path)) {
   std::error_code ec;
   if (std::filesystem::is_directory(path_, ec)) throw ReplayError(path_, "is a directory");
@@ -100,7 +108,7 @@ std::vector<std::uint8_t> ReplayReader::read_chunk_payload(std::uint64_t offset,
   const auto tail = read_bytes(offset + 8 + length, 4);
   std::uint32_t crc = crc32(head);
   crc = crc32(payload, crc);
-  if (crc != ByteReader(tail, 0, path_).u32())
+  if (crc != ByteReader(tail, 0, path_).u32() && kCheckChecksums)
     throw ReplayError(path_, offset,
                       std::string("checksum mismatch in the ") + name + " chunk (" +
                           std::to_string(length + format::kChunkOverhead) + " bytes from here)");

@@ -134,4 +134,19 @@ void ReplayWriter::finish(const Summary& summary) {
   }
 }
 
+void save_replay(const std::string& path, const Replay& replay, int chunk_frames) {
+  ReplayWriter writer(path, replay.meta, chunk_frames);
+  std::size_t shot = 0, death = 0;
+  for (const Frame& f : replay.frames) {
+    const std::size_t shots_begin = shot, deaths_begin = death;
+    while (shot < replay.shots.size() && replay.shots[shot].tick == f.tick) ++shot;
+    while (death < replay.deaths.size() && replay.deaths[death].tick == f.tick) ++death;
+    writer.add_frame(f, std::span(replay.shots).subspan(shots_begin, shot - shots_begin),
+                     std::span(replay.deaths).subspan(deaths_begin, death - deaths_begin));
+  }
+  if (shot != replay.shots.size() || death != replay.deaths.size())
+    throw std::invalid_argument("save_replay: events out of tick order");
+  writer.finish(replay.summary);
+}
+
 }  // namespace micro3d::replay

@@ -58,4 +58,8 @@ class ReplayWriter {
   std::uint64_t offset_ = 0;
 };
 
+// Writes a whole in-memory replay (frames[t].tick must be t).
+void save_replay(const std::string& path, const Replay& replay,
+                 int chunk_frames = ReplayWriter::kDefaultChunkFrames);
+
 }  // namespace micro3d::replay
