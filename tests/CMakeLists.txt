@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(micro3d_test_support STATIC test_support.cpp)
+add_library(micro3d_test_support STATIC cli_runner.cpp test_support.cpp)
 target_link_libraries(micro3d_test_support PUBLIC micro3d_loaders micro3d_sim GTest::gtest)
 target_compile_definitions(micro3d_test_support PUBLIC
   MICRO3D_TEST_CONFIG_DIR="${MICRO3D_CONFIG_DIR}"
@@ -21,13 +21,17 @@ set(MICRO3D_TESTS
   pareto_test
   variation_test
   nsga2_test
-  evolve_test)
+  evolve_test
+  replay_cli_test)
 foreach(test ${MICRO3D_TESTS})
   add_executable(${test} ${test}.cpp)
   target_link_libraries(${test} PRIVATE micro3d_test_support GTest::gtest_main)
   gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60)
 endforeach()
 add_dependencies(cli_test micro3d)
+add_dependencies(replay_cli_test micro3d)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(replay_cli_test PRIVATE micro3d_replays nlohmann_json::nlohmann_json)
 target_link_libraries(pareto_test PRIVATE micro3d_nsga2)
 target_link_libraries(variation_test PRIVATE micro3d_nsga2)
 target_link_libraries(nsga2_test PRIVATE micro3d_nsga2)
@@ -48,3 +52,6 @@ gtest_discover_tests(behaviour_test DISCOVERY_TIMEOUT 60)
 add_executable(replay_format_test replay_format_test.cpp)
 target_link_libraries(replay_format_test PRIVATE micro3d_replays GTest::gtest_main)
 gtest_discover_tests(replay_format_test DISCOVERY_TIMEOUT 60)
+add_executable(recorder_test recorder_test.cpp)
+target_link_libraries(recorder_test PRIVATE micro3d_recorder micro3d_test_support GTest::gtest_main)
+gtest_discover_tests(recorder_test DISCOVERY_TIMEOUT 60)

@@ -17,46 +17,11 @@
 #include <sstream>
 #include <string>
 
+#include "tests/cli_runner.hpp"
+
 namespace {
 
-struct CommandResult {
-  int code = -1;
-  std::string out, err;
-};
-
-CommandResult run(const std::string& args) {
-  const std::string err_path =
-      (std::filesystem::temp_directory_path() / ("micro3d_cli_test_" + std::to_string(::getpid())))
-          .string();
-  const std::string command = std::string(MICRO3D_BINARY) + " " + args + " 2>" + err_path;
-  CommandResult r;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe))
-    r.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
-  std::filesystem::remove(err_path);
-  return r;
-}
-
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
-
-void expect_bad_input(const std::string& args, const std::string& part) {
-  const CommandResult r = run(args);
-  EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
-  EXPECT_EQ(lines(r.err), 1) << args << "\n" << r.err;
-  EXPECT_NE(r.err.find(part), std::string::npos) << args << "\n" << r.err;
-  EXPECT_TRUE(r.out.empty()) << args;
-}
+using namespace micro3d::test;
 
 TEST(Cli, HelpAndVersion) {
   const CommandResult help = run("--help");
@@ -119,13 +84,6 @@ TEST(Cli, BadInputIsOneLineAndExitTwo) {
   expect_bad_input("simulate --scenario random --chromosome " + std::string(226, '0') +
                        " --params " MICRO3D_TEST_CONFIG_DIR "/baseline.yaml",
                    "excludes");
-}
-
-std::string temp_path(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() /
-                 ("micro3d_cli_" + std::to_string(::getpid()) + "_" + name);
-  std::filesystem::remove_all(p);
-  return p.string();
 }
 
 const std::string kQuick = MICRO3D_TEST_CONFIG_DIR "/experiments/quick.yaml";

@@ -1,0 +1,19 @@
+#pragma once
+// Runs the micro3d binary as a user would and checks the house rules for bad
+// input: one line on stderr, exit code 2, nothing on stdout.
+#include <string>
+
+namespace micro3d::test {
+
+struct CommandResult {
+  int code = -1;
+  std::string out, err;
+};
+
+CommandResult run(const std::string& args);
+int lines(const std::string& s);
+void expect_bad_input(const std::string& args, const std::string& part);
+// A fresh path in the temporary directory (removed if it existed).
+std::string temp_path(const std::string& name);
+
+}  // namespace micro3d::test
