@@ -48,13 +48,20 @@ int side_shots(const Replay& r, int side) {
 nlohmann::json behaviour_json(const replay::SideBehaviour& b) {
   return {{"label", b.label},
           {"labels", b.labels},
+          {"units", b.units},
+          {"unit_ticks", b.unit_ticks},
           {"shots", b.shots},
+          {"fire_rate", b.fire_rate},
+          {"contact_share", b.contact_share},
           {"outranging_share", b.outranging_share},
           {"shots_moving_away", b.shots_moving_away},
           {"nearest_over_own_range", b.nearest_over_own_range},
           {"nearest_over_enemy_range", b.nearest_over_enemy_range},
           {"retreat_share", b.retreat_share},
+          {"surround_samples", b.surround_samples},
           {"surround", b.surround},
+          {"surround_3d", b.surround_3d},
+          {"spread_start", b.spread_start},
           {"spread_ratio", b.spread_ratio}};
 }
 
@@ -135,12 +142,18 @@ void print_info_text(const std::string& file, std::uint64_t bytes, const Replay&
                 m.sides[side].name.c_str(), side_units(r, side).c_str(),
                 m.sides[side].controller.c_str(), r.summary.alive[side],
                 r.summary.damage_dealt[side], side_shots(r, side));
+    std::string labels;
+    for (const auto& l : b.labels) labels += (labels.empty() ? "" : "+") + l;
     std::printf(
-        "            behaviour %s: outranging %.2f, shots moving away %.2f, nearest "
-        "enemy %.2f x own range (%.2f x its range), retreating %.2f, surround %.2f, "
-        "spread x%.2f\n",
-        b.label.c_str(), b.outranging_share, b.shots_moving_away, b.nearest_over_own_range,
-        b.nearest_over_enemy_range, b.retreat_share, b.surround, b.spread_ratio);
+        "            behaviour %s: fire rate %.2f, contact %.2f, outranging %.2f, shots "
+        "moving away %.2f\n",
+        labels.empty() ? "none" : labels.c_str(), b.fire_rate, b.contact_share, b.outranging_share,
+        b.shots_moving_away);
+    std::printf(
+        "            nearest enemy %.2f x own range (%.2f x its range), retreating %.2f, "
+        "surround %.2f (3D %.2f, %d samples), spread x%.2f\n",
+        b.nearest_over_own_range, b.nearest_over_enemy_range, b.retreat_share, b.surround,
+        b.surround_3d, b.surround_samples, b.spread_ratio);
   }
   const int w = r.summary.winner;
   std::printf("  outcome   %s; damage done %.4f, survival %.4f\n",

@@ -48,7 +48,7 @@ void encode_metadata(const Metadata& m, const Quantisation& q, int chunk_frames,
   }
 }
 
-void decode_metadata(ByteReader& in, Metadata& m, Quantisation& q) {
+void decode_metadata(ByteReader& in, Metadata& m, Quantisation& q, int& chunk_frames) {
   m.program = in.string();
   m.scenario = in.string();
   m.seed = in.u64();
@@ -63,7 +63,7 @@ void decode_metadata(ByteReader& in, Metadata& m, Quantisation& q) {
   for (int* bits :
        {&q.position_bits, &q.velocity_bits, &q.heading_bits, &q.hp_bits, &q.cooldown_bits})
     *bits = static_cast<int>(in.count(0, Quantisation::kMaxBits, "quantisation bits"));
-  in.count(1, kMaxTicks, "frames per chunk");
+  chunk_frames = static_cast<int>(in.count(1, kMaxChunkFrames, "frames per chunk"));
   const int types = static_cast<int>(in.count(1, kMaxTypes, "unit type count"));
   m.types.resize(types);
   for (UnitTypeInfo& t : m.types) {

@@ -29,8 +29,12 @@ inline constexpr std::uint32_t kTicksTag = tag("TICK");
 inline constexpr std::uint32_t kSummaryTag = tag("SUMM");
 inline constexpr std::uint32_t kIndexTag = tag("INDX");
 
-// Bounds a reader enforces before it allocates anything.
-inline constexpr int kMaxUnits = 1 << 20;
+// Bounds a reader enforces before it allocates anything. A chunk decodes to
+// frames x units values, so both are bounded: with the key frame's cost of at
+// least 11 bytes a unit, a file can make a reader allocate at most about
+// 2500 times its own size (a real skirmish: about 25 times).
+inline constexpr int kMaxUnits = 1 << 16;
+inline constexpr int kMaxChunkFrames = 256;
 inline constexpr int kMaxTypes = 1 << 16;
 inline constexpr int kMaxTicks = 1 << 30;
 
@@ -42,7 +46,7 @@ struct ChunkEntry {
 
 void encode_metadata(const Metadata& meta, const Quantisation& q, int chunk_frames,
                      ByteWriter& out);
-void decode_metadata(ByteReader& in, Metadata& meta, Quantisation& q);
+void decode_metadata(ByteReader& in, Metadata& meta, Quantisation& q, int& chunk_frames);
 void encode_summary(const Summary& s, ByteWriter& out);
 void decode_summary(ByteReader& in, Summary& s);
 

@@ -67,7 +67,13 @@ ReplayReader::ReplayReader(std::string path) : path_(std::move(path)) {
     const auto payload = read_chunk_payload(format::kHeaderBytes, chunks_.front().offset,
                                             format::kMetaTag, "metadata");
     ByteReader r(payload, format::kHeaderBytes + 8, path_);
-    format::decode_metadata(r, meta_, q_);
+    int chunk_frames = 0;
+    format::decode_metadata(r, meta_, q_, chunk_frames);
+    for (std::size_t c = 0; c < chunks_.size(); ++c)
+      if (chunks_[c].frames > chunk_frames)
+        throw ReplayError(
+            path_, index_offset + 8,
+            "index entry " + std::to_string(c) + " holds more frames than a chunk may");
   }
   {
     const auto payload =

@@ -25,7 +25,8 @@ ReplayWriter::ReplayWriter(std::string path, Metadata meta, int chunk_frames)
       meta_(std::move(meta)),
       codec_(static_cast<int>(meta_.units.size()), q_, meta_.dt),
       chunk_frames_(chunk_frames) {
-  if (chunk_frames_ < 1) throw std::invalid_argument("replay writer: chunk_frames < 1");
+  if (chunk_frames_ < 1 || chunk_frames_ > format::kMaxChunkFrames)
+    throw std::invalid_argument("replay writer: chunk_frames out of range");
   if (meta_.units.empty()) throw std::invalid_argument("replay writer: no units");
   file_ = std::fopen(tmp_.c_str(), "wb");
   if (!file_) throw ReplayError(tmp_, std::string("cannot create: ") + std::strerror(errno));

@@ -184,9 +184,9 @@ TEST(ReplayFormat, SeekingGivesTheSameFramesAsReadingInOrder) {
 
 TEST(ReplayFormat, ChunkSizeDoesNotChangeWhatIsRead) {
   const Replay original = constructed_replay(100, 50);
-  const std::string a = temp_path("chunk1.m3r"), b = temp_path("chunk100.m3r");
+  const std::string a = temp_path("chunk1.m3r"), b = temp_path("chunk256.m3r");
   save_replay(a, original, 1);
-  save_replay(b, original, 1000);
+  save_replay(b, original, 256);
   const Replay ra = load_replay(a), rb = load_replay(b);
   ASSERT_EQ(ra.frames.size(), rb.frames.size());
   for (std::size_t t = 0; t < ra.frames.size(); ++t) {
