@@ -7,3 +7,7 @@ target_compile_definitions(sim_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_C
 add_executable(nsga2_benchmark nsga2_benchmark.cpp)
 target_link_libraries(nsga2_benchmark PRIVATE micro3d_evolve benchmark::benchmark)
 target_compile_definitions(nsga2_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
+
+add_executable(replay_benchmark replay_benchmark.cpp)
+target_link_libraries(replay_benchmark PRIVATE micro3d_recorder benchmark::benchmark)
+target_compile_definitions(replay_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")

@@ -11,11 +11,11 @@ namespace {
 constexpr std::int64_t kLimit = static_cast<std::int64_t>(kMaxQuantised);
 
 std::int64_t checked_quantise(double x, int bits, const char* what) {
-  const double scaled = std::ldexp(x, bits);
+  const double scaled = x * grid_scale(bits);
   if (!(std::fabs(scaled) < kMaxQuantised))
     throw std::invalid_argument(std::string("replay writer: ") + what +
                                 " is not finite or too large");
-  return std::llround(scaled);
+  return quantise(x, bits);
 }
 
 // residual + prediction without signed overflow; a result past 2^53 can only
@@ -35,13 +35,13 @@ std::int64_t add_checked(ByteReader& in, std::uint64_t at, std::int64_t predicti
 std::optional<std::int64_t> FrameCodec::displacement(std::int64_t v) const {
   const double d = static_cast<double>(v) * displacement_per_velocity_;
   if (!(std::fabs(d) < kMaxQuantised)) return std::nullopt;
-  return std::llround(d);
+  return static_cast<std::int64_t>(std::nearbyint(d));
 }
 
 FrameCodec::FrameCodec(int units, const Quantisation& q, double dt)
     : units_(units),
       q_(q),
-      displacement_per_velocity_(dt * std::ldexp(1.0, q.position_bits - q.velocity_bits)) {
+      displacement_per_velocity_(dt * grid_scale(q.position_bits) * grid_step(q.velocity_bits)) {
   for (auto& c : last_) c.assign(units, 0);
   for (auto& c : before_) c.assign(units, 0);
   alive_.assign(units, 1);
@@ -102,7 +102,8 @@ void FrameCodec::encode(const Frame& f, std::span<const Shot> shots, std::span<c
       out.u8(bits);
     }
   }
-  const std::vector<std::uint8_t> alive_before = alive_;
+  alive_before_ = alive_;
+  const std::vector<std::uint8_t>& alive_before = alive_before_;
   out.varint(shots.size());
   for (const Shot& s : shots) {
     if (s.shooter < 0 || s.shooter >= units_ || s.target < 0 || s.target >= units_ ||
@@ -197,7 +198,8 @@ void FrameCodec::decode(ByteReader& in, bool key, int tick, Frame& f, std::vecto
       }
     }
   }
-  const std::vector<std::uint8_t> alive_before = alive_;
+  alive_before_ = alive_;
+  const std::vector<std::uint8_t>& alive_before = alive_before_;
   const std::int64_t shot_count = in.count(0, units_, "shot count");
   for (std::int64_t k = 0; k < shot_count; ++k) {
     const std::uint64_t at = in.offset();

@@ -48,6 +48,7 @@ class FrameCodec {
   double displacement_per_velocity_;  // position steps per velocity step over one tick
   std::array<std::vector<std::int64_t>, kChannels> last_, before_;  // the previous two frames
   std::vector<std::uint8_t> alive_;                                 // after the previous frame
+  std::vector<std::uint8_t> alive_before_;  // scratch: alive_ as the current frame began
   std::array<std::int64_t, kSides> im_cell_{-1, -1};
   std::vector<std::int64_t> residuals_;  // scratch of encode()
   std::vector<std::uint8_t> mask_;       // scratch of decode()

@@ -24,12 +24,20 @@ struct Quantisation {
 // conversion back to double is exact.
 inline constexpr double kMaxQuantised = 9007199254740992.0;  // 2^53
 
-// round(x 2^bits), halves away from zero; the caller guarantees |x 2^bits| < 2^53.
+// 2^bits and 2^-bits exactly (bits <= kMaxBits), without a libm call.
+inline double grid_scale(int bits) {
+  return static_cast<double>(std::int64_t{1} << bits);
+}
+inline double grid_step(int bits) {
+  return 1.0 / grid_scale(bits);
+}
+// round(x 2^bits) to the nearest integer, halves to even (one instruction,
+// where llround is a library call); the caller guarantees |x 2^bits| < 2^53.
 inline std::int64_t quantise(double x, int bits) {
-  return std::llround(std::ldexp(x, bits));
+  return static_cast<std::int64_t>(std::nearbyint(x * grid_scale(bits)));
 }
 inline double dequantise(std::int64_t q, int bits) {
-  return std::ldexp(static_cast<double>(q), -bits);
+  return static_cast<double>(q) * grid_step(bits);
 }
 
 // `frame` with every value moved to the grid the file stores it on: what a

@@ -55,3 +55,5 @@ gtest_discover_tests(replay_format_test DISCOVERY_TIMEOUT 60)
 add_executable(recorder_test recorder_test.cpp)
 target_link_libraries(recorder_test PRIVATE micro3d_recorder micro3d_test_support GTest::gtest_main)
 gtest_discover_tests(recorder_test DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(fuzz)
