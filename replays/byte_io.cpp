@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "replays/replay_error.hpp"
 
@@ -38,6 +39,8 @@ void ByteWriter::u64(std::uint64_t v) {
 }
 
 void ByteWriter::f64(double v) {
+  // The reader refuses non-finite numbers: never write one.
+  if (!std::isfinite(v)) throw std::invalid_argument("replay writer: a number is not finite");
   u64(std::bit_cast<std::uint64_t>(v));
 }
 
@@ -89,14 +92,14 @@ double ByteReader::f64() {
 std::uint64_t ByteReader::varint() {
   const std::uint64_t at = offset();
   std::uint64_t v = 0;
-  for (int shift = 0; shift < 64; shift += 7) {
+  // The tenth byte holds bit 63 only: anything more overflows 64 bits.
+  for (int shift = 0;; shift += 7) {
     if (at_end()) fail_at(at, "truncated varint");
     const std::uint8_t b = bytes_[pos_++];
     if (shift == 63 && b > 1) fail_at(at, "varint overflows 64 bits");
     v |= static_cast<std::uint64_t>(b & 0x7F) << shift;
     if (!(b & 0x80)) return v;
   }
-  fail_at(at, "varint longer than 10 bytes");
 }
 
 std::int64_t ByteReader::count(std::int64_t lo, std::int64_t hi, const char* what) {

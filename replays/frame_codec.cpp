@@ -35,7 +35,7 @@ std::int64_t add_checked(ByteReader& in, std::uint64_t at, std::int64_t predicti
 std::optional<std::int64_t> FrameCodec::displacement(std::int64_t v) const {
   const double d = static_cast<double>(v) * displacement_per_velocity_;
   if (!(std::fabs(d) < kMaxQuantised)) return std::nullopt;
-  return static_cast<std::int64_t>(std::nearbyint(d));
+  return std::llround(d);  // independent of the rounding mode, as the format requires
 }
 
 FrameCodec::FrameCodec(int units, const Quantisation& q, double dt)
@@ -233,12 +233,13 @@ void FrameCodec::decode(ByteReader& in, bool key, int tick, Frame& f, std::vecto
   for (int s = 0; s < kSides; ++s) {
     if (!(changed >> s & 1)) continue;
     std::array<std::int64_t, 4> v{};
+    const std::uint64_t cell_at = in.offset();
     for (auto& x : v) {
       const std::uint64_t at = in.offset();
       x = in.svarint();
       if (x >= kLimit || x <= -kLimit) in.fail_at(at, "influence-map target out of range");
     }
-    if (v[0] < -1 || v[0] > 0x7FFFFFFF) in.fail("influence-map cell out of range");
+    if (v[0] < -1 || v[0] > 0x7FFFFFFF) in.fail_at(cell_at, "influence-map cell out of range");
     im_cell_[s] = v[0];
     std::copy(v.begin() + 1, v.end(), im_target_[s].begin());
   }

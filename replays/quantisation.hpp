@@ -31,10 +31,11 @@ inline double grid_scale(int bits) {
 inline double grid_step(int bits) {
   return 1.0 / grid_scale(bits);
 }
-// round(x 2^bits) to the nearest integer, halves to even (one instruction,
-// where llround is a library call); the caller guarantees |x 2^bits| < 2^53.
+// round(x 2^bits), halves away from zero: llround, not nearbyint, because
+// the result must not depend on the floating-point rounding mode of whatever
+// program reads the file. The caller guarantees |x 2^bits| < 2^53.
 inline std::int64_t quantise(double x, int bits) {
-  return static_cast<std::int64_t>(std::nearbyint(x * grid_scale(bits)));
+  return std::llround(x * grid_scale(bits));
 }
 inline double dequantise(std::int64_t q, int bits) {
   return static_cast<double>(q) * grid_step(bits);

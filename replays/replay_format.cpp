@@ -1,6 +1,7 @@
 #include "replays/replay_format.hpp"
 
 #include <set>
+#include <stdexcept>
 
 namespace micro3d::replay::format {
 
@@ -64,7 +65,11 @@ void decode_metadata(ByteReader& in, Metadata& m, Quantisation& q, int& chunk_fr
        {&q.position_bits, &q.velocity_bits, &q.heading_bits, &q.hp_bits, &q.cooldown_bits})
     *bits = static_cast<int>(in.count(0, Quantisation::kMaxBits, "quantisation bits"));
   chunk_frames = static_cast<int>(in.count(1, kMaxChunkFrames, "frames per chunk"));
+  const std::uint64_t types_at = in.offset();
   const int types = static_cast<int>(in.count(1, kMaxTypes, "unit type count"));
+  // Each type takes at least 41 bytes (a name length and five numbers).
+  if (static_cast<std::uint64_t>(types) * 41 > in.remaining())
+    in.fail_at(types_at, "unit type count larger than the metadata");
   m.types.resize(types);
   for (UnitTypeInfo& t : m.types) {
     t.name = in.string();
@@ -106,7 +111,6 @@ void decode_metadata(ByteReader& in, Metadata& m, Quantisation& q, int& chunk_fr
     m.member.id = in.u64();
     m.member.damage_done = in.f64();
     m.member.survival = in.f64();
-    m.member.front_size = 0;
     m.member.front_index = static_cast<int>(in.count(0, 1 << 30, "front index"));
     m.member.front_size = static_cast<int>(in.count(0, 1 << 30, "front size"));
   }

@@ -41,7 +41,7 @@ ReplayReader::ReplayReader(std::string path) : path_(std::move(path)) {
     r.u64();
     const std::uint32_t version = r.u32();
     if (crc32(std::span(head).first(12)) != r.u32())
-      throw ReplayError(path_, 8, "header checksum mismatch");
+      throw ReplayError(path_, 12, "header checksum mismatch");
     if (version != format::kVersion)
       throw ReplayError(path_, 8,
                         "unsupported replay version " + std::to_string(version) +
@@ -193,12 +193,36 @@ Replay load_replay(const std::string& path) {
   Replay replay;
   replay.meta = reader.metadata();
   replay.summary = reader.summary();
-  replay.frames.reserve(reader.frame_count());
   std::vector<Frame> chunk;
+  std::vector<std::uint8_t> died;
+  const int units = static_cast<int>(replay.meta.units.size());
   for (int c = 0; c < reader.chunk_count(); ++c) {
+    const std::size_t deaths_before = replay.deaths.size();
     reader.read_chunk(c, chunk, replay.shots, replay.deaths);
-    for (Frame& f : chunk) replay.frames.push_back(std::move(f));
+    // Each chunk decodes on its own; what joins them is checked here: no unit
+    // comes back to life, and a unit leaves only by a death event.
+    std::size_t d = deaths_before;
+    for (Frame& f : chunk) {
+      died.assign(units, 0);
+      for (; d < replay.deaths.size() && replay.deaths[d].tick == f.tick; ++d)
+        died[replay.deaths[d].unit] = 1;
+      for (int i = 0; i < units; ++i) {
+        const bool before = replay.frames.empty() ? true : replay.frames.back().alive[i] != 0;
+        if ((f.alive[i] != 0) != (before && !died[i]))
+          throw ReplayError(path, reader.chunk_offset(c),
+                            "unit " + std::to_string(i) + "'s alive flag at tick " +
+                                std::to_string(f.tick) + " disagrees with the ticks before it");
+      }
+      replay.frames.push_back(std::move(f));
+    }
   }
+  std::array<int, kSides> alive{};
+  for (int i = 0; i < units; ++i) alive[replay.meta.units[i].side] += replay.frames.back().alive[i];
+  if (alive != replay.summary.alive)
+    throw ReplayError(path, reader.summary_offset(),
+                      "the summary's units alive disagree with the last tick");
+  if (replay.summary.ticks > replay.meta.tick_limit)
+    throw ReplayError(path, reader.summary_offset(), "more ticks than the tick limit");
   return replay;
 }
 

@@ -33,6 +33,8 @@ class ReplayReader {
 
   // Every frame and event of chunk `index` (events appended).
   int chunk_count() const { return static_cast<int>(chunks_.size()); }
+  std::uint64_t chunk_offset(int index) const { return chunks_.at(index).offset; }
+  std::uint64_t summary_offset() const { return summary_offset_; }
   void read_chunk(int index, std::vector<Frame>& frames, std::vector<Shot>& shots,
                   std::vector<Death>& deaths);
 

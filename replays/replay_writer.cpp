@@ -59,6 +59,7 @@ void ReplayWriter::write_bytes(const std::vector<std::uint8_t>& bytes) {
 }
 
 void ReplayWriter::write_chunk(std::uint32_t tag, const std::vector<std::uint8_t>& payload) {
+  if (payload.size() > 0xFFFFFFFFu) throw std::invalid_argument("replay writer: chunk over 4 GiB");
   ByteWriter head;
   head.u32(tag);
   head.u32(static_cast<std::uint32_t>(payload.size()));

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "recorder/replay_recorder.hpp"
@@ -140,6 +141,19 @@ TEST(Recorder, VerifyFindsDifferentInputs) {
   replay::save_replay(path, r);
   EXPECT_THROW(verify_replay(path), InputError);
   fs::remove(path);
+}
+
+TEST(Recorder, RecordingTheSameSkirmishTwiceGivesTheSameBytes) {
+  const std::string a = temp_path("same_a.m3r"), b = temp_path("same_b.m3r");
+  record(setup_for("clump-vs-clump", 9, 500, kiting_source()), a);
+  record(setup_for("clump-vs-clump", 9, 500, kiting_source()), b);
+  std::ifstream ia(a, std::ios::binary), ib(b, std::ios::binary);
+  const std::string sa((std::istreambuf_iterator<char>(ia)), std::istreambuf_iterator<char>());
+  const std::string sb((std::istreambuf_iterator<char>(ib)), std::istreambuf_iterator<char>());
+  EXPECT_GT(sa.size(), 10000u);
+  EXPECT_EQ(sa, sb);
+  fs::remove(a);
+  fs::remove(b);
 }
 
 TEST(Recorder, SetupSurvivesTheMetadata) {
