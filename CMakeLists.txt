@@ -41,6 +41,7 @@ add_subdirectory(loaders)
 add_subdirectory(recorder)
 add_subdirectory(evolve)
 add_subdirectory(app)
+add_subdirectory(render)
 
 if(MICRO3D_BUILD_TESTS)
   enable_testing()

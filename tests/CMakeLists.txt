@@ -57,3 +57,4 @@ target_link_libraries(recorder_test PRIVATE micro3d_recorder micro3d_test_suppor
 gtest_discover_tests(recorder_test DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(fuzz)
+add_subdirectory(render)

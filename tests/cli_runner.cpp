@@ -14,10 +14,14 @@
 namespace micro3d::test {
 
 CommandResult run(const std::string& args) {
+  return run_program(MICRO3D_BINARY, args);
+}
+
+CommandResult run_program(const std::string& binary, const std::string& args) {
   const std::string err_path =
       (std::filesystem::temp_directory_path() / ("micro3d_cli_test_" + std::to_string(::getpid())))
           .string();
-  const std::string command = std::string(MICRO3D_BINARY) + " " + args + " 2>" + err_path;
+  const std::string command = binary + " " + args + " 2>" + err_path;
   CommandResult r;
   FILE* pipe = ::popen(command.c_str(), "r");
   std::array<char, 4096> buffer;

@@ -10,7 +10,8 @@ struct CommandResult {
   std::string out, err;
 };
 
-CommandResult run(const std::string& args);
+CommandResult run(const std::string& args);  // the micro3d binary
+CommandResult run_program(const std::string& binary, const std::string& args);
 int lines(const std::string& s);
 void expect_bad_input(const std::string& args, const std::string& part);
 // A fresh path in the temporary directory (removed if it existed).

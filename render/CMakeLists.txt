@@ -1,0 +1,31 @@
+# micro3d-render: replays into videos, with no display. Reads replays only:
+# links micro3d_replays and never sim, loaders or evolve.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
+pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+# Frame sinks: MP4 (libavcodec), PNG (cairo), raw; the encoding thread.
+add_library(micro3d_render_output STATIC mp4_sink.cpp png_sinks.cpp raw_sink.cpp threaded_sink.cpp)
+target_include_directories(micro3d_render_output PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(micro3d_render_output PUBLIC PkgConfig::CAIRO Threads::Threads
+                      PRIVATE PkgConfig::LIBAV)
+
+# The 2D layer (cairo): HUD, tile labels, cards.
+add_library(micro3d_render_hud STATIC hud.cpp)
+target_include_directories(micro3d_render_hud PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(micro3d_render_hud PUBLIC PkgConfig::CAIRO)
+
+# The 3D scene (OpenGL 3.3 core through OSMesa or EGL), playback, cameras and
+# the jobs; and the executable.
+add_library(micro3d_render STATIC camera.cpp camera_path.cpp compositor.cpp gl_context.cpp jobs.cpp
+  meshes.cpp overlay.cpp playback.cpp progress.cpp scene_renderer.cpp style.cpp)
+target_include_directories(micro3d_render PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(micro3d_render PUBLIC micro3d_replays micro3d_render_hud micro3d_render_output
+  Eigen3::Eigen PkgConfig::CAIRO PRIVATE PkgConfig::OSMESA PkgConfig::EGL yaml-cpp)
+
+add_executable(micro3d-render main.cpp)
+target_link_libraries(micro3d-render PRIVATE micro3d_render CLI11::CLI11)
+target_compile_definitions(micro3d-render PRIVATE MICRO3D_VERSION="${PROJECT_VERSION}"
+  MICRO3D_RENDER_STYLE="${MICRO3D_CONFIG_DIR}/render.yaml")

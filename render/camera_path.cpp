@@ -1,0 +1,108 @@
+#include "render/camera_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "render/render_error.hpp"
+
+namespace micro3d::render {
+namespace {
+
+constexpr double kDegrees = std::numbers::pi / 180;
+
+struct Sphere {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0;
+};
+
+Sphere bounds(const std::vector<Eigen::Vector3d>& points) {
+  Sphere s;
+  if (points.empty()) return s;
+  Eigen::Vector3d lo = points[0], hi = points[0];
+  for (const auto& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  s.centre = (lo + hi) / 2;
+  for (const auto& p : points) s.radius = std::max(s.radius, (p - s.centre).norm());
+  return s;
+}
+
+Camera look(const Sphere& s, double elevation, double azimuth, const CameraStyle& style) {
+  Camera c;
+  c.fov_y_degrees = style.fov_degrees;
+  const double radius = std::max(s.radius * style.margin, style.min_radius);
+  // Far enough that the sphere fits the narrower (vertical) field of view.
+  const double distance = radius / std::sin(style.fov_degrees * kDegrees / 2);
+  const Eigen::Vector3d direction(std::cos(elevation) * std::cos(azimuth),
+                                  std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+  c.target = s.centre;
+  c.eye = s.centre + direction * distance;
+  c.near_plane = std::max(1.0, distance - 4 * radius);
+  c.far_plane = distance + 40 * radius + 20000;
+  return c;
+}
+
+}  // namespace
+
+CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int fps, double speed,
+                       int frames) {
+  const std::string& mode = style.mode;
+  if (mode != "auto" && mode != "orbit" && mode != "top" && mode != "side" && mode != "iso" &&
+      mode != "follow")
+    throw BadInput("camera mode '" + mode + "': expected auto, orbit, top, side, iso or follow");
+  const int units = static_cast<int>(playback.replay().meta.units.size());
+  if (mode == "follow" && (style.follow_unit < 0 || style.follow_unit >= units))
+    throw BadInput("--follow " + std::to_string(style.follow_unit) +
+                   ": the replay has units 0 to " + std::to_string(units - 1));
+
+  // Fixed views frame everything that happens in the whole skirmish.
+  std::vector<Eigen::Vector3d> points, all;
+  const double step = std::max(playback.replay().meta.dt, playback.duration() / 200);
+  for (double t = 0; t <= playback.duration() + 1e-9; t += step) {
+    playback.living_positions(t, points);
+    all.insert(all.end(), points.begin(), points.end());
+  }
+  const Sphere whole = bounds(all);
+
+  // Exponential smoothing per video frame: settles in about smoothing_seconds.
+  const double keep = std::exp(-1.0 / (fps * std::max(style.smoothing_seconds, 1e-3)));
+  Sphere smooth;
+  cameras_.reserve(frames);
+  for (int j = 0; j < frames; ++j) {
+    const double t = j * speed / fps;
+    const double video_t = static_cast<double>(j) / fps;
+    Sphere target;
+    if (mode == "follow") {
+      target.centre = playback.position_at(style.follow_unit, t);
+      target.radius = style.min_radius;
+    } else {
+      playback.living_positions(t, points);
+      target = points.empty() ? smooth : bounds(points);
+    }
+    if (j == 0) {
+      smooth = target;
+    } else {
+      smooth.centre = keep * smooth.centre + (1 - keep) * target.centre;
+      smooth.radius = keep * smooth.radius + (1 - keep) * target.radius;
+    }
+    const double elevation = style.elevation_degrees * kDegrees;
+    const double azimuth = style.azimuth_degrees * kDegrees;
+    if (mode == "auto" || mode == "follow") {
+      cameras_.push_back(look(smooth, elevation, azimuth, style));
+    } else if (mode == "orbit") {
+      cameras_.push_back(look(
+          smooth, elevation, azimuth + style.orbit_degrees_per_second * kDegrees * video_t, style));
+    } else if (mode == "top") {
+      cameras_.push_back(look(whole, 89.999 * kDegrees, -90 * kDegrees, style));
+    } else if (mode == "side") {
+      cameras_.push_back(look(whole, 2 * kDegrees, -90 * kDegrees, style));
+    } else {
+      cameras_.push_back(look(whole, 35.264 * kDegrees, -45 * kDegrees, style));
+    }
+  }
+}
+
+const Camera& CameraPath::at(int frame) const {
+  return cameras_[std::clamp<int>(frame, 0, static_cast<int>(cameras_.size()) - 1)];
+}
+
+}  // namespace micro3d::render

@@ -1,0 +1,55 @@
+#pragma once
+// Composes output frames: one or more replays' scenes in tiles (GL, then the
+// 2D overlay and HUD with cairo on the same pixels), or a full-frame card.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/camera_path.hpp"
+#include "render/gl_context.hpp"
+#include "render/image.hpp"
+#include "render/playback.hpp"
+#include "render/scene_renderer.hpp"
+#include "render/style.hpp"
+#include "replays/replay.hpp"
+
+namespace micro3d::render {
+
+// One replay ready to play: its frames at the video's rate and its camera.
+struct Clip {
+  std::string path;
+  replay::Replay replay;
+  std::unique_ptr<Playback> playback;
+  std::unique_ptr<CameraPath> camera;
+  int frames = 0;  // video frames from game time 0 to the end
+};
+
+// Reads and checks a replay (BadInput naming the file and byte offset).
+std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style);
+
+enum class Label { kHud, kTile, kNone };
+
+struct Tile {
+  const Clip* clip = nullptr;
+  int frame = 0;  // the clip's own frame (held at its last when it ended)
+  Viewport viewport;
+  Label label = Label::kHud;
+};
+
+// The tiles of a grid of `count` (2 to 9) in width x height: 2 side by side,
+// 3-4 as 2x2, 5-6 as 3x2, 7-9 as 3x3, row by row.
+std::vector<Viewport> grid_viewports(int count, int width, int height);
+
+class Compositor {
+ public:
+  Compositor(const GlContext& gl, const RenderStyle& style, const Clip& first);
+  void render(const std::vector<Tile>& tiles, Image& out);
+  void card(const std::string& title, const std::vector<std::string>& lines, Image& out);
+
+ private:
+  RenderStyle style_;
+  SceneRenderer scene_;
+  std::vector<SceneFrame> frames_;  // one per tile, reused
+};
+
+}  // namespace micro3d::render

@@ -1,0 +1,46 @@
+#pragma once
+// Where rendered frames go: an MP4 file (H.264), a folder of PNG files, raw
+// RGBA on a stream, or one PNG still. Every sink that writes files makes them
+// appear only when complete: finish() renames them into place; a sink
+// destroyed before finish() removes what it wrote.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "render/image.hpp"
+
+namespace micro3d::render {
+
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  virtual void consume(const Image& frame) = 0;
+  virtual void finish() = 0;
+};
+
+struct VideoSettings {
+  int width = 1280;
+  int height = 720;
+  int fps = 30;
+  int crf = 20;                   // libx264 constant rate factor, 0..51
+  std::string preset = "medium";  // libx264 preset
+};
+
+// H.264 (libx264) in MP4: yuv420p, BT.709 (limited range), +faststart.
+// Throws BadInput if `path` cannot be created, RenderFailure if the codec fails.
+std::unique_ptr<FrameSink> make_mp4_sink(const std::string& path, const VideoSettings& settings);
+// DIR/frame-00000.png, ...; DIR is created if missing (files appear as written;
+// the folder is complete when finish() returns).
+std::unique_ptr<FrameSink> make_png_frames_sink(const std::string& dir);
+// One PNG of the first frame consumed, written atomically.
+std::unique_ptr<FrameSink> make_png_still_sink(const std::string& path);
+// Raw frames, R G B A bytes, rows top to bottom, no padding, on `stream`.
+std::unique_ptr<FrameSink> make_raw_sink(std::FILE* stream);
+
+// Runs `inner` on a thread of its own behind a queue of `depth` frames, so
+// that rendering the next frame overlaps encoding this one. consume() copies
+// the frame into a free slot (blocking while all are full); an error on the
+// encoding thread is rethrown by the next consume() or by finish().
+std::unique_ptr<FrameSink> make_threaded_sink(std::unique_ptr<FrameSink> inner, int depth = 4);
+
+}  // namespace micro3d::render

@@ -1,0 +1,125 @@
+#include "render/gl_context.hpp"
+
+#include <EGL/egl.h>
+#include <EGL/eglext.h>
+#include <GL/osmesa.h>
+
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "render/render_error.hpp"
+
+namespace micro3d::render {
+namespace {
+
+void* osmesa_lookup(const char* name) {
+  return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+}
+
+void* egl_lookup(const char* name) {
+  return reinterpret_cast<void*>(eglGetProcAddress(name));
+}
+
+class OsmesaContext : public GlContext {
+ public:
+  OsmesaContext() {
+    const int attributes[] = {OSMESA_FORMAT,
+                              OSMESA_RGBA,
+                              OSMESA_DEPTH_BITS,
+                              0,
+                              OSMESA_PROFILE,
+                              OSMESA_CORE_PROFILE,
+                              OSMESA_CONTEXT_MAJOR_VERSION,
+                              3,
+                              OSMESA_CONTEXT_MINOR_VERSION,
+                              3,
+                              0};
+    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    if (!context_) throw RenderFailure("OSMesa: cannot create an OpenGL 3.3 core context");
+    // The default framebuffer is never drawn to (framebuffer objects are),
+    // but OSMesa needs one to make the context current.
+    if (!OSMesaMakeCurrent(context_, dummy_, GL_UNSIGNED_BYTE, 1, 1))
+      throw RenderFailure("OSMesa: cannot make the context current");
+    load(osmesa_lookup);
+  }
+  ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+  const char* backend() const override { return "osmesa"; }
+
+ private:
+  OSMesaContext context_ = nullptr;
+  unsigned char dummy_[4] = {};
+};
+
+class EglContext : public GlContext {
+ public:
+  EglContext() {
+    // Mesa's surfaceless platform needs no display server; without a GPU it
+    // falls back to its software rasteriser.
+    auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    if (!get_platform_display) throw RenderFailure("EGL: no eglGetPlatformDisplayEXT");
+    display_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, nullptr, nullptr))
+      throw RenderFailure("EGL: cannot initialise the surfaceless platform");
+    if (!eglBindAPI(EGL_OPENGL_API)) throw RenderFailure("EGL: no desktop OpenGL");
+    const EGLint config_attributes[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE,
+                                        EGL_PBUFFER_BIT, EGL_NONE};
+    EGLConfig config = nullptr;
+    EGLint configs = 0;
+    eglChooseConfig(display_, config_attributes, &config, 1, &configs);
+    const EGLint context_attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                         3,
+                                         EGL_CONTEXT_MINOR_VERSION,
+                                         3,
+                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                         EGL_NONE};
+    context_ = eglCreateContext(display_, configs > 0 ? config : EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT,
+                                context_attributes);
+    if (context_ == EGL_NO_CONTEXT)
+      throw RenderFailure("EGL: cannot create an OpenGL 3.3 core context");
+    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+      throw RenderFailure("EGL: cannot make the context current without a surface");
+    load(egl_lookup);
+  }
+  ~EglContext() override {
+    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    eglDestroyContext(display_, context_);
+    eglTerminate(display_);
+  }
+  const char* backend() const override { return "egl"; }
+
+ private:
+  EGLDisplay display_ = EGL_NO_DISPLAY;
+  EGLContext context_ = EGL_NO_CONTEXT;
+};
+
+}  // namespace
+
+void GlContext::load(void* (*lookup)(const char*)) {
+  std::vector<std::string> missing;
+#define MICRO3D_GL_LOAD(type, name)                      \
+  gl_.name = reinterpret_cast<type>(lookup("gl" #name)); \
+  if (!gl_.name) missing.push_back("gl" #name);
+  MICRO3D_GL_FUNCTIONS(MICRO3D_GL_LOAD)
+#undef MICRO3D_GL_LOAD
+  if (!missing.empty())
+    throw RenderFailure(std::string(backend()) + ": the OpenGL driver lacks " + missing.front());
+}
+
+std::string GlContext::renderer() const {
+  auto text = [&](GLenum e) {
+    const auto* s = reinterpret_cast<const char*>(gl_.GetString(e));
+    return std::string(s ? s : "?");
+  };
+  return text(GL_RENDERER) + ", OpenGL " + text(GL_VERSION);
+}
+
+std::unique_ptr<GlContext> create_gl_context(const std::string& backend) {
+  if (backend == "osmesa") return std::make_unique<OsmesaContext>();
+  if (backend == "egl") return std::make_unique<EglContext>();
+  throw BadInput("--gl: unknown back-end '" + backend + "' (osmesa or egl)");
+}
+
+}  // namespace micro3d::render

@@ -1,0 +1,725 @@
+#include "render/hud.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <numbers>
+
+namespace micro3d::render {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Base text sizes as fractions of min(width, height) * font_scale: about
+// 19 px at 1280x720 and 29 px at 1920x1080 for the HUD; a tile label is
+// relatively bigger because its tile is shown small.
+constexpr double kHudFont = 0.027;
+constexpr double kTileFont = 0.048;
+constexpr double kCardTitle = 0.085;
+constexpr double kCardLine = 0.038;
+constexpr double kCardMargin = 0.06;
+// Floors, before font_scale, for small frames and tiles: below about 9 px
+// the smallest HUD text stops being legible in a video.
+constexpr double kMinHudPx = 12;
+constexpr double kMinTilePx = 11;
+
+// The HUD panel, top to bottom, in units of the base text size. hud_layout
+// and draw_hud both walk these, so the rectangles the tests look at are the
+// ones that get drawn.
+constexpr double kMargin = 0.9;
+constexpr double kPad = 0.75;
+constexpr double kPanelWidth = 16.5;
+constexpr double kTitleRow = 1.4;
+constexpr double kTimeRow = 1.15;
+constexpr double kTimeBar = 0.14;
+constexpr double kAfterTime = 0.6;
+constexpr double kSideRow = 1.35;
+constexpr double kAfterSides = 0.45;
+constexpr double kBarLabelRow = 1.15;
+constexpr double kBar = 0.42;
+constexpr double kBetweenBars = 0.5;
+constexpr double kPanelHeight = 2 * kPad + kTitleRow + kTimeRow + kTimeBar + kAfterTime +
+                                2 * kSideRow + kAfterSides + 2 * (kBarLabelRow + kBar) +
+                                kBetweenBars;
+constexpr double kFooterRow = 1.75;
+constexpr double kPillHeight = 1.15;
+constexpr double kBannerBand = 3.0;
+constexpr double kBannerText = 1.8;
+
+// Longer lines cannot fit on any frame; cutting them first bounds the work of
+// fitting and lets a shortened line live in a stack buffer (no allocation
+// per video frame).
+constexpr std::size_t kMaxBytes = 480;
+constexpr char kEllipsis[] = "\xE2\x80\xA6";
+
+double sane_scale(double s) {
+  return std::isfinite(s) && s > 0 ? std::clamp(s, 0.05, 20.0) : 1.0;
+}
+double clamp01(double v) {
+  return std::isfinite(v) ? std::clamp(v, 0.0, 1.0) : 0.0;
+}
+double sane_seconds(double t) {
+  return std::isfinite(t) ? std::clamp(t, -1e7, 1e7) : 0.0;
+}
+
+void set_rgb(cairo_t* cr, const Rgb& c, double alpha = 1.0) {
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
+}
+
+void rounded_rect(cairo_t* cr, double x, double y, double w, double h, double r) {
+  r = std::max(0.0, std::min({r, w / 2, h / 2}));
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, x + w - r, y + r, r, -kPi / 2, 0);
+  cairo_arc(cr, x + w - r, y + h - r, r, 0, kPi / 2);
+  cairo_arc(cr, x + r, y + h - r, r, kPi / 2, kPi);
+  cairo_arc(cr, x + r, y + r, r, kPi, 3 * kPi / 2);
+  cairo_close_path(cr);
+}
+
+// cairo_save/restore keep the graphics state but not the current path, so
+// the caller's path is copied aside as well; the clip keeps every element
+// inside the area even if a layout bound were off.
+class Scope {
+ public:
+  Scope(cairo_t* cr, double w, double h) : cr_(cr), path_(cairo_copy_path(cr)) {
+    cairo_save(cr);
+    cairo_new_path(cr);
+    cairo_rectangle(cr, 0, 0, w, h);
+    cairo_clip(cr);
+  }
+  ~Scope() {
+    cairo_restore(cr_);
+    cairo_new_path(cr_);
+    if (path_->status == CAIRO_STATUS_SUCCESS && path_->num_data > 0) cairo_append_path(cr_, path_);
+    cairo_path_destroy(path_);
+  }
+  Scope(const Scope&) = delete;
+  Scope& operator=(const Scope&) = delete;
+
+ private:
+  cairo_t* cr_;
+  cairo_path_t* path_;
+};
+
+bool usable(cairo_t* cr, int width, int height) {
+  return cr != nullptr && width > 0 && height > 0 && cairo_status(cr) == CAIRO_STATUS_SUCCESS;
+}
+
+// One line of text laid out: its face and size and, when the original did
+// not fit, a shortened copy held in `buf`.
+struct Line {
+  char buf[kMaxBytes + sizeof kEllipsis];
+  char clean[kMaxBytes + 1];  // the original with invalid UTF-8 replaced
+  const char* text = "";
+  double size = 0;
+  bool bold = false;
+  double left = 0, right = 0;  // horizontal extent from the origin, ink and advance
+  double width() const { return right - left; }
+};
+
+void select_face(cairo_t* cr, const HudStyle& style, bool bold, double size) {
+  cairo_select_font_face(cr, style.font.empty() ? "sans-serif" : style.font.c_str(),
+                         CAIRO_FONT_SLANT_NORMAL,
+                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+}
+
+void measure(cairo_t* cr, Line& line) {
+  if (line.text[0] == '\0') {
+    line.left = line.right = 0;
+    return;
+  }
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, line.text, &e);
+  line.left = std::min(0.0, e.x_bearing);
+  line.right = std::max(e.x_advance, e.x_bearing + e.width);
+}
+
+std::size_t utf8_floor(const char* s, std::size_t n) {
+  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
+  return n;
+}
+
+// What cairo's own UTF-8 check accepts (cairo-unicode.c, UNICODE_VALID).
+bool valid_code_point(std::uint32_t c) {
+  return c < 0x110000 && (c & 0xFFFFF800) != 0xD800 && (c < 0xFDD0 || c > 0xFDEF) &&
+         (c & 0xFFFE) != 0xFFFE;
+}
+
+// The length of the well-formed UTF-8 sequence at s (n > 0 bytes left), or
+// 0 when it is malformed, overlong or a code point cairo rejects.
+std::size_t sequence_length(const unsigned char* s, std::size_t n) {
+  const unsigned char b = s[0];
+  if (b < 0x80) return 1;
+  std::size_t len;
+  std::uint32_t c, min;
+  if ((b & 0xE0) == 0xC0) {
+    len = 2, c = b & 0x1F, min = 0x80;
+  } else if ((b & 0xF0) == 0xE0) {
+    len = 3, c = b & 0x0F, min = 0x800;
+  } else if ((b & 0xF8) == 0xF0) {
+    len = 4, c = b & 0x07, min = 0x10000;
+  } else {
+    return 0;
+  }
+  if (len > n) return 0;
+  for (std::size_t i = 1; i < len; ++i) {
+    if ((s[i] & 0xC0) != 0x80) return 0;
+    c = (c << 6) | (s[i] & 0x3F);
+  }
+  return c >= min && valid_code_point(c) ? len : 0;
+}
+
+bool valid_utf8(const char* s, std::size_t n) {
+  const auto* u = reinterpret_cast<const unsigned char*>(s);
+  for (std::size_t i = 0; i < n;) {
+    const std::size_t len = sequence_length(u + i, n - i);
+    if (len == 0) return false;
+    i += len;
+  }
+  return true;
+}
+
+// Copies up to kMaxBytes of `s` into line.clean with every malformed byte
+// replaced by '?', because cairo turns invalid UTF-8 into an error state of
+// the whole context, which would break the caller's frame. Returns the
+// length; `truncated` tells whether input was left over.
+std::size_t sanitize(const char* s, std::size_t n, Line& line, bool& truncated) {
+  const auto* u = reinterpret_cast<const unsigned char*>(s);
+  std::size_t i = 0, o = 0;
+  while (i < n) {
+    std::size_t len = sequence_length(u + i, n - i);
+    if (o + std::max<std::size_t>(len, 1) > kMaxBytes) break;
+    if (len == 0) {
+      line.clean[o++] = '?';
+      ++i;
+    } else {
+      std::memcpy(line.clean + o, s + i, len);
+      o += len;
+      i += len;
+    }
+  }
+  line.clean[o] = '\0';
+  truncated = i < n;
+  return o;
+}
+
+// Puts the first `n` bytes of `src` and an ellipsis into line.buf; spaces
+// before the ellipsis would only push it away from the text.
+void cut(const char* src, std::size_t n, Line& line) {
+  while (n > 0 && src[n - 1] == ' ') --n;
+  std::memcpy(line.buf, src, n);
+  std::memcpy(line.buf + n, kEllipsis, sizeof kEllipsis);
+  line.text = line.buf;
+}
+
+// Lays out `text` (n bytes, NUL-terminated) to fit `max_w`: at `size` if it
+// fits, else shrunk down to size * min_ratio, else cut with an ellipsis at
+// that size (or dropped when not even the ellipsis fits).
+void fit(cairo_t* cr, const HudStyle& style, const char* text, std::size_t n, bool bold,
+         double size, double max_w, double min_ratio, Line& line) {
+  line.bold = bold;
+  line.size = size;
+  // cairo takes NUL-terminated strings: an embedded NUL ends the text.
+  if (const void* nul = std::memchr(text, '\0', n)) n = static_cast<const char*>(nul) - text;
+  bool too_long = n > kMaxBytes;
+  if (valid_utf8(text, std::min(n, kMaxBytes))) {
+    if (too_long) n = utf8_floor(text, kMaxBytes);
+  } else {
+    n = sanitize(text, n, line, too_long);
+    text = line.clean;
+  }
+  line.text = text;
+  select_face(cr, style, bold, size);
+  if (!too_long) {
+    measure(cr, line);
+    if (line.width() <= max_w) return;
+    // Text width is close to proportional to size, so one step suffices.
+    line.size = std::max(size * min_ratio, size * max_w / line.width());
+    cairo_set_font_size(cr, line.size);
+    measure(cr, line);
+    if (line.width() <= max_w) return;
+  } else {
+    line.size = size * min_ratio;
+    cairo_set_font_size(cr, line.size);
+  }
+  auto fits = [&](std::size_t k) {
+    cut(text, k, line);
+    measure(cr, line);
+    return line.width() <= max_w;
+  };
+  if (max_w <= 0 || !fits(0)) {
+    line.text = "";
+    line.left = line.right = 0;
+    return;
+  }
+  // Snapping down to a code point boundary keeps fits(utf8_floor(k))
+  // monotonic in k, so a plain binary search over bytes finds the longest cut.
+  std::size_t lo = 0, hi = n;
+  while (lo < hi) {
+    const std::size_t mid = lo + (hi - lo + 1) / 2;
+    if (fits(utf8_floor(text, mid))) {
+      lo = mid;
+    } else {
+      hi = mid - 1;
+    }
+  }
+  fits(utf8_floor(text, lo));
+}
+
+void fit(cairo_t* cr, const HudStyle& style, const std::string& text, bool bold, double size,
+         double max_w, double min_ratio, Line& line) {
+  fit(cr, style, text.c_str(), text.size(), bold, size, max_w, min_ratio, line);
+}
+
+// Draws `line` with its extent starting at x; `baseline` is the y of the
+// text's baseline.
+void show(cairo_t* cr, const HudStyle& style, const Line& line, double x, double baseline) {
+  if (line.text[0] == '\0') return;
+  select_face(cr, style, line.bold, line.size);
+  cairo_move_to(cr, x - line.left, baseline);
+  cairo_show_text(cr, line.text);
+}
+
+// The baseline that centres capitals and digits (about 0.72 em tall in
+// common sans faces) on a row's middle.
+double baseline_in(double row_top, double row_h, double size) {
+  return row_top + row_h / 2 + 0.36 * size;
+}
+
+// A rounded track with a fill from its left end to `frac` of its length. The
+// fill's rounded right end reaches exactly x + w * frac on the middle line,
+// and the clip to the track keeps small fractions a full-height cap.
+void draw_bar(cairo_t* cr, const HudRect& r, double frac, const Rgb& fill, double fill_alpha,
+              const HudStyle& style) {
+  rounded_rect(cr, r.x, r.y, r.w, r.h, r.h / 2);
+  set_rgb(cr, style.text, 0.14);
+  if (frac <= 0) {
+    cairo_fill(cr);
+    return;
+  }
+  cairo_fill_preserve(cr);
+  cairo_save(cr);
+  cairo_clip(cr);
+  rounded_rect(cr, r.x - r.h, r.y, r.h + r.w * frac, r.h, r.h / 2);
+  set_rgb(cr, fill, fill_alpha);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
+// A translucent rounded panel with a faint rim, which separates it from a
+// background of similar brightness.
+void draw_panel(cairo_t* cr, double x, double y, double w, double h, double radius,
+                const HudStyle& style) {
+  rounded_rect(cr, x, y, w, h, radius);
+  set_rgb(cr, style.panel, std::clamp(style.panel_alpha, 0.0, 1.0));
+  cairo_fill(cr);
+  const double lw = std::max(1.0, 0.05 * radius * 2);
+  rounded_rect(cr, x + lw / 2, y + lw / 2, w - lw, h - lw, radius - lw / 2);
+  cairo_set_line_width(cr, lw);
+  set_rgb(cr, style.text, 0.10);
+  cairo_stroke(cr);
+}
+
+// The colour of the side whose name begins the outcome ("opponent wins"),
+// so the banner is tinted by the winner; neutral text colour otherwise.
+Rgb outcome_accent(const HudState& state, const HudStyle& style) {
+  std::size_t best = 0;
+  Rgb accent = style.text;
+  for (int s = 0; s < 2; ++s) {
+    const std::string& name = state.side_names[s];
+    if (!name.empty() && name.size() > best && state.outcome.compare(0, name.size(), name) == 0) {
+      best = name.size();
+      accent = style.side_colours[s];
+    }
+  }
+  return accent;
+}
+
+// A band across the middle that fades out towards the sides, like a
+// broadcast caption: it marks the end without boxing in the scene.
+void draw_banner(cairo_t* cr, double w, double y0, double band_h, double text_px,
+                 const std::string& text, const Rgb& accent, const HudStyle& style) {
+  const double mid_alpha = std::clamp(style.panel_alpha + 0.3, 0.0, 0.9);
+  cairo_pattern_t* band = cairo_pattern_create_linear(0, 0, w, 0);
+  // Eased stops: a straight ramp would show a visible kink where it meets
+  // the flat middle.
+  constexpr int kSteps = 6;
+  constexpr double kFade = 0.3;  // of the width, at each end
+  for (int i = 0; i <= kSteps; ++i) {
+    const double t = static_cast<double>(i) / kSteps, a = mid_alpha * t * t * (3 - 2 * t);
+    cairo_pattern_add_color_stop_rgba(band, kFade * t, style.panel.r, style.panel.g, style.panel.b,
+                                      a);
+    cairo_pattern_add_color_stop_rgba(band, 1 - kFade * t, style.panel.r, style.panel.g,
+                                      style.panel.b, a);
+  }
+  cairo_rectangle(cr, 0, y0, w, band_h);
+  cairo_set_source(cr, band);
+  cairo_fill(cr);
+  cairo_pattern_destroy(band);
+
+  const double rule = std::max(1.0, 0.05 * band_h);
+  cairo_pattern_t* edge = cairo_pattern_create_linear(0, 0, w, 0);
+  cairo_pattern_add_color_stop_rgba(edge, 0.0, accent.r, accent.g, accent.b, 0);
+  cairo_pattern_add_color_stop_rgba(edge, 0.5, accent.r, accent.g, accent.b, 0.95);
+  cairo_pattern_add_color_stop_rgba(edge, 1.0, accent.r, accent.g, accent.b, 0);
+  cairo_rectangle(cr, 0, y0, w, rule);
+  cairo_rectangle(cr, 0, y0 + band_h - rule, w, rule);
+  cairo_set_source(cr, edge);
+  cairo_fill(cr);
+  cairo_pattern_destroy(edge);
+
+  Line line;
+  fit(cr, style, text, true, text_px, w - 2 * band_h, 0.5, line);
+  set_rgb(cr, style.text);
+  show(cr, style, line, w / 2 - line.width() / 2, baseline_in(y0, band_h, line.size));
+}
+
+// Centred on the frame, unless that would cover the labels above (ending at
+// `clear_from`) or below (starting at `clear_to`) in a small frame.
+double banner_top(double h, double band_h, double clear_from, double clear_to) {
+  const double centred = h / 2 - band_h / 2;
+  const double hi = clear_to - band_h;
+  return clear_from <= hi ? std::clamp(centred, clear_from, hi) : centred;
+}
+
+// Row positions of the panel, shared by hud_layout and draw_hud.
+struct PanelRows {
+  HudLayout layout;
+  double pad = 0;
+  double title_y = 0, time_y = 0, damage_label_y = 0, survival_label_y = 0;
+  std::array<double, 2> side_y{};
+};
+
+PanelRows panel_rows(int width, int height, const HudStyle& style) {
+  PanelRows rows;
+  HudLayout& l = rows.layout;
+  if (width <= 0 || height <= 0) return rows;
+  const double w = width, h = height;
+  double fs = std::max(kHudFont * std::min(w, h), kMinHudPx) * sane_scale(style.font_scale);
+  // Shrinking beats spilling when a large font_scale or an odd aspect ratio
+  // would not leave room for the panel, the footer and their margins.
+  fs = std::min(
+      {fs, h / (kPanelHeight + kFooterRow + 3 * kMargin), w / (kPanelWidth + 2 * kMargin)});
+  l.font_px = fs;
+  l.margin = kMargin * fs;
+  const double m = l.margin;
+  rows.pad = kPad * fs;
+  l.panel = {m, m, kPanelWidth * fs, kPanelHeight * fs};
+  const double x = m + rows.pad, cw = l.panel.w - 2 * rows.pad;
+  double y = m + rows.pad;
+  rows.title_y = y;
+  y += kTitleRow * fs;
+  rows.time_y = y;
+  y += kTimeRow * fs;
+  l.time_bar = {x, y, cw, kTimeBar * fs};
+  y += (kTimeBar + kAfterTime) * fs;
+  rows.side_y = {y, y + kSideRow * fs};
+  y += (2 * kSideRow + kAfterSides) * fs;
+  rows.damage_label_y = y;
+  y += kBarLabelRow * fs;
+  l.damage_bar = {x, y, cw, kBar * fs};
+  y += (kBar + kBetweenBars) * fs;
+  rows.survival_label_y = y;
+  y += kBarLabelRow * fs;
+  l.survival_bar = {x, y, cw, kBar * fs};
+  l.footer = {m, h - m - kFooterRow * fs, w - 2 * m, kFooterRow * fs};
+  l.banner = {
+      0, banner_top(h, kBannerBand * fs, l.panel.y + l.panel.h + 0.5 * fs, l.footer.y - 0.5 * fs),
+      w, kBannerBand * fs};
+  return rows;
+}
+
+void draw_side_row(cairo_t* cr, const PanelRows& rows, int side, const HudState& state,
+                   const HudStyle& style) {
+  const HudLayout& l = rows.layout;
+  const double fs = l.font_px, row_h = kSideRow * fs, y = rows.side_y[side];
+  const double x = l.panel.x + rows.pad, right = l.panel.x + l.panel.w - rows.pad;
+  // A side with no units left stays listed but recedes.
+  const bool out = state.units[side] > 0 && state.alive[side] <= 0;
+  const double alpha = out ? 0.45 : 1.0;
+
+  const double sw = 0.72 * fs;
+  rounded_rect(cr, x, y + (row_h - sw) / 2, sw, sw, 0.2 * fs);
+  set_rgb(cr, style.side_colours[side], alpha);
+  cairo_fill(cr);
+
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "alive %d/%d", state.alive[side], state.units[side]);
+  Line alive;
+  fit(cr, style, buf, std::strlen(buf), false, 0.82 * fs, 0.45 * (right - x), 0.8, alive);
+  set_rgb(cr, style.text, 0.78 * alpha);
+  show(cr, style, alive, right - alive.width(), baseline_in(y, row_h, alive.size));
+
+  const double name_x = x + sw + 0.5 * fs;
+  Line name;
+  fit(cr, style, state.side_names[side], true, 0.9 * fs, right - alive.width() - 0.6 * fs - name_x,
+      0.8, name);
+  set_rgb(cr, style.text, alpha);
+  show(cr, style, name, name_x, baseline_in(y, row_h, name.size));
+}
+
+void draw_bar_block(cairo_t* cr, const PanelRows& rows, double label_y, const HudRect& bar,
+                    const char* label, double value, const Rgb& fill, const HudStyle& style) {
+  const double fs = rows.layout.font_px, row_h = kBarLabelRow * fs;
+  const double v = clamp01(value);
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.3f", v);
+  Line num, name;
+  fit(cr, style, buf, std::strlen(buf), true, 0.78 * fs, 0.4 * bar.w, 0.8, num);
+  set_rgb(cr, style.text);
+  show(cr, style, num, bar.x + bar.w - num.width(), baseline_in(label_y, row_h, num.size));
+  fit(cr, style, label, std::strlen(label), false, 0.75 * fs, bar.w - num.width() - 0.5 * fs, 0.8,
+      name);
+  set_rgb(cr, style.text, 0.72);
+  show(cr, style, name, bar.x, baseline_in(label_y, row_h, name.size));
+  draw_bar(cr, bar, v, fill, 1.0, style);
+}
+
+// The bottom-left capsule: the behaviour in a pill of side 0's colour, then
+// the member line, sized to its text.
+void draw_footer(cairo_t* cr, const HudLayout& l, const HudState& state, const HudStyle& style) {
+  if (state.behaviour.empty() && state.member.empty()) return;
+  const double fs = l.font_px;
+  const HudRect& f = l.footer;
+  const double pill_h = kPillHeight * fs, inset = (f.h - pill_h) / 2, end_pad = 0.9 * fs;
+  const double pill_pad = 0.55 * fs;
+
+  Line pill;
+  double pill_w = 0;
+  if (!state.behaviour.empty()) {
+    // A long behaviour must leave room for the member line.
+    const double room = state.member.empty() ? f.w - 2 * inset : 0.4 * f.w;
+    fit(cr, style, state.behaviour, true, 0.72 * fs, room - 2 * pill_pad, 0.8, pill);
+    pill_w = pill.width() + 2 * pill_pad;
+  }
+  Line member;
+  const double member_x = pill_w > 0 ? f.x + inset + pill_w + 0.6 * fs : f.x + end_pad;
+  if (!state.member.empty()) {
+    fit(cr, style, state.member, false, 0.82 * fs, f.x + f.w - end_pad - member_x, 0.85, member);
+  }
+  const double box_right =
+      member.width() > 0 ? member_x + member.width() + end_pad : f.x + inset + pill_w + inset;
+  draw_panel(cr, f.x, f.y, std::min(box_right - f.x, f.w), f.h, f.h / 2, style);
+
+  if (pill_w > 0) {
+    const double py = f.y + inset;
+    rounded_rect(cr, f.x + inset, py, pill_w, pill_h, pill_h / 2);
+    set_rgb(cr, style.side_colours[0]);
+    cairo_fill(cr);
+    set_rgb(cr, style.panel);
+    show(cr, style, pill, f.x + inset + pill_pad, baseline_in(py, pill_h, pill.size));
+  }
+  set_rgb(cr, style.text, 0.92);
+  show(cr, style, member, member_x, baseline_in(f.y, f.h, member.size));
+}
+
+// Derived from the panel colour so a restyled HUD and its cards match; the
+// vignette pulls the eye to the centred text.
+void card_gradients(cairo_t* cr, double w, double h, const HudStyle& style) {
+  const Rgb& pc = style.panel;
+  cairo_pattern_t* bg = cairo_pattern_create_linear(0, 0, 0, h);
+  cairo_pattern_add_color_stop_rgb(bg, 0, std::min(1.0, pc.r + 0.07), std::min(1.0, pc.g + 0.07),
+                                   std::min(1.0, pc.b + 0.09));
+  cairo_pattern_add_color_stop_rgb(bg, 1, pc.r * 0.4, pc.g * 0.4, pc.b * 0.4);
+  cairo_rectangle(cr, 0, 0, w, h);
+  cairo_set_source(cr, bg);
+  cairo_fill(cr);
+  cairo_pattern_destroy(bg);
+  const double u = std::min(w, h);
+  cairo_pattern_t* vignette =
+      cairo_pattern_create_radial(w / 2, h / 2, 0.15 * u, w / 2, h / 2, 0.62 * std::hypot(w, h));
+  cairo_pattern_add_color_stop_rgba(vignette, 0, 0, 0, 0, 0);
+  cairo_pattern_add_color_stop_rgba(vignette, 1, 0, 0, 0, 0.5);
+  cairo_rectangle(cr, 0, 0, w, h);
+  cairo_set_source(cr, vignette);
+  cairo_fill(cr);
+  cairo_pattern_destroy(vignette);
+}
+
+// pixman evaluates a radial gradient at full cost per pixel (about 20 ms for
+// a 1080p frame). The background is smooth, so drawing it at 1/8 size and
+// scaling it up bilinearly looks the same at a fraction of the time.
+void draw_card_background(cairo_t* cr, double w, double h, const HudStyle& style) {
+  constexpr double kDown = 8;
+  const int sw = std::max(2, static_cast<int>(std::ceil(w / kDown)));
+  const int sh = std::max(2, static_cast<int>(std::ceil(h / kDown)));
+  cairo_surface_t* small = cairo_image_surface_create(CAIRO_FORMAT_RGB24, sw, sh);
+  if (cairo_surface_status(small) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(small);
+    card_gradients(cr, w, h, style);
+    return;
+  }
+  cairo_t* sc = cairo_create(small);
+  cairo_scale(sc, sw / w, sh / h);
+  card_gradients(sc, w, h, style);
+  cairo_destroy(sc);
+  cairo_save(cr);
+  cairo_scale(cr, w / sw, h / sh);
+  cairo_set_source_surface(cr, small, 0, 0);
+  cairo_pattern_t* source = cairo_get_source(cr);
+  cairo_pattern_set_filter(source, CAIRO_FILTER_BILINEAR);
+  // Edge pixels would otherwise blend with transparent black outside.
+  cairo_pattern_set_extend(source, CAIRO_EXTEND_PAD);
+  cairo_rectangle(cr, 0, 0, sw, sh);
+  cairo_fill(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(small);
+}
+
+}  // namespace
+
+HudLayout hud_layout(int width, int height, const HudStyle& style) {
+  return panel_rows(width, height, style).layout;
+}
+
+void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const HudStyle& style) {
+  if (!usable(cr, width, height)) return;
+  Scope scope(cr, width, height);
+  const PanelRows rows = panel_rows(width, height, style);
+  const HudLayout& l = rows.layout;
+  const double fs = l.font_px;
+  const HudRect& p = l.panel;
+  const double x = p.x + rows.pad, cw = p.w - 2 * rows.pad;
+
+  draw_panel(cr, p.x, p.y, p.w, p.h, 0.6 * fs, style);
+
+  Line line;
+  fit(cr, style, state.scenario, true, fs, cw, 0.8, line);
+  set_rgb(cr, style.text);
+  show(cr, style, line, x, baseline_in(rows.title_y, kTitleRow * fs, line.size));
+
+  const double t = sane_seconds(state.game_time), len = sane_seconds(state.game_length);
+  char buf[96];
+  if (len > 0) {
+    std::snprintf(buf, sizeof buf, "t = %.1f s / %.1f s", t, len);
+  } else {
+    std::snprintf(buf, sizeof buf, "t = %.1f s", t);
+  }
+  fit(cr, style, buf, std::strlen(buf), false, 0.82 * fs, cw, 0.8, line);
+  set_rgb(cr, style.text, 0.75);
+  show(cr, style, line, x, baseline_in(rows.time_y, kTimeRow * fs, line.size));
+  draw_bar(cr, l.time_bar, len > 0 ? clamp01(t / len) : 0, style.text, 0.7, style);
+
+  draw_side_row(cr, rows, 0, state, style);
+  draw_side_row(cr, rows, 1, state, style);
+  draw_bar_block(cr, rows, rows.damage_label_y, l.damage_bar, "damage done", state.damage_done,
+                 style.side_colours[0], style);
+  draw_bar_block(cr, rows, rows.survival_label_y, l.survival_bar, "survival", state.survival,
+                 style.survival_colour, style);
+
+  draw_footer(cr, l, state, style);
+  if (!state.outcome.empty()) {
+    draw_banner(cr, width, l.banner.y, l.banner.h, kBannerText * fs, state.outcome,
+                outcome_accent(state, style), style);
+  }
+}
+
+void draw_tile_label(cairo_t* cr, int width, int height, const HudState& state,
+                     const HudStyle& style) {
+  if (!usable(cr, width, height)) return;
+  Scope scope(cr, width, height);
+  const double w = width, h = height;
+  double fs = std::max(kTileFont * std::min(w, h), kMinTilePx) * sane_scale(style.font_scale);
+  // Two rows and their padding must fit the tile's height, and a pill and a
+  // few characters its width.
+  fs = std::min({fs, h / 5.2, w / 9});
+  const double m = 0.6 * fs, pad = 0.5 * fs, row_h = 1.3 * fs, pill_h = 1.05 * fs;
+  const double pill_pad = 0.45 * fs, gap = 0.5 * fs;
+  const double max_w = w - 2 * m - 2 * pad;
+
+  Line member;
+  if (!state.member.empty()) fit(cr, style, state.member, false, 0.9 * fs, max_w, 0.8, member);
+  Line pill;
+  double pill_w = 0;
+  if (!state.behaviour.empty()) {
+    fit(cr, style, state.behaviour, true, 0.74 * fs, 0.6 * max_w - 2 * pill_pad, 0.8, pill);
+    if (pill.width() > 0) pill_w = pill.width() + 2 * pill_pad;
+  }
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "t = %.1f s", sane_seconds(state.game_time));
+  Line time;
+  const double time_x = pill_w > 0 ? pill_w + gap : 0;
+  fit(cr, style, buf, std::strlen(buf), false, 0.82 * fs, max_w - time_x, 0.8, time);
+
+  const bool two_rows = member.width() > 0;
+  const double content_w = std::max(member.width(), time_x + time.width());
+  const double panel_h = 2 * pad + (two_rows ? 2 : 1) * row_h;
+  draw_panel(cr, m, m, content_w + 2 * pad, panel_h, 0.45 * fs, style);
+
+  const double x = m + pad;
+  double y = m + pad;
+  if (two_rows) {
+    set_rgb(cr, style.text);
+    show(cr, style, member, x, baseline_in(y, row_h, member.size));
+    y += row_h;
+  }
+  if (pill_w > 0) {
+    const double py = y + (row_h - pill_h) / 2;
+    rounded_rect(cr, x, py, pill_w, pill_h, pill_h / 2);
+    set_rgb(cr, style.side_colours[0]);
+    cairo_fill(cr);
+    set_rgb(cr, style.panel);
+    show(cr, style, pill, x + pill_pad, baseline_in(py, pill_h, pill.size));
+  }
+  set_rgb(cr, style.text, 0.78);
+  show(cr, style, time, x + time_x, baseline_in(y, row_h, time.size));
+
+  if (!state.outcome.empty()) {
+    const double band_h = 2.6 * fs;
+    draw_banner(cr, w, banner_top(h, band_h, m + panel_h + 0.4 * fs, h), band_h, 1.5 * fs,
+                state.outcome, outcome_accent(state, style), style);
+  }
+}
+
+void draw_card(cairo_t* cr, int width, int height, const std::string& title,
+               const std::vector<std::string>& lines, const HudStyle& style) {
+  if (!usable(cr, width, height)) return;
+  Scope scope(cr, width, height);
+  const double w = width, h = height, u = std::min(w, h);
+
+  draw_card_background(cr, w, h, style);
+
+  const double scale = sane_scale(style.font_scale);
+  double title_px = kCardTitle * u * scale, line_px = kCardLine * u * scale;
+  const double margin = kCardMargin * u, max_w = w - 2 * margin;
+  const bool has_title = !title.empty();
+  auto block_height = [&](double tp, double lp) {
+    return (has_title ? tp * (1.25 + 0.35 + 0.07 + 0.75) : 0) +
+           static_cast<double>(lines.size()) * 1.6 * lp;
+  };
+  const double block = block_height(title_px, line_px);
+  if (block > h - 2 * margin && block > 0) {
+    const double k = (h - 2 * margin) / block;
+    title_px *= k;
+    line_px *= k;
+  }
+  double y = (h - block_height(title_px, line_px)) / 2;
+
+  Line line;
+  if (has_title) {
+    fit(cr, style, title, true, title_px, max_w, 0.4, line);
+    set_rgb(cr, style.text);
+    show(cr, style, line, w / 2 - line.width() / 2, baseline_in(y, 1.25 * title_px, line.size));
+    y += (1.25 + 0.35) * title_px;
+    // The two sides' colours under the title: vultures against zealots.
+    const double aw = std::min(0.11 * u, max_w / 2), ah = std::max(2.0, 0.07 * title_px);
+    cairo_rectangle(cr, w / 2 - aw, y, aw, ah);
+    set_rgb(cr, style.side_colours[0]);
+    cairo_fill(cr);
+    cairo_rectangle(cr, w / 2, y, aw, ah);
+    set_rgb(cr, style.side_colours[1]);
+    cairo_fill(cr);
+    y += (0.07 + 0.75) * title_px;
+  }
+  for (const std::string& text : lines) {
+    fit(cr, style, text, false, line_px, max_w, 0.6, line);
+    set_rgb(cr, style.text, 0.82);
+    show(cr, style, line, w / 2 - line.width() / 2, baseline_in(y, 1.6 * line_px, line.size));
+    y += 1.6 * line_px;
+  }
+}
+
+}  // namespace micro3d::render

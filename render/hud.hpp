@@ -1,0 +1,81 @@
+#pragma once
+// The 2D layer drawn with cairo over the 3D picture: the HUD of a skirmish,
+// tile labels of a comparison, and the title, caption and closing cards of
+// a reel. Everything draws onto a cairo context the caller made for the
+// frame (render/image.hpp: cairo ARGB32 on the frame's own pixels).
+//
+// Every function draws inside (0, 0)-(width, height) of the context's user
+// space only (it clips to it as well), leaves the caller's cairo state and
+// current path as they were, and sizes everything from
+// min(width, height) * font_scale, shrinking further where an element would
+// not fit. Text too wide for its place is shrunk a little, then cut with an
+// ellipsis.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <cairo.h>
+
+namespace micro3d::render {
+
+struct Rgb {
+  double r = 1, g = 1, b = 1;  // 0..1
+};
+
+struct HudStyle {
+  std::array<Rgb, 2> side_colours{Rgb{0.25, 0.65, 1.0}, Rgb{1.0, 0.45, 0.25}};
+  Rgb survival_colour{0.35, 0.85, 0.55};  // fill of the "survival" bar
+  Rgb text{0.95, 0.95, 0.95};
+  Rgb panel{0.05, 0.07, 0.10};
+  double panel_alpha = 0.55;
+  double font_scale = 1.0;           // multiplies sizes derived from min(width, height)
+  std::string font = "DejaVu Sans";  // cairo toy font family; empty: "sans-serif"
+};
+
+struct HudState {
+  double game_time = 0;    // seconds
+  double game_length = 0;  // seconds of the whole skirmish; 0: unknown, not shown
+  std::array<std::string, 2> side_names{"player", "opponent"};
+  std::array<int, 2> alive{}, units{};
+  double damage_done = 0;  // so far, 0..1 (side 0's damage dealt / side 1's total hp)
+  double survival = 1;     // so far, 0..1
+  std::string member;      // e.g. "member 69 (knee)  damage done 0.035  survival 0.556"
+  std::string behaviour;   // e.g. "kiting"
+  std::string scenario;    // e.g. "vulture-cloud, seed 42"
+  std::string outcome;     // shown when not empty (the end of a skirmish): "opponent wins"
+};
+
+struct HudRect {
+  double x = 0, y = 0, w = 0, h = 0;
+};
+
+// Where draw_hud puts its fixed-size elements for a frame of width x height,
+// in the context's user space. Text-sized elements (the pill, the banner's
+// text) are measured while drawing and only bounded by these.
+struct HudLayout {
+  double font_px = 0;    // the base text size every element derives from
+  double margin = 0;     // distance of the panel and the footer from the frame edges
+  HudRect panel;         // the top-left panel
+  HudRect time_bar;      // thin progress line of game_time / game_length
+  HudRect damage_bar;    // track of "damage done"; the fill spans x .. x + w * damage_done
+  HudRect survival_bar;  // track of "survival"
+  HudRect footer;        // the row the behaviour pill and member line may use
+  HudRect banner;        // the band of the outcome banner
+};
+
+HudLayout hud_layout(int width, int height, const HudStyle& style);
+
+// The HUD of one skirmish, scaled to a frame (or tile) of width x height.
+void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const HudStyle& style);
+
+// A compact label for a tile of a comparison grid: the member line, the
+// behaviour and, once the skirmish ended, its outcome.
+void draw_tile_label(cairo_t* cr, int width, int height, const HudState& state,
+                     const HudStyle& style);
+
+// A full-frame card: a title line and up to a few lines below it, centred,
+// on a dark background (the reel's title, caption and closing cards).
+void draw_card(cairo_t* cr, int width, int height, const std::string& title,
+               const std::vector<std::string>& lines, const HudStyle& style);
+
+}  // namespace micro3d::render

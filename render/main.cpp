@@ -1,0 +1,132 @@
+// micro3d-render: replays into videos, comparisons and reels, off-screen.
+// Reads replays (and the index micro3d record writes) and nothing else.
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "render/jobs.hpp"
+#include "render/render_error.hpp"
+#include "render/style.hpp"
+
+namespace {
+
+using namespace micro3d::render;
+
+struct Common {
+  std::string style_file = MICRO3D_RENDER_STYLE;
+  std::string size, camera, preset;
+  int fps = 0, crf = -1, follow = -1;
+  double speed = 0;
+  bool im_targets = false, no_hud = false;
+  OutputOptions out;
+};
+
+void add_common(CLI::App& cmd, Common& c, bool still) {
+  cmd.add_option("-o,--out", c.out.out,
+                 still ? "Output MP4 file (or the PNG of --frame)" : "Output MP4 file");
+  if (still)
+    cmd.add_option("--frame", c.out.frame_time, "Write one still PNG at this game time (seconds)")
+        ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--png-frames", c.out.png_frames, "Write every frame as DIR/frame-NNNNN.png");
+  cmd.add_option("--raw", c.out.raw, "Write raw RGBA frames to standard output ('-')");
+  cmd.add_option("--style", c.style_file, "Style file")->capture_default_str();
+  cmd.add_option("--size", c.size, "Frame size WxH (default 1280x720; even numbers)");
+  cmd.add_option("--fps", c.fps, "Video frames per second (default 30)")->check(CLI::Range(1, 240));
+  cmd.add_option("--speed", c.speed, "Game seconds per video second (default 4)")
+      ->check(CLI::Range(0.01, 1000.0));
+  cmd.add_option("--crf", c.crf, "libx264 quality, 0..51 (default 20)")->check(CLI::Range(0, 51));
+  cmd.add_option("--preset", c.preset, "libx264 preset (default medium)")
+      ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
+                             "slow", "slower", "veryslow"}));
+  cmd.add_option("--camera", c.camera, "Camera: auto, orbit, top, side, iso, follow")
+      ->check(CLI::IsMember({"auto", "orbit", "top", "side", "iso", "follow"}));
+  cmd.add_option("--follow", c.follow, "Unit to follow (with --camera follow)")
+      ->check(CLI::NonNegativeNumber);
+  cmd.add_flag("--im-targets", c.im_targets, "Mark each side's influence-map target");
+  cmd.add_flag("--no-hud", c.no_hud, "No HUD");
+  cmd.add_option("--gl", c.out.gl, "OpenGL back-end: osmesa or egl")
+      ->check(CLI::IsMember({"osmesa", "egl"}))
+      ->capture_default_str();
+  cmd.add_flag("--verbose", c.out.verbose, "Print the OpenGL renderer");
+  cmd.add_flag("--quiet", c.out.quiet, "No progress bar");
+}
+
+RenderStyle resolve(const Common& c) {
+  RenderStyle s = load_style(c.style_file);
+  if (!c.size.empty()) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    if (std::sscanf(c.size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+      throw BadInput("--size '" + c.size + "': expected WIDTHxHEIGHT, e.g. 1920x1080");
+    if (w < 16 || h < 16 || w > 7680 || h > 4320)
+      throw BadInput("--size '" + c.size + "': from 16x16 to 7680x4320");
+    if (w % 2 || h % 2) throw BadInput("--size '" + c.size + "': width and height must be even");
+    s.width = w, s.height = h;
+  }
+  if (c.fps > 0) s.fps = c.fps;
+  if (c.speed > 0) s.speed = c.speed;
+  if (c.crf >= 0) s.crf = c.crf;
+  if (!c.preset.empty()) s.preset = c.preset;
+  if (!c.camera.empty()) s.camera.mode = c.camera;
+  if (c.follow >= 0) {
+    s.camera.follow_unit = c.follow;
+    if (c.camera.empty()) s.camera.mode = "follow";
+  }
+  if (c.im_targets) s.show_im_targets = true;
+  if (c.no_hud) s.show_hud = false;
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"micro3d-render: skirmish replays (.m3r) into H.264 videos, off-screen"};
+  app.set_version_flag("--version", "micro3d-render " MICRO3D_VERSION);
+  app.require_subcommand(1);
+
+  Common video_opt, compare_opt, reel_opt;
+  std::string replay, index;
+  std::vector<std::string> replays;
+  CLI::App* video = app.add_subcommand("video", "One replay as a video (or a still, or frames)");
+  video->add_option("REPLAY", replay, "Replay file (.m3r)")->required();
+  add_common(*video, video_opt, true);
+  CLI::App* compare =
+      app.add_subcommand("compare", "2 to 9 replays side by side, synchronised in game time");
+  compare->add_option("REPLAYS", replays, "Replay files")->required()->expected(2, 9);
+  add_common(*compare, compare_opt, true);
+  CLI::App* reel =
+      app.add_subcommand("reel", "A title card, each replay with a caption card, a closing card");
+  reel->add_option("INDEX", index, "index.json of micro3d record, or its folder")->required();
+  add_common(*reel, reel_opt, false);
+
+  if (argc > 1 && argv[1][0] != '-' &&
+      app.get_subcommands([&](CLI::App* sub) { return sub->check_name(argv[1]); }).empty()) {
+    std::fprintf(stderr, "micro3d-render: unknown command '%s' (see --help)\n", argv[1]);
+    return 2;
+  }
+  try {
+    app.parse(argc, argv);
+    if (video->parsed()) run_video(replay, resolve(video_opt), video_opt.out);
+    if (compare->parsed()) run_compare(replays, resolve(compare_opt), compare_opt.out);
+    if (reel->parsed()) run_reel(index, resolve(reel_opt), reel_opt.out);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "micro3d-render: %s (see --help)\n", e.what());
+    return 2;
+  } catch (const BadInput& e) {
+    std::fprintf(stderr, "micro3d-render: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "micro3d-render: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,110 @@
+#include "render/overlay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace micro3d::render {
+namespace {
+
+void set_colour(cairo_t* cr, const Rgb& c, double alpha) {
+  cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
+}
+
+}  // namespace
+
+void draw_overlay(cairo_t* cr, const Viewport& vp, const SceneFrame& frame, const Camera& camera,
+                  const RenderStyle& style) {
+  cairo_save(cr);
+  cairo_rectangle(cr, vp.x, vp.y, vp.width, vp.height);
+  cairo_clip(cr);
+  cairo_translate(cr, vp.x, vp.y);
+  const Eigen::Matrix4d m = view_projection(camera, double(vp.width) / vp.height);
+  const double scale = std::min(vp.width, vp.height) / 720.0;  // marks sized for 720p
+  auto at = [&](const Eigen::Vector3d& p) { return project(m, vp.width, vp.height, p); };
+
+  // Trails: segments fading from the unit back to the oldest point.
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_width(cr, 2.0 * scale);
+  for (const TrailDraw& t : frame.trails) {
+    const std::size_t n = t.points.size();
+    if (n < 2) continue;
+    Projected a = at(t.points[0]);
+    for (std::size_t k = 1; k < n; ++k) {
+      const Projected b = at(t.points[k]);
+      if (a.depth > 0 && b.depth > 0) {
+        set_colour(cr, style.side_colours[t.side & 1], 0.65 * double(k) / (n - 1));
+        cairo_move_to(cr, a.x, a.y);
+        cairo_line_to(cr, b.x, b.y);
+        cairo_stroke(cr);
+      }
+      a = b;
+    }
+  }
+
+  // Tracers: a bright core over a wider glow, fading with age.
+  for (const TracerDraw& tr : frame.tracers) {
+    const Projected a = at(tr.from), b = at(tr.to);
+    if (a.depth <= 0 || b.depth <= 0) continue;
+    const double fade = 1 - tr.age;
+    const Rgb& c = style.side_colours[tr.side & 1];
+    cairo_set_line_width(cr, 5.0 * scale);
+    set_colour(cr, c, 0.35 * fade);
+    cairo_move_to(cr, a.x, a.y);
+    cairo_line_to(cr, b.x, b.y);
+    cairo_stroke(cr);
+    cairo_set_line_width(cr, 1.6 * scale);
+    cairo_set_source_rgba(cr, 1, 1, 0.85, 0.95 * fade);
+    cairo_move_to(cr, a.x, a.y);
+    cairo_line_to(cr, b.x, b.y);
+    cairo_stroke(cr);
+  }
+
+  for (const UnitDraw& u : frame.units) {
+    const Projected p = at(u.position);
+    if (p.depth <= 0) continue;
+    if (u.alive && u.hp_fraction < 1) {
+      // hp bar above a damaged unit (full ones would only clutter a clump).
+      const double w = 26 * scale, h = 4 * scale, y = p.y - 22 * scale;
+      cairo_set_source_rgba(cr, 0, 0, 0, 0.55);
+      cairo_rectangle(cr, p.x - w / 2 - 1, y - 1, w + 2, h + 2);
+      cairo_fill(cr);
+      const double f = u.hp_fraction;
+      cairo_set_source_rgba(cr, std::min(1.0, 2 * (1 - f)), std::min(1.0, 2 * f), 0.2, 0.95);
+      cairo_rectangle(cr, p.x - w / 2, y, w * f, h);
+      cairo_fill(cr);
+    } else if (u.since_death >= 0 && u.since_death < style.death_flash_seconds) {
+      // Death flash: an expanding, fading burst.
+      const double s = u.since_death / style.death_flash_seconds;
+      const double r = (10 + 40 * s) * scale;
+      cairo_pattern_t* g = cairo_pattern_create_radial(p.x, p.y, 0, p.x, p.y, r);
+      cairo_pattern_add_color_stop_rgba(g, 0, 1, 1, 0.9, 0.95 * (1 - s));
+      cairo_pattern_add_color_stop_rgba(g, 0.35, 1, 0.7, 0.2, 0.75 * (1 - s));
+      cairo_pattern_add_color_stop_rgba(g, 1, 1, 0.3, 0.1, 0);
+      cairo_set_source(cr, g);
+      cairo_arc(cr, p.x, p.y, r, 0, 2 * std::numbers::pi);
+      cairo_fill(cr);
+      cairo_pattern_destroy(g);
+    }
+  }
+
+  for (int side = 0; side < 2; ++side) {
+    if (!frame.im_targets[side]) continue;
+    const Projected p = at(*frame.im_targets[side]);
+    if (p.depth <= 0) continue;
+    const double r = 12 * scale;
+    set_colour(cr, style.side_colours[side], 0.9);
+    cairo_set_line_width(cr, 1.5 * scale);
+    cairo_arc(cr, p.x, p.y, r, 0, 2 * std::numbers::pi);
+    cairo_stroke(cr);
+    for (int k = 0; k < 4; ++k) {
+      const double a = k * std::numbers::pi / 2;
+      cairo_move_to(cr, p.x + std::cos(a) * r * 0.5, p.y + std::sin(a) * r * 0.5);
+      cairo_line_to(cr, p.x + std::cos(a) * r * 1.5, p.y + std::sin(a) * r * 1.5);
+    }
+    cairo_stroke(cr);
+  }
+  cairo_restore(cr);
+}
+
+}  // namespace micro3d::render

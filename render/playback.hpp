@@ -1,0 +1,44 @@
+#pragma once
+// A replay seen at any moment of game time: positions and headings
+// interpolated between ticks (ticks are 10 Hz, video is 30 fps or more),
+// trails of the last seconds, tracers of recent shots, deaths, and the HUD's
+// running totals.
+#include <vector>
+
+#include "render/hud.hpp"
+#include "render/scene.hpp"
+#include "render/style.hpp"
+#include "replays/behaviour.hpp"
+#include "replays/replay.hpp"
+
+namespace micro3d::render {
+
+class Playback {
+ public:
+  Playback(const replay::Replay& replay, const RenderStyle& style);
+
+  double duration() const;  // game seconds from the first to the last tick
+  const replay::Replay& replay() const { return replay_; }
+  WorldBox world() const;
+
+  // The scene at game time `t` (clamped to [0, duration()]); `out` is reused.
+  void scene_at(double t, SceneFrame& out) const;
+  HudState hud_at(double t) const;
+  // Positions of the units alive at `t` (for camera framing).
+  void living_positions(double t, std::vector<Eigen::Vector3d>& out) const;
+  Eigen::Vector3d position_at(int unit, double t) const;
+
+ private:
+  // (frame index k, fraction a) of game time t: state = frames[k] + a (frames[k+1] - frames[k]).
+  void locate(double t, int& k, double& a) const;
+  Eigen::Vector3d position(int unit, int k, double a) const;
+  bool alive_at(int unit, int k, double a, double* since_death) const;
+
+  const replay::Replay& replay_;
+  RenderStyle style_;
+  replay::Behaviour behaviour_;
+  std::vector<int> death_tick_;                        // per unit; -1: survived
+  std::vector<std::array<double, 2>> damage_by_tick_;  // cumulative damage dealt by side
+};
+
+}  // namespace micro3d::render

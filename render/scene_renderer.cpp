@@ -1,0 +1,425 @@
+#include "render/scene_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "render/meshes.hpp"
+#include "render/render_error.hpp"
+
+namespace micro3d::render {
+namespace {
+
+constexpr int kPackInvertMesa = 0x8758;  // GL_MESA_pack_invert: read rows top-down
+
+const char* kMeshVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec3 i_position;
+layout(location = 3) in vec3 i_heading;
+layout(location = 4) in vec4 i_colour;
+layout(location = 5) in float i_size;
+uniform mat4 u_view_projection;
+uniform float u_shadow;  // 1: flattened onto the ground as a shadow
+out vec3 v_normal;
+out vec4 v_colour;
+void main() {
+  vec3 forward = normalize(i_heading);
+  vec3 right = cross(forward, vec3(0.0, 0.0, 1.0));
+  right = length(right) < 1e-4 ? vec3(0.0, -1.0, 0.0) : normalize(right);
+  vec3 up = cross(right, forward);
+  vec3 local = a_position * i_size;
+  vec3 world = i_position + forward * local.x - right * local.y + up * local.z;
+  if (u_shadow > 0.5) world.z = 0.5;
+  v_normal = forward * a_normal.x - right * a_normal.y + up * a_normal.z;
+  v_colour = i_colour;
+  gl_Position = u_view_projection * vec4(world, 1.0);
+}
+)";
+
+const char* kMeshFragment = R"(#version 330 core
+in vec3 v_normal;
+in vec4 v_colour;
+uniform float u_shadow;
+uniform vec4 u_shadow_colour;
+out vec4 o_colour;
+void main() {
+  if (u_shadow > 0.5) {
+    o_colour = u_shadow_colour;
+    return;
+  }
+  vec3 n = normalize(v_normal);
+  vec3 sun = normalize(vec3(0.35, 0.25, 0.9));
+  float diffuse = max(dot(n, sun), 0.0);
+  float sky = 0.5 + 0.5 * n.z;  // hemisphere light: lit from above, dimmer below
+  vec3 lit = v_colour.rgb * (0.30 + 0.25 * sky + 0.65 * diffuse);
+  o_colour = vec4(min(lit, vec3(1.0)), v_colour.a);
+}
+)";
+
+const char* kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec4 a_colour;
+uniform mat4 u_view_projection;
+out vec4 v_colour;
+void main() {
+  v_colour = a_colour;
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+}
+)";
+
+const char* kLineFragment = R"(#version 330 core
+in vec4 v_colour;
+out vec4 o_colour;
+void main() { o_colour = v_colour; }
+)";
+
+// A full-screen triangle from gl_VertexID: no vertex buffer needed.
+const char* kSkyVertex = R"(#version 330 core
+out float v_height;
+void main() {
+  vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2) * 2.0 - 1.0;
+  v_height = p.y * 0.5 + 0.5;
+  gl_Position = vec4(p, 0.0, 1.0);
+}
+)";
+
+const char* kSkyFragment = R"(#version 330 core
+in float v_height;
+uniform vec3 u_top;
+uniform vec3 u_bottom;
+out vec4 o_colour;
+void main() { o_colour = vec4(mix(u_bottom, u_top, smoothstep(0.0, 1.0, v_height)), 1.0); }
+)";
+
+unsigned compile(const GlApi& gl, GLenum kind, const char* source) {
+  const unsigned shader = gl.CreateShader(kind);
+  gl.ShaderSource(shader, 1, &source, nullptr);
+  gl.CompileShader(shader);
+  GLint ok = 0;
+  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[1024] = {};
+    gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+    for (char& c : log)
+      if (c == '\n') c = ' ';
+    throw RenderFailure(std::string("shader compilation failed: ") + log);
+  }
+  return shader;
+}
+
+unsigned link(const GlApi& gl, const char* vertex, const char* fragment) {
+  const unsigned vs = compile(gl, GL_VERTEX_SHADER, vertex);
+  const unsigned fs = compile(gl, GL_FRAGMENT_SHADER, fragment);
+  const unsigned program = gl.CreateProgram();
+  gl.AttachShader(program, vs);
+  gl.AttachShader(program, fs);
+  gl.LinkProgram(program);
+  gl.DeleteShader(vs);
+  gl.DeleteShader(fs);
+  GLint ok = 0;
+  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) throw RenderFailure("shader program failed to link");
+  return program;
+}
+
+void set_matrix(const GlApi& gl, unsigned program, const char* name, const Eigen::Matrix4d& m) {
+  const Eigen::Matrix4f f = m.cast<float>();  // column-major, as GL expects
+  gl.UniformMatrix4fv(gl.GetUniformLocation(program, name), 1, GL_FALSE, f.data());
+}
+
+void push_line(std::vector<float>& out, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+               const Rgb& c, double alpha_a, double alpha_b) {
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector3d& p = k == 0 ? a : b;
+    out.insert(out.end(),
+               {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
+                static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b),
+                static_cast<float>(k == 0 ? alpha_a : alpha_b)});
+  }
+}
+
+void line_layout(const GlApi& gl) {
+  gl.EnableVertexAttribArray(0);
+  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
+  gl.EnableVertexAttribArray(1);
+  gl.VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
+                         reinterpret_cast<void*>(3 * sizeof(float)));
+}
+
+constexpr int kInstanceFloats = 11;  // position 3, heading 3, colour 4, size 1
+constexpr double kMinUnitPixels = 20;
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(const GlApi& gl, int width, int height, const RenderStyle& style,
+                             const WorldBox& world, const std::vector<std::string>& type_names)
+    : gl_(gl), width_(width), height_(height), style_(style), world_(world) {
+  for (std::size_t t = 0; t < type_names.size(); ++t) {
+    std::string mesh = t == 0 ? "dart" : "diamond";
+    double size = 40;
+    for (const auto& ts : style.types)
+      if (ts.name == type_names[t]) mesh = ts.mesh, size = ts.size;
+    type_mesh_.push_back(mesh == "dart" ? 0 : 1);
+    type_size_.push_back(size);
+  }
+
+  gl_.GenFramebuffers(1, &msaa_fbo_);
+  gl_.GenRenderbuffers(1, &msaa_colour_);
+  gl_.GenRenderbuffers(1, &msaa_depth_);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
+  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, style.samples, GL_RGBA8, width, height);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
+  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, style.samples, GL_DEPTH_COMPONENT24, width,
+                                     height);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderFailure("the multisampled framebuffer is incomplete (" + std::to_string(width) +
+                        "x" + std::to_string(height) + ", " + std::to_string(style.samples) +
+                        " samples)");
+  gl_.GenFramebuffers(1, &resolve_fbo_);
+  gl_.GenRenderbuffers(1, &resolve_colour_);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, resolve_colour_);
+  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              resolve_colour_);
+  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderFailure("the resolve framebuffer is incomplete");
+
+  gl_.GetError();
+  gl_.PixelStorei(kPackInvertMesa, 1);
+  pack_invert_ = gl_.GetError() == GL_NO_ERROR;
+
+  build_programs();
+  build_static_geometry();
+}
+
+SceneRenderer::~SceneRenderer() {
+  for (const Mesh& m : meshes_) {
+    gl_.DeleteVertexArrays(1, &m.vao);
+    gl_.DeleteBuffers(1, &m.vbo);
+  }
+  const unsigned buffers[] = {instance_vbo_, static_lines_vbo_, dynamic_lines_vbo_};
+  gl_.DeleteBuffers(3, buffers);
+  const unsigned arrays[] = {sky_vao_, static_lines_vao_, dynamic_lines_vao_};
+  gl_.DeleteVertexArrays(3, arrays);
+  gl_.DeleteProgram(mesh_program_);
+  gl_.DeleteProgram(line_program_);
+  gl_.DeleteProgram(sky_program_);
+  const unsigned fbos[] = {msaa_fbo_, resolve_fbo_};
+  gl_.DeleteFramebuffers(2, fbos);
+  const unsigned rbs[] = {msaa_colour_, msaa_depth_, resolve_colour_};
+  gl_.DeleteRenderbuffers(3, rbs);
+}
+
+void SceneRenderer::build_programs() {
+  mesh_program_ = link(gl_, kMeshVertex, kMeshFragment);
+  line_program_ = link(gl_, kLineVertex, kLineFragment);
+  sky_program_ = link(gl_, kSkyVertex, kSkyFragment);
+  gl_.GenVertexArrays(1, &sky_vao_);
+}
+
+void SceneRenderer::build_static_geometry() {
+  gl_.GenBuffers(1, &instance_vbo_);
+  for (const char* name : {"dart", "diamond"}) {
+    const std::vector<MeshVertex> vertices = unit_mesh(name);
+    Mesh m;
+    m.vertices = static_cast<int>(vertices.size());
+    gl_.GenVertexArrays(1, &m.vao);
+    gl_.GenBuffers(1, &m.vbo);
+    gl_.BindVertexArray(m.vao);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, m.vbo);
+    gl_.BufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(MeshVertex), vertices.data(),
+                   GL_STATIC_DRAW);
+    gl_.EnableVertexAttribArray(0);
+    gl_.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex), nullptr);
+    gl_.EnableVertexAttribArray(1);
+    gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
+                            reinterpret_cast<void*>(3 * sizeof(float)));
+    gl_.BindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
+    const int stride = kInstanceFloats * sizeof(float);
+    const int sizes[] = {3, 3, 4, 1};
+    int offset = 0;
+    for (int a = 0; a < 4; ++a) {
+      gl_.EnableVertexAttribArray(2 + a);
+      gl_.VertexAttribPointer(2 + a, sizes[a], GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(offset * sizeof(float)));
+      gl_.VertexAttribDivisor(2 + a, 1);
+      offset += sizes[a];
+    }
+    meshes_.push_back(m);
+  }
+  instances_by_mesh_.resize(meshes_.size());
+
+  // The ground grid at altitude 0 over the world's extent, and its bounds.
+  std::vector<float> lines;
+  const Eigen::Vector3d lo = world_.min, hi = world_.max;
+  const double step = style_.grid_step;
+  for (double x = std::ceil(lo.x() / step) * step; x <= hi.x() + 1e-9; x += step)
+    push_line(lines, {x, lo.y(), 0}, {x, hi.y(), 0}, style_.grid, 0.22, 0.22);
+  for (double y = std::ceil(lo.y() / step) * step; y <= hi.y() + 1e-9; y += step)
+    push_line(lines, {lo.x(), y, 0}, {hi.x(), y, 0}, style_.grid, 0.22, 0.22);
+  const Eigen::Vector3d c[8] = {{lo.x(), lo.y(), lo.z()}, {hi.x(), lo.y(), lo.z()},
+                                {hi.x(), hi.y(), lo.z()}, {lo.x(), hi.y(), lo.z()},
+                                {lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()},
+                                {hi.x(), hi.y(), hi.z()}, {lo.x(), hi.y(), hi.z()}};
+  const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                            {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  for (const auto& e : edges) push_line(lines, c[e[0]], c[e[1]], style_.grid, 0.6, 0.6);
+  static_line_vertices_ = static_cast<int>(lines.size() / 7);
+  gl_.GenVertexArrays(1, &static_lines_vao_);
+  gl_.GenBuffers(1, &static_lines_vbo_);
+  gl_.BindVertexArray(static_lines_vao_);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, static_lines_vbo_);
+  gl_.BufferData(GL_ARRAY_BUFFER, lines.size() * sizeof(float), lines.data(), GL_STATIC_DRAW);
+  line_layout(gl_);
+
+  gl_.GenVertexArrays(1, &dynamic_lines_vao_);
+  gl_.GenBuffers(1, &dynamic_lines_vbo_);
+  gl_.BindVertexArray(dynamic_lines_vao_);
+  gl_.BindBuffer(GL_ARRAY_BUFFER, dynamic_lines_vbo_);
+  line_layout(gl_);
+  gl_.BindVertexArray(0);
+}
+
+void SceneRenderer::clear() {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  gl_.Disable(GL_SCISSOR_TEST);
+  gl_.Viewport(0, 0, width_, height_);
+  gl_.ClearColor(0, 0, 0, 1);
+  gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+void SceneRenderer::upload_instances(const SceneFrame& frame, double min_size) {
+  for (auto& v : instances_by_mesh_) v.clear();
+  for (const UnitDraw& u : frame.units) {
+    if (!u.alive) continue;
+    const Rgb& c = style_.side_colours[u.side & 1];
+    const int t = std::clamp(u.type, 0, static_cast<int>(type_mesh_.size()) - 1);
+    auto& out = instances_by_mesh_[type_mesh_[t]];
+    out.insert(out.end(), {static_cast<float>(u.position.x()), static_cast<float>(u.position.y()),
+                           static_cast<float>(u.position.z()), static_cast<float>(u.heading.x()),
+                           static_cast<float>(u.heading.y()), static_cast<float>(u.heading.z()),
+                           static_cast<float>(c.r), static_cast<float>(c.g),
+                           static_cast<float>(c.b), 1.0f, static_cast<float>(type_size_[t])});
+  }
+}
+
+void SceneRenderer::draw(const SceneFrame& frame, const Camera& camera, const Viewport& vp) {
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  // GL's origin is bottom-left; viewports are given top-left.
+  const int gl_y = height_ - vp.y - vp.height;
+  gl_.Viewport(vp.x, gl_y, vp.width, vp.height);
+  gl_.Enable(GL_SCISSOR_TEST);
+  gl_.Scissor(vp.x, gl_y, vp.width, vp.height);
+  gl_.Clear(GL_DEPTH_BUFFER_BIT);
+  const Eigen::Matrix4d view_proj = view_projection(camera, double(vp.width) / vp.height);
+
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.UseProgram(sky_program_);
+  gl_.Uniform3f(gl_.GetUniformLocation(sky_program_, "u_top"), style_.sky_top.r, style_.sky_top.g,
+                style_.sky_top.b);
+  gl_.Uniform3f(gl_.GetUniformLocation(sky_program_, "u_bottom"), style_.sky_bottom.r,
+                style_.sky_bottom.g, style_.sky_bottom.b);
+  gl_.BindVertexArray(sky_vao_);
+  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+
+  gl_.Enable(GL_BLEND);
+  // Colour blends; the destination keeps the cleared alpha of 1 (opaque frames).
+  gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  gl_.Enable(GL_DEPTH_TEST);
+  gl_.DepthFunc(GL_LEQUAL);
+
+  // The ground: a translucent plane under the grid, then the grid and bounds.
+  dynamic_lines_.clear();
+  gl_.UseProgram(line_program_);
+  set_matrix(gl_, line_program_, "u_view_projection", view_proj);
+  gl_.DepthMask(GL_FALSE);
+  {
+    std::vector<float>& g = dynamic_lines_;
+    const Eigen::Vector3d lo = world_.min, hi = world_.max;
+    const Eigen::Vector3d q[4] = {
+        {lo.x(), lo.y(), 0}, {hi.x(), lo.y(), 0}, {hi.x(), hi.y(), 0}, {lo.x(), hi.y(), 0}};
+    const int tri[6] = {0, 1, 2, 0, 2, 3};
+    for (int k : tri)
+      g.insert(g.end(), {float(q[k].x()), float(q[k].y()), float(q[k].z()), float(style_.ground.r),
+                         float(style_.ground.g), float(style_.ground.b), 0.85f});
+    gl_.BindVertexArray(dynamic_lines_vao_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, dynamic_lines_vbo_);
+    gl_.BufferData(GL_ARRAY_BUFFER, g.size() * sizeof(float), g.data(), GL_STREAM_DRAW);
+    gl_.DrawArrays(GL_TRIANGLES, 0, 6);
+  }
+  gl_.BindVertexArray(static_lines_vao_);
+  gl_.DrawArrays(GL_LINES, 0, static_line_vertices_);
+
+  // Drop lines from each unit to the ground.
+  dynamic_lines_.clear();
+  for (const UnitDraw& u : frame.units) {
+    if (!u.alive) continue;
+    const Rgb& c = style_.side_colours[u.side & 1];
+    push_line(dynamic_lines_, u.position, {u.position.x(), u.position.y(), 0}, c, 0.45, 0.1);
+  }
+  if (!dynamic_lines_.empty()) {
+    gl_.BindVertexArray(dynamic_lines_vao_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, dynamic_lines_vbo_);
+    gl_.BufferData(GL_ARRAY_BUFFER, dynamic_lines_.size() * sizeof(float), dynamic_lines_.data(),
+                   GL_STREAM_DRAW);
+    gl_.DrawArrays(GL_LINES, 0, static_cast<int>(dynamic_lines_.size() / 7));
+  }
+
+  // Shadows flattened onto the ground, then the lit units.
+  // Units stay at least kMinUnitPixels long however far the camera pulls back.
+  const double world_per_pixel = 2 * (camera.eye - camera.target).norm() *
+                                 std::tan(camera.fov_y_degrees * 3.14159265358979 / 360) /
+                                 vp.height;
+  upload_instances(frame, kMinUnitPixels * world_per_pixel);
+  gl_.UseProgram(mesh_program_);
+  set_matrix(gl_, mesh_program_, "u_view_projection", view_proj);
+  gl_.Uniform4f(gl_.GetUniformLocation(mesh_program_, "u_shadow_colour"), 0.02f, 0.03f, 0.03f,
+                0.45f);
+  for (int pass = 0; pass < 2; ++pass) {
+    gl_.Uniform1f(gl_.GetUniformLocation(mesh_program_, "u_shadow"), pass == 0 ? 1.0f : 0.0f);
+    gl_.DepthMask(pass == 0 ? GL_FALSE : GL_TRUE);
+    for (std::size_t m = 0; m < meshes_.size(); ++m) {
+      const auto& inst = instances_by_mesh_[m];
+      if (inst.empty()) continue;
+      gl_.BindVertexArray(meshes_[m].vao);
+      gl_.BindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
+      gl_.BufferData(GL_ARRAY_BUFFER, inst.size() * sizeof(float), inst.data(), GL_STREAM_DRAW);
+      gl_.DrawArraysInstanced(GL_TRIANGLES, 0, meshes_[m].vertices,
+                              static_cast<int>(inst.size() / kInstanceFloats));
+    }
+  }
+  gl_.DepthMask(GL_TRUE);
+  gl_.BindVertexArray(0);
+}
+
+void SceneRenderer::read(Image& out) {
+  if (out.width != width_ || out.height != height_ || out.stride != 4 * width_)
+    out = Image(width_, height_);
+  gl_.Disable(GL_SCISSOR_TEST);
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl_.ReadPixels(0, 0, width_, height_, GL_BGRA, GL_UNSIGNED_BYTE, out.pixels.data());
+  if (!pack_invert_) {
+    // Bottom-up rows from GL: swap them into top-down order.
+    std::vector<std::uint8_t> row(out.stride);
+    for (int y = 0; y < height_ / 2; ++y) {
+      std::memcpy(row.data(), out.row(y), out.stride);
+      std::memcpy(out.row(y), out.row(height_ - 1 - y), out.stride);
+      std::memcpy(out.row(height_ - 1 - y), row.data(), out.stride);
+    }
+  }
+  if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR)
+    throw RenderFailure("OpenGL error 0x" + std::to_string(e) + " while rendering");
+}
+
+}  // namespace micro3d::render

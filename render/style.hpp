@@ -1,0 +1,56 @@
+#pragma once
+// How pictures and videos look and are made (configs/render.yaml): every
+// default lives in that file; command-line options override it.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "render/hud.hpp"
+
+namespace micro3d::render {
+
+struct CameraStyle {
+  std::string mode = "auto";      // auto, orbit, top, side, iso, follow
+  int follow_unit = 0;            // for follow
+  double elevation_degrees = 35;  // above the horizon (auto, orbit, iso)
+  double azimuth_degrees = -60;   // around z, from +x
+  double fov_degrees = 40;
+  double margin = 1.25;                 // framing: radius times this
+  double smoothing_seconds = 1.5;       // video seconds for the auto camera to settle
+  double orbit_degrees_per_second = 6;  // video seconds
+  double min_radius = 300;              // never frame tighter than this (world units)
+};
+
+struct UnitTypeStyle {
+  std::string name;  // unit type name it applies to
+  std::string mesh;  // "dart" or "diamond"
+  double size = 40;  // world units, nose to tail
+};
+
+struct RenderStyle {
+  int width = 1280, height = 720;
+  int fps = 30;
+  double speed = 4;  // game seconds per video second
+  int crf = 20;
+  std::string preset = "medium";
+  int samples = 4;  // MSAA
+  std::array<Rgb, 2> side_colours{Rgb{0.25, 0.65, 1.0}, Rgb{1.0, 0.45, 0.25}};
+  std::vector<UnitTypeStyle> types;  // unlisted types: dart for the first, diamond after
+  Rgb sky_top{0.10, 0.16, 0.28}, sky_bottom{0.55, 0.66, 0.78};
+  Rgb ground{0.16, 0.20, 0.18};
+  Rgb grid{0.75, 0.82, 0.80};
+  double grid_step = 500;    // world units
+  double trail_seconds = 6;  // game seconds of trail behind each unit
+  double tracer_seconds = 0.4;
+  double death_flash_seconds = 0.8;
+  bool show_im_targets = false;
+  bool show_hud = true;
+  CameraStyle camera;
+  HudStyle hud;
+};
+
+// Reads a style file; throws BadInput "FILE:LINE:COL: KEY: ..." for anything
+// malformed, out of range or unknown.
+RenderStyle load_style(const std::string& path);
+
+}  // namespace micro3d::render

@@ -1,0 +1,21 @@
+# Tests of micro3d-render. video_probe decodes produced files with libavformat.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBAV_TEST REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
+add_library(micro3d_video_probe STATIC video_probe.cpp)
+target_include_directories(micro3d_video_probe PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(micro3d_video_probe PUBLIC PkgConfig::LIBAV_TEST)
+
+add_executable(frame_sink_test frame_sink_test.cpp)
+target_link_libraries(frame_sink_test PRIVATE micro3d_render_output micro3d_video_probe GTest::gtest_main)
+gtest_discover_tests(frame_sink_test DISCOVERY_TIMEOUT 60)
+
+add_executable(hud_test hud_test.cpp)
+target_link_libraries(hud_test PRIVATE micro3d_render_hud micro3d_render_output GTest::gtest_main)
+gtest_discover_tests(hud_test DISCOVERY_TIMEOUT 60)
+
+add_executable(render_test render_test.cpp)
+target_link_libraries(render_test PRIVATE micro3d_render micro3d_video_probe micro3d_test_support
+                      GTest::gtest_main)
+target_compile_definitions(render_test PRIVATE MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>")
+add_dependencies(render_test micro3d-render)
+gtest_discover_tests(render_test DISCOVERY_TIMEOUT 60)

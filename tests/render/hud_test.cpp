@@ -1,0 +1,654 @@
+#include "render/hud.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "render/image.hpp"
+
+// fontconfig keeps a few patterns that cairo's toy font API resolved until
+// exit (cairo offers no way to free them all), which LeakSanitizer in the
+// MICRO3D_SANITIZE build would report as leaks of every test here. Only
+// sanitizer runtimes call this.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libfontconfig.so\n";
+}
+
+namespace micro3d::render {
+namespace {
+
+struct Px {
+  int r = 0, g = 0, b = 0;
+};
+
+// A frame as micro3d-render has it (render/image.hpp), wrapped in a cairo
+// surface the way the renderer does, so the tests draw on the real layout.
+class Canvas {
+ public:
+  Canvas(int w, int h) : image_(w, h) {
+    surface_ = cairo_image_surface_create_for_data(image_.pixels.data(), CAIRO_FORMAT_ARGB32, w, h,
+                                                   image_.stride);
+    cr_ = cairo_create(surface_);
+  }
+  ~Canvas() {
+    cairo_destroy(cr_);
+    cairo_surface_destroy(surface_);
+  }
+  Canvas(const Canvas&) = delete;
+  Canvas& operator=(const Canvas&) = delete;
+
+  cairo_t* cr() { return cr_; }
+  int width() const { return image_.width; }
+  int height() const { return image_.height; }
+
+  void fill(Px c) {
+    for (int y = 0; y < image_.height; ++y) {
+      std::uint8_t* row = image_.row(y);
+      for (int x = 0; x < image_.width; ++x) {
+        row[4 * x + 0] = static_cast<std::uint8_t>(c.b);
+        row[4 * x + 1] = static_cast<std::uint8_t>(c.g);
+        row[4 * x + 2] = static_cast<std::uint8_t>(c.r);
+        row[4 * x + 3] = 255;
+      }
+    }
+    cairo_surface_mark_dirty(surface_);
+  }
+  // A sky-like vertical gradient, as behind the HUD in a real frame.
+  void sky() {
+    for (int y = 0; y < image_.height; ++y) {
+      const double t = static_cast<double>(y) / image_.height;
+      fill_row(y, Px{static_cast<int>(70 + 110 * t), static_cast<int>(130 + 90 * t),
+                     static_cast<int>(205 + 40 * t)});
+    }
+    cairo_surface_mark_dirty(surface_);
+  }
+  Px at(int x, int y) {
+    cairo_surface_flush(surface_);
+    const std::uint8_t* p = image_.row(y) + 4 * x;
+    return Px{p[2], p[1], p[0]};
+  }
+  void write_png(const std::string& path) { cairo_surface_write_to_png(surface_, path.c_str()); }
+
+ private:
+  void fill_row(int y, Px c) {
+    std::uint8_t* row = image_.row(y);
+    for (int x = 0; x < image_.width; ++x) {
+      row[4 * x + 0] = static_cast<std::uint8_t>(c.b);
+      row[4 * x + 1] = static_cast<std::uint8_t>(c.g);
+      row[4 * x + 2] = static_cast<std::uint8_t>(c.r);
+      row[4 * x + 3] = 255;
+    }
+  }
+  Image image_;
+  cairo_surface_t* surface_ = nullptr;
+  cairo_t* cr_ = nullptr;
+};
+
+constexpr Px kSky{120, 170, 230};
+
+bool close_to(Px p, const Rgb& c, int tol = 3) {
+  return std::abs(p.r - static_cast<int>(std::lround(c.r * 255))) <= tol &&
+         std::abs(p.g - static_cast<int>(std::lround(c.g * 255))) <= tol &&
+         std::abs(p.b - static_cast<int>(std::lround(c.b * 255))) <= tol;
+}
+bool same(Px a, Px b) {
+  return a.r == b.r && a.g == b.g && a.b == b.b;
+}
+double luma(Px p) {
+  return 0.2126 * p.r + 0.7152 * p.g + 0.0722 * p.b;
+}
+
+HudState sample_state() {
+  HudState s;
+  s.game_time = 12.3;
+  s.game_length = 60;
+  s.side_names = {"vultures", "zealots"};
+  s.alive = {3, 2};
+  s.units = {3, 5};
+  s.damage_done = 0.42;
+  s.survival = 0.8;
+  s.member = "member 69 (knee)  damage done 0.035  survival 0.556";
+  s.behaviour = "kiting";
+  s.scenario = "vulture-cloud, seed 42";
+  return s;
+}
+
+// The last x on the bar's middle line painted in `colour`, or -1.
+int fill_end(Canvas& c, const HudRect& bar, const Rgb& colour) {
+  const int y = static_cast<int>(bar.y + bar.h / 2);
+  int last = -1;
+  for (int x = static_cast<int>(bar.x); x < static_cast<int>(bar.x + bar.w); ++x) {
+    if (close_to(c.at(x, y), colour)) last = x;
+  }
+  return last;
+}
+
+TEST(HudLayout, ScalesWithTheFrameAndFontScale) {
+  const HudStyle style;
+  const HudLayout a = hud_layout(1280, 720, style), b = hud_layout(1920, 1080, style);
+  EXPECT_GT(a.font_px, 10);
+  EXPECT_NEAR(b.font_px / a.font_px, 1.5, 1e-9);
+  HudStyle big = style;
+  big.font_scale = 1.5;
+  EXPECT_NEAR(hud_layout(1280, 720, big).font_px, b.font_px, 1e-9);
+  for (const HudLayout& l : {a, b, hud_layout(640, 360, style), hud_layout(426, 240, style)}) {
+    EXPECT_LT(l.damage_bar.y + l.damage_bar.h, l.survival_bar.y);
+    EXPECT_LE(l.survival_bar.y + l.survival_bar.h, l.panel.y + l.panel.h);
+    EXPECT_LT(l.panel.y + l.panel.h, l.banner.y);
+    EXPECT_LT(l.banner.y + l.banner.h, l.footer.y);
+  }
+  // A huge font scale shrinks back to what fits instead of spilling.
+  HudStyle huge = style;
+  huge.font_scale = 10;
+  const HudLayout h = hud_layout(640, 360, huge);
+  EXPECT_LE(h.panel.x + h.panel.w, 640);
+  EXPECT_LE(h.footer.y + h.footer.h, 360);
+  EXPECT_GE(h.panel.y + h.panel.h, 0);
+}
+
+TEST(Hud, DamageBarFillFollowsTheFraction) {
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{1920, 1080}, std::pair{640, 360}}) {
+    const HudStyle style;
+    const HudLayout l = hud_layout(w, h, style);
+    std::vector<int> ends;
+    for (double f : {0.25, 0.75}) {
+      Canvas c(w, h);
+      c.sky();
+      HudState s = sample_state();
+      s.damage_done = f;
+      draw_hud(c.cr(), w, h, s, style);
+      const int end = fill_end(c, l.damage_bar, style.side_colours[0]);
+      ASSERT_GE(end, 0) << w << "x" << h << " fraction " << f;
+      EXPECT_NEAR(end, l.damage_bar.x + f * l.damage_bar.w, 2.0) << w << "x" << h;
+      // The start of the track is filled, the far end is not.
+      const int y = static_cast<int>(l.damage_bar.y + l.damage_bar.h / 2);
+      EXPECT_TRUE(close_to(c.at(static_cast<int>(l.damage_bar.x + l.damage_bar.h), y),
+                           style.side_colours[0]));
+      EXPECT_FALSE(
+          close_to(c.at(static_cast<int>(l.damage_bar.x + l.damage_bar.w - l.damage_bar.h), y),
+                   style.side_colours[0], 20));
+      ends.push_back(end);
+    }
+    EXPECT_NEAR(ends[1] - ends[0], 0.5 * l.damage_bar.w, 3.0);
+  }
+}
+
+TEST(Hud, SurvivalBarFillFollowsTheFraction) {
+  const HudStyle style;
+  const HudLayout l = hud_layout(1280, 720, style);
+  for (double f : {0.1, 0.6}) {
+    Canvas c(1280, 720);
+    c.sky();
+    HudState s = sample_state();
+    s.survival = f;
+    draw_hud(c.cr(), 1280, 720, s, style);
+    EXPECT_NEAR(fill_end(c, l.survival_bar, style.survival_colour),
+                l.survival_bar.x + f * l.survival_bar.w, 2.0);
+  }
+}
+
+TEST(Hud, EmptyAndFullBars) {
+  const HudStyle style;
+  const HudLayout l = hud_layout(1280, 720, style);
+  Canvas c(1280, 720);
+  c.sky();
+  HudState s = sample_state();
+  s.damage_done = 0;
+  s.survival = 1;
+  draw_hud(c.cr(), 1280, 720, s, style);
+  EXPECT_EQ(fill_end(c, l.damage_bar, style.side_colours[0]), -1);
+  EXPECT_NEAR(fill_end(c, l.survival_bar, style.survival_colour),
+              l.survival_bar.x + l.survival_bar.w, 3.0);
+}
+
+TEST(Hud, PanelDarkensWhatIsBehindIt) {
+  const HudStyle style;
+  const HudLayout l = hud_layout(1280, 720, style);
+  Canvas c(1280, 720);
+  c.fill(kSky);
+  draw_hud(c.cr(), 1280, 720, sample_state(), style);
+  // In the panel's left padding, clear of text and of the rim.
+  const Px inside = c.at(static_cast<int>(l.panel.x + 0.3 * l.font_px),
+                         static_cast<int>(l.panel.y + 0.5 * l.panel.h));
+  const double a = style.panel_alpha;
+  EXPECT_NEAR(inside.r, kSky.r * (1 - a) + 255 * style.panel.r * a, 3);
+  EXPECT_NEAR(inside.g, kSky.g * (1 - a) + 255 * style.panel.g * a, 3);
+  EXPECT_NEAR(inside.b, kSky.b * (1 - a) + 255 * style.panel.b * a, 3);
+  EXPECT_LT(luma(inside), 0.6 * luma(kSky));
+  // Just right of the panel the sky is untouched.
+  EXPECT_TRUE(same(c.at(static_cast<int>(l.panel.x + l.panel.w + 3),
+                        static_cast<int>(l.panel.y + 0.5 * l.panel.h)),
+                   kSky));
+}
+
+TEST(Hud, FooterShowsBehaviourPillInSideColour) {
+  const HudStyle style;
+  const HudLayout l = hud_layout(1280, 720, style);
+  Canvas c(1280, 720);
+  c.fill(kSky);
+  draw_hud(c.cr(), 1280, 720, sample_state(), style);
+  int pill = 0;
+  const int y = static_cast<int>(l.footer.y + 0.3 * l.footer.h);
+  for (int x = 0; x < 1280; ++x) pill += close_to(c.at(x, y), style.side_colours[0]) ? 1 : 0;
+  EXPECT_GT(pill, 2 * l.font_px);  // "kiting" and its padding
+
+  HudState none = sample_state();
+  none.member.clear();
+  none.behaviour.clear();
+  Canvas d(1280, 720);
+  d.fill(kSky);
+  draw_hud(d.cr(), 1280, 720, none, style);
+  for (int x = 0; x < 1280; x += 3) {
+    EXPECT_TRUE(same(d.at(x, static_cast<int>(l.footer.y + l.footer.h / 2)), kSky));
+  }
+}
+
+TEST(Hud, OutcomeBannerOnlyWhenSet) {
+  const HudStyle style;
+  const HudLayout l = hud_layout(1280, 720, style);
+  auto changed_in_band = [&](const std::string& outcome) {
+    Canvas c(1280, 720);
+    c.fill(kSky);
+    HudState s = sample_state();
+    s.outcome = outcome;
+    draw_hud(c.cr(), 1280, 720, s, style);
+    int n = 0;
+    for (int y = static_cast<int>(l.banner.y); y < static_cast<int>(l.banner.y + l.banner.h); ++y) {
+      for (int x = 0; x < 1280; ++x) n += same(c.at(x, y), kSky) ? 0 : 1;
+    }
+    return n;
+  };
+  EXPECT_EQ(changed_in_band(""), 0);
+  const int with = changed_in_band("zealots win");
+  EXPECT_GT(with, static_cast<int>(0.5 * l.banner.w * l.banner.h));
+}
+
+TEST(Hud, BannerTextIsCentredAndBright) {
+  const HudStyle style;
+  const HudLayout l = hud_layout(1280, 720, style);
+  Canvas c(1280, 720);
+  c.fill(kSky);
+  HudState s = sample_state();
+  s.outcome = "vultures win";
+  draw_hud(c.cr(), 1280, 720, s, style);
+  int lo = 1280, hi = -1;
+  const int y0 = static_cast<int>(l.banner.y + 0.2 * l.banner.h);
+  const int y1 = static_cast<int>(l.banner.y + 0.8 * l.banner.h);
+  for (int y = y0; y < y1; ++y) {
+    for (int x = 0; x < 1280; ++x) {
+      if (luma(c.at(x, y)) > 200) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+    }
+  }
+  ASSERT_GE(hi, 0);
+  EXPECT_NEAR(lo, 1280 - 1 - hi, 4);
+}
+
+TEST(Hud, LongStringsStayInside) {
+  HudStyle style;
+  HudState s = sample_state();
+  s.member.clear();
+  for (int i = 0; i < 40; ++i) s.member += "member 69 (knee) damage done 0.035 ";
+  s.behaviour = "kiting-and-retreating-and-regrouping-again-and-again-forever";
+  s.scenario = std::string(300, 'W');
+  s.side_names = {std::string(200, 'M'), "z\xC3\xA9lotes " + std::string(100, 'Z')};
+  s.outcome = "the zealots win after a very long and eventful skirmish of " + std::string(200, 'x');
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}, std::pair{426, 240}}) {
+    const HudLayout l = hud_layout(w, h, style);
+    Canvas c(w, h);
+    c.fill(kSky);
+    draw_hud(c.cr(), w, h, s, style);
+    // The footer and the panel keep a margin from the right edge; the
+    // banner fades to nothing there.
+    const int edge = static_cast<int>(std::ceil(l.margin * 0.5));
+    int outside = 0;
+    for (int y = 0; y < h; ++y) {
+      for (int x = w - edge; x < w; ++x) {
+        if (y >= std::floor(l.banner.y) && y < std::ceil(l.banner.y + l.banner.h)) continue;
+        outside += same(c.at(x, y), kSky) ? 0 : 1;
+      }
+    }
+    EXPECT_EQ(outside, 0) << w << "x" << h;
+    // Text was drawn in the footer (shortened, not dropped).
+    int text = 0;
+    for (int x = 0; x < w; ++x) {
+      text += luma(c.at(x, static_cast<int>(l.footer.y + l.footer.h / 2))) > 200 ? 1 : 0;
+    }
+    EXPECT_GT(text, 0) << w << "x" << h;
+  }
+}
+
+TEST(TileLabel, DrawsNothingOutsideItsTile) {
+  HudStyle style;
+  HudState s = sample_state();
+  s.member = std::string(500, 'W');
+  s.outcome = "zealots win";
+  for (bool caller_clips : {true, false}) {
+    Canvas c(1920, 1080);
+    c.fill(kSky);
+    cairo_save(c.cr());
+    cairo_translate(c.cr(), 640, 360);
+    if (caller_clips) {
+      cairo_rectangle(c.cr(), 0, 0, 640, 360);
+      cairo_clip(c.cr());
+    }
+    draw_tile_label(c.cr(), 640, 360, s, style);
+    cairo_restore(c.cr());
+    int inside = 0, outside = 0;
+    for (int y = 0; y < 1080; ++y) {
+      for (int x = 0; x < 1920; ++x) {
+        const bool changed = !same(c.at(x, y), kSky);
+        const bool in = x >= 640 && x < 1280 && y >= 360 && y < 720;
+        (in ? inside : outside) += changed ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(outside, 0) << "caller clips: " << caller_clips;
+    EXPECT_GT(inside, 1000);
+  }
+}
+
+TEST(TileLabel, LabelAtTopLeftAndBannerOnlyWhenSet) {
+  const HudStyle style;
+  auto draw = [&](Canvas& c, const std::string& outcome) {
+    c.fill(kSky);
+    HudState s = sample_state();
+    s.outcome = outcome;
+    draw_tile_label(c.cr(), 640, 360, s, style);
+  };
+  Canvas a(640, 360), b(640, 360);
+  draw(a, "");
+  draw(b, "vultures win");
+  EXPECT_FALSE(same(a.at(15, 15), kSky));  // the label's panel
+  EXPECT_TRUE(same(a.at(630, 350), kSky));
+  int a_mid = 0, b_mid = 0;
+  for (int x = 0; x < 640; ++x) {
+    a_mid += same(a.at(x, 180), kSky) ? 0 : 1;
+    b_mid += same(b.at(x, 180), kSky) ? 0 : 1;
+  }
+  EXPECT_EQ(a_mid, 0);
+  EXPECT_GT(b_mid, 320);
+}
+
+TEST(Card, FillsTheAreaAndCentresTheTitle) {
+  const HudStyle style;
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) {
+    for (bool with_lines : {false, true}) {
+      Canvas c(w, h);
+      const Px magenta{255, 0, 255};
+      c.fill(magenta);
+      std::vector<std::string> lines;
+      if (with_lines) lines = {"vulture-cloud, seed 42", "member 69 (knee)", "kiting"};
+      draw_card(c.cr(), w, h, "Vultures vs zealots", lines, style);
+      int untouched = 0, lo = w, hi = -1, top = h, bottom = -1;
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          const Px p = c.at(x, y);
+          untouched += same(p, magenta) ? 1 : 0;
+          if (luma(p) > 128) {
+            lo = std::min(lo, x);
+            hi = std::max(hi, x);
+            top = std::min(top, y);
+            bottom = std::max(bottom, y);
+          }
+        }
+      }
+      EXPECT_EQ(untouched, 0);
+      ASSERT_GE(hi, 0);
+      EXPECT_NEAR(lo, w - 1 - hi, 0.01 * w) << w << "x" << h << " lines " << with_lines;
+      EXPECT_NEAR(top, h - 1 - bottom, 0.06 * h) << w << "x" << h << " lines " << with_lines;
+      EXPECT_GT(hi - lo, 0.3 * w);  // a big title
+    }
+  }
+}
+
+TEST(Card, LongLinesShrinkToFit) {
+  const HudStyle style;
+  Canvas c(1280, 720);
+  c.fill(Px{255, 0, 255});
+  const std::string long_line(400, 'W');
+  std::vector<std::string> lines(12, "a rather long caption line that goes on and on and on, " +
+                                         std::string("and then some more words to overflow"));
+  lines.push_back(long_line);
+  draw_card(c.cr(), 1280, 720, "An extremely long title that would never fit on one line", lines,
+            style);
+  const int edge = static_cast<int>(0.03 * 720);
+  for (int y = 0; y < 720; ++y) {
+    for (int x = 0; x < 1280; ++x) {
+      if (x >= edge && x < 1280 - edge && y >= edge && y < 720 - edge) continue;
+      ASSERT_LE(luma(c.at(x, y)), 100) << x << "," << y;
+    }
+  }
+}
+
+TEST(Hud, CallerStateIsUnchanged) {
+  Canvas c(1280, 720);
+  c.fill(kSky);
+  cairo_t* cr = c.cr();
+  cairo_translate(cr, 10, 20);
+  cairo_scale(cr, 0.5, 0.5);
+  cairo_set_source_rgba(cr, 0.1, 0.2, 0.3, 0.4);
+  cairo_set_line_width(cr, 7);
+  cairo_set_operator(cr, CAIRO_OPERATOR_ADD);
+  cairo_set_font_size(cr, 33);
+  cairo_move_to(cr, 5, 6);
+  cairo_line_to(cr, 50, 60);
+  auto check = [&](const char* what) {
+    EXPECT_EQ(cairo_status(cr), CAIRO_STATUS_SUCCESS) << what;
+    cairo_matrix_t m;
+    cairo_get_matrix(cr, &m);
+    EXPECT_EQ(m.xx, 0.5) << what;
+    EXPECT_EQ(m.yy, 0.5) << what;
+    EXPECT_EQ(m.x0, 10) << what;
+    EXPECT_EQ(m.y0, 20) << what;
+    double r, g, b, a;
+    ASSERT_EQ(cairo_pattern_get_rgba(cairo_get_source(cr), &r, &g, &b, &a), CAIRO_STATUS_SUCCESS);
+    EXPECT_EQ(r, 0.1) << what;
+    EXPECT_EQ(g, 0.2) << what;
+    EXPECT_EQ(b, 0.3) << what;
+    EXPECT_EQ(a, 0.4) << what;
+    EXPECT_EQ(cairo_get_line_width(cr), 7) << what;
+    EXPECT_EQ(cairo_get_operator(cr), CAIRO_OPERATOR_ADD) << what;
+    cairo_font_extents_t fe;
+    cairo_font_extents(cr, &fe);
+    cairo_matrix_t fm;
+    cairo_get_font_matrix(cr, &fm);
+    EXPECT_EQ(fm.xx, 33) << what;
+    double cx, cy;
+    cairo_get_current_point(cr, &cx, &cy);
+    EXPECT_EQ(cx, 50) << what;
+    EXPECT_EQ(cy, 60) << what;
+    cairo_path_t* path = cairo_copy_path(cr);
+    EXPECT_EQ(path->num_data, 4) << what;  // move_to and line_to, two elements each
+    cairo_path_destroy(path);
+    double x0, y0, x1, y1;
+    cairo_clip_extents(cr, &x0, &y0, &x1, &y1);
+    EXPECT_EQ(x0, -20) << what;  // the whole surface: no clip left behind
+    EXPECT_EQ(x1, (1280 - 10) * 2) << what;
+  };
+  HudState s = sample_state();
+  s.outcome = "vultures win";
+  draw_hud(cr, 640, 360, s, HudStyle{});
+  check("draw_hud");
+  draw_tile_label(cr, 640, 360, s, HudStyle{});
+  check("draw_tile_label");
+  draw_card(cr, 640, 360, "title", {"a", "b"}, HudStyle{});
+  check("draw_card");
+}
+
+TEST(Hud, OddInputsDoNotCrash) {
+  Canvas c(64, 48);
+  c.fill(kSky);
+  HudState s;
+  s.game_time = std::nan("");
+  s.game_length = -5;
+  s.damage_done = std::nan("");
+  s.survival = 7;
+  s.alive = {-1, 1000000};
+  s.units = {0, 0};
+  s.member = "\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9\xC3\xA9";  // UTF-8 to cut
+  s.outcome = "x";
+  HudStyle style;
+  style.font = "No Such Font Family";
+  style.font_scale = std::nan("");
+  style.panel_alpha = 3;
+  draw_hud(c.cr(), 64, 48, s, style);
+  draw_tile_label(c.cr(), 64, 48, s, style);
+  draw_card(c.cr(), 64, 48, "", {}, style);
+  draw_card(c.cr(), 64, 48, std::string(1000, 'x'), std::vector<std::string>(50, "y"), style);
+  style.font.clear();
+  draw_hud(c.cr(), 1, 1, s, style);
+  draw_hud(c.cr(), 0, 10, s, style);
+  draw_hud(c.cr(), -5, -5, s, style);
+  draw_hud(nullptr, 64, 48, s, style);
+  draw_tile_label(nullptr, 64, 48, s, style);
+  draw_card(nullptr, 64, 48, "t", {}, style);
+  EXPECT_EQ(cairo_status(c.cr()), CAIRO_STATUS_SUCCESS);
+}
+
+// cairo puts a context into a lasting error state on invalid UTF-8; the
+// caller's frame must survive names read from any replay.
+TEST(Hud, InvalidUtf8LeavesTheContextUsable) {
+  Canvas c(1280, 720);
+  c.fill(kSky);
+  HudState s = sample_state();
+  s.member = "bad \xFF\xFE bytes \xEF\xBF\xBE and a cut \xC3";
+  s.side_names = {std::string("nul\0inside", 11), "\xED\xA0\x80 surrogate"};
+  s.behaviour = "\xC0\xAF overlong";
+  s.scenario.clear();
+  for (int i = 0; i < 200; ++i) s.scenario += "\xC3\xA9\xE2\x82\xAC\xF0\x9F\x98\x80";
+  s.outcome = std::string(300, '\xE2');
+  draw_hud(c.cr(), 1280, 720, s, HudStyle{});
+  EXPECT_EQ(cairo_status(c.cr()), CAIRO_STATUS_SUCCESS);
+  draw_tile_label(c.cr(), 640, 360, s, HudStyle{});
+  EXPECT_EQ(cairo_status(c.cr()), CAIRO_STATUS_SUCCESS);
+  draw_card(c.cr(), 1280, 720, s.member, {s.scenario, s.side_names[1], s.outcome}, HudStyle{});
+  EXPECT_EQ(cairo_status(c.cr()), CAIRO_STATUS_SUCCESS);
+  // The member line was still drawn, with the bad bytes replaced.
+  Canvas d(1280, 720);
+  d.fill(kSky);
+  draw_hud(d.cr(), 1280, 720, s, HudStyle{});
+  const HudLayout l = hud_layout(1280, 720, HudStyle{});
+  int text = 0;
+  for (int x = 0; x < 1280; ++x) {
+    text += luma(d.at(x, static_cast<int>(l.footer.y + l.footer.h / 2))) > 200 ? 1 : 0;
+  }
+  EXPECT_GT(text, 0);
+}
+
+double mean_us(int w, int h, int calls, void (*draw)(cairo_t*, int, int)) {
+  Canvas c(w, h);
+  c.sky();
+  draw(c.cr(), w, h);  // warm the font caches, as after a video's first frame
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < calls; ++i) draw(c.cr(), w, h);
+  cairo_surface_flush(cairo_get_target(c.cr()));
+  const auto t1 = std::chrono::steady_clock::now();
+  return std::chrono::duration<double, std::micro>(t1 - t0).count() / calls;
+}
+
+TEST(Hud, Timing) {
+  auto hud = [](cairo_t* cr, int w, int h) {
+    static const HudState s = sample_state();
+    draw_hud(cr, w, h, s, HudStyle{});
+  };
+  auto hud_end = [](cairo_t* cr, int w, int h) {
+    static const HudState s = [] {
+      HudState e = sample_state();
+      e.outcome = "zealots win";
+      return e;
+    }();
+    draw_hud(cr, w, h, s, HudStyle{});
+  };
+  auto tile = [](cairo_t* cr, int w, int h) {
+    static const HudState s = sample_state();
+    draw_tile_label(cr, w, h, s, HudStyle{});
+  };
+  auto card = [](cairo_t* cr, int w, int h) {
+    draw_card(cr, w, h, "Vultures vs zealots", {"vulture-cloud, seed 42", "member 69"}, HudStyle{});
+  };
+  std::printf("draw_hud 1280x720:            %8.1f us\n", mean_us(1280, 720, 200, hud));
+  std::printf("draw_hud 1920x1080:           %8.1f us\n", mean_us(1920, 1080, 200, hud));
+  std::printf("draw_hud + banner 1920x1080:  %8.1f us\n", mean_us(1920, 1080, 200, hud_end));
+  std::printf("draw_tile_label 640x360:      %8.1f us\n", mean_us(640, 360, 200, tile));
+  std::printf("draw_card 1920x1080:          %8.1f us\n", mean_us(1920, 1080, 50, card));
+}
+
+// MICRO3D_HUD_SAMPLES=DIR writes sample pictures there for a look by eye.
+TEST(Hud, Samples) {
+  const char* dir = std::getenv("MICRO3D_HUD_SAMPLES");
+  if (dir == nullptr) GTEST_SKIP() << "set MICRO3D_HUD_SAMPLES=DIR to write sample PNGs";
+  const std::string d(dir);
+  const HudStyle style;
+  {
+    Canvas c(1280, 720);
+    c.sky();
+    draw_hud(c.cr(), 1280, 720, sample_state(), style);
+    c.write_png(d + "/hud_sample.png");
+  }
+  {
+    Canvas c(1920, 1080);
+    c.sky();
+    HudState s = sample_state();
+    s.outcome = "zealots win";
+    s.alive = {0, 2};
+    draw_hud(c.cr(), 1920, 1080, s, style);
+    c.write_png(d + "/hud_sample_1080_end.png");
+  }
+  {
+    Canvas c(640, 360);
+    c.sky();
+    HudState s = sample_state();
+    s.outcome = "vultures win";
+    draw_hud(c.cr(), 640, 360, s, style);
+    c.write_png(d + "/hud_sample_640.png");
+  }
+  {
+    Canvas c(426, 240);
+    c.sky();
+    HudState s = sample_state();
+    s.outcome = "vultures win";
+    draw_hud(c.cr(), 426, 240, s, style);
+    c.write_png(d + "/hud_sample_426.png");
+  }
+  {
+    Canvas c(1920, 1080);
+    c.sky();
+    for (int i = 0; i < 9; ++i) {
+      cairo_save(c.cr());
+      cairo_translate(c.cr(), 640 * (i % 3), 360 * (i / 3));
+      cairo_rectangle(c.cr(), 0, 0, 640, 360);
+      cairo_clip(c.cr());
+      HudState s = sample_state();
+      s.member = "member " + std::to_string(60 + i) + " (knee)  damage done 0.035  survival 0.556";
+      if (i % 4 == 0) s.outcome = i == 4 ? "vultures win" : "zealots win";
+      if (i == 8) s.member += "  and a very long suffix that must be cut";
+      draw_tile_label(c.cr(), 640, 360, s, style);
+      cairo_set_source_rgba(c.cr(), 0, 0, 0, 0.5);
+      cairo_rectangle(c.cr(), 0, 0, 640, 360);
+      cairo_set_line_width(c.cr(), 2);
+      cairo_stroke(c.cr());
+      cairo_restore(c.cr());
+    }
+    c.write_png(d + "/grid_sample.png");
+  }
+  {
+    Canvas c(1280, 720);
+    draw_card(c.cr(), 1280, 720, "Vultures vs zealots",
+              {"vulture-cloud, seed 42", "NSGA-II, 200 generations, population 100",
+               "member 69 (knee)  damage done 0.035  survival 0.556", "behaviour: kiting"},
+              style);
+    c.write_png(d + "/card_sample.png");
+  }
+}
+
+}  // namespace
+}  // namespace micro3d::render

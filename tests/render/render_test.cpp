@@ -1,0 +1,276 @@
+// micro3d-render end to end: the picture puts units where the camera says,
+// videos decode with the promised codec, size, frame count and duration, a
+// still matches the video frame at its time, comparisons and reels have the
+// expected layout and length, and bad input is refused with nothing written.
+#include <gtest/gtest.h>
+
+#include <cairo.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "render/compositor.hpp"
+#include "render/gl_context.hpp"
+#include "render/render_error.hpp"
+#include "render/style.hpp"
+#include "replays/replay_writer.hpp"
+#include "tests/cli_runner.hpp"
+#include "tests/render/video_probe.hpp"
+
+namespace micro3d::render {
+namespace {
+
+namespace fs = std::filesystem;
+using test::CommandResult;
+using test::temp_path;
+
+const std::string kStyle = MICRO3D_TEST_CONFIG_DIR "/render.yaml";
+
+test::CommandResult render(const std::string& args) {
+  return test::run_program(MICRO3D_RENDER_BINARY, args);
+}
+
+// A vulture (side 0) circling at the centre of the world and a zealot (side 1)
+// standing off to the east; `seconds` of game time at 10 Hz.
+replay::Replay tiny_replay(double seconds, double radius = 150) {
+  replay::Replay r;
+  r.meta.program = "test";
+  r.meta.scenario = "tiny";
+  r.meta.seed = 1;
+  r.meta.dt = 0.1;
+  r.meta.tick_limit = 100000;
+  r.meta.world_min = {0, 0, 0};
+  r.meta.world_max = {2000, 2000, 500};
+  r.meta.types = {{"FVulture", 80, 64, 256, 1.1, 20}, {"FZealot", 160, 40, 224, 1.24, 32}};
+  r.meta.units = {{0, 0}, {1, 1}};
+  r.meta.sides[0] = {"player", "params", ""};
+  r.meta.sides[1] = {"opponent", "baseline", ""};
+  const int frames = static_cast<int>(std::lround(seconds / 0.1)) + 1;
+  for (int t = 0; t < frames; ++t) {
+    replay::Frame f;
+    f.resize(2);
+    f.tick = t;
+    const double a = 0.05 * t;
+    f.px[0] = 1000 + radius * std::cos(a), f.py[0] = 1000 + radius * std::sin(a), f.pz[0] = 200;
+    f.hx[0] = -std::sin(a), f.hy[0] = std::cos(a), f.hz[0] = 0;
+    f.vx[0] = 30 * f.hx[0], f.vy[0] = 30 * f.hy[0];
+    f.px[1] = 1400, f.py[1] = 1000, f.pz[1] = 200;
+    f.hx[1] = -1, f.hy[1] = 0, f.hz[1] = 0;
+    f.hp = {80, 160};
+    f.alive = {1, 1};
+    r.frames.push_back(f);
+  }
+  r.summary.ticks = frames - 1;
+  r.summary.alive = {1, 1};
+  r.summary.total_hp = {80, 160};
+  return r;
+}
+
+std::string write_tiny(const std::string& name, double seconds) {
+  const std::string path = temp_path(name);
+  replay::save_replay(path, tiny_replay(seconds));
+  return path;
+}
+
+TEST(Render, AUnitAppearsInItsSideColourWhereTheCameraProjectsIt) {
+  const std::string path = write_tiny("projection.m3r", 4);
+  RenderStyle style = load_style(kStyle);
+  style.show_hud = false;
+  style.trail_seconds = 0;
+  style.camera.mode = "top";
+  const auto clip = load_clip(path, style);
+  auto gl = create_gl_context("osmesa");
+  Compositor compositor(*gl, style, *clip);
+  Image image;
+  const int frame = 10;
+  compositor.render({{clip.get(), frame, {0, 0, style.width, style.height}, Label::kNone}}, image);
+  const Camera& camera = clip->camera->at(frame);
+  const Eigen::Matrix4d vp = view_projection(camera, double(style.width) / style.height);
+  SceneFrame scene;
+  clip->playback->scene_at(frame * style.speed / style.fps, scene);
+  for (int unit = 0; unit < 2; ++unit) {
+    const Projected p = project(vp, style.width, style.height, scene.units[unit].position);
+    ASSERT_GT(p.depth, 0);
+    const int x = static_cast<int>(p.x), y = static_cast<int>(p.y);
+    ASSERT_TRUE(x >= 0 && x < style.width && y >= 0 && y < style.height) << x << "," << y;
+    const std::uint8_t* px = image.row(y) + 4 * x;  // B, G, R, A
+    const int b = px[0], r = px[2];
+    if (unit == 0)
+      EXPECT_GT(b, r + 60) << "the vulture (player, blue) at " << x << "," << y;
+    else
+      EXPECT_GT(r, b + 60) << "the zealot (opponent, orange) at " << x << "," << y;
+    // A few pixels to the side is the ground, not the unit.
+    const std::uint8_t* off = image.row(y) + 4 * std::min(style.width - 1, x + 40);
+    EXPECT_LT(std::abs(off[0] - off[2]), 60);
+  }
+  fs::remove(path);
+}
+
+TEST(Render, VideoHasTheCodecSizeFramesAndDurationPromised) {
+  const std::string path = write_tiny("video.m3r", 6);
+  const std::string out = temp_path("video.mp4");
+  const CommandResult r = render("video " + path + " -o " + out +
+                                 " --size 320x240 --fps 24 --speed 2 --preset ultrafast --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const VideoInfo v = probe_video(out);
+  EXPECT_EQ(v.codec, "h264");
+  EXPECT_EQ(v.pix_fmt, "yuv420p");
+  EXPECT_EQ(v.width, 320);
+  EXPECT_EQ(v.height, 240);
+  EXPECT_EQ(v.colorspace, "bt709");
+  EXPECT_TRUE(v.moov_before_mdat);
+  // 6 game seconds at 2x speed: 3 video seconds, 72 frames after the first.
+  EXPECT_EQ(v.frames, 73);
+  EXPECT_NEAR(v.duration, 73 / 24.0, 1e-3);
+  fs::remove(path);
+  fs::remove(out);
+}
+
+TEST(Render, AStillMatchesTheVideoFrameAtItsTime) {
+  const std::string path = write_tiny("still.m3r", 4);
+  const std::string video = temp_path("still.mp4"), still = temp_path("still.png");
+  const std::string common = " --size 640x360 --fps 30 --speed 4 --crf 12 --quiet";
+  ASSERT_EQ(render("video " + path + " -o " + video + common).code, 0);
+  ASSERT_EQ(render("video " + path + " --frame 2 -o " + still + common).code, 0);
+  // Game time 2 s at 4x speed and 30 fps is video frame 15.
+  int w = 0, h = 0;
+  std::vector<std::uint8_t> decoded;
+  ASSERT_TRUE(decode_frame_rgb(video, 15, w, h, decoded));
+  cairo_surface_t* png = cairo_image_surface_create_from_png(still.c_str());
+  ASSERT_EQ(cairo_surface_status(png), CAIRO_STATUS_SUCCESS);
+  ASSERT_EQ(cairo_image_surface_get_width(png), w);
+  std::vector<std::uint8_t> rgb;
+  const unsigned char* data = cairo_image_surface_get_data(png);
+  const int stride = cairo_image_surface_get_stride(png);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const unsigned char* p = data + y * stride + 4 * x;
+      rgb.insert(rgb.end(), {p[2], p[1], p[0]});
+    }
+  cairo_surface_destroy(png);
+  const double psnr = psnr_rgb(rgb, decoded);
+  EXPECT_GT(psnr, 30) << psnr;
+  // And not just any frame: the first frame differs more.
+  std::vector<std::uint8_t> first;
+  ASSERT_TRUE(decode_frame_rgb(video, 0, w, h, first));
+  EXPECT_GT(psnr, psnr_rgb(rgb, first));
+  fs::remove(path);
+  fs::remove(video);
+  fs::remove(still);
+}
+
+TEST(Render, GridLayouts) {
+  EXPECT_EQ(grid_viewports(2, 1280, 720).size(), 2u);
+  EXPECT_EQ(grid_viewports(2, 1280, 720)[1].x, 641);
+  EXPECT_EQ(grid_viewports(2, 1280, 720)[1].height, 720);
+  const auto four = grid_viewports(4, 1280, 720);
+  EXPECT_EQ(four[3].x, 641);
+  EXPECT_EQ(four[3].y, 361);
+  const auto nine = grid_viewports(9, 1920, 1080);
+  EXPECT_EQ(nine[8].x + nine[8].width, 1920);
+  EXPECT_EQ(nine[8].y + nine[8].height, 1080);
+  EXPECT_THROW(grid_viewports(10, 1280, 720), BadInput);
+}
+
+TEST(Render, CompareLastsAsLongAsTheLongestAndReelAddsItsCards) {
+  const std::string a = write_tiny("cmp_a.m3r", 2), b = write_tiny("cmp_b.m3r", 4),
+                    c = write_tiny("cmp_c.m3r", 3);
+  const std::string out = temp_path("cmp.mp4");
+  const std::string common = " --size 480x270 --fps 10 --speed 4 --preset ultrafast --quiet";
+  ASSERT_EQ(render("compare " + a + " " + b + " " + c + " -o " + out + common).code, 0);
+  // The longest, 4 game seconds at 4x and 10 fps: 10 frames after the first.
+  EXPECT_EQ(probe_video(out).frames, 11);
+  EXPECT_EQ(probe_video(out).width, 480);
+  // The still of a comparison shows three tiles and the empty fourth of a 2x2 grid.
+  const std::string still = temp_path("cmp.png");
+  ASSERT_EQ(render("compare " + a + " " + b + " " + c + " --frame 1 -o " + still + common).code, 0);
+  cairo_surface_t* png = cairo_image_surface_create_from_png(still.c_str());
+  const unsigned char* data = cairo_image_surface_get_data(png);
+  const int stride = cairo_image_surface_get_stride(png);
+  auto brightness = [&](int x0, int y0) {
+    long sum = 0;
+    for (int y = y0; y < y0 + 80; ++y)
+      for (int x = x0; x < x0 + 160; ++x) sum += data[y * stride + 4 * x + 1];
+    return sum / (80.0 * 160.0);
+  };
+  EXPECT_GT(brightness(40, 30), 20);   // tile 1: sky and ground
+  EXPECT_GT(brightness(280, 30), 20);  // tile 2
+  EXPECT_GT(brightness(40, 170), 20);  // tile 3
+  EXPECT_LT(brightness(280, 170), 1);  // no fourth replay: black
+  cairo_surface_destroy(png);
+
+  // A reel: 2.5 s title, per replay a 2 s caption and its clip, 2.5 s closing.
+  const std::string dir = temp_path("reel");
+  fs::create_directories(dir);
+  fs::copy_file(a, dir + "/a.m3r");
+  fs::copy_file(b, dir + "/b.m3r");
+  std::ofstream(dir + "/index.json")
+      << R"({"experiment": "test", "replays": [)"
+      << R"({"file": "a.m3r", "role": "knee", "member": 3, "member_damage_done": 0.5,)"
+      << R"( "member_survival": 0.5, "scenario": "tiny", "label": "kiting", "damage_done": 0.1, "survival": 1},)"
+      << R"({"file": "b.m3r", "role": "most-survival", "member": 4, "member_damage_done": 0.1,)"
+      << R"( "member_survival": 1, "scenario": "tiny", "label": "none", "damage_done": 0, "survival": 1}]})";
+  const std::string reel = temp_path("reel.mp4");
+  const CommandResult r = render("reel " + dir + " -o " + reel + common);
+  ASSERT_EQ(r.code, 0) << r.err;
+  // 25 + (20 + 6) + (20 + 11) + 25 frames.
+  EXPECT_EQ(probe_video(reel).frames, 25 + 26 + 31 + 25);
+  for (const auto& f : {a, b, c, out, still, reel}) fs::remove(f);
+  fs::remove_all(dir);
+}
+
+TEST(Render, TheEglBackEndDrawsTheSamePicture) {
+  const std::string path = write_tiny("egl.m3r", 2);
+  const std::string a = temp_path("osmesa.png"), b = temp_path("egl.png");
+  const std::string common = " --frame 1 --size 320x180 --quiet";
+  ASSERT_EQ(render("video " + path + " -o " + a + common + " --gl osmesa").code, 0);
+  const CommandResult e = render("video " + path + " -o " + b + common + " --gl egl --verbose");
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_NE(e.err.find("egl: "), std::string::npos) << e.err;
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  const std::string sa((std::istreambuf_iterator<char>(fa)), std::istreambuf_iterator<char>());
+  const std::string sb((std::istreambuf_iterator<char>(fb)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(sa, sb);
+  for (const auto& f : {path, a, b}) fs::remove(f);
+}
+
+TEST(Render, BadInputIsOneLineExitTwoAndLeavesNothing) {
+  const std::string path = write_tiny("bad.m3r", 2);
+  const std::string out = temp_path("bad.mp4");
+  auto bad = [&](const std::string& args, const std::string& part) {
+    const CommandResult r = render(args);
+    EXPECT_EQ(r.code, 2) << args << "\n" << r.err;
+    EXPECT_EQ(test::lines(r.err), 1) << args << "\n" << r.err;
+    EXPECT_NE(r.err.find(part), std::string::npos) << args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(out)) << args;
+  };
+  bad("video /no/such.m3r -o " + out, "/no/such.m3r: cannot open");
+  const std::string cut = temp_path("cut.m3r");
+  fs::copy_file(path, cut);
+  fs::resize_file(cut, 200);
+  bad("video " + cut + " -o " + out, "byte offset");
+  bad("video " + path + " -o /no/such/dir/x.mp4", "/no/such/dir");
+  bad("video " + path + " -o " + out + " --size 641x360", "even");
+  bad("video " + path + " -o " + out + " --size 100000x100000", "7680x4320");
+  bad("video " + path + " -o " + out + " --size big", "WIDTHxHEIGHT");
+  bad("video " + path + " -o " + out + " --camera sideways", "--camera");
+  bad("video " + path + " -o " + out + " --follow 7", "units 0 to 1");
+  bad("video " + path, "choose one output");
+  bad("compare " + path + " -o " + out, "REPLAYS");
+  bad("reel /no/such/index.json -o " + out, "cannot open");
+  bad("frobnicate", "unknown command");
+  const std::string style = temp_path("style.yaml");
+  std::ofstream(style) << "video:\n  widht: 1280\n";
+  bad("video " + path + " -o " + out + " --style " + style, "video.widht: unknown key");
+  for (const auto& f : {path, cut, style}) fs::remove(f);
+  // No temporary left next to the output either.
+  for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
+    EXPECT_EQ(e.path().filename().string().find(fs::path(out).filename().string() + ".tmp"),
+              std::string::npos);
+}
+
+}  // namespace
+}  // namespace micro3d::render
