@@ -75,7 +75,7 @@ Compositor::Compositor(const GlContext& gl, const RenderStyle& style, const Clip
 
 void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
   if (frames_.size() < tiles.size()) frames_.resize(tiles.size());
-  scene_.clear();
+  scene_.clear(tiles.size() > 1);
   for (std::size_t k = 0; k < tiles.size(); ++k) {
     const Tile& t = tiles[k];
     // A clip that ended holds its last frame.

@@ -23,43 +23,6 @@ void draw_overlay(cairo_t* cr, const Viewport& vp, const SceneFrame& frame, cons
   const double scale = std::min(vp.width, vp.height) / 720.0;  // marks sized for 720p
   auto at = [&](const Eigen::Vector3d& p) { return project(m, vp.width, vp.height, p); };
 
-  // Trails: segments fading from the unit back to the oldest point.
-  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
-  cairo_set_line_width(cr, 2.0 * scale);
-  for (const TrailDraw& t : frame.trails) {
-    const std::size_t n = t.points.size();
-    if (n < 2) continue;
-    Projected a = at(t.points[0]);
-    for (std::size_t k = 1; k < n; ++k) {
-      const Projected b = at(t.points[k]);
-      if (a.depth > 0 && b.depth > 0) {
-        set_colour(cr, style.side_colours[t.side & 1], 0.65 * double(k) / (n - 1));
-        cairo_move_to(cr, a.x, a.y);
-        cairo_line_to(cr, b.x, b.y);
-        cairo_stroke(cr);
-      }
-      a = b;
-    }
-  }
-
-  // Tracers: a bright core over a wider glow, fading with age.
-  for (const TracerDraw& tr : frame.tracers) {
-    const Projected a = at(tr.from), b = at(tr.to);
-    if (a.depth <= 0 || b.depth <= 0) continue;
-    const double fade = 1 - tr.age;
-    const Rgb& c = style.side_colours[tr.side & 1];
-    cairo_set_line_width(cr, 5.0 * scale);
-    set_colour(cr, c, 0.35 * fade);
-    cairo_move_to(cr, a.x, a.y);
-    cairo_line_to(cr, b.x, b.y);
-    cairo_stroke(cr);
-    cairo_set_line_width(cr, 1.6 * scale);
-    cairo_set_source_rgba(cr, 1, 1, 0.85, 0.95 * fade);
-    cairo_move_to(cr, a.x, a.y);
-    cairo_line_to(cr, b.x, b.y);
-    cairo_stroke(cr);
-  }
-
   for (const UnitDraw& u : frame.units) {
     const Projected p = at(u.position);
     if (p.depth <= 0) continue;

@@ -1,7 +1,9 @@
 #pragma once
 // The 2D marks drawn over the 3D picture with cairo, placed with the same
-// projection as the GL scene: fading motion trails, shot tracers, hp bars,
-// death flashes and (optionally) each side's influence-map target.
+// projection as the GL scene: hp bars of damaged units, death flashes and
+// (optionally) each side's influence-map target. Trails and tracers are
+// GL lines (scene_renderer.cpp): thousands of cairo strokes a frame cost
+// more than the whole 3D scene.
 #include <cairo.h>
 
 #include "render/camera.hpp"

@@ -1,5 +1,7 @@
 #include "render/scene_renderer.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -75,22 +77,53 @@ out vec4 o_colour;
 void main() { o_colour = v_colour; }
 )";
 
-// A full-screen triangle from gl_VertexID: no vertex buffer needed.
+// Sky, ground and grid in one full-screen pass (a triangle from gl_VertexID,
+// no vertex buffer): each pixel's view ray meets the ground plane z = 0 or
+// not. One unblended pass costs a software rasteriser far less than a sky,
+// a translucent ground quad and a grid of lines drawn over each other.
 const char* kSkyVertex = R"(#version 330 core
-out float v_height;
+uniform mat4 u_inverse_view_projection;
+out vec4 v_far;  // the far-plane point under the pixel, homogeneous (linear on screen)
 void main() {
   vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2) * 2.0 - 1.0;
-  v_height = p.y * 0.5 + 0.5;
+  v_far = u_inverse_view_projection * vec4(p, 1.0, 1.0);
   gl_Position = vec4(p, 0.0, 1.0);
 }
 )";
 
 const char* kSkyFragment = R"(#version 330 core
-in float v_height;
+in vec4 v_far;
+uniform vec3 u_eye;
 uniform vec3 u_top;
 uniform vec3 u_bottom;
+uniform vec3 u_ground;
+uniform vec3 u_grid;
+uniform vec4 u_bounds;  // min x, min y, max x, max y
+uniform float u_grid_step;
 out vec4 o_colour;
-void main() { o_colour = vec4(mix(u_bottom, u_top, smoothstep(0.0, 1.0, v_height)), 1.0); }
+void main() {
+  vec3 dir = normalize(v_far.xyz / v_far.w - u_eye);
+  vec3 sky = mix(u_bottom, u_top, smoothstep(-0.05, 0.6, dir.z));
+  if (dir.z >= -1e-4 || u_eye.z <= 0.0) {
+    o_colour = vec4(sky, 1.0);
+    return;
+  }
+  float t = -u_eye.z / dir.z;
+  vec2 hit = u_eye.xy + t * dir.xy;
+  bool inside = all(greaterThanEqual(hit, u_bounds.xy)) && all(lessThanEqual(hit, u_bounds.zw));
+  vec3 ground = inside ? u_ground : u_ground * 0.6;
+  if (inside) {
+    // Antialiased grid lines about one pixel wide, whatever the distance.
+    vec2 cell = hit / u_grid_step;
+    vec2 width = fwidth(cell);
+    vec2 d = abs(fract(cell - 0.5) - 0.5) / max(width, vec2(1e-6));
+    float line = 1.0 - min(min(d.x, d.y), 1.0);
+    ground = mix(ground, u_grid, 0.25 * line);
+  }
+  // Far ground fades into the horizon's haze.
+  float haze = smoothstep(0.0, 1.0, t / (t + 8.0 * u_eye.z + 1.0));
+  o_colour = vec4(mix(ground, u_bottom, 0.6 * haze), 1.0);
+}
 )";
 
 unsigned compile(const GlApi& gl, GLenum kind, const char* source) {
@@ -255,14 +288,9 @@ void SceneRenderer::build_static_geometry() {
   }
   instances_by_mesh_.resize(meshes_.size());
 
-  // The ground grid at altitude 0 over the world's extent, and its bounds.
+  // The world's bounds as a wire box (the ground grid is drawn per pixel).
   std::vector<float> lines;
   const Eigen::Vector3d lo = world_.min, hi = world_.max;
-  const double step = style_.grid_step;
-  for (double x = std::ceil(lo.x() / step) * step; x <= hi.x() + 1e-9; x += step)
-    push_line(lines, {x, lo.y(), 0}, {x, hi.y(), 0}, style_.grid, 0.22, 0.22);
-  for (double y = std::ceil(lo.y() / step) * step; y <= hi.y() + 1e-9; y += step)
-    push_line(lines, {lo.x(), y, 0}, {hi.x(), y, 0}, style_.grid, 0.22, 0.22);
   const Eigen::Vector3d c[8] = {{lo.x(), lo.y(), lo.z()}, {hi.x(), lo.y(), lo.z()},
                                 {hi.x(), hi.y(), lo.z()}, {lo.x(), hi.y(), lo.z()},
                                 {lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()},
@@ -286,12 +314,12 @@ void SceneRenderer::build_static_geometry() {
   gl_.BindVertexArray(0);
 }
 
-void SceneRenderer::clear() {
+void SceneRenderer::clear(bool colour) {
   gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
   gl_.Disable(GL_SCISSOR_TEST);
   gl_.Viewport(0, 0, width_, height_);
   gl_.ClearColor(0, 0, 0, 1);
-  gl_.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  gl_.Clear(colour ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_DEPTH_BUFFER_BIT);
 }
 
 void SceneRenderer::upload_instances(const SceneFrame& frame, double min_size) {
@@ -301,11 +329,12 @@ void SceneRenderer::upload_instances(const SceneFrame& frame, double min_size) {
     const Rgb& c = style_.side_colours[u.side & 1];
     const int t = std::clamp(u.type, 0, static_cast<int>(type_mesh_.size()) - 1);
     auto& out = instances_by_mesh_[type_mesh_[t]];
-    out.insert(out.end(), {static_cast<float>(u.position.x()), static_cast<float>(u.position.y()),
-                           static_cast<float>(u.position.z()), static_cast<float>(u.heading.x()),
-                           static_cast<float>(u.heading.y()), static_cast<float>(u.heading.z()),
-                           static_cast<float>(c.r), static_cast<float>(c.g),
-                           static_cast<float>(c.b), 1.0f, static_cast<float>(type_size_[t])});
+    out.insert(out.end(),
+               {static_cast<float>(u.position.x()), static_cast<float>(u.position.y()),
+                static_cast<float>(u.position.z()), static_cast<float>(u.heading.x()),
+                static_cast<float>(u.heading.y()), static_cast<float>(u.heading.z()),
+                static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b), 1.0f,
+                static_cast<float>(std::max(type_size_[t], min_size))});
   }
 }
 
@@ -316,15 +345,24 @@ void SceneRenderer::draw(const SceneFrame& frame, const Camera& camera, const Vi
   gl_.Viewport(vp.x, gl_y, vp.width, vp.height);
   gl_.Enable(GL_SCISSOR_TEST);
   gl_.Scissor(vp.x, gl_y, vp.width, vp.height);
-  gl_.Clear(GL_DEPTH_BUFFER_BIT);
   const Eigen::Matrix4d view_proj = view_projection(camera, double(vp.width) / vp.height);
 
   gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_BLEND);
   gl_.UseProgram(sky_program_);
-  gl_.Uniform3f(gl_.GetUniformLocation(sky_program_, "u_top"), style_.sky_top.r, style_.sky_top.g,
-                style_.sky_top.b);
-  gl_.Uniform3f(gl_.GetUniformLocation(sky_program_, "u_bottom"), style_.sky_bottom.r,
-                style_.sky_bottom.g, style_.sky_bottom.b);
+  auto colour = [&](const char* name, const Rgb& c) {
+    gl_.Uniform3f(gl_.GetUniformLocation(sky_program_, name), c.r, c.g, c.b);
+  };
+  colour("u_top", style_.sky_top);
+  colour("u_bottom", style_.sky_bottom);
+  colour("u_ground", style_.ground);
+  colour("u_grid", style_.grid);
+  set_matrix(gl_, sky_program_, "u_inverse_view_projection", view_proj.inverse());
+  gl_.Uniform3f(gl_.GetUniformLocation(sky_program_, "u_eye"), camera.eye.x(), camera.eye.y(),
+                camera.eye.z());
+  gl_.Uniform4f(gl_.GetUniformLocation(sky_program_, "u_bounds"), world_.min.x(), world_.min.y(),
+                world_.max.x(), world_.max.y());
+  gl_.Uniform1f(gl_.GetUniformLocation(sky_program_, "u_grid_step"), style_.grid_step);
   gl_.BindVertexArray(sky_vao_);
   gl_.DrawArrays(GL_TRIANGLES, 0, 3);
 
@@ -334,34 +372,32 @@ void SceneRenderer::draw(const SceneFrame& frame, const Camera& camera, const Vi
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LEQUAL);
 
-  // The ground: a translucent plane under the grid, then the grid and bounds.
-  dynamic_lines_.clear();
+  // The world's bounds; the grid is the ground pass's.
   gl_.UseProgram(line_program_);
   set_matrix(gl_, line_program_, "u_view_projection", view_proj);
   gl_.DepthMask(GL_FALSE);
-  {
-    std::vector<float>& g = dynamic_lines_;
-    const Eigen::Vector3d lo = world_.min, hi = world_.max;
-    const Eigen::Vector3d q[4] = {
-        {lo.x(), lo.y(), 0}, {hi.x(), lo.y(), 0}, {hi.x(), hi.y(), 0}, {lo.x(), hi.y(), 0}};
-    const int tri[6] = {0, 1, 2, 0, 2, 3};
-    for (int k : tri)
-      g.insert(g.end(), {float(q[k].x()), float(q[k].y()), float(q[k].z()), float(style_.ground.r),
-                         float(style_.ground.g), float(style_.ground.b), 0.85f});
-    gl_.BindVertexArray(dynamic_lines_vao_);
-    gl_.BindBuffer(GL_ARRAY_BUFFER, dynamic_lines_vbo_);
-    gl_.BufferData(GL_ARRAY_BUFFER, g.size() * sizeof(float), g.data(), GL_STREAM_DRAW);
-    gl_.DrawArrays(GL_TRIANGLES, 0, 6);
-  }
   gl_.BindVertexArray(static_lines_vao_);
   gl_.DrawArrays(GL_LINES, 0, static_line_vertices_);
 
-  // Drop lines from each unit to the ground.
+  // Drop lines from each unit to the ground, fading trails, shot tracers:
+  // all lines, one draw call.
   dynamic_lines_.clear();
   for (const UnitDraw& u : frame.units) {
     if (!u.alive) continue;
     const Rgb& c = style_.side_colours[u.side & 1];
     push_line(dynamic_lines_, u.position, {u.position.x(), u.position.y(), 0}, c, 0.45, 0.1);
+  }
+  for (const TrailDraw& t : frame.trails) {
+    const std::size_t n = t.points.size();
+    const Rgb& c = style_.side_colours[t.side & 1];
+    for (std::size_t k = 1; k < n; ++k)
+      push_line(dynamic_lines_, t.points[k - 1], t.points[k], c, 0.7 * double(k - 1) / (n - 1),
+                0.7 * double(k) / (n - 1));
+  }
+  const Rgb hot{1.0, 1.0, 0.8};
+  for (const TracerDraw& tr : frame.tracers) {
+    const double fade = 1 - tr.age;
+    push_line(dynamic_lines_, tr.from, tr.to, hot, 0.95 * fade, 0.95 * fade);
   }
   if (!dynamic_lines_.empty()) {
     gl_.BindVertexArray(dynamic_lines_vao_);

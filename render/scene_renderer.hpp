@@ -28,7 +28,9 @@ class SceneRenderer {
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  void clear();
+  // Clears depth, and colour when asked (the ground pass covers every pixel
+  // of a viewport, so only the gaps between tiles need it).
+  void clear(bool colour);
   void draw(const SceneFrame& frame, const Camera& camera, const Viewport& viewport);
   // Resolves the samples and reads the whole image back.
   void read(Image& out);
