@@ -11,3 +11,7 @@ target_compile_definitions(nsga2_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D
 add_executable(replay_benchmark replay_benchmark.cpp)
 target_link_libraries(replay_benchmark PRIVATE micro3d_recorder benchmark::benchmark)
 target_compile_definitions(replay_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
+
+add_executable(render_benchmark render_benchmark.cpp)
+target_link_libraries(render_benchmark PRIVATE micro3d_render micro3d_recorder benchmark::benchmark)
+target_compile_definitions(render_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")

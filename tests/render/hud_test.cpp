@@ -13,14 +13,6 @@
 
 #include "render/image.hpp"
 
-// fontconfig keeps a few patterns that cairo's toy font API resolved until
-// exit (cairo offers no way to free them all), which LeakSanitizer in the
-// MICRO3D_SANITIZE build would report as leaks of every test here. Only
-// sanitizer runtimes call this.
-extern "C" const char* __lsan_default_suppressions() {
-  return "leak:libfontconfig.so\n";
-}
-
 namespace micro3d::render {
 namespace {
 
