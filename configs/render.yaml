@@ -8,6 +8,7 @@ video:
   crf: 20             # libx264 quality: lower is better and larger (0..51)
   preset: medium      # libx264 preset (ultrafast .. veryslow)
   samples: 4          # multisample anti-aliasing
+  hold_seconds: 1.5   # the last frame held this long at the end, with the outcome
 colours:              # [r, g, b] in 0..1
   player: [0.25, 0.65, 1.0]
   opponent: [1.0, 0.45, 0.25]

@@ -48,6 +48,7 @@ std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& styl
   clip->playback = std::make_unique<Playback>(clip->replay, style);
   clip->frames =
       static_cast<int>(std::floor(clip->playback->duration() / style.speed * style.fps + 1e-9)) + 1;
+  clip->hold = static_cast<int>(std::lround(style.hold_seconds * style.fps));
   clip->camera = std::make_unique<CameraPath>(style.camera, *clip->playback, style.fps, style.speed,
                                               clip->frames);
   return clip;

@@ -22,6 +22,8 @@ struct Clip {
   std::unique_ptr<Playback> playback;
   std::unique_ptr<CameraPath> camera;
   int frames = 0;  // video frames from game time 0 to the end
+  int hold = 0;    // frames the end is held after that (style.hold_seconds)
+  int total() const { return frames + hold; }
 };
 
 // Reads and checks a replay (BadInput naming the file and byte offset).

@@ -80,7 +80,7 @@ void run_video(const std::string& path, const RenderStyle& style, const OutputOp
     });
     return;
   }
-  play(compositor, *sink, clip->frames, o, "video", [&](int j) {
+  play(compositor, *sink, clip->total(), o, "video", [&](int j) {
     return std::vector<Tile>{{clip.get(), j, full, Label::kHud}};
   });
 }
@@ -92,7 +92,7 @@ void run_compare(const std::vector<std::string>& paths, const RenderStyle& style
   int frames = 0;
   for (const auto& p : paths) {
     clips.push_back(load_clip(p, style));
-    frames = std::max(frames, clips.back()->frames);
+    frames = std::max(frames, clips.back()->total());
   }
   auto sink = open_sink(o, style);
   auto gl = open_gl(o);
@@ -175,7 +175,7 @@ void run_reel(const std::string& index_arg, const RenderStyle& style, const Outp
   const int title_frames = static_cast<int>(std::lround(2.5 * style.fps));
   const int caption_frames = 2 * style.fps;
   int total = 2 * title_frames;
-  for (const auto& c : clips) total += caption_frames + c->frames;
+  for (const auto& c : clips) total += caption_frames + c->total();
   Image image;
   Progress progress("reel", total, !o.quiet);
   int done = 0;
@@ -200,7 +200,7 @@ void run_reel(const std::string& index_arg, const RenderStyle& style, const Outp
          "behaviour: " + e.label},
         image);
     for (int k = 0; k < caption_frames; ++k) emit();
-    for (int j = 0; j < clips[c]->frames; ++j) {
+    for (int j = 0; j < clips[c]->total(); ++j) {
       compositor.render({{clips[c].get(), j, full, Label::kHud}}, image);
       emit();
     }

@@ -93,7 +93,10 @@ class Section {
     const YAML::Mark m = n.Mark();
     std::string where = file_;
     if (!m.is_null())
-      where += ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+      where.append(":")
+          .append(std::to_string(m.line + 1))
+          .append(":")
+          .append(std::to_string(m.column + 1));
     throw BadInput(where + ": " + message);
   }
 
@@ -136,6 +139,7 @@ RenderStyle load_style(const std::string& path) {
            {"ultrafast", "superfast", "veryfast", "faster", "fast", "medium", "slow", "slower",
             "veryslow"});
     v.integer("samples", s.samples, 1, 16);
+    v.number("hold_seconds", s.hold_seconds, 0, 60);
   }
   if (top.has("colours")) {
     Section c = top.section("colours");

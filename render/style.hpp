@@ -33,7 +33,8 @@ struct RenderStyle {
   double speed = 4;  // game seconds per video second
   int crf = 20;
   std::string preset = "medium";
-  int samples = 4;  // MSAA
+  int samples = 4;            // MSAA
+  double hold_seconds = 1.5;  // video seconds the last frame is held, with the outcome
   std::array<Rgb, 2> side_colours{Rgb{0.25, 0.65, 1.0}, Rgb{1.0, 0.45, 0.25}};
   std::vector<UnitTypeStyle> types;  // unlisted types: dart for the first, diamond after
   Rgb sky_top{0.10, 0.16, 0.28}, sky_bottom{0.55, 0.66, 0.78};

@@ -122,9 +122,10 @@ TEST(Render, VideoHasTheCodecSizeFramesAndDurationPromised) {
   EXPECT_EQ(v.height, 240);
   EXPECT_EQ(v.colorspace, "bt709");
   EXPECT_TRUE(v.moov_before_mdat);
-  // 6 game seconds at 2x speed: 3 video seconds, 72 frames after the first.
-  EXPECT_EQ(v.frames, 73);
-  EXPECT_NEAR(v.duration, 73 / 24.0, 1e-3);
+  // 6 game seconds at 2x speed: 3 video seconds, 72 frames after the first,
+  // then the end held 1.5 s (36 frames).
+  EXPECT_EQ(v.frames, 73 + 36);
+  EXPECT_NEAR(v.duration, (73 + 36) / 24.0, 1e-3);
   fs::remove(path);
   fs::remove(out);
 }
@@ -181,8 +182,9 @@ TEST(Render, CompareLastsAsLongAsTheLongestAndReelAddsItsCards) {
   const std::string out = temp_path("cmp.mp4");
   const std::string common = " --size 480x270 --fps 10 --speed 4 --preset ultrafast --quiet";
   ASSERT_EQ(render("compare " + a + " " + b + " " + c + " -o " + out + common).code, 0);
-  // The longest, 4 game seconds at 4x and 10 fps: 10 frames after the first.
-  EXPECT_EQ(probe_video(out).frames, 11);
+  // The longest, 4 game seconds at 4x and 10 fps: 10 frames after the first,
+  // and 15 holding the end.
+  EXPECT_EQ(probe_video(out).frames, 11 + 15);
   EXPECT_EQ(probe_video(out).width, 480);
   // The still of a comparison shows three tiles and the empty fourth of a 2x2 grid.
   const std::string still = temp_path("cmp.png");
@@ -216,8 +218,8 @@ TEST(Render, CompareLastsAsLongAsTheLongestAndReelAddsItsCards) {
   const std::string reel = temp_path("reel.mp4");
   const CommandResult r = render("reel " + dir + " -o " + reel + common);
   ASSERT_EQ(r.code, 0) << r.err;
-  // 25 + (20 + 6) + (20 + 11) + 25 frames.
-  EXPECT_EQ(probe_video(reel).frames, 25 + 26 + 31 + 25);
+  // 25 + (20 + 6 + 15) + (20 + 11 + 15) + 25 frames.
+  EXPECT_EQ(probe_video(reel).frames, 25 + 41 + 46 + 25);
   for (const auto& f : {a, b, c, out, still, reel}) fs::remove(f);
   fs::remove_all(dir);
 }
