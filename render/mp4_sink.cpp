@@ -18,6 +18,8 @@ extern "C" {
 #include "render/render_error.hpp"
 #include "render/temporary_file.hpp"
 
+#include "render/libav_handles.hpp"
+
 namespace micro3d::render {
 namespace {
 
@@ -32,31 +34,6 @@ constexpr int kMaxFps = 240;
 constexpr std::array<std::string_view, 10> kPresets{"ultrafast", "superfast", "veryfast", "faster",
                                                     "fast",      "medium",    "slow",     "slower",
                                                     "veryslow",  "placebo"};
-
-std::string av_error_text(int code) {
-  char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, text, sizeof text);
-  return text;
-}
-
-struct CodecContextFree {
-  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
-};
-struct FrameFree {
-  void operator()(AVFrame* f) const { av_frame_free(&f); }
-};
-struct PacketFree {
-  void operator()(AVPacket* p) const { av_packet_free(&p); }
-};
-struct ScalerFree {
-  void operator()(SwsContext* s) const { sws_freeContext(s); }
-};
-struct OutputFree {
-  void operator()(AVFormatContext* f) const {
-    if (f->pb) avio_closep(&f->pb);
-    avformat_free_context(f);
-  }
-};
 
 void check_settings(const std::string& path, const VideoSettings& s) {
   const std::string size = std::to_string(s.width) + "x" + std::to_string(s.height);
@@ -145,7 +122,7 @@ class Mp4Sink final : public FrameSink {
 
     // Opened last so that a bad size or preset never creates a file.
     if (int err = avio_open(&output_->pb, url.c_str(), AVIO_FLAG_WRITE); err < 0) {
-      throw BadInput(file_.final_path() + ": cannot create the file: " + av_error_text(err));
+      throw BadInput(file_.final_path() + ": cannot create the file: " + av::error_text(err));
     }
     AVDictionary* options = nullptr;
     // moov before mdat: browsers can start playing before the whole file arrives.
@@ -192,7 +169,7 @@ class Mp4Sink final : public FrameSink {
     throw RenderFailure(file_.final_path() + ": " + what);
   }
   void check(int code, const std::string& what) const {
-    if (code < 0) fail(what + ": " + av_error_text(code));
+    if (code < 0) fail(what + ": " + av::error_text(code));
   }
 
   // Sends `frame` (nullptr: end of stream) and writes every packet ready.
@@ -214,12 +191,12 @@ class Mp4Sink final : public FrameSink {
   VideoSettings settings_;
   // Declared first so it outlives output_: the file is closed before removal.
   TemporaryFile file_;
-  std::unique_ptr<AVFormatContext, OutputFree> output_;
-  std::unique_ptr<AVCodecContext, CodecContextFree> codec_;
+  std::unique_ptr<AVFormatContext, av::OutputFree> output_;
+  std::unique_ptr<AVCodecContext, av::CodecContextFree> codec_;
   AVStream* stream_ = nullptr;  // owned by output_
-  std::unique_ptr<AVFrame, FrameFree> frame_;
-  std::unique_ptr<AVPacket, PacketFree> packet_;
-  std::unique_ptr<SwsContext, ScalerFree> scaler_;
+  std::unique_ptr<AVFrame, av::FrameFree> frame_;
+  std::unique_ptr<AVPacket, av::PacketFree> packet_;
+  std::unique_ptr<SwsContext, av::ScalerFree> scaler_;
   std::int64_t next_pts_ = 0;
   bool finished_ = false;
 };

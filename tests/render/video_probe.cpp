@@ -17,41 +17,21 @@ extern "C" {
 #include <libswscale/swscale.h>
 }
 
+#include "render/libav_handles.hpp"
+
 namespace micro3d::render {
 namespace {
 
-std::string av_error_text(int code) {
-  char text[AV_ERROR_MAX_STRING_SIZE] = {};
-  av_strerror(code, text, sizeof text);
-  return text;
-}
-
-struct InputClose {
-  void operator()(AVFormatContext* f) const { avformat_close_input(&f); }
-};
-struct CodecContextFree {
-  void operator()(AVCodecContext* c) const { avcodec_free_context(&c); }
-};
-struct FrameFree {
-  void operator()(AVFrame* f) const { av_frame_free(&f); }
-};
-struct PacketFree {
-  void operator()(AVPacket* p) const { av_packet_free(&p); }
-};
-struct ScalerFree {
-  void operator()(SwsContext* s) const { sws_freeContext(s); }
-};
-
-using Input = std::unique_ptr<AVFormatContext, InputClose>;
+using Input = std::unique_ptr<AVFormatContext, av::InputClose>;
 
 Input open_input(const std::string& path) {
   AVFormatContext* raw = nullptr;
   if (int err = avformat_open_input(&raw, path.c_str(), nullptr, nullptr); err < 0) {
-    throw std::runtime_error(path + ": cannot open: " + av_error_text(err));
+    throw std::runtime_error(path + ": cannot open: " + av::error_text(err));
   }
   Input input(raw);
   if (int err = avformat_find_stream_info(raw, nullptr); err < 0) {
-    throw std::runtime_error(path + ": cannot read the streams: " + av_error_text(err));
+    throw std::runtime_error(path + ": cannot read the streams: " + av::error_text(err));
   }
   return input;
 }
@@ -71,7 +51,7 @@ std::uint64_t big_endian(const unsigned char* bytes, int count) {
 void to_rgb(const AVFrame& frame, std::vector<std::uint8_t>& rgb) {
   const int w = frame.width;
   const int h = frame.height;
-  std::unique_ptr<SwsContext, ScalerFree> scaler(sws_getContext(
+  std::unique_ptr<SwsContext, av::ScalerFree> scaler(sws_getContext(
       w, h, static_cast<AVPixelFormat>(frame.format), w, h, AV_PIX_FMT_RGB24,
       SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr, nullptr, nullptr));
   if (!scaler) throw std::runtime_error("cannot set up the conversion to RGB");
@@ -133,7 +113,7 @@ VideoInfo probe_video(const std::string& path) {
   info.colorspace = or_empty(av_color_space_name(par.color_space));
   info.color_range = or_empty(av_color_range_name(par.color_range));
 
-  std::unique_ptr<AVPacket, PacketFree> packet(av_packet_alloc());
+  std::unique_ptr<AVPacket, av::PacketFree> packet(av_packet_alloc());
   std::int64_t ticks = 0;
   while (av_read_frame(input.get(), packet.get()) >= 0) {
     if (packet->stream_index == index) {
@@ -164,14 +144,14 @@ bool decode_frame_rgb(const std::string& path, int index, int& width, int& heigh
     const AVCodec* decoder = nullptr;
     const int stream = av_find_best_stream(input.get(), AVMEDIA_TYPE_VIDEO, -1, -1, &decoder, 0);
     if (stream < 0 || !decoder) return false;
-    std::unique_ptr<AVCodecContext, CodecContextFree> codec(avcodec_alloc_context3(decoder));
+    std::unique_ptr<AVCodecContext, av::CodecContextFree> codec(avcodec_alloc_context3(decoder));
     if (!codec ||
         avcodec_parameters_to_context(codec.get(), input->streams[stream]->codecpar) < 0 ||
         avcodec_open2(codec.get(), decoder, nullptr) < 0) {
       return false;
     }
-    std::unique_ptr<AVPacket, PacketFree> packet(av_packet_alloc());
-    std::unique_ptr<AVFrame, FrameFree> frame(av_frame_alloc());
+    std::unique_ptr<AVPacket, av::PacketFree> packet(av_packet_alloc());
+    std::unique_ptr<AVFrame, av::FrameFree> frame(av_frame_alloc());
     int seen = 0;
     // True once frame `index` has come out of the decoder and been converted.
     auto drain = [&]() {
