@@ -74,6 +74,13 @@ Compositor::Compositor(const GlContext& gl, const RenderStyle& style, const Clip
       scene_(gl.gl(), style.width, style.height, style, first.playback->world(),
              type_names(first.replay)) {}
 
+// The last frame shows the skirmish's very end (its outcome), even when the
+// end falls between two video frames.
+double Compositor::game_time(const Clip& clip, int frame) const {
+  if (frame >= clip.frames - 1) return clip.playback->duration();
+  return frame * style_.speed / style_.fps;
+}
+
 void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
   if (frames_.size() < tiles.size()) frames_.resize(tiles.size());
   scene_.clear(tiles.size() > 1);
@@ -81,7 +88,7 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
     const Tile& t = tiles[k];
     // A clip that ended holds its last frame.
     const int f = std::min(t.frame, t.clip->frames - 1);
-    t.clip->playback->scene_at(f * style_.speed / style_.fps, frames_[k]);
+    t.clip->playback->scene_at(game_time(*t.clip, f), frames_[k]);
     scene_.draw(frames_[k], t.clip->camera->at(f), t.viewport);
   }
   scene_.read(out);
@@ -92,7 +99,7 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
     const int f = std::min(t.frame, last);
     draw_overlay(fc.cr, t.viewport, frames_[k], t.clip->camera->at(f), style_);
     if (t.label == Label::kNone || !style_.show_hud) continue;
-    HudState hud = t.clip->playback->hud_at(f * style_.speed / style_.fps);
+    HudState hud = t.clip->playback->hud_at(game_time(*t.clip, f));
     if (t.frame < last) hud.outcome.clear();
     cairo_save(fc.cr);
     cairo_rectangle(fc.cr, t.viewport.x, t.viewport.y, t.viewport.width, t.viewport.height);

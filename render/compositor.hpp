@@ -49,6 +49,8 @@ class Compositor {
   void card(const std::string& title, const std::vector<std::string>& lines, Image& out);
 
  private:
+  double game_time(const Clip& clip, int frame) const;
+
   RenderStyle style_;
   SceneRenderer scene_;
   std::vector<SceneFrame> frames_;  // one per tile, reused
