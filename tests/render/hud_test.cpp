@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -66,7 +65,6 @@ class Canvas {
     const std::uint8_t* p = image_.row(y) + 4 * x;
     return Px{p[2], p[1], p[0]};
   }
-  void write_png(const std::string& path) { cairo_surface_write_to_png(surface_, path.c_str()); }
 
  private:
   void fill_row(int y, Px c) {
@@ -575,72 +573,6 @@ TEST(Hud, Timing) {
 }
 
 // MICRO3D_HUD_SAMPLES=DIR writes sample pictures there for a look by eye.
-TEST(Hud, Samples) {
-  const char* dir = std::getenv("MICRO3D_HUD_SAMPLES");
-  if (dir == nullptr) GTEST_SKIP() << "set MICRO3D_HUD_SAMPLES=DIR to write sample PNGs";
-  const std::string d(dir);
-  const HudStyle style;
-  {
-    Canvas c(1280, 720);
-    c.sky();
-    draw_hud(c.cr(), 1280, 720, sample_state(), style);
-    c.write_png(d + "/hud_sample.png");
-  }
-  {
-    Canvas c(1920, 1080);
-    c.sky();
-    HudState s = sample_state();
-    s.outcome = "zealots win";
-    s.alive = {0, 2};
-    draw_hud(c.cr(), 1920, 1080, s, style);
-    c.write_png(d + "/hud_sample_1080_end.png");
-  }
-  {
-    Canvas c(640, 360);
-    c.sky();
-    HudState s = sample_state();
-    s.outcome = "vultures win";
-    draw_hud(c.cr(), 640, 360, s, style);
-    c.write_png(d + "/hud_sample_640.png");
-  }
-  {
-    Canvas c(426, 240);
-    c.sky();
-    HudState s = sample_state();
-    s.outcome = "vultures win";
-    draw_hud(c.cr(), 426, 240, s, style);
-    c.write_png(d + "/hud_sample_426.png");
-  }
-  {
-    Canvas c(1920, 1080);
-    c.sky();
-    for (int i = 0; i < 9; ++i) {
-      cairo_save(c.cr());
-      cairo_translate(c.cr(), 640 * (i % 3), 360 * (i / 3));
-      cairo_rectangle(c.cr(), 0, 0, 640, 360);
-      cairo_clip(c.cr());
-      HudState s = sample_state();
-      s.member = "member " + std::to_string(60 + i) + " (knee)  damage done 0.035  survival 0.556";
-      if (i % 4 == 0) s.outcome = i == 4 ? "vultures win" : "zealots win";
-      if (i == 8) s.member += "  and a very long suffix that must be cut";
-      draw_tile_label(c.cr(), 640, 360, s, style);
-      cairo_set_source_rgba(c.cr(), 0, 0, 0, 0.5);
-      cairo_rectangle(c.cr(), 0, 0, 640, 360);
-      cairo_set_line_width(c.cr(), 2);
-      cairo_stroke(c.cr());
-      cairo_restore(c.cr());
-    }
-    c.write_png(d + "/grid_sample.png");
-  }
-  {
-    Canvas c(1280, 720);
-    draw_card(c.cr(), 1280, 720, "Vultures vs zealots",
-              {"vulture-cloud, seed 42", "NSGA-II, 200 generations, population 100",
-               "member 69 (knee)  damage done 0.035  survival 0.556", "behaviour: kiting"},
-              style);
-    c.write_png(d + "/card_sample.png");
-  }
-}
 
 }  // namespace
 }  // namespace micro3d::render

@@ -13,6 +13,7 @@
 
 #include "render/compositor.hpp"
 #include "render/gl_context.hpp"
+#include "render/playback.hpp"
 #include "render/render_error.hpp"
 #include "render/style.hpp"
 #include "replays/replay_writer.hpp"
@@ -161,6 +162,20 @@ TEST(Render, AStillMatchesTheVideoFrameAtItsTime) {
   fs::remove(path);
   fs::remove(video);
   fs::remove(still);
+}
+
+TEST(Render, PlaybackInterpolatesBetweenTicksAndEndsWithTheOutcome) {
+  const replay::Replay r = tiny_replay(2.05);
+  RenderStyle style = load_style(kStyle);
+  Playback playback(r, style);
+  EXPECT_NEAR(playback.duration(), 2.0, 1e-12);  // 21 frames at 10 Hz
+  // Half way between ticks 3 and 4, the position is half way too.
+  const Eigen::Vector3d p = playback.position_at(0, 0.35);
+  EXPECT_NEAR(p.x(), (r.frames[3].px[0] + r.frames[4].px[0]) / 2, 1e-9);
+  EXPECT_NEAR(p.y(), (r.frames[3].py[0] + r.frames[4].py[0]) / 2, 1e-9);
+  EXPECT_TRUE(playback.hud_at(1.99).outcome.empty());
+  EXPECT_EQ(playback.hud_at(2.0).outcome, "no winner");
+  EXPECT_EQ(playback.hud_at(2.0).alive[0], 1);
 }
 
 TEST(Render, GridLayouts) {
