@@ -40,6 +40,7 @@ add_subdirectory(replays)
 add_subdirectory(loaders)
 add_subdirectory(recorder)
 add_subdirectory(evolve)
+add_subdirectory(report)
 add_subdirectory(app)
 add_subdirectory(render)
 

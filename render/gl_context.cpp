@@ -3,6 +3,7 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 
 #include <cstdlib>
 #include <string>
@@ -13,8 +14,43 @@
 namespace micro3d::render {
 namespace {
 
+// OSMesa is opened at run time, not linked: Mesa 25.1 and later ship no
+// libOSMesa, and the program must still start there and fall back to EGL.
+struct OsmesaLibrary {
+  void* handle = nullptr;
+  decltype(&OSMesaCreateContextAttribs) create = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&OSMesaDestroyContext) destroy = nullptr;
+  decltype(&OSMesaGetProcAddress) get_proc = nullptr;
+};
+
+const OsmesaLibrary& osmesa() {
+  static const OsmesaLibrary lib = [] {
+    OsmesaLibrary l;
+    // MICRO3D_OSMESA_LIBRARY names another library file (an OSMesa built
+    // elsewhere; the tests point it at nothing to exercise the fallback).
+    if (const char* path = std::getenv("MICRO3D_OSMESA_LIBRARY"); path && *path) {
+      l.handle = ::dlopen(path, RTLD_NOW | RTLD_LOCAL);
+    } else {
+      for (const char* name : {"libOSMesa.so.8", "libOSMesa.so"}) {
+        l.handle = ::dlopen(name, RTLD_NOW | RTLD_LOCAL);
+        if (l.handle) break;
+      }
+    }
+    if (!l.handle) return l;
+    l.create =
+        reinterpret_cast<decltype(l.create)>(::dlsym(l.handle, "OSMesaCreateContextAttribs"));
+    l.make_current =
+        reinterpret_cast<decltype(l.make_current)>(::dlsym(l.handle, "OSMesaMakeCurrent"));
+    l.destroy = reinterpret_cast<decltype(l.destroy)>(::dlsym(l.handle, "OSMesaDestroyContext"));
+    l.get_proc = reinterpret_cast<decltype(l.get_proc)>(::dlsym(l.handle, "OSMesaGetProcAddress"));
+    return l;
+  }();
+  return lib;
+}
+
 void* osmesa_lookup(const char* name) {
-  return reinterpret_cast<void*>(OSMesaGetProcAddress(name));
+  return reinterpret_cast<void*>(osmesa().get_proc(name));
 }
 
 void* egl_lookup(const char* name) {
@@ -35,15 +71,18 @@ class OsmesaContext : public GlContext {
                               OSMESA_CONTEXT_MINOR_VERSION,
                               3,
                               0};
-    context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+    const OsmesaLibrary& lib = osmesa();
+    if (!lib.create || !lib.make_current || !lib.destroy || !lib.get_proc)
+      throw RenderFailure("OSMesa: libOSMesa is not installed (try --gl egl)");
+    context_ = lib.create(attributes, nullptr);
     if (!context_) throw RenderFailure("OSMesa: cannot create an OpenGL 3.3 core context");
     // The default framebuffer is never drawn to (framebuffer objects are),
     // but OSMesa needs one to make the context current.
-    if (!OSMesaMakeCurrent(context_, dummy_, GL_UNSIGNED_BYTE, 1, 1))
+    if (!lib.make_current(context_, dummy_, GL_UNSIGNED_BYTE, 1, 1))
       throw RenderFailure("OSMesa: cannot make the context current");
     load(osmesa_lookup);
   }
-  ~OsmesaContext() override { OSMesaDestroyContext(context_); }
+  ~OsmesaContext() override { osmesa().destroy(context_); }
   const char* backend() const override { return "osmesa"; }
 
  private:
@@ -119,7 +158,14 @@ std::string GlContext::renderer() const {
 std::unique_ptr<GlContext> create_gl_context(const std::string& backend) {
   if (backend == "osmesa") return std::make_unique<OsmesaContext>();
   if (backend == "egl") return std::make_unique<EglContext>();
-  throw BadInput("--gl: unknown back-end '" + backend + "' (osmesa or egl)");
+  if (backend == "auto") {
+    try {
+      return std::make_unique<OsmesaContext>();
+    } catch (const RenderFailure&) {
+      return std::make_unique<EglContext>();
+    }
+  }
+  throw BadInput("--gl: unknown back-end '" + backend + "' (auto, osmesa or egl)");
 }
 
 }  // namespace micro3d::render

@@ -22,7 +22,8 @@ class GlContext {
   GlApi gl_;
 };
 
-// `backend`: "osmesa" or "egl". Throws RenderFailure naming what failed.
+// `backend`: "osmesa", "egl", or "auto" (OSMesa when its library loads and
+// makes a context, else EGL). Throws RenderFailure naming what failed.
 std::unique_ptr<GlContext> create_gl_context(const std::string& backend);
 
 }  // namespace micro3d::render

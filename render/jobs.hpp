@@ -13,7 +13,7 @@ struct OutputOptions {
   double frame_time = -1;  // --frame T: a still at game time T
   std::string png_frames;  // --png-frames DIR
   std::string raw;         // --raw -
-  std::string gl = "osmesa";
+  std::string gl = "auto";
   bool verbose = false;
   bool quiet = false;
 };

@@ -47,8 +47,9 @@ void add_common(CLI::App& cmd, Common& c, bool still) {
       ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--im-targets", c.im_targets, "Mark each side's influence-map target");
   cmd.add_flag("--no-hud", c.no_hud, "No HUD");
-  cmd.add_option("--gl", c.out.gl, "OpenGL back-end: osmesa or egl")
-      ->check(CLI::IsMember({"osmesa", "egl"}))
+  cmd.add_option("--gl", c.out.gl,
+                 "OpenGL back-end: osmesa, egl, or auto (OSMesa, else EGL surfaceless)")
+      ->check(CLI::IsMember({"auto", "osmesa", "egl"}))
       ->capture_default_str();
   cmd.add_flag("--verbose", c.out.verbose, "Print the OpenGL renderer");
   cmd.add_flag("--quiet", c.out.quiet, "No progress bar");

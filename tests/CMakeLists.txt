@@ -58,3 +58,4 @@ gtest_discover_tests(recorder_test DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(fuzz)
 add_subdirectory(render)
+add_subdirectory(report)

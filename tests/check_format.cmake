@@ -3,6 +3,7 @@ file(GLOB_RECURSE sources
   ${ROOT}/sim/*.cpp ${ROOT}/sim/*.hpp ${ROOT}/loaders/*.cpp ${ROOT}/loaders/*.hpp
   ${ROOT}/app/*.cpp ${ROOT}/app/*.hpp ${ROOT}/evolve/*.cpp ${ROOT}/evolve/*.hpp
   ${ROOT}/replays/*.cpp ${ROOT}/replays/*.hpp ${ROOT}/render/*.cpp ${ROOT}/render/*.hpp
+  ${ROOT}/recorder/*.cpp ${ROOT}/recorder/*.hpp ${ROOT}/report/*.cpp ${ROOT}/report/*.hpp
   ${ROOT}/tests/*.cpp ${ROOT}/tests/*.hpp ${ROOT}/benchmarks/*.cpp)
 execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror ${sources}
                 RESULT_VARIABLE result ERROR_VARIABLE output)

@@ -254,6 +254,28 @@ TEST(Render, TheEglBackEndDrawsTheSamePicture) {
   for (const auto& f : {path, a, b}) fs::remove(f);
 }
 
+TEST(Render, WithoutOsmesaAutoFallsBackToEgl) {
+  const std::string path = write_tiny("fallback.m3r", 1);
+  const std::string out = temp_path("fallback.png");
+  const std::string args =
+      "video " + path + " --frame 0.5 --size 160x90 --quiet --verbose -o " + out;
+  const std::string no_osmesa = "MICRO3D_OSMESA_LIBRARY=/no/such/libOSMesa.so ";
+  const CommandResult automatic = test::run_program(no_osmesa + MICRO3D_RENDER_BINARY, args);
+  EXPECT_EQ(automatic.code, 0) << automatic.err;
+  EXPECT_NE(automatic.err.find("egl: "), std::string::npos) << automatic.err;
+  EXPECT_TRUE(fs::exists(out));
+  fs::remove(out);
+  const CommandResult forced =
+      test::run_program(no_osmesa + MICRO3D_RENDER_BINARY, args + " --gl osmesa");
+  EXPECT_EQ(forced.code, 1);
+  EXPECT_NE(forced.err.find("libOSMesa is not installed"), std::string::npos) << forced.err;
+  EXPECT_FALSE(fs::exists(out));
+  const CommandResult normal = render(args);
+  EXPECT_NE(normal.err.find("osmesa: "), std::string::npos) << normal.err;
+  fs::remove(out);
+  fs::remove(path);
+}
+
 TEST(Render, BadInputIsOneLineExitTwoAndLeavesNothing) {
   const std::string path = write_tiny("bad.m3r", 2);
   const std::string out = temp_path("bad.mp4");

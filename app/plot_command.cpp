@@ -1,0 +1,183 @@
+#include "app/plot_command.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+#include "app/cli_support.hpp"
+#include "report/front_files.hpp"
+#include "sim/input_error.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kMinSide = 100, kMaxSide = 20000;
+
+// "800x600" -> (800, 600); false for anything else or sizes out of range.
+bool parse_size(const std::string& text, int& width, int& height) {
+  const std::size_t x = text.find_first_of("xX");
+  if (x == std::string::npos || x == 0 || x + 1 == text.size() || x > 5 || text.size() - x > 6)
+    return false;
+  auto digits = [](const std::string& s) {
+    return std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
+  };
+  const std::string w = text.substr(0, x), h = text.substr(x + 1);
+  if (!digits(w) || !digits(h)) return false;
+  width = std::stoi(w);
+  height = std::stoi(h);
+  return width >= kMinSide && width <= kMaxSide && height >= kMinSide && height <= kMaxSide;
+}
+
+std::string run_name(const std::string& dir) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  if (ec) p = fs::path(dir).lexically_normal();
+  if (!p.has_filename()) p = p.parent_path();
+  const std::string name = p.filename().string();
+  return name.empty() ? dir : name;
+}
+
+// Folder names label the runs; two runs in same-named folders (a/run, b/run)
+// would be indistinguishable, so those keep the path as given.
+std::vector<std::string> run_labels(const std::vector<std::string>& runs) {
+  std::vector<std::string> names, labels;
+  for (const auto& r : runs) names.push_back(run_name(r));
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    labels.push_back(std::count(names.begin(), names.end(), names[i]) > 1 ? runs[i] : names[i]);
+  return labels;
+}
+
+void check_options(const PlotOptions& o) {
+  if (o.kind != "front-evolution" && o.kind != "fronts")
+    throw InputError("--kind: '" + o.kind + "': expected front-evolution or fronts");
+  if (o.runs.empty()) throw InputError("--run: at least one run directory is needed");
+  if (o.kind == "front-evolution" && o.runs.size() != 1)
+    throw InputError("--kind front-evolution plots one run; " + std::to_string(o.runs.size()) +
+                     " --run given");
+  if (o.every < 1) throw InputError("--every: " + std::to_string(o.every) + ": must be >= 1");
+  if (o.width < kMinSide || o.width > kMaxSide || o.height < kMinSide || o.height > kMaxSide)
+    throw InputError("--size: " + std::to_string(o.width) + "x" + std::to_string(o.height) +
+                     ": each side must be from " + std::to_string(kMinSide) + " to " +
+                     std::to_string(kMaxSide));
+}
+
+report::Figure front_evolution(const PlotOptions& o) {
+  const std::string& run = o.runs.front();
+  const int last = report::last_generation(run);
+  std::vector<int> chosen;
+  for (int g = 0; g < last; g += o.every) chosen.push_back(g);
+  chosen.push_back(last);
+
+  report::Figure f;
+  f.title = o.title ? *o.title
+                    : run_name(run) + ": first front every " + std::to_string(o.every) +
+                          (o.every == 1 ? " generation" : " generations");
+  const int n = static_cast<int>(chosen.size());
+  for (int k = 0; k < n; ++k) {
+    report::Series s;
+    s.label = "gen " + std::to_string(chosen[k]);
+    s.points = report::front_of_generation(run, chosen[k]);
+    s.style = report::Series::kPointsAndLine;
+    // The gradient's yellow end is too faint on white to stand for the last,
+    // most important front; stop short of it.
+    s.colour = report::sequential_colour(n == 1 ? 0.0 : 0.8 * k / (n - 1));
+    f.series.push_back(std::move(s));
+  }
+  return f;
+}
+
+report::Figure final_fronts(const PlotOptions& o) {
+  report::Figure f;
+  const std::vector<std::string> labels = run_labels(o.runs);
+  f.title = o.title              ? *o.title
+            : o.runs.size() == 1 ? "Final front of " + labels.front()
+                                 : "Final fronts of " + std::to_string(o.runs.size()) + " runs";
+  std::vector<report::Point> all;
+  for (std::size_t i = 0; i < o.runs.size(); ++i) {
+    report::Series s;
+    s.label = labels[i];
+    s.points = report::front_of_generation(o.runs[i], report::last_generation(o.runs[i]));
+    s.style = report::Series::kPoints;
+    all.insert(all.end(), s.points.begin(), s.points.end());
+    f.series.push_back(std::move(s));
+  }
+  report::Series combined;
+  combined.label = "non-dominated";
+  combined.points = report::nondominated(std::move(all));
+  combined.style = report::Series::kLine;
+  combined.colour = {0, 0, 0};
+  f.series.push_back(std::move(combined));
+  return f;
+}
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+}  // namespace
+
+report::Figure build_plot_figure(const PlotOptions& options) {
+  check_options(options);
+  return options.kind == "fronts" ? final_fronts(options) : front_evolution(options);
+}
+
+void run_plot(const PlotOptions& options) {
+  check_options(options);
+  const std::string ext = lower_extension(options.out);
+  if (ext != ".svg" && ext != ".png")
+    throw InputError(options.out + ": --out must end in .svg or .png");
+  require_writable_location(options.out);
+  const report::Figure figure = build_plot_figure(options);
+  try {
+    report::write_figure(figure, options.out, options.width, options.height);
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());  // names the file; the user's --out is what failed
+  }
+}
+
+void register_plot_command(CLI::App& parent) {
+  auto opt = std::make_shared<PlotOptions>();
+  auto size = std::make_shared<std::string>("800x600");
+  auto title = std::make_shared<std::string>();
+  CLI::App* cmd = parent.add_subcommand(
+      "plot", "Draw Pareto-front figures (SVG or PNG) from evolution run directories");
+  cmd->add_option("--run", opt->runs, "Run directory (written by micro3d evolve); repeatable")
+      ->required();
+  cmd->add_option("--kind", opt->kind,
+                  "front-evolution: one run's first front every --every generations; "
+                  "fronts: each run's final front and their non-dominated union")
+      ->required()
+      ->check(CLI::IsMember({"front-evolution", "fronts"}));
+  cmd->add_option("--out", opt->out, "Figure file: .svg or .png")->required();
+  cmd->add_option("--every", opt->every, "front-evolution: generations between fronts")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--title", *title, "Title (default: made from the runs; \"\" for none)");
+  cmd->add_option("--size", *size, "Image size WxH, in pixels")
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            int w = 0, h = 0;
+            return parse_size(text, w, h)
+                       ? std::string()
+                       : "'" + text + "': expected WxH, each side " + std::to_string(kMinSide) +
+                             " to " + std::to_string(kMaxSide);
+          },
+          "WxH", "size"));
+  cmd->callback([opt, size, title, cmd] {
+    PlotOptions o = *opt;
+    if (cmd->count("--title") > 0) o.title = *title;
+    parse_size(*size, o.width, o.height);
+    run_plot(o);
+  });
+}
+
+}  // namespace micro3d

@@ -1,0 +1,34 @@
+#pragma once
+// `micro3d plot`: the paper's front figures from evolution run directories.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/figure.hpp"
+
+namespace CLI {
+class App;
+}
+
+namespace micro3d {
+
+struct PlotOptions {
+  std::vector<std::string> runs;
+  std::string kind;  // "front-evolution" or "fronts"
+  std::string out;   // .svg or .png
+  int every = 5;
+  std::optional<std::string> title;  // unset: a title made from the runs
+  int width = 800, height = 600;
+};
+
+// The figure `options` describe, read from the runs (writes nothing).
+// Throws InputError naming the file or option at fault.
+report::Figure build_plot_figure(const PlotOptions& options);
+
+// Checks the output location first, so a bad --out costs no reading; throws
+// InputError naming the file or option at fault.
+void run_plot(const PlotOptions& options);
+
+void register_plot_command(CLI::App& parent);
+
+}  // namespace micro3d
