@@ -7,6 +7,7 @@
 
 #include "app/cli_support.hpp"
 #include "app/evolve_command.hpp"
+#include "app/experiment_command.hpp"
 #include "app/nsga2_bench_command.hpp"
 #include "app/plot_command.hpp"
 #include "app/record_command.hpp"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   micro3d::register_nsga2_bench_command(app);
   micro3d::register_record_command(app);
   micro3d::register_plot_command(app);
+  micro3d::register_experiment_command(app);
   micro3d::register_replay_command(app);
   // CLI11 would only say "a subcommand is required"; name what was typed.
   if (argc > 1 && argv[1][0] != '-' &&

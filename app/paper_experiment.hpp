@@ -1,0 +1,19 @@
+#pragma once
+// `micro3d experiment paper`: the paper's experiments end to end, resumable.
+// Each stage writes its files atomically and is skipped when they exist;
+// evolution runs continue from their checkpoints. docs/EXPERIMENT.md.
+#include <string>
+
+namespace micro3d {
+
+struct PaperExperimentOptions {
+  std::string out;
+  std::string scale = "quick";  // quick or full
+  std::string config_dir;
+  int threads = 0;
+  bool quiet = false;
+};
+
+void run_paper_experiment(const PaperExperimentOptions& options);
+
+}  // namespace micro3d

@@ -1,0 +1,106 @@
+// micro3d experiment paper at the quick scale: every stage's files exist and
+// parse, the non-dominated sets are right, and a second invocation resumes
+// (changes nothing that was done).
+#include <gtest/gtest.h>
+
+#include <cairo.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "evolve/pareto.hpp"
+#include "evolve/run_files.hpp"
+#include "tests/cli_runner.hpp"
+
+namespace {
+
+using namespace micro3d::test;
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<micro3d::Individual> front_file(const fs::path& p) {
+  return micro3d::read_population_csv(p.string(), {"damage_done", "survival"});
+}
+
+TEST(ExperimentCli, QuickPaperPipelineWritesEveryStageAndResumes) {
+  const std::string dir = temp_path("paper");
+  const CommandResult first = run("experiment paper --scale quick --quiet --out " + dir);
+  ASSERT_EQ(first.code, 0) << first.err;
+  const fs::path d(dir);
+  for (const char* run : {"vultures-seed-01", "vultures-seed-02", "zealots-seed-01"})
+    EXPECT_TRUE(fs::exists(d / "runs" / run / "front.csv")) << run;
+
+  // P is the non-dominated subset of U, and every member of U is dominated
+  // by or equal to a member of P.
+  for (const char* which : {"0", "last"}) {
+    const auto u = front_file(d / "fronts" / (std::string("U") + which + ".csv"));
+    const auto p = front_file(d / "fronts" / (std::string("P") + which + ".csv"));
+    ASSERT_FALSE(p.empty());
+    for (const auto& a : p)
+      for (const auto& b : u)
+        EXPECT_FALSE(micro3d::dominates(b.objectives.data(), a.objectives.data(), 2));
+    for (const auto& b : u) {
+      bool covered = false;
+      for (const auto& a : p)
+        covered |= a.objectives == b.objectives ||
+                   micro3d::dominates(a.objectives.data(), b.objectives.data(), 2);
+      EXPECT_TRUE(covered);
+    }
+  }
+  // The zealots' fixed vulture is P_last's member with the most damage done.
+  const auto plast = front_file(d / "fronts" / "Plast.csv");
+  std::string bits;
+  for (auto bit : plast.back().genome) bits += bit ? '1' : '0';
+  EXPECT_NE(slurp(d / "experiments" / "zealots.yaml").find(bits), std::string::npos);
+
+  const auto stats = nlohmann::json::parse(slurp(d / "stats" / "evaluations.json"));
+  for (const char* key : {"random_training", "random_random", "R0", "Rlast"}) {
+    ASSERT_TRUE(stats.contains(key)) << key;
+    for (const char* objective : {"damage_done", "survival"}) {
+      const double mean = stats[key][objective]["mean"], sd = stats[key][objective]["std"];
+      EXPECT_GE(mean, 0);
+      EXPECT_LE(mean, 1);
+      EXPECT_GE(sd, 0);
+    }
+  }
+  EXPECT_EQ(stats["random_training"]["count"], 40);
+  EXPECT_EQ(stats["R0"]["count"].get<std::size_t>(), front_file(d / "fronts" / "P0.csv").size());
+
+  for (const char* fig : {"vultures-front-evolution", "zealots-front-evolution", "unions",
+                          "random-chromosomes", "random-scenarios"}) {
+    const fs::path png = d / "figures" / (std::string(fig) + ".png");
+    cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+    EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS) << png;
+    EXPECT_EQ(cairo_image_surface_get_width(s), 800);
+    cairo_surface_destroy(s);
+    EXPECT_NE(slurp(d / "figures" / (std::string(fig) + ".svg")).find("<svg"), std::string::npos);
+  }
+  const std::string report = slurp(d / "report.md");
+  EXPECT_NE(report.find("| top of P7"), std::string::npos) << report;
+  EXPECT_NE(report.find("0.87, 1.0"), std::string::npos);
+
+  // Again: everything is found done; the results are the same bytes.
+  const std::string front_before = slurp(d / "runs" / "vultures-seed-01" / "front.csv");
+  const std::string stats_before = slurp(d / "stats" / "evaluations.json");
+  const CommandResult second = run("experiment paper --scale quick --quiet --out " + dir);
+  ASSERT_EQ(second.code, 0) << second.err;
+  EXPECT_EQ(slurp(d / "runs" / "vultures-seed-01" / "front.csv"), front_before);
+  EXPECT_EQ(slurp(d / "stats" / "evaluations.json"), stats_before);
+  fs::remove_all(dir);
+}
+
+TEST(ExperimentCli, BadScaleIsBadInput) {
+  expect_bad_input("experiment paper --scale huge --out " + temp_path("x"), "--scale");
+  expect_bad_input("experiment paper", "--out");
+}
+
+}  // namespace
