@@ -122,10 +122,13 @@ class EglContext : public GlContext {
       throw RenderFailure("EGL: cannot make the context current without a surface");
     load(egl_lookup);
   }
+  // The display is not terminated: Mesa's eglTerminate unloads its driver
+  // and loses track of two small objects it still holds, which
+  // LeakSanitizer then reports against an unknown module. A display left
+  // initialised until the process exits costs nothing.
   ~EglContext() override {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
-    eglTerminate(display_);
   }
   const char* backend() const override { return "egl"; }
 
