@@ -5,7 +5,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
@@ -127,29 +128,24 @@ Stats evaluate_stats(const SimConfig& sim, const ExperimentSpec& e,
   return s;
 }
 
-std::string stats_json(const Stats& s) {
-  char text[256];
-  std::snprintf(text, sizeof text,
-                "{\"count\": %d, \"damage_done\": {\"mean\": %s, \"std\": %s}, \"survival\": "
-                "{\"mean\": %s, \"std\": %s}}",
-                s.count, exact_decimal(s.mean[0]).c_str(), exact_decimal(s.std[0]).c_str(),
-                exact_decimal(s.mean[1]).c_str(), exact_decimal(s.std[1]).c_str());
-  return text;
+nlohmann::json stats_json(const Stats& s) {
+  return {{"count", s.count},
+          {"damage_done", {{"mean", s.mean[0]}, {"std", s.std[0]}}},
+          {"survival", {{"mean", s.mean[1]}, {"std", s.std[1]}}}};
 }
 
-Stats read_stats(const fs::path& path, const std::string& key) {
-  // Written by this program (stats_json); the keys are found by position.
-  const std::string text = read_file(path.string());
+Stats read_stats(const nlohmann::json& all, const std::string& key, const fs::path& path) {
   Stats s;
-  const auto at = text.find("\"" + key + "\"");
-  if (at == std::string::npos) throw InputError(path.string() + ": no '" + key + "'");
-  if (std::sscanf(text.c_str() + at,
-                  ("\"" + key +
-                   "\": {\"count\": %d, \"damage_done\": {\"mean\": %lf, \"std\": %lf}, "
-                   "\"survival\": {\"mean\": %lf, \"std\": %lf}}")
-                      .c_str(),
-                  &s.count, &s.mean[0], &s.std[0], &s.mean[1], &s.std[1]) != 5)
-    throw InputError(path.string() + ": malformed '" + key + "'");
+  try {
+    const nlohmann::json& j = all.at(key);
+    s.count = j.at("count").get<int>();
+    s.mean[0] = j.at("damage_done").at("mean").get<double>();
+    s.std[0] = j.at("damage_done").at("std").get<double>();
+    s.mean[1] = j.at("survival").at("mean").get<double>();
+    s.std[1] = j.at("survival").at("std").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string() + ": '" + key + "': " + e.what());
+  }
   return s;
 }
 
@@ -249,15 +245,13 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
       for (const auto& i : set) g.push_back(i.genome);
       return g;
     };
-    const std::string json =
-        "{\n  \"random_training\": " +
-        stats_json(evaluate_stats(sim, vultures, vultures.scenarios, random, threads)) +
-        ",\n  \"random_random\": " +
-        stats_json(evaluate_stats(sim, vultures, randoms, random, threads)) +
-        ",\n  \"R0\": " + stats_json(evaluate_stats(sim, vultures, randoms, genomes(p0), threads)) +
-        ",\n  \"Rlast\": " +
-        stats_json(evaluate_stats(sim, vultures, randoms, genomes(plast), threads)) + "\n}\n";
-    write_file_atomic(stats_file.string(), json);
+    const nlohmann::json json = {
+        {"random_training",
+         stats_json(evaluate_stats(sim, vultures, vultures.scenarios, random, threads))},
+        {"random_random", stats_json(evaluate_stats(sim, vultures, randoms, random, threads))},
+        {"R0", stats_json(evaluate_stats(sim, vultures, randoms, genomes(p0), threads))},
+        {"Rlast", stats_json(evaluate_stats(sim, vultures, randoms, genomes(plast), threads))}};
+    write_file_atomic(stats_file.string(), json.dump(2) + "\n");
   }
 
   // Figures.
@@ -277,9 +271,15 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
     f.series.push_back({"P" + std::to_string(last), points(plast), report::Series::kLine, {}, {}});
     write_both(f, fig / "unions");
   }
-  const Stats rt = read_stats(stats_file, "random_training"),
-              rr = read_stats(stats_file, "random_random"), r0 = read_stats(stats_file, "R0"),
-              rl = read_stats(stats_file, "Rlast");
+  nlohmann::json all;
+  try {
+    all = nlohmann::json::parse(read_file(stats_file.string()));
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(stats_file.string() + ": " + e.what());
+  }
+  const Stats rt = read_stats(all, "random_training", stats_file),
+              rr = read_stats(all, "random_random", stats_file),
+              r0 = read_stats(all, "R0", stats_file), rl = read_stats(all, "Rlast", stats_file);
   {
     report::Figure f;
     f.title = "Random chromosomes: means with half-standard-deviation bars";

@@ -1,7 +1,7 @@
 #include "app/replay_command.hpp"
 
-#include <charconv>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -10,6 +10,7 @@
 
 #include "app/cli_support.hpp"
 #include "app/output_file.hpp"
+#include "evolve/run_files.hpp"
 #include "recorder/replay_verify.hpp"
 #include "replays/behaviour.hpp"
 #include "replays/replay_reader.hpp"
@@ -162,12 +163,8 @@ void print_info_text(const std::string& file, std::uint64_t bytes, const Replay&
 }
 
 void run_info(const ReplayOptions& opt) {
-  std::uint64_t bytes = 0;
-  {
-    replay::ReplayReader reader(opt.file);
-    bytes = reader.file_size();
-  }
   const Replay r = replay::load_replay(opt.file);
+  const std::uint64_t bytes = std::filesystem::file_size(opt.file);
   const replay::Behaviour behaviour = replay::analyse_behaviour(r);
   if (opt.json)
     print_info_json(opt.file, bytes, r, behaviour);
@@ -185,12 +182,6 @@ int run_verify(const ReplayOptions& opt) {
   std::fprintf(stderr, "micro3d: %s: differs from the simulation: %s\n", opt.file.c_str(),
                v.difference.c_str());
   return kExitFailure;
-}
-
-std::string number(double v) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, r.ptr);
 }
 
 // One row per unit and tick, streamed chunk by chunk so that memory stays
@@ -223,7 +214,7 @@ void run_export(const ReplayOptions& opt) {
         if (opt.csv) {
           row = std::to_string(f.tick) + "," + time + "," + std::to_string(i) + "," + type + "," +
                 side;
-          for (double v : values) row.append(",").append(number(v));
+          for (double v : values) row.append(",").append(exact_decimal(v));
           row.append(f.alive[i] ? ",1\n" : ",0\n");
         } else {
           static const char* names[] = {"x", "y", "z", "vx", "vy", "vz", "hp", "cooldown"};
@@ -232,7 +223,7 @@ void run_export(const ReplayOptions& opt) {
                 ",\"type\":" + nlohmann::json(type).dump() +
                 ",\"side\":" + nlohmann::json(side).dump();
           for (int k = 0; k < 8; ++k)
-            row += ",\"" + std::string(names[k]) + "\":" + number(values[k]);
+            row += ",\"" + std::string(names[k]) + "\":" + exact_decimal(values[k]);
           row += std::string(",\"alive\":") + (f.alive[i] ? "1" : "0") + "}";
         }
         out.write(row);

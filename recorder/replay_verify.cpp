@@ -157,12 +157,7 @@ class Comparer : public SkirmishObserver {
 
 VerifyResult verify_replay(const std::string& path) {
   replay::Quantisation q;
-  replay::Replay file;
-  {
-    replay::ReplayReader reader(path);
-    q = reader.quantisation();
-  }
-  file = replay::load_replay(path);
+  const replay::Replay file = replay::load_replay(path, &q);
   const PreparedSkirmish p = prepare(setup_of(file.meta, path), path);
   Comparer comparer(file, q);
   run_skirmish(p.model, p.scenario, p.seed, &comparer);

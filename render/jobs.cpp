@@ -67,27 +67,12 @@ void play(Compositor& compositor, FrameSink& sink, int count, const OutputOption
 
 }  // namespace
 
-void run_video(const std::string& path, const RenderStyle& style, const OutputOptions& o) {
-  const auto clip = load_clip(path, style);
-  auto sink = open_sink(o, style);
-  auto gl = open_gl(o);
-  Compositor compositor(*gl, style, *clip);
-  const Viewport full{0, 0, style.width, style.height};
-  if (o.frame_time >= 0) {
-    const int f = still_frame(o.frame_time, style, clip->frames);
-    play(compositor, *sink, 1, o, "still", [&](int) {
-      return std::vector<Tile>{{clip.get(), f, full, Label::kHud}};
-    });
-    return;
-  }
-  play(compositor, *sink, clip->total(), o, "video", [&](int j) {
-    return std::vector<Tile>{{clip.get(), j, full, Label::kHud}};
-  });
-}
+namespace {
 
-void run_compare(const std::vector<std::string>& paths, const RenderStyle& style,
-                 const OutputOptions& o) {
-  if (paths.size() < 2 || paths.size() > 9) throw BadInput("compare takes 2 to 9 replays");
+// One replay full frame with its HUD, or several in a grid with tile labels;
+// all synchronised in game time and lasting as long as the longest.
+void render_clips(const std::vector<std::string>& paths, const RenderStyle& style,
+                  const OutputOptions& o, const std::string& what) {
   std::vector<std::unique_ptr<Clip>> clips;
   int frames = 0;
   for (const auto& p : paths) {
@@ -99,10 +84,11 @@ void run_compare(const std::vector<std::string>& paths, const RenderStyle& style
   Compositor compositor(*gl, style, *clips.front());
   const std::vector<Viewport> tiles =
       grid_viewports(static_cast<int>(clips.size()), style.width, style.height);
+  const Label label = clips.size() == 1 ? Label::kHud : Label::kTile;
   auto at = [&](int j) {
     std::vector<Tile> t;
     for (std::size_t k = 0; k < clips.size(); ++k)
-      t.push_back({clips[k].get(), j, tiles[k], Label::kTile});
+      t.push_back({clips[k].get(), j, tiles[k], label});
     return t;
   };
   if (o.frame_time >= 0) {
@@ -110,7 +96,19 @@ void run_compare(const std::vector<std::string>& paths, const RenderStyle& style
     play(compositor, *sink, 1, o, "still", [&](int) { return at(f); });
     return;
   }
-  play(compositor, *sink, frames, o, "compare", at);
+  play(compositor, *sink, frames, o, what, at);
+}
+
+}  // namespace
+
+void run_video(const std::string& path, const RenderStyle& style, const OutputOptions& o) {
+  render_clips({path}, style, o, "video");
+}
+
+void run_compare(const std::vector<std::string>& paths, const RenderStyle& style,
+                 const OutputOptions& o) {
+  if (paths.size() < 2 || paths.size() > 9) throw BadInput("compare takes 2 to 9 replays");
+  render_clips(paths, style, o, "compare");
 }
 
 namespace {

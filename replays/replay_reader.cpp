@@ -188,8 +188,9 @@ const Frame& ReplayReader::frame(int tick) {
   return cached_frames_[tick - chunks_[index].first_tick];
 }
 
-Replay load_replay(const std::string& path) {
+Replay load_replay(const std::string& path, Quantisation* grid) {
   ReplayReader reader(path);
+  if (grid) *grid = reader.quantisation();
   Replay replay;
   replay.meta = reader.metadata();
   replay.summary = reader.summary();

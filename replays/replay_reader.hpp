@@ -62,7 +62,8 @@ class ReplayReader {
   std::vector<Death> scratch_deaths_;
 };
 
-// The whole replay in memory, every chunk read and checked.
-Replay load_replay(const std::string& path);
+// The whole replay in memory, every chunk read and checked; `grid`, when
+// given, receives the quantisation the file was written with.
+Replay load_replay(const std::string& path, Quantisation* grid = nullptr);
 
 }  // namespace micro3d::replay
