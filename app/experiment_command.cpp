@@ -6,6 +6,7 @@
 
 #include "app/cli_support.hpp"
 #include "app/paper_experiment.hpp"
+#include "app/paper_videos.hpp"
 
 namespace micro3d {
 
@@ -16,7 +17,8 @@ void register_experiment_command(CLI::App& parent) {
   CLI::App* paper = cmd->add_subcommand(
       "paper",
       "Ten vulture runs, their unions and non-dominated sets, a zealot run against the best "
-      "vulture, random chromosomes and the fronts on random scenarios; figures and report.md. "
+      "vulture, random chromosomes and the fronts on random scenarios; figures, the front "
+      "members' replays and videos, and report.md. "
       "Resumable: run it again to continue");
   paper->add_option("--out", opt->out, "Experiment directory")->required();
   paper->add_option("--scale", opt->scale, "quick (minutes) or full (the paper's budget)")
@@ -25,8 +27,20 @@ void register_experiment_command(CLI::App& parent) {
   paper->add_option("--threads", opt->threads, "Evaluation threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   paper->add_flag("--quiet", opt->quiet, "No progress on stderr");
+  paper->add_option("--render", opt->render,
+                    "The micro3d-render program for the videos (default: next to micro3d, or "
+                    "../render/micro3d-render from it)");
+  paper->add_flag("--no-videos", opt->no_videos,
+                  "Record the front members' replays but render no videos");
+  paper->add_option("--video-size", opt->video_size,
+                    "Frame size of the videos, WxH (default: the render style's)");
   add_config_dir_option(*paper, opt->config_dir);
-  paper->callback([opt] { run_paper_experiment(*opt); });
+  paper->callback([opt] {
+    // Checked before the long stages start.
+    check_video_size(opt->video_size);
+    if (!opt->no_videos) opt->render = find_renderer(opt->render);
+    run_paper_experiment(*opt);
+  });
 }
 
 }  // namespace micro3d

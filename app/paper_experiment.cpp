@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/paper_videos.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/parallel.hpp"
@@ -311,6 +312,9 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
                         {{rl.std[0] / 2, rl.std[1] / 2}}});
     write_both(f, fig / "random-scenarios");
   }
+
+  // 7. Replays of P_last's and the zealot run's members, and their videos.
+  record_paper_videos(o, sim);
 
   // The report, numbers beside the paper's.
   const double seconds =

@@ -12,6 +12,12 @@ struct PaperExperimentOptions {
   std::string config_dir;
   int threads = 0;
   bool quiet = false;
+  // Stage 7 (app/paper_videos.hpp): the micro3d-render to run (empty: found
+  // next to this program), no rendering at all, and the frame size (empty:
+  // the render style's).
+  std::string render;
+  bool no_videos = false;
+  std::string video_size;
 };
 
 void run_paper_experiment(const PaperExperimentOptions& options);

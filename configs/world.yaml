@@ -7,3 +7,6 @@ world:
 influence_map:
   cell_size: 100            # world units per cell edge (100 x 100 x 10 cells)
   rebuild_interval: 10      # ticks between rebuilds (once a second)
+weapons:
+  cooldown_clock: always    # always (StarCraft) | engaged (counts only while the nearest enemy is in range)
+  start: ready              # ready (may fire at tick 0) | loaded (a full cooldown to wait first)

@@ -38,6 +38,14 @@ WorldSpec parse_world(const std::string& path, const std::string& text) {
         im.fail("cell_size", "gives more than 4096 cells along an axis");
     }
   }
+  {
+    MapReader weapons = root.map("weapons");
+    w.cooldown_clock = weapons.choice("cooldown_clock", {"always", "engaged"}) == "engaged"
+                           ? WorldSpec::CooldownClock::kWhileEngaged
+                           : WorldSpec::CooldownClock::kAlways;
+    w.weapons_start_loaded = weapons.choice("start", {"ready", "loaded"}) == "loaded";
+    weapons.finish();
+  }
   root.finish();
   return w;
 }

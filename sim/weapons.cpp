@@ -5,14 +5,18 @@
 namespace micro3d {
 
 void fire_weapons(SkirmishState& s, const std::vector<WeaponSpec>& weapons,
-                  const std::vector<int>& nearest, const std::vector<double>& nearest_d2,
-                  double dt) {
+                  const std::vector<int>& nearest, const std::vector<double>& nearest_d2, double dt,
+                  bool while_engaged) {
   for (int i = 0; i < s.unit_count; ++i) {
     if (!s.alive[i]) continue;
-    if (s.cooldown[i] > 0) s.cooldown[i] -= dt;
     const WeaponSpec& w = weapons[i];
     const int target = nearest[i];
-    if (s.cooldown[i] > kReadyEpsilon || target < 0 || nearest_d2[i] > w.range2) continue;
+    const bool in_range = target >= 0 && nearest_d2[i] <= w.range2;
+    // kReadyEpsilon, not 0: a cooldown left at +1e-16 by rounding would count
+    // down once more while idle, and the carry below would shorten the next
+    // period by a whole tick.
+    if (s.cooldown[i] > kReadyEpsilon && (in_range || !while_engaged)) s.cooldown[i] -= dt;
+    if (s.cooldown[i] > kReadyEpsilon || !in_range) continue;
     // Overkill is wasted: each hit takes at most what the target has left.
     double dealt = 0;
     for (int h = 0; h < w.hits; ++h) {

@@ -19,11 +19,12 @@ struct WeaponSpec {
 // rounding of repeatedly subtracting dt (1.1 s is 11 ticks, not 10.99..).
 inline constexpr double kReadyEpsilon = 1e-9;
 
-// Counts cooldowns down by dt, fires every ready weapon whose nearest enemy
+// Counts cooldowns down by dt (only for units whose nearest enemy is in range
+// when `while_engaged`), fires every ready weapon whose nearest enemy
 // (index nearest[i], squared distance nearest_d2[i]; -1 for none) is in range,
 // appends ShotEvents and DeathEvents, and marks the killed units dead.
 void fire_weapons(SkirmishState& s, const std::vector<WeaponSpec>& weapons,
-                  const std::vector<int>& nearest, const std::vector<double>& nearest_d2,
-                  double dt);
+                  const std::vector<int>& nearest, const std::vector<double>& nearest_d2, double dt,
+                  bool while_engaged);
 
 }  // namespace micro3d

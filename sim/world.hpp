@@ -11,6 +11,13 @@ struct WorldSpec {
   int tick_limit = 0;                             // a skirmish is a draw after this many ticks
   double im_cell_size = 0;                        // edge of an influence-map cell
   int im_rebuild_interval = 0;                    // ticks between influence-map rebuilds
+
+  // When a weapon's cooldown elapses: on every tick (StarCraft), or only on
+  // ticks its nearest enemy is within range (the authors' FastEcslent, where
+  // a unit must stay engaged for a whole cooldown before each attack).
+  enum class CooldownClock { kAlways, kWhileEngaged };
+  CooldownClock cooldown_clock = CooldownClock::kAlways;
+  bool weapons_start_loaded = false;  // false: ready at tick 0; true: a full cooldown to wait
 };
 
 }  // namespace micro3d

@@ -84,6 +84,43 @@ TEST(Config, ShippedConfigsLoad) {
   load_controller(c.dir + "/controllers/kiting.yaml");
 }
 
+const char* kGoodWorld = R"(world:
+  min: [0, 0, 0]
+  max: [10000, 10000, 1000]
+  dt: 0.1
+  tick_limit: 3000
+influence_map:
+  cell_size: 100
+  rebuild_interval: 10
+weapons:
+  cooldown_clock: engaged
+  start: loaded
+)";
+
+TEST(Config, WorldWeaponRules) {
+  const WorldSpec w = parse_world("w.yaml", kGoodWorld);
+  EXPECT_EQ(w.cooldown_clock, WorldSpec::CooldownClock::kWhileEngaged);
+  EXPECT_TRUE(w.weapons_start_loaded);
+  std::string always = kGoodWorld;
+  always.replace(always.find("engaged"), 7, "always");
+  always.replace(always.find("loaded"), 6, "ready");
+  const WorldSpec a = parse_world("w.yaml", always);
+  EXPECT_EQ(a.cooldown_clock, WorldSpec::CooldownClock::kAlways);
+  EXPECT_FALSE(a.weapons_start_loaded);
+
+  std::string typo = kGoodWorld;
+  typo.replace(typo.find("engaged"), 7, "engagd");
+  const std::string e = error_of([&] { parse_world("w.yaml", typo); });
+  expect_contains(e, "w.yaml:10:");
+  expect_contains(e, "weapons.cooldown_clock");
+  expect_contains(e, "always");
+  // The rules are a reading of the paper: no silent default when missing.
+  std::string missing = kGoodWorld;
+  missing.erase(missing.find("  start: loaded\n"));
+  expect_contains(error_of([&] { parse_world("w.yaml", missing); }),
+                  "weapons: missing key 'start'");
+}
+
 TEST(Config, MissingFile) {
   expect_contains(error_of([] { load_units("/nonexistent/units.yaml"); }),
                   "/nonexistent/units.yaml: cannot open file");

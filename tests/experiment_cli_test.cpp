@@ -33,7 +33,9 @@ std::vector<micro3d::Individual> front_file(const fs::path& p) {
 
 TEST(ExperimentCli, QuickPaperPipelineWritesEveryStageAndResumes) {
   const std::string dir = temp_path("paper");
-  const CommandResult first = run("experiment paper --scale quick --quiet --out " + dir);
+  // Small frames: the videos are checked to exist and be whole, not looked at.
+  const std::string command = "experiment paper --scale quick --quiet --video-size 128x72 --out ";
+  const CommandResult first = run(command + dir);
   ASSERT_EQ(first.code, 0) << first.err;
   const fs::path d(dir);
   for (const char* run : {"vultures-seed-01", "vultures-seed-02", "zealots-seed-01"})
@@ -91,16 +93,40 @@ TEST(ExperimentCli, QuickPaperPipelineWritesEveryStageAndResumes) {
   // Again: everything is found done; the results are the same bytes.
   const std::string front_before = slurp(d / "runs" / "vultures-seed-01" / "front.csv");
   const std::string stats_before = slurp(d / "stats" / "evaluations.json");
-  const CommandResult second = run("experiment paper --scale quick --quiet --out " + dir);
+  // Stage 7: P_last's extremes and knee (3 members) and the zealot run's
+  // extremes (2), each recorded on the 3 training scenarios; a video of each
+  // member, the comparison of P_last's and a reel of the five member videos.
+  const auto index = nlohmann::json::parse(slurp(d / "replays" / "index.json"));
+  EXPECT_EQ(index["replays"].size(), 15u);
+  for (const auto& entry : index["replays"])
+    EXPECT_TRUE(fs::exists(d / "replays" / entry["file"].get<std::string>())) << entry["file"];
+  EXPECT_EQ(nlohmann::json::parse(slurp(d / "replays" / "reel.json"))["replays"].size(), 5u);
+  int videos = 0;
+  for (const auto& f : fs::directory_iterator(d / "videos")) {
+    EXPECT_EQ(f.path().extension(), ".mp4") << f.path();  // no temporary left behind
+    EXPECT_GT(f.file_size(), 1000u) << f.path();
+    ++videos;
+  }
+  EXPECT_EQ(videos, 7);  // 5 members, compare-plast.mp4, reel.mp4
+  EXPECT_TRUE(fs::exists(d / "videos" / "compare-plast.mp4"));
+  EXPECT_TRUE(fs::exists(d / "videos" / "reel.mp4"));
+
+  const auto reel_time = fs::last_write_time(d / "videos" / "reel.mp4");
+  const CommandResult second = run(command + dir);
   ASSERT_EQ(second.code, 0) << second.err;
   EXPECT_EQ(slurp(d / "runs" / "vultures-seed-01" / "front.csv"), front_before);
   EXPECT_EQ(slurp(d / "stats" / "evaluations.json"), stats_before);
+  EXPECT_EQ(fs::last_write_time(d / "videos" / "reel.mp4"), reel_time);
   fs::remove_all(dir);
 }
 
 TEST(ExperimentCli, BadScaleIsBadInput) {
   expect_bad_input("experiment paper --scale huge --out " + temp_path("x"), "--scale");
   expect_bad_input("experiment paper", "--out");
+  expect_bad_input("experiment paper --video-size 100 --out " + temp_path("x"), "--video-size");
+  expect_bad_input("experiment paper --video-size 15x16 --out " + temp_path("x"), "--video-size");
+  expect_bad_input("experiment paper --render /nonexistent/micro3d-render --out " + temp_path("x"),
+                   "--render");
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Weapons: range, nearest target, cooldown period, the damage cap, the
-// zealot's two hits and simultaneous fire.
+// zealot's two hits, simultaneous fire, and the two cooldown rules (the
+// clock, the loaded start) of configs/world.yaml.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -28,6 +29,10 @@ struct Range {
   int zealot = find_unit_type(model.types, "FZealot");
   int dummy;
   Range(double dummy_hp = 1e9) {
+    // StarCraft's rules, whatever the shipped world.yaml says: the tests
+    // below that want the other rules set them.
+    model.world.cooldown_clock = WorldSpec::CooldownClock::kAlways;
+    model.world.weapons_start_loaded = false;
     model.types.push_back(test::dummy_type(dummy_hp));
     dummy = static_cast<int>(model.types.size()) - 1;
   }
@@ -160,6 +165,53 @@ TEST(Weapons, DeadUnitsAreNotTargets) {
   ASSERT_GE(e.shots.size(), 2u);
   EXPECT_EQ(e.shots[0].target, 1);
   for (std::size_t k = 1; k < e.shots.size(); ++k) EXPECT_EQ(e.shots[k].target, 2);
+}
+
+TEST(Weapons, LoadedWeaponsFireOneCooldownAfterTheStart) {
+  Range r;
+  r.model.world.weapons_start_loaded = true;
+  Events e = r.run(
+      {place(kPlayer, r.vulture, 5000, 5000, 500), place(kOpponent, r.dummy, 5100, 5000, 500)}, 40);
+  // As if each weapon had fired on the tick before the first: 10, 21, 32.
+  ASSERT_EQ(e.shots.size(), 3u);
+  for (std::size_t k = 0; k < e.shots.size(); ++k) EXPECT_EQ(e.shots[k].tick, 10 + 11 * k);
+}
+
+// Drives fire_weapons by hand for one vulture and one dummy whose distance
+// the test chooses tick by tick: in range on ticks [0, 3) and from tick 21.
+std::vector<int> shot_ticks(bool while_engaged) {
+  const SkirmishModel model = test::paper_model(test::zero_controller(), test::zero_controller());
+  const UnitType& vulture = model.types[find_unit_type(model.types, "FVulture")];
+  const std::vector<WeaponSpec> weapons{
+      {vulture.weapon_range * vulture.weapon_range, vulture.weapon_cooldown, vulture.damage_per_hit,
+       vulture.hits_per_attack},
+      {0, 1, 0, 0}};
+  SkirmishState s;
+  s.unit_count = 2;
+  s.hp = {80, 1e9};
+  s.cooldown = {0, 1e9};
+  s.alive = {1, 1};
+  s.side = {kPlayer, kOpponent};
+  s.alive_count = {1, 1};
+  std::vector<int> ticks;
+  for (s.tick = 0; s.tick < 40; ++s.tick) {
+    const double d = s.tick < 3 || s.tick >= 21 ? 100 : 1000;
+    s.shots.clear();
+    fire_weapons(s, weapons, {1, -1}, {d * d, 0}, 0.1, while_engaged);
+    for (const ShotEvent& shot : s.shots) ticks.push_back(shot.tick);
+  }
+  return ticks;
+}
+
+TEST(Weapons, CooldownAlwaysElapsesWhileOutOfRange) {
+  // Ready again at tick 11, out of range until 21: fires at once, then 32.
+  EXPECT_EQ(shot_ticks(false), (std::vector<int>{0, 21, 32}));
+}
+
+TEST(Weapons, EngagedCooldownElapsesOnlyInRange) {
+  // Two in-range ticks (1, 2) after the shot, then nine more from tick 21:
+  // the second shot is at 29; the third would be at 40, after the last tick.
+  EXPECT_EQ(shot_ticks(true), (std::vector<int>{0, 29}));
 }
 
 }  // namespace
