@@ -15,6 +15,7 @@
 #include "evolve/pareto.hpp"
 #include "evolve/run_files.hpp"
 #include "evolve/run_yaml.hpp"
+#include "report/experiment_figures.hpp"
 #include "report/figure.hpp"
 #include "report/front_files.hpp"
 #include "sim/input_error.hpp"
@@ -92,80 +93,24 @@ std::vector<Individual> nondominated_set(const std::vector<Individual>& all) {
   return out;
 }
 
-std::vector<std::pair<double, double>> points(const std::vector<Individual>& set) {
-  std::vector<std::pair<double, double>> p;
-  for (const auto& i : set) p.emplace_back(i.objectives[0], i.objectives[1]);
-  return p;
-}
-
 void write_points_csv(const fs::path& path, const std::vector<Individual>& set) {
   write_file_atomic(path.string(), population_csv(set, {"damage_done", "survival"}));
 }
 
-struct Stats {
-  double mean[2] = {0, 0}, std[2] = {0, 0};
-  int count = 0;
-};
-
 // Each genome scored on `scenarios` (their means), then mean and standard
 // deviation over the genomes.
-Stats evaluate_stats(const SimConfig& sim, const ExperimentSpec& e,
-                     const std::vector<std::string>& scenarios, const std::vector<Genome>& genomes,
-                     int threads) {
+report::ObjectiveStats evaluate_stats(const SimConfig& sim, const ExperimentSpec& e,
+                                      const std::vector<std::string>& scenarios,
+                                      const std::vector<Genome>& genomes, int threads) {
   ExperimentSpec spec_e = e;
+  // The training scenarios keep the runs' maps; others (random) are placed
+  // from the experiment's own seed.
+  if (scenarios != e.scenarios) spec_e.shared_placements = false;
   spec_e.scenarios = scenarios;
   MicroProblem problem(make_problem_spec(sim, spec_e, kExperimentSeed, threads));
   std::vector<double> out(2 * genomes.size());
   problem.evaluate(genomes, 0, out);
-  Stats s;
-  s.count = static_cast<int>(genomes.size());
-  for (int k = 0; k < 2; ++k) {
-    for (std::size_t g = 0; g < genomes.size(); ++g) s.mean[k] += out[2 * g + k];
-    s.mean[k] /= genomes.size();
-    for (std::size_t g = 0; g < genomes.size(); ++g)
-      s.std[k] += (out[2 * g + k] - s.mean[k]) * (out[2 * g + k] - s.mean[k]);
-    s.std[k] = genomes.size() > 1 ? std::sqrt(s.std[k] / (genomes.size() - 1)) : 0;
-  }
-  return s;
-}
-
-nlohmann::json stats_json(const Stats& s) {
-  return {{"count", s.count},
-          {"damage_done", {{"mean", s.mean[0]}, {"std", s.std[0]}}},
-          {"survival", {{"mean", s.mean[1]}, {"std", s.std[1]}}}};
-}
-
-Stats read_stats(const nlohmann::json& all, const std::string& key, const fs::path& path) {
-  Stats s;
-  try {
-    const nlohmann::json& j = all.at(key);
-    s.count = j.at("count").get<int>();
-    s.mean[0] = j.at("damage_done").at("mean").get<double>();
-    s.std[0] = j.at("damage_done").at("std").get<double>();
-    s.mean[1] = j.at("survival").at("mean").get<double>();
-    s.std[1] = j.at("survival").at("std").get<double>();
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string() + ": '" + key + "': " + e.what());
-  }
-  return s;
-}
-
-report::Figure front_evolution(const fs::path& run, const std::string& title, int every) {
-  report::Figure f;
-  f.title = title;
-  const int last = report::last_generation(run.string());
-  std::vector<int> gens;
-  for (int g = 0; g < last; g += every) gens.push_back(g);
-  gens.push_back(last);
-  for (std::size_t k = 0; k < gens.size(); ++k) {
-    report::Series s;
-    s.label = "gen " + std::to_string(gens[k]);
-    s.points = report::front_of_generation(run.string(), gens[k]);
-    s.style = report::Series::kPointsAndLine;
-    s.colour = report::sequential_colour(gens.size() > 1 ? double(k) / (gens.size() - 1) : 1);
-    f.series.push_back(s);
-  }
-  return f;
+  return report::summarise_objectives(out);
 }
 
 void write_both(const report::Figure& f, const fs::path& base) {
@@ -219,7 +164,12 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
         "FVulture of the vultures' final front with the most damage done\n  evolving_side: "
         "opponent\n  scenarios: [clump-vs-clump, zealot-cloud, vulture-cloud]\n"
         "  fixed_controller: {chromosome: \"" +
-        bits + "\"}\n  placements: once\n" +
+        bits + "\"}\n" +
+        (vultures.shared_placements
+             ? "  placements: shared\n  placement_seed: " +
+                   std::to_string(vultures.placement_seed) + "\n"
+             : std::string(vultures.redraw_placements ? "  placements: every-generation\n"
+                                                      : "  placements: once\n")) +
         (vultures.tick_limit > 0 ? "  tick_limit: " + std::to_string(vultures.tick_limit) + "\n"
                                  : std::string()) +
         "ga:\n  population: " + std::to_string(vultures.population) +
@@ -247,71 +197,32 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
       return g;
     };
     const nlohmann::json json = {
-        {"random_training",
-         stats_json(evaluate_stats(sim, vultures, vultures.scenarios, random, threads))},
-        {"random_random", stats_json(evaluate_stats(sim, vultures, randoms, random, threads))},
-        {"R0", stats_json(evaluate_stats(sim, vultures, randoms, genomes(p0), threads))},
-        {"Rlast", stats_json(evaluate_stats(sim, vultures, randoms, genomes(plast), threads))}};
+        {"random_training", report::objective_stats_json(evaluate_stats(
+                                sim, vultures, vultures.scenarios, random, threads))},
+        {"random_random",
+         report::objective_stats_json(evaluate_stats(sim, vultures, randoms, random, threads))},
+        {"R0", report::objective_stats_json(
+                   evaluate_stats(sim, vultures, randoms, genomes(p0), threads))},
+        {"Rlast", report::objective_stats_json(
+                      evaluate_stats(sim, vultures, randoms, genomes(plast), threads))}};
     write_file_atomic(stats_file.string(), json.dump(2) + "\n");
   }
 
-  // Figures.
+  // Figures, drawn from the files just written (as `micro3d plot` would).
   const fs::path fig = out / "figures";
-  write_both(
-      front_evolution(runs.front(), "FVultures evolving against FZealots (seed 1)", scale.every),
-      fig / "vultures-front-evolution");
-  write_both(front_evolution(zealots, "FZealots evolving against an evolved FVulture", scale.every),
+  write_both(report::front_evolution_figure(runs.front().string(), scale.every,
+                                            "FVultures evolving against FZealots (seed 1)"),
+             fig / "vultures-front-evolution");
+  write_both(report::front_evolution_figure(zealots.string(), scale.every,
+                                            "FZealots evolving against an evolved FVulture"),
              fig / "zealots-front-evolution");
-  {
-    report::Figure f;
-    f.title = "Union of fronts: generation 0 and the last, with their non-dominated sets";
-    f.series.push_back({"U0", points(u0), report::Series::kPoints, {}, {}});
-    f.series.push_back(
-        {"U" + std::to_string(last), points(ulast), report::Series::kPoints, {}, {}});
-    f.series.push_back({"P0", points(p0), report::Series::kLine, {}, {}});
-    f.series.push_back({"P" + std::to_string(last), points(plast), report::Series::kLine, {}, {}});
-    write_both(f, fig / "unions");
-  }
-  nlohmann::json all;
-  try {
-    all = nlohmann::json::parse(read_file(stats_file.string()));
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(stats_file.string() + ": " + e.what());
-  }
-  const Stats rt = read_stats(all, "random_training", stats_file),
-              rr = read_stats(all, "random_random", stats_file),
-              r0 = read_stats(all, "R0", stats_file), rl = read_stats(all, "Rlast", stats_file);
-  {
-    report::Figure f;
-    f.title = "Random chromosomes: means with half-standard-deviation bars";
-    f.series.push_back({"training scenarios",
-                        {{rt.mean[0], rt.mean[1]}},
-                        report::Series::kErrorBars,
-                        {},
-                        {{rt.std[0] / 2, rt.std[1] / 2}}});
-    f.series.push_back({"random scenarios",
-                        {{rr.mean[0], rr.mean[1]}},
-                        report::Series::kErrorBars,
-                        {},
-                        {{rr.std[0] / 2, rr.std[1] / 2}}});
-    write_both(f, fig / "random-chromosomes");
-  }
-  {
-    report::Figure f;
-    f.title = "P0 and P" + std::to_string(last) + " on random scenarios (R0, R" +
-              std::to_string(last) + ")";
-    f.series.push_back({"R0",
-                        {{r0.mean[0], r0.mean[1]}},
-                        report::Series::kErrorBars,
-                        {},
-                        {{r0.std[0] / 2, r0.std[1] / 2}}});
-    f.series.push_back({"R" + std::to_string(last),
-                        {{rl.mean[0], rl.mean[1]}},
-                        report::Series::kErrorBars,
-                        {},
-                        {{rl.std[0] / 2, rl.std[1] / 2}}});
-    write_both(f, fig / "random-scenarios");
-  }
+  for (const std::string& kind : report::experiment_figure_kinds())
+    write_both(report::experiment_figure(kind, out.string()), fig / kind);
+  const std::string stats_path = stats_file.string();
+  const report::ObjectiveStats rt = report::read_objective_stats(stats_path, "random_training"),
+                               rr = report::read_objective_stats(stats_path, "random_random"),
+                               r0 = report::read_objective_stats(stats_path, "R0"),
+                               rl = report::read_objective_stats(stats_path, "Rlast");
 
   // 7. Replays of P_last's and the zealot run's members, and their videos.
   record_paper_videos(o, sim);

@@ -298,6 +298,12 @@ void record_paper_videos(const PaperExperimentOptions& o, const SimConfig& sim) 
   const fs::path plast_file = out / "fronts" / "Plast.csv";
   const std::vector<Individual> plast =
       read_population_csv(plast_file.string(), {"damage_done", "survival"});
+  // With shared placements every run trained on the same maps, so seed 1's
+  // run replays each member of P_last exactly as it was scored.
+  if (!vultures.experiment.shared_placements)
+    say(o,
+        "note: the runs did not share placements; P_last's members from runs other than "
+        "seed 1 are replayed on seed 1's placements, not on the ones they were scored on");
   std::vector<Recorded> groups;
   groups.push_back(
       record_group(o, out, "vultures", vultures, plast, {"extremes", "knee"}, plast_file.string()));

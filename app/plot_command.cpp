@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
+#include "report/experiment_figures.hpp"
 #include "report/front_files.hpp"
 #include "sim/input_error.hpp"
 
@@ -53,10 +54,38 @@ std::vector<std::string> run_labels(const std::vector<std::string>& runs) {
   return labels;
 }
 
+const std::vector<std::string>& all_kinds() {
+  static const std::vector<std::string> kinds = [] {
+    std::vector<std::string> k{"front-evolution", "fronts"};
+    for (const auto& e : report::experiment_figure_kinds()) k.push_back(e);
+    return k;
+  }();
+  return kinds;
+}
+
+bool is_experiment_kind(const std::string& kind) {
+  const auto& e = report::experiment_figure_kinds();
+  return std::find(e.begin(), e.end(), kind) != e.end();
+}
+
 void check_options(const PlotOptions& o) {
-  if (o.kind != "front-evolution" && o.kind != "fronts")
-    throw InputError("--kind: '" + o.kind + "': expected front-evolution or fronts");
-  if (o.runs.empty()) throw InputError("--run: at least one run directory is needed");
+  const auto& kinds = all_kinds();
+  if (std::find(kinds.begin(), kinds.end(), o.kind) == kinds.end()) {
+    std::string list;
+    for (const auto& k : kinds) list += (list.empty() ? "" : ", ") + k;
+    throw InputError("--kind: '" + o.kind + "': expected one of " + list);
+  }
+  if (is_experiment_kind(o.kind)) {
+    if (o.experiment.empty())
+      throw InputError("--kind " + o.kind + " is drawn from --experiment DIR");
+    if (!o.runs.empty()) throw InputError("--kind " + o.kind + " takes --experiment, not --run");
+  } else {
+    if (!o.experiment.empty())
+      throw InputError("--kind " + o.kind +
+                       " is drawn from --run directories; for an experiment's, pass "
+                       "--run DIR/runs/NAME");
+    if (o.runs.empty()) throw InputError("--run: at least one run directory is needed");
+  }
   if (o.kind == "front-evolution" && o.runs.size() != 1)
     throw InputError("--kind front-evolution plots one run; " + std::to_string(o.runs.size()) +
                      " --run given");
@@ -69,27 +98,11 @@ void check_options(const PlotOptions& o) {
 
 report::Figure front_evolution(const PlotOptions& o) {
   const std::string& run = o.runs.front();
-  const int last = report::last_generation(run);
-  std::vector<int> chosen;
-  for (int g = 0; g < last; g += o.every) chosen.push_back(g);
-  chosen.push_back(last);
-
-  report::Figure f;
-  f.title = o.title ? *o.title
-                    : run_name(run) + ": first front every " + std::to_string(o.every) +
-                          (o.every == 1 ? " generation" : " generations");
-  const int n = static_cast<int>(chosen.size());
-  for (int k = 0; k < n; ++k) {
-    report::Series s;
-    s.label = "gen " + std::to_string(chosen[k]);
-    s.points = report::front_of_generation(run, chosen[k]);
-    s.style = report::Series::kPointsAndLine;
-    // The gradient's yellow end is too faint on white to stand for the last,
-    // most important front; stop short of it.
-    s.colour = report::sequential_colour(n == 1 ? 0.0 : 0.8 * k / (n - 1));
-    f.series.push_back(std::move(s));
-  }
-  return f;
+  return report::front_evolution_figure(
+      run, o.every,
+      o.title ? *o.title
+              : run_name(run) + ": first front every " + std::to_string(o.every) +
+                    (o.every == 1 ? " generation" : " generations"));
 }
 
 report::Figure final_fronts(const PlotOptions& o) {
@@ -126,6 +139,11 @@ std::string lower_extension(const std::string& path) {
 
 report::Figure build_plot_figure(const PlotOptions& options) {
   check_options(options);
+  if (is_experiment_kind(options.kind)) {
+    report::Figure f = report::experiment_figure(options.kind, options.experiment);
+    if (options.title) f.title = *options.title;
+    return f;
+  }
   return options.kind == "fronts" ? final_fronts(options) : front_evolution(options);
 }
 
@@ -148,14 +166,22 @@ void register_plot_command(CLI::App& parent) {
   auto size = std::make_shared<std::string>("800x600");
   auto title = std::make_shared<std::string>();
   CLI::App* cmd = parent.add_subcommand(
-      "plot", "Draw Pareto-front figures (SVG or PNG) from evolution run directories");
-  cmd->add_option("--run", opt->runs, "Run directory (written by micro3d evolve); repeatable")
-      ->required();
+      "plot",
+      "Draw the paper's figures (SVG or PNG) from evolution run directories or an experiment "
+      "directory");
+  cmd->add_option("--run", opt->runs,
+                  "Run directory (written by micro3d evolve); repeatable (front-evolution, "
+                  "fronts)");
+  cmd->add_option("--experiment", opt->experiment,
+                  "Experiment directory (written by micro3d experiment paper): unions, "
+                  "random-chromosomes, random-scenarios");
   cmd->add_option("--kind", opt->kind,
                   "front-evolution: one run's first front every --every generations; "
-                  "fronts: each run's final front and their non-dominated union")
+                  "fronts: each run's final front and their non-dominated union; "
+                  "unions: U0 and U_last with P0 and P_last; random-chromosomes: their means "
+                  "with half-standard-deviation bars; random-scenarios: R0 and R_last")
       ->required()
-      ->check(CLI::IsMember({"front-evolution", "fronts"}));
+      ->check(CLI::IsMember(all_kinds()));
   cmd->add_option("--out", opt->out, "Figure file: .svg or .png")->required();
   cmd->add_option("--every", opt->every, "front-evolution: generations between fronts")
       ->capture_default_str()

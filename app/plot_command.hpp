@@ -1,5 +1,6 @@
 #pragma once
-// `micro3d plot`: the paper's front figures from evolution run directories.
+// `micro3d plot`: the paper's figures from evolution run directories and
+// from experiment directories (`micro3d experiment paper`).
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,9 +14,10 @@ class App;
 namespace micro3d {
 
 struct PlotOptions {
-  std::vector<std::string> runs;
-  std::string kind;  // "front-evolution" or "fronts"
-  std::string out;   // .svg or .png
+  std::vector<std::string> runs;  // front-evolution (one), fronts (any number)
+  std::string experiment;         // unions, random-chromosomes, random-scenarios
+  std::string kind;
+  std::string out;  // .svg or .png
   int every = 5;
   std::optional<std::string> title;  // unset: a title made from the runs
   int width = 800, height = 600;

@@ -1,5 +1,8 @@
-# Unit types. hp, max_speed, damage x hits, range and cooldown are Table I of
-# the paper; climb_rate is its r_c = 2 per tick at dt = 0.1 s. The paper leaves
+# Unit types. hp, max_speed, damage x hits and cooldown are Table I of the
+# paper. Its "Weapon's Range" (256, 224) are StarCraft's and FastEcslent's
+# sight ranges; the weapons reach StarCraft's and FastEcslent's 160 (five
+# tiles) and 15 (melee: "A Zealot is a melee unit with short attack range").
+# Sight plays no part: "we disable fog of war" (docs/MODEL.md, "Units"). climb_rate is its r_c = 2 per tick at dt = 0.1 s. The paper leaves
 # acceleration and turn rate open: a unit reaches top speed in one second and
 # turns around (180 degrees) in one second (docs/MODEL.md).
 units:
@@ -11,7 +14,7 @@ units:
     climb_rate: 20       # units per second
     damage: 20           # per hit
     hits: 1              # hits per attack
-    range: 256
+    range: 160           # Table I's 256 is its sight
     cooldown: 1.1        # seconds
   FZealot:
     hp: 160
@@ -21,5 +24,5 @@ units:
     climb_rate: 20
     damage: 16
     hits: 2
-    range: 224
+    range: 15            # melee; Table I's 224 is its sight
     cooldown: 1.24

@@ -101,7 +101,7 @@ MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& e
       throw InputError(e.file + ": experiment.scenarios: " + err.what());
     }
   }
-  spec.seed = seed;
+  spec.seed = e.shared_placements ? e.placement_seed : seed;
   spec.redraw_placements = e.redraw_placements;
   spec.threads = threads;
   return spec;
@@ -117,7 +117,10 @@ std::string effective_config_yaml(const SimConfig& sim, const ExperimentSpec& e,
       << (e.evolving_side == 0 ? "player" : "opponent");
   out << YAML::Key << "scenarios" << YAML::Value << YAML::Flow << e.scenarios;
   out << YAML::Key << "placements" << YAML::Value
-      << (e.redraw_placements ? "every-generation" : "once");
+      << (e.redraw_placements   ? "every-generation"
+          : e.shared_placements ? "shared"
+                                : "once");
+  if (e.shared_placements) out << YAML::Key << "placement_seed" << YAML::Value << e.placement_seed;
   out << YAML::Key << "tick_limit" << YAML::Value << problem.model.world.tick_limit;
   out << YAML::Key << "fixed_controller" << YAML::Value;
   emit_controller(out, problem.model.controllers[1 - e.evolving_side]);

@@ -49,8 +49,14 @@ ExperimentSpec load_experiment(const std::string& path) {
       }
       f.finish();
     }
-    e.redraw_placements =
-        x.choice("placements", {"once", "every-generation"}) == "every-generation";
+    const std::string placements = x.choice("placements", {"once", "every-generation", "shared"});
+    e.redraw_placements = placements == "every-generation";
+    e.shared_placements = placements == "shared";
+    if (e.shared_placements)
+      e.placement_seed = static_cast<std::uint64_t>(x.integer("placement_seed", 0, 2147483647));
+    else if (x.has("placement_seed"))
+      x.fail("placement_seed",
+             "only with placements: shared (the others derive from the run's seed)");
     e.tick_limit = x.has("tick_limit") ? x.integer("tick_limit", 1, 100000000) : 0;
     x.finish();
   }

@@ -22,6 +22,10 @@ struct ExperimentSpec {
   std::vector<std::string> scenarios;
   FixedController fixed;
   bool redraw_placements = false;
+  // `placements: shared`: every run places the units from this seed, not
+  // from its own, so all runs train (and are compared) on the same maps.
+  bool shared_placements = false;
+  std::uint64_t placement_seed = 0;
   int tick_limit = 0;  // 0: world.yaml's
   int population = 0;
   int generations = 0;

@@ -40,10 +40,11 @@ WorldSpec parse_world(const std::string& path, const std::string& text) {
   }
   {
     MapReader weapons = root.map("weapons");
-    w.cooldown_clock = weapons.choice("cooldown_clock", {"always", "engaged"}) == "engaged"
-                           ? WorldSpec::CooldownClock::kWhileEngaged
-                           : WorldSpec::CooldownClock::kAlways;
-    w.weapons_start_loaded = weapons.choice("start", {"ready", "loaded"}) == "loaded";
+    w.weapons.cooldown_clock = weapons.choice("cooldown_clock", {"always", "engaged"}) == "engaged"
+                                   ? WeaponRules::CooldownClock::kWhileEngaged
+                                   : WeaponRules::CooldownClock::kAlways;
+    w.weapons.start_loaded = weapons.choice("start", {"ready", "loaded"}) == "loaded";
+    w.weapons.stop_to_fire = weapons.choice("on_fire", {"keep-moving", "stop"}) == "stop";
     weapons.finish();
   }
   root.finish();

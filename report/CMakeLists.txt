@@ -1,9 +1,12 @@
-# Figures of the paper's experiments (cairo) and the run files they are made
-# from. Reads runs as plain CSV: links neither evolve nor sim (only the
+# Figures of the paper's experiments (cairo) and the run and experiment
+# files they are made from. Reads runs as plain CSV: links neither evolve nor sim (only the
 # header-only sim/input_error.hpp).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(REPORT_CAIRO REQUIRED IMPORTED_TARGET cairo)
 
-add_library(micro3d_report STATIC figure.cpp front_files.cpp)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(micro3d_report STATIC experiment_figures.cpp figure.cpp front_files.cpp
+  objective_stats.cpp)
 target_include_directories(micro3d_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(micro3d_report PRIVATE PkgConfig::REPORT_CAIRO)
+target_link_libraries(micro3d_report PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::REPORT_CAIRO)

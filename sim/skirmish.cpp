@@ -50,7 +50,7 @@ Skirmish::Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> un
     weapons_[i] = {t.weapon_range * t.weapon_range, t.weapon_cooldown, t.damage_per_hit,
                    t.hits_per_attack};
     max_hp_[i] = t.max_hp;
-    if (model.world.weapons_start_loaded) s.cooldown[i] = t.weapon_cooldown;
+    if (model.world.weapons.start_loaded) s.cooldown[i] = t.weapon_cooldown;
   }
 
   motion_table_.assign(motion_);
@@ -161,8 +161,7 @@ void Skirmish::step() {
   if (s.tick % model_.world.im_rebuild_interval == 0) update_influence_targets();
   gather_blocks();
   compute_fields();
-  fire_weapons(s, weapons_, nearest_, nearest_d2_, model_.world.dt,
-               model_.world.cooldown_clock == WorldSpec::CooldownClock::kWhileEngaged);
+  fire_weapons(s, weapons_, nearest_, nearest_d2_, model_.world.dt, model_.world.weapons);
   move_units();
   s.tick += 1;
 }

@@ -6,7 +6,8 @@ namespace micro3d {
 
 void fire_weapons(SkirmishState& s, const std::vector<WeaponSpec>& weapons,
                   const std::vector<int>& nearest, const std::vector<double>& nearest_d2, double dt,
-                  bool while_engaged) {
+                  const WeaponRules& rules) {
+  const bool while_engaged = rules.cooldown_clock == WeaponRules::CooldownClock::kWhileEngaged;
   for (int i = 0; i < s.unit_count; ++i) {
     if (!s.alive[i]) continue;
     const WeaponSpec& w = weapons[i];
@@ -29,6 +30,7 @@ void fire_weapons(SkirmishState& s, const std::vector<WeaponSpec>& weapons,
     // period is the cooldown itself and not a whole number of ticks.
     s.cooldown[i] = std::max(s.cooldown[i], -dt) + w.cooldown;
     s.shots.push_back({s.tick, i, target, dealt});
+    if (rules.stop_to_fire) s.speed[i] = 0;
   }
   for (int i = 0; i < s.unit_count; ++i) {
     if (s.alive[i] && s.hp[i] <= 0) {

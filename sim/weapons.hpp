@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sim/skirmish_state.hpp"
+#include "sim/world.hpp"
 
 namespace micro3d {
 
@@ -20,11 +21,11 @@ struct WeaponSpec {
 inline constexpr double kReadyEpsilon = 1e-9;
 
 // Counts cooldowns down by dt (only for units whose nearest enemy is in range
-// when `while_engaged`), fires every ready weapon whose nearest enemy
+// with the engaged clock), fires every ready weapon whose nearest enemy
 // (index nearest[i], squared distance nearest_d2[i]; -1 for none) is in range,
 // appends ShotEvents and DeathEvents, and marks the killed units dead.
 void fire_weapons(SkirmishState& s, const std::vector<WeaponSpec>& weapons,
                   const std::vector<int>& nearest, const std::vector<double>& nearest_d2, double dt,
-                  bool while_engaged);
+                  const WeaponRules& rules);
 
 }  // namespace micro3d

@@ -71,13 +71,13 @@ TEST(Config, ShippedConfigsLoad) {
   EXPECT_EQ(v.max_hp, 80);
   EXPECT_EQ(v.max_speed, 64);
   EXPECT_EQ(v.damage_per_hit * v.hits_per_attack, 20);
-  EXPECT_EQ(v.weapon_range, 256);
+  EXPECT_EQ(v.weapon_range, 160);  // Table I's 256 is the sight (docs/MODEL.md)
   EXPECT_EQ(v.weapon_cooldown, 1.1);
   EXPECT_EQ(z.max_hp, 160);
   EXPECT_EQ(z.max_speed, 40);
   EXPECT_EQ(z.damage_per_hit, 16);
   EXPECT_EQ(z.hits_per_attack, 2);
-  EXPECT_EQ(z.weapon_range, 224);
+  EXPECT_EQ(z.weapon_range, 15);  // melee
   EXPECT_EQ(z.weapon_cooldown, 1.24);
   EXPECT_EQ(v.climb_rate * c.world.dt, 2.0);  // the paper's r_c = 2 per tick
   EXPECT_GE(c.scenarios.size(), 4u);
@@ -95,18 +95,22 @@ influence_map:
 weapons:
   cooldown_clock: engaged
   start: loaded
+  on_fire: stop
 )";
 
 TEST(Config, WorldWeaponRules) {
   const WorldSpec w = parse_world("w.yaml", kGoodWorld);
-  EXPECT_EQ(w.cooldown_clock, WorldSpec::CooldownClock::kWhileEngaged);
-  EXPECT_TRUE(w.weapons_start_loaded);
+  EXPECT_EQ(w.weapons.cooldown_clock, WeaponRules::CooldownClock::kWhileEngaged);
+  EXPECT_TRUE(w.weapons.start_loaded);
+  EXPECT_TRUE(w.weapons.stop_to_fire);
   std::string always = kGoodWorld;
   always.replace(always.find("engaged"), 7, "always");
   always.replace(always.find("loaded"), 6, "ready");
+  always.replace(always.find("stop"), 4, "keep-moving");
   const WorldSpec a = parse_world("w.yaml", always);
-  EXPECT_EQ(a.cooldown_clock, WorldSpec::CooldownClock::kAlways);
-  EXPECT_FALSE(a.weapons_start_loaded);
+  EXPECT_EQ(a.weapons.cooldown_clock, WeaponRules::CooldownClock::kAlways);
+  EXPECT_FALSE(a.weapons.start_loaded);
+  EXPECT_FALSE(a.weapons.stop_to_fire);
 
   std::string typo = kGoodWorld;
   typo.replace(typo.find("engaged"), 7, "engagd");

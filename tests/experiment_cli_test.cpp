@@ -5,8 +5,10 @@
 
 #include <cairo.h>
 
+#include <array>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -101,6 +103,23 @@ TEST(ExperimentCli, QuickPaperPipelineWritesEveryStageAndResumes) {
   for (const auto& entry : index["replays"])
     EXPECT_TRUE(fs::exists(d / "replays" / entry["file"].get<std::string>())) << entry["file"];
   EXPECT_EQ(nlohmann::json::parse(slurp(d / "replays" / "reel.json"))["replays"].size(), 5u);
+  // The runs share their placements, so each replayed member scores, as the
+  // mean over the training scenarios, exactly what it scored in its run.
+  for (const char* group : {"vultures", "zealots"}) {
+    std::map<std::uint64_t, std::array<double, 4>> sums;  // dd, sv, member dd, member sv
+    const auto part = nlohmann::json::parse(slurp(d / "replays" / group / "index.json"));
+    for (const auto& e : part["replays"]) {
+      auto& s = sums[e["member"].get<std::uint64_t>()];
+      s[0] += e["damage_done"].get<double>() / 3;
+      s[1] += e["survival"].get<double>() / 3;
+      s[2] = e["member_damage_done"].get<double>();
+      s[3] = e["member_survival"].get<double>();
+    }
+    for (const auto& [member, s] : sums) {
+      EXPECT_NEAR(s[0], s[2], 1e-12) << group << " member " << member;
+      EXPECT_NEAR(s[1], s[3], 1e-12) << group << " member " << member;
+    }
+  }
   int videos = 0;
   for (const auto& f : fs::directory_iterator(d / "videos")) {
     EXPECT_EQ(f.path().extension(), ".mp4") << f.path();  // no temporary left behind

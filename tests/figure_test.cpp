@@ -19,8 +19,10 @@
 #include <CLI/CLI.hpp>
 
 #include "app/plot_command.hpp"
+#include "report/experiment_figures.hpp"
 #include "report/figure.hpp"
 #include "report/front_files.hpp"
+#include "report/objective_stats.hpp"
 #include "sim/input_error.hpp"
 
 namespace micro3d::report {
@@ -573,6 +575,145 @@ TEST(PlotCommandTest, ErrorsAreInputErrorsNamingTheFile) {
   fs::create_directories(dir / "taken.png/inside");
   o.out = dir / "taken.png";
   EXPECT_NE(error_of(o).find(o.out), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "f.png"));
+}
+
+// --- experiment directories -------------------------------------------------
+
+TEST(ObjectiveStatsTest, MeanAndSampleStandardDeviation) {
+  // Damage done 0.2, 0.4, 0.9; survival 1, 1, 0.4.
+  const ObjectiveStats s = summarise_objectives({0.2, 1, 0.4, 1, 0.9, 0.4});
+  EXPECT_EQ(s.count, 3);
+  EXPECT_DOUBLE_EQ(s.mean[0], 0.5);
+  EXPECT_DOUBLE_EQ(s.mean[1], 0.8);
+  EXPECT_DOUBLE_EQ(s.std[0], std::sqrt((0.09 + 0.01 + 0.16) / 2));
+  EXPECT_DOUBLE_EQ(s.std[1], std::sqrt((0.04 + 0.04 + 0.16) / 2));
+  const ObjectiveStats one = summarise_objectives({0.3, 0.7});
+  EXPECT_EQ(one.count, 1);
+  EXPECT_EQ(one.std[0], 0);
+  EXPECT_EQ(summarise_objectives({}).count, 0);
+}
+
+TEST(ObjectiveStatsTest, JsonRoundTripAndErrorsNameFileAndKey) {
+  TempDir dir;
+  const ObjectiveStats s = summarise_objectives({0.25, 0.5, 0.75, 1});
+  write_text(dir / "stats.json", nlohmann::json{{"R0", objective_stats_json(s)}}.dump());
+  const ObjectiveStats back = read_objective_stats(dir / "stats.json", "R0");
+  EXPECT_EQ(back.count, 2);
+  EXPECT_EQ(back.mean[0], s.mean[0]);
+  EXPECT_EQ(back.std[1], s.std[1]);
+  const std::string missing = what_of([&] { read_objective_stats(dir / "stats.json", "Rlast"); });
+  EXPECT_NE(missing.find(dir / "stats.json"), std::string::npos);
+  EXPECT_NE(missing.find("'Rlast'"), std::string::npos);
+  write_text(dir / "bad.json", "{\"R0\": {\"count\": 2}}");
+  EXPECT_NE(what_of([&] { read_objective_stats(dir / "bad.json", "R0"); }).find("'R0'"),
+            std::string::npos);
+  EXPECT_NE(what_of([&] { read_objective_stats(dir / "none.json", "R0"); }).find("none.json"),
+            std::string::npos);
+}
+
+// An experiment directory as `micro3d experiment paper` leaves it, with
+// fronts and statistics chosen by the test.
+void write_experiment(const std::string& dir) {
+  write_run(dir + "/runs/vultures-seed-01", 9);
+  write_text(
+      dir + "/fronts/U0.csv",
+      std::string(kHeader) + "1,0,inf,0.1,0.5,01\n2,0,inf,0.2,0.3,01\n3,0,inf,0.15,0.2,01\n");
+  write_text(dir + "/fronts/P0.csv",
+             std::string(kHeader) + "1,0,inf,0.1,0.5,01\n2,0,inf,0.2,0.3,01\n");
+  write_text(dir + "/fronts/Ulast.csv",
+             std::string(kHeader) + "1,0,inf,0.8,1,01\n2,0,inf,0.7,0.9,01\n");
+  write_text(dir + "/fronts/Plast.csv", std::string(kHeader) + "1,0,inf,0.8,1,01\n");
+  nlohmann::json stats;
+  stats["random_training"] = objective_stats_json(summarise_objectives({0.1, 0.9, 0.3, 0.7}));
+  stats["random_random"] = objective_stats_json(summarise_objectives({0.4, 0.4}));
+  stats["R0"] = objective_stats_json(summarise_objectives({0.2, 0.2, 0.4, 0.4}));
+  stats["Rlast"] = objective_stats_json(summarise_objectives({0.6, 0.8}));
+  write_text(dir + "/stats/evaluations.json", stats.dump());
+}
+
+TEST(ExperimentFiguresTest, UnionsShowBothUnionsAsPointsAndTheirNondominatedSetsAsLines) {
+  TempDir dir;
+  write_experiment(dir / "exp");
+  const Figure f = experiment_figure("unions", dir / "exp");
+  ASSERT_EQ(f.series.size(), 4u);
+  EXPECT_EQ(f.series[0].label, "U0");
+  EXPECT_EQ(f.series[1].label, "U9");  // the runs' last generation
+  EXPECT_EQ(f.series[2].label, "P0");
+  EXPECT_EQ(f.series[3].label, "P9");
+  EXPECT_EQ(f.series[0].style, Series::kPoints);
+  EXPECT_EQ(f.series[3].style, Series::kLine);
+  EXPECT_EQ(f.series[0].points, (Points{{0.1, 0.5}, {0.2, 0.3}, {0.15, 0.2}}));
+  EXPECT_EQ(f.series[3].points, (Points{{0.8, 1}}));
+}
+
+TEST(ExperimentFiguresTest, MeansCarryHalfStandardDeviationBars) {
+  TempDir dir;
+  write_experiment(dir / "exp");
+  const Figure r = experiment_figure("random-chromosomes", dir / "exp");
+  ASSERT_EQ(r.series.size(), 2u);
+  EXPECT_EQ(r.series[0].label, "training scenarios");
+  EXPECT_EQ(r.series[0].style, Series::kErrorBars);
+  ASSERT_EQ(r.series[0].points.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.series[0].points[0].first, 0.2);
+  EXPECT_DOUBLE_EQ(r.series[0].points[0].second, 0.8);
+  EXPECT_DOUBLE_EQ(r.series[0].errors[0].first, std::sqrt(0.02) / 2);
+  EXPECT_EQ(r.series[1].errors[0].first, 0);  // one chromosome: no spread
+  const Figure s = experiment_figure("random-scenarios", dir / "exp");
+  ASSERT_EQ(s.series.size(), 2u);
+  EXPECT_EQ(s.series[0].label, "R0");
+  EXPECT_EQ(s.series[1].label, "R9");
+  EXPECT_DOUBLE_EQ(s.series[0].points[0].first, 0.3);
+  EXPECT_EQ(s.series[1].points[0], (Point{0.6, 0.8}));
+}
+
+TEST(PlotCommandTest, ExperimentKindsWriteFiguresOfTheRequestedSize) {
+  TempDir dir;
+  write_experiment(dir / "exp");
+  for (const std::string kind : {"unions", "random-chromosomes", "random-scenarios"}) {
+    run_cli("--experiment " + (dir / "exp") + " --kind " + kind + " --size 640x480 --out " +
+            (dir / (kind + ".png")));
+    const Png png(dir / (kind + ".png"));
+    ASSERT_TRUE(png.ok()) << kind;
+    EXPECT_EQ(png.width(), 640);
+    EXPECT_EQ(png.height(), 480);
+    run_cli("--experiment " + (dir / "exp") + " --kind " + kind + " --out " +
+            (dir / (kind + ".svg")));
+    const std::string svg = read_file(dir / (kind + ".svg"));
+    EXPECT_EQ(svg.rfind("<?xml", 0), 0u) << kind;
+    EXPECT_NE(svg.find("width=\"800px\""), std::string::npos) << kind;
+    std::string why;
+    EXPECT_TRUE(balanced_xml(svg, why)) << kind << ": " << why;
+  }
+}
+
+TEST(PlotCommandTest, ExperimentKindsNeedAnExperimentAndRunKindsRuns) {
+  TempDir dir;
+  write_experiment(dir / "exp");
+  auto error_of = [&](PlotOptions o) {
+    o.out = dir / "f.png";
+    try {
+      run_plot(o);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no InputError");
+  };
+  PlotOptions o;
+  o.kind = "unions";
+  EXPECT_NE(error_of(o).find("--experiment"), std::string::npos);
+  o.runs = {dir / "exp/runs/vultures-seed-01"};
+  o.experiment = dir / "exp";
+  EXPECT_NE(error_of(o).find("not --run"), std::string::npos);
+  o.kind = "fronts";
+  EXPECT_NE(error_of(o).find("--run"), std::string::npos);
+  o.runs.clear();
+  o.kind = "random-scenarios";
+  o.experiment = dir / "nowhere";
+  EXPECT_NE(error_of(o).find(dir / "nowhere"), std::string::npos);
+  fs::remove(dir / "exp/stats/evaluations.json");
+  o.experiment = dir / "exp";
+  EXPECT_NE(error_of(o).find("evaluations.json"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "f.png"));
 }
 

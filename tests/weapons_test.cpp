@@ -31,8 +31,13 @@ struct Range {
   Range(double dummy_hp = 1e9) {
     // StarCraft's rules, whatever the shipped world.yaml says: the tests
     // below that want the other rules set them.
-    model.world.cooldown_clock = WorldSpec::CooldownClock::kAlways;
-    model.world.weapons_start_loaded = false;
+    model.world.weapons.cooldown_clock = WeaponRules::CooldownClock::kAlways;
+    model.world.weapons.start_loaded = false;
+    model.world.weapons.stop_to_fire = false;
+    // The distances below are chosen for reaches of 256 and 224, whatever
+    // configs/units.yaml says (its defaults are 160 and 15: docs/MODEL.md).
+    model.types[vulture].weapon_range = 256;
+    model.types[zealot].weapon_range = 224;
     model.types.push_back(test::dummy_type(dummy_hp));
     dummy = static_cast<int>(model.types.size()) - 1;
   }
@@ -169,7 +174,7 @@ TEST(Weapons, DeadUnitsAreNotTargets) {
 
 TEST(Weapons, LoadedWeaponsFireOneCooldownAfterTheStart) {
   Range r;
-  r.model.world.weapons_start_loaded = true;
+  r.model.world.weapons.start_loaded = true;
   Events e = r.run(
       {place(kPlayer, r.vulture, 5000, 5000, 500), place(kOpponent, r.dummy, 5100, 5000, 500)}, 40);
   // As if each weapon had fired on the tick before the first: 10, 21, 32.
@@ -179,39 +184,67 @@ TEST(Weapons, LoadedWeaponsFireOneCooldownAfterTheStart) {
 
 // Drives fire_weapons by hand for one vulture and one dummy whose distance
 // the test chooses tick by tick: in range on ticks [0, 3) and from tick 21.
-std::vector<int> shot_ticks(bool while_engaged) {
-  const SkirmishModel model = test::paper_model(test::zero_controller(), test::zero_controller());
-  const UnitType& vulture = model.types[find_unit_type(model.types, "FVulture")];
-  const std::vector<WeaponSpec> weapons{
-      {vulture.weapon_range * vulture.weapon_range, vulture.weapon_cooldown, vulture.damage_per_hit,
-       vulture.hits_per_attack},
-      {0, 1, 0, 0}};
+struct HandDriven {
+  std::vector<WeaponSpec> weapons;
   SkirmishState s;
-  s.unit_count = 2;
-  s.hp = {80, 1e9};
-  s.cooldown = {0, 1e9};
-  s.alive = {1, 1};
-  s.side = {kPlayer, kOpponent};
-  s.alive_count = {1, 1};
-  std::vector<int> ticks;
-  for (s.tick = 0; s.tick < 40; ++s.tick) {
-    const double d = s.tick < 3 || s.tick >= 21 ? 100 : 1000;
+  HandDriven() {
+    const SkirmishModel model = test::paper_model(test::zero_controller(), test::zero_controller());
+    const UnitType& vulture = model.types[find_unit_type(model.types, "FVulture")];
+    weapons = {{vulture.weapon_range * vulture.weapon_range, vulture.weapon_cooldown,
+                vulture.damage_per_hit, vulture.hits_per_attack},
+               {0, 1, 0, 0}};
+    s.unit_count = 2;
+    s.hp = {80, 1e9};
+    s.cooldown = {0, 1e9};
+    s.speed = {50, 0};
+    s.alive = {1, 1};
+    s.side = {kPlayer, kOpponent};
+    s.alive_count = {1, 1};
+  }
+  // One tick with the dummy at distance d.
+  void tick(double d, const WeaponRules& rules) {
     s.shots.clear();
-    fire_weapons(s, weapons, {1, -1}, {d * d, 0}, 0.1, while_engaged);
-    for (const ShotEvent& shot : s.shots) ticks.push_back(shot.tick);
+    fire_weapons(s, weapons, {1, -1}, {d * d, 0}, 0.1, rules);
+    s.tick += 1;
+  }
+};
+
+std::vector<int> shot_ticks(WeaponRules::CooldownClock clock) {
+  HandDriven h;
+  WeaponRules rules;
+  rules.cooldown_clock = clock;
+  std::vector<int> ticks;
+  while (h.s.tick < 40) {
+    h.tick(h.s.tick < 3 || h.s.tick >= 21 ? 100 : 1000, rules);
+    for (const ShotEvent& shot : h.s.shots) ticks.push_back(shot.tick);
   }
   return ticks;
 }
 
+TEST(Weapons, StopToFireLeavesTheShooterAtSpeedZero) {
+  WeaponRules rules;
+  HandDriven keep;
+  keep.tick(100, rules);
+  ASSERT_EQ(keep.s.shots.size(), 1u);
+  EXPECT_EQ(keep.s.speed[0], 50);
+  rules.stop_to_fire = true;
+  HandDriven stop;
+  stop.tick(1000, rules);  // no shot, no stop
+  EXPECT_EQ(stop.s.speed[0], 50);
+  stop.tick(100, rules);
+  ASSERT_EQ(stop.s.shots.size(), 1u);
+  EXPECT_EQ(stop.s.speed[0], 0);
+}
+
 TEST(Weapons, CooldownAlwaysElapsesWhileOutOfRange) {
   // Ready again at tick 11, out of range until 21: fires at once, then 32.
-  EXPECT_EQ(shot_ticks(false), (std::vector<int>{0, 21, 32}));
+  EXPECT_EQ(shot_ticks(WeaponRules::CooldownClock::kAlways), (std::vector<int>{0, 21, 32}));
 }
 
 TEST(Weapons, EngagedCooldownElapsesOnlyInRange) {
   // Two in-range ticks (1, 2) after the shot, then nine more from tick 21:
   // the second shot is at 29; the third would be at 40, after the last tick.
-  EXPECT_EQ(shot_ticks(true), (std::vector<int>{0, 29}));
+  EXPECT_EQ(shot_ticks(WeaponRules::CooldownClock::kWhileEngaged), (std::vector<int>{0, 29}));
 }
 
 }  // namespace

@@ -7,7 +7,12 @@ experiment:
   evolving_side: player
   scenarios: [clump-vs-clump, zealot-cloud, vulture-cloud]
   fixed_controller: baseline
-  placements: once          # drawn once from the run's seed; or every-generation
+  # The three training scenarios are three maps ("we created three training
+  # scenarios (or maps)"): units placed once, from placement_seed, the same in
+  # every run, so the runs' fronts can be joined. Or: once (from each run's
+  # seed), every-generation (fresh placements each generation).
+  placements: shared
+  placement_seed: 1
 ga:
   population: 50
   generations: 75           # generation 0 (random) to 74

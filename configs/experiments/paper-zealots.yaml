@@ -8,7 +8,8 @@ experiment:
   evolving_side: opponent
   scenarios: [clump-vs-clump, zealot-cloud, vulture-cloud]
   fixed_controller: {front: ../../runs/paper-vultures/front.csv, member: most-damage-done}
-  placements: once
+  placements: shared        # the vultures' maps (paper-vultures.yaml)
+  placement_seed: 1
 ga:
   population: 50
   generations: 75

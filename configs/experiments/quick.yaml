@@ -7,7 +7,8 @@ experiment:
   evolving_side: player
   scenarios: [clump-vs-clump, zealot-cloud, vulture-cloud]
   fixed_controller: baseline
-  placements: once
+  placements: shared
+  placement_seed: 1
   tick_limit: 600
 ga:
   population: 16
