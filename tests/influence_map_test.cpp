@@ -14,8 +14,16 @@ namespace {
 
 using Cell = std::array<int, 3>;
 
+// The shipped world's clock and cells in a 10000 x 10000 x 1000 box: the
+// cell arithmetic below is written for a grid with its corner at the origin.
 const WorldSpec& world() {
-  return test::paper_config().world;
+  static const WorldSpec w = [] {
+    WorldSpec w = test::paper_config().world;
+    w.min = {0, 0, 0};
+    w.max = {10000, 10000, 1000};
+    return w;
+  }();
+  return w;
 }
 
 Eigen::Vector3d center_of(const Cell& c) {

@@ -20,6 +20,9 @@ struct OneUnit {
   explicit OneUnit(const char* type_name, Eigen::Vector3d p, Eigen::Vector3d heading) {
     const SimConfig& c = test::paper_config();
     world = c.world;
+    // A box with walls near the units, whatever configs/world.yaml says.
+    world.min = {0, 0, 0};
+    world.max = {10000, 10000, 1000};
     const UnitType& t = c.units[find_unit_type(c.units, type_name)];
     const double turn = t.turn_rate * world.dt;
     limits = {t.max_speed, t.acceleration * world.dt, std::cos(turn), std::sin(turn), t.climb_rate};

@@ -1,10 +1,11 @@
 # A hand-written kiting controller for vultures (tests/skirmish_test.cpp uses
 # it to show that the model lets kiting exist). Each unit's target field pulls
 # it toward its nearest enemy, harder the farther it is (e = 8), while every
-# enemy repels it, harder the nearer it is (e = -7); the two balance a little
-# beyond 250 units from the zealot stream, inside the vulture's range (256)
-# on the swings and mostly outside the zealot's (224). Friends repel each
-# other so the three vultures spread and are not caught together.
+# enemy repels it, harder the nearer it is (e = -7); the two balance inside
+# the vulture's reach (160) and well outside the melee zealot's (15). Friends
+# repel each other so the three vultures spread and are not caught together.
+# (Tuned by hand: with target c = 5000 the vultures mostly hang back out of
+# range; with 10000 they destroy 90% of the zealots but all die.)
 target: nearest-enemy
 fields:
   friend_distance_attract: {c: 0, e: 0}
@@ -19,5 +20,5 @@ fields:
   friend_cooldown_repel: {c: 0, e: 0}
   enemy_cooldown_attract: {c: 0, e: 0}
   enemy_cooldown_repel: {c: 0, e: 0}
-  target: {c: 2500, e: 8}
+  target: {c: 7000, e: 8}
 influence_map: {radius: 0, falloff: 0, w_health: 0, w_cooldown: 0, w_const: 0}
