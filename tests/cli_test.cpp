@@ -207,6 +207,18 @@ TEST(Cli, EvolveBadInput) {
                          "mutation_probability: 0.05}\n";
   expect_bad_input("evolve --config " + typo + " --out " + temp_path("x"),
                    "unknown scenario 'nowhere'");
+  std::ofstream(typo) << "experiment:\n  name: t\n  evolving_side: player\n  scenarios: [random]\n"
+                         "  fixed_controller: baseline\n  placements: shared\n"
+                         "ga: {population: 4, generations: 2, crossover_probability: 0.9, "
+                         "mutation_probability: 0.05}\n";
+  expect_bad_input("evolve --config " + typo + " --out " + temp_path("x"),
+                   "missing key 'placement_seed'");
+  std::ofstream(typo) << "experiment:\n  name: t\n  evolving_side: player\n  scenarios: [random]\n"
+                         "  fixed_controller: baseline\n  placements: once\n  placement_seed: 3\n"
+                         "ga: {population: 4, generations: 2, crossover_probability: 0.9, "
+                         "mutation_probability: 0.05}\n";
+  expect_bad_input("evolve --config " + typo + " --out " + temp_path("x"),
+                   "experiment.placement_seed: only with placements: shared");
   expect_bad_input("evolve --config /no/such.yaml --out " + temp_path("x"),
                    "/no/such.yaml: cannot open");
   expect_bad_input("evolve --config " + kQuick + " --out " + typo, "not an empty directory");

@@ -31,6 +31,23 @@ std::string temp_dir(const std::string& name) {
   return p.string();
 }
 
+// Shared placements: every run, whatever its seed, plays the same maps;
+// with `once` each run draws its own.
+TEST(MicroProblem, SharedPlacementsAreTheSameForEverySeed) {
+  ExperimentSpec e = load_experiment(MICRO3D_TEST_CONFIG_DIR "/experiments/quick.yaml");
+  ASSERT_TRUE(e.shared_placements);
+  const MicroProblem a(make_problem_spec(test::paper_config(), e, 1, 1));
+  const MicroProblem b(make_problem_spec(test::paper_config(), e, 7, 1));
+  for (int s = 0; s < 3; ++s) EXPECT_EQ(a.placement_seed(s, 0), b.placement_seed(s, 0));
+  e.placement_seed += 1;
+  const MicroProblem c(make_problem_spec(test::paper_config(), e, 1, 1));
+  EXPECT_NE(a.placement_seed(0, 0), c.placement_seed(0, 0));
+  e.shared_placements = false;
+  const MicroProblem d(make_problem_spec(test::paper_config(), e, 1, 1));
+  const MicroProblem f(make_problem_spec(test::paper_config(), e, 7, 1));
+  EXPECT_NE(d.placement_seed(0, 0), f.placement_seed(0, 0));
+}
+
 std::string slurp(const std::string& path) {
   return read_file(path);
 }
