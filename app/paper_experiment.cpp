@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/paper_report.hpp"
 #include "app/paper_videos.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
@@ -228,34 +229,45 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
   record_paper_videos(o, sim);
 
   // The report, numbers beside the paper's.
+  PaperReport report;
+  report.scale = o.scale;
+  report.config_dir = sim.dir;
+  report.experiment_file = scale.experiment_file;
+  report.seeds = scale.seeds;
+  report.generations = vultures.generations;
+  report.population = vultures.population;
+  // Time adds up over the invocations that finished (a killed one's is lost).
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  char buf[4096];
-  std::snprintf(
-      buf, sizeof buf,
-      "# micro3d: the paper's experiments (%s scale)\n\n"
-      "Program micro3d " MICRO3D_VERSION
-      ", experiment `%s`, seeds 1..%d, %d generations of "
-      "%d, this invocation %.0f s (stages already done were skipped).\n\n"
-      "| quantity | this run | paper |\n|---|---|---|\n"
-      "| top of P%d (most survival) | damage done %.3f, survival %.3f | 0.87, 1.0 |\n"
-      "| bottom right of P%d (most damage done) | damage done %.3f, survival %.3f | 0.99, 0.32 "
-      "|\n"
-      "| random chromosomes, training scenarios (n = %d) | %.3f +- %.3f, %.3f +- %.3f | |\n"
-      "| random chromosomes, random scenarios | %.3f +- %.3f, %.3f +- %.3f | |\n"
-      "| R0: P0 on random scenarios | %.3f +- %.3f, %.3f +- %.3f | |\n"
-      "| R%d: P%d on random scenarios | %.3f +- %.3f, %.3f +- %.3f | about 3 more zealots "
-      "destroyed and 1 more vulture surviving than R0 |\n\n"
-      "Figures: `figures/vultures-front-evolution`, `figures/zealots-front-evolution`, "
-      "`figures/unions`, `figures/random-chromosomes`, `figures/random-scenarios` (.svg, .png). "
-      "Fronts: `fronts/U0.csv`, `Ulast.csv`, `P0.csv`, `Plast.csv`; statistics: "
-      "`stats/evaluations.json`.\n",
-      o.scale.c_str(), scale.experiment_file.c_str(), scale.seeds, vultures.generations,
-      vultures.population, seconds, last, plast.front().objectives[0], plast.front().objectives[1],
-      last, best.objectives[0], best.objectives[1], rt.count, rt.mean[0], rt.std[0], rt.mean[1],
-      rt.std[1], rr.mean[0], rr.std[0], rr.mean[1], rr.std[1], r0.mean[0], r0.std[0], r0.mean[1],
-      r0.std[1], last, last, rl.mean[0], rl.std[0], rl.mean[1], rl.std[1]);
-  write_file_atomic((out / "report.md").string(), buf);
+  const fs::path time_file = out / "stats" / "time.json";
+  double before = 0;
+  if (fs::exists(time_file)) {
+    try {
+      before = nlohmann::json::parse(read_file(time_file.string())).at("seconds").get<double>();
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(time_file.string() + ": " + e.what());
+    }
+  }
+  report.seconds = seconds;
+  report.total_seconds = before + seconds;
+  write_file_atomic(time_file.string(),
+                    nlohmann::json{{"seconds", report.total_seconds}}.dump() + "\n");
+  for (int k = 0; k < 2; ++k) {
+    report.top[k] = plast.front().objectives[k];
+    report.bottom_right[k] = best.objectives[k];
+  }
+  report.random_training = rt;
+  report.random_random = rr;
+  report.r0 = r0;
+  report.rlast = rl;
+  for (const GroupSpec& g : find_scenario(sim, "random").groups)
+    (g.side == kPlayer ? report.random_scenario_vultures : report.random_scenario_zealots) +=
+        g.count;
+  std::error_code ec;
+  for (const auto& f : fs::directory_iterator(out / "videos", ec))
+    if (f.path().extension() == ".mp4") report.videos.push_back(f.path().filename().string());
+  std::sort(report.videos.begin(), report.videos.end());
+  write_file_atomic((out / "report.md").string(), paper_report_markdown(report));
   say(o, "report: " + (out / "report.md").string());
 }
 

@@ -91,6 +91,9 @@ TEST(ExperimentCli, QuickPaperPipelineWritesEveryStageAndResumes) {
   const std::string report = slurp(d / "report.md");
   EXPECT_NE(report.find("| top of P7"), std::string::npos) << report;
   EXPECT_NE(report.find("0.87, 1.0"), std::string::npos);
+  EXPECT_NE(report.find("zealots destroyed"), std::string::npos);
+  EXPECT_NE(report.find("![FVultures evolving"), std::string::npos);
+  EXPECT_NE(report.find("`videos/reel.mp4`"), std::string::npos);
 
   // Again: everything is found done; the results are the same bytes.
   const std::string front_before = slurp(d / "runs" / "vultures-seed-01" / "front.csv");

@@ -1,0 +1,76 @@
+#include "app/paper_report.hpp"
+
+#include <cstdio>
+
+namespace micro3d {
+namespace {
+
+std::string format(const char* f, double a, double b) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, f, a, b);
+  return buf;
+}
+
+std::string stats_cell(const report::ObjectiveStats& s) {
+  return format("%.3f +- %.3f, ", s.mean[0], s.std[0]) +
+         format("%.3f +- %.3f", s.mean[1], s.std[1]);
+}
+
+}  // namespace
+
+std::string paper_report_markdown(const PaperReport& r) {
+  const std::string last = std::to_string(r.generations - 1);
+  std::string md = "# micro3d: the paper's experiments (" + r.scale + " scale)\n\n";
+  md += "- program: micro3d " MICRO3D_VERSION "\n";
+  md += "- configuration: `" + r.config_dir + "` (world, units, scenarios, baseline); vultures' " +
+        "experiment `" + r.experiment_file + "`; zealots' `experiments/zealots.yaml`\n";
+  md += "- runs: seeds 1.." + std::to_string(r.seeds) + ", population " +
+        std::to_string(r.population) + ", " + std::to_string(r.generations) +
+        " generations; the zealot run, seed 1\n";
+  md += format("- time: %.0f s (%.1f min) over the finished invocations, ", r.total_seconds,
+               r.total_seconds / 60) +
+        format("%.0f s in this one (%.0f%% of it)\n\n", r.seconds,
+               r.total_seconds > 0 ? 100 * r.seconds / r.total_seconds : 100);
+  md +=
+      "Numbers are (damage done, survival), each a mean over scenarios in [0, 1]; "
+      "statistics are mean +- sample standard deviation.\n\n";
+  md += "| quantity | this run | paper |\n|---|---|---|\n";
+  md += "| top of P" + last + " (most survival) | " + format("%.3f, %.3f", r.top[0], r.top[1]) +
+        " | 0.87, 1.0 |\n";
+  md += "| bottom right of P" + last + " (most damage done) | " +
+        format("%.3f, %.3f", r.bottom_right[0], r.bottom_right[1]) + " | 0.99, 0.32 |\n";
+  md += "| random chromosomes, training scenarios (n = " + std::to_string(r.random_training.count) +
+        ") | " + stats_cell(r.random_training) + " | little damage done, little if any taken |\n";
+  md += "| random chromosomes, random scenarios (n = " + std::to_string(r.random_random.count) +
+        ") | " + stats_cell(r.random_random) +
+        " | near the centre; a little less damage taken than done |\n";
+  md += "| R0: P0 on random scenarios (n = " + std::to_string(r.r0.count) + ") | " +
+        stats_cell(r.r0) + " | |\n";
+  md += "| R" + last + ": P" + last + " on random scenarios (n = " + std::to_string(r.rlast.count) +
+        ") | " + stats_cell(r.rlast) + " | |\n";
+  // Objectives are fractions of hit points: times the units on each side
+  // they read as units' worth of hit points, the paper's comparison.
+  const double zealots = (r.rlast.mean[0] - r.r0.mean[0]) * r.random_scenario_zealots;
+  const double vultures = (r.rlast.mean[1] - r.r0.mean[1]) * r.random_scenario_vultures;
+  md += "| R" + last + " - R0, in units' worth of hit points | " +
+        format("%+.1f zealots destroyed, %+.1f vultures surviving", zealots, vultures) +
+        " | about +3 zealots, +1 vulture |\n\n";
+  md += "## Figures\n\n";
+  const char* figures[][2] = {
+      {"vultures-front-evolution", "FVultures evolving against FZealots (seed 1, every 5th front)"},
+      {"zealots-front-evolution", "FZealots evolving against an evolved FVulture"},
+      {"unions", "U0 and U_last, with P0 and P_last"},
+      {"random-chromosomes", "random chromosomes: means, half-standard-deviation bars"},
+      {"random-scenarios", "R0 and R_last on random scenarios"}};
+  for (const auto& f : figures) md += std::string("![") + f[1] + "](figures/" + f[0] + ".png)\n\n";
+  md +=
+      "SVG beside each PNG. Fronts: `fronts/U0.csv`, `Ulast.csv`, `P0.csv`, `Plast.csv`; "
+      "statistics: `stats/evaluations.json`; replays: `replays/`.\n";
+  if (!r.videos.empty()) {
+    md += "\n## Videos\n\n";
+    for (const auto& v : r.videos) md += "- `videos/" + v + "`\n";
+  }
+  return md;
+}
+
+}  // namespace micro3d
