@@ -84,13 +84,19 @@ CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int f
       smooth.centre = keep * smooth.centre + (1 - keep) * target.centre;
       smooth.radius = keep * smooth.radius + (1 - keep) * target.radius;
     }
+    // The smoothed sphere lags a moving fight (at 10x, a chase crosses
+    // hundreds of units per video second); widen it to hold the units now.
+    Sphere framed = smooth;
+    if (mode != "follow")
+      framed.radius =
+          std::max(smooth.radius, (target.centre - smooth.centre).norm() + target.radius);
     const double elevation = style.elevation_degrees * kDegrees;
     const double azimuth = style.azimuth_degrees * kDegrees;
     if (mode == "auto" || mode == "follow") {
-      cameras_.push_back(look(smooth, elevation, azimuth, style));
+      cameras_.push_back(look(framed, elevation, azimuth, style));
     } else if (mode == "orbit") {
       cameras_.push_back(look(
-          smooth, elevation, azimuth + style.orbit_degrees_per_second * kDegrees * video_t, style));
+          framed, elevation, azimuth + style.orbit_degrees_per_second * kDegrees * video_t, style));
     } else if (mode == "top") {
       cameras_.push_back(look(whole, 89.999 * kDegrees, -90 * kDegrees, style));
     } else if (mode == "side") {

@@ -75,6 +75,41 @@ std::string write_tiny(const std::string& name, double seconds) {
   return path;
 }
 
+// The auto camera keeps a fast chase in the picture: at 10x, a vulture
+// fleeing at 64 units/s with a zealot behind it crosses 640 units per video
+// second, more than the smoothed framing would follow on its own.
+TEST(Render, AutoCameraKeepsAChaseInFrame) {
+  replay::Replay r = tiny_replay(120);
+  for (auto& f : r.frames) {
+    const double t = f.tick * 0.1;
+    f.px[0] = 100 + 64 * t, f.py[0] = 1000, f.pz[0] = 300;
+    f.px[1] = 100 + 64 * t - 120 - 20 * std::sin(t), f.py[1] = 1000, f.pz[1] = 250;
+    f.hx[0] = f.hx[1] = 1, f.hy[0] = f.hy[1] = 0;
+  }
+  r.meta.world_max = {10000, 2000, 500};
+  const std::string path = temp_path("chase.m3r");
+  replay::save_replay(path, r);
+  RenderStyle style = load_style(kStyle);
+  style.camera.mode = "auto";
+  style.speed = 10;
+  const auto clip = load_clip(path, style);
+  int frames = 0;
+  for (int frame = 0; frame * style.speed / style.fps <= 119; frame += 5, ++frames) {
+    const Camera& camera = clip->camera->at(frame);
+    const Eigen::Matrix4d vp = view_projection(camera, double(style.width) / style.height);
+    SceneFrame scene;
+    clip->playback->scene_at(frame * style.speed / style.fps, scene);
+    for (int unit = 0; unit < 2; ++unit) {
+      const Projected p = project(vp, style.width, style.height, scene.units[unit].position);
+      ASSERT_GT(p.depth, 0);
+      EXPECT_TRUE(p.x >= 0 && p.x < style.width && p.y >= 0 && p.y < style.height)
+          << "frame " << frame << ", unit " << unit << " at " << p.x << "," << p.y;
+    }
+  }
+  EXPECT_GT(frames, 50);
+  fs::remove(path);
+}
+
 TEST(Render, AUnitAppearsInItsSideColourWhereTheCameraProjectsIt) {
   const std::string path = write_tiny("projection.m3r", 4);
   RenderStyle style = load_style(kStyle);
