@@ -229,8 +229,9 @@ Behaviour analyse_behaviour(const Replay& replay) {
   }
 
   // The geometry of a shot is the state its target was chosen from (the frame
-  // before its tick); the velocity is the move made in its tick, or the one
-  // before if the shooter died in it and did not move.
+  // before its tick), and so is the velocity: the move that brought the
+  // shooter there. The move made in the shot's own tick says nothing when
+  // firing stops the shooter (world.yaml's on_fire: stop).
   const auto frame_at = [&](int tick) -> const Frame* {
     if (tick < 0 || tick >= static_cast<int>(replay.frames.size())) return nullptr;
     const Frame& f = replay.frames[tick];
@@ -243,8 +244,7 @@ Behaviour analyse_behaviour(const Replay& replay) {
     ++out.sides[side].shots;
     const Frame* before = frame_at(shot.tick - 1);
     if (!before || shot.target < 0 || shot.target >= static_cast<int>(n)) continue;
-    const Frame* during = frame_at(shot.tick);
-    const Frame& vel = during && during->alive[shot.shooter] ? *during : *before;
+    const Frame& vel = *before;
     const int a = shot.shooter, b = shot.target;
     const double ax = before->px[a] - before->px[b], ay = before->py[a] - before->py[b],
                  az = before->pz[a] - before->pz[b];

@@ -175,17 +175,20 @@ TEST(Behaviour, BackingOffInsideTheEnemysRangeIsNotKiting) {
   EXPECT_EQ(v.label, "none");
 }
 
-TEST(Behaviour, AShotTakesTheMoveMadeInItsTick) {
-  // Two vultures dart in at 40 toward static zealots 450 away and turn back
-  // at tick 50, firing in it from 254 away. The first moves away in that
-  // tick; the second dies in it, so its last move (toward) is what counts,
-  // whatever the frame of its death says.
+TEST(Behaviour, AShotTakesTheMoveThatBroughtTheShooterThere) {
+  // Two vultures fire in tick 50 from 200 away at static zealots 450 away.
+  // Both stop to fire (moving 0 in tick 50); the first was retreating
+  // before, the second closing in. The velocity that counts is the one of
+  // the frame the target was chosen from (tick 49), not the stop.
   ReplayBuilder b;
-  for (int k = 0; k < 2; ++k)
-    b.add(kVulture, 0, [k](int t) {
-      const double x = t < 50 ? 4.0 * t : 200 - 4.0 * (t - 50);
-      return UnitState{{x, 2000.0 * k, 500}, {t < 50 ? 40.0 : -40.0, 0, 0}, k == 0 || t < 50};
-    });
+  b.add(kVulture, 0, [](int t) {
+    const double x = t < 50 ? 400 - 4.0 * t : 200.0;
+    return UnitState{{x, 0, 500}, {t < 50 ? -40.0 : 0.0, 0, 0}, true};
+  });
+  b.add(kVulture, 0, [](int t) {
+    const double x = t < 50 ? 4.0 * t : 200.0;
+    return UnitState{{x, 2000, 500}, {t < 50 ? 40.0 : 0.0, 0, 0}, true};
+  });
   for (int k = 0; k < 2; ++k) b.add(kZealot, 1, linear({450, 2000.0 * k, 500}));
   b.shoot(0, 2, 50, 1, 50).shoot(1, 3, 50, 1, 50);
   const SideBehaviour v = analyse_behaviour(b.build(100)).sides[0];
