@@ -12,6 +12,7 @@
 #include "app/paper_videos.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
+#include "evolve/front_union.hpp"
 #include "evolve/parallel.hpp"
 #include "evolve/pareto.hpp"
 #include "evolve/run_files.hpp"
@@ -75,22 +76,6 @@ std::vector<Individual> rank0(const fs::path& run, int generation) {
   for (auto& ind : read_population_csv((run / generation_file_name(generation)).string(),
                                        {"damage_done", "survival"}))
     if (ind.rank == 0) out.push_back(std::move(ind));
-  return out;
-}
-
-// The members of `all` no other member dominates (maximising both), each
-// objective vector once.
-std::vector<Individual> nondominated_set(const std::vector<Individual>& all) {
-  std::vector<Individual> out;
-  for (const auto& a : all) {
-    bool dominated = false, duplicate = false;
-    for (const auto& b : all) dominated |= dominates(b.objectives.data(), a.objectives.data(), 2);
-    for (const auto& o : out) duplicate |= o.objectives == a.objectives;
-    if (!dominated && !duplicate) out.push_back(a);
-  }
-  std::sort(out.begin(), out.end(), [](const Individual& x, const Individual& y) {
-    return x.objectives[0] < y.objectives[0];
-  });
   return out;
 }
 

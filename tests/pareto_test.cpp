@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "evolve/front_union.hpp"
 #include "evolve/pareto.hpp"
 #include "sim/rng.hpp"
 
@@ -142,6 +143,31 @@ TEST(Hypervolume, AgreesWithAGridCount) {
       }
     EXPECT_DOUBLE_EQ(hypervolume_2d(f, ref), cells);
   }
+}
+
+// The paper's P from U: three runs' fronts joined, one point repeated
+// across runs, one dominated by another run's member.
+TEST(FrontUnion, NondominatedSetOfConstructedFronts) {
+  auto member = [](std::uint64_t id, double d, double s) {
+    Individual i;
+    i.id = id;
+    i.objectives = {d, s};
+    return i;
+  };
+  const std::vector<Individual> u{
+      member(1, 0.2, 0.9), member(2, 0.5, 0.5),                        // run 1
+      member(3, 0.5, 0.5), member(4, 0.9, 0.1),  member(5, 0.4, 0.4),  // run 2
+      member(6, 0.1, 1.0), member(7, 0.6, 0.45), member(8, 0.2, 0.8)   // run 3
+  };
+  const std::vector<Individual> p = nondominated_set(u);
+  std::vector<std::uint64_t> ids;
+  for (const auto& i : p) ids.push_back(i.id);
+  // (0.4, 0.4) and (0.2, 0.8) are dominated; (0.5, 0.5) appears once, as
+  // its first member; sorted by damage done.
+  EXPECT_EQ(ids, (std::vector<std::uint64_t>{6, 1, 2, 7, 4}));
+  for (const auto& a : p)
+    for (const auto& b : u) EXPECT_FALSE(dominates(b.objectives.data(), a.objectives.data(), 2));
+  EXPECT_TRUE(nondominated_set({}).empty());
 }
 
 }  // namespace
