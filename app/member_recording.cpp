@@ -150,6 +150,26 @@ RecordableRun load_recordable_run(const std::string& run_dir, const std::string&
   return r;
 }
 
+MemberRecording recording_of(const RecordableRun& run, const std::vector<Individual>& front,
+                             const std::vector<std::string>& members, const std::string& scenarios,
+                             const std::string& origin, const std::string& out) {
+  const MicroProblem problem(run.spec);
+  MemberRecording r;
+  r.sim = &run.sim;
+  r.spec = &run.spec;
+  r.fixed = fixed_source(run.sim, run.experiment);
+  r.origin = origin;
+  r.experiment = run.experiment.name;
+  r.seed = run.seed;
+  r.generation = run.generation;
+  r.scenarios_spec = scenarios;
+  r.front_size = static_cast<int>(front.size());
+  r.members = choose_members(front, members);
+  r.scenarios = choose_scenarios(scenarios, problem, run.generation, run.seed);
+  r.out = out;
+  return r;
+}
+
 std::string replay_name(const ChosenMember& m, const ScenarioChoice& s) {
   char name[256];
   std::snprintf(name, sizeof name, "%s_id%llu_dd%.3f_sv%.3f_%s.m3r", m.role.c_str(),
@@ -223,17 +243,7 @@ RecordingResult record_members(const MemberRecording& r) {
       result.replays.push_back(std::move(e.replay));
     }
   }
-  const std::string text = index.dump(2) + "\n";
-  const fs::path index_path = out / "index.json";
-  bool same = false;
-  if (fs::is_regular_file(index_path, ec)) {
-    try {
-      same = read_file(index_path.string()) == text;
-    } catch (const InputError&) {
-      same = false;
-    }
-  }
-  if (!same) write_file_atomic(index_path.string(), text);
+  write_file_if_changed((out / "index.json").string(), index.dump(2) + "\n");
   return result;
 }
 

@@ -63,6 +63,14 @@ struct MemberRecording {
   std::function<void(const std::string&)> progress;
 };
 
+// A recording of `members` of `front` (which must outlive it) as `run` played
+// them: its configuration, fixed controller, and the placements `scenarios`
+// (a choose_scenarios spec) name; into `out`. Callers add keep_existing and
+// progress as they need.
+MemberRecording recording_of(const RecordableRun& run, const std::vector<Individual>& front,
+                             const std::vector<std::string>& members, const std::string& scenarios,
+                             const std::string& origin, const std::string& out);
+
 // One replay of the index (index.json's "replays" entries).
 struct RecordedReplay {
   std::string file;  // name inside the directory

@@ -91,7 +91,7 @@ report::ObjectiveStats evaluate_stats(const SimConfig& sim, const ExperimentSpec
   ExperimentSpec spec_e = e;
   // The training scenarios keep the runs' maps; others (random) are placed
   // from the experiment's own seed.
-  if (scenarios != e.scenarios) spec_e.shared_placements = false;
+  if (scenarios != e.scenarios) spec_e.placements = Placements::kOnce;
   spec_e.scenarios = scenarios;
   MicroProblem problem(make_problem_spec(sim, spec_e, kExperimentSeed, threads));
   std::vector<double> out(2 * genomes.size());
@@ -150,12 +150,10 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
         "FVulture of the vultures' final front with the most damage done\n  evolving_side: "
         "opponent\n  scenarios: [clump-vs-clump, zealot-cloud, vulture-cloud]\n"
         "  fixed_controller: {chromosome: \"" +
-        bits + "\"}\n" +
-        (vultures.shared_placements
-             ? "  placements: shared\n  placement_seed: " +
-                   std::to_string(vultures.placement_seed) + "\n"
-             : std::string(vultures.redraw_placements ? "  placements: every-generation\n"
-                                                      : "  placements: once\n")) +
+        bits + "\"}\n" + "  placements: " + placements_name(vultures.placements) + "\n" +
+        (vultures.placements == Placements::kShared
+             ? "  placement_seed: " + std::to_string(vultures.placement_seed) + "\n"
+             : std::string()) +
         (vultures.tick_limit > 0 ? "  tick_limit: " + std::to_string(vultures.tick_limit) + "\n"
                                  : std::string()) +
         "ga:\n  population: " + std::to_string(vultures.population) +

@@ -12,9 +12,9 @@ struct PaperExperimentOptions {
   std::string config_dir;
   int threads = 0;
   bool quiet = false;
-  // Stage 7 (app/paper_videos.hpp): the micro3d-render to run (empty: found
-  // next to this program), no rendering at all, and the frame size (empty:
-  // the render style's).
+  // Stage 7 (app/paper_videos.hpp): the micro3d-render to run (the command
+  // resolves --render with find_renderer before any stage starts), no
+  // rendering at all, and the frame size (empty: the render style's).
   std::string render;
   bool no_videos = false;
   std::string video_size;

@@ -90,20 +90,8 @@ struct Recorded {
 Recorded record_group(const PaperExperimentOptions& o, const fs::path& out, const std::string& dir,
                       const RecordableRun& run, const std::vector<Individual>& front,
                       const std::vector<std::string>& members, const std::string& origin) {
-  const MicroProblem problem(run.spec);
-  MemberRecording r;
-  r.sim = &run.sim;
-  r.spec = &run.spec;
-  r.fixed = fixed_source(run.sim, run.experiment);
-  r.origin = origin;
-  r.experiment = run.experiment.name;
-  r.seed = run.seed;
-  r.generation = run.generation;
-  r.scenarios_spec = "training";
-  r.front_size = static_cast<int>(front.size());
-  r.members = choose_members(front, members);
-  r.scenarios = choose_scenarios("training", problem, run.generation, run.seed);
-  r.out = (out / "replays" / dir).string();
+  MemberRecording r =
+      recording_of(run, front, members, "training", origin, (out / "replays" / dir).string());
   r.keep_existing = true;
   r.progress = [&o, &dir](const std::string& line) { say(o, "replay " + dir + " " + line); };
   Recorded rec{dir, record_members(r)};
@@ -112,17 +100,6 @@ Recorded record_group(const PaperExperimentOptions& o, const fs::path& out, cons
     say(o, "replays/" + dir + ": " + std::to_string(total - rec.result.recorded) + " of " +
                std::to_string(total) + " replays already recorded");
   return rec;
-}
-
-void write_if_changed(const fs::path& path, const std::string& text) {
-  std::error_code ec;
-  if (fs::is_regular_file(path, ec)) {
-    try {
-      if (read_file(path.string()) == text) return;
-    } catch (const InputError&) {
-    }
-  }
-  write_file_atomic(path.string(), text);
 }
 
 nlohmann::json read_json(const fs::path& path) {
@@ -155,7 +132,7 @@ fs::path write_combined_index(const fs::path& out, const std::string& scale,
     }
   }
   const fs::path path = out / "replays" / name;
-  write_if_changed(path, index.dump(2) + "\n");
+  write_file_if_changed(path.string(), index.dump(2) + "\n");
   return path;
 }
 
@@ -300,7 +277,7 @@ void record_paper_videos(const PaperExperimentOptions& o, const SimConfig& sim) 
       read_population_csv(plast_file.string(), {"damage_done", "survival"});
   // With shared placements every run trained on the same maps, so seed 1's
   // run replays each member of P_last exactly as it was scored.
-  if (!vultures.experiment.shared_placements)
+  if (vultures.experiment.placements != Placements::kShared)
     say(o,
         "note: the runs did not share placements; P_last's members from runs other than "
         "seed 1 are replayed on seed 1's placements, not on the ones they were scored on");
@@ -315,11 +292,8 @@ void record_paper_videos(const PaperExperimentOptions& o, const SimConfig& sim) 
   write_combined_index(out, o.scale, groups, "index.json", {});
   if (o.no_videos) return;
 
-  const std::string render = o.render.empty() ? find_renderer("") : o.render;
-  PaperExperimentOptions with_render = o;
-  with_render.render = render;
   const double limit_seconds = vultures.spec.model.world.tick_limit * vultures.spec.model.world.dt;
-  Renderer renderer(with_render, std::max(kMinSpeed, limit_seconds / kMaxClipSeconds));
+  Renderer renderer(o, std::max(kMinSpeed, limit_seconds / kMaxClipSeconds));
   fs::create_directories(out / "videos");
   std::vector<std::string> shown;
   for (const auto& g : groups) {

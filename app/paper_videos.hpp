@@ -20,8 +20,8 @@ std::string find_renderer(const std::string& given);
 // numbers from 16x16 to 7680x4320.
 void check_video_size(const std::string& size);
 
-// Records into OUT/replays/ and, unless o.no_videos, renders into
-// OUT/videos/; the runs and fronts of stages 1 to 4 must exist.
+// Records into OUT/replays/ and, unless o.no_videos, renders with o.render
+// into OUT/videos/; the runs and fronts of stages 1 to 4 must exist.
 void record_paper_videos(const PaperExperimentOptions& o, const SimConfig& sim);
 
 }  // namespace micro3d

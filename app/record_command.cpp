@@ -25,20 +25,9 @@ struct RecordOptions {
 
 int run_record(const RecordOptions& opt) {
   const RecordableRun run = load_recordable_run(opt.run, opt.config_dir);
-  const MicroProblem problem(run.spec);
-  MemberRecording r;
-  r.sim = &run.sim;
-  r.spec = &run.spec;
-  r.fixed = fixed_source(run.sim, run.experiment);
-  r.origin = opt.run;
-  r.experiment = run.experiment.name;
-  r.seed = run.seed;
-  r.generation = run.generation;
-  r.scenarios_spec = opt.scenarios;
-  r.front_size = static_cast<int>(run.front.size());
-  r.members = choose_members(run.front, opt.members);
-  r.scenarios = choose_scenarios(opt.scenarios, problem, run.generation, run.seed);
-  r.out = opt.out.empty() ? (fs::path(opt.run) / "replays").string() : opt.out;
+  MemberRecording r =
+      recording_of(run, run.front, opt.members, opt.scenarios, opt.run,
+                   opt.out.empty() ? (fs::path(opt.run) / "replays").string() : opt.out);
   if (!opt.quiet)
     r.progress = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); };
   const RecordingResult result = record_members(r);

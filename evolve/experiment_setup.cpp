@@ -101,8 +101,8 @@ MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& e
       throw InputError(e.file + ": experiment.scenarios: " + err.what());
     }
   }
-  spec.seed = e.shared_placements ? e.placement_seed : seed;
-  spec.redraw_placements = e.redraw_placements;
+  spec.seed = e.placements == Placements::kShared ? e.placement_seed : seed;
+  spec.redraw_placements = e.placements == Placements::kEveryGeneration;
   spec.threads = threads;
   return spec;
 }
@@ -116,11 +116,9 @@ std::string effective_config_yaml(const SimConfig& sim, const ExperimentSpec& e,
   out << YAML::Key << "evolving_side" << YAML::Value
       << (e.evolving_side == 0 ? "player" : "opponent");
   out << YAML::Key << "scenarios" << YAML::Value << YAML::Flow << e.scenarios;
-  out << YAML::Key << "placements" << YAML::Value
-      << (e.redraw_placements   ? "every-generation"
-          : e.shared_placements ? "shared"
-                                : "once");
-  if (e.shared_placements) out << YAML::Key << "placement_seed" << YAML::Value << e.placement_seed;
+  out << YAML::Key << "placements" << YAML::Value << placements_name(e.placements);
+  if (e.placements == Placements::kShared)
+    out << YAML::Key << "placement_seed" << YAML::Value << e.placement_seed;
   out << YAML::Key << "tick_limit" << YAML::Value << problem.model.world.tick_limit;
   out << YAML::Key << "fixed_controller" << YAML::Value;
   emit_controller(out, problem.model.controllers[1 - e.evolving_side]);

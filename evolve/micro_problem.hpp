@@ -15,8 +15,8 @@ struct MicroProblemSpec {
   SkirmishModel model;  // world, unit types; the fixed side's controller is set
   int evolving_side = kPlayer;
   std::vector<ScenarioSpec> scenarios;
-  std::uint64_t seed =
-      1;  // placements derive from it: the run's seed, or the experiment's shared one
+  // Placements derive from it: the run's seed, or the experiment's shared one.
+  std::uint64_t seed = 1;
   bool redraw_placements = false;  // new placements every generation
   int threads = 1;
 };

@@ -73,6 +73,18 @@ std::vector<std::string> split(const std::string& line, char sep) {
 
 }  // namespace
 
+void write_file_if_changed(const std::string& path, const std::string& content) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    try {
+      if (read_file(path) == content) return;
+    } catch (const InputError&) {
+      // Unreadable: write it afresh.
+    }
+  }
+  write_file_atomic(path, content);
+}
+
 void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   FILE* f = std::fopen(tmp.c_str(), "wb");

@@ -14,6 +14,9 @@ namespace micro3d {
 // directory, flushed, then renamed). Throws std::runtime_error on failure.
 void write_file_atomic(const std::string& path, const std::string& content);
 std::string read_file(const std::string& path);  // throws InputError if unreadable
+// write_file_atomic unless `path` already holds exactly `content` (its
+// modification time then stays as it was: resumed stages leave files alone).
+void write_file_if_changed(const std::string& path, const std::string& content);
 
 // The shortest decimal that reads back to the same double ("inf", "-inf").
 std::string exact_decimal(double v);

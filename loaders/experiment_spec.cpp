@@ -6,6 +6,18 @@
 
 namespace micro3d {
 
+const char* placements_name(Placements p) {
+  switch (p) {
+    case Placements::kEveryGeneration:
+      return "every-generation";
+    case Placements::kShared:
+      return "shared";
+    case Placements::kOnce:
+      break;
+  }
+  return "once";
+}
+
 ExperimentSpec load_experiment(const std::string& path) {
   MapReader root(path, load_yaml_file(path), "");
   ExperimentSpec e;
@@ -49,10 +61,13 @@ ExperimentSpec load_experiment(const std::string& path) {
       }
       f.finish();
     }
-    const std::string placements = x.choice("placements", {"once", "every-generation", "shared"});
-    e.redraw_placements = placements == "every-generation";
-    e.shared_placements = placements == "shared";
-    if (e.shared_placements)
+    const std::string placements =
+        x.choice("placements",
+                 {placements_name(Placements::kOnce), placements_name(Placements::kEveryGeneration),
+                  placements_name(Placements::kShared)});
+    for (Placements p : {Placements::kOnce, Placements::kEveryGeneration, Placements::kShared})
+      if (placements == placements_name(p)) e.placements = p;
+    if (e.placements == Placements::kShared)
       e.placement_seed = static_cast<std::uint64_t>(x.integer("placement_seed", 0, 2147483647));
     else if (x.has("placement_seed"))
       x.fail("placement_seed",

@@ -1,10 +1,17 @@
 #pragma once
 // An evolution experiment (configs/experiments/*.yaml): which side evolves,
 // on which scenarios, against which fixed controller, with which GA settings.
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace micro3d {
+
+// How the runs place the units of their scenarios (docs/EVOLUTION.md): once
+// from the run's seed, afresh every generation, or once from the
+// experiment's placement_seed, the same maps for every run.
+enum class Placements { kOnce, kEveryGeneration, kShared };
+const char* placements_name(Placements p);  // as in the YAML: once, every-generation, shared
 
 struct FixedController {
   enum class Kind { kBaseline, kParams, kFront, kChromosome };
@@ -21,12 +28,9 @@ struct ExperimentSpec {
   int evolving_side = 0;  // 0 player, 1 opponent
   std::vector<std::string> scenarios;
   FixedController fixed;
-  bool redraw_placements = false;
-  // `placements: shared`: every run places the units from this seed, not
-  // from its own, so all runs train (and are compared) on the same maps.
-  bool shared_placements = false;
-  std::uint64_t placement_seed = 0;
-  int tick_limit = 0;  // 0: world.yaml's
+  Placements placements = Placements::kOnce;
+  std::uint64_t placement_seed = 0;  // kShared only
+  int tick_limit = 0;                // 0: world.yaml's
   int population = 0;
   int generations = 0;
   double crossover_probability = 0;

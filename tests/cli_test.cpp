@@ -193,30 +193,29 @@ TEST(Cli, InterruptStopsAtAConsistentCheckpoint) {
   std::filesystem::remove_all(straight);
 }
 
+// An experiment file with the given scenarios, placement lines and GA keys.
+void write_experiment(const std::string& path, const std::string& scenarios,
+                      const std::string& placements, const std::string& mutation_key) {
+  std::ofstream(path) << "experiment:\n  name: t\n  evolving_side: player\n  scenarios: ["
+                      << scenarios << "]\n  fixed_controller: baseline\n"
+                      << placements
+                      << "ga: {population: 4, generations: 2, crossover_probability: 0.9, "
+                      << mutation_key << ": 0.05}\n";
+}
+
 TEST(Cli, EvolveBadInput) {
   const std::string typo = temp_path("typo.yaml");
-  std::ofstream(typo) << "experiment:\n  name: t\n  evolving_side: player\n  scenarios: [random]\n"
-                         "  fixed_controller: baseline\n  placements: once\n"
-                         "ga: {population: 4, generations: 2, crossover_probability: 0.9, "
-                         "mutaton_probability: 0.05}\n";
+  const std::string once = "  placements: once\n";
+  write_experiment(typo, "random", once, "mutaton_probability");
   expect_bad_input("evolve --config " + typo + " --out " + temp_path("x"),
                    "ga.mutaton_probability: unknown key (did you mean 'mutation_probability'?)");
-  std::ofstream(typo) << "experiment:\n  name: t\n  evolving_side: player\n  scenarios: [nowhere]\n"
-                         "  fixed_controller: baseline\n  placements: once\n"
-                         "ga: {population: 4, generations: 2, crossover_probability: 0.9, "
-                         "mutation_probability: 0.05}\n";
+  write_experiment(typo, "nowhere", once, "mutation_probability");
   expect_bad_input("evolve --config " + typo + " --out " + temp_path("x"),
                    "unknown scenario 'nowhere'");
-  std::ofstream(typo) << "experiment:\n  name: t\n  evolving_side: player\n  scenarios: [random]\n"
-                         "  fixed_controller: baseline\n  placements: shared\n"
-                         "ga: {population: 4, generations: 2, crossover_probability: 0.9, "
-                         "mutation_probability: 0.05}\n";
+  write_experiment(typo, "random", "  placements: shared\n", "mutation_probability");
   expect_bad_input("evolve --config " + typo + " --out " + temp_path("x"),
                    "missing key 'placement_seed'");
-  std::ofstream(typo) << "experiment:\n  name: t\n  evolving_side: player\n  scenarios: [random]\n"
-                         "  fixed_controller: baseline\n  placements: once\n  placement_seed: 3\n"
-                         "ga: {population: 4, generations: 2, crossover_probability: 0.9, "
-                         "mutation_probability: 0.05}\n";
+  write_experiment(typo, "random", once + "  placement_seed: 3\n", "mutation_probability");
   expect_bad_input("evolve --config " + typo + " --out " + temp_path("x"),
                    "experiment.placement_seed: only with placements: shared");
   expect_bad_input("evolve --config /no/such.yaml --out " + temp_path("x"),

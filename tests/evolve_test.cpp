@@ -35,14 +35,14 @@ std::string temp_dir(const std::string& name) {
 // with `once` each run draws its own.
 TEST(MicroProblem, SharedPlacementsAreTheSameForEverySeed) {
   ExperimentSpec e = load_experiment(MICRO3D_TEST_CONFIG_DIR "/experiments/quick.yaml");
-  ASSERT_TRUE(e.shared_placements);
+  ASSERT_EQ(e.placements, Placements::kShared);
   const MicroProblem a(make_problem_spec(test::paper_config(), e, 1, 1));
   const MicroProblem b(make_problem_spec(test::paper_config(), e, 7, 1));
   for (int s = 0; s < 3; ++s) EXPECT_EQ(a.placement_seed(s, 0), b.placement_seed(s, 0));
   e.placement_seed += 1;
   const MicroProblem c(make_problem_spec(test::paper_config(), e, 1, 1));
   EXPECT_NE(a.placement_seed(0, 0), c.placement_seed(0, 0));
-  e.shared_placements = false;
+  e.placements = Placements::kOnce;
   const MicroProblem d(make_problem_spec(test::paper_config(), e, 1, 1));
   const MicroProblem f(make_problem_spec(test::paper_config(), e, 7, 1));
   EXPECT_NE(d.placement_seed(0, 0), f.placement_seed(0, 0));

@@ -464,6 +464,16 @@ TEST(FrontFilesTest, MalformedCsvNamesFileAndLine) {
 
 // --- micro3d plot ----------------------------------------------------------
 
+// run_plot's InputError message, or "no InputError".
+std::string plot_error(const PlotOptions& o) {
+  try {
+    run_plot(o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no InputError";
+}
+
 void run_cli(const std::string& args) {
   CLI::App app;
   register_plot_command(app);
@@ -543,38 +553,30 @@ TEST(PlotCommandTest, ErrorsAreInputErrorsNamingTheFile) {
   TempDir dir;
   write_run(dir / "good", 1);
   write_text(dir / "bad/population/gen-000.csv", std::string(kHeader) + "1,0,inf,0.1,oops,01\n");
-  auto error_of = [&](const PlotOptions& o) {
-    try {
-      run_plot(o);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no InputError");
-  };
   PlotOptions o;
   o.kind = "fronts";
   o.out = dir / "f.png";
   o.runs = {dir / "missing"};
-  EXPECT_NE(error_of(o).find(dir / "missing"), std::string::npos);
+  EXPECT_NE(plot_error(o).find(dir / "missing"), std::string::npos);
   o.runs = {dir / "good", dir / "bad"};
-  EXPECT_NE(error_of(o).find(dir / "bad/population/gen-000.csv:2:"), std::string::npos);
+  EXPECT_NE(plot_error(o).find(dir / "bad/population/gen-000.csv:2:"), std::string::npos);
   fs::create_directories(dir / "empty/population");
   o.runs = {dir / "empty"};
-  EXPECT_NE(error_of(o).find(dir / "empty/population"), std::string::npos);
+  EXPECT_NE(plot_error(o).find(dir / "empty/population"), std::string::npos);
   o.runs = {dir / "good"};
   o.kind = "scatter";
-  EXPECT_NE(error_of(o).find("--kind"), std::string::npos);
+  EXPECT_NE(plot_error(o).find("--kind"), std::string::npos);
   o.kind = "front-evolution";
   o.runs = {dir / "good", dir / "good"};
-  EXPECT_NE(error_of(o).find("one run"), std::string::npos);
+  EXPECT_NE(plot_error(o).find("one run"), std::string::npos);
   o.runs = {dir / "good"};
   o.out = dir / "no/such/dir/f.png";
-  EXPECT_NE(error_of(o).find(o.out), std::string::npos);
+  EXPECT_NE(plot_error(o).find(o.out), std::string::npos);
   o.out = dir / "f.pdf";
-  EXPECT_NE(error_of(o).find(o.out), std::string::npos);
+  EXPECT_NE(plot_error(o).find(o.out), std::string::npos);
   fs::create_directories(dir / "taken.png/inside");
   o.out = dir / "taken.png";
-  EXPECT_NE(error_of(o).find(o.out), std::string::npos);
+  EXPECT_NE(plot_error(o).find(o.out), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "f.png"));
 }
 
@@ -690,30 +692,22 @@ TEST(PlotCommandTest, ExperimentKindsWriteFiguresOfTheRequestedSize) {
 TEST(PlotCommandTest, ExperimentKindsNeedAnExperimentAndRunKindsRuns) {
   TempDir dir;
   write_experiment(dir / "exp");
-  auto error_of = [&](PlotOptions o) {
-    o.out = dir / "f.png";
-    try {
-      run_plot(o);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no InputError");
-  };
   PlotOptions o;
+  o.out = dir / "f.png";
   o.kind = "unions";
-  EXPECT_NE(error_of(o).find("--experiment"), std::string::npos);
+  EXPECT_NE(plot_error(o).find("--experiment"), std::string::npos);
   o.runs = {dir / "exp/runs/vultures-seed-01"};
   o.experiment = dir / "exp";
-  EXPECT_NE(error_of(o).find("not --run"), std::string::npos);
+  EXPECT_NE(plot_error(o).find("not --run"), std::string::npos);
   o.kind = "fronts";
-  EXPECT_NE(error_of(o).find("--run"), std::string::npos);
+  EXPECT_NE(plot_error(o).find("--run"), std::string::npos);
   o.runs.clear();
   o.kind = "random-scenarios";
   o.experiment = dir / "nowhere";
-  EXPECT_NE(error_of(o).find(dir / "nowhere"), std::string::npos);
+  EXPECT_NE(plot_error(o).find(dir / "nowhere"), std::string::npos);
   fs::remove(dir / "exp/stats/evaluations.json");
   o.experiment = dir / "exp";
-  EXPECT_NE(error_of(o).find("evaluations.json"), std::string::npos);
+  EXPECT_NE(plot_error(o).find("evaluations.json"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "f.png"));
 }
 
