@@ -26,13 +26,18 @@ void running_sums_along_rows(T* a, std::size_t rows, std::size_t len) {
     T* __restrict a1 = a0 + len;
     T* __restrict a2 = a1 + len;
     T* __restrict a3 = a2 + len;
+    // Running sums in registers: a read-modify-write of a[x - 1] would wait
+    // on a store-to-load forward at every element.
+    T s0 = a0[0], s1 = a1[0], s2 = a2[0], s3 = a3[0];
     for (std::size_t x = 1; x < len; ++x) {
-      a0[x] += a0[x - 1], a1[x] += a1[x - 1], a2[x] += a2[x - 1], a3[x] += a3[x - 1];
+      s0 += a0[x], s1 += a1[x], s2 += a2[x], s3 += a3[x];
+      a0[x] = s0, a1[x] = s1, a2[x] = s2, a3[x] = s3;
     }
   }
   for (; r < rows; ++r) {
-    T* a0 = a + r * len;
-    for (std::size_t x = 1; x < len; ++x) a0[x] += a0[x - 1];
+    T* __restrict a0 = a + r * len;
+    T s0 = a0[0];
+    for (std::size_t x = 1; x < len; ++x) a0[x] = s0 += a0[x];
   }
 }
 
@@ -163,7 +168,10 @@ void InfluenceMap::group_sources(int r) {
     b.count = static_cast<int>(order_.size()) - b.first;
     b.offset = offset;
     const Cell d = b.dim();
+    // Boxes start on a chunk of kChunk words (lowest_cell scans by chunks);
+    // the gap stays 0, which no source covers.
     offset += static_cast<std::size_t>(d[0]) * d[1] * d[2];
+    offset = (offset + kChunk - 1) / kChunk * kChunk;
     boxes_.push_back(b);
   }
   value_.assign(offset, 0);  // capacity is kept: no allocation once warmed up
@@ -284,66 +292,74 @@ void InfluenceMap::build(const std::vector<InfluenceSource>& sources,
   }
 }
 
-int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
-  // Pass 1: the lowest value over covered cells, row by row (integer min,
-  // vectorises); remember each row's minimum.
-  constexpr std::int64_t kNone = std::numeric_limits<std::int64_t>::max();
-  std::int64_t lowest = kNone;
-  row_lowest_.clear();
-  for (const Box& b : boxes_) {
-    const Cell d = b.dim();
-    for (int iz = 0; iz <= b.hi[2] - b.lo[2]; ++iz) {
-      for (int iy = 0; iy <= b.hi[1] - b.lo[1]; ++iy) {
-        const std::size_t row = b.offset + (static_cast<std::size_t>(iz) * d[1] + iy) * d[0];
-        const std::int64_t* v = &value_[row];
-        std::int64_t row_min = kNone;
-        if (packed_) {
-          for (int ix = 0; ix < d[0] - 1; ++ix) {
-            const std::int64_t x = v[ix] >= kHalfCountUnit ? unpack_value(v[ix]) : kNone;
-            row_min = x < row_min ? x : row_min;
-          }
-        } else {
-          const std::int32_t* n = &count_[row];
-          for (int ix = 0; ix < d[0] - 1; ++ix) {
-            const std::int64_t x = n[ix] > 0 ? v[ix] : kNone;
-            row_min = x < row_min ? x : row_min;
-          }
-        }
-        row_lowest_.push_back(row_min);
-        lowest = std::min(lowest, row_min);
-      }
+namespace {
+
+// Eight stored words at a time (one AVX-512 register, or two AVX ones).
+constexpr int kWordsPerStep = 8;
+using Words =
+    std::int64_t __attribute__((vector_size(kWordsPerStep * sizeof(std::int64_t)), aligned(8)));
+
+}  // namespace
+
+std::int64_t InfluenceMap::chunk_lowest(std::size_t chunk) const {
+  // The lowest covered value of the chunk's words, or kNone.
+  const std::size_t i = chunk * kChunk;
+  std::int64_t m = kNone;
+  if (packed_) {
+    const Words none = Words{} + kNone;
+    Words lowest = none;
+    for (int k = 0; k < kChunk; k += kWordsPerStep) {
+      const Words w = *reinterpret_cast<const Words*>(&value_[i + k]);
+      const Words v = w - (((w + kHalfCountUnit) >> kCountShift) << kCountShift);
+      const Words x = w >= kHalfCountUnit ? v : none;
+      lowest = x < lowest ? x : lowest;
     }
+    for (int k = 0; k < kWordsPerStep; ++k) m = lowest[k] < m ? lowest[k] : m;
+    return m;
+  }
+  for (int k = 0; k < kChunk; ++k) {
+    const std::int64_t x = count_[i + k] > 0 ? value_[i + k] : kNone;
+    m = x < m ? x : m;
+  }
+  return m;
+}
+
+int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
+  // Pass 1: the lowest value over covered cells, chunk by chunk over the
+  // stored words (the extra slabs and the gaps between boxes are never
+  // covered); remember each chunk's lowest.
+  const std::size_t chunks = value_.size() / kChunk;
+  chunk_lowest_.resize(chunks);
+  std::int64_t lowest = kNone;
+  for (std::size_t c = 0; c < chunks; ++c) {
+    chunk_lowest_[c] = chunk_lowest(c);
+    lowest = std::min(lowest, chunk_lowest_[c]);
   }
   if (lowest == kNone) return -1;
-  // Pass 2: in the rows holding it, the cell nearest the centroid, then the
-  // lowest linear index. Per-axis squared offsets make a candidate's distance
-  // two additions.
-  for (int a = 0; a < 3; ++a) {
-    axis_d2_[a].resize(dims_[a]);
-    for (int i = 0; i < dims_[a]; ++i) {
-      const double off = origin_[a] + cell_size_ * (i + 0.5) - centroid[a];
-      axis_d2_[a][i] = off * off;
-    }
-  }
+  // Pass 2: in the chunks holding it, the cell nearest the centroid, then
+  // the lowest linear index (so the scan order does not matter). Squared
+  // offsets per axis, only for the few cells that hold the lowest value.
+  auto axis_d2 = [&](int a, int i) {
+    const double off = origin_[a] + cell_size_ * (i + 0.5) - centroid[a];
+    return off * off;
+  };
   int best = -1;
   double best_d2 = 0;
-  std::size_t row_index = 0;
   for (const Box& b : boxes_) {
     const Cell d = b.dim();
-    for (int iz = b.lo[2]; iz <= b.hi[2]; ++iz) {
-      for (int iy = b.lo[1]; iy <= b.hi[1]; ++iy) {
-        if (row_lowest_[row_index++] != lowest) continue;
-        const std::size_t row =
-            b.offset + (static_cast<std::size_t>(iz - b.lo[2]) * d[1] + (iy - b.lo[1])) * d[0];
-        const double dyz = axis_d2_[1][iy] + axis_d2_[2][iz];
-        for (int ix = b.lo[0]; ix <= b.hi[0]; ++ix) {
-          const std::size_t o = row + (ix - b.lo[0]);
-          if (!covered_at(o) || value_at(o) != lowest) continue;
-          const double d2 = axis_d2_[0][ix] + dyz;
-          const int linear = linear_index({ix, iy, iz});
-          if (best < 0 || d2 < best_d2 || (d2 == best_d2 && linear < best))
-            best = linear, best_d2 = d2;
-        }
+    const std::size_t size = static_cast<std::size_t>(d[0]) * d[1] * d[2];
+    for (std::size_t c = b.offset / kChunk; c * kChunk < b.offset + size; ++c) {
+      if (chunk_lowest_[c] != lowest) continue;
+      for (std::size_t o = c * kChunk; o < (c + 1) * kChunk && o < b.offset + size; ++o) {
+        if (!covered_at(o) || value_at(o) != lowest) continue;
+        const std::size_t local = o - b.offset;
+        const int ix = b.lo[0] + static_cast<int>(local % d[0]);
+        const int iy = b.lo[1] + static_cast<int>(local / d[0] % d[1]);
+        const int iz = b.lo[2] + static_cast<int>(local / (static_cast<std::size_t>(d[0]) * d[1]));
+        const double d2 = axis_d2(0, ix) + (axis_d2(1, iy) + axis_d2(2, iz));
+        const int linear = linear_index({ix, iy, iz});
+        if (best < 0 || d2 < best_d2 || (d2 == best_d2 && linear < best))
+          best = linear, best_d2 = d2;
       }
     }
   }

@@ -104,8 +104,10 @@ class InfluenceMap {
   static constexpr std::int64_t kHalfCountUnit = kCountUnit / 2;
   bool packed_ = false;
   std::vector<std::int64_t> pattern_;
-  mutable std::array<std::vector<double>, 3> axis_d2_;  // lowest_cell scratch
-  mutable std::vector<std::int64_t> row_lowest_;
+  static constexpr int kChunk = 64;  // words per step of lowest_cell's scan
+  static constexpr std::int64_t kNone = INT64_MAX;
+  std::int64_t chunk_lowest(std::size_t chunk) const;
+  mutable std::vector<std::int64_t> chunk_lowest_;  // lowest_cell scratch
 };
 
 }  // namespace micro3d

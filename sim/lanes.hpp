@@ -5,7 +5,6 @@
 // whatever the instruction set. Private to sim's hot loops.
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 
 namespace micro3d::lanes {
 
@@ -13,14 +12,17 @@ inline constexpr int kWidth = 4;
 using Lanes = double __attribute__((vector_size(kWidth * sizeof(double))));
 using Mask = std::int64_t __attribute__((vector_size(kWidth * sizeof(double))));
 
+// Unaligned access through a vector of doubles, not memcpy: a double store
+// then cannot alias the pointers inside a std::vector, so loops keep their
+// array addresses in registers instead of reloading them after every store.
+using UnalignedLanes = double __attribute__((vector_size(kWidth * sizeof(double)), aligned(8)));
+
 inline Lanes load(const double* p) {
-  Lanes v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
+  return *reinterpret_cast<const UnalignedLanes*>(p);
 }
 
 inline void store(double* p, Lanes v) {
-  std::memcpy(p, &v, sizeof v);
+  *reinterpret_cast<UnalignedLanes*>(p) = v;
 }
 
 inline Lanes splat(double v) {
@@ -32,9 +34,39 @@ inline double sum(Lanes v) {
   return (v[0] + v[1]) + (v[2] + v[3]);
 }
 
-inline Lanes sqrt(Lanes v) {
-  for (int k = 0; k < kWidth; ++k) v[k] = std::sqrt(v[k]);
+// Lane-wise sqrt for Lanes and Wide.
+template <typename V>
+inline V sqrt(V v) {
+  for (int k = 0; k < static_cast<int>(sizeof(V) / sizeof(double)); ++k) v[k] = std::sqrt(v[k]);
   return v;
+}
+
+// Twice the width, for the pair loops: their per-pair work is independent
+// lane by lane, so eight pairs go through one AVX-512 register (or two AVX
+// ones) at a time; the halves come back as Lanes so that running sums keep
+// the four-lane order, and so the same bits, whatever the width.
+inline constexpr int kWideWidth = 2 * kWidth;
+using Wide = double __attribute__((vector_size(kWideWidth * sizeof(double))));
+using UnalignedWide = double __attribute__((vector_size(kWideWidth * sizeof(double)), aligned(8)));
+
+inline Wide load_wide(const double* p) {
+  return *reinterpret_cast<const UnalignedWide*>(p);
+}
+
+inline void store_wide(double* p, Wide v) {
+  *reinterpret_cast<UnalignedWide*>(p) = v;
+}
+
+inline Wide splat_wide(double v) {
+  return Wide{v, v, v, v, v, v, v, v};
+}
+
+inline Lanes low_half(Wide v) {
+  return __builtin_shufflevector(v, v, 0, 1, 2, 3);
+}
+
+inline Lanes high_half(Wide v) {
+  return __builtin_shufflevector(v, v, 4, 5, 6, 7);
 }
 
 // std::clamp lane by lane (same comparisons, so NaN passes through alike).

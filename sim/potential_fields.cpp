@@ -18,56 +18,65 @@ using lanes::Lanes;
 using lanes::load;
 using lanes::splat;
 using lanes::store;
-static_assert(kLanes == lanes::kWidth);
+using lanes::Wide;
+static_assert(kLanes == lanes::kWidth && kBlockPadding == lanes::kWideWidth);
+
+inline Lanes broadcast(Lanes, double v) {
+  return splat(v);
+}
+inline Wide broadcast(Wide, double v) {
+  return lanes::splat_wide(v);
+}
 
 // x^e lane by lane, prepared once per law: the same products as
-// integer_power() (a factor that is skipped there is a multiplication by 1.0
-// here, which is exact), but without branches in the pair loop.
-using LaneMask = lanes::Mask;
-
+// integer_power(), skipping the same factors. The exponent's bits are one
+// per law, not per lane, so they are tested as scalars (branches that always
+// go the same way in a loop) rather than selected lane by lane. V is Lanes
+// or Wide.
+template <typename V>
 struct LanePower {
+  static constexpr int kWidth = static_cast<int>(sizeof(V) / sizeof(double));
   bool negative = false;
   bool fractional = false;  // a non-integer exponent: std::pow lane by lane
   double exponent = 0;
-  LaneMask use1{}, use2{}, use4{}, use8{};
+  bool use1 = false, use2 = false, use4 = false, use8 = false;
 
   explicit LanePower(double real_e) : exponent(real_e) {
     const int e = static_cast<int>(real_e);
     fractional = e != real_e;
     const unsigned k = static_cast<unsigned>(e < 0 ? -e : e);
     negative = e < 0;
-    use1 = LaneMask{} - static_cast<std::int64_t>(k & 1u);
-    use2 = LaneMask{} - static_cast<std::int64_t>((k >> 1) & 1u);
-    use4 = LaneMask{} - static_cast<std::int64_t>((k >> 2) & 1u);
-    use8 = LaneMask{} - static_cast<std::int64_t>((k >> 3) & 1u);
+    use1 = k & 1u, use2 = k & 2u, use4 = k & 4u, use8 = k & 8u;
   }
 
-  Lanes operator()(Lanes x, Lanes inv_x) const {
+  V operator()(V x, V inv_x) const {
     if (fractional) {
-      for (int k = 0; k < lanes::kWidth; ++k) x[k] = std::pow(x[k], exponent);
+      for (int k = 0; k < kWidth; ++k) x[k] = std::pow(x[k], exponent);
       return x;
     }
-    const Lanes one = splat(1.0);
-    const Lanes b = negative ? inv_x : x;
-    const Lanes b2 = b * b, b4 = b2 * b2, b8 = b4 * b4;
-    Lanes r = use1 ? b : one;
-    r *= use2 ? b2 : one;
-    r *= use4 ? b4 : one;
-    r *= use8 ? b8 : one;
+    const V b = negative ? inv_x : x;
+    const V b2 = b * b, b4 = b2 * b2;
+    V r = use1 ? b : broadcast(V{}, 1.0);
+    if (use2) r *= b2;
+    if (use4) r *= b4;
+    if (use8) r *= b4 * b4;
     return r;
   }
 };
 
-// A pair law ready for the lanes; a field whose coefficient is 0 costs
+using Power = LanePower<Lanes>;
+using WidePower = LanePower<Wide>;
+
+// A pair law ready for the wide lanes; a field whose coefficient is 0 costs
 // nothing (the baseline leaves most of them off).
 struct LaneLaw {
-  Lanes attract_c, repel_c;
-  LanePower attract_e, repel_e;
+  Wide attract_c, repel_c;
+  WidePower attract_e, repel_e;
   bool has_attract, has_repel;
 
   explicit LaneLaw(const PairLaw& law)
-      : attract_c(splat(law.attract.c)),
-        repel_c(splat(law.repel.c)),
+      : attract_c(lanes::splat_wide(law.attract.c)),
+        repel_c(lanes::splat_wide(law.repel.c)),
         attract_e(law.attract.e),
         repel_e(law.repel.e),
         has_attract(law.attract.c != 0),
@@ -77,30 +86,38 @@ struct LaneLaw {
 // What a pair's two directions share: offsets, 1/d (0 for coincident units)
 // and the distance base with its reciprocal.
 struct PairGeometry {
-  Lanes dx, dy, dz, d2, inv_d, x, inv_x;
+  Wide dx, dy, dz, d2, inv_d, x, inv_x;
 };
 
-inline PairGeometry pair_geometry(const FieldBlock& other, int j, double px, double py, double pz) {
+inline PairGeometry pair_geometry(const double* __restrict ox, const double* __restrict oy,
+                                  const double* __restrict oz, double px, double py, double pz) {
   PairGeometry g;
-  g.dx = load(&other.x[j]) - px;
-  g.dy = load(&other.y[j]) - py;
-  g.dz = load(&other.z[j]) - pz;
+  g.dx = lanes::load_wide(ox) - px;
+  g.dy = lanes::load_wide(oy) - py;
+  g.dz = lanes::load_wide(oz) - pz;
   g.d2 = g.dx * g.dx + g.dy * g.dy + g.dz * g.dz;
-  const Lanes d = lanes::sqrt(g.d2);
+  const Wide d = lanes::sqrt(g.d2);
   g.x = 1.0 + d * 1e-3;
   // One division serves both reciprocals: 1/(d x) times x or d.
-  const Lanes q = 1.0 / (d * g.x);
-  const auto apart = g.d2 > Lanes{};
-  g.inv_d = apart ? g.x * q : Lanes{};
-  g.inv_x = apart ? d * q : splat(1.0);
+  const Wide q = 1.0 / (d * g.x);
+  const auto apart = g.d2 > Wide{};
+  g.inv_d = apart ? g.x * q : Wide{};
+  g.inv_x = apart ? d * q : lanes::splat_wide(1.0);
   return g;
 }
 
-inline Lanes law_value(const LaneLaw& law, const PairGeometry& g) {
-  Lanes v{};
+inline Wide law_value(const LaneLaw& law, const PairGeometry& g) {
+  Wide v{};
   if (law.has_attract) v = law.attract_c * law.attract_e(g.x, g.inv_x);
   if (law.has_repel) v -= law.repel_c * law.repel_e(g.x, g.inv_x);
   return v;
+}
+
+// acc += the eight values of v as two four-lane steps (entries j..j+3, then
+// j+4..j+7 when any of them is a unit): the additions of a four-lane loop.
+inline void add_in_order(Lanes& acc, Wide v, bool second_half) {
+  acc += lanes::low_half(v);
+  if (second_half) acc += lanes::high_half(v);
 }
 
 }  // namespace
@@ -120,7 +137,7 @@ double enemy_terms(const ControllerParams& p, double h, double w) {
 }
 
 void FieldBlock::reserve(int capacity) {
-  const std::size_t n = static_cast<std::size_t>(capacity) + kLanes;
+  const std::size_t n = static_cast<std::size_t>(capacity) + kBlockPadding;
   for (auto* v : {&x, &y, &z, &health, &cooldown, &friend_terms, &enemy_terms, &mask, &fx, &fy, &fz,
                   &target_x, &target_y, &target_z, &target_on, &nearest_d2, &nearest})
     v->reserve(n);
@@ -147,7 +164,7 @@ namespace {
 // Four ratio laws, attract_h - repel_h + attract_w - repel_w, on lanes of
 // health and cooldown fractions: ratio_law's arithmetic, lane by lane.
 struct LaneTerms {
-  LanePower pa, pb, pc, pd;
+  Power pa, pb, pc, pd;
   Lanes ca, cb, cc, cd;
   LaneTerms(const FieldParam& a, const FieldParam& b, const FieldParam& c, const FieldParam& d)
       : pa(a.e),
@@ -168,9 +185,9 @@ struct LaneTerms {
 }  // namespace
 
 void FieldBlock::seal(const ControllerParams& own, const ControllerParams& other) {
-  // kLanes padding entries beyond count: a run of lanes starting at any
-  // entry < count stays inside the arrays.
-  for (int k = 0; k < kLanes; ++k) {
+  // Padding beyond count: a run of eight lanes starting at any entry < count
+  // stays inside the arrays.
+  for (int k = 0; k < kBlockPadding; ++k) {
     x.push_back(0), y.push_back(0), z.push_back(0);
     health.push_back(0), cooldown.push_back(0), mask.push_back(0);
     unit.push_back(-1);
@@ -197,68 +214,112 @@ void FieldBlock::seal(const ControllerParams& own, const ControllerParams& other
 
 void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {
   const LaneLaw law(pair_law);
+  const int n = b.count;
+  const double* __restrict x = b.x.data();
+  const double* __restrict y = b.y.data();
+  const double* __restrict z = b.z.data();
+  const double* __restrict terms = b.friend_terms.data();
+  const double* __restrict mask = b.mask.data();
+  double* __restrict fx = b.fx.data();
+  double* __restrict fy = b.fy.data();
+  double* __restrict fz = b.fz.data();
   // Row i meets j > i only; the pair's force on j is written into j's
   // accumulator directly. Order of additions is fixed: deterministic.
-  for (int i = 0; i < b.count; ++i) {
-    const double px = b.x[i], py = b.y[i], pz = b.z[i];
-    const Lanes terms_i = splat(b.friend_terms[i]);
+  for (int i = 0; i < n; ++i) {
+    const double px = x[i], py = y[i], pz = z[i];
+    const Wide terms_i = lanes::splat_wide(terms[i]);
     Lanes ax{}, ay{}, az{};
-    for (int j = i + 1; j < b.count; j += kLanes) {
-      const PairGeometry g = pair_geometry(b, j, px, py, pz);
-      const Lanes law_d = law_value(law, g);
-      const Lanes m = load(&b.mask[j]) * g.inv_d;
-      const Lanes on_i = (law_d + load(&b.friend_terms[j])) * m;
-      const Lanes on_j = (law_d + terms_i) * m;
-      ax += on_i * g.dx, ay += on_i * g.dy, az += on_i * g.dz;
-      store(&b.fx[j], load(&b.fx[j]) - on_j * g.dx);
-      store(&b.fy[j], load(&b.fy[j]) - on_j * g.dy);
-      store(&b.fz[j], load(&b.fz[j]) - on_j * g.dz);
+    for (int j = i + 1; j < n; j += kBlockPadding) {
+      const PairGeometry g = pair_geometry(x + j, y + j, z + j, px, py, pz);
+      const Wide law_d = law_value(law, g);
+      const Wide m = lanes::load_wide(mask + j) * g.inv_d;
+      const Wide on_i = (law_d + lanes::load_wide(terms + j)) * m;
+      const Wide on_j = (law_d + terms_i) * m;
+      const bool second_half = j + kLanes < n;
+      add_in_order(ax, on_i * g.dx, second_half);
+      add_in_order(ay, on_i * g.dy, second_half);
+      add_in_order(az, on_i * g.dz, second_half);
+      lanes::store_wide(fx + j, lanes::load_wide(fx + j) - on_j * g.dx);
+      lanes::store_wide(fy + j, lanes::load_wide(fy + j) - on_j * g.dy);
+      lanes::store_wide(fz + j, lanes::load_wide(fz + j) - on_j * g.dz);
     }
-    b.fx[i] += lanes::sum(ax), b.fy[i] += lanes::sum(ay), b.fz[i] += lanes::sum(az);
+    fx[i] += lanes::sum(ax), fy[i] += lanes::sum(ay), fz[i] += lanes::sum(az);
   }
 }
+
+namespace {
+
+// Each a entry's nearest b entry, kept per lane of a four-lane stride over
+// b (lane k sees entries j with j % 4 == k); padding never wins.
+struct RowNearest {
+  Lanes d2 = splat(std::numeric_limits<double>::infinity());
+  Lanes j = splat(-1.0);
+
+  void update(Lanes pair_d2, Lanes lane_j, Lanes lane_mask) {
+    const auto closer = (pair_d2 < d2) & (lane_mask > Lanes{});
+    d2 = closer ? pair_d2 : d2;
+    j = closer ? lane_j : j;
+  }
+  // Lanes hold the first minimum of their own stride; the lowest (d2, j) wins.
+  void result(double& best_d2, double& best_j) const {
+    best_d2 = std::numeric_limits<double>::infinity(), best_j = -1;
+    for (int k = 0; k < kLanes; ++k) {
+      if (j[k] < 0) continue;
+      if (best_j < 0 || d2[k] < best_d2 || (d2[k] == best_d2 && j[k] < best_j))
+        best_d2 = d2[k], best_j = j[k];
+    }
+  }
+};
+
+}  // namespace
 
 void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& pair_law_a,
                             const PairLaw& pair_law_b) {
   const LaneLaw law_a(pair_law_a), law_b(pair_law_b);
+  const int nb = b.count;
+  const double* __restrict bx = b.x.data();
+  const double* __restrict by = b.y.data();
+  const double* __restrict bz = b.z.data();
+  const double* __restrict b_terms = b.enemy_terms.data();
+  const double* __restrict b_mask = b.mask.data();
+  double* __restrict b_fx = b.fx.data();
+  double* __restrict b_fy = b.fy.data();
+  double* __restrict b_fz = b.fz.data();
+  double* __restrict b_nearest_d2 = b.nearest_d2.data();
+  double* __restrict b_nearest = b.nearest.data();
+  const Wide lane_offsets = {0, 1, 2, 3, 4, 5, 6, 7};
   for (int i = 0; i < a.count; ++i) {
     const double px = a.x[i], py = a.y[i], pz = a.z[i];
-    const Lanes terms_i = splat(a.enemy_terms[i]);
-    const Lanes index_i = splat(static_cast<double>(i));
+    const Wide terms_i = lanes::splat_wide(a.enemy_terms[i]);
+    const Wide index_i = lanes::splat_wide(static_cast<double>(i));
     Lanes ax{}, ay{}, az{};
-    Lanes row_d2 = splat(std::numeric_limits<double>::infinity());
-    Lanes row_j = splat(-1.0);
-    for (int j = 0; j < b.count; j += kLanes) {
-      const PairGeometry g = pair_geometry(b, j, px, py, pz);
-      const Lanes mask = load(&b.mask[j]);
-      const Lanes m = mask * g.inv_d;
-      const Lanes on_i = (law_value(law_a, g) + load(&b.enemy_terms[j])) * m;
-      const Lanes on_j = (law_value(law_b, g) + terms_i) * m;
-      ax += on_i * g.dx, ay += on_i * g.dy, az += on_i * g.dz;
-      store(&b.fx[j], load(&b.fx[j]) - on_j * g.dx);
-      store(&b.fy[j], load(&b.fy[j]) - on_j * g.dy);
-      store(&b.fz[j], load(&b.fz[j]) - on_j * g.dz);
+    RowNearest row;
+    for (int j = 0; j < nb; j += kBlockPadding) {
+      const PairGeometry g = pair_geometry(bx + j, by + j, bz + j, px, py, pz);
+      const Wide mask = lanes::load_wide(b_mask + j);
+      const Wide m = mask * g.inv_d;
+      const Wide on_i = (law_value(law_a, g) + lanes::load_wide(b_terms + j)) * m;
+      const Wide on_j = (law_value(law_b, g) + terms_i) * m;
+      const bool second_half = j + kLanes < nb;
+      add_in_order(ax, on_i * g.dx, second_half);
+      add_in_order(ay, on_i * g.dy, second_half);
+      add_in_order(az, on_i * g.dz, second_half);
+      lanes::store_wide(b_fx + j, lanes::load_wide(b_fx + j) - on_j * g.dx);
+      lanes::store_wide(b_fy + j, lanes::load_wide(b_fy + j) - on_j * g.dy);
+      lanes::store_wide(b_fz + j, lanes::load_wide(b_fz + j) - on_j * g.dz);
       // Nearest enemy of each j: strict < keeps the lowest i on ties.
-      const Lanes col_d2 = load(&b.nearest_d2[j]);
+      const Wide col_d2 = lanes::load_wide(b_nearest_d2 + j);
       const auto closer = g.d2 < col_d2;
-      store(&b.nearest_d2[j], closer ? g.d2 : col_d2);
-      store(&b.nearest[j], closer ? index_i : load(&b.nearest[j]));
-      // Nearest enemy of i, per lane; padding never wins.
-      const Lanes lane_j = Lanes{0, 1, 2, 3} + static_cast<double>(j);
-      const auto row_closer = (g.d2 < row_d2) & (mask > Lanes{});
-      row_d2 = row_closer ? g.d2 : row_d2;
-      row_j = row_closer ? lane_j : row_j;
+      lanes::store_wide(b_nearest_d2 + j, closer ? g.d2 : col_d2);
+      lanes::store_wide(b_nearest + j, closer ? index_i : lanes::load_wide(b_nearest + j));
+      // Nearest enemy of i: the two halves in the four-lane order.
+      const Wide lane_j = lane_offsets + static_cast<double>(j);
+      row.update(lanes::low_half(g.d2), lanes::low_half(lane_j), lanes::low_half(mask));
+      if (second_half)
+        row.update(lanes::high_half(g.d2), lanes::high_half(lane_j), lanes::high_half(mask));
     }
     a.fx[i] += lanes::sum(ax), a.fy[i] += lanes::sum(ay), a.fz[i] += lanes::sum(az);
-    // Lanes hold the first minimum of their own stride; the lowest (d2, j) wins.
-    double best_d2 = std::numeric_limits<double>::infinity(), best_j = -1;
-    for (int k = 0; k < kLanes; ++k) {
-      if (row_j[k] < 0) continue;
-      if (best_j < 0 || row_d2[k] < best_d2 || (row_d2[k] == best_d2 && row_j[k] < best_j))
-        best_d2 = row_d2[k], best_j = row_j[k];
-    }
-    a.nearest_d2[i] = best_d2;
-    a.nearest[i] = best_j;
+    row.result(a.nearest_d2[i], a.nearest[i]);
   }
 }
 
@@ -266,7 +327,7 @@ void add_target_field(FieldBlock& b, const FieldParam& target, TargetLaw law) {
   // distance_law(target, d) / d, lane by lane, as the scalar would do it;
   // FastEcslent's law is -c (d + 1)^-e toward the target.
   const bool bounded = law == TargetLaw::kBounded;
-  const LanePower power(bounded ? target.e : -target.e);
+  const Power power(bounded ? target.e : -target.e);
   const Lanes c = splat(bounded ? target.c : -target.c), one = splat(1.0), zero{};
   const Lanes base_scale = splat(bounded ? 1e-3 : 1.0);
   for (int k = 0; k < b.count; k += kLanes) {

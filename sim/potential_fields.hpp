@@ -12,8 +12,9 @@
 // - every pair is visited once: its distance, bases and reciprocals serve
 //   both units (the two directions differ only in the law and the other's
 //   terms);
-// - lanes of four pairs run in vector registers with a fixed summation order,
-//   so results do not depend on the instruction set.
+// - eight pairs at a time run in vector registers, and running sums are kept
+//   in four lanes with a fixed order of additions, so results do not depend
+//   on the instruction set or the vector width.
 #include <cmath>
 #include <vector>
 
@@ -23,6 +24,8 @@
 namespace micro3d {
 
 inline constexpr int kLanes = 4;
+// Entries of padding after a block's units: the pair loops read eight at a time.
+inline constexpr int kBlockPadding = 2 * kLanes;
 
 // x^e for the paper's integer exponents (-7..8) by repeated squaring; x > 0
 // and inv_x == 1 / x. Only exact operations on the chosen powers, so the lane
@@ -63,7 +66,8 @@ struct PairLaw {
 };
 
 // The living units of one side for one tick, padded with inert entries
-// (mask 0) so that any run of kLanes entries starting before `count` exists.
+// (mask 0) so that any run of kBlockPadding entries starting before `count`
+// exists.
 struct FieldBlock {
   int count = 0;
   std::vector<double> x, y, z;
