@@ -69,8 +69,33 @@ inline Lanes high_half(Wide v) {
   return __builtin_shufflevector(v, v, 4, 5, 6, 7);
 }
 
+inline void store(double* p, Wide v) {
+  store_wide(p, v);
+}
+
+// Code written once for either width: load_as<V>, splat_as<V>, and the
+// lane-wise helpers below take Lanes or Wide.
+template <typename V>
+inline V load_as(const double* p) {
+  if constexpr (sizeof(V) == sizeof(Wide)) {
+    return load_wide(p);
+  } else {
+    return load(p);
+  }
+}
+
+template <typename V>
+inline V splat_as(double v) {
+  if constexpr (sizeof(V) == sizeof(Wide)) {
+    return splat_wide(v);
+  } else {
+    return splat(v);
+  }
+}
+
 // std::clamp lane by lane (same comparisons, so NaN passes through alike).
-inline Lanes clamp(Lanes v, Lanes lo, Lanes hi) {
+template <typename V>
+inline V clamp(V v, V lo, V hi) {
   v = v < lo ? lo : v;
   return hi < v ? hi : v;
 }

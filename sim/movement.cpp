@@ -160,72 +160,83 @@ MotionLimits MotionTable::at(int i) const {
   return {max_speed[i], speed_step[i], cos_turn[i], sin_turn[i], climb_rate[i], turn_fraction[i]};
 }
 
+namespace {
+
+// steer_paper on V's lanes (Lanes or Wide) for units i, i + 1, ...: each
+// branch is computed for every lane, then selected, with the scalar code's
+// operations lane by lane, so the same bits at either width.
+template <typename V>
+void steer_paper_lanes(SkirmishState& s, const MotionTable& lim, const double* fx_all,
+                       const double* fy_all, const double* fz_all, const WorldSpec& world, int i) {
+  using lanes::clamp;
+  using lanes::load_as;
+  using lanes::splat_as;
+  using lanes::store;
+  constexpr int kWidth = static_cast<int>(sizeof(V) / sizeof(double));
+  const V one = splat_as<V>(1.0), zero{}, tiny = splat_as<V>(1e-20);
+  const V inf = splat_as<V>(std::numeric_limits<double>::infinity());
+  const V dt = splat_as<V>(world.dt);
+  V alive_lanes{};
+  for (int k = 0; k < kWidth; ++k) alive_lanes[k] = s.alive[i + k];
+  const auto alive = alive_lanes != zero;
+  const V fx = load_as<V>(fx_all + i), fy = load_as<V>(fy_all + i), fz = load_as<V>(fz_all + i);
+  const V hx0 = load_as<V>(&s.hx[i]), hy0 = load_as<V>(&s.hy[i]), hz0 = load_as<V>(&s.hz[i]);
+  const V cos_turn = load_as<V>(&lim.cos_turn[i]), sin_turn = load_as<V>(&lim.sin_turn[i]);
+  const V fn2 = fx * fx + fy * fy + fz * fz;
+  const auto steering = (fn2 > zero) & (fn2 < inf);
+  const V inv = one / lanes::sqrt(fn2);
+  const V ux = fx * inv, uy = fy * inv, uz = fz * inv;
+  const V cos_theta = clamp(hx0 * ux + hy0 * uy + hz0 * uz, -one, one);
+  const V desired = steering ? load_as<V>(&lim.max_speed[i]) * (one + cos_theta) * 0.5 : zero;
+  V px = ux - cos_theta * hx0, py = uy - cos_theta * hy0, pz = uz - cos_theta * hz0;
+  V pn2 = px * px + py * py + pz * pz;
+  const auto reversed = pn2 < tiny;
+  px = reversed ? -hy0 : px, py = reversed ? hx0 : py, pz = reversed ? zero : pz;
+  pn2 = reversed ? px * px + py * py : pn2;
+  const auto vertical = reversed & (pn2 < tiny);
+  px = vertical ? one : px, py = vertical ? zero : py, pz = vertical ? zero : pz;
+  pn2 = vertical ? one : pn2;
+  const V pinv = one / lanes::sqrt(pn2);
+  V tx = cos_turn * hx0 + sin_turn * px * pinv;
+  V ty = cos_turn * hy0 + sin_turn * py * pinv;
+  V tz = cos_turn * hz0 + sin_turn * pz * pinv;
+  const V hinv = one / lanes::sqrt(tx * tx + ty * ty + tz * tz);
+  tx *= hinv, ty *= hinv, tz *= hinv;
+  const auto aligned = cos_theta >= cos_turn;
+  const V hx = steering ? (aligned ? ux : tx) : hx0;
+  const V hy = steering ? (aligned ? uy : ty) : hy0;
+  const V hz = steering ? (aligned ? uz : tz) : hz0;
+  const V speed0 = load_as<V>(&s.speed[i]), step = load_as<V>(&lim.speed_step[i]);
+  const V speed = speed0 + clamp(desired - speed0, -step, step);
+  const V climb = load_as<V>(&lim.climb_rate[i]);
+  const V vz = clamp(speed * hz, -climb, climb);
+  const V x0 = load_as<V>(&s.px[i]), y0 = load_as<V>(&s.py[i]), z0 = load_as<V>(&s.pz[i]);
+  const V x1 = clamp(x0 + speed * hx * dt, splat_as<V>(world.min.x()), splat_as<V>(world.max.x()));
+  const V y1 = clamp(y0 + speed * hy * dt, splat_as<V>(world.min.y()), splat_as<V>(world.max.y()));
+  const V z1 = clamp(z0 + vz * dt, splat_as<V>(world.min.z()), splat_as<V>(world.max.z()));
+  store(&s.px[i], alive ? x1 : x0), store(&s.py[i], alive ? y1 : y0),
+      store(&s.pz[i], alive ? z1 : z0);
+  store(&s.vx[i], alive ? (x1 - x0) / dt : zero);
+  store(&s.vy[i], alive ? (y1 - y0) / dt : zero);
+  store(&s.vz[i], alive ? (z1 - z0) / dt : zero);
+  store(&s.hx[i], alive ? hx : hx0), store(&s.hy[i], alive ? hy : hy0),
+      store(&s.hz[i], alive ? hz : hz0);
+  store(&s.speed[i], alive ? speed : zero);
+}
+
+}  // namespace
+
 void steer_and_move_all(SkirmishState& s, const MotionTable& lim, const std::vector<double>& fx_all,
                         const std::vector<double>& fy_all, const std::vector<double>& fz_all,
                         const WorldSpec& world) {
-  using lanes::clamp;
-  using lanes::Lanes;
-  using lanes::load;
-  using lanes::splat;
-  using lanes::store;
   const int n = s.unit_count;
   // Only the paper's laws have a lane version; the others go unit by unit.
   const int lane_end = world.motion.is_paper_default() ? n : 0;
-  const Lanes one = splat(1.0), zero{}, tiny = splat(1e-20);
-  const Lanes inf = splat(std::numeric_limits<double>::infinity());
-  const Lanes dt = splat(world.dt);
-  const Lanes xmin = splat(world.min.x()), xmax = splat(world.max.x());
-  const Lanes ymin = splat(world.min.y()), ymax = splat(world.max.y());
-  const Lanes zmin = splat(world.min.z()), zmax = splat(world.max.z());
   int i = 0;
-  for (; i + lanes::kWidth <= lane_end; i += lanes::kWidth) {
-    const lanes::Mask alive =
-        lanes::Mask{s.alive[i], s.alive[i + 1], s.alive[i + 2], s.alive[i + 3]} != 0;
-    const Lanes fx = load(&fx_all[i]), fy = load(&fy_all[i]), fz = load(&fz_all[i]);
-    const Lanes hx0 = load(&s.hx[i]), hy0 = load(&s.hy[i]), hz0 = load(&s.hz[i]);
-    const Lanes cos_turn = load(&lim.cos_turn[i]), sin_turn = load(&lim.sin_turn[i]);
-    // Each branch of steer_and_move is computed for every lane, then selected.
-    const Lanes fn2 = fx * fx + fy * fy + fz * fz;
-    const auto steering = (fn2 > zero) & (fn2 < inf);
-    const Lanes inv = one / lanes::sqrt(fn2);
-    const Lanes ux = fx * inv, uy = fy * inv, uz = fz * inv;
-    const Lanes cos_theta = clamp(hx0 * ux + hy0 * uy + hz0 * uz, -one, one);
-    const Lanes desired = steering ? load(&lim.max_speed[i]) * (one + cos_theta) * 0.5 : zero;
-    Lanes px = ux - cos_theta * hx0, py = uy - cos_theta * hy0, pz = uz - cos_theta * hz0;
-    Lanes pn2 = px * px + py * py + pz * pz;
-    const auto reversed = pn2 < tiny;
-    px = reversed ? -hy0 : px, py = reversed ? hx0 : py, pz = reversed ? zero : pz;
-    pn2 = reversed ? px * px + py * py : pn2;
-    const auto vertical = reversed & (pn2 < tiny);
-    px = vertical ? one : px, py = vertical ? zero : py, pz = vertical ? zero : pz;
-    pn2 = vertical ? one : pn2;
-    const Lanes pinv = one / lanes::sqrt(pn2);
-    Lanes tx = cos_turn * hx0 + sin_turn * px * pinv;
-    Lanes ty = cos_turn * hy0 + sin_turn * py * pinv;
-    Lanes tz = cos_turn * hz0 + sin_turn * pz * pinv;
-    const Lanes hinv = one / lanes::sqrt(tx * tx + ty * ty + tz * tz);
-    tx *= hinv, ty *= hinv, tz *= hinv;
-    const auto aligned = cos_theta >= cos_turn;
-    const Lanes hx = steering ? (aligned ? ux : tx) : hx0;
-    const Lanes hy = steering ? (aligned ? uy : ty) : hy0;
-    const Lanes hz = steering ? (aligned ? uz : tz) : hz0;
-    const Lanes speed0 = load(&s.speed[i]), step = load(&lim.speed_step[i]);
-    const Lanes speed = speed0 + clamp(desired - speed0, -step, step);
-    const Lanes climb = load(&lim.climb_rate[i]);
-    const Lanes vz = clamp(speed * hz, -climb, climb);
-    const Lanes x0 = load(&s.px[i]), y0 = load(&s.py[i]), z0 = load(&s.pz[i]);
-    const Lanes x1 = clamp(x0 + speed * hx * dt, xmin, xmax);
-    const Lanes y1 = clamp(y0 + speed * hy * dt, ymin, ymax);
-    const Lanes z1 = clamp(z0 + vz * dt, zmin, zmax);
-    store(&s.px[i], alive ? x1 : x0), store(&s.py[i], alive ? y1 : y0),
-        store(&s.pz[i], alive ? z1 : z0);
-    store(&s.vx[i], alive ? (x1 - x0) / dt : zero);
-    store(&s.vy[i], alive ? (y1 - y0) / dt : zero);
-    store(&s.vz[i], alive ? (z1 - z0) / dt : zero);
-    store(&s.hx[i], alive ? hx : hx0), store(&s.hy[i], alive ? hy : hy0),
-        store(&s.hz[i], alive ? hz : hz0);
-    store(&s.speed[i], alive ? speed : zero);
-  }
+  for (; i + lanes::kWideWidth <= lane_end; i += lanes::kWideWidth)
+    steer_paper_lanes<lanes::Wide>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), world, i);
+  for (; i + lanes::kWidth <= lane_end; i += lanes::kWidth)
+    steer_paper_lanes<lanes::Lanes>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), world, i);
   for (; i < n; ++i) {
     if (!s.alive[i]) {
       s.vx[i] = s.vy[i] = s.vz[i] = s.speed[i] = 0;

@@ -2,6 +2,7 @@
 
 #include "sim/lanes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -137,26 +138,28 @@ double enemy_terms(const ControllerParams& p, double h, double w) {
 }
 
 void FieldBlock::reserve(int capacity) {
+  // Every array holds capacity + padding entries from here on: a tick writes
+  // by index, with no push_back and no reallocation.
   const std::size_t n = static_cast<std::size_t>(capacity) + kBlockPadding;
+  if (x.size() >= n) return;
   for (auto* v : {&x, &y, &z, &health, &cooldown, &friend_terms, &enemy_terms, &mask, &fx, &fy, &fz,
                   &target_x, &target_y, &target_z, &target_on, &nearest_d2, &nearest})
-    v->reserve(n);
-  unit.reserve(n);
+    v->resize(n);
+  unit.resize(n);
 }
 
 void FieldBlock::clear() {
   count = 0;
-  for (auto* v : {&x, &y, &z, &health, &cooldown, &friend_terms, &enemy_terms, &mask}) v->clear();
-  unit.clear();
 }
 
 void FieldBlock::push(int unit_index, double px, double py, double pz, double health_fraction,
                       double cooldown_fraction) {
-  x.push_back(px), y.push_back(py), z.push_back(pz);
-  health.push_back(health_fraction), cooldown.push_back(cooldown_fraction);
-  mask.push_back(1.0);
-  unit.push_back(unit_index);
-  ++count;
+  if (static_cast<std::size_t>(count) + kBlockPadding >= x.size()) reserve(2 * count + 1);
+  const int k = count++;
+  x[k] = px, y[k] = py, z[k] = pz;
+  health[k] = health_fraction, cooldown[k] = cooldown_fraction;
+  mask[k] = 1.0;
+  unit[k] = unit_index;
 }
 
 namespace {
@@ -166,6 +169,11 @@ namespace {
 struct LaneTerms {
   Power pa, pb, pc, pd;
   Lanes ca, cb, cc, cd;
+  // A term whose coefficient is +0 contributes exactly +0 (its power is
+  // finite and positive), so it is not computed; nor is a reciprocal that no
+  // computed term uses. The baseline has no health or cooldown fields at all.
+  bool on_a, on_b, on_c, on_d, any, inv_h, inv_w;
+  static bool on(const FieldParam& f) { return !(f.c == 0.0 && !std::signbit(f.c)); }
   LaneTerms(const FieldParam& a, const FieldParam& b, const FieldParam& c, const FieldParam& d)
       : pa(a.e),
         pb(b.e),
@@ -174,11 +182,21 @@ struct LaneTerms {
         ca(splat(a.c)),
         cb(splat(b.c)),
         cc(splat(c.c)),
-        cd(splat(d.c)) {}
+        cd(splat(d.c)),
+        on_a(on(a)),
+        on_b(on(b)),
+        on_c(on(c)),
+        on_d(on(d)),
+        any(on_a || on_b || on_c || on_d),
+        inv_h((on_a && a.e < 0) || (on_b && b.e < 0)),
+        inv_w((on_c && c.e < 0) || (on_d && d.e < 0)) {}
   Lanes operator()(Lanes h, Lanes w) const {
-    const Lanes one = splat(1.0);
-    const Lanes xh = one + h, xw = one + w, ih = one / xh, iw = one / xw;
-    return ca * pa(xh, ih) - cb * pb(xh, ih) + cc * pc(xw, iw) - cd * pd(xw, iw);
+    const Lanes one = splat(1.0), zero{};
+    const Lanes xh = one + h, xw = one + w;
+    const Lanes ih = inv_h ? one / xh : one, iw = inv_w ? one / xw : one;
+    const Lanes ta = on_a ? ca * pa(xh, ih) : zero, tb = on_b ? cb * pb(xh, ih) : zero;
+    const Lanes tc = on_c ? cc * pc(xw, iw) : zero, td = on_d ? cd * pd(xw, iw) : zero;
+    return ta - tb + tc - td;
   }
 };
 
@@ -187,29 +205,29 @@ struct LaneTerms {
 void FieldBlock::seal(const ControllerParams& own, const ControllerParams& other) {
   // Padding beyond count: a run of eight lanes starting at any entry < count
   // stays inside the arrays.
-  for (int k = 0; k < kBlockPadding; ++k) {
-    x.push_back(0), y.push_back(0), z.push_back(0);
-    health.push_back(0), cooldown.push_back(0), mask.push_back(0);
-    unit.push_back(-1);
-  }
-  const std::size_t n = x.size();
-  friend_terms.assign(n, 0.0), enemy_terms.assign(n, 0.0);
+  reserve(count);
+  const int n = count + kBlockPadding;
+  auto zero = [&](std::vector<double>& v, int from) {
+    std::fill(v.begin() + from, v.begin() + n, 0.0);
+  };
+  for (auto* v : {&x, &y, &z, &health, &cooldown, &mask}) zero(*v, count);
+  std::fill(unit.begin() + count, unit.begin() + n, -1);
+  zero(friend_terms, 0), zero(enemy_terms, 0);
   const auto& f = own.fields;
   const auto& g = other.fields;
   const LaneTerms felt_by_friend(f[kFriendHealthAttract], f[kFriendHealthRepel],
                                  f[kFriendCooldownAttract], f[kFriendCooldownRepel]);
   const LaneTerms felt_by_enemy(g[kEnemyHealthAttract], g[kEnemyHealthRepel],
                                 g[kEnemyCooldownAttract], g[kEnemyCooldownRepel]);
-  for (int j = 0; j < count; j += kLanes) {
+  for (int j = 0; j < count && (felt_by_friend.any || felt_by_enemy.any); j += kLanes) {
     const Lanes h = load(&health[j]), w = load(&cooldown[j]), m = load(&mask[j]);
     const auto real = m > Lanes{};
-    store(&friend_terms[j], real ? felt_by_friend(h, w) : Lanes{});
-    store(&enemy_terms[j], real ? felt_by_enemy(h, w) : Lanes{});
+    if (felt_by_friend.any) store(&friend_terms[j], real ? felt_by_friend(h, w) : Lanes{});
+    if (felt_by_enemy.any) store(&enemy_terms[j], real ? felt_by_enemy(h, w) : Lanes{});
   }
-  fx.assign(n, 0.0), fy.assign(n, 0.0), fz.assign(n, 0.0);
-  for (auto* v : {&target_x, &target_y, &target_z, &target_on}) v->assign(n, 0.0);
-  nearest_d2.assign(n, std::numeric_limits<double>::infinity());
-  nearest.assign(n, -1.0);
+  for (auto* v : {&fx, &fy, &fz, &target_x, &target_y, &target_z, &target_on}) zero(*v, 0);
+  std::fill(nearest_d2.begin(), nearest_d2.begin() + n, std::numeric_limits<double>::infinity());
+  std::fill(nearest.begin(), nearest.begin() + n, -1.0);
 }
 
 void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {

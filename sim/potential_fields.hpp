@@ -84,6 +84,8 @@ struct FieldBlock {
   std::vector<double> nearest_d2;
   std::vector<double> nearest;  // held as double so lanes can select it
 
+  // Sizes every array for `capacity` units (and the padding); push grows
+  // them when a block was not reserved.
   void reserve(int capacity);
   void clear();
   // A living unit with its health and remaining-cooldown fractions.
