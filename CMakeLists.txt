@@ -35,6 +35,7 @@ find_package(Threads REQUIRED)
 # MICRO3D_CONFIG_DIR says otherwise.
 set(MICRO3D_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/configs" CACHE PATH "Default configs directory")
 
+add_subdirectory(base)
 add_subdirectory(sim)
 add_subdirectory(replays)
 add_subdirectory(loaders)

@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "sim/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace micro3d {
 
@@ -25,6 +25,7 @@ void require_writable_location(const std::string& path) {
     throw InputError(path + ": the directory " + dir.string() + " does not exist");
   if (::access(dir.c_str(), W_OK) != 0)
     throw InputError(path + ": the directory " + dir.string() + " is not writable");
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file");
 }
 
 }  // namespace micro3d

@@ -23,12 +23,12 @@
 
 #include "app/cli_support.hpp"
 #include "app/member_recording.hpp"
+#include "base/input_error.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/parallel.hpp"
 #include "evolve/run_files.hpp"
 #include "report/objective_stats.hpp"
 #include "sim/chromosome.hpp"
-#include "sim/input_error.hpp"
 
 namespace micro3d {
 namespace {
@@ -248,7 +248,7 @@ void run_evaluate(const EvaluateOptions& o) {
   MicroProblem problem(
       evaluation_problem_spec(in.sim, in.experiment, random_scenarios, in.seed, threads));
   const std::vector<double> values = evaluate_genomes(problem, in.genomes, in.generation);
-  if (!o.csv.empty()) write_file_atomic(o.csv, csv_text(in.genomes, values));
+  if (!o.csv.empty()) write_file_atomically(o.csv, csv_text(in.genomes, values));
   const report::ObjectiveStats stats = report::summarise_objectives(values);
   if (o.json)
     std::cout << report::objective_stats_json(stats).dump() << "\n";

@@ -10,12 +10,12 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
+#include "base/input_error.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/parallel.hpp"
 #include "evolve/run_files.hpp"
 #include "evolve/run_yaml.hpp"
-#include "sim/input_error.hpp"
 
 namespace micro3d {
 namespace {

@@ -14,8 +14,8 @@
 #include "app/record_command.hpp"
 #include "app/replay_command.hpp"
 #include "app/simulate_command.hpp"
+#include "base/input_error.hpp"
 #include "replays/replay_error.hpp"
-#include "sim/input_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"micro3d: multi-objective evolution of 3D RTS micro (Louis and Liu)"};

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_support.hpp"
+#include "base/input_error.hpp"
+#include "base/rng.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/run_files.hpp"
 #include "evolve/run_yaml.hpp"
@@ -13,8 +15,6 @@
 #include "replays/behaviour.hpp"
 #include "replays/replay_error.hpp"
 #include "replays/replay_reader.hpp"
-#include "sim/input_error.hpp"
-#include "sim/rng.hpp"
 
 namespace micro3d {
 namespace {

@@ -8,11 +8,11 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
+#include "base/input_error.hpp"
 #include "evolve/nsga2.hpp"
 #include "evolve/pareto.hpp"
 #include "evolve/run_files.hpp"
 #include "evolve/zdt.hpp"
-#include "sim/input_error.hpp"
 
 namespace micro3d {
 namespace {
@@ -55,7 +55,7 @@ void run_and_report(ZdtLike& problem, const typename Engine::Settings& settings,
     front.insert(front.end(), ind.objectives.begin(), ind.objectives.end());
     minimised.insert(minimised.end(), f.begin(), f.end());
   }
-  write_file_atomic(opt.out, csv);
+  write_file_atomically(opt.out, csv);
   const std::vector<double> true_front = zdt_pareto_front(parse_zdt(opt.problem));
   const auto r = problem.reference_point();
   const double ref[2] = {r[0], r[1]};

@@ -1,15 +1,20 @@
 #pragma once
-// Output that is either standard output (path "" or "-") or a file that
-// appears at its path only when complete: written under a temporary name,
-// renamed by commit(), removed if the writer is destroyed first.
+// Output that is either standard output (path "" or "-") or base's
+// AtomicFile: it appears at its path only when complete (commit()), and is
+// removed if the writer is destroyed first.
 #include <cstdio>
+#include <memory>
 #include <string>
+
+#include "base/atomic_file.hpp"
 
 namespace micro3d {
 
 class OutputFile {
  public:
-  explicit OutputFile(const std::string& path);  // throws InputError if it cannot be created
+  // Throws InputError for a path that cannot be a file, IoError if the file
+  // cannot be created.
+  explicit OutputFile(const std::string& path);
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
@@ -18,9 +23,7 @@ class OutputFile {
   void commit();
 
  private:
-  std::string path_, tmp_;
-  std::FILE* file_ = nullptr;
-  bool is_stdout_ = false;
+  std::unique_ptr<AtomicFile> file_;  // null: standard output
 };
 
 }  // namespace micro3d

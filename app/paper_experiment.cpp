@@ -13,6 +13,7 @@
 
 #include "app/paper_report.hpp"
 #include "app/paper_videos.hpp"
+#include "base/input_error.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/front_union.hpp"
@@ -21,7 +22,6 @@
 #include "evolve/run_yaml.hpp"
 #include "report/experiment_figures.hpp"
 #include "report/figure.hpp"
-#include "sim/input_error.hpp"
 
 namespace micro3d {
 namespace {
@@ -94,7 +94,7 @@ std::vector<Individual> final_front(const fs::path& run) {
 }
 
 void write_points_csv(const fs::path& path, const std::vector<Individual>& set) {
-  write_file_atomic(path.string(), population_csv(set, {"damage_done", "survival"}));
+  write_file_atomically(path.string(), population_csv(set, {"damage_done", "survival"}));
 }
 
 struct Unions {
@@ -148,7 +148,7 @@ std::string write_stage_experiment(const Context& c, const ExperimentSpec& base,
       "\n  crossover_probability: " + exact_decimal(base.crossover_probability) +
       "\n  mutation_probability: " + exact_decimal(base.mutation_probability) + "\n";
   const fs::path path = c.out / "experiments" / file;
-  if (!fs::exists(path)) write_file_atomic(path.string(), yaml);
+  if (!fs::exists(path)) write_file_atomically(path.string(), yaml);
   return path.string();
 }
 
@@ -308,12 +308,12 @@ void write_statistics(const Context& c, const ExperimentSpec& e, const Unions& u
       {"random_random", report::objective_stats_json(evaluate_stats(c, e, n, random))},
       {"R0", report::objective_stats_json(evaluate_stats(c, e, n, genomes(u.p0)))},
       {"Rlast", report::objective_stats_json(evaluate_stats(c, e, n, genomes(u.plast)))}};
-  write_file_atomic(file.string(), json.dump(2) + "\n");
+  write_file_atomically(file.string(), json.dump(2) + "\n");
 }
 
 void write_both(const report::Figure& f, const fs::path& base) {
-  report::write_figure(f, base.string() + ".svg");
-  report::write_figure(f, base.string() + ".png");
+  report::write_figure(f, base.string() + ".svg", report::FigureFormat::kSvg);
+  report::write_figure(f, base.string() + ".png", report::FigureFormat::kPng);
 }
 
 // Figures, drawn from the files just written (as `micro3d plot` would).
@@ -341,7 +341,7 @@ double total_seconds(const fs::path& out, double seconds) {
       throw InputError(file.string() + ": " + e.what());
     }
   }
-  write_file_atomic(file.string(), nlohmann::json{{"seconds", before + seconds}}.dump() + "\n");
+  write_file_atomically(file.string(), nlohmann::json{{"seconds", before + seconds}}.dump() + "\n");
   return before + seconds;
 }
 
@@ -379,7 +379,7 @@ void write_report(const Context& c, const ChainRuns& r, const ExperimentSpec& ru
   for (const auto& f : fs::directory_iterator(c.out / "videos", ec))
     if (f.path().extension() == ".mp4") report.videos.push_back(f.path().filename().string());
   std::sort(report.videos.begin(), report.videos.end());
-  write_file_atomic((c.out / "report.md").string(), paper_report_markdown(report));
+  write_file_atomically((c.out / "report.md").string(), paper_report_markdown(report));
   say(c.o, "report: " + (c.out / "report.md").string());
 }
 

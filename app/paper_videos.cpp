@@ -1,4 +1,5 @@
 #include "app/paper_videos.hpp"
+#include "base/text_formats.hpp"
 
 #include <spawn.h>
 #include <sys/wait.h>
@@ -17,8 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/member_recording.hpp"
+#include "base/input_error.hpp"
 #include "evolve/run_files.hpp"
-#include "sim/input_error.hpp"
 
 extern char** environ;
 
@@ -258,10 +259,9 @@ std::string find_renderer(const std::string& given) {
 
 void check_video_size(const std::string& size) {
   if (size.empty()) return;
-  int w = 0, h = 0;
-  char x = 0, extra = 0;
-  if (std::sscanf(size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') ||
-      w < 16 || h < 16 || w > 7680 || h > 4320 || w % 2 || h % 2)
+  const std::optional<FrameSize> parsed = parse_frame_size(size);
+  const int w = parsed ? parsed->width : 0, h = parsed ? parsed->height : 0;
+  if (!parsed || w < 16 || h < 16 || w > 7680 || h > 4320 || w % 2 || h % 2)
     throw InputError("--video-size '" + size +
                      "': expected WIDTHxHEIGHT, even numbers from 16x16 to 7680x4320");
 }

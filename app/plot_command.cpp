@@ -1,5 +1,7 @@
 #include "app/plot_command.hpp"
 
+#include "base/text_formats.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
@@ -9,9 +11,9 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
+#include "base/input_error.hpp"
 #include "report/experiment_figures.hpp"
 #include "report/front_files.hpp"
-#include "sim/input_error.hpp"
 
 namespace micro3d {
 namespace {
@@ -22,16 +24,9 @@ constexpr int kMinSide = 100, kMaxSide = 20000;
 
 // "800x600" -> (800, 600); false for anything else or sizes out of range.
 bool parse_size(const std::string& text, int& width, int& height) {
-  const std::size_t x = text.find_first_of("xX");
-  if (x == std::string::npos || x == 0 || x + 1 == text.size() || x > 5 || text.size() - x > 6)
-    return false;
-  auto digits = [](const std::string& s) {
-    return std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c); });
-  };
-  const std::string w = text.substr(0, x), h = text.substr(x + 1);
-  if (!digits(w) || !digits(h)) return false;
-  width = std::stoi(w);
-  height = std::stoi(h);
+  const std::optional<FrameSize> size = parse_frame_size(text);
+  if (!size) return false;
+  width = size->width, height = size->height;
   return width >= kMinSide && width <= kMaxSide && height >= kMinSide && height <= kMaxSide;
 }
 
@@ -129,12 +124,6 @@ report::Figure final_fronts(const PlotOptions& o) {
   return f;
 }
 
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 }  // namespace
 
 report::Figure build_plot_figure(const PlotOptions& options) {
@@ -149,16 +138,12 @@ report::Figure build_plot_figure(const PlotOptions& options) {
 
 void run_plot(const PlotOptions& options) {
   check_options(options);
-  const std::string ext = lower_extension(options.out);
-  if (ext != ".svg" && ext != ".png")
-    throw InputError(options.out + ": --out must end in .svg or .png");
+  const std::optional<report::FigureFormat> format = report::figure_format_of(options.out);
+  if (!format) throw InputError(options.out + ": --out must end in .svg or .png");
   require_writable_location(options.out);
   const report::Figure figure = build_plot_figure(options);
-  try {
-    report::write_figure(figure, options.out, options.width, options.height);
-  } catch (const std::runtime_error& e) {
-    throw InputError(e.what());  // names the file; the user's --out is what failed
-  }
+  // A failed write is an I/O failure (IoError, exit 1), not bad input.
+  report::write_figure(figure, options.out, *format, options.width, options.height);
 }
 
 void register_plot_command(CLI::App& parent) {

@@ -5,9 +5,9 @@
 
 #include <vector>
 
+#include "base/rng.hpp"
 #include "loaders/sim_config.hpp"
 #include "sim/chromosome.hpp"
-#include "sim/rng.hpp"
 #include "sim/skirmish.hpp"
 
 namespace {

@@ -5,7 +5,8 @@ add_library(micro3d_nsga2 STATIC
   run_files.cpp variation.cpp zdt.cpp)
 target_include_directories(micro3d_nsga2 PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(micro3d_nsga2 PUBLIC Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(micro3d_nsga2 PUBLIC micro3d_base Threads::Threads
+  PRIVATE nlohmann_json::nlohmann_json)
 
 # The paper's problem and experiments: join the configuration and the
 # simulator to the engine.

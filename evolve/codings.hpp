@@ -10,8 +10,8 @@
 //     two children out: crossover, then mutation of a, then of b).
 #include <vector>
 
+#include "base/rng.hpp"
 #include "evolve/problem.hpp"
-#include "sim/rng.hpp"
 
 namespace micro3d {
 

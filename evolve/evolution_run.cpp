@@ -5,9 +5,9 @@
 #include <csignal>
 #include <filesystem>
 
+#include "base/rng.hpp"
 #include "evolve/progress.hpp"
 #include "evolve/run_files.hpp"
-#include "sim/rng.hpp"
 
 namespace micro3d {
 namespace {
@@ -55,12 +55,13 @@ RunResult run_evolution(Problem& problem, const RunSettings& settings) {
     // this generation and rewrites the same bytes.
     const GenerationRecord r = summarise(*ga, reference, elapsed());
     state.history.push_back(r);
-    write_file_atomic((dir / generation_file_name(r.generation)).string(),
-                      population_csv(ga->population(), names));
-    write_file_atomic((dir / "front.csv").string(), population_csv(ga->first_front(), names));
-    write_file_atomic((dir / "generations.csv").string(), generations_csv(state.history, names));
+    write_file_atomically((dir / generation_file_name(r.generation)).string(),
+                          population_csv(ga->population(), names));
+    write_file_atomically((dir / "front.csv").string(), population_csv(ga->first_front(), names));
+    write_file_atomically((dir / "generations.csv").string(),
+                          generations_csv(state.history, names));
     state.snapshot = ga->snapshot();
-    write_file_atomic(checkpoint_path, checkpoint_json(state));
+    write_file_atomically(checkpoint_path, checkpoint_json(state));
     return r;
   };
 
@@ -74,7 +75,7 @@ RunResult run_evolution(Problem& problem, const RunSettings& settings) {
   } else {
     progress = std::make_unique<GenerationProgress>(settings.generations, names);
     fs::create_directories(dir / "population");
-    write_file_atomic((dir / "run.yaml").string(), settings.run_yaml);
+    write_file_atomically((dir / "run.yaml").string(), settings.run_yaml);
     ga = std::make_unique<Nsga2>(problem, settings.ga, algorithm_seed(settings.seed));
     ga->initialize();
     const GenerationRecord r = record();

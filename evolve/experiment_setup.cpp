@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <charconv>
 
+#include "base/input_error.hpp"
+#include "base/rng.hpp"
 #include "evolve/run_files.hpp"
 #include "loaders/controller_writer.hpp"
 #include "sim/chromosome.hpp"
-#include "sim/input_error.hpp"
-#include "sim/rng.hpp"
 
 namespace micro3d {
 namespace {

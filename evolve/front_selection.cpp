@@ -4,7 +4,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "sim/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace micro3d {
 namespace {

@@ -1,8 +1,8 @@
 #include "evolve/micro_problem.hpp"
 
+#include "base/rng.hpp"
 #include "evolve/parallel.hpp"
 #include "sim/chromosome.hpp"
-#include "sim/rng.hpp"
 
 namespace micro3d {
 namespace {

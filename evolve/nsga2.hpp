@@ -12,9 +12,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "base/rng.hpp"
 #include "evolve/codings.hpp"
 #include "evolve/problem.hpp"
-#include "sim/rng.hpp"
 
 namespace micro3d {
 

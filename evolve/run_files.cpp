@@ -15,24 +15,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/input_error.hpp"
 #include "evolve/pareto.hpp"
-#include "sim/input_error.hpp"
 
 namespace micro3d {
-namespace {}  // namespace
-
-std::string exact_decimal(double v) {
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest round trip
-  return std::string(buffer, r.ptr);
-}
-
 namespace {
-
-std::string number(double v) {
-  return exact_decimal(v);
-}
 
 std::string bits_to_string(const Genome& g) {
   std::string s(g.size(), '0');
@@ -82,26 +69,7 @@ void write_file_if_changed(const std::string& path, const std::string& content) 
       // Unreadable: write it afresh.
     }
   }
-  write_file_atomic(path, content);
-}
-
-void write_file_atomic(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error(tmp + ": cannot create: " + std::strerror(errno));
-  const bool written = std::fwrite(content.data(), 1, content.size(), f) == content.size() &&
-                       std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
-  const int saved = errno;
-  std::fclose(f);
-  if (!written) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(tmp + ": cannot write: " + std::strerror(saved));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename into place: " + std::strerror(e));
-  }
+  write_file_atomically(path, content);
 }
 
 std::string read_file(const std::string& path) {
@@ -149,8 +117,8 @@ std::string population_csv(const std::vector<Individual>& individuals,
   out.append(",chromosome\n");
   for (const auto& ind : individuals) {
     out.append(std::to_string(ind.id)).append(",").append(std::to_string(ind.rank));
-    out.append(",").append(number(ind.crowding));
-    for (double v : ind.objectives) out.append(",").append(number(v));
+    out.append(",").append(exact_decimal(ind.crowding));
+    for (double v : ind.objectives) out.append(",").append(exact_decimal(v));
     out.append(",").append(bits_to_string(ind.genome)).append("\n");
   }
   return out;
@@ -163,8 +131,8 @@ std::string generations_csv(const std::vector<GenerationRecord>& records,
   out.append(",front_size,seconds\n");
   for (const auto& r : records) {
     out.append(std::to_string(r.generation)).append(",").append(std::to_string(r.evaluations));
-    out.append(",").append(number(r.hypervolume));
-    for (double v : r.best) out.append(",").append(number(v));
+    out.append(",").append(exact_decimal(r.hypervolume));
+    for (double v : r.best) out.append(",").append(exact_decimal(v));
     char seconds[32];
     std::snprintf(seconds, sizeof seconds, "%.3f", r.seconds);
     out.append(",").append(std::to_string(r.front_size)).append(",").append(seconds).append("\n");

@@ -6,20 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "base/atomic_file.hpp"
+#include "base/text_formats.hpp"
 #include "evolve/nsga2.hpp"
 
 namespace micro3d {
 
-// Writes `content` to `path` atomically (temporary file in the same
-// directory, flushed, then renamed). Throws std::runtime_error on failure.
-void write_file_atomic(const std::string& path, const std::string& content);
 std::string read_file(const std::string& path);  // throws InputError if unreadable
-// write_file_atomic unless `path` already holds exactly `content` (its
+// write_file_atomically (base/atomic_file.hpp) unless `path` already holds exactly `content` (its
 // modification time then stays as it was: resumed stages leave files alone).
 void write_file_if_changed(const std::string& path, const std::string& content);
-
-// The shortest decimal that reads back to the same double ("inf", "-inf").
-std::string exact_decimal(double v);
 
 struct GenerationRecord {
   int generation = 0;

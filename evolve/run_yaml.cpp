@@ -1,7 +1,7 @@
 #include "evolve/run_yaml.hpp"
 
+#include "base/input_error.hpp"
 #include "evolve/run_files.hpp"
-#include "sim/input_error.hpp"
 
 namespace micro3d {
 

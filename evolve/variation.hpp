@@ -8,8 +8,8 @@
 #include <span>
 #include <vector>
 
+#include "base/rng.hpp"
 #include "evolve/problem.hpp"
-#include "sim/rng.hpp"
 
 namespace micro3d {
 

@@ -6,8 +6,8 @@
 #include <numbers>
 #include <vector>
 
+#include "base/input_error.hpp"
 #include "evolve/pareto.hpp"
-#include "sim/input_error.hpp"
 
 namespace micro3d {
 namespace {

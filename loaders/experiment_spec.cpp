@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "loaders/yaml_reader.hpp"
-#include "sim/input_error.hpp"
+#include "base/input_error.hpp"
+#include "base/yaml_reader.hpp"
 
 namespace micro3d {
 

@@ -4,9 +4,9 @@
 #include <cstdlib>
 #include <numbers>
 
-#include "loaders/yaml_reader.hpp"
+#include "base/input_error.hpp"
+#include "base/yaml_reader.hpp"
 #include "sim/chromosome.hpp"
-#include "sim/input_error.hpp"
 
 namespace micro3d {
 namespace {

@@ -1,7 +1,7 @@
 #include "recorder/skirmish_inputs.hpp"
 
-#include "loaders/yaml_reader.hpp"
-#include "sim/input_error.hpp"
+#include "base/input_error.hpp"
+#include "base/yaml_reader.hpp"
 
 namespace micro3d {
 namespace {

@@ -9,7 +9,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 # Frame sinks: MP4 (libavcodec), PNG (cairo), raw; the encoding thread.
 add_library(micro3d_render_output STATIC mp4_sink.cpp png_sinks.cpp raw_sink.cpp threaded_sink.cpp)
 target_include_directories(micro3d_render_output PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(micro3d_render_output PUBLIC PkgConfig::CAIRO Threads::Threads
+target_link_libraries(micro3d_render_output PUBLIC micro3d_base PkgConfig::CAIRO Threads::Threads
                       PRIVATE PkgConfig::LIBAV)
 
 # The 2D layer (cairo): HUD, tile labels, cards.

@@ -2,11 +2,13 @@
 // Reads replays (and the index micro3d record writes) and nothing else.
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
+#include "base/text_formats.hpp"
 #include "render/jobs.hpp"
 #include "render/render_error.hpp"
 #include "render/style.hpp"
@@ -58,10 +60,9 @@ void add_common(CLI::App& cmd, Common& c, bool still) {
 RenderStyle resolve(const Common& c) {
   RenderStyle s = load_style(c.style_file);
   if (!c.size.empty()) {
-    int w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(c.size.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
-      throw BadInput("--size '" + c.size + "': expected WIDTHxHEIGHT, e.g. 1920x1080");
+    const std::optional<micro3d::FrameSize> size = micro3d::parse_frame_size(c.size);
+    if (!size) throw BadInput("--size '" + c.size + "': expected WIDTHxHEIGHT, e.g. 1920x1080");
+    const int w = size->width, h = size->height;
     if (w < 16 || h < 16 || w > 7680 || h > 4320)
       throw BadInput("--size '" + c.size + "': from 16x16 to 7680x4320");
     if (w % 2 || h % 2) throw BadInput("--size '" + c.size + "': width and height must be even");

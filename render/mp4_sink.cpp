@@ -15,8 +15,8 @@ extern "C" {
 }
 
 #include "render/frame_sink.hpp"
+#include "render/output_target.hpp"
 #include "render/render_error.hpp"
-#include "render/temporary_file.hpp"
 
 #include "render/libav_handles.hpp"
 
@@ -63,10 +63,10 @@ void check_settings(const std::string& path, const VideoSettings& s) {
 class Mp4Sink final : public FrameSink {
  public:
   Mp4Sink(const std::string& path, const VideoSettings& settings)
-      : settings_(settings), file_(path, ".mp4") {
+      : settings_(settings), file_(create_output(path, ".mp4")) {
     check_settings(path, settings);
     // "file:" keeps a name with a colon in it from being taken for a protocol.
-    const std::string url = "file:" + file_.path();
+    const std::string url = "file:" + file_->temporary_path();
     const AVCodec* codec = avcodec_find_encoder_by_name("libx264");
     if (!codec) fail("this libavcodec has no libx264 encoder");
 
@@ -122,7 +122,7 @@ class Mp4Sink final : public FrameSink {
 
     // Opened last so that a bad size or preset never creates a file.
     if (int err = avio_open(&output_->pb, url.c_str(), AVIO_FLAG_WRITE); err < 0) {
-      throw BadInput(file_.final_path() + ": cannot create the file: " + av::error_text(err));
+      throw BadInput(file_->path() + ": cannot create the file: " + av::error_text(err));
     }
     AVDictionary* options = nullptr;
     // moov before mdat: browsers can start playing before the whole file arrives.
@@ -160,13 +160,13 @@ class Mp4Sink final : public FrameSink {
     encode(nullptr);  // drains the frames libx264 holds for lookahead and B-frames
     check(av_write_trailer(output_.get()), "cannot finish the MP4 file");
     check(avio_closep(&output_->pb), "cannot close the file");
-    file_.commit();
+    file_->commit();
     finished_ = true;
   }
 
  private:
   [[noreturn]] void fail(const std::string& what) const {
-    throw RenderFailure(file_.final_path() + ": " + what);
+    throw RenderFailure(file_->path() + ": " + what);
   }
   void check(int code, const std::string& what) const {
     if (code < 0) fail(what + ": " + av::error_text(code));
@@ -190,7 +190,7 @@ class Mp4Sink final : public FrameSink {
 
   VideoSettings settings_;
   // Declared first so it outlives output_: the file is closed before removal.
-  TemporaryFile file_;
+  std::unique_ptr<AtomicFile> file_;
   std::unique_ptr<AVFormatContext, av::OutputFree> output_;
   std::unique_ptr<AVCodecContext, av::CodecContextFree> codec_;
   AVStream* stream_ = nullptr;  // owned by output_

@@ -13,20 +13,20 @@
 #include <cairo.h>
 
 #include "render/frame_sink.hpp"
+#include "render/output_target.hpp"
 #include "render/render_error.hpp"
-#include "render/temporary_file.hpp"
 
 namespace micro3d::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Writes `frame` as a PNG at file.path(); the caller commits it.
-void write_png(const Image& frame, const TemporaryFile& file) {
+// Writes `frame` as a PNG at file.temporary_path(); the caller commits it.
+void write_png(const Image& frame, const AtomicFile& file) {
   // cairo reads the rows through a bare pointer.
   if (frame.stride < 4 * frame.width ||
       frame.pixels.size() < static_cast<std::size_t>(frame.stride) * frame.height) {
-    throw RenderFailure(file.final_path() + ": a frame's rows do not fit in its pixel buffer");
+    throw RenderFailure(file.path() + ": a frame's rows do not fit in its pixel buffer");
   }
   // Our BGRA bytes are cairo's ARGB32 on little-endian machines, and opaque
   // pixels are the same premultiplied or not, so cairo reads the frame in place.
@@ -35,11 +35,10 @@ void write_png(const Image& frame, const TemporaryFile& file) {
       frame.height, frame.stride);
   cairo_status_t status = cairo_surface_status(surface);
   if (status == CAIRO_STATUS_SUCCESS)
-    status = cairo_surface_write_to_png(surface, file.path().c_str());
+    status = cairo_surface_write_to_png(surface, file.temporary_path().c_str());
   cairo_surface_destroy(surface);
   if (status != CAIRO_STATUS_SUCCESS) {
-    throw RenderFailure(file.final_path() +
-                        ": cannot write the PNG: " + cairo_status_to_string(status));
+    throw RenderFailure(file.path() + ": cannot write the PNG: " + cairo_status_to_string(status));
   }
 }
 
@@ -69,9 +68,9 @@ class PngFramesSink final : public FrameSink {
     char name[32];
     std::snprintf(name, sizeof name, "frame-%05zu.png", written_.size());
     const fs::path path = dir_ / name;
-    TemporaryFile file(path.string(), ".png");
-    write_png(frame, file);
-    file.commit();
+    const auto file = create_output(path.string(), ".png");
+    write_png(frame, *file);
+    file->commit();
     written_.push_back(path);
   }
 
@@ -86,29 +85,25 @@ class PngFramesSink final : public FrameSink {
 
 class PngStillSink final : public FrameSink {
  public:
-  explicit PngStillSink(const std::string& path) : file_(path, ".png") {
-    // Creating the temporary now turns an unwritable path into a usage error
-    // before any rendering is spent on it.
-    std::FILE* probe = std::fopen(file_.path().c_str(), "wb");
-    if (!probe) throw BadInput(path + ": cannot create the file: " + std::strerror(errno));
-    std::fclose(probe);
-  }
+  // Creating the temporary now turns an unwritable path into a usage error
+  // before any rendering is spent on it.
+  explicit PngStillSink(const std::string& path) : file_(create_output(path, ".png")) {}
 
   void consume(const Image& frame) override {
     if (written_) return;
-    write_png(frame, file_);
+    write_png(frame, *file_);
     written_ = true;
   }
 
   void finish() override {
     if (finished_) return;
-    if (!written_) throw RenderFailure(file_.final_path() + ": no frame came to make the still");
-    file_.commit();
+    if (!written_) throw RenderFailure(file_->path() + ": no frame came to make the still");
+    file_->commit();
     finished_ = true;
   }
 
  private:
-  TemporaryFile file_;
+  std::unique_ptr<AtomicFile> file_;
   bool written_ = false;
   bool finished_ = false;
 };

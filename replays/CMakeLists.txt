@@ -1,5 +1,5 @@
-# The replay format: depends on the standard library only (no sim, no
-# evolve), so that the renderer can read replays and nothing else.
+# The replay format: depends on base and the standard library only (no sim,
+# no evolve), so that the renderer can read replays and nothing else.
 add_library(micro3d_replays STATIC
   behaviour.cpp
   byte_io.cpp
@@ -10,3 +10,4 @@ add_library(micro3d_replays STATIC
   replay_reader.cpp
   replay_writer.cpp)
 target_include_directories(micro3d_replays PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(micro3d_replays PUBLIC micro3d_base)

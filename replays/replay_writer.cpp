@@ -1,35 +1,18 @@
 #include "replays/replay_writer.hpp"
 
-#include <unistd.h>
-
-#include <atomic>
-#include <cerrno>
-#include <cstring>
 #include <stdexcept>
-
-#include "replays/replay_error.hpp"
+#include <string_view>
 
 namespace micro3d::replay {
-namespace {
-
-std::string temporary_name(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-}
-
-}  // namespace
 
 ReplayWriter::ReplayWriter(std::string path, Metadata meta, int chunk_frames)
-    : path_(std::move(path)),
-      tmp_(temporary_name(path_)),
-      meta_(std::move(meta)),
+    : meta_(std::move(meta)),
       codec_(static_cast<int>(meta_.units.size()), q_, meta_.dt),
       chunk_frames_(chunk_frames) {
   if (chunk_frames_ < 1 || chunk_frames_ > format::kMaxChunkFrames)
     throw std::invalid_argument("replay writer: chunk_frames out of range");
   if (meta_.units.empty()) throw std::invalid_argument("replay writer: no units");
-  file_ = std::fopen(tmp_.c_str(), "wb");
-  if (!file_) throw ReplayError(tmp_, std::string("cannot create: ") + std::strerror(errno));
+  file_ = std::make_unique<AtomicFile>(std::move(path));
   scratch_.raw(format::kMagic);
   scratch_.u32(format::kVersion);
   scratch_.u32(crc32(scratch_.bytes()));
@@ -39,22 +22,10 @@ ReplayWriter::ReplayWriter(std::string path, Metadata meta, int chunk_frames)
   write_chunk(format::kMetaTag, scratch_.bytes());
 }
 
-ReplayWriter::~ReplayWriter() {
-  if (file_) abandon();
-}
-
-void ReplayWriter::abandon() {
-  std::fclose(file_);
-  file_ = nullptr;
-  std::remove(tmp_.c_str());
-}
+ReplayWriter::~ReplayWriter() = default;
 
 void ReplayWriter::write_bytes(const std::vector<std::uint8_t>& bytes) {
-  if (std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) {
-    const int e = errno;
-    abandon();
-    throw ReplayError(tmp_, std::string("cannot write: ") + std::strerror(e));
-  }
+  file_->write(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
   offset_ += bytes.size();
 }
 
@@ -120,20 +91,8 @@ void ReplayWriter::finish(const Summary& summary) {
   scratch_.raw(format::kFooterMagic);
   scratch_.u32(crc32(scratch_.bytes()));
   write_bytes(scratch_.bytes());
-
-  const bool flushed = std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
-  const int e = errno;
-  if (!flushed) {
-    abandon();
-    throw ReplayError(tmp_, std::string("cannot write: ") + std::strerror(e));
-  }
-  std::fclose(file_);
-  file_ = nullptr;
-  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    const int r = errno;
-    std::remove(tmp_.c_str());
-    throw ReplayError(path_, std::string("cannot rename into place: ") + std::strerror(r));
-  }
+  file_->commit();
+  file_.reset();
 }
 
 void save_replay(const std::string& path, const Replay& replay, int chunk_frames) {

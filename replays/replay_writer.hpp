@@ -1,15 +1,16 @@
 #pragma once
 // Streams a replay to disk while a skirmish runs: frames are coded into a
 // chunk buffer and each full chunk is written out, so memory does not grow
-// with the length of the skirmish. The file is written under a temporary
-// name and renamed into place by finish(); a writer destroyed unfinished
-// removes it, so a replay appears complete or not at all.
+// with the length of the skirmish. The file is base's AtomicFile: renamed
+// into place by finish(), removed if the writer is destroyed unfinished, so
+// a replay appears complete or not at all.
 #include <cstdint>
-#include <cstdio>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "base/atomic_file.hpp"
 #include "replays/byte_io.hpp"
 #include "replays/frame_codec.hpp"
 #include "replays/quantisation.hpp"
@@ -22,7 +23,7 @@ class ReplayWriter {
  public:
   static constexpr int kDefaultChunkFrames = 128;
 
-  // Throws ReplayError if the temporary file cannot be created.
+  // Throws IoError if the temporary file cannot be created or written.
   ReplayWriter(std::string path, Metadata meta, int chunk_frames = kDefaultChunkFrames);
   ~ReplayWriter();
   ReplayWriter(const ReplayWriter&) = delete;
@@ -42,10 +43,8 @@ class ReplayWriter {
   void write_chunk(std::uint32_t tag, const std::vector<std::uint8_t>& payload);
   void write_bytes(const std::vector<std::uint8_t>& bytes);
   void flush_ticks();
-  void abandon();
 
-  std::string path_, tmp_;
-  std::FILE* file_ = nullptr;
+  std::unique_ptr<AtomicFile> file_;  // null once finished
   Metadata meta_;
   Quantisation q_;
   FrameCodec codec_;

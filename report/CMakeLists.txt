@@ -1,6 +1,6 @@
 # Figures of the paper's experiments (cairo) and the run and experiment
-# files they are made from. Reads runs as plain CSV: links neither evolve nor sim (only the
-# header-only sim/input_error.hpp).
+# files they are made from. Reads runs as plain CSV: links base, neither evolve
+# nor sim.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(REPORT_CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -9,4 +9,5 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(micro3d_report STATIC experiment_figures.cpp figure.cpp front_files.cpp
   objective_stats.cpp)
 target_include_directories(micro3d_report PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(micro3d_report PUBLIC nlohmann_json::nlohmann_json PRIVATE PkgConfig::REPORT_CAIRO)
+target_link_libraries(micro3d_report PUBLIC micro3d_base nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::REPORT_CAIRO)

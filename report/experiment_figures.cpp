@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
+#include "base/input_error.hpp"
 #include "report/front_files.hpp"
-#include "sim/input_error.hpp"
 
 namespace micro3d::report {
 namespace {

@@ -1,5 +1,8 @@
 #include "report/figure.hpp"
 
+#include "base/atomic_file.hpp"
+#include "base/text_formats.hpp"
+
 #include <cairo-svg.h>
 #include <cairo.h>
 #include <fcntl.h>
@@ -580,40 +583,6 @@ std::string render_png(const Figure& f, const std::string& path, int width, int 
   return png;
 }
 
-// A temporary beside the target, so the rename stays within one file system
-// and is atomic; readers see the old file or the new one, never half of it.
-void write_file_atomically(const std::string& path, const std::string& bytes) {
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp =
-      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) throw std::runtime_error(path + ": cannot write: " + std::strerror(errno));
-  std::size_t done = 0;
-  int error = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      error = errno;
-      break;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (error == 0 && ::fsync(fd) != 0) error = errno;
-  if (::close(fd) != 0 && error == 0) error = errno;
-  if (error == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) error = errno;
-  if (error != 0) {
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write: " + std::strerror(error));
-  }
-}
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return ext;
-}
-
 }  // namespace
 
 Rgb rgb_from_hex(std::uint32_t rrggbb) {
@@ -662,13 +631,19 @@ PlotArea plot_area(int width, int height) {
   return a;
 }
 
-void write_figure(const Figure& figure, const std::string& path, int width, int height) {
+std::optional<FigureFormat> figure_format_of(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext != ".svg" && ext != ".png")
-    throw std::invalid_argument(path + ": a figure file must end in .svg or .png");
+  if (ext == ".svg") return FigureFormat::kSvg;
+  if (ext == ".png") return FigureFormat::kPng;
+  return std::nullopt;
+}
+
+void write_figure(const Figure& figure, const std::string& path, FigureFormat format, int width,
+                  int height) {
   check_figure(figure, width, height);
-  write_file_atomically(path, ext == ".svg" ? render_svg(figure, path, width, height)
-                                            : render_png(figure, path, width, height));
+  write_file_atomically(path, format == FigureFormat::kSvg
+                                  ? render_svg(figure, path, width, height)
+                                  : render_png(figure, path, width, height));
 }
 
 }  // namespace micro3d::report

@@ -2,6 +2,7 @@
 // Publication-style scatter and line plots of two objectives (the paper's
 // Pareto-front figures), drawn with cairo to SVG or PNG.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,11 +49,15 @@ struct PlotArea {
 };
 PlotArea plot_area(int width, int height);
 
-// Writes `figure` as SVG or PNG, chosen by the extension of `path` (.svg or
-// .png, any case; anything else: std::invalid_argument). The file appears
-// complete or not at all; failures throw std::runtime_error naming `path`.
-// Points outside the axes' ranges are not drawn; lines are clipped to the
-// frame.
-void write_figure(const Figure& figure, const std::string& path, int width = 800, int height = 600);
+enum class FigureFormat { kSvg, kPng };
+// The format a path's extension names (.svg or .png, any case), if any.
+std::optional<FigureFormat> figure_format_of(const std::string& path);
+
+// Writes `figure` to `path` as SVG or PNG. The file appears complete or not
+// at all; a failed write throws IoError naming `path`, a figure that cannot
+// be drawn (size, ranges, series) std::invalid_argument. Points outside the
+// axes' ranges are not drawn; lines are clipped to the frame.
+void write_figure(const Figure& figure, const std::string& path, FigureFormat format,
+                  int width = 800, int height = 600);
 
 }  // namespace micro3d::report

@@ -10,7 +10,7 @@
 #include <limits>
 #include <map>
 
-#include "sim/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace micro3d::report {
 namespace {

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace micro3d::report {
 namespace {

@@ -1,4 +1,4 @@
-# The model: depends on Eigen and the standard library only.
+# The model: depends on base, Eigen and the standard library only.
 add_library(micro3d_sim STATIC
   chromosome.cpp
   influence_map.cpp
@@ -9,4 +9,4 @@ add_library(micro3d_sim STATIC
   unit_type.cpp
   weapons.cpp)
 target_include_directories(micro3d_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(micro3d_sim PUBLIC Eigen3::Eigen)
+target_link_libraries(micro3d_sim PUBLIC micro3d_base Eigen3::Eigen)

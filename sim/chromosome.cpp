@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace micro3d {
 namespace {

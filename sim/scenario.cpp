@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/rng.hpp"
+#include "base/rng.hpp"
 
 namespace micro3d {
 namespace {

@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "sim/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace micro3d {
 

@@ -5,7 +5,6 @@ add_library(micro3d_test_support STATIC cli_runner.cpp test_support.cpp)
 target_link_libraries(micro3d_test_support PUBLIC micro3d_loaders micro3d_sim GTest::gtest)
 target_compile_definitions(micro3d_test_support PUBLIC
   MICRO3D_TEST_CONFIG_DIR="${MICRO3D_CONFIG_DIR}"
-  MICRO3D_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   MICRO3D_BINARY="$<TARGET_FILE:micro3d>")
 
 set(MICRO3D_TESTS
@@ -54,6 +53,11 @@ if(CLANG_FORMAT)
            COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${CLANG_FORMAT} -DROOT=${PROJECT_SOURCE_DIR}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
 endif()
+
+# The base layer: the standard library only.
+add_executable(base_test base_test.cpp)
+target_link_libraries(base_test PRIVATE micro3d_base GTest::gtest_main)
+gtest_discover_tests(base_test DISCOVERY_TIMEOUT 60)
 
 # The replay format and its analyses depend on the standard library only.
 add_executable(behaviour_test behaviour_test.cpp)

@@ -4,9 +4,9 @@
 
 #include <string>
 
+#include "base/input_error.hpp"
+#include "base/rng.hpp"
 #include "sim/chromosome.hpp"
-#include "sim/input_error.hpp"
-#include "sim/rng.hpp"
 
 namespace micro3d {
 namespace {

@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "base/input_error.hpp"
 #include "loaders/sim_config.hpp"
-#include "sim/input_error.hpp"
 #include "tests/test_support.hpp"
 
 namespace micro3d {

@@ -6,12 +6,12 @@
 #include <fstream>
 #include <limits>
 
+#include "base/input_error.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/micro_problem.hpp"
 #include "evolve/run_files.hpp"
 #include "sim/chromosome.hpp"
-#include "sim/input_error.hpp"
 #include "tests/test_support.hpp"
 
 namespace micro3d {
@@ -144,7 +144,8 @@ TEST(EvolutionRun, ResumesFromTheLastCheckpointAfterAKill) {
   const std::string checkpoint = slurp(killed + "/checkpoint.json");
   MicroProblem p4(quick_spec(2));
   run_evolution(p4, settings_for(killed, 4, true));
-  write_file_atomic(killed + "/checkpoint.json", checkpoint);  // as if killed before it was written
+  write_file_atomically(killed + "/checkpoint.json",
+                        checkpoint);  // as if killed before it was written
   run_evolution(p3, settings_for(killed, 5, true));
   EXPECT_EQ(slurp(straight + "/front.csv"), slurp(killed + "/front.csv"));
   EXPECT_EQ(slurp(straight + "/population/gen-004.csv"), slurp(killed + "/population/gen-004.csv"));
@@ -183,7 +184,7 @@ TEST(RunFiles, MalformedFilesNameTheFileAndLine) {
   fs::create_directories(dir);
   const std::string header = "id,rank,crowding,damage_done,survival,chromosome\n";
   auto error_of = [&](const std::string& text) {
-    write_file_atomic(dir + "/f.csv", text);
+    write_file_atomically(dir + "/f.csv", text);
     try {
       read_population_csv(dir + "/f.csv", {"damage_done", "survival"});
     } catch (const InputError& e) {
@@ -200,9 +201,9 @@ TEST(RunFiles, MalformedFilesNameTheFileAndLine) {
   EXPECT_NE(error_of(header + "1,0,inf,0.5,0.5,01a1\n").find("chromosome: not a 0/1 string"),
             std::string::npos);
   EXPECT_EQ(error_of(header + "1,0,inf,0.5,0.5,0101\n"), "no error");
-  write_file_atomic(dir + "/c.json", "{\"format\": \"micro3d-checkpoint\", \"version\": 2}");
+  write_file_atomically(dir + "/c.json", "{\"format\": \"micro3d-checkpoint\", \"version\": 2}");
   EXPECT_THROW(read_checkpoint(dir + "/c.json", 4, 2), InputError);
-  write_file_atomic(dir + "/c.json", "[1, 2");
+  write_file_atomically(dir + "/c.json", "[1, 2");
   EXPECT_THROW(read_checkpoint(dir + "/c.json", 4, 2), InputError);
   fs::remove_all(dir);
 }
@@ -216,7 +217,7 @@ TEST(RunFiles, NumbersReadBackExactly) {
   ind.genome = {1, 0, 1};
   const std::string dir = temp_dir("exact");
   fs::create_directories(dir);
-  write_file_atomic(dir + "/p.csv", population_csv({ind}, {"a", "b"}));
+  write_file_atomically(dir + "/p.csv", population_csv({ind}, {"a", "b"}));
   const auto back = read_population_csv(dir + "/p.csv", {"a", "b"});
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(back[0].objectives, ind.objectives);
@@ -237,7 +238,7 @@ TEST(FrontMember, ChosenByIdOrExtreme) {
   front[0].objectives = {0.9, 0.1};
   front[1].objectives = {0.2, 1.0};
   front[2].objectives = {0.5, 0.5};
-  write_file_atomic(dir + "/front.csv", population_csv(front, {"damage_done", "survival"}));
+  write_file_atomically(dir + "/front.csv", population_csv(front, {"damage_done", "survival"}));
   EXPECT_EQ(front_member_controller(dir + "/front.csv", "most-damage-done").fields[0].c, -10000.0);
   EXPECT_EQ(front_member_controller(dir + "/front.csv", "most-survival").fields[0].c, 10000.0);
   EXPECT_EQ(front_member_controller(dir + "/front.csv", "11").fields[0].c, 10000.0);

@@ -19,11 +19,11 @@
 #include <CLI/CLI.hpp>
 
 #include "app/plot_command.hpp"
+#include "base/input_error.hpp"
 #include "report/experiment_figures.hpp"
 #include "report/figure.hpp"
 #include "report/front_files.hpp"
 #include "report/objective_stats.hpp"
-#include "sim/input_error.hpp"
 
 namespace micro3d::report {
 namespace {
@@ -156,6 +156,11 @@ Series red_points(std::vector<std::pair<double, double>> points,
 
 // --- figures -------------------------------------------------------------
 
+// write_figure in the format the path's extension names.
+void write_to(const Figure& f, const std::string& path, int width = 800, int height = 600) {
+  write_figure(f, path, figure_format_of(path).value(), width, height);
+}
+
 TEST(FigureTest, SvgIsWellFormedWithSizeAndTitle) {
   TempDir dir;
   Figure f;
@@ -163,7 +168,7 @@ TEST(FigureTest, SvgIsWellFormedWithSizeAndTitle) {
   Series s = red_points({{0.1, 0.9}, {0.5, 0.5}, {0.9, 0.1}}, Series::kPointsAndLine);
   s.label = "gen 0";
   f.series = {s};
-  write_figure(f, dir / "f.svg", 640, 480);
+  write_to(f, dir / "f.svg", 640, 480);
   const std::string svg = read_file(dir / "f.svg");
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
   const std::size_t root = svg.find("<svg");
@@ -184,7 +189,7 @@ TEST(FigureTest, SvgTitleIsEscaped) {
   TempDir dir;
   Figure f;
   f.title = "a < b & \"c\"";
-  write_figure(f, dir / "f.svg");
+  write_to(f, dir / "f.svg");
   const std::string svg = read_file(dir / "f.svg");
   std::string why;
   EXPECT_TRUE(balanced_xml(svg, why)) << why;
@@ -195,12 +200,12 @@ TEST(FigureTest, PngHasTheRequestedSize) {
   TempDir dir;
   Figure f;
   f.title = "size";
-  write_figure(f, dir / "f.png", 640, 480);
+  write_to(f, dir / "f.png", 640, 480);
   const Png png(dir / "f.png");
   ASSERT_TRUE(png.ok());
   EXPECT_EQ(png.width(), 640);
   EXPECT_EQ(png.height(), 480);
-  write_figure(f, dir / "default.PNG");
+  write_to(f, dir / "default.PNG");
   const Png big(dir / "default.PNG");
   ASSERT_TRUE(big.ok());
   EXPECT_EQ(big.width(), 800);
@@ -210,10 +215,10 @@ TEST(FigureTest, PngHasTheRequestedSize) {
 TEST(FigureTest, MarkerIsDrawnWhereTheDataMaps) {
   TempDir dir;
   Figure empty;
-  write_figure(empty, dir / "empty.png");
+  write_to(empty, dir / "empty.png");
   Figure f;
   f.series = {red_points({{0.5, 0.5}})};
-  write_figure(f, dir / "f.png");
+  write_to(f, dir / "f.png");
   const PlotArea a = plot_area(800, 600);
   const int x = static_cast<int>(a.x_px(f, 0.5)), y = static_cast<int>(a.y_px(f, 0.5));
   EXPECT_TRUE(white(Png(dir / "empty.png").at(x, y)));
@@ -230,7 +235,7 @@ TEST(FigureTest, UnsetColourComesFromThePalette) {
   s.label = "first";
   s.points = {{0.3, 0.7}};
   f.series = {s};
-  write_figure(f, dir / "f.png", 1000, 700);
+  write_to(f, dir / "f.png", 1000, 700);
   const PlotArea a = plot_area(1000, 700);
   const Pixel p =
       Png(dir / "f.png").at(static_cast<int>(a.x_px(f, 0.3)), static_cast<int>(a.y_px(f, 0.7)));
@@ -253,7 +258,7 @@ TEST(FigureTest, NothingIsDrawnOutsideThePlotArea) {
                           {-1, -1},
                           {0.02, 0.02}}),
               red_points({{0.2, 0.2}, {1.3, 0.6}, {0.3, -0.4}}, Series::kLine)};
-  write_figure(f, dir / "f.png");
+  write_to(f, dir / "f.png");
   const Png png(dir / "f.png");
   const PlotArea a = plot_area(800, 600);
   int inside = 0;
@@ -272,27 +277,27 @@ TEST(FigureTest, NothingIsDrawnOutsideThePlotArea) {
       reddish(png.at(static_cast<int>(a.x_px(f, 1.04)) - 1, static_cast<int>(a.y_px(f, 0.5)))));
 }
 
-TEST(FigureTest, BadExtensionThrows) {
-  TempDir dir;
-  const Figure f;
-  EXPECT_THROW(write_figure(f, dir / "f.pdf"), std::invalid_argument);
-  EXPECT_THROW(write_figure(f, dir / "f"), std::invalid_argument);
-  EXPECT_THROW(write_figure(f, dir / "f.svg.txt"), std::invalid_argument);
-  EXPECT_TRUE(names_in(dir.path()).empty());
+TEST(FigureTest, FormatComesFromTheExtensionInAnyCase) {
+  EXPECT_EQ(figure_format_of("a/f.svg"), FigureFormat::kSvg);
+  EXPECT_EQ(figure_format_of("a/f.SVG"), FigureFormat::kSvg);
+  EXPECT_EQ(figure_format_of("f.Png"), FigureFormat::kPng);
+  EXPECT_EQ(figure_format_of("f.pdf"), std::nullopt);
+  EXPECT_EQ(figure_format_of("f"), std::nullopt);
+  EXPECT_EQ(figure_format_of("f.svg.txt"), std::nullopt);
 }
 
 TEST(FigureTest, BadFiguresThrow) {
   TempDir dir;
   Figure f;
-  EXPECT_THROW(write_figure(f, dir / "f.png", 10, 600), std::invalid_argument);
+  EXPECT_THROW(write_to(f, dir / "f.png", 10, 600), std::invalid_argument);
   f.x_max = f.x_min;
-  EXPECT_THROW(write_figure(f, dir / "f.png"), std::invalid_argument);
+  EXPECT_THROW(write_to(f, dir / "f.png"), std::invalid_argument);
   Figure g;
   Series s = red_points({{0.5, 0.5}}, Series::kErrorBars);
   g.series = {s};
-  EXPECT_THROW(write_figure(g, dir / "g.png"), std::invalid_argument);
+  EXPECT_THROW(write_to(g, dir / "g.png"), std::invalid_argument);
   g.series[0].errors = {{0.1, 0.05}};
-  EXPECT_NO_THROW(write_figure(g, dir / "g.png"));
+  EXPECT_NO_THROW(write_to(g, dir / "g.png"));
 }
 
 std::string what_of(const std::function<void()>& f) {
@@ -309,18 +314,18 @@ TEST(FigureTest, FailedWriteLeavesNoTemporary) {
   const Figure f;
   // No such directory: nothing can be created at all.
   const std::string missing = dir / "missing/f.svg";
-  EXPECT_THROW(write_figure(f, missing), std::runtime_error);
-  EXPECT_NE(what_of([&] { write_figure(f, missing); }).find(missing), std::string::npos);
+  EXPECT_THROW(write_to(f, missing), std::runtime_error);
+  EXPECT_NE(what_of([&] { write_to(f, missing); }).find(missing), std::string::npos);
   // The temporary is written and the rename fails: a directory is in the way.
   fs::create_directories(dir / "busy.png/inside");
   const std::string busy = dir / "busy.png";
-  EXPECT_NE(what_of([&] { write_figure(f, busy); }).find(busy), std::string::npos);
+  EXPECT_NE(what_of([&] { write_to(f, busy); }).find(busy), std::string::npos);
   EXPECT_EQ(names_in(dir.path()), std::vector<std::string>{"busy.png"});
   // An unwritable directory (root writes anywhere, so only as another user).
   if (::geteuid() != 0) {
     fs::create_directories(dir / "ro");
     fs::permissions(dir / "ro", fs::perms::owner_read | fs::perms::owner_exec);
-    EXPECT_THROW(write_figure(f, dir / "ro/f.png"), std::runtime_error);
+    EXPECT_THROW(write_to(f, dir / "ro/f.png"), std::runtime_error);
     fs::permissions(dir / "ro", fs::perms::owner_all);
     EXPECT_TRUE(names_in(dir.path() / "ro").empty());
   }
@@ -331,7 +336,7 @@ TEST(FigureTest, WriteReplacesAnExistingFile) {
   write_text(dir / "f.svg", "old");
   Figure f;
   f.title = "new";
-  write_figure(f, dir / "f.svg");
+  write_to(f, dir / "f.svg");
   EXPECT_NE(read_file(dir / "f.svg").find("<title>new</title>"), std::string::npos);
   EXPECT_EQ(names_in(dir.path()), std::vector<std::string>{"f.svg"});
 }

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "base/rng.hpp"
 #include "sim/influence_map.hpp"
-#include "sim/rng.hpp"
 #include "tests/test_support.hpp"
 
 namespace micro3d {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "base/rng.hpp"
 #include "sim/movement.hpp"
-#include "sim/rng.hpp"
 #include "tests/test_support.hpp"
 
 namespace micro3d {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
+#include "base/rng.hpp"
 #include "evolve/front_union.hpp"
 #include "evolve/pareto.hpp"
-#include "sim/rng.hpp"
 
 namespace micro3d {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
+#include "base/rng.hpp"
 #include "sim/potential_fields.hpp"
-#include "sim/rng.hpp"
 #include "tests/test_support.hpp"
 
 namespace micro3d {

@@ -8,13 +8,13 @@
 #include <fstream>
 #include <random>
 
+#include "base/input_error.hpp"
 #include "recorder/replay_recorder.hpp"
 #include "recorder/replay_verify.hpp"
 #include "recorder/skirmish_inputs.hpp"
 #include "replays/replay_reader.hpp"
 #include "replays/replay_writer.hpp"
 #include "sim/chromosome.hpp"
-#include "sim/input_error.hpp"
 #include "tests/test_support.hpp"
 
 namespace micro3d {

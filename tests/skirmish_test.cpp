@@ -4,8 +4,8 @@
 
 #include <cstring>
 
+#include "base/rng.hpp"
 #include "sim/chromosome.hpp"
-#include "sim/rng.hpp"
 #include "tests/test_support.hpp"
 
 namespace micro3d {

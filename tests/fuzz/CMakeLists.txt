@@ -18,7 +18,8 @@ if(NOT probe_result EQUAL 0)
   return()
 endif()
 
-file(GLOB replay_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/replays/*.cpp)
+file(GLOB replay_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/replays/*.cpp
+     ${PROJECT_SOURCE_DIR}/base/atomic_file.cpp ${PROJECT_SOURCE_DIR}/base/text_formats.cpp)
 set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/micro3d_replay_fuzzer)
 add_custom_command(
   OUTPUT ${fuzzer}

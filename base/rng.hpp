@@ -1,5 +1,5 @@
 #pragma once
-// The one random number generator of the simulator: xoshiro256** seeded through
+// The one random number generator of micro3d: xoshiro256** seeded through
 // splitmix64. Its output sequence is fixed by its definition (unlike the
 // distributions of <random>, whose algorithms differ between standard
 // libraries), so a seed gives the same scenario on every platform.

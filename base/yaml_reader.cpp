@@ -1,11 +1,11 @@
-#include "loaders/yaml_reader.hpp"
+#include "base/yaml_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "sim/input_error.hpp"
+#include "base/input_error.hpp"
 
 namespace micro3d {
 
