@@ -325,8 +325,8 @@ void write_figures(const Context& c, const ChainRuns& r) {
   write_both(report::front_evolution_figure(r.zealots.string(), c.scale.plot_every,
                                             "FZealots evolving against an evolved FVulture"),
              fig / "zealots-front-evolution");
-  for (const std::string& kind : report::experiment_figure_kinds())
-    write_both(report::experiment_figure(kind, c.out.string()), fig / kind);
+  for (const auto& [figure, name] : report::kExperimentFigureNames)
+    write_both(report::experiment_figure(figure, c.out.string()), fig / name);
 }
 
 // Seconds over every finished invocation, this one included

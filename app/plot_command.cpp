@@ -49,39 +49,36 @@ std::vector<std::string> run_labels(const std::vector<std::string>& runs) {
   return labels;
 }
 
-const std::vector<std::string>& all_kinds() {
-  static const std::vector<std::string> kinds = [] {
-    std::vector<std::string> k{"front-evolution", "fronts"};
-    for (const auto& e : report::experiment_figure_kinds()) k.push_back(e);
-    return k;
-  }();
-  return kinds;
-}
-
-bool is_experiment_kind(const std::string& kind) {
-  const auto& e = report::experiment_figure_kinds();
-  return std::find(e.begin(), e.end(), kind) != e.end();
+// The experiment's figure a kind draws, if it is one.
+std::optional<report::ExperimentFigure> experiment_figure_of(PlotKind kind) {
+  switch (kind) {
+    case PlotKind::kUnions:
+      return report::ExperimentFigure::kUnions;
+    case PlotKind::kRandomChromosomes:
+      return report::ExperimentFigure::kRandomChromosomes;
+    case PlotKind::kRandomScenarios:
+      return report::ExperimentFigure::kRandomScenarios;
+    case PlotKind::kFrontEvolution:
+    case PlotKind::kFronts:
+      break;
+  }
+  return std::nullopt;
 }
 
 void check_options(const PlotOptions& o) {
-  const auto& kinds = all_kinds();
-  if (std::find(kinds.begin(), kinds.end(), o.kind) == kinds.end()) {
-    std::string list;
-    for (const auto& k : kinds) list += (list.empty() ? "" : ", ") + k;
-    throw InputError("--kind: '" + o.kind + "': expected one of " + list);
-  }
-  if (is_experiment_kind(o.kind)) {
+  const std::string kind(name_of(kPlotKindNames, o.kind));
+  if (experiment_figure_of(o.kind)) {
     if (o.experiment.empty())
-      throw InputError("--kind " + o.kind + " is drawn from --experiment DIR");
-    if (!o.runs.empty()) throw InputError("--kind " + o.kind + " takes --experiment, not --run");
+      throw InputError("--kind " + kind + " is drawn from --experiment DIR");
+    if (!o.runs.empty()) throw InputError("--kind " + kind + " takes --experiment, not --run");
   } else {
     if (!o.experiment.empty())
-      throw InputError("--kind " + o.kind +
+      throw InputError("--kind " + kind +
                        " is drawn from --run directories; for an experiment's, pass "
                        "--run DIR/runs/NAME");
     if (o.runs.empty()) throw InputError("--run: at least one run directory is needed");
   }
-  if (o.kind == "front-evolution" && o.runs.size() != 1)
+  if (o.kind == PlotKind::kFrontEvolution && o.runs.size() != 1)
     throw InputError("--kind front-evolution plots one run; " + std::to_string(o.runs.size()) +
                      " --run given");
   if (o.every < 1) throw InputError("--every: " + std::to_string(o.every) + ": must be >= 1");
@@ -128,12 +125,12 @@ report::Figure final_fronts(const PlotOptions& o) {
 
 report::Figure build_plot_figure(const PlotOptions& options) {
   check_options(options);
-  if (is_experiment_kind(options.kind)) {
-    report::Figure f = report::experiment_figure(options.kind, options.experiment);
+  if (const auto figure = experiment_figure_of(options.kind)) {
+    report::Figure f = report::experiment_figure(*figure, options.experiment);
     if (options.title) f.title = *options.title;
     return f;
   }
-  return options.kind == "fronts" ? final_fronts(options) : front_evolution(options);
+  return options.kind == PlotKind::kFronts ? final_fronts(options) : front_evolution(options);
 }
 
 void run_plot(const PlotOptions& options) {
@@ -150,6 +147,7 @@ void register_plot_command(CLI::App& parent) {
   auto opt = std::make_shared<PlotOptions>();
   auto size = std::make_shared<std::string>("800x600");
   auto title = std::make_shared<std::string>();
+  auto kind = std::make_shared<std::string>();
   CLI::App* cmd = parent.add_subcommand(
       "plot",
       "Draw the paper's figures (SVG or PNG) from evolution run directories or an experiment "
@@ -160,13 +158,13 @@ void register_plot_command(CLI::App& parent) {
   cmd->add_option("--experiment", opt->experiment,
                   "Experiment directory (written by micro3d experiment paper): unions, "
                   "random-chromosomes, random-scenarios");
-  cmd->add_option("--kind", opt->kind,
+  cmd->add_option("--kind", *kind,
                   "front-evolution: one run's first front every --every generations; "
                   "fronts: each run's final front and their non-dominated union; "
                   "unions: U0 and U_last with P0 and P_last; random-chromosomes: their means "
                   "with half-standard-deviation bars; random-scenarios: R0 and R_last")
       ->required()
-      ->check(CLI::IsMember(all_kinds()));
+      ->check(CLI::IsMember(names_of(kPlotKindNames)));
   cmd->add_option("--out", opt->out, "Figure file: .svg or .png")->required();
   cmd->add_option("--every", opt->every, "front-evolution: generations between fronts")
       ->capture_default_str()
@@ -183,8 +181,9 @@ void register_plot_command(CLI::App& parent) {
                              " to " + std::to_string(kMaxSide);
           },
           "WxH", "size"));
-  cmd->callback([opt, size, title, cmd] {
+  cmd->callback([opt, size, title, kind, cmd] {
     PlotOptions o = *opt;
+    o.kind = *value_named(kPlotKindNames, *kind);  // checked against the names above
     if (cmd->count("--title") > 0) o.title = *title;
     parse_size(*size, o.width, o.height);
     run_plot(o);

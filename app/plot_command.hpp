@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "base/enum_names.hpp"
 #include "report/figure.hpp"
 
 namespace CLI {
@@ -13,10 +14,20 @@ class App;
 
 namespace micro3d {
 
+// The figures `plot --kind` draws: two from run directories, the rest
+// report::ExperimentFigure's, from an experiment directory.
+enum class PlotKind { kFrontEvolution, kFronts, kUnions, kRandomChromosomes, kRandomScenarios };
+inline constexpr EnumNames<PlotKind, 5> kPlotKindNames{
+    {{PlotKind::kFrontEvolution, "front-evolution"},
+     {PlotKind::kFronts, "fronts"},
+     {PlotKind::kUnions, "unions"},
+     {PlotKind::kRandomChromosomes, "random-chromosomes"},
+     {PlotKind::kRandomScenarios, "random-scenarios"}}};
+
 struct PlotOptions {
   std::vector<std::string> runs;  // front-evolution (one), fronts (any number)
   std::string experiment;         // unions, random-chromosomes, random-scenarios
-  std::string kind;
+  PlotKind kind = PlotKind::kFronts;
   std::string out;  // .svg or .png
   int every = 5;
   std::optional<std::string> title;  // unset: a title made from the runs

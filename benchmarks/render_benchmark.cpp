@@ -6,10 +6,13 @@
 //                   frames from a pipe: the time the encoder alone needs;
 //   render+encode   what micro3d-render video does: rendering on this
 //                   thread, encoding on the sink's thread.
+// And the 2D layer alone, per call (draw_hud, with and without the outcome
+// banner, draw_tile_label, draw_card), on a frame of the renderer's own
+// layout: what the HUD costs every video frame.
 // Run: build/benchmarks/render_benchmark (needs ffmpeg on PATH for the
-// second; it is skipped otherwise).
+// second; it is skipped otherwise); --benchmark_filter=Draw for the 2D layer.
 #include <benchmark/benchmark.h>
-
+#include <cairo.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -23,6 +26,8 @@
 #include "render/compositor.hpp"
 #include "render/frame_sink.hpp"
 #include "render/gl_context.hpp"
+#include "render/hud.hpp"
+#include "render/image.hpp"
 #include "render/style.hpp"
 
 namespace {
@@ -155,6 +160,64 @@ void BM_RenderAndEncode(benchmark::State& state) {
   state.counters["fps"] = f.clip->frames / seconds;
 }
 BENCHMARK(BM_RenderAndEncode)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+
+HudState sample_hud_state() {
+  HudState s;
+  s.game_time = 12.3;
+  s.game_length = 60;
+  s.side_names = {"vultures", "zealots"};
+  s.alive = {3, 2};
+  s.units = {3, 5};
+  s.damage_done = 0.42;
+  s.survival = 0.8;
+  s.member = "member 69 (knee)  damage done 0.035  survival 0.556";
+  s.behaviour = "kiting";
+  s.scenario = "vulture-cloud, seed 42";
+  return s;
+}
+
+// Calls `draw(cr, width, height)` on a frame as the compositor wraps it:
+// cairo ARGB32 over an Image's own pixels.
+template <typename Draw>
+void draw_2d(benchmark::State& state, Draw draw) {
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1));
+  Image image(w, h);
+  cairo_surface_t* surface = cairo_image_surface_create_for_data(
+      image.pixels.data(), CAIRO_FORMAT_ARGB32, w, h, image.stride);
+  cairo_t* cr = cairo_create(surface);
+  draw(cr, w, h);  // warms the font caches, as after a video's first frame
+  for (auto _ : state) draw(cr, w, h);
+  cairo_surface_flush(surface);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+}
+
+void BM_DrawHud(benchmark::State& state) {
+  const HudState s = sample_hud_state();
+  draw_2d(state, [&](cairo_t* cr, int w, int h) { draw_hud(cr, w, h, s, HudStyle{}); });
+}
+BENCHMARK(BM_DrawHud)->Args({1280, 720})->Args({1920, 1080})->Unit(benchmark::kMicrosecond);
+
+void BM_DrawHudWithBanner(benchmark::State& state) {
+  HudState s = sample_hud_state();
+  s.outcome = "zealots win";
+  draw_2d(state, [&](cairo_t* cr, int w, int h) { draw_hud(cr, w, h, s, HudStyle{}); });
+}
+BENCHMARK(BM_DrawHudWithBanner)->Args({1920, 1080})->Unit(benchmark::kMicrosecond);
+
+void BM_DrawTileLabel(benchmark::State& state) {
+  const HudState s = sample_hud_state();
+  draw_2d(state, [&](cairo_t* cr, int w, int h) { draw_tile_label(cr, w, h, s, HudStyle{}); });
+}
+BENCHMARK(BM_DrawTileLabel)->Args({640, 360})->Unit(benchmark::kMicrosecond);
+
+void BM_DrawCard(benchmark::State& state) {
+  const std::vector<std::string> lines{"vulture-cloud, seed 42", "member 69"};
+  draw_2d(state, [&](cairo_t* cr, int w, int h) {
+    draw_card(cr, w, h, "Vultures vs zealots", lines, HudStyle{});
+  });
+}
+BENCHMARK(BM_DrawCard)->Args({1920, 1080})->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

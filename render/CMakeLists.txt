@@ -12,18 +12,18 @@ target_include_directories(micro3d_render_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_render_output PUBLIC micro3d_base PkgConfig::CAIRO Threads::Threads
                       PRIVATE PkgConfig::LIBAV)
 
-# The 2D layer (cairo): HUD, tile labels, cards.
-add_library(micro3d_render_hud STATIC hud.cpp)
+# The 2D layer (cairo): HUD, tile labels, cards, and the text fitting they share.
+add_library(micro3d_render_hud STATIC hud.cpp text_fit.cpp)
 target_include_directories(micro3d_render_hud PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_render_hud PUBLIC PkgConfig::CAIRO)
 
-# The 3D scene (OpenGL 3.3 core through OSMesa or EGL), playback, cameras and
-# the jobs; and the executable.
+# The 3D scene (OpenGL 3.3 core through OSMesa or EGL), playback, cameras,
+# the style file (base's strict YAML reader) and the jobs; and the executable.
 add_library(micro3d_render STATIC camera.cpp camera_path.cpp compositor.cpp gl_context.cpp jobs.cpp
   meshes.cpp overlay.cpp playback.cpp progress.cpp scene_renderer.cpp style.cpp)
 target_include_directories(micro3d_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_render PUBLIC micro3d_replays micro3d_render_hud micro3d_render_output
-  Eigen3::Eigen PkgConfig::CAIRO PRIVATE PkgConfig::EGL yaml-cpp ${CMAKE_DL_LIBS})
+  Eigen3::Eigen PkgConfig::CAIRO PRIVATE PkgConfig::EGL micro3d_base_yaml ${CMAKE_DL_LIBS})
 # OSMesa's header only: the library is opened at run time (gl_context.cpp).
 target_include_directories(micro3d_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 

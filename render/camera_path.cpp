@@ -41,37 +41,60 @@ Camera look(const Sphere& s, double elevation, double azimuth, const CameraStyle
   return c;
 }
 
-}  // namespace
-
-CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int fps, double speed,
-                       int frames) {
-  const std::string& mode = style.mode;
-  if (mode != "auto" && mode != "orbit" && mode != "top" && mode != "side" && mode != "iso" &&
-      mode != "follow")
-    throw BadInput("camera mode '" + mode + "': expected auto, orbit, top, side, iso or follow");
-  const int units = static_cast<int>(playback.replay().meta.units.size());
-  if (mode == "follow" && (style.follow_unit < 0 || style.follow_unit >= units))
-    throw BadInput("--follow " + std::to_string(style.follow_unit) +
-                   ": the replay has units 0 to " + std::to_string(units - 1));
-
-  // Fixed views frame everything that happens in the whole skirmish.
+// Fixed views frame everything that happens in the whole skirmish.
+Sphere whole_skirmish(const Playback& playback) {
   std::vector<Eigen::Vector3d> points, all;
   const double step = std::max(playback.replay().meta.dt, playback.duration() / 200);
   for (double t = 0; t <= playback.duration() + 1e-9; t += step) {
     playback.living_positions(t, points);
     all.insert(all.end(), points.begin(), points.end());
   }
-  const Sphere whole = bounds(all);
+  return bounds(all);
+}
+
+// The camera of one frame, from the sphere it frames (smoothed and widened
+// for the moving modes) or the whole skirmish's (the fixed views).
+Camera frame_camera(const CameraStyle& style, const Sphere& framed, const Sphere& whole,
+                    double video_t) {
+  const double elevation = style.elevation_degrees * kDegrees;
+  const double azimuth = style.azimuth_degrees * kDegrees;
+  switch (style.mode) {
+    case CameraMode::kAuto:
+    case CameraMode::kFollow:
+      return look(framed, elevation, azimuth, style);
+    case CameraMode::kOrbit:
+      return look(framed, elevation, azimuth + style.orbit_degrees_per_second * kDegrees * video_t,
+                  style);
+    case CameraMode::kTop:
+      return look(whole, 89.999 * kDegrees, -90 * kDegrees, style);
+    case CameraMode::kSide:
+      return look(whole, 2 * kDegrees, -90 * kDegrees, style);
+    case CameraMode::kIso:
+      break;
+  }
+  return look(whole, 35.264 * kDegrees, -45 * kDegrees, style);
+}
+
+}  // namespace
+
+CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int fps, double speed,
+                       int frames) {
+  const bool follow = style.mode == CameraMode::kFollow;
+  const int units = static_cast<int>(playback.replay().meta.units.size());
+  if (follow && (style.follow_unit < 0 || style.follow_unit >= units))
+    throw BadInput("--follow " + std::to_string(style.follow_unit) +
+                   ": the replay has units 0 to " + std::to_string(units - 1));
+  const Sphere whole = whole_skirmish(playback);
 
   // Exponential smoothing per video frame: settles in about smoothing_seconds.
   const double keep = std::exp(-1.0 / (fps * std::max(style.smoothing_seconds, 1e-3)));
+  std::vector<Eigen::Vector3d> points;
   Sphere smooth;
   cameras_.reserve(frames);
   for (int j = 0; j < frames; ++j) {
     const double t = j * speed / fps;
-    const double video_t = static_cast<double>(j) / fps;
     Sphere target;
-    if (mode == "follow") {
+    if (follow) {
       target.centre = playback.position_at(style.follow_unit, t);
       target.radius = style.min_radius;
     } else {
@@ -87,23 +110,10 @@ CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int f
     // The smoothed sphere lags a moving fight (at 10x, a chase crosses
     // hundreds of units per video second); widen it to hold the units now.
     Sphere framed = smooth;
-    if (mode != "follow")
+    if (!follow)
       framed.radius =
           std::max(smooth.radius, (target.centre - smooth.centre).norm() + target.radius);
-    const double elevation = style.elevation_degrees * kDegrees;
-    const double azimuth = style.azimuth_degrees * kDegrees;
-    if (mode == "auto" || mode == "follow") {
-      cameras_.push_back(look(framed, elevation, azimuth, style));
-    } else if (mode == "orbit") {
-      cameras_.push_back(look(
-          framed, elevation, azimuth + style.orbit_degrees_per_second * kDegrees * video_t, style));
-    } else if (mode == "top") {
-      cameras_.push_back(look(whole, 89.999 * kDegrees, -90 * kDegrees, style));
-    } else if (mode == "side") {
-      cameras_.push_back(look(whole, 2 * kDegrees, -90 * kDegrees, style));
-    } else {
-      cameras_.push_back(look(whole, 35.264 * kDegrees, -45 * kDegrees, style));
-    }
+    cameras_.push_back(frame_camera(style, framed, whole, static_cast<double>(j) / fps));
   }
 }
 

@@ -76,11 +76,16 @@ class OsmesaContext : public GlContext {
       throw RenderFailure("OSMesa: libOSMesa is not installed (try --gl egl)");
     context_ = lib.create(attributes, nullptr);
     if (!context_) throw RenderFailure("OSMesa: cannot create an OpenGL 3.3 core context");
-    // The default framebuffer is never drawn to (framebuffer objects are),
-    // but OSMesa needs one to make the context current.
-    if (!lib.make_current(context_, dummy_, GL_UNSIGNED_BYTE, 1, 1))
-      throw RenderFailure("OSMesa: cannot make the context current");
-    load(osmesa_lookup);
+    try {
+      // The default framebuffer is never drawn to (framebuffer objects are),
+      // but OSMesa needs one to make the context current.
+      if (!lib.make_current(context_, dummy_, GL_UNSIGNED_BYTE, 1, 1))
+        throw RenderFailure("OSMesa: cannot make the context current");
+      load(osmesa_lookup);
+    } catch (...) {
+      lib.destroy(context_);  // no destructor runs for a constructor that throws
+      throw;
+    }
   }
   ~OsmesaContext() override { osmesa().destroy(context_); }
   const char* backend() const override { return "osmesa"; }
@@ -118,21 +123,28 @@ class EglContext : public GlContext {
                                 context_attributes);
     if (context_ == EGL_NO_CONTEXT)
       throw RenderFailure("EGL: cannot create an OpenGL 3.3 core context");
-    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
-      throw RenderFailure("EGL: cannot make the context current without a surface");
-    load(egl_lookup);
+    try {
+      if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
+        throw RenderFailure("EGL: cannot make the context current without a surface");
+      load(egl_lookup);
+    } catch (...) {
+      release();  // no destructor runs for a constructor that throws
+      throw;
+    }
   }
+  ~EglContext() override { release(); }
+  const char* backend() const override { return "egl"; }
+
+ private:
   // The display is not terminated: Mesa's eglTerminate unloads its driver
   // and loses track of two small objects it still holds, which
   // LeakSanitizer then reports against an unknown module. A display left
   // initialised until the process exits costs nothing.
-  ~EglContext() override {
+  void release() {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
   }
-  const char* backend() const override { return "egl"; }
 
- private:
   EGLDisplay display_ = EGL_NO_DISPLAY;
   EGLContext context_ = EGL_NO_CONTEXT;
 };

@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <numbers>
+
+#include "render/text_fit.hpp"
 
 namespace micro3d::render {
 namespace {
@@ -47,12 +48,6 @@ constexpr double kFooterRow = 1.75;
 constexpr double kPillHeight = 1.15;
 constexpr double kBannerBand = 3.0;
 constexpr double kBannerText = 1.8;
-
-// Longer lines cannot fit on any frame; cutting them first bounds the work of
-// fitting and lets a shortened line live in a stack buffer (no allocation
-// per video frame).
-constexpr std::size_t kMaxBytes = 480;
-constexpr char kEllipsis[] = "\xE2\x80\xA6";
 
 double sane_scale(double s) {
   return std::isfinite(s) && s > 0 ? std::clamp(s, 0.05, 20.0) : 1.0;
@@ -105,182 +100,6 @@ class Scope {
 
 bool usable(cairo_t* cr, int width, int height) {
   return cr != nullptr && width > 0 && height > 0 && cairo_status(cr) == CAIRO_STATUS_SUCCESS;
-}
-
-// One line of text laid out: its face and size and, when the original did
-// not fit, a shortened copy held in `buf`.
-struct Line {
-  char buf[kMaxBytes + sizeof kEllipsis];
-  char clean[kMaxBytes + 1];  // the original with invalid UTF-8 replaced
-  const char* text = "";
-  double size = 0;
-  bool bold = false;
-  double left = 0, right = 0;  // horizontal extent from the origin, ink and advance
-  double width() const { return right - left; }
-};
-
-void select_face(cairo_t* cr, const HudStyle& style, bool bold, double size) {
-  cairo_select_font_face(cr, style.font.empty() ? "sans-serif" : style.font.c_str(),
-                         CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
-
-void measure(cairo_t* cr, Line& line) {
-  if (line.text[0] == '\0') {
-    line.left = line.right = 0;
-    return;
-  }
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, line.text, &e);
-  line.left = std::min(0.0, e.x_bearing);
-  line.right = std::max(e.x_advance, e.x_bearing + e.width);
-}
-
-std::size_t utf8_floor(const char* s, std::size_t n) {
-  while (n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
-  return n;
-}
-
-// What cairo's own UTF-8 check accepts (cairo-unicode.c, UNICODE_VALID).
-bool valid_code_point(std::uint32_t c) {
-  return c < 0x110000 && (c & 0xFFFFF800) != 0xD800 && (c < 0xFDD0 || c > 0xFDEF) &&
-         (c & 0xFFFE) != 0xFFFE;
-}
-
-// The length of the well-formed UTF-8 sequence at s (n > 0 bytes left), or
-// 0 when it is malformed, overlong or a code point cairo rejects.
-std::size_t sequence_length(const unsigned char* s, std::size_t n) {
-  const unsigned char b = s[0];
-  if (b < 0x80) return 1;
-  std::size_t len;
-  std::uint32_t c, min;
-  if ((b & 0xE0) == 0xC0) {
-    len = 2, c = b & 0x1F, min = 0x80;
-  } else if ((b & 0xF0) == 0xE0) {
-    len = 3, c = b & 0x0F, min = 0x800;
-  } else if ((b & 0xF8) == 0xF0) {
-    len = 4, c = b & 0x07, min = 0x10000;
-  } else {
-    return 0;
-  }
-  if (len > n) return 0;
-  for (std::size_t i = 1; i < len; ++i) {
-    if ((s[i] & 0xC0) != 0x80) return 0;
-    c = (c << 6) | (s[i] & 0x3F);
-  }
-  return c >= min && valid_code_point(c) ? len : 0;
-}
-
-bool valid_utf8(const char* s, std::size_t n) {
-  const auto* u = reinterpret_cast<const unsigned char*>(s);
-  for (std::size_t i = 0; i < n;) {
-    const std::size_t len = sequence_length(u + i, n - i);
-    if (len == 0) return false;
-    i += len;
-  }
-  return true;
-}
-
-// Copies up to kMaxBytes of `s` into line.clean with every malformed byte
-// replaced by '?', because cairo turns invalid UTF-8 into an error state of
-// the whole context, which would break the caller's frame. Returns the
-// length; `truncated` tells whether input was left over.
-std::size_t sanitize(const char* s, std::size_t n, Line& line, bool& truncated) {
-  const auto* u = reinterpret_cast<const unsigned char*>(s);
-  std::size_t i = 0, o = 0;
-  while (i < n) {
-    std::size_t len = sequence_length(u + i, n - i);
-    if (o + std::max<std::size_t>(len, 1) > kMaxBytes) break;
-    if (len == 0) {
-      line.clean[o++] = '?';
-      ++i;
-    } else {
-      std::memcpy(line.clean + o, s + i, len);
-      o += len;
-      i += len;
-    }
-  }
-  line.clean[o] = '\0';
-  truncated = i < n;
-  return o;
-}
-
-// Puts the first `n` bytes of `src` and an ellipsis into line.buf; spaces
-// before the ellipsis would only push it away from the text.
-void cut(const char* src, std::size_t n, Line& line) {
-  while (n > 0 && src[n - 1] == ' ') --n;
-  std::memcpy(line.buf, src, n);
-  std::memcpy(line.buf + n, kEllipsis, sizeof kEllipsis);
-  line.text = line.buf;
-}
-
-// Lays out `text` (n bytes, NUL-terminated) to fit `max_w`: at `size` if it
-// fits, else shrunk down to size * min_ratio, else cut with an ellipsis at
-// that size (or dropped when not even the ellipsis fits).
-void fit(cairo_t* cr, const HudStyle& style, const char* text, std::size_t n, bool bold,
-         double size, double max_w, double min_ratio, Line& line) {
-  line.bold = bold;
-  line.size = size;
-  // cairo takes NUL-terminated strings: an embedded NUL ends the text.
-  if (const void* nul = std::memchr(text, '\0', n)) n = static_cast<const char*>(nul) - text;
-  bool too_long = n > kMaxBytes;
-  if (valid_utf8(text, std::min(n, kMaxBytes))) {
-    if (too_long) n = utf8_floor(text, kMaxBytes);
-  } else {
-    n = sanitize(text, n, line, too_long);
-    text = line.clean;
-  }
-  line.text = text;
-  select_face(cr, style, bold, size);
-  if (!too_long) {
-    measure(cr, line);
-    if (line.width() <= max_w) return;
-    // Text width is close to proportional to size, so one step suffices.
-    line.size = std::max(size * min_ratio, size * max_w / line.width());
-    cairo_set_font_size(cr, line.size);
-    measure(cr, line);
-    if (line.width() <= max_w) return;
-  } else {
-    line.size = size * min_ratio;
-    cairo_set_font_size(cr, line.size);
-  }
-  auto fits = [&](std::size_t k) {
-    cut(text, k, line);
-    measure(cr, line);
-    return line.width() <= max_w;
-  };
-  if (max_w <= 0 || !fits(0)) {
-    line.text = "";
-    line.left = line.right = 0;
-    return;
-  }
-  // Snapping down to a code point boundary keeps fits(utf8_floor(k))
-  // monotonic in k, so a plain binary search over bytes finds the longest cut.
-  std::size_t lo = 0, hi = n;
-  while (lo < hi) {
-    const std::size_t mid = lo + (hi - lo + 1) / 2;
-    if (fits(utf8_floor(text, mid))) {
-      lo = mid;
-    } else {
-      hi = mid - 1;
-    }
-  }
-  fits(utf8_floor(text, lo));
-}
-
-void fit(cairo_t* cr, const HudStyle& style, const std::string& text, bool bold, double size,
-         double max_w, double min_ratio, Line& line) {
-  fit(cr, style, text.c_str(), text.size(), bold, size, max_w, min_ratio, line);
-}
-
-// Draws `line` with its extent starting at x; `baseline` is the y of the
-// text's baseline.
-void show(cairo_t* cr, const HudStyle& style, const Line& line, double x, double baseline) {
-  if (line.text[0] == '\0') return;
-  select_face(cr, style, line.bold, line.size);
-  cairo_move_to(cr, x - line.left, baseline);
-  cairo_show_text(cr, line.text);
 }
 
 // The baseline that centres capitals and digits (about 0.72 em tall in
@@ -371,10 +190,10 @@ void draw_banner(cairo_t* cr, double w, double y0, double band_h, double text_px
   cairo_fill(cr);
   cairo_pattern_destroy(edge);
 
-  Line line;
-  fit(cr, style, text, true, text_px, w - 2 * band_h, 0.5, line);
+  TextLine line;
+  fit_text(cr, style.font, text, true, text_px, w - 2 * band_h, 0.5, line);
   set_rgb(cr, style.text);
-  show(cr, style, line, w / 2 - line.width() / 2, baseline_in(y0, band_h, line.size));
+  show_text(cr, style.font, line, w / 2 - line.width() / 2, baseline_in(y0, band_h, line.size));
 }
 
 // Centred on the frame, unless that would cover the labels above (ending at
@@ -448,17 +267,17 @@ void draw_side_row(cairo_t* cr, const PanelRows& rows, int side, const HudState&
 
   char buf[48];
   std::snprintf(buf, sizeof buf, "alive %d/%d", state.alive[side], state.units[side]);
-  Line alive;
-  fit(cr, style, buf, std::strlen(buf), false, 0.82 * fs, 0.45 * (right - x), 0.8, alive);
+  TextLine alive;
+  fit_text(cr, style.font, buf, std::strlen(buf), false, 0.82 * fs, 0.45 * (right - x), 0.8, alive);
   set_rgb(cr, style.text, 0.78 * alpha);
-  show(cr, style, alive, right - alive.width(), baseline_in(y, row_h, alive.size));
+  show_text(cr, style.font, alive, right - alive.width(), baseline_in(y, row_h, alive.size));
 
   const double name_x = x + sw + 0.5 * fs;
-  Line name;
-  fit(cr, style, state.side_names[side], true, 0.9 * fs, right - alive.width() - 0.6 * fs - name_x,
-      0.8, name);
+  TextLine name;
+  fit_text(cr, style.font, state.side_names[side], true, 0.9 * fs,
+           right - alive.width() - 0.6 * fs - name_x, 0.8, name);
   set_rgb(cr, style.text, alpha);
-  show(cr, style, name, name_x, baseline_in(y, row_h, name.size));
+  show_text(cr, style.font, name, name_x, baseline_in(y, row_h, name.size));
 }
 
 void draw_bar_block(cairo_t* cr, const PanelRows& rows, double label_y, const HudRect& bar,
@@ -467,14 +286,15 @@ void draw_bar_block(cairo_t* cr, const PanelRows& rows, double label_y, const Hu
   const double v = clamp01(value);
   char buf[16];
   std::snprintf(buf, sizeof buf, "%.3f", v);
-  Line num, name;
-  fit(cr, style, buf, std::strlen(buf), true, 0.78 * fs, 0.4 * bar.w, 0.8, num);
+  TextLine num, name;
+  fit_text(cr, style.font, buf, std::strlen(buf), true, 0.78 * fs, 0.4 * bar.w, 0.8, num);
   set_rgb(cr, style.text);
-  show(cr, style, num, bar.x + bar.w - num.width(), baseline_in(label_y, row_h, num.size));
-  fit(cr, style, label, std::strlen(label), false, 0.75 * fs, bar.w - num.width() - 0.5 * fs, 0.8,
-      name);
+  show_text(cr, style.font, num, bar.x + bar.w - num.width(),
+            baseline_in(label_y, row_h, num.size));
+  fit_text(cr, style.font, label, std::strlen(label), false, 0.75 * fs,
+           bar.w - num.width() - 0.5 * fs, 0.8, name);
   set_rgb(cr, style.text, 0.72);
-  show(cr, style, name, bar.x, baseline_in(label_y, row_h, name.size));
+  show_text(cr, style.font, name, bar.x, baseline_in(label_y, row_h, name.size));
   draw_bar(cr, bar, v, fill, 1.0, style);
 }
 
@@ -487,18 +307,19 @@ void draw_footer(cairo_t* cr, const HudLayout& l, const HudState& state, const H
   const double pill_h = kPillHeight * fs, inset = (f.h - pill_h) / 2, end_pad = 0.9 * fs;
   const double pill_pad = 0.55 * fs;
 
-  Line pill;
+  TextLine pill;
   double pill_w = 0;
   if (!state.behaviour.empty()) {
     // A long behaviour must leave room for the member line.
     const double room = state.member.empty() ? f.w - 2 * inset : 0.4 * f.w;
-    fit(cr, style, state.behaviour, true, 0.72 * fs, room - 2 * pill_pad, 0.8, pill);
+    fit_text(cr, style.font, state.behaviour, true, 0.72 * fs, room - 2 * pill_pad, 0.8, pill);
     pill_w = pill.width() + 2 * pill_pad;
   }
-  Line member;
+  TextLine member;
   const double member_x = pill_w > 0 ? f.x + inset + pill_w + 0.6 * fs : f.x + end_pad;
   if (!state.member.empty()) {
-    fit(cr, style, state.member, false, 0.82 * fs, f.x + f.w - end_pad - member_x, 0.85, member);
+    fit_text(cr, style.font, state.member, false, 0.82 * fs, f.x + f.w - end_pad - member_x, 0.85,
+             member);
   }
   const double box_right =
       member.width() > 0 ? member_x + member.width() + end_pad : f.x + inset + pill_w + inset;
@@ -510,10 +331,10 @@ void draw_footer(cairo_t* cr, const HudLayout& l, const HudState& state, const H
     set_rgb(cr, style.side_colours[0]);
     cairo_fill(cr);
     set_rgb(cr, style.panel);
-    show(cr, style, pill, f.x + inset + pill_pad, baseline_in(py, pill_h, pill.size));
+    show_text(cr, style.font, pill, f.x + inset + pill_pad, baseline_in(py, pill_h, pill.size));
   }
   set_rgb(cr, style.text, 0.92);
-  show(cr, style, member, member_x, baseline_in(f.y, f.h, member.size));
+  show_text(cr, style.font, member, member_x, baseline_in(f.y, f.h, member.size));
 }
 
 // Derived from the panel colour so a restyled HUD and its cards match; the
@@ -586,10 +407,10 @@ void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const H
 
   draw_panel(cr, p.x, p.y, p.w, p.h, 0.6 * fs, style);
 
-  Line line;
-  fit(cr, style, state.scenario, true, fs, cw, 0.8, line);
+  TextLine line;
+  fit_text(cr, style.font, state.scenario, true, fs, cw, 0.8, line);
   set_rgb(cr, style.text);
-  show(cr, style, line, x, baseline_in(rows.title_y, kTitleRow * fs, line.size));
+  show_text(cr, style.font, line, x, baseline_in(rows.title_y, kTitleRow * fs, line.size));
 
   const double t = sane_seconds(state.game_time), len = sane_seconds(state.game_length);
   char buf[96];
@@ -598,9 +419,9 @@ void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const H
   } else {
     std::snprintf(buf, sizeof buf, "t = %.1f s", t);
   }
-  fit(cr, style, buf, std::strlen(buf), false, 0.82 * fs, cw, 0.8, line);
+  fit_text(cr, style.font, buf, std::strlen(buf), false, 0.82 * fs, cw, 0.8, line);
   set_rgb(cr, style.text, 0.75);
-  show(cr, style, line, x, baseline_in(rows.time_y, kTimeRow * fs, line.size));
+  show_text(cr, style.font, line, x, baseline_in(rows.time_y, kTimeRow * fs, line.size));
   draw_bar(cr, l.time_bar, len > 0 ? clamp01(t / len) : 0, style.text, 0.7, style);
 
   draw_side_row(cr, rows, 0, state, style);
@@ -630,19 +451,21 @@ void draw_tile_label(cairo_t* cr, int width, int height, const HudState& state,
   const double pill_pad = 0.45 * fs, gap = 0.5 * fs;
   const double max_w = w - 2 * m - 2 * pad;
 
-  Line member;
-  if (!state.member.empty()) fit(cr, style, state.member, false, 0.9 * fs, max_w, 0.8, member);
-  Line pill;
+  TextLine member;
+  if (!state.member.empty())
+    fit_text(cr, style.font, state.member, false, 0.9 * fs, max_w, 0.8, member);
+  TextLine pill;
   double pill_w = 0;
   if (!state.behaviour.empty()) {
-    fit(cr, style, state.behaviour, true, 0.74 * fs, 0.6 * max_w - 2 * pill_pad, 0.8, pill);
+    fit_text(cr, style.font, state.behaviour, true, 0.74 * fs, 0.6 * max_w - 2 * pill_pad, 0.8,
+             pill);
     if (pill.width() > 0) pill_w = pill.width() + 2 * pill_pad;
   }
   char buf[48];
   std::snprintf(buf, sizeof buf, "t = %.1f s", sane_seconds(state.game_time));
-  Line time;
+  TextLine time;
   const double time_x = pill_w > 0 ? pill_w + gap : 0;
-  fit(cr, style, buf, std::strlen(buf), false, 0.82 * fs, max_w - time_x, 0.8, time);
+  fit_text(cr, style.font, buf, std::strlen(buf), false, 0.82 * fs, max_w - time_x, 0.8, time);
 
   const bool two_rows = member.width() > 0;
   const double content_w = std::max(member.width(), time_x + time.width());
@@ -653,7 +476,7 @@ void draw_tile_label(cairo_t* cr, int width, int height, const HudState& state,
   double y = m + pad;
   if (two_rows) {
     set_rgb(cr, style.text);
-    show(cr, style, member, x, baseline_in(y, row_h, member.size));
+    show_text(cr, style.font, member, x, baseline_in(y, row_h, member.size));
     y += row_h;
   }
   if (pill_w > 0) {
@@ -662,10 +485,10 @@ void draw_tile_label(cairo_t* cr, int width, int height, const HudState& state,
     set_rgb(cr, style.side_colours[0]);
     cairo_fill(cr);
     set_rgb(cr, style.panel);
-    show(cr, style, pill, x + pill_pad, baseline_in(py, pill_h, pill.size));
+    show_text(cr, style.font, pill, x + pill_pad, baseline_in(py, pill_h, pill.size));
   }
   set_rgb(cr, style.text, 0.78);
-  show(cr, style, time, x + time_x, baseline_in(y, row_h, time.size));
+  show_text(cr, style.font, time, x + time_x, baseline_in(y, row_h, time.size));
 
   if (!state.outcome.empty()) {
     const double band_h = 2.6 * fs;
@@ -698,11 +521,12 @@ void draw_card(cairo_t* cr, int width, int height, const std::string& title,
   }
   double y = (h - block_height(title_px, line_px)) / 2;
 
-  Line line;
+  TextLine line;
   if (has_title) {
-    fit(cr, style, title, true, title_px, max_w, 0.4, line);
+    fit_text(cr, style.font, title, true, title_px, max_w, 0.4, line);
     set_rgb(cr, style.text);
-    show(cr, style, line, w / 2 - line.width() / 2, baseline_in(y, 1.25 * title_px, line.size));
+    show_text(cr, style.font, line, w / 2 - line.width() / 2,
+              baseline_in(y, 1.25 * title_px, line.size));
     y += (1.25 + 0.35) * title_px;
     // The two sides' colours under the title: vultures against zealots.
     const double aw = std::min(0.11 * u, max_w / 2), ah = std::max(2.0, 0.07 * title_px);
@@ -715,9 +539,10 @@ void draw_card(cairo_t* cr, int width, int height, const std::string& title,
     y += (0.07 + 0.75) * title_px;
   }
   for (const std::string& text : lines) {
-    fit(cr, style, text, false, line_px, max_w, 0.6, line);
+    fit_text(cr, style.font, text, false, line_px, max_w, 0.6, line);
     set_rgb(cr, style.text, 0.82);
-    show(cr, style, line, w / 2 - line.width() / 2, baseline_in(y, 1.6 * line_px, line.size));
+    show_text(cr, style.font, line, w / 2 - line.width() / 2,
+              baseline_in(y, 1.6 * line_px, line.size));
     y += 1.6 * line_px;
   }
 }

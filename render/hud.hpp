@@ -16,13 +16,13 @@
 
 #include <cairo.h>
 
+#include "base/colour.hpp"
+
 namespace micro3d::render {
 
-struct Rgb {
-  double r = 1, g = 1, b = 1;  // 0..1
-};
-
 struct HudStyle {
+  // The sides' colours (player blue, opponent orange) for the whole picture:
+  // units, lines and marks in the scene as well as the HUD and the cards.
   std::array<Rgb, 2> side_colours{Rgb{0.25, 0.65, 1.0}, Rgb{1.0, 0.45, 0.25}};
   Rgb survival_colour{0.35, 0.85, 0.55};  // fill of the "survival" bar
   Rgb text{0.95, 0.95, 0.95};

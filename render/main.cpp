@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "base/enum_names.hpp"
 #include "base/text_formats.hpp"
 #include "render/jobs.hpp"
 #include "render/render_error.hpp"
@@ -41,10 +42,9 @@ void add_common(CLI::App& cmd, Common& c, bool still) {
       ->check(CLI::Range(0.01, 1000.0));
   cmd.add_option("--crf", c.crf, "libx264 quality, 0..51 (default 20)")->check(CLI::Range(0, 51));
   cmd.add_option("--preset", c.preset, "libx264 preset (default medium)")
-      ->check(CLI::IsMember({"ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
-                             "slow", "slower", "veryslow"}));
-  cmd.add_option("--camera", c.camera, "Camera: auto, orbit, top, side, iso, follow")
-      ->check(CLI::IsMember({"auto", "orbit", "top", "side", "iso", "follow"}));
+      ->check(CLI::IsMember(x264_presets()));
+  cmd.add_option("--camera", c.camera, "Camera: " + micro3d::name_list(kCameraModeNames))
+      ->check(CLI::IsMember(micro3d::names_of(kCameraModeNames)));
   cmd.add_option("--follow", c.follow, "Unit to follow (with --camera follow)")
       ->check(CLI::NonNegativeNumber);
   cmd.add_flag("--im-targets", c.im_targets, "Mark each side's influence-map target");
@@ -72,10 +72,11 @@ RenderStyle resolve(const Common& c) {
   if (c.speed > 0) s.speed = c.speed;
   if (c.crf >= 0) s.crf = c.crf;
   if (!c.preset.empty()) s.preset = c.preset;
-  if (!c.camera.empty()) s.camera.mode = c.camera;
+  // --camera was checked against the names already.
+  if (!c.camera.empty()) s.camera.mode = *micro3d::value_named(kCameraModeNames, c.camera);
   if (c.follow >= 0) {
     s.camera.follow_unit = c.follow;
-    if (c.camera.empty()) s.camera.mode = "follow";
+    if (c.camera.empty()) s.camera.mode = CameraMode::kFollow;
   }
   if (c.im_targets) s.show_im_targets = true;
   if (c.no_hud) s.show_hud = false;

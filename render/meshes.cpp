@@ -3,8 +3,6 @@
 #include <Eigen/Geometry>
 #include <array>
 
-#include "render/render_error.hpp"
-
 namespace micro3d::render {
 namespace {
 
@@ -24,34 +22,36 @@ std::vector<MeshVertex> faces(const std::vector<std::array<V, 3>>& triangles) {
   return out;
 }
 
+std::vector<MeshVertex> dart() {
+  const V nose(0.6f, 0, 0), left(-0.4f, 0.45f, 0), right(-0.4f, -0.45f, 0), top(-0.25f, 0, 0.16f),
+      bottom(-0.25f, 0, -0.08f), tail(-0.45f, 0, 0);
+  return faces({{nose, left, top},
+                {nose, top, right},
+                {nose, bottom, left},
+                {nose, right, bottom},
+                {left, tail, top},
+                {top, tail, right},
+                {left, bottom, tail},
+                {tail, bottom, right}});
+}
+
+std::vector<MeshVertex> diamond() {
+  const V front(0.5f, 0, 0), back(-0.5f, 0, 0), left(0, 0.35f, 0), right(0, -0.35f, 0),
+      up(0, 0, 0.35f), down(0, 0, -0.35f);
+  return faces({{front, left, up},
+                {front, up, right},
+                {front, down, left},
+                {front, right, down},
+                {back, up, left},
+                {back, right, up},
+                {back, left, down},
+                {back, down, right}});
+}
+
 }  // namespace
 
-std::vector<MeshVertex> unit_mesh(const std::string& name) {
-  if (name == "dart") {
-    const V nose(0.6f, 0, 0), left(-0.4f, 0.45f, 0), right(-0.4f, -0.45f, 0), top(-0.25f, 0, 0.16f),
-        bottom(-0.25f, 0, -0.08f), tail(-0.45f, 0, 0);
-    return faces({{nose, left, top},
-                  {nose, top, right},
-                  {nose, bottom, left},
-                  {nose, right, bottom},
-                  {left, tail, top},
-                  {top, tail, right},
-                  {left, bottom, tail},
-                  {tail, bottom, right}});
-  }
-  if (name == "diamond") {
-    const V front(0.5f, 0, 0), back(-0.5f, 0, 0), left(0, 0.35f, 0), right(0, -0.35f, 0),
-        up(0, 0, 0.35f), down(0, 0, -0.35f);
-    return faces({{front, left, up},
-                  {front, up, right},
-                  {front, down, left},
-                  {front, right, down},
-                  {back, up, left},
-                  {back, right, up},
-                  {back, left, down},
-                  {back, down, right}});
-  }
-  throw BadInput("unknown unit mesh '" + name + "' (dart or diamond)");
+std::vector<MeshVertex> unit_mesh(UnitMesh mesh) {
+  return mesh == UnitMesh::kDart ? dart() : diamond();
 }
 
 }  // namespace micro3d::render

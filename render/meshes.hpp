@@ -1,8 +1,9 @@
 #pragma once
 // Unit meshes as flat-shaded triangles (position, normal per vertex), in a
 // unit's own frame: +x forward, +y left, +z up, about one unit long.
-#include <string>
 #include <vector>
+
+#include "base/enum_names.hpp"
 
 namespace micro3d::render {
 
@@ -12,7 +13,10 @@ struct MeshVertex {
 };
 
 // "dart": a swept arrowhead (the fast flyer); "diamond": a stout octahedron.
-// Throws BadInput for another name.
-std::vector<MeshVertex> unit_mesh(const std::string& name);
+enum class UnitMesh { kDart, kDiamond };
+inline constexpr EnumNames<UnitMesh, 2> kUnitMeshNames{
+    {{UnitMesh::kDart, "dart"}, {UnitMesh::kDiamond, "diamond"}}};
+
+std::vector<MeshVertex> unit_mesh(UnitMesh mesh);
 
 }  // namespace micro3d::render

@@ -191,12 +191,12 @@ class Mp4Sink final : public FrameSink {
   VideoSettings settings_;
   // Declared first so it outlives output_: the file is closed before removal.
   std::unique_ptr<AtomicFile> file_;
-  std::unique_ptr<AVFormatContext, av::OutputFree> output_;
-  std::unique_ptr<AVCodecContext, av::CodecContextFree> codec_;
+  av::Output output_;
+  av::CodecContext codec_;
   AVStream* stream_ = nullptr;  // owned by output_
-  std::unique_ptr<AVFrame, av::FrameFree> frame_;
-  std::unique_ptr<AVPacket, av::PacketFree> packet_;
-  std::unique_ptr<SwsContext, av::ScalerFree> scaler_;
+  av::Frame frame_;
+  av::Packet packet_;
+  av::Scaler scaler_;
   std::int64_t next_pts_ = 0;
   bool finished_ = false;
 };

@@ -56,7 +56,7 @@ void draw_overlay(cairo_t* cr, const Viewport& vp, const SceneFrame& frame, cons
     const Projected p = at(*frame.im_targets[side]);
     if (p.depth <= 0) continue;
     const double r = 12 * scale;
-    set_colour(cr, style.side_colours[side], 0.9);
+    set_colour(cr, style.hud.side_colours[side], 0.9);
     cairo_set_line_width(cr, 1.5 * scale);
     cairo_arc(cr, p.x, p.y, r, 0, 2 * std::numbers::pi);
     cairo_stroke(cr);

@@ -4,10 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <numbers>
 #include <string>
 
-#include "render/meshes.hpp"
 #include "render/render_error.hpp"
 
 namespace micro3d::render {
@@ -126,15 +127,15 @@ void main() {
 }
 )";
 
-unsigned compile(const GlApi& gl, GLenum kind, const char* source) {
-  const unsigned shader = gl.CreateShader(kind);
-  gl.ShaderSource(shader, 1, &source, nullptr);
-  gl.CompileShader(shader);
+GlObject compile(const GlApi& gl, GLenum kind, const char* source) {
+  GlObject shader = create_shader(gl, kind);
+  gl.ShaderSource(shader.get(), 1, &source, nullptr);
+  gl.CompileShader(shader.get());
   GLint ok = 0;
-  gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  gl.GetShaderiv(shader.get(), GL_COMPILE_STATUS, &ok);
   if (!ok) {
     char log[1024] = {};
-    gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+    gl.GetShaderInfoLog(shader.get(), sizeof log, nullptr, log);
     for (char& c : log)
       if (c == '\n') c = ' ';
     throw RenderFailure(std::string("shader compilation failed: ") + log);
@@ -142,17 +143,18 @@ unsigned compile(const GlApi& gl, GLenum kind, const char* source) {
   return shader;
 }
 
-unsigned link(const GlApi& gl, const char* vertex, const char* fragment) {
-  const unsigned vs = compile(gl, GL_VERTEX_SHADER, vertex);
-  const unsigned fs = compile(gl, GL_FRAGMENT_SHADER, fragment);
-  const unsigned program = gl.CreateProgram();
-  gl.AttachShader(program, vs);
-  gl.AttachShader(program, fs);
-  gl.LinkProgram(program);
-  gl.DeleteShader(vs);
-  gl.DeleteShader(fs);
+GlObject link(const GlApi& gl, const char* vertex, const char* fragment) {
+  GlObject program = create_program(gl);
+  {
+    // Deleted once linked: the program keeps what it needs.
+    const GlObject vs = compile(gl, GL_VERTEX_SHADER, vertex);
+    const GlObject fs = compile(gl, GL_FRAGMENT_SHADER, fragment);
+    gl.AttachShader(program.get(), vs.get());
+    gl.AttachShader(program.get(), fs.get());
+    gl.LinkProgram(program.get());
+  }
   GLint ok = 0;
-  gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+  gl.GetProgramiv(program.get(), GL_LINK_STATUS, &ok);
   if (!ok) throw RenderFailure("shader program failed to link");
   return program;
 }
@@ -181,6 +183,13 @@ void line_layout(const GlApi& gl) {
                          reinterpret_cast<void*>(3 * sizeof(float)));
 }
 
+// "0x0502": GL error codes are written in hex everywhere else.
+std::string gl_error_text(GLenum e) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%04X", static_cast<unsigned>(e));
+  return text;
+}
+
 constexpr int kInstanceFloats = 11;  // position 3, heading 3, colour 4, size 1
 constexpr double kMinUnitPixels = 20;
 
@@ -190,82 +199,74 @@ SceneRenderer::SceneRenderer(const GlApi& gl, int width, int height, const Rende
                              const WorldBox& world, const std::vector<std::string>& type_names)
     : gl_(gl), width_(width), height_(height), style_(style), world_(world) {
   for (std::size_t t = 0; t < type_names.size(); ++t) {
-    std::string mesh = t == 0 ? "dart" : "diamond";
+    // Unlisted (or listed without a mesh): the dart for the first type, the
+    // flyer, and diamonds after.
+    UnitMesh mesh = t == 0 ? UnitMesh::kDart : UnitMesh::kDiamond;
     double size = 40;
     for (const auto& ts : style.types)
-      if (ts.name == type_names[t]) mesh = ts.mesh, size = ts.size;
-    type_mesh_.push_back(mesh == "dart" ? 0 : 1);
+      if (ts.name == type_names[t]) mesh = ts.mesh.value_or(mesh), size = ts.size;
+    type_mesh_.push_back(mesh);
     type_size_.push_back(size);
   }
+  build_framebuffers();
+  build_programs();
+  build_meshes();
+  build_lines();
+}
 
-  gl_.GenFramebuffers(1, &msaa_fbo_);
-  gl_.GenRenderbuffers(1, &msaa_colour_);
-  gl_.GenRenderbuffers(1, &msaa_depth_);
-  gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_colour_);
-  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, style.samples, GL_RGBA8, width, height);
-  gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth_);
-  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, style.samples, GL_DEPTH_COMPONENT24, width,
-                                     height);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
-  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_colour_);
-  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
-  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw RenderFailure("the multisampled framebuffer is incomplete (" + std::to_string(width) +
-                        "x" + std::to_string(height) + ", " + std::to_string(style.samples) +
-                        " samples)");
-  gl_.GenFramebuffers(1, &resolve_fbo_);
-  gl_.GenRenderbuffers(1, &resolve_colour_);
-  gl_.BindRenderbuffer(GL_RENDERBUFFER, resolve_colour_);
-  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_);
+void SceneRenderer::build_framebuffers() {
+  msaa_fbo_ = gen_framebuffer(gl_);
+  msaa_colour_ = gen_renderbuffer(gl_);
+  msaa_depth_ = gen_renderbuffer(gl_);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_colour_.get());
+  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, style_.samples, GL_RGBA8, width_, height_);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth_.get());
+  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, style_.samples, GL_DEPTH_COMPONENT24, width_,
+                                     height_);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
   gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              resolve_colour_);
+                              msaa_colour_.get());
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                              msaa_depth_.get());
+  if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw RenderFailure("the multisampled framebuffer is incomplete (" + std::to_string(width_) +
+                        "x" + std::to_string(height_) + ", " + std::to_string(style_.samples) +
+                        " samples)");
+  resolve_fbo_ = gen_framebuffer(gl_);
+  resolve_colour_ = gen_renderbuffer(gl_);
+  gl_.BindRenderbuffer(GL_RENDERBUFFER, resolve_colour_.get());
+  gl_.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, resolve_fbo_.get());
+  gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              resolve_colour_.get());
   if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw RenderFailure("the resolve framebuffer is incomplete");
 
   gl_.GetError();
   gl_.PixelStorei(kPackInvertMesa, 1);
   pack_invert_ = gl_.GetError() == GL_NO_ERROR;
-
-  build_programs();
-  build_static_geometry();
-}
-
-SceneRenderer::~SceneRenderer() {
-  for (const Mesh& m : meshes_) {
-    gl_.DeleteVertexArrays(1, &m.vao);
-    gl_.DeleteBuffers(1, &m.vbo);
-  }
-  const unsigned buffers[] = {instance_vbo_, static_lines_vbo_, dynamic_lines_vbo_};
-  gl_.DeleteBuffers(3, buffers);
-  const unsigned arrays[] = {sky_vao_, static_lines_vao_, dynamic_lines_vao_};
-  gl_.DeleteVertexArrays(3, arrays);
-  gl_.DeleteProgram(mesh_program_);
-  gl_.DeleteProgram(line_program_);
-  gl_.DeleteProgram(sky_program_);
-  const unsigned fbos[] = {msaa_fbo_, resolve_fbo_};
-  gl_.DeleteFramebuffers(2, fbos);
-  const unsigned rbs[] = {msaa_colour_, msaa_depth_, resolve_colour_};
-  gl_.DeleteRenderbuffers(3, rbs);
 }
 
 void SceneRenderer::build_programs() {
   mesh_program_ = link(gl_, kMeshVertex, kMeshFragment);
   line_program_ = link(gl_, kLineVertex, kLineFragment);
   sky_program_ = link(gl_, kSkyVertex, kSkyFragment);
-  gl_.GenVertexArrays(1, &sky_vao_);
+  sky_vao_ = gen_vertex_array(gl_);
 }
 
-void SceneRenderer::build_static_geometry() {
-  gl_.GenBuffers(1, &instance_vbo_);
-  for (const char* name : {"dart", "diamond"}) {
-    const std::vector<MeshVertex> vertices = unit_mesh(name);
-    Mesh m;
+// One vertex array per mesh: its vertices, and the per-instance attributes
+// (position, heading, colour, size) from the shared instance buffer.
+void SceneRenderer::build_meshes() {
+  instance_vbo_ = gen_buffer(gl_);
+  meshes_.resize(kUnitMeshNames.size());
+  for (const auto& entry : kUnitMeshNames) {
+    const std::vector<MeshVertex> vertices = unit_mesh(entry.value);
+    Mesh& m = meshes_[static_cast<std::size_t>(entry.value)];
     m.vertices = static_cast<int>(vertices.size());
-    gl_.GenVertexArrays(1, &m.vao);
-    gl_.GenBuffers(1, &m.vbo);
-    gl_.BindVertexArray(m.vao);
-    gl_.BindBuffer(GL_ARRAY_BUFFER, m.vbo);
+    m.vao = gen_vertex_array(gl_);
+    m.vbo = gen_buffer(gl_);
+    gl_.BindVertexArray(m.vao.get());
+    gl_.BindBuffer(GL_ARRAY_BUFFER, m.vbo.get());
     gl_.BufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(MeshVertex), vertices.data(),
                    GL_STATIC_DRAW);
     gl_.EnableVertexAttribArray(0);
@@ -273,7 +274,7 @@ void SceneRenderer::build_static_geometry() {
     gl_.EnableVertexAttribArray(1);
     gl_.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(MeshVertex),
                             reinterpret_cast<void*>(3 * sizeof(float)));
-    gl_.BindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
+    gl_.BindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());
     const int stride = kInstanceFloats * sizeof(float);
     const int sizes[] = {3, 3, 4, 1};
     int offset = 0;
@@ -284,11 +285,13 @@ void SceneRenderer::build_static_geometry() {
       gl_.VertexAttribDivisor(2 + a, 1);
       offset += sizes[a];
     }
-    meshes_.push_back(m);
   }
   instances_by_mesh_.resize(meshes_.size());
+}
 
-  // The world's bounds as a wire box (the ground grid is drawn per pixel).
+// The world's bounds as a wire box (the ground grid is drawn per pixel), and
+// the buffer each frame's lines are streamed into.
+void SceneRenderer::build_lines() {
   std::vector<float> lines;
   const Eigen::Vector3d lo = world_.min, hi = world_.max;
   const Eigen::Vector3d c[8] = {{lo.x(), lo.y(), lo.z()}, {hi.x(), lo.y(), lo.z()},
@@ -299,23 +302,23 @@ void SceneRenderer::build_static_geometry() {
                             {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
   for (const auto& e : edges) push_line(lines, c[e[0]], c[e[1]], style_.grid, 0.6, 0.6);
   static_line_vertices_ = static_cast<int>(lines.size() / 7);
-  gl_.GenVertexArrays(1, &static_lines_vao_);
-  gl_.GenBuffers(1, &static_lines_vbo_);
-  gl_.BindVertexArray(static_lines_vao_);
-  gl_.BindBuffer(GL_ARRAY_BUFFER, static_lines_vbo_);
+  static_lines_vao_ = gen_vertex_array(gl_);
+  static_lines_vbo_ = gen_buffer(gl_);
+  gl_.BindVertexArray(static_lines_vao_.get());
+  gl_.BindBuffer(GL_ARRAY_BUFFER, static_lines_vbo_.get());
   gl_.BufferData(GL_ARRAY_BUFFER, lines.size() * sizeof(float), lines.data(), GL_STATIC_DRAW);
   line_layout(gl_);
 
-  gl_.GenVertexArrays(1, &dynamic_lines_vao_);
-  gl_.GenBuffers(1, &dynamic_lines_vbo_);
-  gl_.BindVertexArray(dynamic_lines_vao_);
-  gl_.BindBuffer(GL_ARRAY_BUFFER, dynamic_lines_vbo_);
+  dynamic_lines_vao_ = gen_vertex_array(gl_);
+  dynamic_lines_vbo_ = gen_buffer(gl_);
+  gl_.BindVertexArray(dynamic_lines_vao_.get());
+  gl_.BindBuffer(GL_ARRAY_BUFFER, dynamic_lines_vbo_.get());
   line_layout(gl_);
   gl_.BindVertexArray(0);
 }
 
 void SceneRenderer::clear(bool colour) {
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
   gl_.Disable(GL_SCISSOR_TEST);
   gl_.Viewport(0, 0, width_, height_);
   gl_.ClearColor(0, 0, 0, 1);
@@ -326,9 +329,9 @@ void SceneRenderer::upload_instances(const SceneFrame& frame, double min_size) {
   for (auto& v : instances_by_mesh_) v.clear();
   for (const UnitDraw& u : frame.units) {
     if (!u.alive) continue;
-    const Rgb& c = style_.side_colours[u.side & 1];
+    const Rgb& c = style_.hud.side_colours[u.side & 1];
     const int t = std::clamp(u.type, 0, static_cast<int>(type_mesh_.size()) - 1);
-    auto& out = instances_by_mesh_[type_mesh_[t]];
+    auto& out = instances_by_mesh_[static_cast<std::size_t>(type_mesh_[t])];
     out.insert(out.end(),
                {static_cast<float>(u.position.x()), static_cast<float>(u.position.y()),
                 static_cast<float>(u.position.z()), static_cast<float>(u.heading.x()),
@@ -339,7 +342,7 @@ void SceneRenderer::upload_instances(const SceneFrame& frame, double min_size) {
 }
 
 void SceneRenderer::draw(const SceneFrame& frame, const Camera& camera, const Viewport& vp) {
-  gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+  gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
   // GL's origin is bottom-left; viewports are given top-left.
   const int gl_y = height_ - vp.y - vp.height;
   gl_.Viewport(vp.x, gl_y, vp.width, vp.height);
@@ -347,102 +350,114 @@ void SceneRenderer::draw(const SceneFrame& frame, const Camera& camera, const Vi
   gl_.Scissor(vp.x, gl_y, vp.width, vp.height);
   const Eigen::Matrix4d view_proj = view_projection(camera, double(vp.width) / vp.height);
 
-  gl_.Disable(GL_DEPTH_TEST);
-  gl_.Disable(GL_BLEND);
-  gl_.UseProgram(sky_program_);
-  auto colour = [&](const char* name, const Rgb& c) {
-    gl_.Uniform3f(gl_.GetUniformLocation(sky_program_, name), c.r, c.g, c.b);
-  };
-  colour("u_top", style_.sky_top);
-  colour("u_bottom", style_.sky_bottom);
-  colour("u_ground", style_.ground);
-  colour("u_grid", style_.grid);
-  set_matrix(gl_, sky_program_, "u_inverse_view_projection", view_proj.inverse());
-  gl_.Uniform3f(gl_.GetUniformLocation(sky_program_, "u_eye"), camera.eye.x(), camera.eye.y(),
-                camera.eye.z());
-  gl_.Uniform4f(gl_.GetUniformLocation(sky_program_, "u_bounds"), world_.min.x(), world_.min.y(),
-                world_.max.x(), world_.max.y());
-  gl_.Uniform1f(gl_.GetUniformLocation(sky_program_, "u_grid_step"), style_.grid_step);
-  gl_.BindVertexArray(sky_vao_);
-  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
-
+  draw_ground_and_sky(camera, view_proj);
   gl_.Enable(GL_BLEND);
   // Colour blends; the destination keeps the cleared alpha of 1 (opaque frames).
   gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LEQUAL);
+  draw_lines(frame, view_proj);
+  draw_units(frame, camera, vp, view_proj);
+  gl_.DepthMask(GL_TRUE);
+  gl_.BindVertexArray(0);
+}
 
-  // The world's bounds; the grid is the ground pass's.
-  gl_.UseProgram(line_program_);
-  set_matrix(gl_, line_program_, "u_view_projection", view_proj);
+// The one full-viewport pass (kSkyFragment), unblended and without depth.
+void SceneRenderer::draw_ground_and_sky(const Camera& camera, const Eigen::Matrix4d& view_proj) {
+  const unsigned program = sky_program_.get();
+  gl_.Disable(GL_DEPTH_TEST);
+  gl_.Disable(GL_BLEND);
+  gl_.UseProgram(program);
+  auto colour = [&](const char* name, const Rgb& c) {
+    gl_.Uniform3f(gl_.GetUniformLocation(program, name), c.r, c.g, c.b);
+  };
+  colour("u_top", style_.sky_top);
+  colour("u_bottom", style_.sky_bottom);
+  colour("u_ground", style_.ground);
+  colour("u_grid", style_.grid);
+  set_matrix(gl_, program, "u_inverse_view_projection", view_proj.inverse());
+  gl_.Uniform3f(gl_.GetUniformLocation(program, "u_eye"), camera.eye.x(), camera.eye.y(),
+                camera.eye.z());
+  gl_.Uniform4f(gl_.GetUniformLocation(program, "u_bounds"), world_.min.x(), world_.min.y(),
+                world_.max.x(), world_.max.y());
+  gl_.Uniform1f(gl_.GetUniformLocation(program, "u_grid_step"), style_.grid_step);
+  gl_.BindVertexArray(sky_vao_.get());
+  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+// The world's bounds, then drop lines from each unit to the ground, fading
+// trails and shot tracers: all of a frame's lines in one draw call. Lines
+// write no depth.
+void SceneRenderer::draw_lines(const SceneFrame& frame, const Eigen::Matrix4d& view_proj) {
+  gl_.UseProgram(line_program_.get());
+  set_matrix(gl_, line_program_.get(), "u_view_projection", view_proj);
   gl_.DepthMask(GL_FALSE);
-  gl_.BindVertexArray(static_lines_vao_);
+  gl_.BindVertexArray(static_lines_vao_.get());
   gl_.DrawArrays(GL_LINES, 0, static_line_vertices_);
 
-  // Drop lines from each unit to the ground, fading trails, shot tracers:
-  // all lines, one draw call.
+  const auto& sides = style_.hud.side_colours;
   dynamic_lines_.clear();
   for (const UnitDraw& u : frame.units) {
     if (!u.alive) continue;
-    const Rgb& c = style_.side_colours[u.side & 1];
-    push_line(dynamic_lines_, u.position, {u.position.x(), u.position.y(), 0}, c, 0.45, 0.1);
+    push_line(dynamic_lines_, u.position, {u.position.x(), u.position.y(), 0}, sides[u.side & 1],
+              0.45, 0.1);
   }
   for (const TrailDraw& t : frame.trails) {
     const std::size_t n = t.points.size();
-    const Rgb& c = style_.side_colours[t.side & 1];
     for (std::size_t k = 1; k < n; ++k)
-      push_line(dynamic_lines_, t.points[k - 1], t.points[k], c, 0.7 * double(k - 1) / (n - 1),
-                0.7 * double(k) / (n - 1));
+      push_line(dynamic_lines_, t.points[k - 1], t.points[k], sides[t.side & 1],
+                0.7 * double(k - 1) / (n - 1), 0.7 * double(k) / (n - 1));
   }
   const Rgb hot{1.0, 1.0, 0.8};
   for (const TracerDraw& tr : frame.tracers) {
     const double fade = 1 - tr.age;
     push_line(dynamic_lines_, tr.from, tr.to, hot, 0.95 * fade, 0.95 * fade);
   }
-  if (!dynamic_lines_.empty()) {
-    gl_.BindVertexArray(dynamic_lines_vao_);
-    gl_.BindBuffer(GL_ARRAY_BUFFER, dynamic_lines_vbo_);
-    gl_.BufferData(GL_ARRAY_BUFFER, dynamic_lines_.size() * sizeof(float), dynamic_lines_.data(),
-                   GL_STREAM_DRAW);
-    gl_.DrawArrays(GL_LINES, 0, static_cast<int>(dynamic_lines_.size() / 7));
-  }
+  if (dynamic_lines_.empty()) return;
+  gl_.BindVertexArray(dynamic_lines_vao_.get());
+  gl_.BindBuffer(GL_ARRAY_BUFFER, dynamic_lines_vbo_.get());
+  gl_.BufferData(GL_ARRAY_BUFFER, dynamic_lines_.size() * sizeof(float), dynamic_lines_.data(),
+                 GL_STREAM_DRAW);
+  gl_.DrawArrays(GL_LINES, 0, static_cast<int>(dynamic_lines_.size() / 7));
+}
 
-  // Shadows flattened onto the ground, then the lit units.
+// Shadows flattened onto the ground (no depth written), then the lit units,
+// instanced per mesh.
+void SceneRenderer::draw_units(const SceneFrame& frame, const Camera& camera, const Viewport& vp,
+                               const Eigen::Matrix4d& view_proj) {
   // Units stay at least kMinUnitPixels long however far the camera pulls back.
   const double world_per_pixel = 2 * (camera.eye - camera.target).norm() *
-                                 std::tan(camera.fov_y_degrees * 3.14159265358979 / 360) /
+                                 std::tan(camera.fov_y_degrees * std::numbers::pi / 360) /
                                  vp.height;
   upload_instances(frame, kMinUnitPixels * world_per_pixel);
-  gl_.UseProgram(mesh_program_);
-  set_matrix(gl_, mesh_program_, "u_view_projection", view_proj);
-  gl_.Uniform4f(gl_.GetUniformLocation(mesh_program_, "u_shadow_colour"), 0.02f, 0.03f, 0.03f,
-                0.45f);
+  const unsigned program = mesh_program_.get();
+  gl_.UseProgram(program);
+  set_matrix(gl_, program, "u_view_projection", view_proj);
+  gl_.Uniform4f(gl_.GetUniformLocation(program, "u_shadow_colour"), 0.02f, 0.03f, 0.03f, 0.45f);
   for (int pass = 0; pass < 2; ++pass) {
-    gl_.Uniform1f(gl_.GetUniformLocation(mesh_program_, "u_shadow"), pass == 0 ? 1.0f : 0.0f);
+    gl_.Uniform1f(gl_.GetUniformLocation(program, "u_shadow"), pass == 0 ? 1.0f : 0.0f);
     gl_.DepthMask(pass == 0 ? GL_FALSE : GL_TRUE);
     for (std::size_t m = 0; m < meshes_.size(); ++m) {
       const auto& inst = instances_by_mesh_[m];
       if (inst.empty()) continue;
-      gl_.BindVertexArray(meshes_[m].vao);
-      gl_.BindBuffer(GL_ARRAY_BUFFER, instance_vbo_);
+      gl_.BindVertexArray(meshes_[m].vao.get());
+      gl_.BindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());
       gl_.BufferData(GL_ARRAY_BUFFER, inst.size() * sizeof(float), inst.data(), GL_STREAM_DRAW);
       gl_.DrawArraysInstanced(GL_TRIANGLES, 0, meshes_[m].vertices,
                               static_cast<int>(inst.size() / kInstanceFloats));
     }
   }
-  gl_.DepthMask(GL_TRUE);
-  gl_.BindVertexArray(0);
 }
 
 void SceneRenderer::read(Image& out) {
   if (out.width != width_ || out.height != height_ || out.stride != 4 * width_)
     out = Image(width_, height_);
   gl_.Disable(GL_SCISSOR_TEST);
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_);
-  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_);
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_.get());
+  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
   gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_);
+  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
   gl_.ReadPixels(0, 0, width_, height_, GL_BGRA, GL_UNSIGNED_BYTE, out.pixels.data());
   if (!pack_invert_) {
@@ -455,7 +470,7 @@ void SceneRenderer::read(Image& out) {
     }
   }
   if (const GLenum e = gl_.GetError(); e != GL_NO_ERROR)
-    throw RenderFailure("OpenGL error 0x" + std::to_string(e) + " while rendering");
+    throw RenderFailure("OpenGL error " + gl_error_text(e) + " while rendering");
 }
 
 }  // namespace micro3d::render

@@ -5,11 +5,16 @@
 // ground grid at altitude 0 and the world's bounds, each unit as a lit
 // oriented mesh with a ground shadow and a drop line so altitude reads in 3D.
 // Trails, tracers, hp bars and flashes are the 2D overlay's (overlay.hpp).
+#include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "render/camera.hpp"
 #include "render/gl_api.hpp"
+#include "render/gl_objects.hpp"
 #include "render/image.hpp"
+#include "render/meshes.hpp"
 #include "render/scene.hpp"
 #include "render/style.hpp"
 
@@ -24,7 +29,6 @@ class SceneRenderer {
   // `type_names`: the replay's unit types, matched to style.types by name.
   SceneRenderer(const GlApi& gl, int width, int height, const RenderStyle& style,
                 const WorldBox& world, const std::vector<std::string>& type_names);
-  ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
@@ -36,35 +40,43 @@ class SceneRenderer {
   void read(Image& out);
 
  private:
+  struct Mesh {
+    GlObject vao, vbo;
+    int vertices = 0;
+  };
+
+  void build_framebuffers();
   void build_programs();
-  void build_static_geometry();
+  void build_meshes();
+  void build_lines();
+  void draw_ground_and_sky(const Camera& camera, const Eigen::Matrix4d& view_proj);
+  void draw_lines(const SceneFrame& frame, const Eigen::Matrix4d& view_proj);
+  void draw_units(const SceneFrame& frame, const Camera& camera, const Viewport& viewport,
+                  const Eigen::Matrix4d& view_proj);
   void upload_instances(const SceneFrame& frame, double min_size);
 
   const GlApi& gl_;
   int width_, height_;
   RenderStyle style_;
   WorldBox world_;
-  std::vector<int> type_mesh_;  // mesh index per unit type
+  std::vector<UnitMesh> type_mesh_;  // per unit type of the replay
   std::vector<double> type_size_;
 
-  unsigned msaa_fbo_ = 0, msaa_colour_ = 0, msaa_depth_ = 0;
-  unsigned resolve_fbo_ = 0, resolve_colour_ = 0;
+  // Every GL object is owned by a handle, declared in the order they are
+  // made: a constructor that throws half way deletes what it made.
+  GlObject msaa_fbo_, msaa_colour_, msaa_depth_;
+  GlObject resolve_fbo_, resolve_colour_;
   bool pack_invert_ = false;
 
-  unsigned mesh_program_ = 0, line_program_ = 0, sky_program_ = 0;
-  unsigned sky_vao_ = 0;
-  struct Mesh {
-    unsigned vao = 0, vbo = 0;
-    int vertices = 0;
-  };
-  std::vector<Mesh> meshes_;  // dart, diamond
-  unsigned instance_vbo_ = 0;
-  unsigned static_lines_vao_ = 0, static_lines_vbo_ = 0;
+  GlObject mesh_program_, line_program_, sky_program_;
+  GlObject sky_vao_;
+  GlObject instance_vbo_;
+  std::vector<Mesh> meshes_;  // indexed by UnitMesh
+  GlObject static_lines_vao_, static_lines_vbo_;
   int static_line_vertices_ = 0;
-  unsigned dynamic_lines_vao_ = 0, dynamic_lines_vbo_ = 0;
+  GlObject dynamic_lines_vao_, dynamic_lines_vbo_;
 
   // Scratch refilled every frame (no allocation once warm).
-  std::vector<float> instances_;
   std::vector<std::vector<float>> instances_by_mesh_;
   std::vector<float> dynamic_lines_;
 };

@@ -1,16 +1,32 @@
 #pragma once
 // How pictures and videos look and are made (configs/render.yaml): every
 // default lives in that file; command-line options override it.
-#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "base/enum_names.hpp"
 #include "render/hud.hpp"
+#include "render/meshes.hpp"
 
 namespace micro3d::render {
 
+// auto frames the living units, orbit circles them, top, side and iso are
+// fixed views of the whole skirmish, follow follows one unit
+// (render/camera_path.hpp).
+enum class CameraMode { kAuto, kOrbit, kTop, kSide, kIso, kFollow };
+inline constexpr EnumNames<CameraMode, 6> kCameraModeNames{{{CameraMode::kAuto, "auto"},
+                                                            {CameraMode::kOrbit, "orbit"},
+                                                            {CameraMode::kTop, "top"},
+                                                            {CameraMode::kSide, "side"},
+                                                            {CameraMode::kIso, "iso"},
+                                                            {CameraMode::kFollow, "follow"}}};
+
+// libx264's presets, fastest first (video.preset, --preset).
+const std::vector<std::string>& x264_presets();
+
 struct CameraStyle {
-  std::string mode = "auto";      // auto, orbit, top, side, iso, follow
+  CameraMode mode = CameraMode::kAuto;
   int follow_unit = 0;            // for follow
   double elevation_degrees = 35;  // above the horizon (auto, orbit, iso)
   double azimuth_degrees = -60;   // around z, from +x
@@ -22,9 +38,9 @@ struct CameraStyle {
 };
 
 struct UnitTypeStyle {
-  std::string name;  // unit type name it applies to
-  std::string mesh;  // "dart" or "diamond"
-  double size = 40;  // world units, nose to tail
+  std::string name;              // unit type name it applies to
+  std::optional<UnitMesh> mesh;  // unset: as an unlisted type
+  double size = 40;              // world units, nose to tail
 };
 
 struct RenderStyle {
@@ -35,7 +51,8 @@ struct RenderStyle {
   std::string preset = "medium";
   int samples = 4;            // MSAA
   double hold_seconds = 1.5;  // video seconds the last frame is held, with the outcome
-  std::array<Rgb, 2> side_colours{Rgb{0.25, 0.65, 1.0}, Rgb{1.0, 0.45, 0.25}};
+  // The sides' colours are hud.side_colours, the one place the scene, its
+  // overlay, the HUD and the cards all take them from.
   std::vector<UnitTypeStyle> types;  // unlisted types: dart for the first, diamond after
   Rgb sky_top{0.10, 0.16, 0.28}, sky_bottom{0.55, 0.66, 0.78};
   Rgb ground{0.16, 0.20, 0.18};
@@ -50,8 +67,8 @@ struct RenderStyle {
   HudStyle hud;
 };
 
-// Reads a style file; throws BadInput "FILE:LINE:COL: KEY: ..." for anything
-// malformed, out of range or unknown.
+// Reads a style file; throws BadInput (base's InputError) "FILE:LINE:COL:
+// KEY: ..." for anything malformed, out of range or unknown.
 RenderStyle load_style(const std::string& path);
 
 }  // namespace micro3d::render

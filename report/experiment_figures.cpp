@@ -77,20 +77,20 @@ Figure front_evolution_figure(const std::string& run_dir, int every, const std::
   return f;
 }
 
-const std::vector<std::string>& experiment_figure_kinds() {
-  static const std::vector<std::string> kinds{"unions", "random-chromosomes", "random-scenarios"};
-  return kinds;
-}
-
-Figure experiment_figure(const std::string& kind, const std::string& experiment_dir) {
+Figure experiment_figure(ExperimentFigure figure, const std::string& experiment_dir) {
   const fs::path dir(experiment_dir);
   std::error_code ec;
   if (!fs::is_directory(dir, ec))
     throw InputError(experiment_dir + ": no such experiment directory");
-  if (kind == "unions") return unions(dir);
-  if (kind == "random-chromosomes") return random_chromosomes(dir);
-  if (kind == "random-scenarios") return random_scenarios(dir);
-  throw InputError("'" + kind + "': not a figure of an experiment directory");
+  switch (figure) {
+    case ExperimentFigure::kUnions:
+      return unions(dir);
+    case ExperimentFigure::kRandomChromosomes:
+      return random_chromosomes(dir);
+    case ExperimentFigure::kRandomScenarios:
+      break;
+  }
+  return random_scenarios(dir);
 }
 
 }  // namespace micro3d::report

@@ -5,24 +5,18 @@
 
 #include <cairo-svg.h>
 #include <cairo.h>
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 
 namespace micro3d::report {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+constexpr double kPi = std::numbers::pi;
 constexpr const char* kFont = "DejaVu Sans";
 constexpr int kMinSide = 100, kMaxSide = 20000;
 
@@ -404,16 +398,9 @@ void draw_legend(cairo_t* cr, const Figure& f, const PlotArea& a, const std::vec
   }
 }
 
-void draw_figure(cairo_t* cr, const Figure& f, int width, int height) {
-  const double s = scale_of(width, height);
-  const PlotArea a = plot_area(width, height);
-  const double lw = std::max(1.0, std::round(s));
-  const Ticks xt = nice_ticks(f.x_min, f.x_max), yt = nice_ticks(f.y_min, f.y_max);
-
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-
-  // Faint grid: reading a member's objectives off the figure is the point.
+// Faint grid: reading a member's objectives off the figure is the point.
+void draw_grid(cairo_t* cr, const Figure& f, const PlotArea& a, const Ticks& xt, const Ticks& yt,
+               double lw) {
   cairo_new_path(cr);
   for (double v : xt.values) {
     const double x = crisp(a.x_px(f, v), lw);
@@ -428,22 +415,34 @@ void draw_figure(cairo_t* cr, const Figure& f, int width, int height) {
   cairo_set_source_rgb(cr, 0.91, 0.91, 0.91);
   cairo_set_line_width(cr, lw);
   cairo_stroke(cr);
+}
 
+// Each series' own colour, or the palette's by its index.
+std::vector<Rgb> series_colours(const Figure& f) {
   std::vector<Rgb> colours;
   for (int i = 0; i < static_cast<int>(f.series.size()); ++i)
-    colours.push_back(f.series[i].colour.is_set() ? f.series[i].colour : palette_colour(i));
+    colours.push_back(f.series[i].colour.value_or(palette_colour(i)));
+  return colours;
+}
+
+// Every series, clipped to the frame.
+void draw_data(cairo_t* cr, const Figure& f, const PlotArea& a, const std::vector<Rgb>& colours,
+               double s) {
   cairo_save(cr);
   cairo_rectangle(cr, a.left, a.top, a.right - a.left, a.bottom - a.top);
   cairo_clip(cr);
   for (int i = 0; i < static_cast<int>(f.series.size()); ++i)
     draw_series(cr, f, a, f.series[i], i, colours[i], s);
   cairo_restore(cr);
+}
 
+// The axes' frame and the ticks pointing out of it.
+void draw_frame(cairo_t* cr, const Figure& f, const PlotArea& a, const Ticks& xt, const Ticks& yt,
+                double lw, double tick) {
   const Rgb ink{0.1, 0.1, 0.1};
   cairo_new_path(cr);
   cairo_rectangle(cr, crisp(a.left, lw), crisp(a.top, lw), std::round(a.right - a.left),
                   std::round(a.bottom - a.top));
-  const double tick = kTickLength * s;
   for (double v : xt.values) {
     const double x = crisp(a.x_px(f, v), lw);
     cairo_move_to(cr, x, crisp(a.bottom, lw));
@@ -458,27 +457,42 @@ void draw_figure(cairo_t* cr, const Figure& f, int width, int height) {
   cairo_set_line_width(cr, lw);
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_SQUARE);
   cairo_stroke(cr);
+}
 
+// Where the tick labels end, for the axis labels beyond them.
+struct TickLabelExtent {
+  double digit_height = 0;  // of the x labels, below the ticks
+  double widest_y = 0;      // the widest y label, left of the ticks
+};
+
+TickLabelExtent draw_tick_labels(cairo_t* cr, const Figure& f, const PlotArea& a, const Ticks& xt,
+                                 const Ticks& yt, double tick, double s) {
   set_font(cr, kTickFont * s);
-  const double dh = digit_height(cr);
+  TickLabelExtent e;
+  e.digit_height = digit_height(cr);
   const double gap = kTickGap * s;
   for (double v : xt.values) {
     const std::string t = tick_label(v, xt.decimals);
-    show_text_at(cr, t, a.x_px(f, v) - text_width(cr, t) / 2, a.bottom + tick + gap + dh);
+    show_text_at(cr, t, a.x_px(f, v) - text_width(cr, t) / 2,
+                 a.bottom + tick + gap + e.digit_height);
   }
-  double widest = 0;
   for (double v : yt.values) {
     const std::string t = tick_label(v, yt.decimals);
     const double w = text_width(cr, t);
-    widest = std::max(widest, w);
-    show_text_at(cr, t, a.left - tick - gap - w, a.y_px(f, v) + dh / 2);
+    e.widest_y = std::max(e.widest_y, w);
+    show_text_at(cr, t, a.left - tick - gap - w, a.y_px(f, v) + e.digit_height / 2);
   }
+  return e;
+}
 
+void draw_axis_labels(cairo_t* cr, const Figure& f, const PlotArea& a, const TickLabelExtent& e,
+                      double tick, double s) {
+  const double gap = kTickGap * s;
   set_font(cr, kLabelFont * s);
   cairo_font_extents_t fe;
   cairo_font_extents(cr, &fe);
   if (!f.x_label.empty()) {
-    const double baseline = a.bottom + tick + gap + dh + kLabelGap * s + fe.ascent;
+    const double baseline = a.bottom + tick + gap + e.digit_height + kLabelGap * s + fe.ascent;
     show_text_at(cr, f.x_label, (a.left + a.right) / 2 - text_width(cr, f.x_label) / 2, baseline);
   }
   if (!f.y_label.empty()) {
@@ -486,20 +500,39 @@ void draw_figure(cairo_t* cr, const Figure& f, int width, int height) {
     // and their descent right: keep the ascent inside the image and the
     // descent clear of the tick labels.
     const double baseline =
-        std::max(fe.ascent, a.left - tick - gap - widest - kLabelGap * s - fe.descent);
+        std::max(fe.ascent, a.left - tick - gap - e.widest_y - kLabelGap * s - fe.descent);
     cairo_save(cr);
     cairo_translate(cr, baseline, (a.top + a.bottom) / 2);
     cairo_rotate(cr, -kPi / 2);
     show_text_at(cr, f.y_label, -text_width(cr, f.y_label) / 2, 0);
     cairo_restore(cr);
   }
-  if (!f.title.empty()) {
-    set_font(cr, kTitleFont * s);
-    cairo_font_extents(cr, &fe);
-    show_text_at(cr, f.title, (a.left + a.right) / 2 - text_width(cr, f.title) / 2,
-                 a.top - kLabelGap * s - fe.descent);
-  }
+}
 
+void draw_title(cairo_t* cr, const Figure& f, const PlotArea& a, double s) {
+  if (f.title.empty()) return;
+  set_font(cr, kTitleFont * s);
+  cairo_font_extents_t fe;
+  cairo_font_extents(cr, &fe);
+  show_text_at(cr, f.title, (a.left + a.right) / 2 - text_width(cr, f.title) / 2,
+               a.top - kLabelGap * s - fe.descent);
+}
+
+void draw_figure(cairo_t* cr, const Figure& f, int width, int height) {
+  const double s = scale_of(width, height);
+  const PlotArea a = plot_area(width, height);
+  const double lw = std::max(1.0, std::round(s));
+  const double tick = kTickLength * s;
+  const Ticks xt = nice_ticks(f.x_min, f.x_max), yt = nice_ticks(f.y_min, f.y_max);
+  const std::vector<Rgb> colours = series_colours(f);
+
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  draw_grid(cr, f, a, xt, yt, lw);
+  draw_data(cr, f, a, colours, s);
+  draw_frame(cr, f, a, xt, yt, lw, tick);
+  draw_axis_labels(cr, f, a, draw_tick_labels(cr, f, a, xt, yt, tick, s), tick, s);
+  draw_title(cr, f, a, s);
   draw_legend(cr, f, a, colours, s);
 }
 
@@ -584,10 +617,6 @@ std::string render_png(const Figure& f, const std::string& path, int width, int 
 }
 
 }  // namespace
-
-Rgb rgb_from_hex(std::uint32_t rrggbb) {
-  return {((rrggbb >> 16) & 0xff) / 255.0, ((rrggbb >> 8) & 0xff) / 255.0, (rrggbb & 0xff) / 255.0};
-}
 
 Rgb palette_colour(int index) {
   // Okabe-Ito without its black (kept for combined fronts) and with its

@@ -1,22 +1,15 @@
 #pragma once
 // Publication-style scatter and line plots of two objectives (the paper's
 // Pareto-front figures), drawn with cairo to SVG or PNG.
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "base/colour.hpp"
+
 namespace micro3d::report {
 
-// Components in [0, 1]. The default (negative) colour means "unset": the
-// series then takes the next colour of the colour-blind-safe palette.
-struct Rgb {
-  double r = -1, g = -1, b = -1;
-  bool is_set() const { return r >= 0 && g >= 0 && b >= 0; }
-};
-
-Rgb rgb_from_hex(std::uint32_t rrggbb);
 // Okabe-Ito colours, cycling; used for series whose colour is unset.
 Rgb palette_colour(int index);
 // A point of viridis, t in [0, 1]: ordered series (generations) read as a
@@ -28,7 +21,7 @@ struct Series {
   std::string label;
   std::vector<std::pair<double, double>> points;
   Style style = kPoints;
-  Rgb colour;
+  std::optional<Rgb> colour;  // unset: the next colour of the colour-blind-safe palette
   std::vector<std::pair<double, double>> errors;  // kErrorBars: half-widths (x, y) per point
 };
 

@@ -491,7 +491,7 @@ TEST(PlotCommandTest, FrontEvolutionHasOneSeriesPerChosenGeneration) {
   write_run(run, 12);
   PlotOptions o;
   o.runs = {run};
-  o.kind = "front-evolution";
+  o.kind = PlotKind::kFrontEvolution;
   const Figure f = build_plot_figure(o);
   std::vector<std::string> labels;
   for (const auto& s : f.series) labels.push_back(s.label);
@@ -514,7 +514,7 @@ TEST(PlotCommandTest, FrontsHasEachRunAndTheirNondominatedUnion) {
   write_run(dir / "beta", 1);   // last front (0.11, 0.89), (0.5, 0.51)
   PlotOptions o;
   o.runs = {dir / "alpha", dir / "beta/"};
-  o.kind = "fronts";
+  o.kind = PlotKind::kFronts;
   const Figure f = build_plot_figure(o);
   ASSERT_EQ(f.series.size(), 3u);
   EXPECT_EQ(f.series[0].label, "alpha");
@@ -559,7 +559,7 @@ TEST(PlotCommandTest, ErrorsAreInputErrorsNamingTheFile) {
   write_run(dir / "good", 1);
   write_text(dir / "bad/population/gen-000.csv", std::string(kHeader) + "1,0,inf,0.1,oops,01\n");
   PlotOptions o;
-  o.kind = "fronts";
+  o.kind = PlotKind::kFronts;
   o.out = dir / "f.png";
   o.runs = {dir / "missing"};
   EXPECT_NE(plot_error(o).find(dir / "missing"), std::string::npos);
@@ -568,10 +568,7 @@ TEST(PlotCommandTest, ErrorsAreInputErrorsNamingTheFile) {
   fs::create_directories(dir / "empty/population");
   o.runs = {dir / "empty"};
   EXPECT_NE(plot_error(o).find(dir / "empty/population"), std::string::npos);
-  o.runs = {dir / "good"};
-  o.kind = "scatter";
-  EXPECT_NE(plot_error(o).find("--kind"), std::string::npos);
-  o.kind = "front-evolution";
+  o.kind = PlotKind::kFrontEvolution;
   o.runs = {dir / "good", dir / "good"};
   EXPECT_NE(plot_error(o).find("one run"), std::string::npos);
   o.runs = {dir / "good"};
@@ -642,7 +639,7 @@ void write_experiment(const std::string& dir) {
 TEST(ExperimentFiguresTest, UnionsShowBothUnionsAsPointsAndTheirNondominatedSetsAsLines) {
   TempDir dir;
   write_experiment(dir / "exp");
-  const Figure f = experiment_figure("unions", dir / "exp");
+  const Figure f = experiment_figure(ExperimentFigure::kUnions, dir / "exp");
   ASSERT_EQ(f.series.size(), 4u);
   EXPECT_EQ(f.series[0].label, "U0");
   EXPECT_EQ(f.series[1].label, "U9");  // the runs' last generation
@@ -657,7 +654,7 @@ TEST(ExperimentFiguresTest, UnionsShowBothUnionsAsPointsAndTheirNondominatedSets
 TEST(ExperimentFiguresTest, MeansCarryHalfStandardDeviationBars) {
   TempDir dir;
   write_experiment(dir / "exp");
-  const Figure r = experiment_figure("random-chromosomes", dir / "exp");
+  const Figure r = experiment_figure(ExperimentFigure::kRandomChromosomes, dir / "exp");
   ASSERT_EQ(r.series.size(), 2u);
   EXPECT_EQ(r.series[0].label, "training scenarios");
   EXPECT_EQ(r.series[0].style, Series::kErrorBars);
@@ -666,7 +663,7 @@ TEST(ExperimentFiguresTest, MeansCarryHalfStandardDeviationBars) {
   EXPECT_DOUBLE_EQ(r.series[0].points[0].second, 0.8);
   EXPECT_DOUBLE_EQ(r.series[0].errors[0].first, std::sqrt(0.02) / 2);
   EXPECT_EQ(r.series[1].errors[0].first, 0);  // one chromosome: no spread
-  const Figure s = experiment_figure("random-scenarios", dir / "exp");
+  const Figure s = experiment_figure(ExperimentFigure::kRandomScenarios, dir / "exp");
   ASSERT_EQ(s.series.size(), 2u);
   EXPECT_EQ(s.series[0].label, "R0");
   EXPECT_EQ(s.series[1].label, "R9");
@@ -699,15 +696,15 @@ TEST(PlotCommandTest, ExperimentKindsNeedAnExperimentAndRunKindsRuns) {
   write_experiment(dir / "exp");
   PlotOptions o;
   o.out = dir / "f.png";
-  o.kind = "unions";
+  o.kind = PlotKind::kUnions;
   EXPECT_NE(plot_error(o).find("--experiment"), std::string::npos);
   o.runs = {dir / "exp/runs/vultures-seed-01"};
   o.experiment = dir / "exp";
   EXPECT_NE(plot_error(o).find("not --run"), std::string::npos);
-  o.kind = "fronts";
+  o.kind = PlotKind::kFronts;
   EXPECT_NE(plot_error(o).find("--run"), std::string::npos);
   o.runs.clear();
-  o.kind = "random-scenarios";
+  o.kind = PlotKind::kRandomScenarios;
   o.experiment = dir / "nowhere";
   EXPECT_NE(plot_error(o).find(dir / "nowhere"), std::string::npos);
   fs::remove(dir / "exp/stats/evaluations.json");

@@ -13,6 +13,10 @@ add_executable(hud_test hud_test.cpp)
 target_link_libraries(hud_test PRIVATE micro3d_render_hud micro3d_render_output GTest::gtest_main)
 gtest_discover_tests(hud_test DISCOVERY_TIMEOUT 60)
 
+add_executable(camera_test camera_test.cpp)
+target_link_libraries(camera_test PRIVATE micro3d_render GTest::gtest_main)
+gtest_discover_tests(camera_test DISCOVERY_TIMEOUT 60)
+
 add_executable(render_test render_test.cpp)
 target_link_libraries(render_test PRIVATE micro3d_render micro3d_video_probe micro3d_test_support
                       GTest::gtest_main)

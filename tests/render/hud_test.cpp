@@ -3,10 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -533,46 +531,6 @@ TEST(Hud, InvalidUtf8LeavesTheContextUsable) {
   }
   EXPECT_GT(text, 0);
 }
-
-double mean_us(int w, int h, int calls, void (*draw)(cairo_t*, int, int)) {
-  Canvas c(w, h);
-  c.sky();
-  draw(c.cr(), w, h);  // warm the font caches, as after a video's first frame
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < calls; ++i) draw(c.cr(), w, h);
-  cairo_surface_flush(cairo_get_target(c.cr()));
-  const auto t1 = std::chrono::steady_clock::now();
-  return std::chrono::duration<double, std::micro>(t1 - t0).count() / calls;
-}
-
-TEST(Hud, Timing) {
-  auto hud = [](cairo_t* cr, int w, int h) {
-    static const HudState s = sample_state();
-    draw_hud(cr, w, h, s, HudStyle{});
-  };
-  auto hud_end = [](cairo_t* cr, int w, int h) {
-    static const HudState s = [] {
-      HudState e = sample_state();
-      e.outcome = "zealots win";
-      return e;
-    }();
-    draw_hud(cr, w, h, s, HudStyle{});
-  };
-  auto tile = [](cairo_t* cr, int w, int h) {
-    static const HudState s = sample_state();
-    draw_tile_label(cr, w, h, s, HudStyle{});
-  };
-  auto card = [](cairo_t* cr, int w, int h) {
-    draw_card(cr, w, h, "Vultures vs zealots", {"vulture-cloud, seed 42", "member 69"}, HudStyle{});
-  };
-  std::printf("draw_hud 1280x720:            %8.1f us\n", mean_us(1280, 720, 200, hud));
-  std::printf("draw_hud 1920x1080:           %8.1f us\n", mean_us(1920, 1080, 200, hud));
-  std::printf("draw_hud + banner 1920x1080:  %8.1f us\n", mean_us(1920, 1080, 200, hud_end));
-  std::printf("draw_tile_label 640x360:      %8.1f us\n", mean_us(640, 360, 200, tile));
-  std::printf("draw_card 1920x1080:          %8.1f us\n", mean_us(1920, 1080, 50, card));
-}
-
-// MICRO3D_HUD_SAMPLES=DIR writes sample pictures there for a look by eye.
 
 }  // namespace
 }  // namespace micro3d::render

@@ -90,7 +90,7 @@ TEST(Render, AutoCameraKeepsAChaseInFrame) {
   const std::string path = temp_path("chase.m3r");
   replay::save_replay(path, r);
   RenderStyle style = load_style(kStyle);
-  style.camera.mode = "auto";
+  style.camera.mode = CameraMode::kAuto;
   style.speed = 10;
   const auto clip = load_clip(path, style);
   int frames = 0;
@@ -115,7 +115,7 @@ TEST(Render, AUnitAppearsInItsSideColourWhereTheCameraProjectsIt) {
   RenderStyle style = load_style(kStyle);
   style.show_hud = false;
   style.trail_seconds = 0;
-  style.camera.mode = "top";
+  style.camera.mode = CameraMode::kTop;
   const auto clip = load_clip(path, style);
   auto gl = create_gl_context("osmesa");
   Compositor compositor(*gl, style, *clip);
@@ -274,14 +274,35 @@ TEST(Render, CompareLastsAsLongAsTheLongestAndReelAddsItsCards) {
   fs::remove_all(dir);
 }
 
+// The software rasteriser (llvmpipe or softpipe) a --verbose run names for
+// `backend` on stderr ("micro3d-render: egl: llvmpipe (LLVM ...), OpenGL
+// ..."), or "" for any other GL_RENDERER.
+std::string software_rasteriser(const std::string& err, const std::string& backend) {
+  const std::size_t at = err.find(backend + ": ");
+  if (at == std::string::npos) return "";
+  const std::string renderer = err.substr(at + backend.size() + 2);
+  for (const char* name : {"llvmpipe", "softpipe"})
+    if (renderer.rfind(name, 0) == 0) return name;
+  return "";
+}
+
+// Byte-equal pictures are a promise of one rasteriser behind both back-ends
+// (Mesa's software one, as here); a GPU driver behind EGL may round
+// differently, and is not compared.
 TEST(Render, TheEglBackEndDrawsTheSamePicture) {
   const std::string path = write_tiny("egl.m3r", 2);
   const std::string a = temp_path("osmesa.png"), b = temp_path("egl.png");
-  const std::string common = " --frame 1 --size 320x180 --quiet";
-  ASSERT_EQ(render("video " + path + " -o " + a + common + " --gl osmesa").code, 0);
-  const CommandResult e = render("video " + path + " -o " + b + common + " --gl egl --verbose");
+  const std::string common = " --frame 1 --size 320x180 --quiet --verbose";
+  const CommandResult o = render("video " + path + " -o " + a + common + " --gl osmesa");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const CommandResult e = render("video " + path + " -o " + b + common + " --gl egl");
   ASSERT_EQ(e.code, 0) << e.err;
   EXPECT_NE(e.err.find("egl: "), std::string::npos) << e.err;
+  const std::string rasteriser = software_rasteriser(o.err, "osmesa");
+  if (rasteriser.empty() || software_rasteriser(e.err, "egl") != rasteriser) {
+    for (const auto& f : {path, a, b}) fs::remove(f);
+    GTEST_SKIP() << "not one Mesa software rasteriser behind both:\n" << o.err << e.err;
+  }
   std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
   const std::string sa((std::istreambuf_iterator<char>(fa)), std::istreambuf_iterator<char>());
   const std::string sb((std::istreambuf_iterator<char>(fb)), std::istreambuf_iterator<char>());
@@ -339,6 +360,13 @@ TEST(Render, BadInputIsOneLineExitTwoAndLeavesNothing) {
   const std::string style = temp_path("style.yaml");
   std::ofstream(style) << "video:\n  widht: 1280\n";
   bad("video " + path + " -o " + out + " --style " + style, "video.widht: unknown key");
+  // A mesh is one of the meshes the renderer has, never a silent diamond.
+  std::ofstream(style) << "unit_types:\n  FVulture: {mesh: cube}\n";
+  bad("video " + path + " -o " + out + " --style " + style,
+      style + ":2:20: unit_types.FVulture.mesh: 'cube' is not one of: dart, diamond");
+  std::ofstream(style) << "camera:\n  mode: sideways\n";
+  bad("video " + path + " -o " + out + " --style " + style,
+      style + ":2:9: camera.mode: 'sideways' is not one of: auto, orbit, top, side, iso, follow");
   for (const auto& f : {path, cut, style}) fs::remove(f);
   // No temporary left next to the output either.
   for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))

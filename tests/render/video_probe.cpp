@@ -22,7 +22,7 @@ extern "C" {
 namespace micro3d::render {
 namespace {
 
-using Input = std::unique_ptr<AVFormatContext, av::InputClose>;
+using av::Input;
 
 Input open_input(const std::string& path) {
   AVFormatContext* raw = nullptr;
@@ -51,7 +51,7 @@ std::uint64_t big_endian(const unsigned char* bytes, int count) {
 void to_rgb(const AVFrame& frame, std::vector<std::uint8_t>& rgb) {
   const int w = frame.width;
   const int h = frame.height;
-  std::unique_ptr<SwsContext, av::ScalerFree> scaler(sws_getContext(
+  av::Scaler scaler(sws_getContext(
       w, h, static_cast<AVPixelFormat>(frame.format), w, h, AV_PIX_FMT_RGB24,
       SWS_BICUBIC | SWS_ACCURATE_RND | SWS_FULL_CHR_H_INT, nullptr, nullptr, nullptr));
   if (!scaler) throw std::runtime_error("cannot set up the conversion to RGB");
@@ -113,7 +113,7 @@ VideoInfo probe_video(const std::string& path) {
   info.colorspace = or_empty(av_color_space_name(par.color_space));
   info.color_range = or_empty(av_color_range_name(par.color_range));
 
-  std::unique_ptr<AVPacket, av::PacketFree> packet(av_packet_alloc());
+  av::Packet packet(av_packet_alloc());
   std::int64_t ticks = 0;
   while (av_read_frame(input.get(), packet.get()) >= 0) {
     if (packet->stream_index == index) {
@@ -144,14 +144,14 @@ bool decode_frame_rgb(const std::string& path, int index, int& width, int& heigh
     const AVCodec* decoder = nullptr;
     const int stream = av_find_best_stream(input.get(), AVMEDIA_TYPE_VIDEO, -1, -1, &decoder, 0);
     if (stream < 0 || !decoder) return false;
-    std::unique_ptr<AVCodecContext, av::CodecContextFree> codec(avcodec_alloc_context3(decoder));
+    av::CodecContext codec(avcodec_alloc_context3(decoder));
     if (!codec ||
         avcodec_parameters_to_context(codec.get(), input->streams[stream]->codecpar) < 0 ||
         avcodec_open2(codec.get(), decoder, nullptr) < 0) {
       return false;
     }
-    std::unique_ptr<AVPacket, av::PacketFree> packet(av_packet_alloc());
-    std::unique_ptr<AVFrame, av::FrameFree> frame(av_frame_alloc());
+    av::Packet packet(av_packet_alloc());
+    av::Frame frame(av_frame_alloc());
     int seen = 0;
     // True once frame `index` has come out of the decoder and been converted.
     auto drain = [&]() {

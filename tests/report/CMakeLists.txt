@@ -1,6 +1,6 @@
-# figure_test: the report library, and `micro3d plot` run in-process. The
-# command's sources are compiled in here so it is tested whether or not the
-# micro3d executable links it yet. Cairo reads the PNGs back.
+# figure_test: the report library, and `micro3d plot` run in-process (its
+# sources are compiled in: app/ is an executable, not a library). Cairo reads
+# the PNGs back.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FIGURE_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
 

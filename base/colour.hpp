@@ -1,0 +1,17 @@
+#pragma once
+// The one colour type of micro3d: the renderer's scene, HUD and cards and the
+// report's figures all draw with it.
+#include <cstdint>
+
+namespace micro3d {
+
+struct Rgb {
+  double r = 0, g = 0, b = 0;  // 0..1
+};
+
+// 0xRRGGBB, as colours are written in palettes.
+constexpr Rgb rgb_from_hex(std::uint32_t rrggbb) {
+  return {((rrggbb >> 16) & 0xff) / 255.0, ((rrggbb >> 8) & 0xff) / 255.0, (rrggbb & 0xff) / 255.0};
+}
+
+}  // namespace micro3d
