@@ -4,7 +4,8 @@
 
 namespace CLI {
 class App;
-}
+class Validator;
+}  // namespace CLI
 
 namespace micro3d {
 
@@ -13,6 +14,10 @@ enum ExitCode : int {
   kExitFailure = 1,   // the program itself failed (I/O error, internal error)
   kExitBadInput = 2,  // the user's input was wrong: options, files, values
 };
+
+// A seed option's check: decimal digits that fit 64 bits; anything else is
+// answered with the range in words, not a 300-digit floating-point bound.
+CLI::Validator seed_validator();
 
 // Adds --config-dir to `app`, storing into `dir`.
 void add_config_dir_option(CLI::App& app, std::string& dir);

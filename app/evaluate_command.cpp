@@ -98,8 +98,8 @@ std::vector<Genome> read_front_genomes(const std::string& path) {
   std::vector<Genome> genomes;
   for (const Individual& ind : read_population_csv(path, {"damage_done", "survival"})) {
     if (static_cast<int>(ind.genome.size()) != kChromosomeBits)
-      throw InputError(path + ": member " + std::to_string(ind.id) +
-                       " is not a 226-bit chromosome");
+      throw InputError(path + ": member " + std::to_string(ind.id) + " is not a " +
+                       std::to_string(kChromosomeBits) + "-bit chromosome");
     genomes.push_back(ind.genome);
   }
   if (genomes.empty()) throw InputError(path + ": no members");
@@ -266,8 +266,9 @@ void register_evaluate_command(CLI::App& parent) {
       "training scenarios or on random scenarios, against its fixed controller or another; "
       "exactly as evolution and `experiment paper` score them");
   cmd->add_option("--chromosomes", opt->chromosomes,
-                  "File of 226-character 0/1 chromosomes, one a line (blank lines and # comments "
-                  "allowed)");
+                  "File of " + std::to_string(kChromosomeBits) +
+                      "-character 0/1 chromosomes, one a line (blank lines and # comments "
+                      "allowed)");
   cmd->add_option("--front", opt->front,
                   "A run directory (its front.csv, with the run's own experiment, seed and "
                   "placements unless --experiment is given) or a front or population CSV file "
@@ -282,7 +283,7 @@ void register_evaluate_command(CLI::App& parent) {
                   "Seed S of the random chromosomes, of the random scenarios, and of the training "
                   "placements when the experiment does not share them (default 1; with --front "
                   "RUN_DIR the run's seed)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(seed_validator())
       ->each([opt](const std::string&) { opt->seed_given = true; });
   cmd->add_option("--scenarios", opt->scenarios,
                   "training (the experiment's scenarios and placements, as its runs score genomes) "

@@ -106,7 +106,7 @@ void register_evolve_command(CLI::App& parent) {
   cmd->add_option(
          "--seed", opt->seed,
          "Seed of the run (placements and the GA); default 1, or the run's own with --resume")
-      ->check(CLI::NonNegativeNumber)
+      ->check(seed_validator())
       ->each([opt](const std::string&) { opt->seed_given = true; });
   cmd->add_option("--generations", opt->generations,
                   "Generations in all, generation 0 included (default: the experiment's); "

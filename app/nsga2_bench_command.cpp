@@ -111,9 +111,7 @@ void register_nsga2_bench_command(CLI::App& parent) {
   cmd->add_option("--gens", opt->generations, "Generations, generation 0 included")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));
-  cmd->add_option("--seed", opt->seed, "Seed")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seed", opt->seed, "Seed")->capture_default_str()->check(seed_validator());
   cmd->add_option("--pc", opt->pc,
                   "Crossover probability (per pair; per variable with "
                   "--crossover variable)")

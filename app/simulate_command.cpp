@@ -115,9 +115,10 @@ void register_simulate_command(CLI::App& parent) {
   cmd->add_option("--scenario", opt->scenario, "Scenario name from scenarios.yaml")->required();
   cmd->add_option("--seed", opt->seed, "Seed of the unit placement")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  auto* chromo = cmd->add_option("--chromosome", opt->chromosome,
-                                 "The player's controller as a 226-character 0/1 string");
+      ->check(seed_validator());
+  auto* chromo = cmd->add_option(
+      "--chromosome", opt->chromosome,
+      "The player's controller as a " + std::to_string(kChromosomeBits) + "-character 0/1 string");
   cmd->add_option("--params", opt->params, "The player's controller as a parameter file (YAML)")
       ->excludes(chromo);
   cmd->add_option("--opponent", opt->opponent,

@@ -3,6 +3,9 @@
 #include "base/input_error.hpp"
 #include "base/yaml_reader.hpp"
 
+#include <array>
+#include <utility>
+
 namespace micro3d {
 namespace {
 
@@ -12,18 +15,37 @@ std::string controller_input_name(int side) {
   return std::string(kSideNames[side]) + ".yaml";
 }
 
+constexpr std::array<std::pair<ControllerKind, const char*>, 3> kKindNames = {{
+    {ControllerKind::kChromosome, "chromosome"},
+    {ControllerKind::kParams, "params"},
+    {ControllerKind::kBaseline, "baseline"},
+}};
+
 }  // namespace
 
+const char* controller_kind_name(ControllerKind kind) {
+  for (const auto& [k, name] : kKindNames)
+    if (k == kind) return name;
+  return "baseline";  // unreachable: every enumerator is named above
+}
+
+ControllerKind controller_kind_of(const std::string& name, const std::string& file) {
+  for (const auto& [k, n] : kKindNames)
+    if (name == n) return k;
+  throw InputError(file + ": unknown controller kind '" + name +
+                   "' (expected chromosome, params or baseline)");
+}
+
 ControllerSource chromosome_source(const std::string& bits) {
-  return {"chromosome", "chromosome: " + bits + "\n"};
+  return {ControllerKind::kChromosome, "chromosome: " + bits + "\n"};
 }
 
 ControllerSource baseline_source(const SimConfig& config) {
-  return {"baseline", config.baseline_text};
+  return {ControllerKind::kBaseline, config.baseline_text};
 }
 
 ControllerSource params_source(const std::string& path) {
-  return {"params", read_text_file(path)};
+  return {ControllerKind::kParams, read_text_file(path)};
 }
 
 SkirmishSetup setup_from_config(const SimConfig& config, const std::string& scenario,
@@ -63,7 +85,8 @@ replay::Metadata metadata_of(const SkirmishSetup& setup) {
   m.scenario = setup.scenario;
   m.seed = setup.seed;
   for (int side = 0; side < kSideCount; ++side)
-    m.sides[side] = {kSideNames[side], setup.controllers[side].kind, setup.controllers[side].text};
+    m.sides[side] = {kSideNames[side], controller_kind_name(setup.controllers[side].kind),
+                     setup.controllers[side].text};
   m.inputs = {{"world.yaml", setup.world_text},
               {"units.yaml", setup.units_text},
               {"scenarios.yaml", setup.scenarios_text}};
@@ -85,7 +108,8 @@ SkirmishSetup setup_of(const replay::Metadata& meta, const std::string& file) {
   s.scenario = meta.scenario;
   s.seed = meta.seed;
   for (int side = 0; side < kSideCount; ++side)
-    s.controllers[side] = {meta.sides[side].controller, meta.sides[side].controller_text};
+    s.controllers[side] = {controller_kind_of(meta.sides[side].controller, file),
+                           meta.sides[side].controller_text};
   return s;
 }
 

@@ -12,8 +12,14 @@
 
 namespace micro3d {
 
+// Where a side's controller came from; its name is what replays store.
+enum class ControllerKind { kChromosome, kParams, kBaseline };
+const char* controller_kind_name(ControllerKind kind);
+// The kind a replay names; throws InputError naming `file` for any other.
+ControllerKind controller_kind_of(const std::string& name, const std::string& file);
+
 struct ControllerSource {
-  std::string kind;  // "chromosome", "params" or "baseline"
+  ControllerKind kind = ControllerKind::kBaseline;
   std::string text;  // a parameter file's contents
 };
 

@@ -109,122 +109,155 @@ bool moving_away(double vx, double vy, double vz, double ax, double ay, double a
   return dist > 0 && (vx * ax + vy * ay + vz * az) / dist > threshold;
 }
 
-}  // namespace
+// Per-frame scratch, sized once for the replay's units.
+struct FrameScratch {
+  std::vector<double> nearest_d2;
+  std::vector<int> nearest;
+  std::vector<std::uint8_t> can_hit, threatened;
+  std::vector<VictimSums> victims;
 
-Behaviour analyse_behaviour(const Replay& replay) {
-  const Metadata& meta = replay.meta;
-  const std::size_t n = meta.units.size();
-  const double inf = std::numeric_limits<double>::infinity();
-
-  std::vector<UnitConstants> unit(n);
-  std::array<std::vector<int>, kSides> members;
-  Behaviour out;
-  for (std::size_t i = 0; i < n; ++i) {
-    const UnitInfo& u = meta.units[i];
-    if (u.side < 0 || u.side >= kSides || u.type < 0 ||
-        u.type >= static_cast<int>(meta.types.size()))
-      continue;
-    const UnitTypeInfo& t = meta.types[u.type];
-    UnitConstants& c = unit[i];
-    c.side = u.side;
-    c.range = std::max(0.0, t.weapon_range);
-    c.range2 = c.range * c.range;
-    c.away_speed = kAwaySpeedFraction * std::max(0.0, t.max_speed);
-    c.shots_per_tick = meta.dt > 0 && t.weapon_cooldown > 0 ? meta.dt / t.weapon_cooldown : 0;
-    members[u.side].push_back(static_cast<int>(i));
-    ++out.sides[u.side].units;
-  }
-
-  std::array<SideSums, kSides> sums;
-  // Scratch for the frame loop, sized once.
-  std::vector<double> nearest_d2(n);
-  std::vector<int> nearest(n);
-  std::vector<std::uint8_t> can_hit(n), threatened(n);
-  std::vector<VictimSums> victims(n);
-
-  for (std::size_t fi = 0; fi < replay.frames.size(); ++fi) {
-    const Frame& f = replay.frames[fi];
-    if (!complete(f, n)) continue;
-    std::fill(nearest_d2.begin(), nearest_d2.end(), inf);
+  explicit FrameScratch(std::size_t n)
+      : nearest_d2(n), nearest(n), can_hit(n), threatened(n), victims(n) {}
+  void reset() {
+    std::fill(nearest_d2.begin(), nearest_d2.end(), std::numeric_limits<double>::infinity());
     std::fill(nearest.begin(), nearest.end(), -1);
     std::fill(can_hit.begin(), can_hit.end(), 0);
     std::fill(threatened.begin(), threatened.end(), 0);
     std::fill(victims.begin(), victims.end(), VictimSums{});
+  }
+};
 
-    // Every cross-side pair once; ascending indices with a strict < keep the
-    // simulator's tie rule (the lower index is the nearer).
-    for (int i : members[0]) {
+void add_direction(VictimSums& v, double sx, double sy, double sz) {
+  ++v.count;
+  v.x += sx, v.y += sy, v.z += sz;
+  v.xx += sx * sx, v.yy += sy * sy, v.zz += sz * sz;
+  v.xy += sx * sy, v.xz += sx * sz, v.yz += sy * sz;
+}
+
+// One pass over a replay: the sums of every metric, then the metrics and
+// labels of each side. Stages in the order they run.
+class BehaviourPass {
+ public:
+  explicit BehaviourPass(const Replay& replay)
+      : replay_(replay), n_(replay.meta.units.size()), unit_(n_), scratch_(n_) {
+    read_unit_constants();
+  }
+
+  Behaviour run() {
+    for (std::size_t fi = 0; fi < replay_.frames.size(); ++fi) {
+      const Frame& f = replay_.frames[fi];
+      if (!complete(f, n_)) continue;
+      scratch_.reset();
+      find_pairs(f);
+      tally_units(f);
+      tally_spread(f, fi == 0);
+    }
+    tally_shots();
+    for (int side = 0; side < kSides; ++side) finish_side(side);
+    return out_;
+  }
+
+ private:
+  void read_unit_constants() {
+    const Metadata& meta = replay_.meta;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const UnitInfo& u = meta.units[i];
+      if (u.side < 0 || u.side >= kSides || u.type < 0 ||
+          u.type >= static_cast<int>(meta.types.size()))
+        continue;
+      const UnitTypeInfo& t = meta.types[u.type];
+      UnitConstants& c = unit_[i];
+      c.side = u.side;
+      c.range = std::max(0.0, t.weapon_range);
+      c.range2 = c.range * c.range;
+      c.away_speed = kAwaySpeedFraction * std::max(0.0, t.max_speed);
+      c.shots_per_tick = meta.dt > 0 && t.weapon_cooldown > 0 ? meta.dt / t.weapon_cooldown : 0;
+      members_[u.side].push_back(static_cast<int>(i));
+      ++out_.sides[u.side].units;
+    }
+  }
+
+  // Every cross-side pair once; ascending indices with a strict < keep the
+  // simulator's tie rule (the lower index is the nearer).
+  void find_pairs(const Frame& f) {
+    FrameScratch& x = scratch_;
+    for (int i : members_[0]) {
       if (!f.alive[i]) continue;
-      for (int j : members[1]) {
+      for (int j : members_[1]) {
         if (!f.alive[j]) continue;
         const double dx = f.px[j] - f.px[i], dy = f.py[j] - f.py[i], dz = f.pz[j] - f.pz[i];
         const double d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 < nearest_d2[i]) nearest_d2[i] = d2, nearest[i] = j;
-        if (d2 < nearest_d2[j]) nearest_d2[j] = d2, nearest[j] = i;
-        const bool i_hits = d2 <= unit[i].range2, j_hits = d2 <= unit[j].range2;
+        if (d2 < x.nearest_d2[i]) x.nearest_d2[i] = d2, x.nearest[i] = j;
+        if (d2 < x.nearest_d2[j]) x.nearest_d2[j] = d2, x.nearest[j] = i;
+        const bool i_hits = d2 <= unit_[i].range2, j_hits = d2 <= unit_[j].range2;
         if (!i_hits && !j_hits) continue;
         const double d = std::sqrt(d2);
         // Coincident units give no direction; they still count as in range.
         const double ux = d > 0 ? dx / d : 0, uy = d > 0 ? dy / d : 0, uz = d > 0 ? dz / d : 0;
-        auto add = [&](VictimSums& v, double sx, double sy, double sz) {
-          if (d == 0) return;
-          ++v.count;
-          v.x += sx, v.y += sy, v.z += sz;
-          v.xx += sx * sx, v.yy += sy * sy, v.zz += sz * sz;
-          v.xy += sx * sy, v.xz += sx * sz, v.yz += sy * sz;
-        };
-        if (i_hits) can_hit[i] = 1, threatened[j] = 1, add(victims[j], -ux, -uy, -uz);
-        if (j_hits) can_hit[j] = 1, threatened[i] = 1, add(victims[i], ux, uy, uz);
+        if (i_hits) {
+          x.can_hit[i] = 1, x.threatened[j] = 1;
+          if (d > 0) add_direction(x.victims[j], -ux, -uy, -uz);
+        }
+        if (j_hits) {
+          x.can_hit[j] = 1, x.threatened[i] = 1;
+          if (d > 0) add_direction(x.victims[i], ux, uy, uz);
+        }
       }
     }
+  }
 
-    for (std::size_t i = 0; i < n; ++i) {
-      const int side = unit[i].side;
+  // Each living unit's contact, range, retreat and surround terms.
+  void tally_units(const Frame& f) {
+    const FrameScratch& x = scratch_;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const int side = unit_[i].side;
       if (side < 0 || !f.alive[i]) continue;
-      SideSums& s = sums[side];
-
-      const VictimSums& v = victims[i];
+      SideSums& s = sums_[side];
+      const VictimSums& v = x.victims[i];
       if (v.count >= 2) {
         const double k = v.count;
         const double m = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z) / k;
-        SideSums& attackers = sums[1 - side];
+        SideSums& attackers = sums_[1 - side];
         ++attackers.surround_n;
         attackers.surround_sum += std::max(0.0, 1 - m);
         attackers.surround_3d_sum +=
             3 * smallest_eigenvalue(v.xx / k, v.yy / k, v.zz / k, v.xy / k, v.xz / k, v.yz / k);
       }
-
-      const int e = nearest[i];
+      const int e = x.nearest[i];
       if (e < 0) continue;  // no living enemy: nothing to be near or far from
       ++s.unit_ticks;
-      s.possible_shots += unit[i].shots_per_tick;
-      if (can_hit[i] || threatened[i]) ++s.contact;
-      if (can_hit[i] && !threatened[i]) ++s.outranging;
-      const double d = std::sqrt(nearest_d2[i]);
-      if (unit[i].range > 0) s.own_sum += d / unit[i].range, ++s.own_n;
-      if (unit[e].range > 0) s.enemy_sum += d / unit[e].range, ++s.enemy_n;
-      if (!can_hit[i] && moving_away(f.vx[i], f.vy[i], f.vz[i], f.px[i] - f.px[e],
-                                     f.py[i] - f.py[e], f.pz[i] - f.pz[e], d, unit[i].away_speed))
+      s.possible_shots += unit_[i].shots_per_tick;
+      if (x.can_hit[i] || x.threatened[i]) ++s.contact;
+      if (x.can_hit[i] && !x.threatened[i]) ++s.outranging;
+      const double d = std::sqrt(x.nearest_d2[i]);
+      if (unit_[i].range > 0) s.own_sum += d / unit_[i].range, ++s.own_n;
+      if (unit_[e].range > 0) s.enemy_sum += d / unit_[e].range, ++s.enemy_n;
+      if (!x.can_hit[i] &&
+          moving_away(f.vx[i], f.vy[i], f.vz[i], f.px[i] - f.px[e], f.py[i] - f.py[e],
+                      f.pz[i] - f.pz[e], d, unit_[i].away_speed))
         ++s.retreat;
     }
+  }
 
+  // Each side's RMS distance from its centroid.
+  void tally_spread(const Frame& f, bool first_frame) {
     for (int side = 0; side < kSides; ++side) {
       int alive = 0;
       double cx = 0, cy = 0, cz = 0;
-      for (int i : members[side])
+      for (int i : members_[side])
         if (f.alive[i]) ++alive, cx += f.px[i], cy += f.py[i], cz += f.pz[i];
       if (alive < 2) continue;
       cx /= alive, cy /= alive, cz /= alive;
       double sq = 0;
-      for (int i : members[side]) {
+      for (int i : members_[side]) {
         if (!f.alive[i]) continue;
         const double dx = f.px[i] - cx, dy = f.py[i] - cy, dz = f.pz[i] - cz;
         sq += dx * dx + dy * dy + dz * dz;
       }
       const double spread = std::sqrt(sq / alive);
-      if (fi == 0) out.sides[side].spread_start = spread;
-      ++sums[side].spread_n;
-      sums[side].spread_sum += spread;
+      if (first_frame) out_.sides[side].spread_start = spread;
+      ++sums_[side].spread_n;
+      sums_[side].spread_sum += spread;
     }
   }
 
@@ -232,31 +265,34 @@ Behaviour analyse_behaviour(const Replay& replay) {
   // before its tick), and so is the velocity: the move that brought the
   // shooter there. The move made in the shot's own tick says nothing when
   // firing stops the shooter (world.yaml's on_fire: stop).
-  const auto frame_at = [&](int tick) -> const Frame* {
-    if (tick < 0 || tick >= static_cast<int>(replay.frames.size())) return nullptr;
-    const Frame& f = replay.frames[tick];
-    return complete(f, n) ? &f : nullptr;
-  };
-  for (const Shot& shot : replay.shots) {
-    if (shot.shooter < 0 || shot.shooter >= static_cast<int>(n)) continue;
-    const int side = unit[shot.shooter].side;
-    if (side < 0) continue;
-    ++out.sides[side].shots;
-    const Frame* before = frame_at(shot.tick - 1);
-    if (!before || shot.target < 0 || shot.target >= static_cast<int>(n)) continue;
-    const Frame& vel = *before;
-    const int a = shot.shooter, b = shot.target;
-    const double ax = before->px[a] - before->px[b], ay = before->py[a] - before->py[b],
-                 az = before->pz[a] - before->pz[b];
-    const double d = std::sqrt(ax * ax + ay * ay + az * az);
-    ++sums[side].geometry_shots;
-    if (moving_away(vel.vx[a], vel.vy[a], vel.vz[a], ax, ay, az, d, unit[a].away_speed))
-      ++sums[side].away_shots;
+  void tally_shots() {
+    const auto frame_at = [&](int tick) -> const Frame* {
+      if (tick < 0 || tick >= static_cast<int>(replay_.frames.size())) return nullptr;
+      const Frame& f = replay_.frames[tick];
+      return complete(f, n_) ? &f : nullptr;
+    };
+    for (const Shot& shot : replay_.shots) {
+      if (shot.shooter < 0 || shot.shooter >= static_cast<int>(n_)) continue;
+      const int side = unit_[shot.shooter].side;
+      if (side < 0) continue;
+      ++out_.sides[side].shots;
+      const Frame* before = frame_at(shot.tick - 1);
+      if (!before || shot.target < 0 || shot.target >= static_cast<int>(n_)) continue;
+      const int a = shot.shooter, b = shot.target;
+      const double ax = before->px[a] - before->px[b], ay = before->py[a] - before->py[b],
+                   az = before->pz[a] - before->pz[b];
+      const double d = std::sqrt(ax * ax + ay * ay + az * az);
+      ++sums_[side].geometry_shots;
+      if (moving_away(before->vx[a], before->vy[a], before->vz[a], ax, ay, az, d,
+                      unit_[a].away_speed))
+        ++sums_[side].away_shots;
+    }
   }
 
-  for (int side = 0; side < kSides; ++side) {
-    SideBehaviour& b = out.sides[side];
-    const SideSums& s = sums[side];
+  // The metrics from the sums, then the labels from the metrics.
+  void finish_side(int side) {
+    SideBehaviour& b = out_.sides[side];
+    const SideSums& s = sums_[side];
     b.unit_ticks = s.unit_ticks;
     // Capped: the cooldown's carried remainder and short samples can push the
     // raw ratio past 1, which would say nothing more.
@@ -272,7 +308,10 @@ Behaviour analyse_behaviour(const Replay& replay) {
     b.surround = ratio(s.surround_sum, s.surround_n);
     b.surround_3d = ratio(s.surround_3d_sum, s.surround_n);
     b.spread_ratio = ratio(ratio(s.spread_sum, s.spread_n), b.spread_start);
+    label(b, s);
+  }
 
+  static void label(SideBehaviour& b, const SideSums& s) {
     const bool fights = b.fire_rate >= kFightFireRate;
     if (fights && b.shots >= kMinShots && s.contact >= kMinContactTicks &&
         b.shots_moving_away >= kKiteAwayShare && b.outranging_share >= kKiteOutrangingShare)
@@ -286,7 +325,20 @@ Behaviour analyse_behaviour(const Replay& replay) {
       b.labels.push_back("dispersing");
     b.label = b.labels.empty() ? "none" : b.labels.front();
   }
-  return out;
+
+  const Replay& replay_;
+  std::size_t n_;
+  std::vector<UnitConstants> unit_;
+  std::array<std::vector<int>, kSides> members_;
+  std::array<SideSums, kSides> sums_;
+  FrameScratch scratch_;
+  Behaviour out_;
+};
+
+}  // namespace
+
+Behaviour analyse_behaviour(const Replay& replay) {
+  return BehaviourPass(replay).run();
 }
 
 }  // namespace micro3d::replay

@@ -18,10 +18,6 @@ void set_bits(Chromosome& c, int first, int width, unsigned value) {
 
 constexpr int kImStart = kFieldCount * kFieldBits;
 
-TEST(Chromosome, LengthIs226) {
-  EXPECT_EQ(kChromosomeBits, 226);
-}
-
 TEST(Chromosome, AllZerosDecodesToTheBottomOfEveryRange) {
   const ControllerParams p = decode(Chromosome{});
   for (const auto& f : p.fields) {

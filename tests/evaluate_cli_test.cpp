@@ -174,7 +174,11 @@ TEST(EvaluateCli, BadInputIsOneLineAndExitTwo) {
                    file + ":1: chromosome: character 226");
   expect_bad_input("evaluate --scenarios training", "one of --chromosomes, --front or --random");
   expect_bad_input("evaluate --random 2 --front x --scenarios training", "one of");
-  expect_bad_input("evaluate --random 2 --scenarios random:0", "--scenarios 'random:0'");
+  // random:N takes N from 1 to 999999, digits only.
+  for (const char* bad : {"random:0", "random:", "random:-3", "random:+3", "random:2x",
+                          "random:1000000", "random: 2", "Random:2", "random:2.0"})
+    expect_bad_input(std::string("evaluate --random 2 --scenarios '") + bad + "'",
+                     std::string("--scenarios '") + bad + "'");
   expect_bad_input("evaluate --random 2 --scenarios somewhere", "expected training or random:N");
   expect_bad_input("evaluate --random 2", "--scenarios");
   expect_bad_input("evaluate --random 2 --scenarios training --opponent /no/such.yaml",

@@ -165,7 +165,7 @@ TEST(Recorder, SetupSurvivesTheMetadata) {
   EXPECT_EQ(b.scenarios_text, a.scenarios_text);
   EXPECT_EQ(b.scenario, "zealot-cloud");
   EXPECT_EQ(b.seed, 77u);
-  EXPECT_EQ(b.controllers[0].kind, "chromosome");
+  EXPECT_EQ(b.controllers[0].kind, ControllerKind::kChromosome);
   EXPECT_EQ(b.controllers[0].text, a.controllers[0].text);
   EXPECT_EQ(b.controllers[1].text, a.controllers[1].text);
 }
@@ -198,6 +198,26 @@ TEST(Recorder, PaperSkirmishesTakeAtMostSixteenBytesPerUnitTick) {
               per_unit_tick, static_cast<unsigned long long>(bytes),
               static_cast<unsigned long long>(unit_ticks));
   EXPECT_LE(per_unit_tick, 16.0);
+}
+
+}  // namespace
+}  // namespace micro3d
+
+namespace micro3d {
+namespace {
+
+TEST(ControllerKindNames, RoundTripAndAnUnknownNameNamesTheFile) {
+  for (const ControllerKind k :
+       {ControllerKind::kChromosome, ControllerKind::kParams, ControllerKind::kBaseline})
+    EXPECT_EQ(controller_kind_of(controller_kind_name(k), "r.m3r"), k);
+  try {
+    controller_kind_of("neat", "r.m3r");
+    FAIL() << "accepted an unknown kind";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("r.m3r: unknown controller kind 'neat'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
