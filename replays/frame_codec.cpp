@@ -91,23 +91,38 @@ void FrameCodec::shift(int i, const std::array<std::int64_t, kChannels>& now) {
   }
 }
 
+// A record: [alive bits (key frames)] shots, deaths, influence-map
+// targets, the units' values (docs/REPLAY_FORMAT.md, "Frame records").
 void FrameCodec::encode(const Frame& f, std::span<const Shot> shots, std::span<const Death> deaths,
                         bool key, ByteWriter& out) {
   if (f.unit_count() != units_) throw std::invalid_argument("replay writer: frame unit count");
-  if (key) {
-    for (int byte = 0; byte < (units_ + 7) / 8; ++byte) {
-      std::uint8_t bits = 0;
-      for (int k = 0; k < 8 && byte * 8 + k < units_; ++k)
-        bits |= static_cast<std::uint8_t>(alive_[byte * 8 + k] << k);
-      out.u8(bits);
-    }
-  }
+  if (key) write_alive_bits(out);
   alive_before_ = alive_;
-  const std::vector<std::uint8_t>& alive_before = alive_before_;
+  write_events(f, shots, deaths, out);
+  write_im_targets(f, key, out);
+  if (key)
+    write_key_units(f, out);
+  else
+    write_delta_units(f, out);
+}
+
+void FrameCodec::write_alive_bits(ByteWriter& out) const {
+  for (int byte = 0; byte < (units_ + 7) / 8; ++byte) {
+    std::uint8_t bits = 0;
+    for (int k = 0; k < 8 && byte * 8 + k < units_; ++k)
+      bits |= static_cast<std::uint8_t>(alive_[byte * 8 + k] << k);
+    out.u8(bits);
+  }
+}
+
+// Shots between units alive as the tick began, then deaths (which update
+// alive_); the frame's alive flags must agree.
+void FrameCodec::write_events(const Frame& f, std::span<const Shot> shots,
+                              std::span<const Death> deaths, ByteWriter& out) {
   out.varint(shots.size());
   for (const Shot& s : shots) {
     if (s.shooter < 0 || s.shooter >= units_ || s.target < 0 || s.target >= units_ ||
-        !alive_before[s.shooter] || !alive_before[s.target])
+        !alive_before_[s.shooter] || !alive_before_[s.target])
       throw std::invalid_argument("replay writer: shot by or at a unit not alive");
     out.varint(s.shooter);
     out.varint(s.target);
@@ -123,7 +138,11 @@ void FrameCodec::encode(const Frame& f, std::span<const Shot> shots, std::span<c
   for (int i = 0; i < units_; ++i)
     if ((f.alive[i] != 0) != (alive_[i] != 0))
       throw std::invalid_argument("replay writer: alive flags disagree with the deaths");
+}
 
+// Each side's cell and target: always in a key frame, else only when
+// changed, after a byte of flags saying which.
+void FrameCodec::write_im_targets(const Frame& f, bool key, ByteWriter& out) {
   std::array<std::array<std::int64_t, 4>, kSides> im{};
   std::uint8_t changed = 0;
   for (int s = 0; s < kSides; ++s) {
@@ -142,38 +161,48 @@ void FrameCodec::encode(const Frame& f, std::span<const Shot> shots, std::span<c
       std::copy(im[s].begin() + 1, im[s].end(), im_target_[s].begin());
     }
   }
+}
 
+std::array<std::int64_t, FrameCodec::kChannels> FrameCodec::quantised(const Frame& f, int i) const {
   const std::array<const std::vector<double>*, kChannels> source = {
       &f.vx, &f.vy, &f.vz, &f.px, &f.py, &f.pz, &f.hx, &f.hy, &f.hz, &f.hp, &f.cooldown};
   std::array<std::int64_t, kChannels> now{};
-  residuals_.clear();
+  for (int c = 0; c < kChannels; ++c)
+    now[c] = checked_quantise((*source[c])[i], bits_of(c), "unit value");
+  return now;
+}
+
+// Absolute values of every unit, the dead ones' as they died, so that a
+// chunk decodes on its own. No history before a key frame: the next
+// prediction extrapolates nothing.
+void FrameCodec::write_key_units(const Frame& f, ByteWriter& out) {
   for (int i = 0; i < units_; ++i) {
-    if (!alive_before[i]) {
-      if (key)
-        for (int c = 0; c < kChannels; ++c) out.svarint(last_[c][i]);
+    if (!alive_before_[i]) {
+      for (int c = 0; c < kChannels; ++c) out.svarint(last_[c][i]);
       continue;
     }
+    const std::array<std::int64_t, kChannels> now = quantised(f, i);
+    for (int c = 0; c < kChannels; ++c) out.svarint(now[c]);
+    for (int c = 0; c < kChannels; ++c) last_[c][i] = now[c];
+    shift(i, now);
+  }
+}
+
+// The residuals of the units alive as the tick began. Most are zero
+// (straight flight, hp and cooldown untouched): one bit per residual says
+// which are stored.
+void FrameCodec::write_delta_units(const Frame& f, ByteWriter& out) {
+  residuals_.clear();
+  for (int i = 0; i < units_; ++i) {
+    if (!alive_before_[i]) continue;
+    const std::array<std::int64_t, kChannels> now = quantised(f, i);
     for (int c = 0; c < kChannels; ++c) {
-      now[c] = checked_quantise((*source[c])[i], bits_of(c), "unit value");
-      std::int64_t prediction = 0;
-      if (!key) {
-        prediction = predict(c, i);
-        if (c >= kPx && c <= kPz) prediction = last_[c][i] + displacement(now[c - kPx]).value();
-      }
-      if (key)
-        out.svarint(now[c]);
-      else
-        residuals_.push_back(now[c] - prediction);
-    }
-    if (key) {
-      // No history before a key frame: the next prediction extrapolates nothing.
-      for (int c = 0; c < kChannels; ++c) last_[c][i] = now[c];
+      std::int64_t prediction = predict(c, i);
+      if (c >= kPx && c <= kPz) prediction = last_[c][i] + displacement(now[c - kPx]).value();
+      residuals_.push_back(now[c] - prediction);
     }
     shift(i, now);
   }
-  if (key) return;
-  // Most residuals are zero (straight flight, hp and cooldown untouched): one
-  // bit per residual says which are stored.
   const std::size_t mask_at = out.size();
   out.bytes().resize(mask_at + (residuals_.size() + 7) / 8, 0);
   for (std::size_t k = 0; k < residuals_.size(); ++k)
@@ -184,22 +213,35 @@ void FrameCodec::encode(const Frame& f, std::span<const Shot> shots, std::span<c
 
 void FrameCodec::decode(ByteReader& in, bool key, int tick, Frame& f, std::vector<Shot>& shots,
                         std::vector<Death>& deaths) {
-  if (key) {
-    for (int byte = 0; byte < (units_ + 7) / 8; ++byte) {
-      const std::uint64_t at = in.offset();
-      const std::uint8_t bits = in.u8();
-      for (int k = 0; k < 8; ++k) {
-        const int i = byte * 8 + k;
-        if (i >= units_) {
-          if (bits >> k & 1) in.fail_at(at, "alive bit set for a unit that does not exist");
-          continue;
-        }
-        alive_[i] = bits >> k & 1;
+  if (key) read_alive_bits(in);
+  alive_before_ = alive_;
+  read_events(in, tick, shots, deaths);
+  read_im_targets(in, key);
+  std::span<const std::uint8_t> mask;
+  if (!key) mask = read_residual_mask(in);
+  std::size_t k = 0;  // the next residual's bit in `mask`
+  for (int i = 0; i < units_; ++i)
+    if (key || alive_before_[i]) read_unit(in, key, i, mask, k);
+  to_frame(tick, f);
+}
+
+void FrameCodec::read_alive_bits(ByteReader& in) {
+  for (int byte = 0; byte < (units_ + 7) / 8; ++byte) {
+    const std::uint64_t at = in.offset();
+    const std::uint8_t bits = in.u8();
+    for (int k = 0; k < 8; ++k) {
+      const int i = byte * 8 + k;
+      if (i >= units_) {
+        if (bits >> k & 1) in.fail_at(at, "alive bit set for a unit that does not exist");
+        continue;
       }
+      alive_[i] = bits >> k & 1;
     }
   }
-  alive_before_ = alive_;
-  const std::vector<std::uint8_t>& alive_before = alive_before_;
+}
+
+void FrameCodec::read_events(ByteReader& in, int tick, std::vector<Shot>& shots,
+                             std::vector<Death>& deaths) {
   const std::int64_t shot_count = in.count(0, units_, "shot count");
   for (std::int64_t k = 0; k < shot_count; ++k) {
     const std::uint64_t at = in.offset();
@@ -207,7 +249,7 @@ void FrameCodec::decode(ByteReader& in, bool key, int tick, Frame& f, std::vecto
     s.tick = tick;
     s.shooter = static_cast<int>(in.count(0, units_ - 1, "shooter"));
     s.target = static_cast<int>(in.count(0, units_ - 1, "target"));
-    if (!alive_before[s.shooter] || !alive_before[s.target])
+    if (!alive_before_[s.shooter] || !alive_before_[s.target])
       in.fail_at(at, "shot by or at a unit that is not alive");
     const std::uint64_t damage_at = in.offset();
     const std::int64_t damage = in.svarint();
@@ -223,7 +265,9 @@ void FrameCodec::decode(ByteReader& in, bool key, int tick, Frame& f, std::vecto
     alive_[unit] = 0;
     deaths.push_back({tick, unit});
   }
+}
 
+void FrameCodec::read_im_targets(ByteReader& in, bool key) {
   std::uint8_t changed = 0x3;
   if (!key) {
     const std::uint64_t at = in.offset();
@@ -243,50 +287,52 @@ void FrameCodec::decode(ByteReader& in, bool key, int tick, Frame& f, std::vecto
     im_cell_[s] = v[0];
     std::copy(v.begin() + 1, v.end(), im_target_[s].begin());
   }
+}
 
-  std::size_t stored = 0;  // residuals this record holds, alive units times channels
-  for (int i = 0; i < units_; ++i) stored += alive_before[i] ? kChannels : 0;
-  std::span<const std::uint8_t> mask;
+// One bit per residual of the units alive as the tick began (all their
+// channels); bits past the last residual must be clear.
+std::span<const std::uint8_t> FrameCodec::read_residual_mask(ByteReader& in) {
+  std::size_t stored = 0;
+  for (int i = 0; i < units_; ++i) stored += alive_before_[i] ? kChannels : 0;
   const std::uint64_t mask_at = in.offset();
-  if (!key) {
-    const std::size_t bytes = (stored + 7) / 8;
-    if (bytes > in.remaining()) in.fail("truncated residual mask");
-    mask_.resize(bytes);
-    for (auto& b : mask_) b = in.u8();
-    if (stored % 8 && (mask_.back() >> (stored % 8)))
-      in.fail_at(mask_at + bytes - 1, "residual mask has bits past its last residual");
-    mask = mask_;
-  }
+  const std::size_t bytes = (stored + 7) / 8;
+  if (bytes > in.remaining()) in.fail("truncated residual mask");
+  mask_.resize(bytes);
+  for (auto& b : mask_) b = in.u8();
+  if (stored % 8 && (mask_.back() >> (stored % 8)))
+    in.fail_at(mask_at + bytes - 1, "residual mask has bits past its last residual");
+  return mask_;
+}
+
+// Unit i's values: absolute in a key frame, else prediction plus the
+// residual the mask says is stored (bit k onwards), or plus zero.
+void FrameCodec::read_unit(ByteReader& in, bool key, int i, std::span<const std::uint8_t> mask,
+                           std::size_t& k) {
   std::array<std::int64_t, kChannels> now{};
-  std::size_t k = 0;
-  for (int i = 0; i < units_; ++i) {
-    if (!alive_before[i] && !key) continue;
-    for (int c = 0; c < kChannels; ++c) {
-      const std::uint64_t at = in.offset();
-      std::int64_t residual = 0;
-      if (key) {
-        residual = in.svarint();
-      } else if (mask[k / 8] >> (k % 8) & 1) {
+  for (int c = 0; c < kChannels; ++c) {
+    const std::uint64_t at = in.offset();
+    std::int64_t residual = 0;
+    std::int64_t prediction = 0;
+    if (key) {
+      residual = in.svarint();
+    } else {
+      if (mask[k / 8] >> (k % 8) & 1) {
         residual = in.svarint();
         if (residual == 0) in.fail_at(at, "a residual marked as stored is zero");
       }
-      if (!key) ++k;
-      std::int64_t prediction = 0;
-      if (!key) {
-        prediction = predict(c, i);
-        if (c >= kPx && c <= kPz) {
-          const auto d = displacement(now[c - kPx]);
-          if (!d) in.fail_at(at, "velocity out of range");
-          prediction = last_[c][i] + *d;
-        }
+      ++k;
+      prediction = predict(c, i);
+      if (c >= kPx && c <= kPz) {
+        const auto d = displacement(now[c - kPx]);
+        if (!d) in.fail_at(at, "velocity out of range");
+        prediction = last_[c][i] + *d;
       }
-      now[c] = add_checked(in, at, prediction, residual);
     }
-    if (key)
-      for (int c = 0; c < kChannels; ++c) last_[c][i] = now[c];
-    shift(i, now);
+    now[c] = add_checked(in, at, prediction, residual);
   }
-  to_frame(tick, f);
+  if (key)
+    for (int c = 0; c < kChannels; ++c) last_[c][i] = now[c];
+  shift(i, now);
 }
 
 void FrameCodec::to_frame(int tick, Frame& f) const {

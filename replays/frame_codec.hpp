@@ -37,6 +37,22 @@ class FrameCodec {
 
  private:
   enum Channel { kVx, kVy, kVz, kPx, kPy, kPz, kHx, kHy, kHz, kHp, kCooldown, kChannels };
+
+  // The steps of a record, in its order (encode and decode mirror each other).
+  void write_alive_bits(ByteWriter& out) const;
+  void write_events(const Frame& frame, std::span<const Shot> shots, std::span<const Death> deaths,
+                    ByteWriter& out);
+  void write_im_targets(const Frame& frame, bool key, ByteWriter& out);
+  void write_key_units(const Frame& frame, ByteWriter& out);
+  void write_delta_units(const Frame& frame, ByteWriter& out);
+  void read_alive_bits(ByteReader& in);
+  void read_events(ByteReader& in, int tick, std::vector<Shot>& shots, std::vector<Death>& deaths);
+  void read_im_targets(ByteReader& in, bool key);
+  std::span<const std::uint8_t> read_residual_mask(ByteReader& in);
+  void read_unit(ByteReader& in, bool key, int unit, std::span<const std::uint8_t> mask,
+                 std::size_t& mask_bit);
+
+  std::array<std::int64_t, kChannels> quantised(const Frame& frame, int unit) const;
   std::int64_t predict(int channel, int unit) const;
   int bits_of(int channel) const;
   std::optional<std::int64_t> displacement(std::int64_t velocity) const;
