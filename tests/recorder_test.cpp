@@ -170,10 +170,12 @@ TEST(Recorder, SetupSurvivesTheMetadata) {
   EXPECT_EQ(b.controllers[1].text, a.controllers[1].text);
 }
 
-// The budget: at most 16 bytes per unit-tick on average over the
-// paper's skirmishes (its training scenarios at the full tick limit, with
-// hand-written, random and baseline controllers).
-TEST(Recorder, PaperSkirmishesTakeAtMostSixteenBytesPerUnitTick) {
+// Bytes per unit-tick on average over the paper's skirmishes (its training
+// scenarios at the full tick limit, with hand-written, random and baseline
+// controllers). The format was asked for 16 and achieves 3.25 (the
+// predictors leave most residuals zero); the bound of 3.5 keeps that, so a
+// predictor that stops predicting fails here.
+TEST(Recorder, PaperSkirmishesTakeAtMostThreeAndAHalfBytesPerUnitTick) {
   std::mt19937_64 rng(11);
   std::vector<ControllerSource> players = {kiting_source(), baseline_source(test::paper_config())};
   for (int k = 0; k < 3; ++k) {
@@ -197,7 +199,7 @@ TEST(Recorder, PaperSkirmishesTakeAtMostSixteenBytesPerUnitTick) {
   std::printf("paper skirmishes: %.2f bytes per unit-tick (%llu bytes, %llu unit-ticks)\n",
               per_unit_tick, static_cast<unsigned long long>(bytes),
               static_cast<unsigned long long>(unit_ticks));
-  EXPECT_LE(per_unit_tick, 16.0);
+  EXPECT_LE(per_unit_tick, 3.5);
 }
 
 }  // namespace
