@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <random>
 
 #include "replays/replay_error.hpp"
@@ -57,7 +58,7 @@ Replay constructed_replay(int frames, int death_tick) {
     f.resize(3);
     f.tick = t;
     for (int i = 0; i < 2; ++i) {
-      const double a = 0.3 * t * 0.1 + i * 3.14159;
+      const double a = 0.3 * t * 0.1 + i * std::numbers::pi;  // the flyers opposite
       f.px[i] = 500 + 200 * std::cos(a) + 0.123456 * i;
       f.py[i] = 500 + 200 * std::sin(a);
       f.pz[i] = 50 + 10 * std::sin(0.05 * t + i);
