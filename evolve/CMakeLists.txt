@@ -1,11 +1,17 @@
+# The run directory's shared files (population CSV, gen-NNN.csv names, the
+# non-dominated set): the standard library and base only, for report/ too.
+add_library(micro3d_run_directory STATIC run_directory.cpp)
+target_include_directories(micro3d_run_directory PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(micro3d_run_directory PUBLIC micro3d_base)
+
 # The generic engine (knows no game): problem.hpp, pareto, variation, nsga2,
 # parallel, run files and the run driver; the ZDT test problems.
 add_library(micro3d_nsga2 STATIC
-  codings.cpp evolution_run.cpp front_union.cpp nsga2.cpp parallel.cpp pareto.cpp progress.cpp
+  codings.cpp evolution_run.cpp nsga2.cpp parallel.cpp pareto.cpp progress.cpp
   run_files.cpp variation.cpp zdt.cpp)
 target_include_directories(micro3d_nsga2 PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(micro3d_nsga2 PUBLIC micro3d_base Threads::Threads
+target_link_libraries(micro3d_nsga2 PUBLIC micro3d_base micro3d_run_directory Threads::Threads
   PRIVATE nlohmann_json::nlohmann_json)
 
 # The paper's problem and experiments: join the configuration and the

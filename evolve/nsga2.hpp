@@ -14,20 +14,10 @@
 
 #include "base/rng.hpp"
 #include "evolve/codings.hpp"
+#include "evolve/individual.hpp"
 #include "evolve/problem.hpp"
 
 namespace micro3d {
-
-template <class G>
-struct BasicIndividual {
-  std::uint64_t id = 0;  // unique within a run, in order of creation
-  G genome;
-  std::vector<double> objectives;
-  int rank = 0;         // front index in the population, 0 = non-dominated
-  double crowding = 0;  // crowding distance within its front
-};
-using Individual = BasicIndividual<Genome>;
-using RealIndividual = BasicIndividual<RealVector>;
 
 // Remembers objectives per (epoch, genome) so a genome is simulated once.
 // Past `limit` distinct genomes it starts afresh, bounding memory in very

@@ -36,26 +36,10 @@ bool parse_bits(const std::string& s, Genome& g) {
   return true;
 }
 
-bool parse_double(const std::string& s, double& v) {
-  if (s == "inf") return v = std::numeric_limits<double>::infinity(), true;
-  if (s == "-inf") return v = -std::numeric_limits<double>::infinity(), true;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-
 template <typename T>
 bool parse_integer(const std::string& s, T& v) {
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   return r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, sep)) out.push_back(cell);
-  if (!line.empty() && line.back() == sep) out.emplace_back();
-  return out;
 }
 
 }  // namespace
@@ -80,12 +64,6 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
-std::string generation_file_name(int generation) {
-  char name[32];
-  std::snprintf(name, sizeof name, "population/gen-%03d.csv", generation);
-  return name;
-}
-
 GenerationRecord summarise(const Nsga2& ga, const std::vector<double>& reference, double seconds) {
   GenerationRecord r;
   r.generation = ga.generation();
@@ -107,21 +85,6 @@ GenerationRecord summarise(const Nsga2& ga, const std::vector<double>& reference
     r.hypervolume = hypervolume_2d(front, ref);
   }
   return r;
-}
-
-std::string population_csv(const std::vector<Individual>& individuals,
-                           const std::vector<std::string>& names) {
-  // Appends piece by piece (GCC 12 warns falsely on "," + string).
-  std::string out = "id,rank,crowding";
-  for (const auto& n : names) out.append(",").append(n);
-  out.append(",chromosome\n");
-  for (const auto& ind : individuals) {
-    out.append(std::to_string(ind.id)).append(",").append(std::to_string(ind.rank));
-    out.append(",").append(exact_decimal(ind.crowding));
-    for (double v : ind.objectives) out.append(",").append(exact_decimal(v));
-    out.append(",").append(bits_to_string(ind.genome)).append("\n");
-  }
-  return out;
 }
 
 std::string generations_csv(const std::vector<GenerationRecord>& records,
@@ -210,39 +173,6 @@ Checkpoint read_checkpoint(const std::string& path, int genome_bits, int objecti
   } catch (const nlohmann::json::exception& e) {
     throw InputError(path + ": malformed checkpoint: " + e.what());
   }
-}
-
-std::vector<Individual> read_population_csv(const std::string& path,
-                                            const std::vector<std::string>& names) {
-  std::istringstream in(read_file(path));
-  std::string line;
-  std::string expected = "id,rank,crowding";
-  for (const auto& n : names) expected.append(",").append(n);
-  expected.append(",chromosome");
-  if (!std::getline(in, line) || line != expected)
-    throw InputError(path + ":1: expected the header '" + expected + "'");
-  std::vector<Individual> out;
-  const std::size_t columns = 4 + names.size();
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (line.empty()) continue;
-    const auto cells = split(line, ',');
-    const std::string where = path + ":" + std::to_string(number) + ": ";
-    if (cells.size() != columns)
-      throw InputError(where + "expected " + std::to_string(columns) + " columns");
-    Individual ind;
-    if (!parse_integer(cells[0], ind.id)) throw InputError(where + "id: not an integer");
-    if (!parse_integer(cells[1], ind.rank)) throw InputError(where + "rank: not an integer");
-    if (!parse_double(cells[2], ind.crowding)) throw InputError(where + "crowding: not a number");
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      double v = 0;
-      if (!parse_double(cells[3 + k], v)) throw InputError(where + names[k] + ": not a number");
-      ind.objectives.push_back(v);
-    }
-    if (!parse_bits(cells.back(), ind.genome))
-      throw InputError(where + "chromosome: not a 0/1 string");
-    out.push_back(std::move(ind));
-  }
-  return out;
 }
 
 }  // namespace micro3d

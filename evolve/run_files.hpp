@@ -9,6 +9,7 @@
 #include "base/atomic_file.hpp"
 #include "base/text_formats.hpp"
 #include "evolve/nsga2.hpp"
+#include "evolve/run_directory.hpp"
 
 namespace micro3d {
 
@@ -28,10 +29,7 @@ struct GenerationRecord {
 
 GenerationRecord summarise(const Nsga2& ga, const std::vector<double>& reference, double seconds);
 
-// `id,rank,crowding,<objective names>,chromosome`, one row per individual;
-// numbers printed so that they read back to the same double.
-std::string population_csv(const std::vector<Individual>& individuals,
-                           const std::vector<std::string>& objective_names);
+// The population CSV and gen-NNN.csv names: evolve/run_directory.hpp.
 std::string generations_csv(const std::vector<GenerationRecord>& records,
                             const std::vector<std::string>& objective_names);
 
@@ -43,12 +41,5 @@ struct Checkpoint {
 std::string checkpoint_json(const Checkpoint& checkpoint);
 // Throws InputError naming the file for anything malformed.
 Checkpoint read_checkpoint(const std::string& path, int genome_bits, int objective_count);
-
-// A population or front file as written by population_csv. Throws
-// InputError naming the file and line.
-std::vector<Individual> read_population_csv(const std::string& path,
-                                            const std::vector<std::string>& objective_names);
-
-std::string generation_file_name(int generation);  // population/gen-NNN.csv
 
 }  // namespace micro3d

@@ -1,6 +1,6 @@
 # Figures of the paper's experiments (cairo) and the run and experiment
-# files they are made from. Reads runs as plain CSV: links base, neither evolve
-# nor sim.
+# files they are made from. Reads runs with the run directory's reader
+# (micro3d_run_directory, std and base only): links neither evolve nor sim.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(REPORT_CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -10,4 +10,4 @@ add_library(micro3d_report STATIC experiment_figures.cpp figure.cpp front_files.
   objective_stats.cpp)
 target_include_directories(micro3d_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_report PUBLIC micro3d_base nlohmann_json::nlohmann_json
-  PRIVATE PkgConfig::REPORT_CAIRO)
+  PRIVATE micro3d_run_directory PkgConfig::REPORT_CAIRO)

@@ -1,6 +1,7 @@
 #pragma once
-// Fronts read back from an evolution run directory (docs/EVOLUTION.md, "The
-// run directory"): DIR/population/gen-NNN.csv, with the columns
+// Fronts read back from an evolution run directory as figures need them,
+// (damage done, survival) points, through the run directory's own reader
+// (evolve/run_directory.hpp): DIR/population/gen-NNN.csv, with the columns
 // id,rank,crowding,damage_done,survival,chromosome.
 //
 // Errors (no such directory, no generation files, a malformed file) throw
@@ -25,8 +26,8 @@ std::vector<Point> front_of_generation(const std::string& run_dir, int generatio
 
 // The points no other point dominates, both objectives maximised; equal
 // points appear once and points with a NaN are dropped. Sorted by the first
-// objective.
-std::vector<Point> nondominated(std::vector<Point> points);
+// objective. The run directory's non-dominated set (nondominated_set).
+std::vector<Point> nondominated(const std::vector<Point>& points);
 
 // The (damage done, survival) of every row of a population CSV whose rank is
 // `rank`, or of every row when rank < 0, in file order.

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <limits>
 
 #include "base/input_error.hpp"
 #include "evolve/evolution_run.hpp"
@@ -179,51 +178,14 @@ TEST(EvolutionRun, WritesEveryFileAndAShortRunImproves) {
   fs::remove_all(dir);
 }
 
-TEST(RunFiles, MalformedFilesNameTheFileAndLine) {
+// The population CSV's own tests: tests/run_directory_test.cpp.
+TEST(RunFiles, MalformedCheckpointsAreInputErrors) {
   const std::string dir = temp_dir("malformed");
   fs::create_directories(dir);
-  const std::string header = "id,rank,crowding,damage_done,survival,chromosome\n";
-  auto error_of = [&](const std::string& text) {
-    write_file_atomically(dir + "/f.csv", text);
-    try {
-      read_population_csv(dir + "/f.csv", {"damage_done", "survival"});
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(error_of("id,rank\n").find(dir + "/f.csv:1: expected the header"), std::string::npos);
-  EXPECT_NE(error_of(header + "1,0,inf,0.5,0.5,0101\n2,0,1,x,0.5,0101\n")
-                .find("f.csv:3: damage_done: not a number"),
-            std::string::npos);
-  EXPECT_NE(error_of(header + "1,0,inf,0.5,0.5\n").find("f.csv:2: expected 6 columns"),
-            std::string::npos);
-  EXPECT_NE(error_of(header + "1,0,inf,0.5,0.5,01a1\n").find("chromosome: not a 0/1 string"),
-            std::string::npos);
-  EXPECT_EQ(error_of(header + "1,0,inf,0.5,0.5,0101\n"), "no error");
   write_file_atomically(dir + "/c.json", "{\"format\": \"micro3d-checkpoint\", \"version\": 2}");
   EXPECT_THROW(read_checkpoint(dir + "/c.json", 4, 2), InputError);
   write_file_atomically(dir + "/c.json", "[1, 2");
   EXPECT_THROW(read_checkpoint(dir + "/c.json", 4, 2), InputError);
-  fs::remove_all(dir);
-}
-
-TEST(RunFiles, NumbersReadBackExactly) {
-  Individual ind;
-  ind.id = 7;
-  ind.rank = 2;
-  ind.crowding = std::numeric_limits<double>::infinity();
-  ind.objectives = {0.1 + 0.2, 1.0 / 3};
-  ind.genome = {1, 0, 1};
-  const std::string dir = temp_dir("exact");
-  fs::create_directories(dir);
-  write_file_atomically(dir + "/p.csv", population_csv({ind}, {"a", "b"}));
-  const auto back = read_population_csv(dir + "/p.csv", {"a", "b"});
-  ASSERT_EQ(back.size(), 1u);
-  EXPECT_EQ(back[0].objectives, ind.objectives);
-  EXPECT_EQ(back[0].crowding, ind.crowding);
-  EXPECT_EQ(back[0].genome, ind.genome);
-  EXPECT_EQ(back[0].id, 7u);
   fs::remove_all(dir);
 }
 

@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "base/rng.hpp"
-#include "evolve/front_union.hpp"
 #include "evolve/pareto.hpp"
+#include "evolve/run_directory.hpp"
 
 namespace micro3d {
 namespace {

@@ -1,0 +1,213 @@
+#include "evolve/run_directory.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string_view>
+
+#include "base/input_error.hpp"
+#include "base/text_formats.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  for (std::size_t start = 0;;) {
+    const std::size_t comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma - start));
+    if (comma == std::string::npos) return fields;
+    start = comma + 1;
+  }
+}
+
+template <typename T>
+bool parse_number(const std::string& s, T& v) {
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
+}
+
+bool parse_bits(const std::string& s, Genome& g) {
+  g.resize(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != '0' && s[i] != '1') return false;
+    g[i] = static_cast<std::uint8_t>(s[i] - '0');
+  }
+  return true;
+}
+
+std::string bits_of(const Genome& g) {
+  std::string s(g.size(), '0');
+  for (std::size_t i = 0; i < g.size(); ++i) s[i] = g[i] ? '1' : '0';
+  return s;
+}
+
+std::vector<std::string> columns_of(const std::vector<std::string>& objective_names) {
+  std::vector<std::string> columns{"id", "rank", "crowding"};
+  columns.insert(columns.end(), objective_names.begin(), objective_names.end());
+  columns.push_back("chromosome");
+  return columns;
+}
+
+std::string joined(const std::vector<std::string>& columns) {
+  std::string s;
+  for (const auto& c : columns) s.append(s.empty() ? "" : ",").append(c);
+  return s;
+}
+
+// One row of a population CSV; `where` is "FILE:LINE: ".
+Individual parse_row(const std::vector<std::string>& cells, const std::vector<std::string>& names,
+                     const std::string& where) {
+  auto fail = [&](const std::string& what) { throw InputError(where + what); };
+  Individual ind;
+  if (!parse_number(cells[0], ind.id)) fail("id '" + cells[0] + "' is not a whole number");
+  if (!parse_number(cells[1], ind.rank) || ind.rank < 0)
+    fail("rank '" + cells[1] + "' is not a whole number >= 0");
+  // Boundary members of a front have an infinite crowding distance.
+  if (!parse_number(cells[2], ind.crowding) || std::isnan(ind.crowding) || ind.crowding < 0)
+    fail("crowding '" + cells[2] + "' is not a number >= 0 (or inf)");
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    double v = 0;
+    if (!parse_number(cells[3 + k], v) || !std::isfinite(v))
+      fail(names[k] + " '" + cells[3 + k] + "' is not a finite number");
+    ind.objectives.push_back(v);
+  }
+  if (!parse_bits(cells.back(), ind.genome)) fail("chromosome: not a 0/1 string");
+  return ind;
+}
+
+void check_header(const std::string& path, const std::string& line,
+                  const std::vector<std::string>& columns) {
+  const std::string expected = joined(columns);
+  if (line == expected) return;
+  const std::vector<std::string> header = split(line);
+  for (const auto& c : columns)
+    if (std::find(header.begin(), header.end(), c) == header.end())
+      throw InputError(path + ":1: no column '" + c + "' in the header (expected '" + expected +
+                       "')");
+  throw InputError(path + ":1: expected the header '" + expected + "'");
+}
+
+bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
+  bool better = false;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k] < b[k]) return false;
+    better |= a[k] > b[k];
+  }
+  return better;
+}
+
+}  // namespace
+
+std::string generation_file_name(int generation) {
+  char name[32];
+  std::snprintf(name, sizeof name, "population/gen-%03d.csv", generation);
+  return name;
+}
+
+bool generation_of_file_name(const std::string& name, int& generation) {
+  constexpr std::string_view kPrefix = "gen-", kSuffix = ".csv";
+  if (name.size() <= kPrefix.size() + kSuffix.size() || name.rfind(kPrefix, 0) != 0 ||
+      name.compare(name.size() - kSuffix.size(), kSuffix.size(), kSuffix) != 0)
+    return false;
+  const std::string digits =
+      name.substr(kPrefix.size(), name.size() - kPrefix.size() - kSuffix.size());
+  if (digits.size() > 9 ||
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    return false;
+  generation = std::stoi(digits);
+  return true;
+}
+
+std::map<int, std::string> generation_files(const std::string& run_dir) {
+  std::error_code ec;
+  if (!fs::is_directory(run_dir, ec)) throw InputError(run_dir + ": no such run directory");
+  const fs::path population = fs::path(run_dir) / "population";
+  if (!fs::is_directory(population, ec))
+    throw InputError(population.string() + ": no such directory (is " + run_dir +
+                     " a run directory of micro3d evolve?)");
+  std::map<int, std::string> files;
+  fs::directory_iterator it(population, ec), end;
+  if (ec) throw InputError(population.string() + ": cannot list: " + ec.message());
+  for (; it != end; it.increment(ec)) {
+    if (ec) throw InputError(population.string() + ": cannot list: " + ec.message());
+    int g = 0;
+    if (it->is_regular_file(ec) && generation_of_file_name(it->path().filename().string(), g))
+      files.emplace(g, it->path().string());
+  }
+  if (files.empty()) throw InputError(population.string() + ": no gen-NNN.csv files");
+  return files;
+}
+
+std::string population_csv(const std::vector<Individual>& individuals,
+                           const std::vector<std::string>& names) {
+  // Appends piece by piece (GCC 12 warns falsely on "," + string).
+  std::string out = joined(columns_of(names));
+  out.append("\n");
+  for (const auto& ind : individuals) {
+    out.append(std::to_string(ind.id)).append(",").append(std::to_string(ind.rank));
+    out.append(",").append(exact_decimal(ind.crowding));
+    for (double v : ind.objectives) out.append(",").append(exact_decimal(v));
+    out.append(",").append(bits_of(ind.genome)).append("\n");
+  }
+  return out;
+}
+
+std::vector<Individual> read_population_csv(const std::string& path,
+                                            const std::vector<std::string>& names) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
+  const std::vector<std::string> columns = columns_of(names);
+  std::string line;
+  if (!std::getline(in, line))
+    throw InputError(path + ":1: empty file (expected the header '" + joined(columns) + "')");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  check_header(path, line, columns);
+  std::vector<Individual> out;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split(line);
+    const std::string where = path + ":" + std::to_string(number) + ": ";
+    if (cells.size() != columns.size())
+      throw InputError(where + std::to_string(cells.size()) + " fields, the header has " +
+                       std::to_string(columns.size()));
+    out.push_back(parse_row(cells, names, where));
+  }
+  if (in.bad()) throw InputError(path + ": cannot read: " + std::strerror(errno));
+  return out;
+}
+
+std::vector<Individual> nondominated_set(const std::vector<Individual>& all) {
+  // A NaN compares with nothing: it neither dominates nor is dominated.
+  std::vector<const Individual*> comparable;
+  for (const auto& a : all)
+    if (std::none_of(a.objectives.begin(), a.objectives.end(),
+                     [](double v) { return std::isnan(v); }))
+      comparable.push_back(&a);
+  std::vector<Individual> out;
+  for (const Individual* a : comparable) {
+    bool dominated = false, duplicate = false;
+    for (const Individual* b : comparable)
+      dominated |=
+          b->objectives.size() == a->objectives.size() && dominates(b->objectives, a->objectives);
+    for (const auto& o : out) duplicate |= o.objectives == a->objectives;
+    if (!dominated && !duplicate) out.push_back(*a);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Individual& x, const Individual& y) {
+    for (std::size_t k = 0; k < x.objectives.size() && k < y.objectives.size(); ++k)
+      if (x.objectives[k] != y.objectives[k])
+        return k == 0 ? x.objectives[k] < y.objectives[k] : x.objectives[k] > y.objectives[k];
+    return false;
+  });
+  return out;
+}
+
+}  // namespace micro3d
