@@ -64,4 +64,19 @@ replay::Summary summary_of(const Outcome& o) {
   return r;
 }
 
+Outcome outcome_of(const replay::Metadata& meta, const replay::Summary& s) {
+  Outcome o;
+  o.ticks = s.ticks;
+  for (const replay::UnitInfo& u : meta.units) ++o.units[u.side];
+  for (int side = 0; side < kSideCount; ++side) {
+    o.alive[side] = s.alive[side];
+    o.damage_dealt[side] = s.damage_dealt[side];
+    o.total_hp[side] = s.total_hp[side];
+  }
+  o.winner = s.winner;
+  o.damage_done = s.damage_done;
+  o.survival = s.survival;
+  return o;
+}
+
 }  // namespace micro3d

@@ -17,5 +17,9 @@ void fill_frame(const SkirmishModel& model, const SkirmishState& state, replay::
 void fill_events(const SkirmishState& state, std::vector<replay::Shot>& shots,
                  std::vector<replay::Death>& deaths);
 replay::Summary summary_of(const Outcome& outcome);
+// Its inverse: the outcome a replay's summary records, with each side's unit
+// count from the metadata (a replay's objectives are those of its outcome:
+// objectives_of(outcome_of(...), side)).
+Outcome outcome_of(const replay::Metadata& meta, const replay::Summary& summary);
 
 }  // namespace micro3d

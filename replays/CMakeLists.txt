@@ -4,6 +4,7 @@ add_library(micro3d_replays STATIC
   behaviour.cpp
   byte_io.cpp
   frame_codec.cpp
+  member_replay.cpp
   quantisation.cpp
   replay.cpp
   replay_format.cpp

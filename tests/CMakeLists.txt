@@ -78,6 +78,11 @@ gtest_discover_tests(nsga2_bench_cli_test DISCOVERY_TIMEOUT 60)
 add_executable(run_directory_test run_directory_test.cpp)
 target_link_libraries(run_directory_test PRIVATE micro3d_run_directory GTest::gtest_main)
 gtest_discover_tests(run_directory_test DISCOVERY_TIMEOUT 60)
+# A replay's summary as the simulator's outcome, and both sides' objectives.
+add_executable(recorder_outcome_test recorder_outcome_test.cpp)
+target_link_libraries(recorder_outcome_test PRIVATE micro3d_recorder micro3d_test_support
+  GTest::gtest_main)
+gtest_discover_tests(recorder_outcome_test DISCOVERY_TIMEOUT 60)
 add_executable(recorder_test recorder_test.cpp)
 target_link_libraries(recorder_test PRIVATE micro3d_recorder micro3d_test_support GTest::gtest_main)
 gtest_discover_tests(recorder_test DISCOVERY_TIMEOUT 60)
