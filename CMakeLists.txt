@@ -42,6 +42,7 @@ add_subdirectory(loaders)
 add_subdirectory(recorder)
 add_subdirectory(evolve)
 add_subdirectory(report)
+add_subdirectory(experiment)
 add_subdirectory(app)
 add_subdirectory(render)
 

@@ -22,11 +22,11 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli_support.hpp"
-#include "app/member_recording.hpp"
 #include "base/input_error.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/parallel.hpp"
 #include "evolve/run_files.hpp"
+#include "experiment/recordable_run.hpp"
 #include "report/objective_stats.hpp"
 #include "sim/chromosome.hpp"
 

@@ -5,8 +5,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
-#include "app/paper_experiment.hpp"
-#include "app/paper_videos.hpp"
+#include "experiment/paper_experiment.hpp"
+#include "experiment/renderer.hpp"
 
 namespace micro3d {
 

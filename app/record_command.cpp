@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
-#include "app/member_recording.hpp"
+#include "experiment/member_recording.hpp"
 
 namespace micro3d {
 namespace {
@@ -33,7 +33,7 @@ int run_record(const RecordOptions& opt) {
   const RecordingResult result = record_members(r);
   if (!opt.quiet)
     std::fprintf(stderr, "micro3d: %d replays and index.json in %s\n",
-                 static_cast<int>(result.replays.size()), r.out.c_str());
+                 static_cast<int>(result.index.replays.size()), r.out.c_str());
   return kExitOk;
 }
 

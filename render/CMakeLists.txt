@@ -23,7 +23,8 @@ add_library(micro3d_render STATIC camera.cpp camera_path.cpp compositor.cpp gl_c
   meshes.cpp overlay.cpp playback.cpp progress.cpp scene_renderer.cpp style.cpp)
 target_include_directories(micro3d_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_render PUBLIC micro3d_replays micro3d_render_hud micro3d_render_output
-  Eigen3::Eigen PkgConfig::CAIRO PRIVATE PkgConfig::EGL micro3d_base_yaml ${CMAKE_DL_LIBS})
+  Eigen3::Eigen PkgConfig::CAIRO PRIVATE PkgConfig::EGL micro3d_base_yaml micro3d_replay_index
+  ${CMAKE_DL_LIBS})
 # OSMesa's header only: the library is opened at run time (gl_context.cpp).
 target_include_directories(micro3d_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 

@@ -1,7 +1,5 @@
 #include "render/jobs.hpp"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +10,9 @@
 #include "render/gl_context.hpp"
 #include "render/progress.hpp"
 #include "render/render_error.hpp"
+#include "replays/behaviour.hpp"
+#include "replays/member_replay.hpp"
+#include "replays/replay_index.hpp"
 
 namespace micro3d::render {
 namespace {
@@ -113,103 +114,106 @@ void run_compare(const std::vector<std::string>& paths, const RenderStyle& style
 
 namespace {
 
-struct ReelEntry {
-  std::string file, role, scenario, label;
-  std::uint64_t member = 0;
-  double member_damage_done = 0, member_survival = 0, damage_done = 0, survival = 0;
-};
-
 std::string fixed3(double v) {
   char s[32];
   std::snprintf(s, sizeof s, "%.3f", v);
   return s;
 }
 
-}  // namespace
+// A card: its title and lines.
+struct Card {
+  std::string title;
+  std::vector<std::string> lines;
+};
 
-void run_reel(const std::string& index_arg, const RenderStyle& style, const OutputOptions& o) {
-  if (o.frame_time >= 0) throw BadInput("--frame is for video and compare");
-  fs::path index = index_arg;
-  if (fs::is_directory(index)) index /= "index.json";
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(index.string());
-  } catch (const YAML::BadFile&) {
-    throw BadInput(index.string() + ": cannot open file");
-  } catch (const YAML::Exception& e) {
-    throw BadInput(index.string() + ": not a replay index: " + e.msg);
-  }
-  std::vector<ReelEntry> entries;
-  std::string experiment;
-  try {
-    experiment = root["experiment"] ? root["experiment"].as<std::string>() : "micro3d";
-    const YAML::Node replays = root["replays"];
-    if (!replays || !replays.IsSequence() || replays.size() == 0)
-      throw BadInput(index.string() + ": lists no replays");
-    for (const auto& r : replays) {
-      ReelEntry e;
-      e.file = r["file"].as<std::string>();
-      e.role = r["role"].as<std::string>();
-      e.scenario = r["scenario_label"] ? r["scenario_label"].as<std::string>()
-                                       : r["scenario"].as<std::string>();
-      e.label = r["label"].as<std::string>();
-      e.member = r["member"].as<std::uint64_t>();
-      e.member_damage_done = r["member_damage_done"].as<double>();
-      e.member_survival = r["member_survival"].as<double>();
-      e.damage_done = r["damage_done"].as<double>();
-      e.survival = r["survival"].as<double>();
-      entries.push_back(e);
-    }
-  } catch (const YAML::Exception& e) {
-    throw BadInput(index.string() + ": not a replay index (" + e.msg + ")");
-  }
+// The reel of an index: its title card, and each replay's clip with the
+// caption card before it.
+struct Reel {
+  Card title;
   std::vector<std::unique_ptr<Clip>> clips;
-  for (const auto& e : entries)
-    clips.push_back(load_clip((index.parent_path() / e.file).string(), style));
+  std::vector<Card> captions;
+};
+
+// What a replay says of itself (its member, this skirmish for the member's
+// side) and the behaviour label replays/ gives that side.
+Card caption_of(const Clip& clip, const replay::IndexedReplay& entry) {
+  const replay::MemberReplay m =
+      replay::member_replay_of(clip.replay.meta, clip.replay.summary, entry.member_side);
+  const std::string behaviour =
+      replay::analyse_behaviour(clip.replay).sides[entry.member_side].label;
+  const std::string skirmish = entry.scenario_label + ": damage done " +
+                               fixed3(m.result.damage_done) + ", survival " +
+                               fixed3(m.result.survival);
+  if (!m.has_member)
+    return {fs::path(entry.file).filename().string(), {skirmish, "behaviour: " + behaviour}};
+  return {"member " + std::to_string(m.member) + " (" + m.role + ")",
+          {"front: damage done " + fixed3(m.member_damage_done) + ", survival " +
+               fixed3(m.member_survival),
+           skirmish, "behaviour: " + behaviour}};
+}
+
+// The index (written by replays/replay_index, as `micro3d record` and the
+// experiment write it) and its replays, each read and checked.
+Reel read_reel(const std::string& index_arg, const RenderStyle& style) {
+  const std::string path = replay::replay_index_path(index_arg);
+  const replay::ReplayIndex index = replay::read_replay_index(path);
+  if (index.replays.empty()) throw BadInput(path + ": lists no replays");
+  Reel reel;
+  reel.title = {index.title,
+                {"Pareto-front members evolved by NSGA-II",
+                 std::to_string(index.replays.size()) + " skirmishes",
+                 "damage done and survival, against the baseline AI"}};
+  for (const replay::IndexedReplay& entry : index.replays) {
+    reel.clips.push_back(load_clip((fs::path(path).parent_path() / entry.file).string(), style));
+    reel.captions.push_back(caption_of(*reel.clips.back(), entry));
+  }
+  return reel;
+}
+
+// Title card, each caption and clip, closing card: 2.5 s for each of the
+// two cards, 2 s for each caption.
+void play_reel(const Reel& reel, const RenderStyle& style, const OutputOptions& o) {
   auto sink = open_sink(o, style);
   auto gl = open_gl(o);
-  Compositor compositor(*gl, style, *clips.front());
-
+  Compositor compositor(*gl, style, *reel.clips.front());
   const int title_frames = static_cast<int>(std::lround(2.5 * style.fps));
   const int caption_frames = 2 * style.fps;
   int total = 2 * title_frames;
-  for (const auto& c : clips) total += caption_frames + c->total();
+  for (const auto& c : reel.clips) total += caption_frames + c->total();
   Image image;
   Progress progress("reel", total, !o.quiet);
   int done = 0;
-  auto emit = [&] {
-    sink->consume(image);
-    progress.update(++done);
+  auto emit = [&](int frames) {
+    for (int k = 0; k < frames; ++k) {
+      sink->consume(image);
+      progress.update(++done);
+    }
   };
-  compositor.card(
-      experiment,
-      {"Pareto-front members evolved by NSGA-II", std::to_string(entries.size()) + " skirmishes",
-       "damage done and survival, against the baseline AI"},
-      image);
-  for (int k = 0; k < title_frames; ++k) emit();
+  compositor.card(reel.title.title, reel.title.lines, image);
+  emit(title_frames);
   const Viewport full{0, 0, style.width, style.height};
-  for (std::size_t c = 0; c < clips.size(); ++c) {
-    const ReelEntry& e = entries[c];
-    compositor.card(
-        "member " + std::to_string(e.member) + " (" + e.role + ")",
-        {"front: damage done " + fixed3(e.member_damage_done) + ", survival " +
-             fixed3(e.member_survival),
-         e.scenario + ": damage done " + fixed3(e.damage_done) + ", survival " + fixed3(e.survival),
-         "behaviour: " + e.label},
-        image);
-    for (int k = 0; k < caption_frames; ++k) emit();
-    for (int j = 0; j < clips[c]->total(); ++j) {
-      compositor.render({{clips[c].get(), j, full, Label::kHud}}, image);
-      emit();
+  for (std::size_t c = 0; c < reel.clips.size(); ++c) {
+    compositor.card(reel.captions[c].title, reel.captions[c].lines, image);
+    emit(caption_frames);
+    for (int j = 0; j < reel.clips[c]->total(); ++j) {
+      compositor.render({{reel.clips[c].get(), j, full, Label::kHud}}, image);
+      emit(1);
     }
   }
   compositor.card("micro3d",
                   {"after Louis and Liu, \"Multi-objective evolution for 3D RTS Micro\"",
                    "rendered off-screen with OSMesa, encoded with libx264"},
                   image);
-  for (int k = 0; k < title_frames; ++k) emit();
+  emit(title_frames);
   sink->finish();
   progress.finish();
+}
+
+}  // namespace
+
+void run_reel(const std::string& index, const RenderStyle& style, const OutputOptions& o) {
+  if (o.frame_time >= 0) throw BadInput("--frame is for video and compare");
+  play_reel(read_reel(index, style), style, o);
 }
 
 }  // namespace micro3d::render

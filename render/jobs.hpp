@@ -21,7 +21,9 @@ struct OutputOptions {
 void run_video(const std::string& replay, const RenderStyle& style, const OutputOptions& out);
 void run_compare(const std::vector<std::string>& replays, const RenderStyle& style,
                  const OutputOptions& out);
-// `index`: the index.json written by `micro3d record`, or the folder holding it.
+// `index`: an index.json (replays/replay_index.hpp) as `micro3d record` and
+// `micro3d experiment paper` write it, or the folder holding it; each
+// caption from the replay itself.
 void run_reel(const std::string& index, const RenderStyle& style, const OutputOptions& out);
 
 }  // namespace micro3d::render

@@ -34,12 +34,29 @@ add_dependencies(cli_test micro3d)
 add_dependencies(replay_cli_test micro3d)
 add_dependencies(experiment_cli_test micro3d)
 add_dependencies(evaluate_cli_test micro3d)
+# Checks of experiment directories shared by the experiment's CLI tests.
+add_library(micro3d_experiment_checks STATIC experiment_checks.cpp)
+target_link_libraries(micro3d_experiment_checks PUBLIC micro3d_test_support micro3d_run_directory
+  micro3d_replay_index micro3d_replays PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(experiment_cli_test PRIVATE micro3d_experiment_checks)
+# The baseline chain at the quick scale, run once and checked stage by stage:
+# one ctest test (the cases share the experiment's directory).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EXPERIMENT_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
-target_link_libraries(experiment_cli_test PRIVATE micro3d_nsga2 nlohmann_json::nlohmann_json
-                      PkgConfig::EXPERIMENT_TEST_CAIRO)
+add_executable(experiment_stages_test experiment_stages_test.cpp)
+target_link_libraries(experiment_stages_test PRIVATE micro3d_experiment_checks micro3d_nsga2
+  micro3d_loaders nlohmann_json::nlohmann_json PkgConfig::EXPERIMENT_TEST_CAIRO GTest::gtest_main)
+add_dependencies(experiment_stages_test micro3d micro3d-render)
+add_test(NAME experiment_stages COMMAND experiment_stages_test)
+# The experiment library in-process: the stage rule, the choice of videos,
+# finding the renderer, generated experiment files.
+add_executable(experiment_test experiment_test.cpp)
+target_link_libraries(experiment_test PRIVATE micro3d_experiment micro3d_test_support
+  GTest::gtest_main)
+gtest_discover_tests(experiment_test DISCOVERY_TIMEOUT 60)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(replay_cli_test PRIVATE micro3d_replays nlohmann_json::nlohmann_json)
+target_link_libraries(replay_cli_test PRIVATE micro3d_replays micro3d_replay_index
+                      nlohmann_json::nlohmann_json)
 target_link_libraries(evaluate_cli_test PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(pareto_test PRIVATE micro3d_nsga2)
 target_link_libraries(variation_test PRIVATE micro3d_nsga2)
@@ -78,6 +95,11 @@ gtest_discover_tests(nsga2_bench_cli_test DISCOVERY_TIMEOUT 60)
 add_executable(run_directory_test run_directory_test.cpp)
 target_link_libraries(run_directory_test PRIVATE micro3d_run_directory GTest::gtest_main)
 gtest_discover_tests(run_directory_test DISCOVERY_TIMEOUT 60)
+# index.json's writer against its reader, and a member's replay read back.
+add_executable(replay_index_test replay_index_test.cpp)
+target_link_libraries(replay_index_test PRIVATE micro3d_replay_index micro3d_replays
+  micro3d_test_support GTest::gtest_main)
+gtest_discover_tests(replay_index_test DISCOVERY_TIMEOUT 60)
 # A replay's summary as the simulator's outcome, and both sides' objectives.
 add_executable(recorder_outcome_test recorder_outcome_test.cpp)
 target_link_libraries(recorder_outcome_test PRIVATE micro3d_recorder micro3d_test_support

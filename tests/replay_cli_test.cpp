@@ -3,9 +3,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
+#include "replays/member_replay.hpp"
+#include "replays/replay_index.hpp"
 #include "replays/replay_reader.hpp"
 #include "replays/replay_writer.hpp"
 #include "tests/cli_runner.hpp"
@@ -121,31 +125,31 @@ TEST(ReplayCli, RecordWritesNamedReplaysAndAnIndex) {
             0);
   const CommandResult r = run("record --run " + dir + " --quiet");
   ASSERT_EQ(r.code, 0) << r.err;
-  std::ifstream in(dir + "/replays/index.json");
-  const auto index = nlohmann::json::parse(in);
-  const auto& replays = index["replays"];
-  ASSERT_GE(replays.size(), 6u);  // at least the two extremes on three scenarios
-  EXPECT_EQ(replays.size() % 3, 0u);
+  // The index lists the files; each replay names its member and scenario.
+  const micro3d::replay::ReplayIndex index =
+      micro3d::replay::read_replay_index(dir + "/replays/index.json");
+  EXPECT_EQ(index.title, "quick");
+  ASSERT_GE(index.replays.size(), 6u);  // at least the two extremes on three scenarios
+  EXPECT_EQ(index.replays.size() % 3, 0u);
   std::set<std::string> roles;
-  for (const auto& e : replays) {
-    const std::string file = e["file"];
-    EXPECT_TRUE(fs::exists(dir + "/replays/" + file)) << file;
-    EXPECT_NE(file.find("_id" + std::to_string(e["member"].get<int>()) + "_"), std::string::npos);
-    EXPECT_NE(file.find(e["scenario"].get<std::string>()), std::string::npos);
-    roles.insert(e["role"]);
+  std::map<std::uint64_t, std::pair<double, double>> sums;  // damage done, the member's
+  for (const auto& e : index.replays) {
+    ASSERT_TRUE(fs::exists(dir + "/replays/" + e.file)) << e.file;
+    EXPECT_EQ(e.member_side, 0);
+    const micro3d::replay::MemberReplay m =
+        micro3d::replay::read_member_replay(dir + "/replays/" + e.file, e.member_side);
+    ASSERT_TRUE(m.has_member);
+    EXPECT_NE(e.file.find("_id" + std::to_string(m.member) + "_"), std::string::npos);
+    EXPECT_NE(e.file.find(m.scenario), std::string::npos);
+    EXPECT_EQ(e.scenario_label, m.scenario);
+    roles.insert(m.role);
+    sums[m.member].first += m.result.damage_done / 3;
+    sums[m.member].second = m.member_damage_done;
   }
   EXPECT_TRUE(roles.count("most-survival") || roles.count("most-damage-done+most-survival"));
   // A member's objectives are the means over the scenarios it was recorded on.
-  std::map<int, std::pair<double, int>> sums;
-  for (const auto& e : replays) {
-    auto& s = sums[e["member"].get<int>()];
-    s.first += e["damage_done"].get<double>();
-    s.second += 1;
-  }
-  for (const auto& e : replays)
-    EXPECT_NEAR(sums[e["member"].get<int>()].first / 3, e["member_damage_done"].get<double>(),
-                1e-12);
-  const std::string first = dir + "/replays/" + replays[0]["file"].get<std::string>();
+  for (const auto& [member, s] : sums) EXPECT_NEAR(s.first, s.second, 1e-12) << member;
+  const std::string first = dir + "/replays/" + index.replays[0].file;
   EXPECT_EQ(run("replay verify " + first).code, 0);
 
   const std::string rdir = temp_path("recrandom");
@@ -153,9 +157,7 @@ TEST(ReplayCli, RecordWritesNamedReplaysAndAnIndex) {
       run("record --run " + dir + " --members all --scenarios random:2 --out " + rdir + " --quiet")
           .code,
       0);
-  std::ifstream rin(rdir + "/index.json");
-  const auto rindex = nlohmann::json::parse(rin);
-  EXPECT_EQ(rindex["replays"][0]["scenario_label"], "random-01");
+  EXPECT_EQ(micro3d::replay::read_replay_index(rdir).replays[0].scenario_label, "random-01");
   expect_bad_input("record --run " + dir + " --members 999999", "no member with id 999999");
   expect_bad_input("record --run " + dir + " --members best", "'best' is not extremes");
   expect_bad_input("record --run " + dir + " --scenarios random:0", "random:0");

@@ -18,8 +18,8 @@ target_link_libraries(camera_test PRIVATE micro3d_render GTest::gtest_main)
 gtest_discover_tests(camera_test DISCOVERY_TIMEOUT 60)
 
 add_executable(render_test render_test.cpp)
-target_link_libraries(render_test PRIVATE micro3d_render micro3d_video_probe micro3d_test_support
-                      GTest::gtest_main)
+target_link_libraries(render_test PRIVATE micro3d_render micro3d_replay_index micro3d_video_probe
+                      micro3d_test_support GTest::gtest_main)
 target_compile_definitions(render_test PRIVATE MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>")
 add_dependencies(render_test micro3d-render)
 gtest_discover_tests(render_test DISCOVERY_TIMEOUT 60)

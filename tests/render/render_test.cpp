@@ -16,6 +16,7 @@
 #include "render/playback.hpp"
 #include "render/render_error.hpp"
 #include "render/style.hpp"
+#include "replays/replay_index.hpp"
 #include "replays/replay_writer.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/render/video_probe.hpp"
@@ -259,12 +260,9 @@ TEST(Render, CompareLastsAsLongAsTheLongestAndReelAddsItsCards) {
   fs::create_directories(dir);
   fs::copy_file(a, dir + "/a.m3r");
   fs::copy_file(b, dir + "/b.m3r");
-  std::ofstream(dir + "/index.json")
-      << R"({"experiment": "test", "replays": [)"
-      << R"({"file": "a.m3r", "role": "knee", "member": 3, "member_damage_done": 0.5,)"
-      << R"( "member_survival": 0.5, "scenario": "tiny", "label": "kiting", "damage_done": 0.1, "survival": 1},)"
-      << R"({"file": "b.m3r", "role": "most-survival", "member": 4, "member_damage_done": 0.1,)"
-      << R"( "member_survival": 1, "scenario": "tiny", "label": "none", "damage_done": 0, "survival": 1}]})";
+  // The index as `micro3d record` writes it; the captions come from the replays.
+  replay::write_replay_index(dir + "/index.json",
+                             {"test", {{"a.m3r", 0, "tiny"}, {"b.m3r", 1, "tiny"}}});
   const std::string reel = temp_path("reel.mp4");
   const CommandResult r = render("reel " + dir + " -o " + reel + common);
   ASSERT_EQ(r.code, 0) << r.err;

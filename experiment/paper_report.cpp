@@ -1,4 +1,4 @@
-#include "app/paper_report.hpp"
+#include "experiment/paper_report.hpp"
 
 #include <cstdio>
 

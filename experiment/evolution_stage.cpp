@@ -1,0 +1,57 @@
+#include "experiment/evolution_stage.hpp"
+
+#include <cstdio>
+
+#include "base/input_error.hpp"
+#include "evolve/evolution_run.hpp"
+#include "evolve/experiment_setup.hpp"
+#include "evolve/run_directory.hpp"
+#include "evolve/run_yaml.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+void evolve_run(const PaperContext& c, const std::string& experiment_file, std::uint64_t seed,
+                const fs::path& dir) {
+  c.say("run " + dir.filename().string());
+  const ExperimentSpec e = load_experiment(experiment_file);
+  const MicroProblemSpec spec = make_problem_spec(c.sim, e, seed, c.threads);
+  MicroProblem problem(spec);
+  RunSettings s;
+  s.dir = dir.string();
+  s.generations = e.generations;
+  s.resume = fs::exists(dir / "checkpoint.json");
+  s.run_yaml = run_yaml_text(effective_config_yaml(c.sim, e, spec), seed, e.generations,
+                             experiment_file, c.sim.dir);
+  s.ga = {e.population, e.crossover_probability, e.mutation_probability};
+  s.seed = seed;
+  s.progress = !c.o.quiet;
+  if (!s.resume) fs::create_directories(dir / "population");
+  if (run_evolution(problem, s) == RunResult::kInterrupted)
+    throw InputError(dir.string() + ": interrupted; run the same command again to continue");
+}
+
+}  // namespace
+
+std::string run_name(const std::string& side, int seed) {
+  char number[16];
+  std::snprintf(number, sizeof number, "%02d", seed);
+  return side + "-seed-" + number;
+}
+
+Stage evolution_stage(const PaperContext& c, const fs::path& experiment_file, std::uint64_t seed,
+                      const fs::path& dir) {
+  // Evolution writes each generation's population, then the front, then
+  // the checkpoint. With the last population as an input, a front and
+  // checkpoint older than it (a run killed between the two files) leave the
+  // run not done, and it continues from its checkpoint.
+  const int last = c.vultures.generations - 1;
+  return {"run " + dir.filename().string(),
+          {experiment_file, dir / generation_file_name(last)},
+          {dir / "front.csv", dir / "checkpoint.json"},
+          [&c, experiment_file, seed, dir] { evolve_run(c, experiment_file.string(), seed, dir); }};
+}
+
+}  // namespace micro3d

@@ -1,0 +1,96 @@
+// `micro3d experiment paper`: the stages in order. The opponent chain
+// decides only which runs play whom (experiment/opponent_chain.hpp);
+// everything after the runs (statistics, figures, replays, videos, report)
+// is the same for both chains, reading the files the runs left.
+#include "experiment/paper_experiment.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "base/input_error.hpp"
+#include "evolve/parallel.hpp"
+#include "evolve/run_files.hpp"
+#include "experiment/figures_stage.hpp"
+#include "experiment/opponent_chain.hpp"
+#include "experiment/paper_context.hpp"
+#include "experiment/paper_replays.hpp"
+#include "experiment/paper_videos.hpp"
+#include "experiment/report_stage.hpp"
+#include "experiment/statistics_stage.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+// DIR/chain.json names the chain the directory was started with: its runs
+// and generated experiment files belong to that chain, and another chain
+// continuing them would mix two experiments. A directory from before the
+// file existed ran the baseline chain, the only one there was.
+void settle_chain(const fs::path& out, OpponentChain chain) {
+  const fs::path file = out / "chain.json";
+  std::string recorded;
+  std::error_code ec;
+  if (fs::exists(file)) {
+    try {
+      recorded = nlohmann::json::parse(read_file(file.string())).at("chain").get<std::string>();
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(file.string() + ": " + e.what());
+    }
+    parse_chain(recorded, file.string() + ": chain");
+  } else if (fs::is_directory(out / "runs", ec) && !fs::is_empty(out / "runs", ec)) {
+    recorded = chain_name(OpponentChain::kBaseline);
+  }
+  if (!recorded.empty() && recorded != chain_name(chain))
+    throw InputError(out.string() + ": was started with the " + recorded + " chain, not " +
+                     chain_name(chain) + "; continue it with --chain " + recorded +
+                     ", or choose another --out");
+  fs::create_directories(out);
+  write_file_if_changed(file.string(), nlohmann::json{{"chain", chain_name(chain)}}.dump() + "\n");
+}
+
+// Runs the stages not done; returns how many were.
+int run_stages(const std::vector<Stage>& stages) {
+  int done = 0;
+  for (const Stage& s : stages) done += !run_stage(s);
+  return done;
+}
+
+}  // namespace
+
+void PaperContext::say(const std::string& line) const {
+  if (!o.quiet) std::fprintf(stderr, "experiment: %s\n", line.c_str());
+}
+
+void run_paper_experiment(const PaperExperimentOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const SimConfig sim = load_sim_config(resolve_config_dir(o.config_dir));
+  const PaperSettings settings = load_paper_settings(sim.dir + "/experiments/paper.yaml");
+  const PaperScale& scale = find_paper_scale(settings, o.scale);
+  const OpponentChain chain = o.chain.empty() ? scale.chain : parse_chain(o.chain, "--chain");
+  const ExperimentSpec vultures = load_experiment(scale.experiment_file);
+  const PaperContext c{
+      o,        sim,   settings, scale,
+      vultures, chain, o.out,    o.threads > 0 ? o.threads : default_thread_count()};
+  settle_chain(c.out, chain);
+  for (const char* sub : {"runs", "fronts", "stats", "figures", "experiments"})
+    fs::create_directories(c.out / sub);
+  c.say(std::string("chain ") + chain_name(chain));
+
+  const ChainPlan plan = plan_chain(c);
+  run_stages(plan.stages);
+  run_stages({statistics_stage(c, plan.runs_experiment), figures_stage(c, plan.first, plan.zealots),
+              replays_stage(c, plan.zealots)});
+  if (!o.no_videos) {
+    const int kept = run_stages(video_stages(c));
+    if (kept > 0)
+      c.say("videos: " + std::to_string(kept) + " already rendered in " +
+            (c.out / "videos").string());
+  }
+  run_stage(report_stage(c, plan, start));
+}
+
+}  // namespace micro3d

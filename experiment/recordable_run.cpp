@@ -1,0 +1,49 @@
+#include "experiment/recordable_run.hpp"
+
+#include <filesystem>
+
+#include <yaml-cpp/yaml.h>
+
+#include "base/input_error.hpp"
+#include "evolve/experiment_setup.hpp"
+#include "evolve/run_files.hpp"
+#include "evolve/run_yaml.hpp"
+
+namespace micro3d {
+
+ControllerSource fixed_source(const SimConfig& sim, const ExperimentSpec& e) {
+  switch (e.fixed.kind) {
+    case FixedController::Kind::kParams:
+      return params_source(e.fixed.path);
+    case FixedController::Kind::kChromosome:
+      return chromosome_source(e.fixed.bits);
+    case FixedController::Kind::kFront:
+      return chromosome_source(to_string(front_member_chromosome(e.fixed.path, e.fixed.member)));
+    case FixedController::Kind::kBaseline:
+      break;
+  }
+  return baseline_source(sim);
+}
+
+RecordableRun load_recordable_run(const std::string& run_dir, const std::string& config_dir) {
+  const std::filesystem::path run(run_dir);
+  const StoredRun stored = read_stored_run((run / "run.yaml").string());
+  RecordableRun r;
+  r.sim = load_sim_config(config_dir.empty() ? stored.config_dir : config_dir);
+  r.experiment = load_experiment(stored.experiment_file);
+  r.spec = make_problem_spec(r.sim, r.experiment, stored.seed, 1);
+  if (comparable_config(YAML::Load(effective_config_yaml(r.sim, r.experiment, r.spec)),
+                        run_dir + "/run.yaml") != stored.config)
+    throw InputError(run_dir +
+                     ": the experiment, GA settings or simulator files changed since the run; "
+                     "its members cannot be replayed faithfully");
+  const MicroProblem problem(r.spec);
+  const Checkpoint checkpoint = read_checkpoint((run / "checkpoint.json").string(),
+                                                problem.genome_bits(), problem.objective_count());
+  r.seed = stored.seed;
+  r.generation = checkpoint.snapshot.generation;
+  r.front = read_population_csv((run / "front.csv").string(), problem.objective_names());
+  return r;
+}
+
+}  // namespace micro3d

@@ -1,0 +1,25 @@
+#pragma once
+// The experiment files the opponent chain generates (DIR/experiments/
+// zealots.yaml, and with the paper chain vultures.yaml): one side evolving
+// against a chosen front member's chromosome, with everything else (the
+// scenarios, placements, tick limit, GA settings) of the scale's experiment.
+#include <string>
+
+#include "evolve/individual.hpp"
+#include "loaders/experiment_spec.hpp"
+
+namespace micro3d {
+
+// The file's text, in the configs/experiments/*.yaml format, written with
+// yaml-cpp's emitter. Throws InputError unless `opponent` is a chromosome
+// (kChromosomeBits bits).
+std::string stage_experiment_yaml(const ExperimentSpec& base, const std::string& name,
+                                  const std::string& description, int evolving_side,
+                                  const Individual& opponent);
+
+// "member 57 of runs/zealots-seed-01/front.csv (its damage done 0.512,
+// survival 0.833)": a chosen opponent, as the experiment files and the
+// report name it.
+std::string member_text(const Individual& m, const std::string& front);
+
+}  // namespace micro3d

@@ -1,0 +1,43 @@
+#include "experiment/video_choice.hpp"
+
+#include <algorithm>
+
+namespace micro3d {
+
+std::vector<VideoChoice> member_videos(const std::string& group,
+                                       const std::vector<ReplayFacts>& replays) {
+  std::vector<VideoChoice> out;
+  for (std::size_t k = 0; k < replays.size();) {
+    std::size_t end = k, best = k;
+    while (end < replays.size() && replays[end].member == replays[k].member &&
+           replays[end].role == replays[k].role) {
+      if (replays[end].action > replays[best].action) best = end;
+      ++end;
+    }
+    const ReplayFacts& r = replays[best];
+    out.push_back({r.file, group + "-" + r.role + "-" + r.scenario_label + ".mp4",
+                   "member " + std::to_string(r.member) + ", " + r.role + ", " + r.scenario_label});
+    k = end;
+  }
+  return out;
+}
+
+CompareChoice compare_choice(const std::vector<ReplayFacts>& replays) {
+  std::vector<std::string> labels;
+  for (const auto& r : replays)
+    if (std::find(labels.begin(), labels.end(), r.scenario_label) == labels.end())
+      labels.push_back(r.scenario_label);
+  CompareChoice choice;
+  double best = -1;
+  for (const auto& label : labels) {
+    double sum = 0;
+    for (const auto& r : replays)
+      if (r.scenario_label == label) sum += r.action;
+    if (sum > best) best = sum, choice.scenario_label = label;
+  }
+  for (const auto& r : replays)
+    if (r.scenario_label == choice.scenario_label) choice.replays.push_back(r.file);
+  return choice;
+}
+
+}  // namespace micro3d

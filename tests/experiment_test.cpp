@@ -1,0 +1,236 @@
+// The experiment library in-process: the one rule that decides a stage is
+// done, which replay gets a video, finding micro3d-render and its command
+// line, and the generated experiment files read back by the loader.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "base/input_error.hpp"
+#include "experiment/renderer.hpp"
+#include "experiment/stage.hpp"
+#include "experiment/stage_experiment.hpp"
+#include "experiment/video_choice.hpp"
+#include "loaders/experiment_spec.hpp"
+#include "sim/chromosome.hpp"
+#include "tests/cli_runner.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name) : path_(test::temp_path(name)) {
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  fs::path operator/(const std::string& name) const { return path_ / name; }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+void touch(const fs::path& p, fs::file_time_type t) {
+  if (!fs::exists(p)) std::ofstream(p) << "x";
+  fs::last_write_time(p, t);
+}
+
+// --- the stage rule ------------------------------------------------------
+
+TEST(Stage, DoneWhenEveryOutputExistsAndNoneIsOlderThanAnInput) {
+  TempDir dir("stage");
+  const auto t = fs::file_time_type::clock::now() - 1h;
+  const Stage s{"s", {dir / "in1", dir / "in2"}, {dir / "out1", dir / "out2"}, [] {}};
+  touch(dir / "in1", t);
+  touch(dir / "in2", t + 1s);
+  EXPECT_FALSE(is_done(s));  // no outputs
+  touch(dir / "out1", t + 2s);
+  EXPECT_FALSE(is_done(s));  // one missing
+  touch(dir / "out2", t + 1s);
+  EXPECT_TRUE(is_done(s));  // as new as the newest input is new enough
+  touch(dir / "out2", t + 500ms);
+  EXPECT_FALSE(is_done(s));  // older than in2
+  touch(dir / "out2", t + 3s);
+  fs::remove(dir / "in2");
+  EXPECT_FALSE(is_done(s));  // a missing input
+  EXPECT_TRUE(is_done(Stage{"none", {}, {dir / "out1"}, [] {}}));
+}
+
+// An evolution run declares its last population as an input of its front and
+// checkpoint: a checkpoint older than that population (a run killed between
+// the two files) is one generation short, and the run is not done.
+TEST(Stage, ACheckpointOlderThanTheLastPopulationIsNotDone) {
+  TempDir dir("run");
+  const auto t = fs::file_time_type::clock::now() - 1h;
+  const Stage run{"run",
+                  {dir / "e.yaml", dir / "gen-007.csv"},
+                  {dir / "front.csv", dir / "checkpoint.json"},
+                  [] {}};
+  touch(dir / "e.yaml", t);
+  touch(dir / "checkpoint.json", t + 1s);  // generation 6's
+  touch(dir / "gen-007.csv", t + 2s);
+  touch(dir / "front.csv", t + 2s);
+  EXPECT_FALSE(is_done(run));
+  touch(dir / "checkpoint.json", t + 2s);
+  EXPECT_TRUE(is_done(run));
+}
+
+TEST(Stage, RunsItsWorkOnlyWhenNotDone) {
+  TempDir dir("work");
+  int runs = 0;
+  const Stage s{"s", {}, {dir / "out"}, [&] {
+                  ++runs;
+                  std::ofstream(dir / "out") << "done";
+                }};
+  EXPECT_TRUE(run_stage(s));
+  EXPECT_FALSE(run_stage(s));
+  EXPECT_EQ(runs, 1);
+}
+
+// --- which replay gets a video -------------------------------------------
+
+ReplayFacts facts(std::uint64_t member, const std::string& role, const std::string& label,
+                  double action) {
+  return {"g/" + role + "_" + label + ".m3r", role, label, member, action};
+}
+
+TEST(VideoChoice, EachMemberOnItsLiveliestScenarioFirstOfEquals) {
+  const std::vector<ReplayFacts> replays{facts(7, "most-survival", "a", 0.2),
+                                         facts(7, "most-survival", "b", 0.9),
+                                         facts(7, "most-survival", "c", 0.9),
+                                         facts(3, "knee", "a", 0.5),
+                                         facts(3, "knee", "b", 0.5),
+                                         facts(3, "knee", "c", 0.1),
+                                         facts(9, "most-damage-done", "a", 0.0),
+                                         facts(9, "most-damage-done", "b", 0.0)};
+  const std::vector<VideoChoice> v = member_videos("vultures", replays);
+  ASSERT_EQ(v.size(), 3u);
+  EXPECT_EQ(v[0].replay, "g/most-survival_b.m3r");
+  EXPECT_EQ(v[0].video, "vultures-most-survival-b.mp4");
+  EXPECT_EQ(v[0].what, "member 7, most-survival, b");
+  EXPECT_EQ(v[1].replay, "g/knee_a.m3r");
+  EXPECT_EQ(v[2].replay, "g/most-damage-done_a.m3r");
+  // A member is a run of consecutive replays of one id and role.
+  EXPECT_EQ(member_videos("z", {facts(1, "x", "a", 0), facts(1, "y", "a", 0)}).size(), 2u);
+  EXPECT_TRUE(member_videos("z", {}).empty());
+}
+
+TEST(VideoChoice, CompareTakesTheScenarioWithTheMostActionTogether) {
+  const CompareChoice c = compare_choice({facts(1, "r", "a", 0.9), facts(1, "r", "b", 0.5),
+                                          facts(2, "s", "a", 0.1), facts(2, "s", "b", 0.6)});
+  EXPECT_EQ(c.scenario_label, "b");  // 1.1 against 1.0
+  EXPECT_EQ(c.replays, (std::vector<std::string>{"g/r_b.m3r", "g/s_b.m3r"}));
+  // Equal sums: the scenario seen first.
+  EXPECT_EQ(compare_choice({facts(1, "r", "b", 0.5), facts(1, "r", "a", 0.5)}).scenario_label, "b");
+  EXPECT_EQ(compare_choice({facts(1, "r", "a", 0.5)}).replays.size(), 1u);
+}
+
+// --- finding micro3d-render ----------------------------------------------
+
+void write_program(const fs::path& p, bool executable = true) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << "#!/bin/sh\n";
+  ::chmod(p.c_str(), executable ? 0755 : 0644);
+}
+
+std::string what_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(FindRenderer, GivenPathOrNameInPath) {
+  TempDir dir("renderer");
+  write_program(dir / "bin/micro3d-render");
+  write_program(dir / "bin/plain-file", false);
+  const std::string given = (dir / "bin/micro3d-render").string();
+  EXPECT_EQ(find_renderer(given), given);
+  EXPECT_NE(what_of([&] { find_renderer((dir / "bin/plain-file").string()); }).find("--render"),
+            std::string::npos);
+  EXPECT_NE(what_of([&] {
+              find_renderer((dir / "nowhere/micro3d-render").string());
+            }).find("--no-videos"),
+            std::string::npos);
+  const char* old = std::getenv("PATH");
+  const std::string saved = old ? old : "";
+  ::setenv("PATH", ("/no/such/dir:" + (dir / "bin").string()).c_str(), 1);
+  EXPECT_EQ(find_renderer("micro3d-render"), given);
+  EXPECT_NE(what_of([] { find_renderer("plain-file"); }).find("no such executable"),
+            std::string::npos);
+  ::setenv("PATH", saved.c_str(), 1);
+}
+
+TEST(FindRenderer, NextToTheProgramOrInTheBuildTree) {
+  TempDir dir("beside");
+  write_program(dir / "install/bin/micro3d-render");
+  EXPECT_EQ(find_renderer("", (dir / "install/bin").string()),
+            (dir / "install/bin/micro3d-render").string());
+  write_program(dir / "build/render/micro3d-render");
+  fs::create_directories(dir / "build/app");
+  EXPECT_EQ(find_renderer("", (dir / "build/app").string()),
+            (dir / "build/render/micro3d-render").string());
+  fs::create_directories(dir / "empty/app");
+  const std::string none = what_of([&] { find_renderer("", (dir / "empty/app").string()); });
+  EXPECT_NE(none.find("neither next to"), std::string::npos) << none;
+  EXPECT_NE(none.find("--render PATH"), std::string::npos) << none;
+}
+
+TEST(FindRenderer, VideoSizesAndTheCommandLine) {
+  for (const char* ok : {"", "16x16", "1280x720", "7680x4320"})
+    EXPECT_NO_THROW(check_video_size(ok)) << ok;
+  for (const char* bad : {"100", "15x16", "17x16", "7682x4320", "wide"})
+    EXPECT_THROW(check_video_size(bad), InputError) << bad;
+  EXPECT_EQ(
+      render_command("r", {"reel", {"a.json"}, "o.mp4"}, 4, ""),
+      (std::vector<std::string>{"r", "reel", "a.json", "-o", "o.mp4", "--quiet", "--speed", "4"}));
+  EXPECT_EQ(render_command("r", {"compare", {"a", "b"}, "c.mp4"}, 10.5, "128x72"),
+            (std::vector<std::string>{"r", "compare", "a", "b", "-o", "c.mp4", "--quiet", "--speed",
+                                      "10.5", "--size", "128x72"}));
+}
+
+// --- generated experiment files ------------------------------------------
+
+TEST(StageExperiment, ReadsBackAsTheBaseExperimentAgainstTheMember) {
+  const ExperimentSpec base = load_experiment(MICRO3D_TEST_CONFIG_DIR "/experiments/quick.yaml");
+  Individual m;
+  m.id = 57;
+  m.objectives = {0.5125, 0.8333};
+  for (int k = 0; k < kChromosomeBits; ++k) m.genome.push_back(k % 3 == 0);
+  const std::string description = "FZealots against " + member_text(m, "runs/x/front.csv");
+  EXPECT_EQ(member_text(m, "runs/x/front.csv"),
+            "member 57 of runs/x/front.csv (its damage done 0.512, survival 0.833)");
+  TempDir dir("stage-experiment");
+  std::ofstream(dir / "e.yaml") << stage_experiment_yaml(base, "paper-zealots", description, 1, m);
+  const ExperimentSpec e = load_experiment((dir / "e.yaml").string());
+  EXPECT_EQ(e.name, "paper-zealots");
+  EXPECT_EQ(e.description, description);
+  EXPECT_EQ(e.evolving_side, 1);
+  EXPECT_EQ(e.fixed.kind, FixedController::Kind::kChromosome);
+  ASSERT_EQ(e.fixed.bits.size(), static_cast<std::size_t>(kChromosomeBits));
+  for (int k = 0; k < kChromosomeBits; ++k) EXPECT_EQ(e.fixed.bits[k], k % 3 == 0 ? '1' : '0');
+  EXPECT_EQ(e.scenarios, base.scenarios);
+  EXPECT_EQ(e.placements, base.placements);
+  EXPECT_EQ(e.placement_seed, base.placement_seed);
+  EXPECT_EQ(e.tick_limit, base.tick_limit);
+  EXPECT_EQ(e.population, base.population);
+  EXPECT_EQ(e.generations, base.generations);
+  EXPECT_EQ(e.crossover_probability, base.crossover_probability);
+  EXPECT_EQ(e.mutation_probability, base.mutation_probability);
+  m.genome.pop_back();
+  EXPECT_THROW(stage_experiment_yaml(base, "x", "y", 1, m), InputError);
+}
+
+}  // namespace
+}  // namespace micro3d
