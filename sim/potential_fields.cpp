@@ -121,6 +121,28 @@ inline void add_in_order(Lanes& acc, Wide v, bool second_half) {
   if (second_half) acc += lanes::high_half(v);
 }
 
+// The forces the pairs of one row put on the row's own unit, summed in the
+// four-lane order and added to its accumulators at the end of the row.
+struct RowForce {
+  Lanes x{}, y{}, z{};
+  void add(Wide on_i, const PairGeometry& g, bool second_half) {
+    add_in_order(x, on_i * g.dx, second_half);
+    add_in_order(y, on_i * g.dy, second_half);
+    add_in_order(z, on_i * g.dz, second_half);
+  }
+  void add_to(double& fx, double& fy, double& fz) const {
+    fx += lanes::sum(x), fy += lanes::sum(y), fz += lanes::sum(z);
+  }
+};
+
+// The pairs' forces on the other units (entries j..j+7), pointing back.
+inline void subtract_force(double* __restrict fx, double* __restrict fy, double* __restrict fz,
+                           Wide on_j, const PairGeometry& g) {
+  lanes::store_wide(fx, lanes::load_wide(fx) - on_j * g.dx);
+  lanes::store_wide(fy, lanes::load_wide(fy) - on_j * g.dy);
+  lanes::store_wide(fz, lanes::load_wide(fz) - on_j * g.dz);
+}
+
 }  // namespace
 
 double friend_terms(const ControllerParams& p, double h, double w) {
@@ -246,22 +268,17 @@ void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {
   for (int i = 0; i < n; ++i) {
     const double px = x[i], py = y[i], pz = z[i];
     const Wide terms_i = lanes::splat_wide(terms[i]);
-    Lanes ax{}, ay{}, az{};
+    RowForce row;
     for (int j = i + 1; j < n; j += kBlockPadding) {
       const PairGeometry g = pair_geometry(x + j, y + j, z + j, px, py, pz);
       const Wide law_d = law_value(law, g);
       const Wide m = lanes::load_wide(mask + j) * g.inv_d;
       const Wide on_i = (law_d + lanes::load_wide(terms + j)) * m;
       const Wide on_j = (law_d + terms_i) * m;
-      const bool second_half = j + kLanes < n;
-      add_in_order(ax, on_i * g.dx, second_half);
-      add_in_order(ay, on_i * g.dy, second_half);
-      add_in_order(az, on_i * g.dz, second_half);
-      lanes::store_wide(fx + j, lanes::load_wide(fx + j) - on_j * g.dx);
-      lanes::store_wide(fy + j, lanes::load_wide(fy + j) - on_j * g.dy);
-      lanes::store_wide(fz + j, lanes::load_wide(fz + j) - on_j * g.dz);
+      row.add(on_i, g, j + kLanes < n);
+      subtract_force(fx + j, fy + j, fz + j, on_j, g);
     }
-    fx[i] += lanes::sum(ax), fy[i] += lanes::sum(ay), fz[i] += lanes::sum(az);
+    row.add_to(fx[i], fy[i], fz[i]);
   }
 }
 
@@ -310,7 +327,7 @@ void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& pair_la
     const double px = a.x[i], py = a.y[i], pz = a.z[i];
     const Wide terms_i = lanes::splat_wide(a.enemy_terms[i]);
     const Wide index_i = lanes::splat_wide(static_cast<double>(i));
-    Lanes ax{}, ay{}, az{};
+    RowForce row_force;
     RowNearest row;
     for (int j = 0; j < nb; j += kBlockPadding) {
       const PairGeometry g = pair_geometry(bx + j, by + j, bz + j, px, py, pz);
@@ -319,12 +336,8 @@ void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& pair_la
       const Wide on_i = (law_value(law_a, g) + lanes::load_wide(b_terms + j)) * m;
       const Wide on_j = (law_value(law_b, g) + terms_i) * m;
       const bool second_half = j + kLanes < nb;
-      add_in_order(ax, on_i * g.dx, second_half);
-      add_in_order(ay, on_i * g.dy, second_half);
-      add_in_order(az, on_i * g.dz, second_half);
-      lanes::store_wide(b_fx + j, lanes::load_wide(b_fx + j) - on_j * g.dx);
-      lanes::store_wide(b_fy + j, lanes::load_wide(b_fy + j) - on_j * g.dy);
-      lanes::store_wide(b_fz + j, lanes::load_wide(b_fz + j) - on_j * g.dz);
+      row_force.add(on_i, g, second_half);
+      subtract_force(b_fx + j, b_fy + j, b_fz + j, on_j, g);
       // Nearest enemy of each j: strict < keeps the lowest i on ties.
       const Wide col_d2 = lanes::load_wide(b_nearest_d2 + j);
       const auto closer = g.d2 < col_d2;
@@ -336,7 +349,7 @@ void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& pair_la
       if (second_half)
         row.update(lanes::high_half(g.d2), lanes::high_half(lane_j), lanes::high_half(mask));
     }
-    a.fx[i] += lanes::sum(ax), a.fy[i] += lanes::sum(ay), a.fz[i] += lanes::sum(az);
+    row_force.add_to(a.fx[i], a.fy[i], a.fz[i]);
     row.result(a.nearest_d2[i], a.nearest[i]);
   }
 }
