@@ -14,6 +14,22 @@
 #include "base/text_formats.hpp"
 
 namespace micro3d {
+
+std::string genome_to_bits(const Genome& g) {
+  std::string s(g.size(), '0');
+  for (std::size_t i = 0; i < g.size(); ++i) s[i] = g[i] ? '1' : '0';
+  return s;
+}
+
+bool bits_to_genome(const std::string& s, Genome& g) {
+  g.resize(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != '0' && s[i] != '1') return false;
+    g[i] = static_cast<std::uint8_t>(s[i] - '0');
+  }
+  return true;
+}
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -32,21 +48,6 @@ template <typename T>
 bool parse_number(const std::string& s, T& v) {
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
   return !s.empty() && r.ec == std::errc() && r.ptr == s.data() + s.size();
-}
-
-bool parse_bits(const std::string& s, Genome& g) {
-  g.resize(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] != '0' && s[i] != '1') return false;
-    g[i] = static_cast<std::uint8_t>(s[i] - '0');
-  }
-  return true;
-}
-
-std::string bits_of(const Genome& g) {
-  std::string s(g.size(), '0');
-  for (std::size_t i = 0; i < g.size(); ++i) s[i] = g[i] ? '1' : '0';
-  return s;
 }
 
 std::vector<std::string> columns_of(const std::vector<std::string>& objective_names) {
@@ -79,7 +80,7 @@ Individual parse_row(const std::vector<std::string>& cells, const std::vector<st
       fail(names[k] + " '" + cells[3 + k] + "' is not a finite number");
     ind.objectives.push_back(v);
   }
-  if (!parse_bits(cells.back(), ind.genome)) fail("chromosome: not a 0/1 string");
+  if (!bits_to_genome(cells.back(), ind.genome)) fail("chromosome: not a 0/1 string");
   return ind;
 }
 
@@ -155,7 +156,7 @@ std::string population_csv(const std::vector<Individual>& individuals,
     out.append(std::to_string(ind.id)).append(",").append(std::to_string(ind.rank));
     out.append(",").append(exact_decimal(ind.crowding));
     for (double v : ind.objectives) out.append(",").append(exact_decimal(v));
-    out.append(",").append(bits_of(ind.genome)).append("\n");
+    out.append(",").append(genome_to_bits(ind.genome)).append("\n");
   }
   return out;
 }

@@ -16,6 +16,11 @@
 
 namespace micro3d {
 
+// A genome as its 0/1 text (population files, checkpoints), and back;
+// false for any other character.
+std::string genome_to_bits(const Genome& g);
+bool bits_to_genome(const std::string& s, Genome& g);
+
 // "population/gen-007.csv": the file of generation `generation`, relative to
 // the run directory.
 std::string generation_file_name(int generation);

@@ -1,5 +1,7 @@
 #include "evolve/run_files.hpp"
 
+#include "evolve/run_directory.hpp"
+
 #include <unistd.h>
 
 #include <cerrno>
@@ -20,21 +22,6 @@
 
 namespace micro3d {
 namespace {
-
-std::string bits_to_string(const Genome& g) {
-  std::string s(g.size(), '0');
-  for (std::size_t i = 0; i < g.size(); ++i) s[i] = g[i] ? '1' : '0';
-  return s;
-}
-
-bool parse_bits(const std::string& s, Genome& g) {
-  g.resize(s.size());
-  for (std::size_t i = 0; i < s.size(); ++i) {
-    if (s[i] != '0' && s[i] != '1') return false;
-    g[i] = static_cast<std::uint8_t>(s[i] - '0');
-  }
-  return true;
-}
 
 template <typename T>
 bool parse_integer(const std::string& s, T& v) {
@@ -115,7 +102,7 @@ std::string checkpoint_json(const Checkpoint& c) {
   for (auto w : s.rng) j["rng"].push_back(std::to_string(w));
   for (const auto& ind : s.population) {
     j["population"].push_back(
-        {{"id", ind.id}, {"genome", bits_to_string(ind.genome)}, {"objectives", ind.objectives}});
+        {{"id", ind.id}, {"genome", genome_to_bits(ind.genome)}, {"objectives", ind.objectives}});
   }
   for (const auto& r : c.history) {
     j["history"].push_back({{"generation", r.generation},
@@ -148,7 +135,7 @@ Checkpoint read_checkpoint(const std::string& path, int genome_bits, int objecti
     for (const auto& p : j.at("population")) {
       Individual ind;
       ind.id = p.at("id").get<std::uint64_t>();
-      if (!parse_bits(p.at("genome").get<std::string>(), ind.genome) ||
+      if (!bits_to_genome(p.at("genome").get<std::string>(), ind.genome) ||
           static_cast<int>(ind.genome.size()) != genome_bits)
         throw InputError(path + ": population: genome of " + std::to_string(genome_bits) +
                          " bits expected");
