@@ -40,6 +40,21 @@ std::string side_units(const SkirmishModel& model, const ScenarioSpec& sc, int s
   return text;
 }
 
+// The target rule of each block: "influence-map", or per type for mixed sides
+// ("FVulture: influence-map, FZealot: nearest-enemy").
+std::string controller_summary(const SkirmishModel& model, int side) {
+  const auto& blocks = model.controllers[side].blocks;
+  if (blocks.size() == 1) return std::string(target_rule_name(blocks[0].params.target));
+  std::string text;
+  for (const TypeBlock& b : blocks) {
+    if (!text.empty()) text += ", ";
+    text +=
+        (b.unit_type == kEveryType ? std::string("every type") : model.types[b.unit_type].name) +
+        ": " + std::string(target_rule_name(b.params.target));
+  }
+  return text;
+}
+
 void print_outcome(const SimulateOptions& opt, const SkirmishModel& model, const ScenarioSpec& sc,
                    const Outcome& o) {
   const char* side_names[] = {"player", "opponent"};
@@ -57,7 +72,7 @@ void print_outcome(const SimulateOptions& opt, const SkirmishModel& model, const
       s["kills"] = o.units[1 - side] - o.alive[1 - side];
       s["damage_dealt"] = o.damage_dealt[side];
       s["total_hp"] = o.total_hp[side];
-      s["controller"] = std::string(target_rule_name(model.controllers[side].target));
+      s["controller"] = controller_summary(model, side);
       j[side_names[side]] = s;
     }
     j["damage_done"] = o.damage_done;

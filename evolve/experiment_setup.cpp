@@ -146,7 +146,7 @@ std::string effective_config_yaml(const SimConfig& sim, const ExperimentSpec& e,
     out << YAML::Key << "placement_seed" << YAML::Value << e.placement_seed;
   out << YAML::Key << "tick_limit" << YAML::Value << problem.model.world.tick_limit;
   out << YAML::Key << "fixed_controller" << YAML::Value;
-  emit_controller(out, problem.model.controllers[1 - e.evolving_side]);
+  emit_side_controller(out, problem.model.controllers[1 - e.evolving_side], sim.units);
   out << YAML::EndMap;
   out << YAML::Key << "ga" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "population" << YAML::Value << e.population;

@@ -39,4 +39,25 @@ std::string controller_yaml(const ControllerParams& p) {
   return std::string(out.c_str()) + "\n";
 }
 
+void emit_side_controller(YAML::Emitter& out, const SideController& side,
+                          const UnitCatalog& units) {
+  if (side.blocks.size() == 1 && side.blocks[0].unit_type == kEveryType) {
+    emit_controller(out, side.blocks[0].params);
+    return;
+  }
+  out << YAML::BeginMap << YAML::Key << "types" << YAML::Value << YAML::BeginMap;
+  for (const TypeBlock& b : side.blocks) {
+    out << YAML::Key << (b.unit_type == kEveryType ? std::string("every") : units[b.unit_type].name)
+        << YAML::Value;
+    emit_controller(out, b.params);
+  }
+  out << YAML::EndMap << YAML::EndMap;
+}
+
+std::string side_controller_yaml(const SideController& side, const UnitCatalog& units) {
+  YAML::Emitter out;
+  emit_side_controller(out, side, units);
+  return std::string(out.c_str()) + "\n";
+}
+
 }  // namespace micro3d

@@ -161,26 +161,18 @@ std::vector<ScenarioSpec> parse_scenarios(const std::string& path, const std::st
   return scenarios;
 }
 
-ControllerParams parse_controller(const std::string& path, const std::string& text) {
-  MapReader root(path, parse_yaml(path, text), "");
+namespace {
+
+TargetRule read_target_rule(MapReader& m) {
+  return m.choice("target", {"influence-map", "nearest-enemy"}) == "influence-map"
+             ? TargetRule::kInfluenceMap
+             : TargetRule::kNearestEnemy;
+}
+
+// One block's explicit `target`, all 13 `fields` and `influence_map`.
+ControllerParams read_explicit_block(MapReader& root) {
   ControllerParams p;
-  if (root.has("chromosome")) {
-    const std::string bits = root.string("chromosome");
-    try {
-      p = decode(parse_chromosome(bits));
-    } catch (const InputError& e) {
-      root.fail("chromosome", e.what());
-    }
-    if (root.has("target"))
-      p.target = root.choice("target", {"influence-map", "nearest-enemy"}) == "influence-map"
-                     ? TargetRule::kInfluenceMap
-                     : TargetRule::kNearestEnemy;
-    root.finish();
-    return p;
-  }
-  p.target = root.choice("target", {"influence-map", "nearest-enemy"}) == "influence-map"
-                 ? TargetRule::kInfluenceMap
-                 : TargetRule::kNearestEnemy;
+  p.target = read_target_rule(root);
   MapReader fields = root.map("fields");
   for (int f = 0; f < kFieldCount; ++f) {
     MapReader field = fields.map(std::string(kFieldNames[f]));
@@ -198,8 +190,74 @@ ControllerParams parse_controller(const std::string& path, const std::string& te
   // (FastEcslent's baseline uses 10).
   p.im.w_const = im.number("w_const", 0, 100);
   im.finish();
+  return p;
+}
+
+// `chromosome:` (226 k bits, decoded onto `composition` when k > 1) with an
+// optional `target`, or an explicit block for every type.
+SideController read_side_block(MapReader& root, std::span<const int> composition) {
+  if (!root.has("chromosome")) return read_explicit_block(root);
+  const std::string text = root.string("chromosome");
+  SideController side;
+  try {
+    const std::vector<std::uint8_t> bits = parse_chromosome_blocks(text);
+    const bool one_block = bits.size() == static_cast<std::size_t>(kChromosomeBits);
+    side = decode_side(bits, one_block ? std::span<const int>{} : composition);
+  } catch (const InputError& e) {
+    root.fail("chromosome", e.what());
+  }
+  if (root.has("target")) {
+    const TargetRule rule = read_target_rule(root);
+    for (TypeBlock& b : side.blocks) b.params.target = rule;
+  }
+  return side;
+}
+
+}  // namespace
+
+ControllerParams parse_controller(const std::string& path, const std::string& text) {
+  MapReader root(path, parse_yaml(path, text), "");
+  ControllerParams p;
+  if (root.has("chromosome")) {
+    try {
+      p = decode(parse_chromosome(root.string("chromosome")));
+    } catch (const InputError& e) {
+      root.fail("chromosome", e.what());
+    }
+    if (root.has("target")) p.target = read_target_rule(root);
+  } else {
+    p = read_explicit_block(root);
+  }
   root.finish();
   return p;
+}
+
+SideController parse_side_controller(const std::string& path, const std::string& text,
+                                     const UnitCatalog& units, std::span<const int> composition) {
+  MapReader root(path, parse_yaml(path, text), "");
+  if (!root.has("types")) {
+    SideController side = read_side_block(root, composition);
+    root.finish();
+    return side;
+  }
+  SideController side;
+  MapReader types = root.map("types");
+  for (const std::string& name : types.keys()) {
+    const int type = find_unit_type(units, name);
+    if (type < 0) types.fail(name, "unknown unit type '" + name + "'");
+    MapReader block = types.map(name);
+    const SideController one = read_side_block(block, {});
+    if (one.blocks.size() != 1) block.fail("chromosome", "a type's block has 226 bits");
+    side.blocks.push_back({type, one.blocks[0].params});
+    block.finish();
+  }
+  for (const int type : composition) {
+    if (side.block_index(type) < 0)
+      types.fail_here("no block for unit type '" + units[type].name + "' of the side");
+  }
+  types.finish();
+  root.finish();
+  return side;
 }
 
 WorldSpec load_world(const std::string& path) {

@@ -1,5 +1,6 @@
 #pragma once
 // Loading the simulator's YAML configuration (configs/) into sim's types.
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,12 @@ UnitCatalog parse_units(const std::string& name, const std::string& text);
 std::vector<ScenarioSpec> parse_scenarios(const std::string& name, const std::string& text,
                                           const UnitCatalog& units);
 ControllerParams parse_controller(const std::string& name, const std::string& text);
+// A side's controller (docs/MODEL.md, "Mixed sides"): any form above (a
+// chromosome may hold one 226-bit block per type of `composition`, in its
+// order), or `types:` mapping unit-type names to such single blocks; every
+// type of `composition` needs a block.
+SideController parse_side_controller(const std::string& name, const std::string& text,
+                                     const UnitCatalog& units, std::span<const int> composition);
 
 // The whole simulator configuration of a configs/ directory.
 struct SimConfig {

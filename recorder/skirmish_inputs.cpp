@@ -73,9 +73,12 @@ PreparedSkirmish prepare(const SkirmishSetup& setup, const std::string& origin) 
       parse_scenarios(origin + ":scenarios.yaml", setup.scenarios_text, p.model.types);
   p.scenario = find_scenario(scenarios, setup.scenario);
   p.seed = setup.seed;
-  for (int side = 0; side < kSideCount; ++side)
+  for (int side = 0; side < kSideCount; ++side) {
+    const SideComposition composition = side_composition(p.scenario, side);
     p.model.controllers[side] =
-        parse_controller(origin + ":" + controller_input_name(side), setup.controllers[side].text);
+        parse_side_controller(origin + ":" + controller_input_name(side),
+                              setup.controllers[side].text, p.model.types, composition.types);
+  }
   return p;
 }
 

@@ -117,6 +117,57 @@ Chromosome encode(const ControllerParams& params) {
   return c;
 }
 
+int chromosome_bits(int type_count) {
+  return kChromosomeBits * type_count;
+}
+
+std::vector<std::uint8_t> parse_chromosome_blocks(std::string_view text) {
+  if (text.empty() || text.size() % kChromosomeBits != 0) {
+    throw InputError("chromosome: expected a multiple of " + std::to_string(kChromosomeBits) +
+                     " characters of 0/1 (one block per unit type), got " +
+                     std::to_string(text.size()));
+  }
+  std::vector<std::uint8_t> bits(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '0' && text[i] != '1') {
+      throw InputError("chromosome: character " + std::to_string(i + 1) + " is not 0 or 1");
+    }
+    bits[i] = static_cast<std::uint8_t>(text[i] - '0');
+  }
+  return bits;
+}
+
+std::string bits_to_string(std::span<const std::uint8_t> bits) {
+  std::string s(bits.size(), '0');
+  for (std::size_t i = 0; i < bits.size(); ++i) s[i] = bits[i] ? '1' : '0';
+  return s;
+}
+
+SideController decode_side(std::span<const std::uint8_t> bits, std::span<const int> composition) {
+  const int blocks = composition.empty() ? 1 : static_cast<int>(composition.size());
+  if (static_cast<int>(bits.size()) != chromosome_bits(blocks)) {
+    throw InputError("chromosome: " + std::to_string(bits.size()) + " bits for a side of " +
+                     std::to_string(blocks) + " unit type(s); expected " +
+                     std::to_string(chromosome_bits(blocks)));
+  }
+  SideController side;
+  for (int k = 0; k < blocks; ++k) {
+    Chromosome c{};
+    std::copy_n(bits.begin() + k * kChromosomeBits, kChromosomeBits, c.begin());
+    side.blocks.push_back({composition.empty() ? kEveryType : composition[k], decode(c)});
+  }
+  return side;
+}
+
+int SideController::block_index(int unit_type) const {
+  int every = -1;
+  for (int k = 0; k < static_cast<int>(blocks.size()); ++k) {
+    if (blocks[k].unit_type == unit_type) return k;
+    if (blocks[k].unit_type == kEveryType && every < 0) every = k;
+  }
+  return every;
+}
+
 std::string_view target_rule_name(TargetRule rule) {
   return rule == TargetRule::kInfluenceMap ? "influence-map" : "nearest-enemy";
 }

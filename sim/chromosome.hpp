@@ -6,8 +6,10 @@
 //   w1: 3 bits onto [0, 1] | w2: 3 bits onto [0, 1] | w3: 4 bits onto [0, 8]
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "sim/controller.hpp"
 
@@ -33,5 +35,18 @@ ControllerParams decode(const Chromosome& chromosome);
 // The chromosome whose decoding is nearest to `params` (each gene rounded to
 // its nearest code); decode(encode(decode(x))) == decode(x).
 Chromosome encode(const ControllerParams& params);
+
+// A side with several unit types (its composition, sim/scenario.hpp's
+// side_composition) is steered by a chromosome of one 226-bit block per
+// type, concatenated in the composition's order (docs/MODEL.md, "Mixed
+// sides"). The one-type chromosome is the paper's.
+int chromosome_bits(int type_count);
+// Parses 226 k characters of '0'/'1' (k >= 1); throws InputError otherwise.
+std::vector<std::uint8_t> parse_chromosome_blocks(std::string_view text);
+std::string bits_to_string(std::span<const std::uint8_t> bits);
+// Block k of `bits` decodes into the block of composition[k]. An empty
+// composition takes one block, for every type. Throws InputError when the
+// length is not chromosome_bits(composition.size()).
+SideController decode_side(std::span<const std::uint8_t> bits, std::span<const int> composition);
 
 }  // namespace micro3d

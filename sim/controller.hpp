@@ -3,6 +3,7 @@
 // function and the rule that picks the point the target field pulls toward.
 #include <array>
 #include <string_view>
+#include <vector>
 
 namespace micro3d {
 
@@ -73,5 +74,29 @@ struct ControllerParams {
 };
 
 std::string_view target_rule_name(TargetRule rule);
+
+// A side's controller: one parameter block per unit type it commands
+// (docs/MODEL.md, "Mixed sides"). A unit follows the block of its type; a
+// block for kEveryType serves each type that has no block of its own. The
+// paper's one-type sides have a single block.
+inline constexpr int kEveryType = -1;
+
+struct TypeBlock {
+  int unit_type = kEveryType;  // index into the unit catalog, or kEveryType
+  ControllerParams params{};
+};
+
+struct SideController {
+  std::vector<TypeBlock> blocks;
+
+  SideController() = default;
+  // One block for every unit type: what a parameter file or a 226-bit
+  // chromosome gives on its own.
+  SideController(const ControllerParams& every_type)  // NOLINT: implicit by design
+      : blocks{{kEveryType, every_type}} {}
+
+  // Index in `blocks` of the block that steers units of `unit_type`, or -1.
+  int block_index(int unit_type) const;
+};
 
 }  // namespace micro3d

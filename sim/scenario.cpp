@@ -1,5 +1,6 @@
 #include "sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "base/rng.hpp"
@@ -36,6 +37,21 @@ Eigen::Vector3d place_one(const GroupSpec& g, Rng& rng) {
 }
 
 }  // namespace
+
+SideComposition side_composition(const ScenarioSpec& scenario, int side) {
+  SideComposition c;
+  for (const GroupSpec& g : scenario.groups) {
+    if (g.side != side) continue;
+    const auto it = std::find(c.types.begin(), c.types.end(), g.unit_type);
+    if (it == c.types.end()) {
+      c.types.push_back(g.unit_type);
+      c.counts.push_back(g.count);
+    } else {
+      c.counts[it - c.types.begin()] += g.count;
+    }
+  }
+  return c;
+}
 
 std::vector<UnitPlacement> place_units(const ScenarioSpec& scenario, std::uint64_t seed) {
   Rng rng(seed);

@@ -51,6 +51,14 @@ struct UnitPlacement {
 
 // Places every unit of `scenario`, side 0 first, then side 1, each side's
 // groups in file order. The same (scenario, seed) always gives the same units.
+// The unit types of `side` in `scenario`, in order of their first group
+// (its composition), and the number of units of each.
+struct SideComposition {
+  std::vector<int> types;
+  std::vector<int> counts;
+};
+SideComposition side_composition(const ScenarioSpec& scenario, int side);
+
 std::vector<UnitPlacement> place_units(const ScenarioSpec& scenario, std::uint64_t seed);
 
 }  // namespace micro3d

@@ -57,6 +57,19 @@ Skirmish::Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> un
     if (model.world.weapons.start_loaded) s.cooldown[i] = t.weapon_cooldown;
   }
 
+  // INTERIM: one block per side in use.
+  for (int side = 0; side < kSideCount; ++side) {
+    int block = -2;
+    for (int i = s.side_begin[side]; i < s.side_end[side]; ++i) {
+      const int b = model.controllers[side].block_index(s.type[i]);
+      if (b < 0)
+        throw InputError("side " + std::to_string(side) +
+                         " has no parameter block for a unit type");
+      if (block != -2 && b != block) throw InputError("mixed sides not yet supported");
+      block = b;
+    }
+    side_params_[side] = block >= 0 ? &model.controllers[side].blocks[block].params : &kNoParams;
+  }
   motion_table_.assign(motion_);
   for (int side = 0; side < kSideCount; ++side) {
     const int count = s.side_end[side] - s.side_begin[side];
@@ -77,7 +90,7 @@ bool Skirmish::finished() const {
 void Skirmish::update_influence_targets() {
   SkirmishState& s = state_;
   for (int side = 0; side < kSideCount; ++side) {
-    if (model_.controllers[side].target != TargetRule::kInfluenceMap) continue;
+    if (params(side).target != TargetRule::kInfluenceMap) continue;
     const int enemy = 1 - side;
     sources_.clear();
     for (int j = s.side_begin[enemy]; j < s.side_end[enemy]; ++j) {
@@ -95,7 +108,7 @@ void Skirmish::update_influence_targets() {
     if (own > 0) centroid /= own;
     // Whose parameters weigh the enemies' influence (docs/MODEL.md).
     const int owner = model_.world.im_ownership == InfluenceOwnership::kOwnMap ? enemy : side;
-    influence_map_.build(sources_, model_.controllers[owner].im);
+    influence_map_.build(sources_, params(owner).im);
     const int cell = influence_map_.lowest_cell(centroid);
     s.im_target_cell[side] = cell;
     if (cell >= 0) s.im_target[side] = influence_map_.cell_center(cell);
@@ -106,8 +119,8 @@ void Skirmish::gather_blocks() {
   const SkirmishState& s = state_;
   for (int side = 0; side < kSideCount; ++side) {
     FieldBlock& b = blocks_[side];
-    const ControllerParams& own = model_.controllers[side];
-    const ControllerParams& other = model_.controllers[1 - side];
+    const ControllerParams& own = params(side);
+    const ControllerParams& other = params(1 - side);
     b.clear();
     for (int j = s.side_begin[side]; j < s.side_end[side]; ++j) {
       if (!s.alive[j]) continue;
@@ -123,7 +136,7 @@ void Skirmish::compute_fields() {
   const SkirmishState& s = state_;
   std::array<PairLaw, kSideCount> friend_law, enemy_law;
   for (int side = 0; side < kSideCount; ++side) {
-    const auto& f = model_.controllers[side].fields;
+    const auto& f = params(side).fields;
     friend_law[side] = {f[kFriendDistanceAttract], f[kFriendDistanceRepel]};
     enemy_law[side] = {f[kEnemyDistanceAttract], f[kEnemyDistanceRepel]};
     accumulate_friend_pairs(blocks_[side], friend_law[side]);
@@ -132,7 +145,7 @@ void Skirmish::compute_fields() {
 
   std::fill(nearest_.begin(), nearest_.end(), -1);
   for (int side = 0; side < kSideCount; ++side) {
-    const ControllerParams& c = model_.controllers[side];
+    const ControllerParams& c = params(side);
     FieldBlock& own = blocks_[side];
     const FieldBlock& enemies = blocks_[1 - side];
     for (int k = 0; k < own.count; ++k) {

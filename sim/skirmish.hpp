@@ -61,6 +61,10 @@ class Skirmish {
   void compute_fields();
   void move_units();
 
+  const ControllerParams& params(int side) const { return *side_params_[side]; }
+  static inline const ControllerParams kNoParams{};
+  std::array<const ControllerParams*, kSideCount> side_params_{};
+
   const SkirmishModel& model_;
   SkirmishState state_;
   InfluenceMap influence_map_;

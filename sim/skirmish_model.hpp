@@ -13,7 +13,7 @@ namespace micro3d {
 struct SkirmishModel {
   WorldSpec world;
   UnitCatalog types;
-  std::array<ControllerParams, kSideCount> controllers{};
+  std::array<SideController, kSideCount> controllers{};
 };
 
 }  // namespace micro3d
