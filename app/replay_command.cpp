@@ -27,23 +27,37 @@ struct ReplayOptions {
   std::string out;
 };
 
-std::string side_units(const Replay& r, int side) {
-  std::vector<int> counts(r.meta.types.size(), 0);
-  for (const auto& u : r.meta.units)
-    if (u.side == side) ++counts[u.type];
-  std::string text;
-  for (std::size_t t = 0; t < counts.size(); ++t) {
-    if (!counts[t]) continue;
-    if (!text.empty()) text += " + ";
-    text += std::to_string(counts[t]) + " " + r.meta.types[t].name;
-  }
-  return text;
-}
-
 int side_shots(const Replay& r, int side) {
   int n = 0;
   for (const auto& s : r.shots) n += r.meta.units[s.shooter].side == side;
   return n;
+}
+
+// What the units of one type of one side did: their count, how many are
+// alive at the end, their shots and the damage those dealt.
+struct TypeTally {
+  int units = 0, alive = 0, shots = 0;
+  double damage_dealt = 0;
+};
+
+TypeTally type_tally(const Replay& r, int side, int type) {
+  TypeTally t;
+  const auto of_group = [&](int unit) {
+    return unit >= 0 && unit < static_cast<int>(r.meta.units.size()) &&
+           r.meta.units[unit].side == side && r.meta.units[unit].type == type;
+  };
+  const replay::Frame* last = r.frames.empty() ? nullptr : &r.frames.back();
+  for (int i = 0; i < static_cast<int>(r.meta.units.size()); ++i) {
+    if (!of_group(i)) continue;
+    ++t.units;
+    if (last && i < static_cast<int>(last->alive.size()) && last->alive[i]) ++t.alive;
+  }
+  for (const auto& s : r.shots) {
+    if (!of_group(s.shooter)) continue;
+    ++t.shots;
+    t.damage_dealt += s.damage;
+  }
+  return t;
 }
 
 nlohmann::json behaviour_json(const replay::SideBehaviour& b) {
@@ -94,13 +108,25 @@ void print_info_json(const std::string& file, std::uint64_t bytes, const Replay&
     for (const auto& u : m.units) units += u.side == side;
     j["sides"].push_back({{"name", m.sides[side].name},
                           {"units", units},
-                          {"composition", side_units(r, side)},
+                          {"composition", replay::side_composition(m, side)},
                           {"controller", m.sides[side].controller},
                           {"alive", r.summary.alive[side]},
                           {"damage_dealt", r.summary.damage_dealt[side]},
                           {"total_hp", r.summary.total_hp[side]},
                           {"shots", side_shots(r, side)},
                           {"behaviour", behaviour_json(behaviour.sides[side])}});
+    // A side of several types also lists each type; one-type sides are as
+    // they always were.
+    if (behaviour.types[side].size() < 2) continue;
+    for (const auto& tb : behaviour.types[side]) {
+      const TypeTally t = type_tally(r, side, tb.type);
+      j["sides"][side]["types"].push_back({{"name", m.types[tb.type].name},
+                                           {"units", t.units},
+                                           {"alive", t.alive},
+                                           {"damage_dealt", t.damage_dealt},
+                                           {"shots", t.shots},
+                                           {"behaviour", behaviour_json(tb.behaviour)}});
+    }
   }
   if (m.member.present)
     j["member"] = {{"run", m.member.run},
@@ -116,6 +142,22 @@ void print_info_json(const std::string& file, std::uint64_t bytes, const Replay&
                   {"damage_done", r.summary.damage_done},
                   {"survival", r.summary.survival}};
   std::printf("%s\n", j.dump().c_str());
+}
+
+// The two lines of a side's (or a type's) behaviour, indented by `indent`.
+void print_behaviour_text(const replay::SideBehaviour& b, int indent) {
+  std::string labels;
+  for (const auto& l : b.labels) labels += (labels.empty() ? "" : "+") + l;
+  std::printf(
+      "%*sbehaviour %s: fire rate %.2f, contact %.2f, outranging %.2f, shots moving away "
+      "%.2f\n",
+      indent, "", labels.empty() ? "none" : labels.c_str(), b.fire_rate, b.contact_share,
+      b.outranging_share, b.shots_moving_away);
+  std::printf(
+      "%*snearest enemy %.2f x own range (%.2f x its range), retreating %.2f, surround %.2f "
+      "(3D %.2f, %d samples), spread x%.2f\n",
+      indent, "", b.nearest_over_own_range, b.nearest_over_enemy_range, b.retreat_share, b.surround,
+      b.surround_3d, b.surround_samples, b.spread_ratio);
 }
 
 void print_info_text(const std::string& file, std::uint64_t bytes, const Replay& r,
@@ -138,23 +180,19 @@ void print_info_text(const std::string& file, std::uint64_t bytes, const Replay&
         m.member.front_index + 1, m.member.front_size, m.member.run.c_str(), m.member.damage_done,
         m.member.survival);
   for (int side = 0; side < replay::kSides; ++side) {
-    const auto& b = behaviour.sides[side];
     std::printf("  %-9s %s, controller %s: alive %d, damage dealt %.1f, %d shots\n",
-                m.sides[side].name.c_str(), side_units(r, side).c_str(),
+                m.sides[side].name.c_str(), replay::side_composition(m, side).c_str(),
                 m.sides[side].controller.c_str(), r.summary.alive[side],
                 r.summary.damage_dealt[side], side_shots(r, side));
-    std::string labels;
-    for (const auto& l : b.labels) labels += (labels.empty() ? "" : "+") + l;
-    std::printf(
-        "            behaviour %s: fire rate %.2f, contact %.2f, outranging %.2f, shots "
-        "moving away %.2f\n",
-        labels.empty() ? "none" : labels.c_str(), b.fire_rate, b.contact_share, b.outranging_share,
-        b.shots_moving_away);
-    std::printf(
-        "            nearest enemy %.2f x own range (%.2f x its range), retreating %.2f, "
-        "surround %.2f (3D %.2f, %d samples), spread x%.2f\n",
-        b.nearest_over_own_range, b.nearest_over_enemy_range, b.retreat_share, b.surround,
-        b.surround_3d, b.surround_samples, b.spread_ratio);
+    print_behaviour_text(behaviour.sides[side], 12);
+    // A side of several types: each type's own count, outcome and behaviour.
+    if (behaviour.types[side].size() < 2) continue;
+    for (const auto& tb : behaviour.types[side]) {
+      const TypeTally t = type_tally(r, side, tb.type);
+      std::printf("            %d %s: alive %d, damage dealt %.1f, %d shots\n", t.units,
+                  m.types[tb.type].name.c_str(), t.alive, t.damage_dealt, t.shots);
+      print_behaviour_text(tb.behaviour, 14);
+    }
   }
   const int w = r.summary.winner;
   std::printf("  outcome   %s; damage done %.4f, survival %.4f\n",

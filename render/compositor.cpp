@@ -14,12 +14,6 @@
 namespace micro3d::render {
 namespace {
 
-std::vector<std::string> type_names(const replay::Replay& r) {
-  std::vector<std::string> names;
-  for (const auto& t : r.meta.types) names.push_back(t.name);
-  return names;
-}
-
 // cairo over the frame's own pixels: our BGRA top-down layout is ARGB32.
 struct FrameCairo {
   cairo_surface_t* surface;
@@ -70,9 +64,7 @@ std::vector<Viewport> grid_viewports(int count, int width, int height) {
 }
 
 Compositor::Compositor(const GlContext& gl, const RenderStyle& style, const Clip& first)
-    : style_(style),
-      scene_(gl.gl(), style.width, style.height, style, first.playback->world(),
-             type_names(first.replay)) {}
+    : style_(style), scene_(gl.gl(), style.width, style.height, style, first.playback->world()) {}
 
 // The last frame shows the skirmish's very end (its outcome), even when the
 // end falls between two video frames.

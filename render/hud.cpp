@@ -37,6 +37,7 @@ constexpr double kTimeRow = 1.15;
 constexpr double kTimeBar = 0.14;
 constexpr double kAfterTime = 0.6;
 constexpr double kSideRow = 1.35;
+constexpr double kLegendRow = 1.05;  // a side's unit types, under its row (mixed sides only)
 constexpr double kAfterSides = 0.45;
 constexpr double kBarLabelRow = 1.15;
 constexpr double kBar = 0.42;
@@ -204,7 +205,8 @@ double banner_top(double h, double band_h, double clear_from, double clear_to) {
   return clear_from <= hi ? std::clamp(centred, clear_from, hi) : centred;
 }
 
-// Row positions of the panel, shared by hud_layout and draw_hud.
+// Row positions of the panel, shared by hud_layout and draw_hud; `legend`
+// adds a unit-type row under each side's row.
 struct PanelRows {
   HudLayout layout;
   double pad = 0;
@@ -212,21 +214,27 @@ struct PanelRows {
   std::array<double, 2> side_y{};
 };
 
-PanelRows panel_rows(int width, int height, const HudStyle& style) {
+PanelRows panel_rows(int width, int height, const HudStyle& style, bool legend) {
   PanelRows rows;
   HudLayout& l = rows.layout;
   if (width <= 0 || height <= 0) return rows;
   const double w = width, h = height;
+  const double legend_rows = legend ? 2 * kLegendRow : 0;
+  const double panel_height = kPanelHeight + legend_rows;
   double fs = std::max(kHudFont * std::min(w, h), kMinHudPx) * sane_scale(style.font_scale);
   // Shrinking beats spilling when a large font_scale or an odd aspect ratio
   // would not leave room for the panel, the footer and their margins.
   fs = std::min(
-      {fs, h / (kPanelHeight + kFooterRow + 3 * kMargin), w / (kPanelWidth + 2 * kMargin)});
+      {fs, h / (panel_height + kFooterRow + 3 * kMargin), w / (kPanelWidth + 2 * kMargin)});
+  // The legend's taller panel must still leave the outcome banner its band
+  // between the panel and the footer (a one-type HUD is laid out as it
+  // always was, where that room is there down to 426x240).
+  if (legend) fs = std::min(fs, h / (panel_height + kFooterRow + kBannerBand + 1 + 3 * kMargin));
   l.font_px = fs;
   l.margin = kMargin * fs;
   const double m = l.margin;
   rows.pad = kPad * fs;
-  l.panel = {m, m, kPanelWidth * fs, kPanelHeight * fs};
+  l.panel = {m, m, kPanelWidth * fs, panel_height * fs};
   const double x = m + rows.pad, cw = l.panel.w - 2 * rows.pad;
   double y = m + rows.pad;
   rows.title_y = y;
@@ -235,8 +243,16 @@ PanelRows panel_rows(int width, int height, const HudStyle& style) {
   y += kTimeRow * fs;
   l.time_bar = {x, y, cw, kTimeBar * fs};
   y += (kTimeBar + kAfterTime) * fs;
-  rows.side_y = {y, y + kSideRow * fs};
-  y += (2 * kSideRow + kAfterSides) * fs;
+  if (legend) {
+    const double row = (kSideRow + kLegendRow) * fs;
+    rows.side_y = {y, y + row};
+    for (int side = 0; side < 2; ++side)
+      l.legend[side] = {x, rows.side_y[side] + kSideRow * fs, cw, kLegendRow * fs};
+    y += 2 * row + kAfterSides * fs;
+  } else {
+    rows.side_y = {y, y + kSideRow * fs};
+    y += (2 * kSideRow + kAfterSides) * fs;
+  }
   rows.damage_label_y = y;
   y += kBarLabelRow * fs;
   l.damage_bar = {x, y, cw, kBar * fs};
@@ -278,6 +294,53 @@ void draw_side_row(cairo_t* cr, const PanelRows& rows, int side, const HudState&
            right - alive.width() - 0.6 * fs - name_x, 0.8, name);
   set_rgb(cr, style.text, alpha);
   show_text(cr, style.font, name, name_x, baseline_in(y, row_h, name.size));
+}
+
+// A unit type's mesh as a small flat glyph in a size x size box: the dart an
+// arrowhead pointing right, the diamond a rhombus.
+void draw_glyph(cairo_t* cr, UnitMesh mesh, double x, double y, double size) {
+  if (mesh == UnitMesh::kDart) {
+    cairo_move_to(cr, x + size, y + size / 2);
+    cairo_line_to(cr, x, y + 0.08 * size);
+    cairo_line_to(cr, x + 0.3 * size, y + size / 2);
+    cairo_line_to(cr, x, y + 0.92 * size);
+  } else {
+    cairo_move_to(cr, x + size / 2, y);
+    cairo_line_to(cr, x + size, y + size / 2);
+    cairo_line_to(cr, x + size / 2, y + size);
+    cairo_line_to(cr, x, y + size / 2);
+  }
+  cairo_close_path(cr);
+  cairo_fill(cr);
+}
+
+// The legend row of a side with its unit types side by side, each a glyph of
+// its mesh in the side's colour and "FVulture 3/3", in equal shares of the
+// row (a share too narrow shrinks its text, then cuts it).
+void draw_legend_row(cairo_t* cr, const PanelRows& rows, int side, const HudState& state,
+                     const HudStyle& style) {
+  const std::vector<HudUnitType>& types = state.types[side];
+  const HudRect& r = rows.layout.legend[side];
+  if (types.empty() || r.w <= 0) return;
+  const double fs = rows.layout.font_px;
+  // Indented to the side's name, past its swatch.
+  const double x0 = r.x + 0.72 * fs + 0.5 * fs, right = r.x + r.w;
+  const double share = (right - x0) / static_cast<double>(types.size());
+  const double glyph = 0.62 * fs, gap = 0.3 * fs;
+  char buf[kMaxTextBytes];
+  TextLine line;
+  for (std::size_t k = 0; k < types.size(); ++k) {
+    const HudUnitType& t = types[k];
+    const double x = x0 + static_cast<double>(k) * share;
+    const double alpha = t.units > 0 && t.alive <= 0 ? 0.45 : 1.0;
+    set_rgb(cr, style.side_colours[side], alpha);
+    draw_glyph(cr, t.mesh, x, r.y + (r.h - glyph) / 2, glyph);
+    const int n = std::snprintf(buf, sizeof buf, "%s %d/%d", t.name.c_str(), t.alive, t.units);
+    const std::size_t len = n < 0 ? 0 : std::min<std::size_t>(n, sizeof buf - 1);
+    fit_text(cr, style.font, buf, len, false, 0.72 * fs, share - glyph - 2 * gap, 0.8, line);
+    set_rgb(cr, style.text, 0.82 * alpha);
+    show_text(cr, style.font, line, x + glyph + gap, baseline_in(r.y, r.h, line.size));
+  }
 }
 
 void draw_bar_block(cairo_t* cr, const PanelRows& rows, double label_y, const HudRect& bar,
@@ -393,13 +456,22 @@ void draw_card_background(cairo_t* cr, double w, double h, const HudStyle& style
 }  // namespace
 
 HudLayout hud_layout(int width, int height, const HudStyle& style) {
-  return panel_rows(width, height, style).layout;
+  return panel_rows(width, height, style, false).layout;
+}
+
+HudLayout hud_layout(int width, int height, const HudStyle& style, const HudState& state) {
+  return panel_rows(width, height, style, has_type_legend(state)).layout;
+}
+
+bool has_type_legend(const HudState& state) {
+  return state.types[0].size() > 1 || state.types[1].size() > 1;
 }
 
 void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const HudStyle& style) {
   if (!usable(cr, width, height)) return;
   Scope scope(cr, width, height);
-  const PanelRows rows = panel_rows(width, height, style);
+  const bool legend = has_type_legend(state);
+  const PanelRows rows = panel_rows(width, height, style, legend);
   const HudLayout& l = rows.layout;
   const double fs = l.font_px;
   const HudRect& p = l.panel;
@@ -424,8 +496,10 @@ void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const H
   show_text(cr, style.font, line, x, baseline_in(rows.time_y, kTimeRow * fs, line.size));
   draw_bar(cr, l.time_bar, len > 0 ? clamp01(t / len) : 0, style.text, 0.7, style);
 
-  draw_side_row(cr, rows, 0, state, style);
-  draw_side_row(cr, rows, 1, state, style);
+  for (int side = 0; side < 2; ++side) {
+    draw_side_row(cr, rows, side, state, style);
+    if (legend) draw_legend_row(cr, rows, side, state, style);
+  }
   draw_bar_block(cr, rows, rows.damage_label_y, l.damage_bar, "damage done", state.damage_done,
                  style.side_colours[0], style);
   draw_bar_block(cr, rows, rows.survival_label_y, l.survival_bar, "survival", state.survival,

@@ -17,6 +17,7 @@
 #include <cairo.h>
 
 #include "base/colour.hpp"
+#include "render/meshes.hpp"
 
 namespace micro3d::render {
 
@@ -32,11 +33,23 @@ struct HudStyle {
   std::string font = "DejaVu Sans";  // cairo toy font family; empty: "sans-serif"
 };
 
+// One unit type of a side in the HUD's legend: its name, the mesh it is
+// drawn with (shown as a small glyph) and how many of its units are alive.
+struct HudUnitType {
+  std::string name;  // "FVulture"
+  UnitMesh mesh = UnitMesh::kDart;
+  int alive = 0, units = 0;
+};
+
 struct HudState {
   double game_time = 0;    // seconds
   double game_length = 0;  // seconds of the whole skirmish; 0: unknown, not shown
   std::array<std::string, 2> side_names{"player", "opponent"};
   std::array<int, 2> alive{}, units{};
+  // Each side's unit types. When either side has two or more, the panel has
+  // a legend row under each side's row (glyph, name, alive/units per type);
+  // otherwise the HUD is the one of a one-type skirmish.
+  std::array<std::vector<HudUnitType>, 2> types;
   double damage_done = 0;  // so far, 0..1 (side 0's damage dealt / side 1's total hp)
   double survival = 1;     // so far, 0..1
   std::string member;      // e.g. "member 69 (knee)  damage done 0.035  survival 0.556"
@@ -53,17 +66,23 @@ struct HudRect {
 // in the context's user space. Text-sized elements (the pill, the banner's
 // text) are measured while drawing and only bounded by these.
 struct HudLayout {
-  double font_px = 0;    // the base text size every element derives from
-  double margin = 0;     // distance of the panel and the footer from the frame edges
-  HudRect panel;         // the top-left panel
-  HudRect time_bar;      // thin progress line of game_time / game_length
-  HudRect damage_bar;    // track of "damage done"; the fill spans x .. x + w * damage_done
-  HudRect survival_bar;  // track of "survival"
-  HudRect footer;        // the row the behaviour pill and member line may use
-  HudRect banner;        // the band of the outcome banner
+  double font_px = 0;             // the base text size every element derives from
+  double margin = 0;              // distance of the panel and the footer from the frame edges
+  HudRect panel;                  // the top-left panel
+  HudRect time_bar;               // thin progress line of game_time / game_length
+  std::array<HudRect, 2> legend;  // each side's unit-type row (zero size: no legend)
+  HudRect damage_bar;             // track of "damage done"; the fill spans x .. x + w * damage_done
+  HudRect survival_bar;           // track of "survival"
+  HudRect footer;                 // the row the behaviour pill and member line may use
+  HudRect banner;                 // the band of the outcome banner
 };
 
 HudLayout hud_layout(int width, int height, const HudStyle& style);
+// The layout of `state`'s HUD: with the legend rows when it has them.
+HudLayout hud_layout(int width, int height, const HudStyle& style, const HudState& state);
+
+// Whether `state` has the unit-type legend: some side has several types.
+bool has_type_legend(const HudState& state);
 
 // The HUD of one skirmish, scaled to a frame (or tile) of width x height.
 void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const HudStyle& style);

@@ -135,21 +135,28 @@ struct Reel {
 };
 
 // What a replay says of itself (its member, this skirmish for the member's
-// side) and the behaviour label replays/ gives that side.
+// side) and the behaviour label replays/ gives that side; when a side has
+// several unit types, both sides' compositions as well.
 Card caption_of(const Clip& clip, const replay::IndexedReplay& entry) {
+  const replay::Metadata& meta = clip.replay.meta;
   const replay::MemberReplay m =
-      replay::member_replay_of(clip.replay.meta, clip.replay.summary, entry.member_side);
-  const std::string behaviour =
-      replay::analyse_behaviour(clip.replay).sides[entry.member_side].label;
+      replay::member_replay_of(meta, clip.replay.summary, entry.member_side);
+  const replay::Behaviour b = replay::analyse_behaviour(clip.replay);
+  const std::string behaviour = "behaviour: " + replay::behaviour_text(b, meta, entry.member_side);
   const std::string skirmish = entry.scenario_label + ": damage done " +
                                fixed3(m.result.damage_done) + ", survival " +
                                fixed3(m.result.survival);
-  if (!m.has_member)
-    return {fs::path(entry.file).filename().string(), {skirmish, "behaviour: " + behaviour}};
-  return {"member " + std::to_string(m.member) + " (" + m.role + ")",
-          {"front: damage done " + fixed3(m.member_damage_done) + ", survival " +
-               fixed3(m.member_survival),
-           skirmish, "behaviour: " + behaviour}};
+  std::vector<std::string> lines;
+  if (m.has_member)
+    lines.push_back("front: damage done " + fixed3(m.member_damage_done) + ", survival " +
+                    fixed3(m.member_survival));
+  if (b.types[0].size() > 1 || b.types[1].size() > 1)
+    lines.push_back(meta.sides[0].name + ": " + replay::side_composition(meta, 0) + "  against  " +
+                    meta.sides[1].name + ": " + replay::side_composition(meta, 1));
+  lines.push_back(skirmish);
+  lines.push_back(behaviour);
+  if (!m.has_member) return {fs::path(entry.file).filename().string(), lines};
+  return {"member " + std::to_string(m.member) + " (" + m.role + ")", lines};
 }
 
 // The index (written by replays/replay_index, as `micro3d record` and the

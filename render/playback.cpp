@@ -8,6 +8,9 @@ namespace micro3d::render {
 
 Playback::Playback(const replay::Replay& replay, const RenderStyle& style)
     : replay_(replay), style_(style), behaviour_(replay::analyse_behaviour(replay)) {
+  std::vector<std::string> type_names;
+  for (const auto& t : replay.meta.types) type_names.push_back(t.name);
+  looks_ = unit_type_looks(style, type_names);
   const int n = static_cast<int>(replay.meta.units.size());
   death_tick_.assign(n, -1);
   for (const auto& d : replay.deaths) death_tick_[d.unit] = d.tick;
@@ -86,6 +89,8 @@ void Playback::scene_at(double t, SceneFrame& out) const {
     UnitDraw& u = out.units[i];
     u.side = replay_.meta.units[i].side;
     u.type = replay_.meta.units[i].type;
+    u.mesh = looks_[u.type].mesh;
+    u.size = looks_[u.type].size;
     u.position = position(i, k, a);
     Eigen::Vector3d h(f0.hx[i] + a * (f1.hx[i] - f0.hx[i]), f0.hy[i] + a * (f1.hy[i] - f0.hy[i]),
                       f0.hz[i] + a * (f1.hz[i] - f0.hz[i]));
@@ -142,10 +147,22 @@ HudState Playback::hud_at(double t) const {
   h.game_time = std::clamp(t, 0.0, duration());
   h.game_length = duration();
   h.side_names = {meta.sides[0].name, meta.sides[1].name};
+  // Each side's types in the catalog's order (behaviour_.types has them).
+  std::array<std::vector<int>, 2> slot;  // per side, per type: index in h.types, or -1
+  for (int side = 0; side < 2; ++side) {
+    slot[side].assign(meta.types.size(), -1);
+    for (const replay::TypeBehaviour& tb : behaviour_.types[side]) {
+      slot[side][tb.type] = static_cast<int>(h.types[side].size());
+      h.types[side].push_back({meta.types[tb.type].name, looks_[tb.type].mesh, 0, 0});
+    }
+  }
   for (int i = 0; i < static_cast<int>(meta.units.size()); ++i) {
     const int side = meta.units[i].side & 1;
+    const bool alive = alive_at(i, k, a, nullptr);
     h.units[side] += 1;
-    h.alive[side] += alive_at(i, k, a, nullptr) ? 1 : 0;
+    h.alive[side] += alive ? 1 : 0;
+    const int s = slot[side][meta.units[i].type];
+    if (s >= 0) h.types[side][s].units += 1, h.types[side][s].alive += alive ? 1 : 0;
   }
   const auto& total = replay_.summary.total_hp;
   h.damage_done = total[1] > 0 ? damage_by_tick_[now][0] / total[1] : 0;
@@ -165,7 +182,7 @@ HudState Playback::hud_at(double t) const {
   // The side a front member's chromosome drives (the opponent in a zealot run).
   const int evolving =
       meta.sides[1].controller == "chromosome" && meta.sides[0].controller != "chromosome" ? 1 : 0;
-  h.behaviour = behaviour_.sides[evolving].label;
+  h.behaviour = replay::behaviour_text(behaviour_, meta, evolving);
   if (t >= duration() && duration() > 0) {
     const int w = replay_.summary.winner;
     h.outcome = w < 0 ? "no winner" : meta.sides[w].name + " wins";

@@ -37,6 +37,7 @@ class Playback {
   const replay::Replay& replay_;
   RenderStyle style_;
   replay::Behaviour behaviour_;
+  std::vector<UnitTypeLook> looks_;                    // per unit type of the replay
   std::vector<int> death_tick_;                        // per unit; -1: survived
   std::vector<std::array<double, 2>> damage_by_tick_;  // cumulative damage dealt by side
 };

@@ -8,13 +8,17 @@
 
 #include <Eigen/Core>
 
+#include "render/meshes.hpp"
+
 namespace micro3d::render {
 
 struct UnitDraw {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   Eigen::Vector3d heading = Eigen::Vector3d::UnitX();  // unit length
   int side = 0;
-  int type = 0;
+  int type = 0;                     // index into the replay's unit types
+  UnitMesh mesh = UnitMesh::kDart;  // its type's (render/style.hpp, unit_type_looks)
+  double size = 40;                 // world units, nose to tail
   double hp_fraction = 1;
   bool alive = true;
   double since_death = -1;  // game seconds since it died (dead units only)

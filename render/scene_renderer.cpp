@@ -196,18 +196,8 @@ constexpr double kMinUnitPixels = 20;
 }  // namespace
 
 SceneRenderer::SceneRenderer(const GlApi& gl, int width, int height, const RenderStyle& style,
-                             const WorldBox& world, const std::vector<std::string>& type_names)
+                             const WorldBox& world)
     : gl_(gl), width_(width), height_(height), style_(style), world_(world) {
-  for (std::size_t t = 0; t < type_names.size(); ++t) {
-    // Unlisted (or listed without a mesh): the dart for the first type, the
-    // flyer, and diamonds after.
-    UnitMesh mesh = t == 0 ? UnitMesh::kDart : UnitMesh::kDiamond;
-    double size = 40;
-    for (const auto& ts : style.types)
-      if (ts.name == type_names[t]) mesh = ts.mesh.value_or(mesh), size = ts.size;
-    type_mesh_.push_back(mesh);
-    type_size_.push_back(size);
-  }
   build_framebuffers();
   build_programs();
   build_meshes();
@@ -330,14 +320,13 @@ void SceneRenderer::upload_instances(const SceneFrame& frame, double min_size) {
   for (const UnitDraw& u : frame.units) {
     if (!u.alive) continue;
     const Rgb& c = style_.hud.side_colours[u.side & 1];
-    const int t = std::clamp(u.type, 0, static_cast<int>(type_mesh_.size()) - 1);
-    auto& out = instances_by_mesh_[static_cast<std::size_t>(type_mesh_[t])];
+    auto& out = instances_by_mesh_[static_cast<std::size_t>(u.mesh)];
     out.insert(out.end(),
                {static_cast<float>(u.position.x()), static_cast<float>(u.position.y()),
                 static_cast<float>(u.position.z()), static_cast<float>(u.heading.x()),
                 static_cast<float>(u.heading.y()), static_cast<float>(u.heading.z()),
                 static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b), 1.0f,
-                static_cast<float>(std::max(type_size_[t], min_size))});
+                static_cast<float>(std::max(u.size, min_size))});
   }
 }
 

@@ -26,9 +26,10 @@ struct Viewport {
 
 class SceneRenderer {
  public:
-  // `type_names`: the replay's unit types, matched to style.types by name.
+  // Each unit is drawn with the mesh and size its UnitDraw carries, so tiles
+  // of replays with different unit types share one renderer.
   SceneRenderer(const GlApi& gl, int width, int height, const RenderStyle& style,
-                const WorldBox& world, const std::vector<std::string>& type_names);
+                const WorldBox& world);
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
@@ -59,8 +60,6 @@ class SceneRenderer {
   int width_, height_;
   RenderStyle style_;
   WorldBox world_;
-  std::vector<UnitMesh> type_mesh_;  // per unit type of the replay
-  std::vector<double> type_size_;
 
   // Every GL object is owned by a handle, declared in the order they are
   // made: a constructor that throws half way deletes what it made.

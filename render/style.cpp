@@ -117,6 +117,19 @@ const std::vector<std::string>& x264_presets() {
   return presets;
 }
 
+std::vector<UnitTypeLook> unit_type_looks(const RenderStyle& style,
+                                          const std::vector<std::string>& type_names) {
+  std::vector<UnitTypeLook> looks;
+  for (std::size_t t = 0; t < type_names.size(); ++t) {
+    UnitTypeLook look;
+    look.mesh = t == 0 ? UnitMesh::kDart : UnitMesh::kDiamond;
+    for (const UnitTypeStyle& ts : style.types)
+      if (ts.name == type_names[t]) look.mesh = ts.mesh.value_or(look.mesh), look.size = ts.size;
+    looks.push_back(look);
+  }
+  return looks;
+}
+
 RenderStyle load_style(const std::string& path) {
   MapReader top(path, load_yaml_file(path), "");
   RenderStyle s;

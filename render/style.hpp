@@ -43,6 +43,12 @@ struct UnitTypeStyle {
   double size = 40;              // world units, nose to tail
 };
 
+// How one unit type of a replay is drawn, whichever side its units are on.
+struct UnitTypeLook {
+  UnitMesh mesh = UnitMesh::kDart;
+  double size = 40;  // world units, nose to tail
+};
+
 struct RenderStyle {
   int width = 1280, height = 720;
   int fps = 30;
@@ -66,6 +72,13 @@ struct RenderStyle {
   CameraStyle camera;
   HudStyle hud;
 };
+
+// The look of each of a replay's unit types (its catalog, Metadata::types,
+// in order): the style's entry of that name; a type not listed, or listed
+// without a mesh, gets the dart if it is the catalog's first type and the
+// diamond otherwise, and a type not listed the size 40.
+std::vector<UnitTypeLook> unit_type_looks(const RenderStyle& style,
+                                          const std::vector<std::string>& type_names);
 
 // Reads a style file; throws BadInput (base's InputError) "FILE:LINE:COL:
 // KEY: ..." for anything malformed, out of range or unknown.

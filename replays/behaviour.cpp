@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -134,12 +135,24 @@ void add_direction(VictimSums& v, double sx, double sy, double sz) {
   v.xy += sx * sy, v.xz += sx * sz, v.yz += sy * sz;
 }
 
+// The units of one type of one side, measured as if they were the whole
+// side: the side's other units are left out of the pass (they are neither
+// enemies nor attackers of anyone), the other side is kept whole.
+struct TypeGroup {
+  int side = -1;  // -1: no group, every unit counts
+  int type = -1;
+};
+
+bool left_out(const UnitInfo& u, const TypeGroup& group) {
+  return u.side == group.side && u.type != group.type;
+}
+
 // One pass over a replay: the sums of every metric, then the metrics and
 // labels of each side. Stages in the order they run.
 class BehaviourPass {
  public:
-  explicit BehaviourPass(const Replay& replay)
-      : replay_(replay), n_(replay.meta.units.size()), unit_(n_), scratch_(n_) {
+  BehaviourPass(const Replay& replay, TypeGroup group)
+      : replay_(replay), group_(group), n_(replay.meta.units.size()), unit_(n_), scratch_(n_) {
     read_unit_constants();
   }
 
@@ -163,7 +176,7 @@ class BehaviourPass {
     for (std::size_t i = 0; i < n_; ++i) {
       const UnitInfo& u = meta.units[i];
       if (u.side < 0 || u.side >= kSides || u.type < 0 ||
-          u.type >= static_cast<int>(meta.types.size()))
+          u.type >= static_cast<int>(meta.types.size()) || left_out(u, group_))
         continue;
       const UnitTypeInfo& t = meta.types[u.type];
       UnitConstants& c = unit_[i];
@@ -327,6 +340,7 @@ class BehaviourPass {
   }
 
   const Replay& replay_;
+  TypeGroup group_;
   std::size_t n_;
   std::vector<UnitConstants> unit_;
   std::array<std::vector<int>, kSides> members_;
@@ -335,10 +349,45 @@ class BehaviourPass {
   Behaviour out_;
 };
 
+// The unit types a side has, in the metadata's type order (units whose side
+// or type is not in the metadata are ignored, as everywhere here).
+std::vector<int> side_types(const Metadata& meta, int side) {
+  std::vector<std::uint8_t> has(meta.types.size(), 0);
+  for (const UnitInfo& u : meta.units)
+    if (u.side == side && u.type >= 0 && u.type < static_cast<int>(has.size())) has[u.type] = 1;
+  std::vector<int> types;
+  for (std::size_t t = 0; t < has.size(); ++t)
+    if (has[t]) types.push_back(static_cast<int>(t));
+  return types;
+}
+
 }  // namespace
 
+std::string behaviour_text(const Behaviour& behaviour, const Metadata& meta, int side) {
+  const std::vector<TypeBehaviour>& types = behaviour.types[side];
+  if (types.size() < 2) return behaviour.sides[side].label;
+  std::string text;
+  for (const TypeBehaviour& t : types)
+    text += (text.empty() ? "" : ", ") + meta.types[t.type].name + " " + t.behaviour.label;
+  return text;
+}
+
+// The whole sides in one pass; then, for a side of several types, one pass
+// per type with the side's other types left out. A side of one type is its
+// own only group, so it costs no second pass.
 Behaviour analyse_behaviour(const Replay& replay) {
-  return BehaviourPass(replay).run();
+  Behaviour out = BehaviourPass(replay, TypeGroup{}).run();
+  for (int side = 0; side < kSides; ++side) {
+    const std::vector<int> types = side_types(replay.meta, side);
+    if (types.size() == 1) {
+      out.types[side].push_back({types.front(), out.sides[side]});
+      continue;
+    }
+    for (int type : types)
+      out.types[side].push_back(
+          {type, BehaviourPass(replay, TypeGroup{side, type}).run().sides[side]});
+  }
+  return out;
 }
 
 }  // namespace micro3d::replay

@@ -40,10 +40,27 @@ struct SideBehaviour {
   std::string label;                // the first of `labels`, or "none"
 };
 
+// One unit type of a side: the side's metrics computed over that type's
+// units alone (docs/BEHAVIOUR.md, "Sides of several types"): its own
+// unit-ticks, shots, spread and surround (attackers of that type only),
+// against every living unit of the other side.
+struct TypeBehaviour {
+  int type = 0;  // index into Metadata::types
+  SideBehaviour behaviour;
+};
+
 struct Behaviour {
   std::array<SideBehaviour, kSides> sides;
+  // Per side, one entry per unit type the side has, in the metadata's type
+  // order. A side of one type has one entry equal to `sides[side]`.
+  std::array<std::vector<TypeBehaviour>, kSides> types;
 };
 
 Behaviour analyse_behaviour(const Replay& replay);
+
+// What a viewer is told of a side's behaviour: its label, or for a side of
+// several types each type's, "FVulture kiting, FZealot none" (the
+// renderer's HUD pill, tile labels and reel captions).
+std::string behaviour_text(const Behaviour& behaviour, const Metadata& meta, int side);
 
 }  // namespace micro3d::replay

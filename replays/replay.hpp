@@ -110,4 +110,9 @@ struct Replay {
   Summary summary;
 };
 
+// A side's composition, "3 FVulture + 10 FZealot": each unit type the side
+// has, in the metadata's type order, with its count (`replay info`, the
+// renderer's reel captions).
+std::string side_composition(const Metadata& meta, int side);
+
 }  // namespace micro3d::replay

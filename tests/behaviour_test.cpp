@@ -540,5 +540,118 @@ TEST(Behaviour, CoincidentUnitsAndMalformedEventsDoNotBreakIt) {
   EXPECT_NEAR(result.sides[0].shots_moving_away, 0, kTol);
 }
 
+// Every metric of two behaviours, bit for bit.
+void expect_same(const SideBehaviour& a, const SideBehaviour& b) {
+  EXPECT_EQ(a.units, b.units);
+  EXPECT_EQ(a.unit_ticks, b.unit_ticks);
+  EXPECT_EQ(a.shots, b.shots);
+  EXPECT_EQ(a.surround_samples, b.surround_samples);
+  const double av[] = {a.fire_rate,
+                       a.contact_share,
+                       a.outranging_share,
+                       a.shots_moving_away,
+                       a.nearest_over_own_range,
+                       a.nearest_over_enemy_range,
+                       a.retreat_share,
+                       a.surround,
+                       a.surround_3d,
+                       a.spread_start,
+                       a.spread_ratio};
+  const double bv[] = {b.fire_rate,
+                       b.contact_share,
+                       b.outranging_share,
+                       b.shots_moving_away,
+                       b.nearest_over_own_range,
+                       b.nearest_over_enemy_range,
+                       b.retreat_share,
+                       b.surround,
+                       b.surround_3d,
+                       b.spread_start,
+                       b.spread_ratio};
+  for (std::size_t k = 0; k < std::size(av); ++k) EXPECT_EQ(av[k], bv[k]) << "metric " << k;
+  EXPECT_EQ(a.labels, b.labels);
+  EXPECT_EQ(a.label, b.label);
+}
+
+// Side 0 of several types: the kiting duels' three vultures, and three
+// zealots of its own 20000 away running from the enemy at top speed without
+// firing. Side 1: the duels' three chasing zealots.
+ReplayBuilder mixed_kiters_and_runners() {
+  ReplayBuilder b;
+  for (int k = 0; k < 3; ++k) b.add(kVulture, 0, linear({240, 2000.0 * k, 500}, {40, 0, 0}));
+  for (int k = 0; k < 3; ++k) b.add(kZealot, 0, linear({0, 20000 + 100.0 * k, 500}, {0, 40, 0}));
+  for (int k = 0; k < 3; ++k) b.add(kZealot, 1, linear({0, 2000.0 * k, 500}, {40, 0, 0}));
+  for (int k = 0; k < 3; ++k) b.shoot(k, 6 + k, 1, 11, 200);
+  return b;
+}
+
+TEST(Behaviour, EachTypeOfAMixedSideIsLabelledOnItsOwn) {
+  const Replay replay = mixed_kiters_and_runners().build(201);
+  const Behaviour result = analyse_behaviour(replay);
+  ASSERT_EQ(result.types[0].size(), 2u);
+  EXPECT_EQ(result.types[0][0].type, kVulture);
+  EXPECT_EQ(result.types[0][1].type, kZealot);
+  const SideBehaviour& vultures = result.types[0][0].behaviour;
+  const SideBehaviour& runners = result.types[0][1].behaviour;
+  EXPECT_EQ(vultures.units, 3);
+  EXPECT_EQ(vultures.shots, 3 * 19);
+  EXPECT_EQ(vultures.labels, Labels{"kiting"});
+  EXPECT_EQ(runners.units, 3);
+  EXPECT_EQ(runners.shots, 0);
+  EXPECT_NEAR(runners.retreat_share, 1, kTol);
+  EXPECT_NEAR(runners.contact_share, 0, kTol);
+  EXPECT_EQ(runners.labels, Labels{"fleeing"});
+  // The side as a whole fights (the vultures' shots over both types'
+  // weapons: above a tenth), so it is not fleeing; its contact is the
+  // vultures', all out of the zealots' reach.
+  const SideBehaviour& side = result.sides[0];
+  EXPECT_EQ(side.units, 6);
+  EXPECT_EQ(side.unit_ticks, 6 * 201);
+  EXPECT_NEAR(side.fire_rate, 57 / (3 * 201 * kDt / 1.1 + 3 * 201 * kDt / 1.24), 1e-9);
+  EXPECT_EQ(side.labels, Labels{"kiting"});
+  // A side of one type has the one entry, equal to the side.
+  ASSERT_EQ(result.types[1].size(), 1u);
+  EXPECT_EQ(result.types[1][0].type, kZealot);
+  expect_same(result.types[1][0].behaviour, result.sides[1]);
+  // As a viewer is told it: type by type for the mixed side only.
+  EXPECT_EQ(behaviour_text(result, replay.meta, 0), "FVulture kiting, FZealot fleeing");
+  EXPECT_EQ(behaviour_text(result, replay.meta, 1), result.sides[1].label);
+}
+
+TEST(Behaviour, ATypeIsMeasuredAsIfItWereTheWholeSide) {
+  // The vultures of the mixed side measure exactly as the duels' vultures
+  // alone, the side's runners being neither enemies nor attackers; and the
+  // runners as a side of runners alone.
+  const Behaviour mixed = analyse_behaviour(mixed_kiters_and_runners().build(201));
+  expect_same(mixed.types[0][0].behaviour, analyse_behaviour(kiting_duels().build(201)).sides[0]);
+  ReplayBuilder runners;
+  for (int k = 0; k < 3; ++k)
+    runners.add(kZealot, 0, linear({0, 20000 + 100.0 * k, 500}, {0, 40, 0}));
+  for (int k = 0; k < 3; ++k) runners.add(kZealot, 1, linear({0, 2000.0 * k, 500}, {40, 0, 0}));
+  expect_same(mixed.types[0][1].behaviour, analyse_behaviour(runners.build(201)).sides[0]);
+}
+
+TEST(Behaviour, SurroundOfATypeCountsOnlyItsOwnAttackers) {
+  // A vulture between two zealots of side 1 at +-x and a vulture of side 1
+  // above it: the zealots pincer it (a pair: surround 1, in one line: 3D 0),
+  // the whole side has three attackers around it.
+  const Vec3 c{5000, 5000, 500};
+  ReplayBuilder b;
+  b.add(kVulture, 0, linear(c));
+  b.add(kZealot, 1, linear(c + Vec3{200, 0, 0}));
+  b.add(kZealot, 1, linear(c + Vec3{-200, 0, 0}));
+  b.add(kVulture, 1, linear(c + Vec3{0, 0, 200}));
+  const Behaviour result = analyse_behaviour(b.build(20));
+  ASSERT_EQ(result.types[1].size(), 2u);
+  const SideBehaviour& zealots = result.types[1][1].behaviour;
+  const SideBehaviour& vulture = result.types[1][0].behaviour;
+  EXPECT_EQ(zealots.surround_samples, 20);
+  EXPECT_NEAR(zealots.surround, 1, kTol);
+  EXPECT_NEAR(zealots.surround_3d, 0, 1e-9);
+  EXPECT_EQ(vulture.surround_samples, 0);  // one attacker surrounds nothing
+  EXPECT_EQ(result.sides[1].surround_samples, 20);
+  EXPECT_NEAR(result.sides[1].surround, 1 - 1.0 / 3, 1e-9);
+}
+
 }  // namespace
 }  // namespace micro3d::replay

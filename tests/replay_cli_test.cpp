@@ -53,6 +53,119 @@ TEST(ReplayCli, InfoShowsMetadataOutcomeAndBehaviour) {
   fs::remove(path);
 }
 
+// Both sides 3 FVulture + 10 FZealot, built with the replay writer (not
+// simulated): the player's vultures kite three of the opponent's zealots
+// (240 ahead of them, backing off as fast as they chase, firing every 1.1 s)
+// while the player's zealots run from the enemy 20000 away without firing;
+// the opponent's other units stand 30000 away. `mixed` false leaves out the
+// player's zealots.
+micro3d::replay::Replay kiters_and_runners(bool mixed = true) {
+  using namespace micro3d::replay;
+  Replay r;
+  r.meta.program = "test";
+  r.meta.scenario = "mixed-test";
+  r.meta.seed = 3;
+  r.meta.dt = 0.1;
+  r.meta.tick_limit = 1000;
+  r.meta.world_min = {-40000, -1000, 0};
+  r.meta.world_max = {10000, 30000, 1000};
+  r.meta.types = {{"FVulture", 80, 64, 256, 1.1, 20}, {"FZealot", 160, 40, 224, 1.24, 32}};
+  r.meta.sides[0] = {"player", "params", ""};
+  r.meta.sides[1] = {"opponent", "baseline", ""};
+  struct Placed {
+    int type, side;
+    double x, y, vx, vy;
+  };
+  std::vector<Placed> units;
+  for (int k = 0; k < 3; ++k) units.push_back({0, 0, 240, 2000.0 * k, 40, 0});
+  if (mixed)
+    for (int k = 0; k < 10; ++k) units.push_back({1, 0, 0, 20000 + 100.0 * k, 0, 40});
+  const int chased = static_cast<int>(units.size());
+  for (int k = 0; k < 3; ++k) units.push_back({0, 1, -30000, 10000 + 200.0 * k, 0, 0});
+  for (int k = 0; k < 10; ++k)
+    units.push_back(k < 3 ? Placed{1, 1, 0, 2000.0 * k, 40, 0}
+                          : Placed{1, 1, -30000, 2000.0 * k, 0, 0});
+  for (const Placed& u : units) r.meta.units.push_back({u.type, u.side});
+  const int n = static_cast<int>(units.size());
+  for (int t = 0; t <= 200; ++t) {
+    Frame f;
+    f.tick = t;
+    f.resize(n);
+    for (int i = 0; i < n; ++i) {
+      const Placed& u = units[i];
+      f.px[i] = u.x + u.vx * t * 0.1, f.py[i] = u.y + u.vy * t * 0.1, f.pz[i] = 500;
+      f.vx[i] = u.vx, f.vy[i] = u.vy;
+      f.hx[i] = 1;
+      f.hp[i] = u.type == 0 ? 80 : 160;
+      f.alive[i] = 1;
+    }
+    r.frames.push_back(f);
+  }
+  // The three chasing zealots are the opponent's units 3 to 5.
+  for (int t = 1; t <= 200; t += 11)
+    for (int k = 0; k < 3; ++k) r.shots.push_back({t, k, chased + 3 + k, 20});
+  r.summary.ticks = 200;
+  r.summary.alive = {n - 13, 13};
+  r.summary.damage_dealt = {20.0 * r.shots.size(), 0};
+  r.summary.total_hp = {3 * 80 + (mixed ? 1600 : 0), 3 * 80 + 1600};
+  return r;
+}
+
+TEST(ReplayCli, InfoLabelsEachTypeOfAMixedSide) {
+  const std::string path = temp_path("mixed-info.m3r");
+  micro3d::replay::save_replay(path, kiters_and_runners());
+  const CommandResult text = run("replay info " + path);
+  ASSERT_EQ(text.code, 0) << text.err;
+  const std::string& out = text.out;
+  EXPECT_NE(out.find("player    3 FVulture + 10 FZealot, controller params: alive 13"),
+            std::string::npos)
+      << out;
+  // Each type's count, outcome and behaviour, after its side's line.
+  const std::size_t vultures = out.find("3 FVulture: alive 3, damage dealt 1140.0, 57 shots");
+  const std::size_t zealots = out.find("10 FZealot: alive 10, damage dealt 0.0, 0 shots");
+  const std::size_t opponent = out.find("opponent  3 FVulture + 10 FZealot");
+  ASSERT_NE(vultures, std::string::npos) << out;
+  ASSERT_NE(zealots, std::string::npos) << out;
+  ASSERT_NE(opponent, std::string::npos) << out;
+  EXPECT_LT(vultures, zealots);
+  EXPECT_LT(zealots, opponent);
+  const std::size_t kiting = out.find("behaviour kiting", vultures);
+  EXPECT_LT(kiting, zealots) << out;
+  EXPECT_LT(out.find("behaviour fleeing", zealots), opponent) << out;
+
+  const auto j = nlohmann::json::parse(run("replay info --json " + path).out);
+  const auto& types = j["sides"][0]["types"];
+  ASSERT_EQ(types.size(), 2u) << j.dump(2);
+  EXPECT_EQ(types[0]["name"], "FVulture");
+  EXPECT_EQ(types[0]["units"], 3);
+  EXPECT_EQ(types[0]["alive"], 3);
+  EXPECT_EQ(types[0]["shots"], 57);
+  EXPECT_EQ(types[0]["damage_dealt"], 1140.0);
+  EXPECT_EQ(types[0]["behaviour"]["label"], "kiting");
+  EXPECT_EQ(types[1]["name"], "FZealot");
+  EXPECT_EQ(types[1]["units"], 10);
+  EXPECT_EQ(types[1]["behaviour"]["label"], "fleeing");
+  EXPECT_EQ(types[1]["behaviour"]["shots"], 0);
+  EXPECT_EQ(j["sides"][0]["composition"], "3 FVulture + 10 FZealot");
+  EXPECT_EQ(j["sides"][1]["types"].size(), 2u);
+  // The side as a whole fights, so it does not flee; its label is the kiting.
+  EXPECT_EQ(j["sides"][0]["behaviour"]["label"], "kiting");
+
+  // A side of one type lists no types, in text or JSON.
+  micro3d::replay::save_replay(path, kiters_and_runners(false));
+  const auto one = nlohmann::json::parse(run("replay info --json " + path).out);
+  EXPECT_FALSE(one["sides"][0].contains("types")) << one.dump(2);
+  EXPECT_EQ(one["sides"][0]["behaviour"]["label"], "kiting");
+  EXPECT_EQ(one["sides"][1]["types"].size(), 2u);
+  const std::string one_text = run("replay info " + path).out;
+  const std::size_t player = one_text.find("  player "), other = one_text.find("  opponent ");
+  ASSERT_LT(player, other) << one_text;
+  EXPECT_EQ(one_text.substr(player, other - player).find("3 FVulture: alive"), std::string::npos)
+      << one_text;
+  EXPECT_NE(one_text.find("3 FVulture: alive 3", other), std::string::npos) << one_text;
+  fs::remove(path);
+}
+
 TEST(ReplayCli, VerifyExitCodes) {
   const std::string path = record_one("verify.m3r", 200);
   const CommandResult ok = run("replay verify " + path);

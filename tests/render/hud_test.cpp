@@ -315,6 +315,111 @@ TEST(Hud, LongStringsStayInside) {
   }
 }
 
+// Both sides 3 FVulture + 10 FZealot, a few of them dead.
+HudState mixed_state() {
+  HudState s = sample_state();
+  s.units = {13, 13};
+  s.alive = {11, 9};
+  s.types[0] = {{"FVulture", UnitMesh::kDart, 3, 3}, {"FZealot", UnitMesh::kDiamond, 8, 10}};
+  s.types[1] = {{"FVulture", UnitMesh::kDart, 1, 3}, {"FZealot", UnitMesh::kDiamond, 8, 10}};
+  return s;
+}
+
+TEST(HudLegend, OnlyWhenASideHasSeveralTypes) {
+  const HudStyle style;
+  HudState one = sample_state();
+  one.types[0] = {{"FVulture", UnitMesh::kDart, 3, 3}};
+  one.types[1] = {{"FZealot", UnitMesh::kDiamond, 2, 5}};
+  EXPECT_FALSE(has_type_legend(one));
+  EXPECT_TRUE(has_type_legend(mixed_state()));
+  // One type a side: the panel of a one-type skirmish, no legend rows.
+  const HudLayout plain = hud_layout(1280, 720, style),
+                  with_one = hud_layout(1280, 720, style, one);
+  EXPECT_EQ(with_one.panel.h, plain.panel.h);
+  EXPECT_EQ(with_one.damage_bar.y, plain.damage_bar.y);
+  EXPECT_EQ(with_one.legend[0].w, 0);
+  // Several: a row under each side's, inside a taller panel, above the bars.
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}, std::pair{426, 240}}) {
+    const HudLayout l = hud_layout(w, h, style, mixed_state());
+    EXPECT_GT(l.panel.h,
+              hud_layout(w, h, style).panel.h * l.font_px / hud_layout(w, h, style).font_px);
+    EXPECT_LT(l.legend[0].y + l.legend[0].h, l.legend[1].y + 1e-9);
+    EXPECT_LT(l.legend[1].y + l.legend[1].h, l.damage_bar.y);
+    EXPECT_GE(l.legend[0].x, l.panel.x);
+    EXPECT_LE(l.legend[0].x + l.legend[0].w, l.panel.x + l.panel.w);
+    EXPECT_LE(l.survival_bar.y + l.survival_bar.h, l.panel.y + l.panel.h);
+    EXPECT_LT(l.panel.y + l.panel.h, l.banner.y);
+    EXPECT_LT(l.banner.y + l.banner.h, l.footer.y);
+    EXPECT_LE(l.footer.y + l.footer.h, h);
+  }
+}
+
+TEST(HudLegend, NamesEachTypeWithItsGlyphInTheSideColour) {
+  const HudStyle style;
+  const HudState s = mixed_state();
+  const HudLayout l = hud_layout(1280, 720, style, s);
+  Canvas c(1280, 720);
+  c.fill(kSky);
+  draw_hud(c.cr(), 1280, 720, s, style);
+  for (int side = 0; side < 2; ++side) {
+    const HudRect& r = l.legend[side];
+    int glyph = 0, text = 0;
+    for (int y = static_cast<int>(r.y); y < static_cast<int>(r.y + r.h); ++y)
+      for (int x = static_cast<int>(r.x); x < static_cast<int>(r.x + r.w); ++x) {
+        const Px p = c.at(x, y);
+        if (close_to(p, style.side_colours[side], 40)) ++glyph;
+        if (luma(p) > 150) ++text;
+      }
+    // Two glyphs in boxes of 0.62 x 0.62 font sizes (the arrowhead fills
+    // 0.29 of its box, the rhombus half), and text for both types.
+    const double box = 0.62 * 0.62 * l.font_px * l.font_px;
+    EXPECT_GT(glyph, 0.6 * box) << side;
+    EXPECT_GT(text, 2 * l.font_px) << side;
+    // Glyphs in both halves of the row: one per type.
+    for (double half : {0.0, 0.5}) {
+      int n = 0;
+      for (int y = static_cast<int>(r.y); y < static_cast<int>(r.y + r.h); ++y)
+        for (int x = static_cast<int>(r.x + half * r.w);
+             x < static_cast<int>(r.x + (half + 0.5) * r.w); ++x)
+          n += close_to(c.at(x, y), style.side_colours[side], 40) ? 1 : 0;
+      EXPECT_GT(n, 0.2 * box) << side << " " << half;
+    }
+  }
+}
+
+TEST(HudLegend, ManyAndLongTypeNamesStayInTheirRow) {
+  HudStyle style;
+  HudState s = mixed_state();
+  for (int side = 0; side < 2; ++side)
+    for (int k = 0; k < 4; ++k)
+      s.types[side].push_back(
+          {"AVeryLongUnitTypeName" + std::string(60, 'X'), UnitMesh::kDiamond, 1, 100000});
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}, std::pair{426, 240}}) {
+    const HudLayout l = hud_layout(w, h, style, s);
+    Canvas c(w, h), short_names(w, h);
+    c.fill(kSky);
+    short_names.fill(kSky);
+    draw_hud(c.cr(), w, h, s, style);
+    draw_hud(short_names.cr(), w, h, mixed_state(), style);
+    for (int side = 0; side < 2; ++side) {
+      const HudRect& r = l.legend[side];
+      // Right of the row, to the panel's edge: the panel alone, as with
+      // short names (same layout), so no text spilled past the row.
+      int spilled = 0, text = 0;
+      for (int y = static_cast<int>(r.y); y < static_cast<int>(r.y + r.h); ++y) {
+        for (int x = static_cast<int>(std::ceil(r.x + r.w)); x < w; ++x)
+          spilled += same(c.at(x, y), short_names.at(x, y)) ? 0 : 1;
+        for (int x = static_cast<int>(r.x); x < static_cast<int>(r.x + r.w); ++x)
+          text += luma(c.at(x, y)) > 150 ? 1 : 0;
+      }
+      EXPECT_EQ(spilled, 0) << w << "x" << h << " side " << side;
+      EXPECT_GT(text, 0) << w << "x" << h << " side " << side;  // shortened, not dropped
+    }
+    EXPECT_LE(l.panel.x + l.panel.w, w);
+    EXPECT_LE(l.footer.y + l.footer.h, h);
+  }
+}
+
 TEST(TileLabel, DrawsNothingOutsideItsTile) {
   HudStyle style;
   HudState s = sample_state();

@@ -272,6 +272,137 @@ TEST(Render, CompareLastsAsLongAsTheLongestAndReelAddsItsCards) {
   fs::remove_all(dir);
 }
 
+// Both sides 3 FVulture + 10 FZealot: each side's vultures in a row at
+// altitude 300 and its zealots in a 5 x 2 block at 150, the two sides
+// closing from x = 600 and x = 1400 at 10 units/s; the player's first
+// zealot dies at 2 s. `reversed` lists the catalog as FZealot, FVulture.
+replay::Replay mixed_replay(double seconds, bool reversed = false) {
+  replay::Replay r = tiny_replay(seconds);
+  r.meta.scenario = "mixed";
+  const int vulture = reversed ? 1 : 0, zealot = reversed ? 0 : 1;
+  r.meta.types = {{"FVulture", 80, 64, 160, 1.1, 20}, {"FZealot", 160, 40, 15, 1.24, 32}};
+  if (reversed) std::swap(r.meta.types[0], r.meta.types[1]);
+  r.meta.units.clear();
+  for (int side = 0; side < 2; ++side) {
+    for (int k = 0; k < 3; ++k) r.meta.units.push_back({vulture, side});
+    for (int k = 0; k < 10; ++k) r.meta.units.push_back({zealot, side});
+  }
+  const int n = static_cast<int>(r.meta.units.size());
+  for (replay::Frame& f : r.frames) {
+    f.resize(n);
+    const double t = f.tick * 0.1;
+    for (int i = 0; i < n; ++i) {
+      const int side = i / 13, k = i % 13;
+      const double dir = side == 0 ? 1 : -1;
+      const bool is_vulture = k < 3;
+      f.px[i] = 1000 - dir * (400 - 10 * t) + (is_vulture ? 0 : -60 * dir * ((k - 3) / 5));
+      f.py[i] = is_vulture ? 800 + 200 * k : 700 + 120 * ((k - 3) % 5);
+      f.pz[i] = is_vulture ? 300 : 150;
+      f.vx[i] = 10 * dir;
+      f.hx[i] = dir;
+      f.hp[i] = is_vulture ? 80 : 160;
+      f.alive[i] = !(i == 3 && f.tick >= 20);
+    }
+  }
+  r.deaths = {{20, 3}};
+  r.summary.alive = {12, 13};
+  r.summary.total_hp = {3 * 80 + 10 * 160, 3 * 80 + 10 * 160};
+  return r;
+}
+
+TEST(Render, EachUnitTypeHasItsMeshOnEitherSideWhateverTheCatalogOrder) {
+  RenderStyle style = load_style(kStyle);
+  for (bool reversed : {false, true}) {
+    const replay::Replay r = mixed_replay(3, reversed);
+    Playback playback(r, style);
+    SceneFrame scene;
+    playback.scene_at(1, scene);
+    ASSERT_EQ(scene.units.size(), 26u);
+    for (int i = 0; i < 26; ++i) {
+      const bool is_vulture = i % 13 < 3;
+      EXPECT_EQ(scene.units[i].mesh, is_vulture ? UnitMesh::kDart : UnitMesh::kDiamond)
+          << i << (reversed ? " reversed" : "");
+      EXPECT_EQ(scene.units[i].size, is_vulture ? 60 : 45) << i;  // configs/render.yaml
+      EXPECT_EQ(scene.units[i].side, i / 13);
+    }
+  }
+  // Types the style does not list: the catalog's first a dart, the rest diamonds.
+  const std::vector<UnitTypeLook> looks = unit_type_looks(style, {"Wraith", "FVulture", "Probe"});
+  ASSERT_EQ(looks.size(), 3u);
+  EXPECT_EQ(looks[0].mesh, UnitMesh::kDart);
+  EXPECT_EQ(looks[0].size, 40);
+  EXPECT_EQ(looks[1].mesh, UnitMesh::kDart);
+  EXPECT_EQ(looks[1].size, 60);
+  EXPECT_EQ(looks[2].mesh, UnitMesh::kDiamond);
+}
+
+TEST(Render, TheHudOfMixedSidesCountsEachType) {
+  const replay::Replay r = mixed_replay(3);
+  Playback playback(r, load_style(kStyle));
+  for (double t : {1.0, 2.5}) {
+    const HudState h = playback.hud_at(t);
+    EXPECT_TRUE(has_type_legend(h));
+    for (int side = 0; side < 2; ++side) {
+      ASSERT_EQ(h.types[side].size(), 2u);
+      EXPECT_EQ(h.types[side][0].name, "FVulture");
+      EXPECT_EQ(h.types[side][0].mesh, UnitMesh::kDart);
+      EXPECT_EQ(h.types[side][0].units, 3);
+      EXPECT_EQ(h.types[side][0].alive, 3);
+      EXPECT_EQ(h.types[side][1].name, "FZealot");
+      EXPECT_EQ(h.types[side][1].mesh, UnitMesh::kDiamond);
+      EXPECT_EQ(h.types[side][1].units, 10);
+      // The player's first zealot dies in tick 20 (2 s).
+      EXPECT_EQ(h.types[side][1].alive, side == 0 && t > 2 ? 9 : 10) << t;
+    }
+    // The player's behaviour, type by type.
+    EXPECT_EQ(h.behaviour, "FVulture none, FZealot none");
+  }
+  // One type a side: no legend, the side's label alone.
+  const replay::Replay tiny = tiny_replay(3);
+  Playback one(tiny, load_style(kStyle));
+  EXPECT_FALSE(has_type_legend(one.hud_at(1)));
+  EXPECT_EQ(one.hud_at(1).behaviour, "none");
+}
+
+TEST(Render, AMixedReplayRendersToAVideoThatDecodes) {
+  const std::string path = temp_path("mixed.m3r"), out = temp_path("mixed.mp4");
+  replay::save_replay(path, mixed_replay(4));
+  const CommandResult r =
+      render("video " + path + " -o " + out + " --size 480x270 --fps 10 --speed 4 --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const VideoInfo v = probe_video(out);
+  EXPECT_EQ(v.codec, "h264");
+  EXPECT_EQ(v.width, 480);
+  // 4 game seconds at 4x and 10 fps: 10 frames after the first, 15 holding the end.
+  EXPECT_EQ(v.frames, 11 + 15);
+  int w = 0, h = 0;
+  std::vector<std::uint8_t> rgb;
+  EXPECT_TRUE(decode_frame_rgb(out, 5, w, h, rgb));
+  EXPECT_EQ(w, 480);
+  // Beside a one-type replay, and in a reel, with the catalog in either order.
+  const std::string reversed = temp_path("mixed_reversed.m3r"), tiny = write_tiny("one.m3r", 2);
+  replay::save_replay(reversed, mixed_replay(3, true));
+  const std::string cmp = temp_path("mixed_cmp.mp4");
+  const CommandResult c = render("compare " + path + " " + reversed + " " + tiny + " -o " + cmp +
+                                 " --size 480x270 --fps 10 --speed 4 --preset ultrafast --quiet");
+  ASSERT_EQ(c.code, 0) << c.err;
+  EXPECT_EQ(probe_video(cmp).frames, 11 + 15);
+  const std::string dir = temp_path("mixed_reel");
+  fs::create_directories(dir);
+  fs::copy_file(path, dir + "/a.m3r");
+  fs::copy_file(tiny, dir + "/b.m3r");
+  replay::write_replay_index(dir + "/index.json",
+                             {"mixed", {{"a.m3r", 0, "mixed"}, {"b.m3r", 0, "tiny"}}});
+  const std::string reel = temp_path("mixed_reel.mp4");
+  const CommandResult rr = render("reel " + dir + " -o " + reel +
+                                  " --size 480x270 --fps 10 --speed 4 --preset ultrafast --quiet");
+  ASSERT_EQ(rr.code, 0) << rr.err;
+  // 25 + (20 + 11 + 15) + (20 + 6 + 15) + 25 frames.
+  EXPECT_EQ(probe_video(reel).frames, 25 + 46 + 41 + 25);
+  for (const auto& f : {path, out, reversed, tiny, cmp, reel}) fs::remove(f);
+  fs::remove_all(dir);
+}
+
 // The software rasteriser (llvmpipe or softpipe) a --verbose run names for
 // `backend` on stderr ("micro3d-render: egl: llvmpipe (LLVM ...), OpenGL
 // ..."), or "" for any other GL_RENDERER.
