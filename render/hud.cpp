@@ -343,6 +343,40 @@ void draw_legend_row(cairo_t* cr, const PanelRows& rows, int side, const HudStat
   }
 }
 
+// A tile's legend of mixed sides on one row from (x, y): per side, per unit
+// type, its glyph in the side's colour and its alive count ("> 3  <> 10
+// > 3  <> 9"), the sides apart by a wider gap. Items that would pass `max_w`
+// are left out, with everything after them. Measures only unless `draw`;
+// returns the width used.
+double tile_legend(cairo_t* cr, const HudState& state, const HudStyle& style, double fs,
+                   double max_w, double x, double y, double row_h, bool draw) {
+  const double glyph = 0.62 * fs, gap = 0.22 * fs, between_types = 0.5 * fs, between_sides = fs;
+  double used = 0;
+  TextLine count;
+  char buf[16];
+  for (int side = 0; side < 2; ++side) {
+    for (std::size_t k = 0; k < state.types[side].size(); ++k) {
+      const HudUnitType& t = state.types[side][k];
+      const double lead = used == 0 ? 0 : (k == 0 ? between_sides : between_types);
+      const int n = std::snprintf(buf, sizeof buf, "%d", t.alive);
+      fit_text(cr, style.font, buf, n < 0 ? 0 : static_cast<std::size_t>(n), false, 0.78 * fs,
+               max_w, 1.0, count);
+      const double item = glyph + gap + count.width();
+      if (used + lead + item > max_w) return used;
+      const double ix = x + used + lead;
+      if (draw) {
+        const double alpha = t.units > 0 && t.alive <= 0 ? 0.45 : 1.0;
+        set_rgb(cr, style.side_colours[side], alpha);
+        draw_glyph(cr, t.mesh, ix, y + (row_h - glyph) / 2, glyph);
+        set_rgb(cr, style.text, 0.82 * alpha);
+        show_text(cr, style.font, count, ix + glyph + gap, baseline_in(y, row_h, count.size));
+      }
+      used += lead + item;
+    }
+  }
+  return used;
+}
+
 void draw_bar_block(cairo_t* cr, const PanelRows& rows, double label_y, const HudRect& bar,
                     const char* label, double value, const Rgb& fill, const HudStyle& style) {
   const double fs = rows.layout.font_px, row_h = kBarLabelRow * fs;
@@ -518,9 +552,10 @@ void draw_tile_label(cairo_t* cr, int width, int height, const HudState& state,
   Scope scope(cr, width, height);
   const double w = width, h = height;
   double fs = std::max(kTileFont * std::min(w, h), kMinTilePx) * sane_scale(style.font_scale);
-  // Two rows and their padding must fit the tile's height, and a pill and a
-  // few characters its width.
-  fs = std::min({fs, h / 5.2, w / 9});
+  // Two rows (three with the legend of mixed sides) and their padding must
+  // fit the tile's height, and a pill and a few characters its width.
+  const bool legend = has_type_legend(state);
+  fs = std::min({fs, h / (legend ? 6.5 : 5.2), w / 9});
   const double m = 0.6 * fs, pad = 0.5 * fs, row_h = 1.3 * fs, pill_h = 1.05 * fs;
   const double pill_pad = 0.45 * fs, gap = 0.5 * fs;
   const double max_w = w - 2 * m - 2 * pad;
@@ -542,8 +577,10 @@ void draw_tile_label(cairo_t* cr, int width, int height, const HudState& state,
   fit_text(cr, style.font, buf, std::strlen(buf), false, 0.82 * fs, max_w - time_x, 0.8, time);
 
   const bool two_rows = member.width() > 0;
-  const double content_w = std::max(member.width(), time_x + time.width());
-  const double panel_h = 2 * pad + (two_rows ? 2 : 1) * row_h;
+  const double legend_w = legend ? tile_legend(cr, state, style, fs, max_w, 0, 0, row_h, false) : 0;
+  const double content_w = std::max({member.width(), time_x + time.width(), legend_w});
+  const int rows = (two_rows ? 2 : 1) + (legend_w > 0 ? 1 : 0);
+  const double panel_h = 2 * pad + rows * row_h;
   draw_panel(cr, m, m, content_w + 2 * pad, panel_h, 0.45 * fs, style);
 
   const double x = m + pad;
@@ -563,6 +600,7 @@ void draw_tile_label(cairo_t* cr, int width, int height, const HudState& state,
   }
   set_rgb(cr, style.text, 0.78);
   show_text(cr, style.font, time, x + time_x, baseline_in(y, row_h, time.size));
+  if (legend_w > 0) tile_legend(cr, state, style, fs, max_w, x, y + row_h, row_h, true);
 
   if (!state.outcome.empty()) {
     const double band_h = 2.6 * fs;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -469,6 +470,43 @@ TEST(TileLabel, LabelAtTopLeftAndBannerOnlyWhenSet) {
   }
   EXPECT_EQ(a_mid, 0);
   EXPECT_GT(b_mid, 320);
+}
+
+TEST(TileLabel, MixedSidesAddAGlyphRowThatStaysInTheTile) {
+  const HudStyle style;
+  HudState many = mixed_state();
+  for (int k = 0; k < 6; ++k) many.types[1].push_back({"Extra", UnitMesh::kDart, 100000, 100000});
+  for (const auto& [w, h] : {std::pair{640, 360}, std::pair{426, 240}, std::pair{212, 120}}) {
+    for (const HudState& s : {mixed_state(), many}) {
+      Canvas c(w + 40, h + 40);
+      c.fill(kSky);
+      cairo_save(c.cr());
+      cairo_translate(c.cr(), 20, 20);
+      draw_tile_label(c.cr(), w, h, s, style);
+      cairo_restore(c.cr());
+      int outside = 0;
+      std::array<int, 2> glyphs{};
+      for (int y = 0; y < h + 40; ++y)
+        for (int x = 0; x < w + 40; ++x) {
+          const Px p = c.at(x, y);
+          const bool in = x >= 20 && x < 20 + w && y >= 20 && y < 20 + h;
+          if (!in) outside += same(p, kSky) ? 0 : 1;
+          for (int side = 0; side < 2; ++side)
+            glyphs[side] += in && close_to(p, style.side_colours[side], 40) ? 1 : 0;
+        }
+      EXPECT_EQ(outside, 0) << w << "x" << h;
+      // Both sides' glyphs (the player's pill is in its colour as well).
+      EXPECT_GT(glyphs[1], 0) << w << "x" << h;
+    }
+  }
+  // One type a side: no glyph of the opponent's colour in the label.
+  Canvas c(640, 360);
+  c.fill(kSky);
+  draw_tile_label(c.cr(), 640, 360, sample_state(), style);
+  int orange = 0;
+  for (int y = 0; y < 180; ++y)
+    for (int x = 0; x < 640; ++x) orange += close_to(c.at(x, y), style.side_colours[1], 40) ? 1 : 0;
+  EXPECT_EQ(orange, 0);
 }
 
 TEST(Card, FillsTheAreaAndCentresTheTitle) {
