@@ -6,6 +6,8 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
+#include "app/coevolve_command.hpp"
+#include "app/coevolve_measures_command.hpp"
 #include "app/evaluate_command.hpp"
 #include "app/evolve_command.hpp"
 #include "app/experiment_command.hpp"
@@ -23,6 +25,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   micro3d::register_simulate_command(app);
   micro3d::register_evolve_command(app);
+  micro3d::register_coevolve_command(app);
+  micro3d::register_coevolve_measures_command(app);
   micro3d::register_evaluate_command(app);
   micro3d::register_nsga2_bench_command(app);
   micro3d::register_record_command(app);

@@ -1,35 +1,14 @@
 #include "evolve/evolution_run.hpp"
 
-#include <atomic>
 #include <chrono>
-#include <csignal>
 #include <filesystem>
 
 #include "base/rng.hpp"
+#include "evolve/interrupt.hpp"
 #include "evolve/progress.hpp"
 #include "evolve/run_files.hpp"
 
 namespace micro3d {
-namespace {
-
-std::atomic<bool> stop_requested{false};
-
-extern "C" void on_interrupt(int) {
-  stop_requested = true;
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
-}
-
-struct InterruptGuard {
-  InterruptGuard() {
-    stop_requested = false;
-    previous = std::signal(SIGINT, on_interrupt);
-  }
-  ~InterruptGuard() { std::signal(SIGINT, previous); }
-  void (*previous)(int) = SIG_DFL;
-};
-
-}  // namespace
-
 std::uint64_t algorithm_seed(std::uint64_t run_seed) {
   return derive_seed(run_seed, 1);
 }
@@ -83,7 +62,7 @@ RunResult run_evolution(Problem& problem, const RunSettings& settings) {
   }
   RunResult result = RunResult::kFinished;
   while (ga->generation() + 1 < settings.generations) {
-    if (stop_requested) {
+    if (guard.stop_requested()) {
       result = RunResult::kInterrupted;
       break;
     }
@@ -91,7 +70,7 @@ RunResult run_evolution(Problem& problem, const RunSettings& settings) {
     const GenerationRecord r = record();
     if (settings.progress) progress->update(r, ga->cache().hits());
   }
-  if (stop_requested) result = RunResult::kInterrupted;
+  if (guard.stop_requested()) result = RunResult::kInterrupted;
   if (settings.progress) progress->finish();
   return result;
 }

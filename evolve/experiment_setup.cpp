@@ -7,13 +7,12 @@
 
 #include "base/input_error.hpp"
 #include "base/rng.hpp"
+#include "base/yaml_reader.hpp"
 #include "evolve/run_files.hpp"
 #include "loaders/controller_writer.hpp"
 #include "sim/chromosome.hpp"
 
 namespace micro3d {
-namespace {
-
 // FNV-1a over the simulator's configuration files: a changed unit or
 // scenario definition is a different experiment.
 std::string config_digest(const SimConfig& sim) {
@@ -26,8 +25,6 @@ std::string config_digest(const SimConfig& sim) {
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
   return text;
 }
-
-}  // namespace
 
 const Individual& front_member(const std::vector<Individual>& front, const std::string& path,
                                const std::string& member) {
@@ -55,22 +52,54 @@ const Individual& front_member(const std::vector<Individual>& front, const std::
       if (ind.id == id) chosen = &ind;
     if (!chosen) throw InputError(path + ": no member with id " + member);
   }
-  if (static_cast<int>(chosen->genome.size()) != kChromosomeBits)
+  if (chosen->genome.empty() || chosen->genome.size() % kChromosomeBits != 0)
     throw InputError(path + ": member " + std::to_string(chosen->id) +
-                     " is not a 226-bit chromosome");
+                     " is not a chromosome of 226-bit blocks");
   return *chosen;
 }
 
-Chromosome front_member_chromosome(const std::string& path, const std::string& member) {
+Genome front_member_genome(const std::string& path, const std::string& member) {
   const std::vector<Individual> front = read_population_csv(path, {"damage_done", "survival"});
-  const Individual& chosen = front_member(front, path, member);
-  Chromosome c{};
-  std::copy(chosen.genome.begin(), chosen.genome.end(), c.begin());
-  return c;
+  return front_member(front, path, member).genome;
 }
 
-ControllerParams front_member_controller(const std::string& path, const std::string& member) {
-  return decode(front_member_chromosome(path, member));
+SideController front_member_controller(const std::string& path, const std::string& member,
+                                       std::span<const int> composition) {
+  const Genome genome = front_member_genome(path, member);
+  const bool one_block = genome.size() == static_cast<std::size_t>(kChromosomeBits);
+  try {
+    return decode_side(genome, one_block ? std::span<const int>{} : composition);
+  } catch (const InputError& e) {
+    throw InputError(path + ": member " + member + ": " + e.what());
+  }
+}
+
+std::vector<int> evolving_composition(const std::vector<ScenarioSpec>& scenarios, int side,
+                                      const std::string& file) {
+  std::vector<int> composition;
+  for (std::size_t k = 0; k < scenarios.size(); ++k) {
+    const std::vector<int> types = side_composition(scenarios[k], side).types;
+    if (k == 0) composition = types;
+    if (types != composition)
+      throw InputError(file + ": experiment.scenarios: scenario '" + scenarios[k].name +
+                       "' gives the " + (side == kPlayer ? "player" : "opponent") +
+                       " other unit types than '" + scenarios[0].name +
+                       "' (one chromosome layout needs one composition)");
+  }
+  return composition;
+}
+
+int experiment_genome_bits(const SimConfig& sim, const ExperimentSpec& e) {
+  std::vector<ScenarioSpec> scenarios;
+  for (const auto& name : e.scenarios) {
+    try {
+      scenarios.push_back(find_scenario(sim, name));
+    } catch (const InputError& err) {
+      throw InputError(e.file + ": experiment.scenarios: " + err.what());
+    }
+  }
+  const auto types = evolving_composition(scenarios, e.evolving_side, e.file);
+  return chromosome_bits(std::max<int>(1, static_cast<int>(types.size())));
 }
 
 MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& e,
@@ -81,26 +110,6 @@ MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& e
   spec.model.types = sim.units;
   spec.evolving_side = e.evolving_side;
   const int fixed_side = 1 - e.evolving_side;
-  ControllerParams fixed = sim.baseline;
-  switch (e.fixed.kind) {
-    case FixedController::Kind::kBaseline:
-      break;
-    case FixedController::Kind::kParams:
-      fixed = load_controller(e.fixed.path);
-      break;
-    case FixedController::Kind::kChromosome:
-      try {
-        fixed = decode(parse_chromosome(e.fixed.bits));
-      } catch (const InputError& err) {
-        throw InputError(e.file + ": experiment.fixed_controller.chromosome: " + err.what());
-      }
-      break;
-    case FixedController::Kind::kFront:
-      fixed = front_member_controller(e.fixed.path, e.fixed.member);
-      break;
-  }
-  spec.model.controllers[fixed_side] = fixed;
-  spec.model.controllers[e.evolving_side] = sim.baseline;  // replaced by each genome
   for (const auto& name : e.scenarios) {
     try {
       spec.scenarios.push_back(find_scenario(sim, name));
@@ -108,6 +117,31 @@ MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& e
       throw InputError(e.file + ": experiment.scenarios: " + err.what());
     }
   }
+  spec.composition = evolving_composition(spec.scenarios, e.evolving_side, e.file);
+  const std::vector<int> fixed_types = evolving_composition(spec.scenarios, fixed_side, e.file);
+  SideController fixed = sim.baseline;
+  switch (e.fixed.kind) {
+    case FixedController::Kind::kBaseline:
+      break;
+    case FixedController::Kind::kParams:
+      fixed =
+          parse_side_controller(e.fixed.path, read_text_file(e.fixed.path), sim.units, fixed_types);
+      break;
+    case FixedController::Kind::kChromosome:
+      try {
+        const std::vector<std::uint8_t> bits = parse_chromosome_blocks(e.fixed.bits);
+        const bool one_block = bits.size() == static_cast<std::size_t>(kChromosomeBits);
+        fixed = decode_side(bits, one_block ? std::span<const int>{} : fixed_types);
+      } catch (const InputError& err) {
+        throw InputError(e.file + ": experiment.fixed_controller.chromosome: " + err.what());
+      }
+      break;
+    case FixedController::Kind::kFront:
+      fixed = front_member_controller(e.fixed.path, e.fixed.member, fixed_types);
+      break;
+  }
+  spec.model.controllers[fixed_side] = fixed;
+  spec.model.controllers[e.evolving_side] = sim.baseline;  // replaced by each genome
   spec.seed = e.placements == Placements::kShared ? e.placement_seed : seed;
   spec.redraw_placements = e.placements == Placements::kEveryGeneration;
   spec.threads = threads;
@@ -123,10 +157,10 @@ MicroProblemSpec evaluation_problem_spec(const SimConfig& sim, const ExperimentS
   return make_problem_spec(sim, random, seed, threads);
 }
 
-std::vector<Genome> random_genomes(int count, std::uint64_t seed) {
+std::vector<Genome> random_genomes(int count, int bits, std::uint64_t seed) {
   // The generator of evolution_run.cpp's algorithm_seed and Nsga2::initialize.
   Rng rng(derive_seed(seed, 1));
-  std::vector<Genome> genomes(count, Genome(kChromosomeBits));
+  std::vector<Genome> genomes(count, Genome(bits));
   for (auto& g : genomes)
     for (auto& bit : g) bit = static_cast<std::uint8_t>(rng.next() >> 63);
   return genomes;

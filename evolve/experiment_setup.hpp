@@ -18,8 +18,19 @@ namespace micro3d {
 const Individual& front_member(const std::vector<Individual>& front, const std::string& front_path,
                                const std::string& member);
 // Its controller, the front read from the file.
-Chromosome front_member_chromosome(const std::string& front_path, const std::string& member);
-ControllerParams front_member_controller(const std::string& front_path, const std::string& member);
+Genome front_member_genome(const std::string& front_path, const std::string& member);
+// A 226-bit member decodes for every type; a longer one onto `composition`.
+SideController front_member_controller(const std::string& front_path, const std::string& member,
+                                       std::span<const int> composition);
+
+// The unit types `side` has in every one of `scenarios` (they must agree:
+// a chromosome's blocks follow them); throws InputError naming `file`.
+std::vector<int> evolving_composition(const std::vector<ScenarioSpec>& scenarios, int side,
+                                      const std::string& file);
+
+// The length of the experiment's genomes: a 226-bit block per unit type of
+// the evolving side.
+int experiment_genome_bits(const SimConfig& sim, const ExperimentSpec& experiment);
 
 MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& experiment,
                                    std::uint64_t seed, int threads);
@@ -33,11 +44,15 @@ MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& e
 MicroProblemSpec evaluation_problem_spec(const SimConfig& sim, const ExperimentSpec& experiment,
                                          int random_scenarios, std::uint64_t seed, int threads);
 
-// `count` random 226-bit genomes, every bit uniform: bit k of genome g is
-// the top bit of the (226 g + k)-th draw of xoshiro256** seeded with
+// `count` random genomes of `bits` bits, every bit uniform: bit k of genome
+// g is the top bit of the (bits g + k)-th draw of xoshiro256** seeded with
 // derive_seed(seed, 1), the stream (and order) of a run's generation 0, so
 // the first P genomes of seed S are the initial population of run seed S.
-std::vector<Genome> random_genomes(int count, std::uint64_t seed);
+std::vector<Genome> random_genomes(int count, int bits, std::uint64_t seed);
+
+// A digest (FNV-1a, hexadecimal) of the simulator's configuration files:
+// a changed unit or scenario definition is a different experiment.
+std::string config_digest(const SimConfig& sim);
 
 // Everything that decides a run's results except the seed and the number of
 // generations, as YAML: the experiment, the resolved fixed controller, the

@@ -132,13 +132,27 @@ void Nsga2Engine<C>::evaluate(std::vector<IndividualType>& individuals) {
 }
 
 template <class C>
-void Nsga2Engine<C>::initialize() {
-  generation_ = 0;
-  population_.assign(settings_.population, IndividualType{});
-  for (auto& ind : population_) {
+std::vector<typename Nsga2Engine<C>::IndividualType> Nsga2Engine<C>::random_population() {
+  std::vector<IndividualType> population(settings_.population);
+  for (auto& ind : population) {
     ind.id = next_id_++;
     ind.genome = coding_.random_genome(rng_);
   }
+  return population;
+}
+
+template <class C>
+void Nsga2Engine<C>::adopt_initial(std::vector<IndividualType> evaluated) {
+  generation_ = 0;
+  evaluations_ += evaluated.size();
+  population_ = std::move(evaluated);
+  rank_and_crowd(population_, problem_.objective_count());
+}
+
+template <class C>
+void Nsga2Engine<C>::initialize() {
+  population_ = random_population();
+  generation_ = 0;
   evaluate(population_);
   rank_and_crowd(population_, problem_.objective_count());
 }
@@ -196,6 +210,18 @@ void Nsga2Engine<C>::survive(std::vector<IndividualType> all) {
   population_ = std::move(next);
   // Ranks and crowding of the new population itself drive the next tournaments.
   rank_and_crowd(population_, m);
+}
+
+template <class C>
+std::vector<typename Nsga2Engine<C>::IndividualType> Nsga2Engine<C>::breed() {
+  return offspring();
+}
+
+template <class C>
+void Nsga2Engine<C>::survive_generation(std::vector<IndividualType> evaluated) {
+  ++generation_;
+  evaluations_ += evaluated.size();
+  survive(std::move(evaluated));
 }
 
 template <class C>

@@ -68,6 +68,26 @@ class Nsga2Engine {
   // One generation: offspring, evaluation, survival.
   void advance();
 
+  // The same steps one by one, for callers that evaluate genomes themselves
+  // (co-evolution, evolve/coevolution.hpp, scores them by games against the
+  // other population): initialize() is adopt_initial(random_population())
+  // with an evaluation between; advance() is breed(), an evaluation and
+  // survive(parents and offspring). Each draws from the engine's generator
+  // exactly as the whole steps do.
+  //
+  // Generation 0's genomes with fresh ids, not evaluated.
+  std::vector<IndividualType> random_population();
+  // Makes `evaluated` (objectives set) generation 0: ranked and crowded,
+  // counted as evaluated.size() evaluations.
+  void adopt_initial(std::vector<IndividualType> evaluated);
+  // The next generation's offspring, bred from the population's current
+  // ranks and crowding, with fresh ids, not evaluated.
+  std::vector<IndividualType> breed();
+  // The next generation: survival among `evaluated` (objectives set; for
+  // co-evolution the parents re-scored and the offspring), which counts as
+  // evaluated.size() evaluations.
+  void survive_generation(std::vector<IndividualType> evaluated);
+
   int generation() const { return generation_; }
   const std::vector<IndividualType>& population() const { return population_; }
   std::uint64_t evaluations() const { return evaluations_; }  // genomes scored, cached or not

@@ -33,4 +33,26 @@ class GenerationProgress {
   std::uint64_t done_evaluations_;
 };
 
+// The same for co-evolution: both sides' best objectives and the games
+// simulated per second.
+class CoevolutionProgress {
+ public:
+  CoevolutionProgress(int total_generations, std::vector<std::string> objective_names,
+                      std::vector<std::string> side_names, int done_generations = 0,
+                      std::FILE* out = stderr);
+  // `games`: skirmishes simulated by this process so far.
+  void update(int generation, const std::vector<GenerationRecord>& sides, std::uint64_t games,
+              double seconds);
+  void finish();
+
+ private:
+  int total_;
+  std::vector<std::string> names_, sides_;
+  std::FILE* out_;
+  bool terminal_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  int done_generations_;
+};
+
 }  // namespace micro3d

@@ -116,7 +116,11 @@ std::string checkpoint_json(const Checkpoint& c) {
 }
 
 Checkpoint read_checkpoint(const std::string& path, int genome_bits, int objective_count) {
-  const std::string text = read_file(path);
+  return parse_checkpoint(read_file(path), path, genome_bits, objective_count);
+}
+
+Checkpoint parse_checkpoint(const std::string& text, const std::string& path, int genome_bits,
+                            int objective_count) {
   try {
     const nlohmann::json j = nlohmann::json::parse(text);
     if (j.at("format") != "micro3d-checkpoint" || j.at("version") != 1)

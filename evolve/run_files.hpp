@@ -41,5 +41,8 @@ struct Checkpoint {
 std::string checkpoint_json(const Checkpoint& checkpoint);
 // Throws InputError naming the file for anything malformed.
 Checkpoint read_checkpoint(const std::string& path, int genome_bits, int objective_count);
+// The same from the checkpoint's text, `path` naming it in messages.
+Checkpoint parse_checkpoint(const std::string& text, const std::string& path, int genome_bits,
+                            int objective_count);
 
 }  // namespace micro3d

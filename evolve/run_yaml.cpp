@@ -20,9 +20,14 @@ std::string run_yaml_text(const std::string& config, std::uint64_t seed, int gen
 }
 
 std::string comparable_config(const YAML::Node& root, const std::string& path) {
+  return comparable_config(root, path, {"experiment", "ga", "simulator"});
+}
+
+std::string comparable_config(const YAML::Node& root, const std::string& path,
+                              const std::vector<std::string>& blocks) {
   YAML::Emitter out;
   out << YAML::BeginMap;
-  for (const char* key : {"experiment", "ga", "simulator"}) {
+  for (const std::string& key : blocks) {
     if (!root[key]) throw InputError(path + ": missing '" + key + "'");
     out << YAML::Key << key << YAML::Value << root[key];
   }
@@ -31,6 +36,10 @@ std::string comparable_config(const YAML::Node& root, const std::string& path) {
 }
 
 StoredRun read_stored_run(const std::string& path) {
+  return read_stored_run(path, {"experiment", "ga", "simulator"});
+}
+
+StoredRun read_stored_run(const std::string& path, const std::vector<std::string>& blocks) {
   try {
     const YAML::Node root = YAML::Load(read_file(path));
     const YAML::Node run = root["run"];
@@ -39,7 +48,7 @@ StoredRun read_stored_run(const std::string& path) {
     s.generations = run["generations"].as<int>();
     s.experiment_file = run["experiment_file"].as<std::string>();
     s.config_dir = run["config_dir"].as<std::string>();
-    s.config = comparable_config(root, path);
+    s.config = comparable_config(root, path, blocks);
     return s;
   } catch (const YAML::Exception& e) {
     throw InputError(path + ": not a readable run.yaml: " + e.msg);

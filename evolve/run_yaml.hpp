@@ -5,6 +5,7 @@
 // `record` read it back.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -21,10 +22,15 @@ struct StoredRun {
 };
 
 // Throws InputError naming `path` for a missing or malformed run.yaml.
+// `blocks`: the configuration's top-level keys (an evolution run's by
+// default; a co-evolution's are kCoevolutionBlocks).
 StoredRun read_stored_run(const std::string& path);
+StoredRun read_stored_run(const std::string& path, const std::vector<std::string>& blocks);
 
-// The `experiment`, `ga` and `simulator` blocks of a run.yaml text, re-emitted
-// in one canonical form so that two texts can be compared.
+// The `experiment`, `ga` and `simulator` blocks (or `blocks`) of a run.yaml
+// text, re-emitted in one canonical form so that two texts can be compared.
 std::string comparable_config(const YAML::Node& root, const std::string& path);
+std::string comparable_config(const YAML::Node& root, const std::string& path,
+                              const std::vector<std::string>& blocks);
 
 }  // namespace micro3d
