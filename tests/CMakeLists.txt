@@ -16,6 +16,7 @@ set(MICRO3D_TESTS
   influence_map_test
   scenario_test
   skirmish_test
+  mixed_sides_test
   config_test
   cli_test
   pareto_test
@@ -62,6 +63,16 @@ target_link_libraries(pareto_test PRIVATE micro3d_nsga2)
 target_link_libraries(variation_test PRIVATE micro3d_nsga2)
 target_link_libraries(nsga2_test PRIVATE micro3d_nsga2)
 target_link_libraries(evolve_test PRIVATE micro3d_evolve)
+# Co-evolution: the generic engine on constructed games, the micro game's
+# runs in-process, and the command line.
+add_executable(coevolution_test coevolution_test.cpp)
+target_link_libraries(coevolution_test PRIVATE micro3d_evolve micro3d_test_support
+  GTest::gtest_main)
+gtest_discover_tests(coevolution_test DISCOVERY_TIMEOUT 60)
+add_executable(coevolve_cli_test coevolve_cli_test.cpp)
+target_link_libraries(coevolve_cli_test PRIVATE micro3d_test_support GTest::gtest_main)
+add_dependencies(coevolve_cli_test micro3d)
+gtest_discover_tests(coevolve_cli_test DISCOVERY_TIMEOUT 60)
 
 # Formatting is part of the suite: a file clang-format would change fails it.
 find_program(CLANG_FORMAT clang-format)

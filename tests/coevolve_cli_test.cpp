@@ -1,0 +1,135 @@
+// micro3d coevolve and coevolve-measures as a user runs them: the run
+// directory, --threads and --resume never changing a byte, the measures'
+// files, and bad input refused with one line and exit code 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "tests/cli_runner.hpp"
+
+namespace micro3d::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kQuick = MICRO3D_TEST_CONFIG_DIR "/experiments/coevolution-quick.yaml";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The run's files; the sides' generations.csv without the wall-clock
+// seconds column, and not the checkpoint (which holds the seconds too).
+std::map<std::string, std::string> files_of(const std::string& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (rel == "checkpoint.json" || rel == "run.yaml") continue;
+    std::string text = slurp(e.path().string());
+    if (rel == "player/generations.csv" || rel == "opponent/generations.csv") {
+      std::string kept, line;
+      std::istringstream in(text);
+      while (std::getline(in, line)) kept += line.substr(0, line.rfind(',')) + "\n";
+      text = kept;
+    }
+    files[rel] = text;
+  }
+  return files;
+}
+
+void expect_same_run(const std::string& a, const std::string& b) {
+  const auto fa = files_of(a), fb = files_of(b);
+  EXPECT_EQ(fa.size(), fb.size());
+  for (const auto& [name, text] : fa) {
+    ASSERT_TRUE(fb.count(name)) << name;
+    EXPECT_EQ(text, fb.at(name)) << name;
+  }
+}
+
+TEST(CoevolveCli, HelpNamesTheOptions) {
+  const CommandResult r = run("coevolve --help");
+  EXPECT_EQ(r.code, 0);
+  for (const char* option :
+       {"--config", "--out", "--seed", "--generations", "--threads", "--resume", "--quiet"})
+    EXPECT_NE(r.out.find(option), std::string::npos) << option;
+  EXPECT_EQ(run("coevolve-measures --help").code, 0);
+}
+
+TEST(CoevolveCli, ThreadsAndResumeNeverChangeAByte) {
+  const std::string one = temp_path("co_one"), two = temp_path("co_two"),
+                    split = temp_path("co_split");
+  const std::string base = "coevolve --config " + kQuick + " --seed 4 --quiet --generations 3";
+  CommandResult r = run(base + " --out " + one + " --threads 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run(base + " --out " + two + " --threads 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_same_run(one, two);
+  for (const char* f : {"run.yaml", "generations.csv", "champions.csv", "hall_of_fame.csv",
+                        "opponents.csv", "games/gen-002.csv", "player/front.csv",
+                        "opponent/population/gen-002.csv", "checkpoint.json"})
+    EXPECT_TRUE(fs::exists(one + "/" + f)) << f;
+
+  r = run("coevolve --config " + kQuick + " --seed 4 --quiet --generations 2 --out " + split);
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = run("coevolve --config " + kQuick + " --quiet --resume --generations 3 --out " + split);
+  ASSERT_EQ(r.code, 0) << r.err;
+  expect_same_run(one, split);
+  EXPECT_EQ(slurp(one + "/run.yaml").size() > 0, true);
+
+  expect_bad_input("coevolve --config " + kQuick + " --out " + one, "already holds a run");
+  expect_bad_input("coevolve --config " + kQuick + " --out " + one + " --resume --seed 9", "seed");
+
+  // The measures: 3 x 3 champions, and a master-tournament row each.
+  r = run("coevolve-measures --run " + one + " --quiet");
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::istringstream ciao(slurp(one + "/ciao.csv"));
+  std::string line;
+  int rows = -1;
+  while (std::getline(ciao, line)) ++rows;
+  EXPECT_EQ(rows, 9);
+  std::istringstream master(slurp(one + "/master_tournament.csv"));
+  rows = -1;
+  while (std::getline(master, line)) ++rows;
+  EXPECT_EQ(rows, 6);
+  for (const char* kind : {"ciao", "master-tournament"}) {
+    const std::string png = one + "/" + kind + ".png";
+    r = run(std::string("plot --run ") + one + " --kind " + kind + " --out " + png);
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_GT(fs::file_size(png), 1000u) << kind;
+  }
+  expect_bad_input("coevolve-measures --run " + temp_path("nothing"), "no run.yaml");
+  fs::remove_all(one), fs::remove_all(two), fs::remove_all(split);
+}
+
+TEST(CoevolveCli, BadConfigurationsExitTwoWithOneLine) {
+  const std::string bad = temp_path("bad.yaml");
+  std::string text = slurp(kQuick);
+  std::ofstream(bad) << text << "extra_key: 1\n";
+  expect_bad_input("coevolve --config " + bad + " --out " + temp_path("b1"), "extra_key");
+  std::string too_many = text;
+  too_many.replace(too_many.find("sample: 2"), 9, "sample: 20");
+  std::ofstream(bad) << too_many;
+  expect_bad_input("coevolve --config " + bad + " --out " + temp_path("b2"), "opponents.sample");
+  std::string typo = text;
+  typo.replace(typo.find("sampling: shared"), 16, "sampling: sharde");
+  std::ofstream(bad) << typo;
+  expect_bad_input("coevolve --config " + bad + " --out " + temp_path("b3"), "sharde");
+  std::string unknown = text;
+  unknown.replace(unknown.find("clump-vs-clump"), 14, "no-such-map");
+  std::ofstream(bad) << unknown;
+  expect_bad_input("coevolve --config " + bad + " --out " + temp_path("b4"), "no-such-map");
+  expect_bad_input("coevolve --config " + kQuick + " --out " + temp_path("b5") + " --threads 0",
+                   "--threads");
+  EXPECT_FALSE(fs::exists(temp_path("b1")));
+  fs::remove(bad);
+}
+
+}  // namespace
+}  // namespace micro3d::test
