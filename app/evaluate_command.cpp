@@ -83,8 +83,7 @@ std::vector<Genome> read_chromosome_file(const std::string& path) {
     if (first == std::string::npos) continue;
     line = line.substr(first, line.find_last_not_of(" \t\r") + 1 - first);
     try {
-      const Chromosome c = parse_chromosome(line);
-      genomes.emplace_back(c.begin(), c.end());
+      genomes.push_back(parse_chromosome_blocks(line));
     } catch (const InputError& e) {
       throw InputError(path + ":" + std::to_string(number) + ": " + e.what());
     }
@@ -97,13 +96,20 @@ std::vector<Genome> read_chromosome_file(const std::string& path) {
 std::vector<Genome> read_front_genomes(const std::string& path) {
   std::vector<Genome> genomes;
   for (const Individual& ind : read_population_csv(path, {"damage_done", "survival"})) {
-    if (static_cast<int>(ind.genome.size()) != kChromosomeBits)
-      throw InputError(path + ": member " + std::to_string(ind.id) + " is not a " +
-                       std::to_string(kChromosomeBits) + "-bit chromosome");
     genomes.push_back(ind.genome);
   }
   if (genomes.empty()) throw InputError(path + ": no members");
   return genomes;
+}
+
+// Every genome must have the experiment's length (a block per unit type).
+void check_genome_lengths(const std::vector<Genome>& genomes, int bits, const std::string& what) {
+  for (std::size_t k = 0; k < genomes.size(); ++k) {
+    if (static_cast<int>(genomes[k].size()) != bits)
+      throw InputError(what + ": chromosome " + std::to_string(k + 1) + " has " +
+                       std::to_string(genomes[k].size()) + " bits; the experiment's have " +
+                       std::to_string(bits));
+  }
 }
 
 Inputs load_inputs(const EvaluateOptions& o) {
@@ -126,12 +132,14 @@ Inputs load_inputs(const EvaluateOptions& o) {
   if (!o.chromosomes.empty()) {
     in.genomes = read_chromosome_file(o.chromosomes);
     in.what = o.chromosomes;
+    check_genome_lengths(in.genomes, experiment_genome_bits(in.sim, in.experiment), in.what);
   } else if (!o.front.empty()) {
     const std::string file = run_dir ? (fs::path(o.front) / "front.csv").string() : o.front;
     in.genomes = read_front_genomes(file);
     in.what = file;
+    check_genome_lengths(in.genomes, experiment_genome_bits(in.sim, in.experiment), in.what);
   } else {
-    in.genomes = random_genomes(o.random, in.seed);
+    in.genomes = random_genomes(o.random, experiment_genome_bits(in.sim, in.experiment), in.seed);
     in.what = "random, seed " + std::to_string(in.seed);
   }
   return in;

@@ -93,21 +93,24 @@ void print_outcome(const SimulateOptions& opt, const SkirmishModel& model, const
 
 void run_simulate(const SimulateOptions& opt) {
   const SimConfig config = load_sim_config(resolve_config_dir(opt.config_dir));
-  find_scenario(config, opt.scenario);
+  const ScenarioSpec& scenario = find_scenario(config, opt.scenario);
   // Each controller is read here first so that its errors name its file.
+  auto check = [&](const std::string& name, const ControllerSource& source, int side) {
+    parse_side_controller(name, source.text, config.units, side_composition(scenario, side).types);
+  };
   ControllerSource player = baseline_source(config);
   if (!opt.chromosome.empty()) {
-    parse_chromosome(opt.chromosome);
     player = chromosome_source(opt.chromosome);
+    check("--chromosome", player, kPlayer);
   }
   if (!opt.params.empty()) {
-    load_controller(opt.params);
     player = params_source(opt.params);
+    check(opt.params, player, kPlayer);
   }
   ControllerSource opponent = baseline_source(config);
   if (!opt.opponent.empty()) {
-    load_controller(opt.opponent);
     opponent = params_source(opt.opponent);
+    check(opt.opponent, opponent, kOpponent);
   }
   if (!opt.record.empty()) require_writable_location(opt.record);
   const SkirmishSetup setup =
@@ -133,7 +136,9 @@ void register_simulate_command(CLI::App& parent) {
       ->check(seed_validator());
   auto* chromo = cmd->add_option(
       "--chromosome", opt->chromosome,
-      "The player's controller as a " + std::to_string(kChromosomeBits) + "-character 0/1 string");
+      "The player's controller as a 0/1 string: " + std::to_string(kChromosomeBits) +
+          " characters, one such block per unit type for a mixed side (in the order the "
+          "scenario lists the side's types)");
   cmd->add_option("--params", opt->params, "The player's controller as a parameter file (YAML)")
       ->excludes(chromo);
   cmd->add_option("--opponent", opt->opponent,

@@ -25,3 +25,18 @@ scenarios:
     groups:
       - {side: player, type: FVulture, count: 3, shape: clump, center: [5000, 5000, 500], radius: 500}
       - {side: opponent, type: FZealot, count: 30, shape: clump, center: [5000, 5000, 500], radius: 500}
+  # Mixed sides (beyond the paper, its "multiple unit types" future work):
+  # each side 3 FVultures and 10 FZealots, in two clumps facing each other.
+  mixed-clumps:
+    groups:
+      - {side: player, type: FVulture, count: 3, shape: clump, center: [4000, 5000, 500], radius: 400}
+      - {side: player, type: FZealot, count: 10, shape: clump, center: [4000, 5000, 500], radius: 400}
+      - {side: opponent, type: FVulture, count: 3, shape: clump, center: [6000, 5000, 500], radius: 400}
+      - {side: opponent, type: FZealot, count: 10, shape: clump, center: [6000, 5000, 500], radius: 400}
+  # A mixed clump inside a mixed spherical cloud.
+  mixed-clump-in-cloud:
+    groups:
+      - {side: player, type: FVulture, count: 3, shape: clump, center: [5000, 5000, 500], radius: 200}
+      - {side: player, type: FZealot, count: 10, shape: clump, center: [5000, 5000, 500], radius: 200}
+      - {side: opponent, type: FVulture, count: 3, shape: cloud, center: [5000, 5000, 500], radius: 500, thickness: 10, centring: group}
+      - {side: opponent, type: FZealot, count: 10, shape: cloud, center: [5000, 5000, 500], radius: 500, thickness: 10, centring: group}

@@ -15,7 +15,7 @@ constexpr std::uint64_t kPlacementStreams = 1000;
 MicroProblem::MicroProblem(MicroProblemSpec spec) : spec_(std::move(spec)) {}
 
 int MicroProblem::genome_bits() const {
-  return kChromosomeBits;
+  return chromosome_bits(std::max<int>(1, static_cast<int>(spec_.composition.size())));
 }
 
 std::uint64_t MicroProblem::evaluation_epoch(int generation) const {
@@ -38,10 +38,8 @@ void MicroProblem::evaluate(std::span<const Genome> genomes, int generation,
   std::vector<SideObjectives> results(tasks);
   parallel_for(tasks, spec_.threads, [&](int t) {
     const int g = t / scenarios, s = t % scenarios;
-    Chromosome c{};
-    std::copy(genomes[g].begin(), genomes[g].end(), c.begin());
     SkirmishModel model = spec_.model;
-    model.controllers[spec_.evolving_side] = decode(c);
+    model.controllers[spec_.evolving_side] = decode_side(genomes[g], spec_.composition);
     Skirmish skirmish(model, placements[s]);
     results[t] = objectives_of(skirmish.run(), spec_.evolving_side);
   });

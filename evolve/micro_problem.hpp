@@ -14,6 +14,9 @@ namespace micro3d {
 struct MicroProblemSpec {
   SkirmishModel model;  // world, unit types; the fixed side's controller is set
   int evolving_side = kPlayer;
+  // The evolving side's unit types (the same in every scenario): a genome is
+  // one 226-bit block per type, in this order (sim/chromosome.hpp).
+  std::vector<int> composition;
   std::vector<ScenarioSpec> scenarios;
   // Placements derive from it: the run's seed, or the experiment's shared one.
   std::uint64_t seed = 1;

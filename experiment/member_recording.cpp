@@ -53,13 +53,12 @@ bool is_replay_of(const fs::path& path, const ChosenMember& m, const ScenarioCho
 // fixed controller on the other.
 std::array<ControllerSource, kSideCount> controllers_of(const MemberRecording& r,
                                                         const ChosenMember& m) {
-  if (static_cast<int>(m.member->genome.size()) != kChromosomeBits)
+  const int bits = MicroProblem(*r.spec).genome_bits();
+  if (static_cast<int>(m.member->genome.size()) != bits)
     throw InputError(r.origin + ": member " + std::to_string(m.member->id) + " is not a " +
-                     std::to_string(kChromosomeBits) + "-bit chromosome");
-  Chromosome c{};
-  std::copy(m.member->genome.begin(), m.member->genome.end(), c.begin());
+                     std::to_string(bits) + "-bit chromosome");
   std::array<ControllerSource, kSideCount> controllers;
-  controllers[r.spec->evolving_side] = chromosome_source(to_string(c));
+  controllers[r.spec->evolving_side] = chromosome_source(bits_to_string(m.member->genome));
   controllers[1 - r.spec->evolving_side] = r.fixed;
   return controllers;
 }

@@ -18,7 +18,7 @@ ControllerSource fixed_source(const SimConfig& sim, const ExperimentSpec& e) {
     case FixedController::Kind::kChromosome:
       return chromosome_source(e.fixed.bits);
     case FixedController::Kind::kFront:
-      return chromosome_source(to_string(front_member_chromosome(e.fixed.path, e.fixed.member)));
+      return chromosome_source(bits_to_string(front_member_genome(e.fixed.path, e.fixed.member)));
     case FixedController::Kind::kBaseline:
       break;
   }

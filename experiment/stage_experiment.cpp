@@ -14,9 +14,9 @@ namespace micro3d {
 std::string stage_experiment_yaml(const ExperimentSpec& base, const std::string& name,
                                   const std::string& description, int evolving_side,
                                   const Individual& opponent) {
-  if (static_cast<int>(opponent.genome.size()) != kChromosomeBits)
-    throw InputError("member " + std::to_string(opponent.id) + " is not a " +
-                     std::to_string(kChromosomeBits) + "-bit chromosome");
+  if (opponent.genome.empty() || opponent.genome.size() % kChromosomeBits != 0)
+    throw InputError("member " + std::to_string(opponent.id) + " is not a chromosome of " +
+                     std::to_string(kChromosomeBits) + "-bit blocks");
   std::string bits;
   for (auto bit : opponent.genome) bits += bit ? '1' : '0';
   YAML::Emitter y;

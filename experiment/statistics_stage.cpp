@@ -35,8 +35,8 @@ std::vector<Genome> genomes_of(const std::vector<Individual>& set) {
 void write_statistics(const PaperContext& c, const fs::path& runs_experiment) {
   c.say("evaluating random chromosomes, P0 and P_last");
   const ExperimentSpec e = load_experiment(runs_experiment.string());
-  const std::vector<Genome> random =
-      random_genomes(c.scale.random_chromosomes, c.settings.statistics_seed);
+  const std::vector<Genome> random = random_genomes(
+      c.scale.random_chromosomes, experiment_genome_bits(c.sim, e), c.settings.statistics_seed);
   const std::vector<Genome> p0 = genomes_of(read_front(c.out / "fronts" / "P0.csv"));
   const std::vector<Genome> plast = genomes_of(read_front(c.out / "fronts" / "Plast.csv"));
   const int n = c.scale.random_scenarios;

@@ -204,7 +204,9 @@ SideController read_side_block(MapReader& root, std::span<const int> composition
     const bool one_block = bits.size() == static_cast<std::size_t>(kChromosomeBits);
     side = decode_side(bits, one_block ? std::span<const int>{} : composition);
   } catch (const InputError& e) {
-    root.fail("chromosome", e.what());
+    std::string_view message = e.what();
+    if (message.starts_with("chromosome: ")) message.remove_prefix(12);  // the key says it
+    root.fail("chromosome", std::string(message));
   }
   if (root.has("target")) {
     const TargetRule rule = read_target_rule(root);

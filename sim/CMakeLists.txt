@@ -5,6 +5,7 @@ add_library(micro3d_sim STATIC
   movement.cpp
   potential_fields.cpp
   scenario.cpp
+  control_groups.cpp
   skirmish.cpp
   unit_type.cpp
   weapons.cpp)

@@ -164,8 +164,8 @@ void FieldBlock::reserve(int capacity) {
   // by index, with no push_back and no reallocation.
   const std::size_t n = static_cast<std::size_t>(capacity) + kBlockPadding;
   if (x.size() >= n) return;
-  for (auto* v : {&x, &y, &z, &health, &cooldown, &friend_terms, &enemy_terms, &mask, &fx, &fy, &fz,
-                  &target_x, &target_y, &target_z, &target_on, &nearest_d2, &nearest})
+  for (auto* v : {&x, &y, &z, &health, &cooldown, &friend_terms, &mask, &fx, &fy, &fz, &target_x,
+                  &target_y, &target_z, &target_on, &nearest_d2, &nearest})
     v->resize(n);
   unit.resize(n);
 }
@@ -224,7 +224,7 @@ struct LaneTerms {
 
 }  // namespace
 
-void FieldBlock::seal(const ControllerParams& own, const ControllerParams& other) {
+void FieldBlock::seal(const ControllerParams& own) {
   // Padding beyond count: a run of eight lanes starting at any entry < count
   // stays inside the arrays.
   reserve(count);
@@ -234,22 +234,28 @@ void FieldBlock::seal(const ControllerParams& own, const ControllerParams& other
   };
   for (auto* v : {&x, &y, &z, &health, &cooldown, &mask}) zero(*v, count);
   std::fill(unit.begin() + count, unit.begin() + n, -1);
-  zero(friend_terms, 0), zero(enemy_terms, 0);
-  const auto& f = own.fields;
-  const auto& g = other.fields;
-  const LaneTerms felt_by_friend(f[kFriendHealthAttract], f[kFriendHealthRepel],
-                                 f[kFriendCooldownAttract], f[kFriendCooldownRepel]);
-  const LaneTerms felt_by_enemy(g[kEnemyHealthAttract], g[kEnemyHealthRepel],
-                                g[kEnemyCooldownAttract], g[kEnemyCooldownRepel]);
-  for (int j = 0; j < count && (felt_by_friend.any || felt_by_enemy.any); j += kLanes) {
-    const Lanes h = load(&health[j]), w = load(&cooldown[j]), m = load(&mask[j]);
-    const auto real = m > Lanes{};
-    if (felt_by_friend.any) store(&friend_terms[j], real ? felt_by_friend(h, w) : Lanes{});
-    if (felt_by_enemy.any) store(&enemy_terms[j], real ? felt_by_enemy(h, w) : Lanes{});
-  }
+  felt_terms(*this, own, Relation::kFriend, friend_terms);
   for (auto* v : {&fx, &fy, &fz, &target_x, &target_y, &target_z, &target_on}) zero(*v, 0);
   std::fill(nearest_d2.begin(), nearest_d2.begin() + n, std::numeric_limits<double>::infinity());
   std::fill(nearest.begin(), nearest.begin() + n, -1.0);
+}
+
+void felt_terms(const FieldBlock& b, const ControllerParams& viewer, Relation relation,
+                std::vector<double>& out) {
+  const int n = b.count + kBlockPadding;
+  if (static_cast<int>(out.size()) < n) out.resize(n);
+  std::fill(out.begin(), out.begin() + n, 0.0);
+  const auto& f = viewer.fields;
+  const bool friends = relation == Relation::kFriend;
+  const LaneTerms felt(f[friends ? kFriendHealthAttract : kEnemyHealthAttract],
+                       f[friends ? kFriendHealthRepel : kEnemyHealthRepel],
+                       f[friends ? kFriendCooldownAttract : kEnemyCooldownAttract],
+                       f[friends ? kFriendCooldownRepel : kEnemyCooldownRepel]);
+  if (!felt.any) return;
+  for (int j = 0; j < b.count; j += kLanes) {
+    const Lanes h = load(&b.health[j]), w = load(&b.cooldown[j]), m = load(&b.mask[j]);
+    store(&out[j], m > Lanes{} ? felt(h, w) : Lanes{});
+  }
 }
 
 void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {
@@ -306,16 +312,17 @@ struct RowNearest {
   }
 };
 
-}  // namespace
-
-void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& pair_law_a,
-                            const PairLaw& pair_law_b) {
+// The pair loop of two blocks; kEnemies also finds nearest enemies.
+template <bool kEnemies>
+void accumulate_pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw& pair_law_a,
+                              const PairLaw& pair_law_b, const std::vector<double>& b_felt_by_a,
+                              const std::vector<double>& a_felt_by_b) {
   const LaneLaw law_a(pair_law_a), law_b(pair_law_b);
   const int nb = b.count;
   const double* __restrict bx = b.x.data();
   const double* __restrict by = b.y.data();
   const double* __restrict bz = b.z.data();
-  const double* __restrict b_terms = b.enemy_terms.data();
+  const double* __restrict b_terms = b_felt_by_a.data();
   const double* __restrict b_mask = b.mask.data();
   double* __restrict b_fx = b.fx.data();
   double* __restrict b_fy = b.fy.data();
@@ -325,7 +332,7 @@ void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& pair_la
   const Wide lane_offsets = {0, 1, 2, 3, 4, 5, 6, 7};
   for (int i = 0; i < a.count; ++i) {
     const double px = a.x[i], py = a.y[i], pz = a.z[i];
-    const Wide terms_i = lanes::splat_wide(a.enemy_terms[i]);
+    const Wide terms_i = lanes::splat_wide(a_felt_by_b[i]);
     const Wide index_i = lanes::splat_wide(static_cast<double>(i));
     RowForce row_force;
     RowNearest row;
@@ -338,20 +345,41 @@ void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& pair_la
       const bool second_half = j + kLanes < nb;
       row_force.add(on_i, g, second_half);
       subtract_force(b_fx + j, b_fy + j, b_fz + j, on_j, g);
-      // Nearest enemy of each j: strict < keeps the lowest i on ties.
-      const Wide col_d2 = lanes::load_wide(b_nearest_d2 + j);
-      const auto closer = g.d2 < col_d2;
-      lanes::store_wide(b_nearest_d2 + j, closer ? g.d2 : col_d2);
-      lanes::store_wide(b_nearest + j, closer ? index_i : lanes::load_wide(b_nearest + j));
-      // Nearest enemy of i: the two halves in the four-lane order.
-      const Wide lane_j = lane_offsets + static_cast<double>(j);
-      row.update(lanes::low_half(g.d2), lanes::low_half(lane_j), lanes::low_half(mask));
-      if (second_half)
-        row.update(lanes::high_half(g.d2), lanes::high_half(lane_j), lanes::high_half(mask));
+      if constexpr (kEnemies) {
+        // Nearest enemy of each j: strict < keeps the lowest i on ties.
+        const Wide col_d2 = lanes::load_wide(b_nearest_d2 + j);
+        const auto closer = g.d2 < col_d2;
+        lanes::store_wide(b_nearest_d2 + j, closer ? g.d2 : col_d2);
+        lanes::store_wide(b_nearest + j, closer ? index_i : lanes::load_wide(b_nearest + j));
+        // Nearest enemy of i: the two halves in the four-lane order.
+        const Wide lane_j = lane_offsets + static_cast<double>(j);
+        row.update(lanes::low_half(g.d2), lanes::low_half(lane_j), lanes::low_half(mask));
+        if (second_half)
+          row.update(lanes::high_half(g.d2), lanes::high_half(lane_j), lanes::high_half(mask));
+      }
     }
     row_force.add_to(a.fx[i], a.fy[i], a.fz[i]);
-    row.result(a.nearest_d2[i], a.nearest[i]);
+    if constexpr (kEnemies) row.result(a.nearest_d2[i], a.nearest[i]);
   }
+}
+
+}  // namespace
+
+void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& law_a,
+                            const PairLaw& law_b, const std::vector<double>& b_felt_by_a,
+                            const std::vector<double>& a_felt_by_b) {
+  // Each call finds the nearest among its own pairs only.
+  const int nb = b.count + kBlockPadding;
+  std::fill(b.nearest_d2.begin(), b.nearest_d2.begin() + nb,
+            std::numeric_limits<double>::infinity());
+  std::fill(b.nearest.begin(), b.nearest.begin() + nb, -1.0);
+  accumulate_pairs_between<true>(a, b, law_a, law_b, b_felt_by_a, a_felt_by_b);
+}
+
+void accumulate_friend_pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw& law_a,
+                                     const PairLaw& law_b, const std::vector<double>& b_felt_by_a,
+                                     const std::vector<double>& a_felt_by_b) {
+  accumulate_pairs_between<false>(a, b, law_a, law_b, b_felt_by_a, a_felt_by_b);
 }
 
 void add_target_field(FieldBlock& b, const FieldParam& target, TargetLaw law) {

@@ -71,8 +71,7 @@ struct PairLaw {
 struct FieldBlock {
   int count = 0;
   std::vector<double> x, y, z;
-  std::vector<double> friend_terms;      // H + W felt by a friend (this side's controller)
-  std::vector<double> enemy_terms;       // H + W felt by an enemy (the other side's controller)
+  std::vector<double> friend_terms;      // H + W felt by a friend of the block's own controller
   std::vector<double> health, cooldown;  // the unit's fractions, inputs of the terms
   std::vector<double> mask;              // 1 for a unit, 0 for padding
   std::vector<int> unit;                 // unit index of each entry, -1 for padding
@@ -91,20 +90,37 @@ struct FieldBlock {
   // A living unit with its health and remaining-cooldown fractions.
   void push(int unit_index, double px, double py, double pz, double health_fraction,
             double cooldown_fraction);
-  // Pads the block, evaluates every entry's terms (four at a time, the same
-  // bits as friend_terms() and enemy_terms()) and zeroes the outputs; call
-  // after the last push. `own` is this side's controller.
-  void seal(const ControllerParams& own, const ControllerParams& other);
+  // Pads the block, evaluates every entry's friend terms (four at a time,
+  // the same bits as friend_terms()) and zeroes the outputs; call after the
+  // last push. `own` is the block's controller.
+  void seal(const ControllerParams& own);
 };
+
+// Who feels a block's H + W terms: a unit of the same side or of the other.
+enum class Relation { kFriend, kEnemy };
+
+// The H + W terms each entry of the sealed block `source` exerts on a viewer
+// steered by `viewer` (four at a time, the same bits as friend_terms() and
+// enemy_terms()); `out` gets one value per entry and zeros for the padding.
+void felt_terms(const FieldBlock& source, const ControllerParams& viewer, Relation relation,
+                std::vector<double>& out);
 
 // Adds the friend fields between every pair of entries of `block`.
 void accumulate_friend_pairs(FieldBlock& block, const PairLaw& law);
 
-// Adds the enemy fields between every entry of `a` and every entry of `b`
-// (a's units feel `law_a`, b's feel `law_b`) and finds each entry's nearest
-// enemy; ties go to the lowest index.
+// Adds the fields between every entry of `a` and every entry of `b`: a's
+// units feel `law_a` and b's terms as a's controller weighs them
+// (`b_felt_by_a`, from felt_terms), b's units feel `law_b` and
+// `a_felt_by_b`. Blocks of two sides are enemies: each entry's nearest entry
+// of the other block is found too (ties go to the lowest index; the results
+// replace what `nearest` held). Blocks of one side that follow different
+// parameter blocks (a mixed side) are friends.
 void accumulate_enemy_pairs(FieldBlock& a, FieldBlock& b, const PairLaw& law_a,
-                            const PairLaw& law_b);
+                            const PairLaw& law_b, const std::vector<double>& b_felt_by_a,
+                            const std::vector<double>& a_felt_by_b);
+void accumulate_friend_pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw& law_a,
+                                     const PairLaw& law_b, const std::vector<double>& b_felt_by_a,
+                                     const std::vector<double>& a_felt_by_b);
 
 // F = T + (D + H + W): adds the target field toward each entry's target
 // point in front of the sums already in (fx, fy, fz), four entries at a time

@@ -57,24 +57,23 @@ Skirmish::Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> un
     if (model.world.weapons.start_loaded) s.cooldown[i] = t.weapon_cooldown;
   }
 
-  // INTERIM: one block per side in use.
-  for (int side = 0; side < kSideCount; ++side) {
-    int block = -2;
-    for (int i = s.side_begin[side]; i < s.side_end[side]; ++i) {
-      const int b = model.controllers[side].block_index(s.type[i]);
-      if (b < 0)
-        throw InputError("side " + std::to_string(side) +
-                         " has no parameter block for a unit type");
-      if (block != -2 && b != block) throw InputError("mixed sides not yet supported");
-      block = b;
+  groups_ = make_control_groups(model, s);
+  const int g = static_cast<int>(groups_.size());
+  felt_.resize(g * g);
+  for (int v = 0; v < g; ++v) {
+    for (int o = 0; o < g; ++o)
+      if (v != o) felt_[v * g + o].reserve(groups_[o].members.size() + kBlockPadding);
+  }
+  if (model.world.im_ownership == InfluenceOwnership::kOwnMap) {
+    // FastEcslent's own map weighs each unit with its own side's one block.
+    for (int side = 0; side < kSideCount; ++side) {
+      if (side_group_count(side) > 1)
+        throw InputError(
+            "influence_map.ownership own-map needs one parameter block per side; side " +
+            std::to_string(side) + " has several (use enemy-map for mixed sides)");
     }
-    side_params_[side] = block >= 0 ? &model.controllers[side].blocks[block].params : &kNoParams;
   }
   motion_table_.assign(motion_);
-  for (int side = 0; side < kSideCount; ++side) {
-    const int count = s.side_end[side] - s.side_begin[side];
-    blocks_[side].reserve(count);
-  }
   sources_.reserve(n);
   for (auto* v : {&fx_, &fy_, &fz_, &nearest_d2_}) v->assign(n, 0.0);
   nearest_.assign(n, -1);
@@ -87,77 +86,147 @@ bool Skirmish::finished() const {
   return s.tick >= model_.world.tick_limit || s.alive_count[0] == 0 || s.alive_count[1] == 0;
 }
 
+int Skirmish::side_group_count(int side) const {
+  int count = 0;
+  for (const ControlGroup& g : groups_) count += g.side == side;
+  return count;
+}
+
 void Skirmish::update_influence_targets() {
   SkirmishState& s = state_;
   for (int side = 0; side < kSideCount; ++side) {
-    if (params(side).target != TargetRule::kInfluenceMap) continue;
     const int enemy = 1 - side;
-    sources_.clear();
-    for (int j = s.side_begin[enemy]; j < s.side_end[enemy]; ++j) {
-      if (!s.alive[j]) continue;
-      sources_.push_back({Eigen::Vector3d(s.px[j], s.py[j], s.pz[j]), s.hp[j] / max_hp_[j],
-                          std::max(0.0, s.cooldown[j]) / weapons_[j].cooldown});
+    bool sources_ready = false;
+    bool first = true;
+    for (ControlGroup& g : groups_) {
+      if (g.side != side || g.params->target != TargetRule::kInfluenceMap) continue;
+      if (!sources_ready) {
+        sources_.clear();
+        for (int j = s.side_begin[enemy]; j < s.side_end[enemy]; ++j) {
+          if (!s.alive[j]) continue;
+          sources_.push_back({Eigen::Vector3d(s.px[j], s.py[j], s.pz[j]), s.hp[j] / max_hp_[j],
+                              std::max(0.0, s.cooldown[j]) / weapons_[j].cooldown});
+        }
+        sources_ready = true;
+      }
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      int own = 0;
+      for (const int i : g.members) {
+        if (!s.alive[i]) continue;
+        centroid += Eigen::Vector3d(s.px[i], s.py[i], s.pz[i]);
+        ++own;
+      }
+      if (own > 0) centroid /= own;
+      // Whose parameters weigh the enemies' influence (docs/MODEL.md): the
+      // group's own, or (own-map, one block per side) the enemy side's.
+      const ControllerParams& owner = model_.world.im_ownership == InfluenceOwnership::kOwnMap
+                                          ? *enemy_params(side)
+                                          : *g.params;
+      influence_map_.build(sources_, owner.im);
+      g.im_cell = influence_map_.lowest_cell(centroid);
+      if (g.im_cell >= 0) g.im_target = influence_map_.cell_center(g.im_cell);
+      // The state (and replays) carry one target per side: its first group's.
+      if (first) {
+        s.im_target_cell[side] = g.im_cell;
+        if (g.im_cell >= 0) s.im_target[side] = g.im_target;
+        first = false;
+      }
     }
-    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-    int own = 0;
-    for (int i = s.side_begin[side]; i < s.side_end[side]; ++i) {
-      if (!s.alive[i]) continue;
-      centroid += Eigen::Vector3d(s.px[i], s.py[i], s.pz[i]);
-      ++own;
-    }
-    if (own > 0) centroid /= own;
-    // Whose parameters weigh the enemies' influence (docs/MODEL.md).
-    const int owner = model_.world.im_ownership == InfluenceOwnership::kOwnMap ? enemy : side;
-    influence_map_.build(sources_, params(owner).im);
-    const int cell = influence_map_.lowest_cell(centroid);
-    s.im_target_cell[side] = cell;
-    if (cell >= 0) s.im_target[side] = influence_map_.cell_center(cell);
   }
+}
+
+const ControllerParams* Skirmish::enemy_params(int side) const {
+  for (const ControlGroup& g : groups_)
+    if (g.side != side) return g.params;
+  static const ControllerParams kNone{};
+  return &kNone;
 }
 
 void Skirmish::gather_blocks() {
   const SkirmishState& s = state_;
-  for (int side = 0; side < kSideCount; ++side) {
-    FieldBlock& b = blocks_[side];
-    const ControllerParams& own = params(side);
-    const ControllerParams& other = params(1 - side);
+  for (ControlGroup& g : groups_) {
+    FieldBlock& b = g.block;
     b.clear();
-    for (int j = s.side_begin[side]; j < s.side_end[side]; ++j) {
+    for (const int j : g.members) {
       if (!s.alive[j]) continue;
       const double h = s.hp[j] / max_hp_[j];
       const double w = std::max(0.0, s.cooldown[j]) / weapons_[j].cooldown;
       b.push(j, s.px[j], s.py[j], s.pz[j], h, w);
     }
-    b.seal(own, other);
+    b.seal(*g.params);
+  }
+  // What each group's entries exert on every other group's units.
+  const int n = static_cast<int>(groups_.size());
+  for (int v = 0; v < n; ++v) {
+    for (int o = 0; o < n; ++o) {
+      if (v == o) continue;
+      const Relation r = groups_[v].side == groups_[o].side ? Relation::kFriend : Relation::kEnemy;
+      felt_terms(groups_[o].block, *groups_[v].params, r, felt_[v * n + o]);
+    }
+  }
+}
+
+namespace {
+
+PairLaw friend_law(const ControllerParams& c) {
+  return {c.fields[kFriendDistanceAttract], c.fields[kFriendDistanceRepel]};
+}
+PairLaw enemy_law(const ControllerParams& c) {
+  return {c.fields[kEnemyDistanceAttract], c.fields[kEnemyDistanceRepel]};
+}
+
+}  // namespace
+
+// Each entry's nearest entry of `other` (found by the last enemy pair loop)
+// replaces its unit's nearest enemy when strictly closer: over several enemy
+// groups, ties go to the earlier group.
+void Skirmish::merge_nearest(const FieldBlock& own, const FieldBlock& other) {
+  for (int k = 0; k < own.count; ++k) {
+    const int entry = static_cast<int>(own.nearest[k]);
+    const int i = own.unit[k];
+    if (entry >= 0 && own.nearest_d2[k] < nearest_d2_[i])
+      nearest_[i] = other.unit[entry], nearest_d2_[i] = own.nearest_d2[k];
   }
 }
 
 void Skirmish::compute_fields() {
   const SkirmishState& s = state_;
-  std::array<PairLaw, kSideCount> friend_law, enemy_law;
-  for (int side = 0; side < kSideCount; ++side) {
-    const auto& f = params(side).fields;
-    friend_law[side] = {f[kFriendDistanceAttract], f[kFriendDistanceRepel]};
-    enemy_law[side] = {f[kEnemyDistanceAttract], f[kEnemyDistanceRepel]};
-    accumulate_friend_pairs(blocks_[side], friend_law[side]);
+  const int n = static_cast<int>(groups_.size());
+  // Friends within each group, then across the groups of one side.
+  for (ControlGroup& g : groups_) accumulate_friend_pairs(g.block, friend_law(*g.params));
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      ControlGroup &ga = groups_[a], &gb = groups_[b];
+      if (ga.side != gb.side) continue;
+      accumulate_friend_pairs_between(ga.block, gb.block, friend_law(*ga.params),
+                                      friend_law(*gb.params), felt_[a * n + b], felt_[b * n + a]);
+    }
   }
-  accumulate_enemy_pairs(blocks_[0], blocks_[1], enemy_law[0], enemy_law[1]);
-
+  // Enemies, and each unit's nearest enemy.
   std::fill(nearest_.begin(), nearest_.end(), -1);
-  for (int side = 0; side < kSideCount; ++side) {
-    const ControllerParams& c = params(side);
-    FieldBlock& own = blocks_[side];
-    const FieldBlock& enemies = blocks_[1 - side];
+  std::fill(nearest_d2_.begin(), nearest_d2_.end(), std::numeric_limits<double>::infinity());
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      ControlGroup &ga = groups_[a], &gb = groups_[b];
+      if (ga.side == gb.side) continue;
+      accumulate_enemy_pairs(ga.block, gb.block, enemy_law(*ga.params), enemy_law(*gb.params),
+                             felt_[a * n + b], felt_[b * n + a]);
+      merge_nearest(ga.block, gb.block);
+      merge_nearest(gb.block, ga.block);
+    }
+  }
+  // The target field, toward each group's target point.
+  for (ControlGroup& g : groups_) {
+    const ControllerParams& c = *g.params;
+    FieldBlock& own = g.block;
     for (int k = 0; k < own.count; ++k) {
-      const int nearest = static_cast<int>(own.nearest[k]);
-      nearest_[own.unit[k]] = nearest < 0 ? -1 : enemies.unit[nearest];
-      nearest_d2_[own.unit[k]] = own.nearest_d2[k];
+      const int nearest = nearest_[own.unit[k]];
       if (c.target == TargetRule::kNearestEnemy && nearest >= 0) {
-        own.target_x[k] = enemies.x[nearest], own.target_y[k] = enemies.y[nearest];
-        own.target_z[k] = enemies.z[nearest], own.target_on[k] = 1;
-      } else if (c.target == TargetRule::kInfluenceMap && s.im_target_cell[side] >= 0) {
-        own.target_x[k] = s.im_target[side].x(), own.target_y[k] = s.im_target[side].y();
-        own.target_z[k] = s.im_target[side].z(), own.target_on[k] = 1;
+        own.target_x[k] = s.px[nearest], own.target_y[k] = s.py[nearest];
+        own.target_z[k] = s.pz[nearest], own.target_on[k] = 1;
+      } else if (c.target == TargetRule::kInfluenceMap && g.im_cell >= 0) {
+        own.target_x[k] = g.im_target.x(), own.target_y[k] = g.im_target.y();
+        own.target_z[k] = g.im_target.z(), own.target_on[k] = 1;
       }
     }
     add_target_field(own, c.fields[kTarget], model_.world.target_law);

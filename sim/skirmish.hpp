@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "sim/control_groups.hpp"
 #include "sim/influence_map.hpp"
 #include "sim/movement.hpp"
 #include "sim/potential_fields.hpp"
@@ -60,10 +61,9 @@ class Skirmish {
   void gather_blocks();
   void compute_fields();
   void move_units();
-
-  const ControllerParams& params(int side) const { return *side_params_[side]; }
-  static inline const ControllerParams kNoParams{};
-  std::array<const ControllerParams*, kSideCount> side_params_{};
+  int side_group_count(int side) const;
+  const ControllerParams* enemy_params(int side) const;
+  void merge_nearest(const FieldBlock& own, const FieldBlock& other);
 
   const SkirmishModel& model_;
   SkirmishState state_;
@@ -76,7 +76,9 @@ class Skirmish {
   std::vector<double> max_hp_;
 
   // Scratch reused every tick (no allocation once constructed).
-  std::array<FieldBlock, kSideCount> blocks_;
+  std::vector<ControlGroup> groups_;
+  std::vector<std::vector<double>> felt_;  // [viewer * groups + other]: felt_terms
+
   std::vector<InfluenceSource> sources_;
   std::vector<double> fx_, fy_, fz_;
   std::vector<int> nearest_;

@@ -201,11 +201,18 @@ TEST(FrontMember, ChosenByIdOrExtreme) {
   front[1].objectives = {0.2, 1.0};
   front[2].objectives = {0.5, 0.5};
   write_file_atomically(dir + "/front.csv", population_csv(front, {"damage_done", "survival"}));
-  EXPECT_EQ(front_member_controller(dir + "/front.csv", "most-damage-done").fields[0].c, -10000.0);
-  EXPECT_EQ(front_member_controller(dir + "/front.csv", "most-survival").fields[0].c, 10000.0);
-  EXPECT_EQ(front_member_controller(dir + "/front.csv", "11").fields[0].c, 10000.0);
-  EXPECT_THROW(front_member_controller(dir + "/front.csv", "99"), InputError);
-  EXPECT_THROW(front_member_controller(dir + "/front.csv", "best"), InputError);
+  EXPECT_EQ(front_member_controller(dir + "/front.csv", "most-damage-done", {})
+                .blocks[0]
+                .params.fields[0]
+                .c,
+            -10000.0);
+  EXPECT_EQ(
+      front_member_controller(dir + "/front.csv", "most-survival", {}).blocks[0].params.fields[0].c,
+      10000.0);
+  EXPECT_EQ(front_member_controller(dir + "/front.csv", "11", {}).blocks[0].params.fields[0].c,
+            10000.0);
+  EXPECT_THROW(front_member_controller(dir + "/front.csv", "99", {}), InputError);
+  EXPECT_THROW(front_member_controller(dir + "/front.csv", "best", {}), InputError);
   fs::remove_all(dir);
 }
 

@@ -81,15 +81,18 @@ TEST(PairKernels, AgreeWithAReferenceLoop) {
     FieldBlock ba, bb;
     for (int i = 0; i < na; ++i) ba.push(i, a[i].x, a[i].y, a[i].z, a[i].h, a[i].w);
     for (int j = 0; j < nb; ++j) bb.push(100 + j, b[j].x, b[j].y, b[j].z, b[j].h, b[j].w);
-    ba.seal(ca, cb), bb.seal(cb, ca);
+    ba.seal(ca), bb.seal(cb);
+    std::vector<double> a_felt_by_b, b_felt_by_a;
+    felt_terms(ba, cb, Relation::kEnemy, a_felt_by_b);
+    felt_terms(bb, ca, Relation::kEnemy, b_felt_by_a);
     for (int i = 0; i < na; ++i) {
       ASSERT_EQ(ba.friend_terms[i], a[i].friend_t);
-      ASSERT_EQ(ba.enemy_terms[i], a[i].enemy_t);
+      ASSERT_EQ(a_felt_by_b[i], a[i].enemy_t);
     }
-    for (int j = 0; j < nb; ++j) ASSERT_EQ(bb.enemy_terms[j], b[j].enemy_t);
+    for (int j = 0; j < nb; ++j) ASSERT_EQ(b_felt_by_a[j], b[j].enemy_t);
     accumulate_friend_pairs(ba, fa);
     accumulate_friend_pairs(bb, fb);
-    accumulate_enemy_pairs(ba, bb, ea, eb);
+    accumulate_enemy_pairs(ba, bb, ea, eb, b_felt_by_a, a_felt_by_b);
 
     auto check = [&](const std::vector<RefUnit>& own, const std::vector<RefUnit>& other,
                      const PairLaw& friend_law, const PairLaw& enemy_law, const FieldBlock& out) {
@@ -121,6 +124,58 @@ TEST(PairKernels, AgreeWithAReferenceLoop) {
     };
     check(a, b, fa, ea, ba);
     check(b, a, fb, eb, bb);
+  }
+}
+
+// Two groups of one side steered by different blocks (a mixed side): each
+// unit feels the other group with its own block's friend law and weighs the
+// other group's health and cooldown with its own block; no nearest enemy is
+// looked for among friends.
+TEST(PairKernels, FriendsAcrossGroupsAgreeWithAReferenceLoop) {
+  Rng rng(12);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int na = 1 + static_cast<int>(rng.below(11)), nb = 1 + static_cast<int>(rng.below(11));
+    const ControllerParams ca = random_controller(rng), cb = random_controller(rng);
+    std::vector<RefUnit> a(na), b(nb);
+    FieldBlock ba, bb;
+    for (int i = 0; i < na; ++i) {
+      a[i] = {rng.uniform(4000, 6000), rng.uniform(4000, 6000), rng.uniform(0, 1000), rng.uniform(),
+              rng.uniform()};
+      ba.push(i, a[i].x, a[i].y, a[i].z, a[i].h, a[i].w);
+    }
+    for (int j = 0; j < nb; ++j) {
+      b[j] = {rng.uniform(4000, 6000), rng.uniform(4000, 6000), rng.uniform(0, 1000), rng.uniform(),
+              rng.uniform()};
+      bb.push(100 + j, b[j].x, b[j].y, b[j].z, b[j].h, b[j].w);
+    }
+    ba.seal(ca), bb.seal(cb);
+    std::vector<double> a_felt_by_b, b_felt_by_a;
+    felt_terms(ba, cb, Relation::kFriend, a_felt_by_b);
+    felt_terms(bb, ca, Relation::kFriend, b_felt_by_a);
+    for (int i = 0; i < na; ++i) ASSERT_EQ(a_felt_by_b[i], friend_terms(cb, a[i].h, a[i].w));
+    for (int j = 0; j < nb; ++j) ASSERT_EQ(b_felt_by_a[j], friend_terms(ca, b[j].h, b[j].w));
+    const PairLaw fa{ca.fields[kFriendDistanceAttract], ca.fields[kFriendDistanceRepel]};
+    const PairLaw fb{cb.fields[kFriendDistanceAttract], cb.fields[kFriendDistanceRepel]};
+    accumulate_friend_pairs_between(ba, bb, fa, fb, b_felt_by_a, a_felt_by_b);
+    auto check = [&](const std::vector<RefUnit>& own, const std::vector<RefUnit>& other,
+                     const ControllerParams& viewer, const PairLaw& law, const FieldBlock& out) {
+      for (std::size_t i = 0; i < own.size(); ++i) {
+        double fx = 0, fy = 0, fz = 0;
+        for (const RefUnit& o : other) {
+          const double dx = o.x - own[i].x, dy = o.y - own[i].y, dz = o.z - own[i].z;
+          const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+          const double m = reference_law(law, d) + friend_terms(viewer, o.h, o.w);
+          fx += m * dx / d, fy += m * dy / d, fz += m * dz / d;
+        }
+        const double scale = 1e-9 * (1 + std::abs(fx) + std::abs(fy) + std::abs(fz)) * 1e3;
+        EXPECT_NEAR(out.fx[i], fx, scale);
+        EXPECT_NEAR(out.fy[i], fy, scale);
+        EXPECT_NEAR(out.fz[i], fz, scale);
+        EXPECT_EQ(out.nearest[i], -1.0);  // friends are never anyone's nearest enemy
+      }
+    };
+    check(a, b, ca, fa, ba);
+    check(b, a, cb, fb, bb);
   }
 }
 
@@ -203,7 +258,7 @@ TEST(TargetLaw, FastEcslentIsInverseRawDistanceAwayFromTheTarget) {
     FieldBlock b;
     b.push(0, 1000, 0, 0, 1, 0);
     ControllerParams c;
-    b.seal(c, c);
+    b.seal(c);
     b.target_x[0] = 0, b.target_y[0] = 0, b.target_z[0] = 0, b.target_on[0] = 1;
     add_target_field(b, {2500, e}, TargetLaw::kFastEcslent);
     EXPECT_NEAR(b.fx[0], 2500 / std::pow(1001.0, e), 1e-9 * std::abs(b.fx[0]) + 1e-15) << e;
