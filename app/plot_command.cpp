@@ -12,6 +12,7 @@
 
 #include "app/cli_support.hpp"
 #include "base/input_error.hpp"
+#include "report/coevolution_figures.hpp"
 #include "report/experiment_figures.hpp"
 #include "report/front_files.hpp"
 
@@ -60,6 +61,8 @@ std::optional<report::ExperimentFigure> experiment_figure_of(PlotKind kind) {
       return report::ExperimentFigure::kRandomScenarios;
     case PlotKind::kFrontEvolution:
     case PlotKind::kFronts:
+    case PlotKind::kCiao:
+    case PlotKind::kMasterTournament:
       break;
   }
   return std::nullopt;
@@ -78,8 +81,10 @@ void check_options(const PlotOptions& o) {
                        "--run DIR/runs/NAME");
     if (o.runs.empty()) throw InputError("--run: at least one run directory is needed");
   }
-  if (o.kind == PlotKind::kFrontEvolution && o.runs.size() != 1)
-    throw InputError("--kind front-evolution plots one run; " + std::to_string(o.runs.size()) +
+  const bool one_run = o.kind == PlotKind::kFrontEvolution || o.kind == PlotKind::kCiao ||
+                       o.kind == PlotKind::kMasterTournament;
+  if (one_run && o.runs.size() != 1)
+    throw InputError("--kind " + kind + " plots one run; " + std::to_string(o.runs.size()) +
                      " --run given");
   if (o.every < 1) throw InputError("--every: " + std::to_string(o.every) + ": must be >= 1");
   if (o.width < kMinSide || o.width > kMaxSide || o.height < kMinSide || o.height > kMaxSide)
@@ -130,7 +135,22 @@ report::Figure build_plot_figure(const PlotOptions& options) {
     if (options.title) f.title = *options.title;
     return f;
   }
+  if (options.kind == PlotKind::kMasterTournament) {
+    const std::string& run = options.runs.front();
+    return report::master_tournament_figure(
+        run, options.title ? *options.title : run_name(run) + ": master tournament");
+  }
+  if (options.kind == PlotKind::kCiao)
+    throw std::logic_error("--kind ciao draws a matrix (build_ciao_figure)");
   return options.kind == PlotKind::kFronts ? final_fronts(options) : front_evolution(options);
+}
+
+report::MatrixFigure build_ciao_figure(const PlotOptions& options) {
+  check_options(options);
+  const std::string& run = options.runs.front();
+  return report::ciao_figure(
+      run, options.title ? *options.title
+                         : run_name(run) + ": CIAO, every champion against every champion");
 }
 
 void run_plot(const PlotOptions& options) {
@@ -138,6 +158,11 @@ void run_plot(const PlotOptions& options) {
   const std::optional<report::FigureFormat> format = report::figure_format_of(options.out);
   if (!format) throw InputError(options.out + ": --out must end in .svg or .png");
   require_writable_location(options.out);
+  if (options.kind == PlotKind::kCiao) {
+    report::write_matrix_figure(build_ciao_figure(options), options.out, *format, options.width,
+                                options.height);
+    return;
+  }
   const report::Figure figure = build_plot_figure(options);
   // A failed write is an I/O failure (IoError, exit 1), not bad input.
   report::write_figure(figure, options.out, *format, options.width, options.height);
@@ -154,7 +179,7 @@ void register_plot_command(CLI::App& parent) {
       "directory");
   cmd->add_option("--run", opt->runs,
                   "Run directory (written by micro3d evolve); repeatable (front-evolution, "
-                  "fronts)");
+                  "fronts); or a co-evolution run (ciao, master-tournament)");
   cmd->add_option("--experiment", opt->experiment,
                   "Experiment directory (written by micro3d experiment paper): unions, "
                   "random-chromosomes, random-scenarios");
@@ -162,7 +187,9 @@ void register_plot_command(CLI::App& parent) {
                   "front-evolution: one run's first front every --every generations; "
                   "fronts: each run's final front and their non-dominated union; "
                   "unions: U0 and U_last with P0 and P_last; random-chromosomes: their means "
-                  "with half-standard-deviation bars; random-scenarios: R0 and R_last")
+                  "with half-standard-deviation bars; random-scenarios: R0 and R_last; "
+                  "ciao: a co-evolution run's champions against each other's (after micro3d "
+                  "coevolve-measures); master-tournament: each champion's share of wins")
       ->required()
       ->check(CLI::IsMember(names_of(kPlotKindNames)));
   cmd->add_option("--out", opt->out, "Figure file: .svg or .png")->required();

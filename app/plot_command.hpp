@@ -7,6 +7,7 @@
 
 #include "base/enum_names.hpp"
 #include "report/figure.hpp"
+#include "report/matrix_figure.hpp"
 
 namespace CLI {
 class App;
@@ -16,13 +17,24 @@ namespace micro3d {
 
 // The figures `plot --kind` draws: two from run directories, the rest
 // report::ExperimentFigure's, from an experiment directory.
-enum class PlotKind { kFrontEvolution, kFronts, kUnions, kRandomChromosomes, kRandomScenarios };
-inline constexpr EnumNames<PlotKind, 5> kPlotKindNames{
+// ciao and master-tournament: from a co-evolution run directory's measures.
+enum class PlotKind {
+  kFrontEvolution,
+  kFronts,
+  kUnions,
+  kRandomChromosomes,
+  kRandomScenarios,
+  kCiao,
+  kMasterTournament
+};
+inline constexpr EnumNames<PlotKind, 7> kPlotKindNames{
     {{PlotKind::kFrontEvolution, "front-evolution"},
      {PlotKind::kFronts, "fronts"},
      {PlotKind::kUnions, "unions"},
      {PlotKind::kRandomChromosomes, "random-chromosomes"},
-     {PlotKind::kRandomScenarios, "random-scenarios"}}};
+     {PlotKind::kRandomScenarios, "random-scenarios"},
+     {PlotKind::kCiao, "ciao"},
+     {PlotKind::kMasterTournament, "master-tournament"}}};
 
 struct PlotOptions {
   std::vector<std::string> runs;  // front-evolution (one), fronts (any number)
@@ -34,9 +46,11 @@ struct PlotOptions {
   int width = 800, height = 600;
 };
 
-// The figure `options` describe, read from the runs (writes nothing).
+// The figure `options` describe, read from the runs (writes nothing); not
+// for ciao, a matrix (build_ciao_figure).
 // Throws InputError naming the file or option at fault.
 report::Figure build_plot_figure(const PlotOptions& options);
+report::MatrixFigure build_ciao_figure(const PlotOptions& options);
 
 // Checks the output location first, so a bad --out costs no reading; throws
 // InputError naming the file or option at fault.

@@ -2,6 +2,7 @@
 
 #include "base/atomic_file.hpp"
 #include "base/text_formats.hpp"
+#include "report/cairo_support.hpp"
 
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -17,7 +18,6 @@ namespace micro3d::report {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr const char* kFont = "DejaVu Sans";
 constexpr int kMinSide = 100, kMaxSide = 20000;
 
 // Sizes at the reference image of 800 x 600; everything scales with the
@@ -36,18 +36,6 @@ double scale_of(int width, int height) {
   return std::min(width / kRefWidth, height / kRefHeight);
 }
 
-struct CairoDeleter {
-  void operator()(cairo_t* cr) const { cairo_destroy(cr); }
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-using CairoPtr = std::unique_ptr<cairo_t, CairoDeleter>;
-using SurfacePtr = std::unique_ptr<cairo_surface_t, CairoDeleter>;
-
-cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
 void set_colour(cairo_t* cr, const Rgb& c, double alpha = 1) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
 }
@@ -61,58 +49,6 @@ Rgb darker(const Rgb& c) {
 double crisp(double v, double line_width) {
   const int w = static_cast<int>(std::lround(line_width));
   return w % 2 == 1 ? std::floor(v) + 0.5 : std::round(v);
-}
-
-struct Ticks {
-  std::vector<double> values;
-  int decimals = 0;
-};
-
-// Steps of 1, 2 or 5 times a power of ten, about five to the range, so that
-// [0, 1] gets 0, 0.2, ..., 1 as in the paper's figures.
-Ticks nice_ticks(double lo, double hi) {
-  const double raw = (hi - lo) / 5;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  const double norm = raw / magnitude;
-  const double step = (norm < 1.5 ? 1 : norm < 3 ? 2 : norm < 7 ? 5 : 10) * magnitude;
-  Ticks t;
-  t.decimals = std::max(0, -static_cast<int>(std::floor(std::log10(step) + 1e-9)));
-  const double eps = step * 1e-9;
-  for (double k = std::ceil((lo - eps) / step); k * step <= hi + eps; k += 1) {
-    const double v = k * step;
-    t.values.push_back(std::fabs(v) < eps ? 0.0 : v);  // no "-0.0"
-  }
-  return t;
-}
-
-std::string tick_label(double v, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, v);
-  return text;
-}
-
-void set_font(cairo_t* cr, double size) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
-
-double text_width(cairo_t* cr, const std::string& text) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, text.c_str(), &e);
-  return e.x_advance;
-}
-
-// Height of a digit above the baseline: centres numbers on ticks by their
-// ink rather than by the font's ascent, which includes room for accents.
-double digit_height(cairo_t* cr) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, "0", &e);
-  return -e.y_bearing;
-}
-
-void show_text_at(cairo_t* cr, const std::string& text, double x, double baseline) {
-  cairo_move_to(cr, x, baseline);
-  cairo_show_text(cr, text.c_str());
 }
 
 enum class Marker { kCircle, kSquare, kTriangle, kDiamond, kCross };
@@ -551,71 +487,6 @@ void check_figure(const Figure& f, int width, int height) {
                                   std::to_string(series.points.size()) + " points");
 }
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-void check_cairo(cairo_status_t status, const std::string& path) {
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(path + ": cannot draw the figure: " + cairo_status_to_string(status));
-}
-
-std::string render_svg(const Figure& f, const std::string& path, int width, int height) {
-  std::string svg;
-  SurfacePtr surface(cairo_svg_surface_create_for_stream(append_to_string, &svg, width, height));
-  // Pixels, so the SVG and a PNG of the same size show at the same size.
-  cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
-  {
-    CairoPtr cr(cairo_create(surface.get()));
-    draw_figure(cr.get(), f, width, height);
-    check_cairo(cairo_status(cr.get()), path);
-  }
-  cairo_surface_finish(surface.get());
-  check_cairo(cairo_surface_status(surface.get()), path);
-  // Cairo draws text as glyph outlines; a <title> keeps the figure's title
-  // findable and readable by screen readers and search.
-  if (!f.title.empty()) {
-    const std::size_t open = svg.find("<svg");
-    const std::size_t end = open == std::string::npos ? open : svg.find('>', open);
-    if (end != std::string::npos)
-      svg.insert(end + 1, "\n<title>" + xml_escape(f.title) + "</title>");
-  }
-  return svg;
-}
-
-std::string render_png(const Figure& f, const std::string& path, int width, int height) {
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width, height));
-  check_cairo(cairo_surface_status(surface.get()), path);
-  {
-    CairoPtr cr(cairo_create(surface.get()));
-    draw_figure(cr.get(), f, width, height);
-    check_cairo(cairo_status(cr.get()), path);
-  }
-  cairo_surface_flush(surface.get());
-  std::string png;
-  check_cairo(cairo_surface_write_to_png_stream(surface.get(), append_to_string, &png), path);
-  return png;
-}
-
 }  // namespace
 
 Rgb palette_colour(int index) {
@@ -670,9 +541,9 @@ std::optional<FigureFormat> figure_format_of(const std::string& path) {
 void write_figure(const Figure& figure, const std::string& path, FigureFormat format, int width,
                   int height) {
   check_figure(figure, width, height);
-  write_file_atomically(path, format == FigureFormat::kSvg
-                                  ? render_svg(figure, path, width, height)
-                                  : render_png(figure, path, width, height));
+  write_file_atomically(
+      path, render_with_cairo(format, width, height, figure.title, path,
+                              [&](cairo_t* cr) { draw_figure(cr, figure, width, height); }));
 }
 
 }  // namespace micro3d::report

@@ -13,6 +13,11 @@ coevolution:
   # co-evolved sides can be compared with them. Or: once, every-generation.
   placements: shared
   placement_seed: 1
+  # 100 s of game time instead of world.yaml's 300: co-evolved sides often
+  # keep their distance to the end, so nearly every game runs to the limit,
+  # and a whole run at 3000 ticks takes about three times as long
+  # (docs/PERFORMANCE.md, "Co-evolution").
+  tick_limit: 1000
   generations: 75           # generation 0 (random) to 74
 opponents:
   sample: 3                 # from the other side's current population
