@@ -450,18 +450,37 @@ TEST(MicroGame, ScenariosMustShareEachSidesComposition) {
             (std::vector<double>{objectives_of(o, 0).damage_done, objectives_of(o, 0).survival}));
   EXPECT_EQ(out[0].objectives[1],
             (std::vector<double>{objectives_of(o, 1).damage_done, objectives_of(o, 1).survival}));
-  // A scenario whose player side is not the first one's: refused, naming both.
-  ScenarioSpec swapped = g.spec().scenarios[0];
-  swapped.name = "swapped";
-  for (auto& group : swapped.groups) group.unit_type = 1 - group.unit_type;
+  // A mixed scenario after a one-type one: refused, naming the file and it.
+  spec.scenarios = {"clump-vs-clump", "mixed-clumps"};
   try {
-    shared_compositions({g.spec().scenarios[0], swapped}, sim.units, "exp.yaml");
+    make_game_spec(sim, spec, 1, 1);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("exp.yaml"), std::string::npos) << what;
-    EXPECT_NE(what.find("'swapped'"), std::string::npos) << what;
+    EXPECT_NE(what.find("coevolution-quick.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("'mixed-clumps'"), std::string::npos) << what;
   }
+}
+
+// Mixed sides: a 226-bit block per unit type of the side's composition.
+TEST(MicroGame, MixedSidesPlayOneBlockPerType) {
+  CoevolutionSpec spec = quick_spec();
+  spec.scenarios = {"mixed-clumps", "mixed-clump-in-cloud"};
+  spec.tick_limit = 50;
+  MicroGame game(make_game_spec(test::paper_config(), spec, 1, 1));
+  EXPECT_EQ(game.genome_bits(0), 2 * 226);
+  EXPECT_EQ(game.genome_bits(1), 2 * 226);
+  Genome a(452, 0), b(452, 1);
+  for (int k = 0; k < 452; k += 5) a[k] = 1;
+  std::vector<GameResult> out(2);
+  const std::vector<GamePairing> p = {{{&a, &b}, 0}, {{&b, &a}, 1}};
+  game.play(p, 0, out);
+  for (const auto& r : out)
+    for (const auto& side : r.objectives) {
+      ASSERT_EQ(side.size(), 2u);
+      EXPECT_GE(side[1], 0.0);
+      EXPECT_LE(side[1], 1.0);
+    }
 }
 
 }  // namespace
