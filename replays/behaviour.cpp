@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -352,12 +351,11 @@ class BehaviourPass {
 // The unit types a side has, in the metadata's type order (units whose side
 // or type is not in the metadata are ignored, as everywhere here).
 std::vector<int> side_types(const Metadata& meta, int side) {
-  std::vector<std::uint8_t> has(meta.types.size(), 0);
-  for (const UnitInfo& u : meta.units)
-    if (u.side == side && u.type >= 0 && u.type < static_cast<int>(has.size())) has[u.type] = 1;
   std::vector<int> types;
-  for (std::size_t t = 0; t < has.size(); ++t)
-    if (has[t]) types.push_back(static_cast<int>(t));
+  for (int t = 0; t < static_cast<int>(meta.types.size()); ++t)
+    if (std::any_of(meta.units.begin(), meta.units.end(),
+                    [&](const UnitInfo& u) { return u.side == side && u.type == t; }))
+      types.push_back(t);
   return types;
 }
 

@@ -107,7 +107,7 @@ micro3d::replay::Replay kiters_and_runners(bool mixed = true) {
   r.summary.ticks = 200;
   r.summary.alive = {n - 13, 13};
   r.summary.damage_dealt = {20.0 * r.shots.size(), 0};
-  r.summary.total_hp = {3 * 80 + (mixed ? 1600 : 0), 3 * 80 + 1600};
+  r.summary.total_hp = {3 * 80.0 + (mixed ? 1600 : 0), 3 * 80.0 + 1600};
   return r;
 }
 
@@ -163,6 +163,39 @@ TEST(ReplayCli, InfoLabelsEachTypeOfAMixedSide) {
   EXPECT_EQ(one_text.substr(player, other - player).find("3 FVulture: alive"), std::string::npos)
       << one_text;
   EXPECT_NE(one_text.find("3 FVulture: alive 3", other), std::string::npos) << one_text;
+  fs::remove(path);
+}
+
+// The same through the simulator: a shipped mixed scenario recorded, each
+// side's two types listed with their own counts and labels, verified.
+TEST(ReplayCli, ARecordedMixedSkirmishIsLabelledTypeByType) {
+  const std::string path = temp_path("mixed-sim.m3r");
+  const CommandResult sim =
+      run("simulate --scenario mixed-clumps --seed 4 --ticks 200 --record " + path);
+  ASSERT_EQ(sim.code, 0) << sim.err;
+  const CommandResult text = run("replay info " + path);
+  ASSERT_EQ(text.code, 0) << text.err;
+  for (const char* part : {"player    3 FVulture + 10 FZealot", "opponent  3 FVulture + 10 FZealot",
+                           "            3 FVulture: alive ", "            10 FZealot: alive "})
+    EXPECT_NE(text.out.find(part), std::string::npos) << part << "\n" << text.out;
+  const auto j = nlohmann::json::parse(run("replay info --json " + path).out);
+  for (int side = 0; side < 2; ++side) {
+    const auto& types = j["sides"][side]["types"];
+    ASSERT_EQ(types.size(), 2u) << j.dump(2);
+    EXPECT_EQ(types[0]["name"], "FVulture");
+    EXPECT_EQ(types[0]["units"], 3);
+    EXPECT_EQ(types[1]["name"], "FZealot");
+    EXPECT_EQ(types[1]["units"], 10);
+    // The types' alive, shots and damage add up to the side's.
+    EXPECT_EQ(types[0]["alive"].get<int>() + types[1]["alive"].get<int>(),
+              j["sides"][side]["alive"]);
+    EXPECT_EQ(types[0]["shots"].get<int>() + types[1]["shots"].get<int>(),
+              j["sides"][side]["shots"]);
+    EXPECT_NEAR(types[0]["damage_dealt"].get<double>() + types[1]["damage_dealt"].get<double>(),
+                j["sides"][side]["damage_dealt"].get<double>(), 1e-9);
+    for (const auto& t : types) EXPECT_TRUE(t["behaviour"]["label"].is_string());
+  }
+  EXPECT_EQ(run("replay verify " + path).code, 0);
   fs::remove(path);
 }
 

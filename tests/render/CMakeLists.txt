@@ -21,5 +21,6 @@ add_executable(render_test render_test.cpp)
 target_link_libraries(render_test PRIVATE micro3d_render micro3d_replay_index micro3d_video_probe
                       micro3d_test_support GTest::gtest_main)
 target_compile_definitions(render_test PRIVATE MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>")
-add_dependencies(render_test micro3d-render)
+# micro3d records the mixed skirmish of the end-to-end mixed-sides test.
+add_dependencies(render_test micro3d-render micro3d)
 gtest_discover_tests(render_test DISCOVERY_TIMEOUT 60)

@@ -17,6 +17,7 @@
 #include "render/render_error.hpp"
 #include "render/style.hpp"
 #include "replays/replay_index.hpp"
+#include "replays/replay_reader.hpp"
 #include "replays/replay_writer.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/render/video_probe.hpp"
@@ -401,6 +402,30 @@ TEST(Render, AMixedReplayRendersToAVideoThatDecodes) {
   EXPECT_EQ(probe_video(reel).frames, 25 + 46 + 41 + 25);
   for (const auto& f : {path, out, reversed, tiny, cmp, reel}) fs::remove(f);
   fs::remove_all(dir);
+}
+
+// A shipped mixed scenario, simulated and recorded by micro3d, rendered: the
+// video decodes with the frame count its length gives.
+TEST(Render, ARecordedMixedSkirmishRendersToAVideoThatDecodes) {
+  const std::string path = temp_path("mixed_sim.m3r"), out = temp_path("mixed_sim.mp4");
+  const CommandResult sim =
+      test::run("simulate --scenario mixed-clumps --seed 4 --ticks 120 --record " + path);
+  ASSERT_EQ(sim.code, 0) << sim.err;
+  const replay::Replay r = replay::load_replay(path);
+  ASSERT_EQ(r.meta.types.size(), 2u);
+  Playback playback(r, load_style(kStyle));
+  EXPECT_TRUE(has_type_legend(playback.hud_at(0)));
+  const CommandResult v = render("video " + path + " -o " + out +
+                                 " --size 320x180 --fps 10 --speed 4 --preset ultrafast --quiet");
+  ASSERT_EQ(v.code, 0) << v.err;
+  // Game seconds at 4x and 10 fps, the first frame, and 1.5 s held.
+  const int frames = static_cast<int>(std::floor(playback.duration() / 4 * 10 + 1e-9)) + 1;
+  EXPECT_EQ(probe_video(out).frames, frames + 15);
+  int w = 0, h = 0;
+  std::vector<std::uint8_t> rgb;
+  EXPECT_TRUE(decode_frame_rgb(out, frames / 2, w, h, rgb));
+  fs::remove(path);
+  fs::remove(out);
 }
 
 // The software rasteriser (llvmpipe or softpipe) a --verbose run names for
