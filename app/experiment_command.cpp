@@ -5,13 +5,15 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
+#include "experiment/coevolution_experiment.hpp"
 #include "experiment/paper_experiment.hpp"
 #include "experiment/renderer.hpp"
 
 namespace micro3d {
 
 void register_experiment_command(CLI::App& parent) {
-  CLI::App* cmd = parent.add_subcommand("experiment", "Run a whole experiment of the paper");
+  CLI::App* cmd = parent.add_subcommand(
+      "experiment", "Run a whole experiment: the paper's, or the co-evolution of issue 13");
   cmd->require_subcommand(1);
   auto opt = std::make_shared<PaperExperimentOptions>();
   CLI::App* paper = cmd->add_subcommand(
@@ -52,6 +54,35 @@ void register_experiment_command(CLI::App& parent) {
     check_video_size(opt->video_size);
     if (!opt->no_videos) opt->render = find_renderer(opt->render);
     run_paper_experiment(*opt);
+  });
+
+  auto co = std::make_shared<CoevolutionExperimentOptions>();
+  CLI::App* coevolution = cmd->add_subcommand(
+      "coevolution",
+      "Co-evolution runs (several seeds, and mixed sides) beside one-sided reference runs; "
+      "their progress measures, a robustness table, an arms-race reel and a comparison of the "
+      "final champions, and report.md (docs/COEVOLUTION.md). Resumable: run it again to "
+      "continue");
+  coevolution->add_option("--out", co->out, "Experiment directory")->required();
+  coevolution
+      ->add_option("--scale", co->scale,
+                   "quick (minutes) or full: the scales of "
+                   "configs/experiments/coevolution-experiment.yaml")
+      ->capture_default_str();
+  coevolution->add_option("--threads", co->threads, "Skirmish threads (default: all cores)")
+      ->check(CLI::Range(1, 4096));
+  coevolution->add_flag("--quiet", co->quiet, "No progress on stderr");
+  coevolution->add_option("--render", co->render,
+                          "The micro3d-render program for the videos (default: next to "
+                          "micro3d, or ../render/micro3d-render from it)");
+  coevolution->add_flag("--no-videos", co->no_videos, "Record the replays but render no videos");
+  coevolution->add_option("--video-size", co->video_size,
+                          "Frame size of the videos, WxH (default: the render style's)");
+  add_config_dir_option(*coevolution, co->config_dir);
+  coevolution->callback([co] {
+    check_video_size(co->video_size);
+    if (!co->no_videos) co->render = find_renderer(co->render);
+    run_coevolution_experiment(*co);
   });
 }
 

@@ -4,6 +4,14 @@
 # evolution, the recorder, the figures and the replay index.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(micro3d_experiment STATIC
+  coevolution_context.cpp
+  coevolution_experiment.cpp
+  coevolution_progress.cpp
+  coevolution_report.cpp
+  coevolution_robustness.cpp
+  coevolution_runs.cpp
+  coevolution_settings.cpp
+  coevolution_videos.cpp
   evolution_stage.cpp
   figures_stage.cpp
   fronts_stage.cpp

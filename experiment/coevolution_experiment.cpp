@@ -1,0 +1,55 @@
+// `micro3d experiment coevolution`: the stages in order. Each reads only
+// the files the ones before it wrote, so running the command again redoes
+// only what is missing or older than its inputs.
+#include "experiment/coevolution_experiment.hpp"
+
+#include <chrono>
+
+#include "evolve/parallel.hpp"
+#include "experiment/coevolution_context.hpp"
+#include "experiment/coevolution_progress.hpp"
+#include "experiment/coevolution_report.hpp"
+#include "experiment/coevolution_robustness.hpp"
+#include "experiment/coevolution_runs.hpp"
+#include "experiment/coevolution_videos.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs the stages not done; returns how many were.
+int run_stages(const std::vector<Stage>& stages) {
+  int done = 0;
+  for (const Stage& s : stages) done += !run_stage(s);
+  return done;
+}
+
+}  // namespace
+
+void run_coevolution_experiment(const CoevolutionExperimentOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  const SimConfig sim = load_sim_config(resolve_config_dir(o.config_dir));
+  const CoevolutionExperimentSettings settings =
+      load_coevolution_experiment_settings(sim.dir + "/experiments/coevolution-experiment.yaml");
+  const CoevolutionScale& scale = find_coevolution_scale(settings, o.scale);
+  const CoevolutionSpec coevolution = load_coevolution(scale.coevolution);
+  const CoevolutionSpec mixed = load_coevolution(scale.mixed);
+  const ExperimentSpec vultures = load_experiment(scale.vultures);
+  const ExperimentSpec mixed_reference = load_experiment(scale.mixed_reference);
+  const CoevolutionContext c{
+      o,     sim,      settings,        scale, coevolution,
+      mixed, vultures, mixed_reference, o.out, o.threads > 0 ? o.threads : default_thread_count()};
+  for (const char* sub : {"runs", "experiments", "figures", "replays"})
+    fs::create_directories(c.out / sub);
+  c.say(scale.name + " scale into " + c.out.string());
+  const int kept = run_stages(coevolution_run_stages(c));
+  if (kept > 0) c.say(std::to_string(kept) + " runs and files of stage 1 already done");
+  run_stages(progress_stages(c));
+  run_stage(robustness_stage(c));
+  run_stages(coevolution_replay_stages(c));
+  if (!o.no_videos) run_stages(coevolution_video_stages(c));
+  run_stage(coevolution_report_stage(c, start));
+}
+
+}  // namespace micro3d

@@ -1,0 +1,52 @@
+#include "experiment/coevolution_progress.hpp"
+
+#include "base/atomic_file.hpp"
+#include "evolve/coevolution_measures.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every `every`-th generation's champion, and the last one (as
+// coevolve-measures --every).
+std::vector<Champion> every_nth(const std::vector<Champion>& all, int every) {
+  std::vector<Champion> kept;
+  for (std::size_t k = 0; k < all.size(); ++k)
+    if (all[k].generation % every == 0 || k + 1 == all.size()) kept.push_back(all[k]);
+  return kept;
+}
+
+void write_measures(const CoevolutionContext& c, const fs::path& run) {
+  c.say("progress measures of " + run.filename().string());
+  CoevolutionResult r = read_coevolution_result(c, run);
+  const std::vector<Champion> side0 = every_nth(r.stored.champions[0], c.scale.measures_every);
+  const std::vector<Champion> side1 = every_nth(r.stored.champions[1], c.scale.measures_every);
+  const std::vector<std::string> names = r.game->objective_names();
+  const std::vector<ChampionGame> games =
+      champion_games(*r.game, side0, side1, r.stored.generation);
+  write_file_atomically((run / "ciao.csv").string(), ciao_csv(games, names));
+  write_file_atomically((run / "master_tournament.csv").string(),
+                        master_tournament_csv(master_tournament(games), names));
+}
+
+}  // namespace
+
+std::vector<fs::path> measured_runs(const CoevolutionContext& c) {
+  std::vector<fs::path> runs;
+  for (int seed = 1; seed <= c.scale.seeds; ++seed) runs.push_back(c.coevolution_run(seed));
+  runs.push_back(c.mixed_run());
+  return runs;
+}
+
+std::vector<Stage> progress_stages(const CoevolutionContext& c) {
+  std::vector<Stage> stages;
+  for (const fs::path& run : measured_runs(c))
+    stages.push_back({"measures " + run.filename().string(),
+                      {run / "checkpoint.json", run / "champions.csv"},
+                      {run / "ciao.csv", run / "master_tournament.csv"},
+                      [&c, run] { write_measures(c, run); }});
+  return stages;
+}
+
+}  // namespace micro3d

@@ -1,0 +1,117 @@
+#include "experiment/coevolution_runs.hpp"
+
+#include "base/atomic_file.hpp"
+#include "base/input_error.hpp"
+#include "evolve/coevolution_setup.hpp"
+#include "evolve/evolution_run.hpp"
+#include "evolve/experiment_setup.hpp"
+#include "evolve/run_directory.hpp"
+#include "evolve/run_yaml.hpp"
+#include "experiment/fronts_stage.hpp"
+#include "experiment/stage_experiment.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+// As `micro3d coevolve --config FILE --out DIR --seed SEED`, continuing from
+// the checkpoint when there is one.
+void coevolve_run(const CoevolutionContext& c, const CoevolutionSpec& spec, std::uint64_t seed,
+                  const fs::path& dir) {
+  c.say("co-evolution " + dir.filename().string());
+  const MicroGameSpec game_spec = make_game_spec(c.sim, spec, seed, c.threads);
+  MicroGame game(game_spec);
+  CoevolutionRunSettings s;
+  s.dir = dir.string();
+  s.generations = spec.generations;
+  s.resume = fs::exists(dir / "checkpoint.json");
+  s.run_yaml = run_yaml_text(coevolution_config_yaml(c.sim, spec, game_spec), seed,
+                             spec.generations, spec.file, c.sim.dir);
+  s.coevolution = coevolution_settings(spec);
+  s.seed = seed;
+  s.progress = !c.o.quiet;
+  fs::create_directories(dir);
+  if (run_coevolution(game, s) == RunResult::kInterrupted)
+    throw InputError(dir.string() + ": interrupted; run the same command again to continue");
+}
+
+// As `micro3d evolve --config FILE --out DIR --seed SEED` (experiment/
+// evolution_stage.cpp for the paper's experiment).
+void evolve_run(const CoevolutionContext& c, const std::string& experiment_file, std::uint64_t seed,
+                const fs::path& dir) {
+  c.say("run " + dir.filename().string());
+  const ExperimentSpec e = load_experiment(experiment_file);
+  const MicroProblemSpec spec = make_problem_spec(c.sim, e, seed, c.threads);
+  MicroProblem problem(spec);
+  RunSettings s;
+  s.dir = dir.string();
+  s.generations = e.generations;
+  s.resume = fs::exists(dir / "checkpoint.json");
+  s.run_yaml = run_yaml_text(effective_config_yaml(c.sim, e, spec), seed, e.generations,
+                             experiment_file, c.sim.dir);
+  s.ga = {e.population, e.crossover_probability, e.mutation_probability};
+  s.seed = seed;
+  s.progress = !c.o.quiet;
+  if (!s.resume) fs::create_directories(dir / "population");
+  if (run_evolution(problem, s) == RunResult::kInterrupted)
+    throw InputError(dir.string() + ": interrupted; run the same command again to continue");
+}
+
+// A run writes each generation's populations, then its other files, the
+// checkpoint last: with the last population an input, a run killed between
+// the two is not done and continues from its checkpoint.
+Stage coevolution_stage(const CoevolutionContext& c, const CoevolutionSpec& spec, int seed,
+                        const fs::path& dir) {
+  const int last = spec.generations - 1;
+  return {"co-evolution " + dir.filename().string(),
+          {spec.file, dir / "player" / generation_file_name(last),
+           dir / "opponent" / generation_file_name(last)},
+          {dir / "champions.csv", dir / "checkpoint.json"},
+          [&c, &spec, seed, dir] { coevolve_run(c, spec, seed, dir); }};
+}
+
+Stage evolution_run_stage(const CoevolutionContext& c, const fs::path& experiment_file,
+                          int generations, const fs::path& dir) {
+  return {"run " + dir.filename().string(),
+          {experiment_file, dir / generation_file_name(generations - 1)},
+          {dir / "front.csv", dir / "checkpoint.json"},
+          [&c, experiment_file, dir] { evolve_run(c, experiment_file.string(), 1, dir); }};
+}
+
+// experiments/zealots.yaml: FZealots against the vulture run's front member
+// with the most damage done, with the vultures' scenarios, placements, tick
+// limit and GA settings (the paper's chain, its second step).
+Stage zealots_experiment_stage(const CoevolutionContext& c) {
+  const fs::path front = c.vulture_run() / "front.csv";
+  return {"experiments/zealots.yaml", {front}, {c.zealots_experiment()}, [&c, front] {
+            const std::string name = "runs/vultures-seed-01/front.csv";
+            const Individual& m = front_member(read_front(front), name, "most-damage-done");
+            write_file_atomically(
+                c.zealots_experiment().string(),
+                stage_experiment_yaml(c.vultures, "coevolution-reference-zealots",
+                                      "FZealots evolving against the FVulture with the most "
+                                      "damage done, " +
+                                          member_text(m, name),
+                                      1, m));
+          }};
+}
+
+}  // namespace
+
+std::vector<Stage> coevolution_run_stages(const CoevolutionContext& c) {
+  std::vector<Stage> stages;
+  for (int seed = 1; seed <= c.scale.seeds; ++seed)
+    stages.push_back(coevolution_stage(c, c.coevolution, seed, c.coevolution_run(seed)));
+  stages.push_back(coevolution_stage(c, c.mixed, 1, c.mixed_run()));
+  stages.push_back(
+      evolution_run_stage(c, c.scale.vultures, c.vultures.generations, c.vulture_run()));
+  stages.push_back(zealots_experiment_stage(c));
+  stages.push_back(
+      evolution_run_stage(c, c.zealots_experiment(), c.vultures.generations, c.zealot_run()));
+  stages.push_back(evolution_run_stage(c, c.scale.mixed_reference, c.mixed_reference.generations,
+                                       c.mixed_reference_run()));
+  return stages;
+}
+
+}  // namespace micro3d

@@ -1,0 +1,207 @@
+#include "experiment/coevolution_videos.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "base/input_error.hpp"
+#include "evolve/experiment_setup.hpp"
+#include "evolve/run_directory.hpp"
+#include "experiment/fronts_stage.hpp"
+#include "experiment/paper_videos.hpp"
+#include "experiment/renderer.hpp"
+#include "recorder/replay_recorder.hpp"
+#include "recorder/skirmish_inputs.hpp"
+#include "replays/replay_index.hpp"
+#include "replays/replay_reader.hpp"
+#include "sim/chromosome.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The reel scenario's index among the run's training scenarios.
+int reel_scenario_index(const CoevolutionContext& c, const CoevolutionSpec& spec) {
+  const auto& s = spec.scenarios;
+  const auto it = std::find(s.begin(), s.end(), c.scale.reel_scenario);
+  if (it == s.end())
+    throw InputError(c.settings.file + ": reel_scenario '" + c.scale.reel_scenario +
+                     "' is not a training scenario of " + spec.file);
+  return static_cast<int>(it - s.begin());
+}
+
+// The champion's place in its generation's first front, sorted by damage
+// done (replay::MemberInfo's front_index and front_size).
+std::pair<int, int> front_place(const fs::path& side_dir, const Champion& ch) {
+  std::vector<Individual> front;
+  for (const Individual& m : read_population_csv(
+           (side_dir / generation_file_name(ch.generation)).string(), {"damage_done", "survival"}))
+    if (m.rank == 0) front.push_back(m);
+  std::stable_sort(front.begin(), front.end(), [](const Individual& a, const Individual& b) {
+    return a.objectives[0] < b.objectives[0];
+  });
+  for (std::size_t k = 0; k < front.size(); ++k)
+    if (front[k].id == ch.member.id) return {static_cast<int>(k), static_cast<int>(front.size())};
+  return {0, static_cast<int>(front.size())};
+}
+
+// A skirmish of the player champion `ch` of run `r` against `opponent` on
+// scenario `k` of the run, recorded into `path`, the replay naming the
+// champion as its member with `role`.
+void record_champion(const CoevolutionContext& c, const CoevolutionResult& r, const Champion& ch,
+                     const std::string& role, const ControllerSource& opponent, int k,
+                     const fs::path& path) {
+  const MicroGameSpec& g = r.game->spec();
+  const std::string scenario = r.spec.scenarios[k];
+  const std::uint64_t seed = r.game->placement_seed(k, r.stored.generation);
+  const SkirmishSetup setup =
+      setup_from_config(c.sim, scenario, seed, g.model.world.tick_limit,
+                        {chromosome_source(bits_to_string(ch.member.genome)), opponent});
+  replay::Metadata meta = metadata_of(setup);
+  const auto [index, size] = front_place(r.dir / "player", ch);
+  meta.member = {true,
+                 "runs/" + r.dir.filename().string() + "/player",
+                 role,
+                 ch.member.id,
+                 ch.member.objectives[0],
+                 ch.member.objectives[1],
+                 index,
+                 size};
+  const PreparedSkirmish p = prepare(setup, c.sim.dir);
+  ReplayRecorder recorder(path.string(), meta);
+  const Outcome o = run_skirmish(p.model, p.scenario, p.seed, &recorder);
+  const SideObjectives obj = objectives_of(o, 0);
+  char line[320];
+  std::snprintf(line, sizeof line, "replay %s: %d ticks, damage done %.3f, survival %.3f",
+                path.filename().c_str(), o.ticks, obj.damage_done, obj.survival);
+  c.say(line);
+}
+
+std::string three(int g) {
+  char s[16];
+  std::snprintf(s, sizeof s, "%03d", g);
+  return s;
+}
+
+std::string id_text(const Champion& ch) {
+  return std::to_string(ch.member.id);
+}
+
+std::string title(const CoevolutionContext& c, const std::string& what) {
+  return "micro3d co-evolution: " + what + " (" + c.scale.name + " scale, seed 1)";
+}
+
+void record_arms_race(const CoevolutionContext& c) {
+  const CoevolutionResult r = read_coevolution_result(c, c.coevolution_run(1));
+  const int k = reel_scenario_index(c, r.spec);
+  const fs::path dir = c.out / "replays" / "arms-race";
+  fs::create_directories(dir);
+  replay::ReplayIndex index;
+  index.title = title(c, "the arms race");
+  for (int g : reel_generations(r.stored.generation, c.scale.reel_every)) {
+    const Champion& p = r.stored.champions[0][g];
+    const Champion& o = r.stored.champions[1][g];
+    const std::string name = "gen-" + three(g) + "_id" + id_text(p) + "_vs_id" + id_text(o) + "_" +
+                             r.spec.scenarios[k] + ".m3r";
+    record_champion(
+        c, r, p,
+        "generation " + std::to_string(g) + " champion vs opponent champion id " + id_text(o),
+        chromosome_source(bits_to_string(o.member.genome)), k, dir / name);
+    index.replays.push_back({name, 0, r.spec.scenarios[k]});
+  }
+  replay::write_replay_index((dir / "index.json").string(), index);
+}
+
+void record_final(const CoevolutionContext& c) {
+  const CoevolutionResult r = read_coevolution_result(c, c.coevolution_run(1));
+  const int k = reel_scenario_index(c, r.spec);
+  const fs::path dir = c.out / "replays" / "final";
+  fs::create_directories(dir);
+  const Champion& p = r.final_champion(0);
+  const Champion& o = r.final_champion(1);
+  const Individual& one_z = front_member(read_front(c.zealot_run() / "front.csv"),
+                                         "runs/zealots-seed-01/front.csv", "most-damage-done");
+  struct Versus {
+    std::string file, role;
+    ControllerSource opponent;
+  };
+  const std::vector<Versus> all{
+      {"vs-baseline", "final champion vs baseline FZealots", baseline_source(c.sim)},
+      {"vs-one-sided-zealots", "final champion vs one-sided FZealot id " + std::to_string(one_z.id),
+       chromosome_source(bits_to_string(one_z.genome))},
+      {"vs-coevolved-zealots", "final champion vs co-evolved FZealot champion id " + id_text(o),
+       chromosome_source(bits_to_string(o.member.genome))}};
+  replay::ReplayIndex index;
+  index.title = title(c, "the final champion against each opponent");
+  for (const Versus& v : all) {
+    const std::string name = v.file + "_id" + id_text(p) + "_" + r.spec.scenarios[k] + ".m3r";
+    record_champion(c, r, p, v.role, v.opponent, k, dir / name);
+    index.replays.push_back({name, 0, r.spec.scenarios[k]});
+  }
+  replay::write_replay_index((dir / "index.json").string(), index);
+}
+
+std::vector<std::string> indexed_files(const fs::path& dir) {
+  std::vector<std::string> files;
+  for (const auto& r : replay::read_replay_index((dir / "index.json").string()).replays)
+    files.push_back((dir / r.file).string());
+  return files;
+}
+
+void render(const CoevolutionContext& c, const RenderJob& job, double speed) {
+  const auto start = std::chrono::steady_clock::now();
+  run_program(render_command(c.o.render, job, speed, c.o.video_size));
+  char took[32];
+  std::snprintf(took, sizeof took, "%.1f s",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  c.say("video " + job.output + ": " + took);
+}
+
+double speed_of(const std::string& replay_file) {
+  const replay::Metadata meta = replay::ReplayReader(replay_file).metadata();
+  return video_speed(meta.tick_limit * meta.dt);
+}
+
+}  // namespace
+
+std::vector<int> reel_generations(int last, int every) {
+  std::vector<int> g;
+  for (int k = 0; k <= last; k += every) g.push_back(k);
+  if (g.empty() || g.back() != last) g.push_back(last);
+  return g;
+}
+
+std::vector<Stage> coevolution_replay_stages(const CoevolutionContext& c) {
+  const fs::path run = c.coevolution_run(1);
+  const std::vector<fs::path> inputs{run / "checkpoint.json", run / "champions.csv"};
+  std::vector<fs::path> final_inputs = inputs;
+  final_inputs.push_back(c.zealot_run() / "front.csv");
+  return {{"replays arms-race",
+           inputs,
+           {c.out / "replays" / "arms-race" / "index.json"},
+           [&c] { record_arms_race(c); }},
+          {"replays final", final_inputs, {c.out / "replays" / "final" / "index.json"}, [&c] {
+             record_final(c);
+           }}};
+}
+
+std::vector<Stage> coevolution_video_stages(const CoevolutionContext& c) {
+  fs::create_directories(c.out / "videos");
+  const fs::path arms = c.out / "replays" / "arms-race", fin = c.out / "replays" / "final";
+  const std::vector<std::string> final_files = indexed_files(fin);
+  const double speed = speed_of(final_files.front());
+  const RenderJob reel{
+      "reel", {(arms / "index.json").string()}, (c.out / "videos" / "arms-race.mp4").string()};
+  const RenderJob compare{"compare", final_files,
+                          (c.out / "videos" / "compare-final.mp4").string()};
+  Stage reel_stage{"video arms-race.mp4", {arms / "index.json"}, {reel.output}, {}};
+  for (const std::string& f : indexed_files(arms)) reel_stage.inputs.push_back(f);
+  reel_stage.work = [&c, reel, speed] { render(c, reel, speed); };
+  Stage compare_stage{"video compare-final.mp4", {fin / "index.json"}, {compare.output}, {}};
+  for (const std::string& f : final_files) compare_stage.inputs.push_back(f);
+  compare_stage.work = [&c, compare, speed] { render(c, compare, speed); };
+  return {reel_stage, compare_stage};
+}
+
+}  // namespace micro3d
