@@ -2,6 +2,7 @@
 
 #include "base/atomic_file.hpp"
 #include "evolve/coevolution_measures.hpp"
+#include "report/coevolution_figures.hpp"
 
 namespace micro3d {
 namespace {
@@ -30,6 +31,23 @@ void write_measures(const CoevolutionContext& c, const fs::path& run) {
                         master_tournament_csv(master_tournament(games), names));
 }
 
+// DIR/figures/ciao-RUN and master-RUN, SVG and PNG, drawn by `micro3d
+// plot`'s code (report/coevolution_figures).
+void write_figures(const CoevolutionContext& c, const fs::path& run) {
+  const std::string name = run.filename().string();
+  const fs::path ciao = c.out / "figures" / ("ciao-" + name);
+  const fs::path master = c.out / "figures" / ("master-" + name);
+  const report::MatrixFigure m =
+      report::ciao_figure(run.string(), name + ": CIAO, every champion against every champion");
+  const report::Figure t =
+      report::master_tournament_figure(run.string(), name + ": master tournament");
+  for (const auto& [ext, format] : {std::pair{".svg", report::FigureFormat::kSvg},
+                                    std::pair{".png", report::FigureFormat::kPng}}) {
+    report::write_matrix_figure(m, ciao.string() + ext, format);
+    report::write_figure(t, master.string() + ext, format);
+  }
+}
+
 }  // namespace
 
 std::vector<fs::path> measured_runs(const CoevolutionContext& c) {
@@ -46,6 +64,16 @@ std::vector<Stage> progress_stages(const CoevolutionContext& c) {
                       {run / "checkpoint.json", run / "champions.csv"},
                       {run / "ciao.csv", run / "master_tournament.csv"},
                       [&c, run] { write_measures(c, run); }});
+  for (const fs::path& run : measured_runs(c)) {
+    const std::string name = run.filename().string();
+    Stage s{"figures " + name, {run / "ciao.csv", run / "master_tournament.csv"}, {}, [&c, run] {
+              write_figures(c, run);
+            }};
+    for (const char* kind : {"ciao-", "master-"})
+      for (const char* ext : {".svg", ".png"})
+        s.outputs.push_back(c.out / "figures" / (kind + name + ext));
+    stages.push_back(s);
+  }
   return stages;
 }
 

@@ -2,7 +2,9 @@
 // Stage 2 of `micro3d experiment coevolution`: each co-evolution run's
 // progress measures, as `micro3d coevolve-measures --run RUN --every N`
 // writes them: RUN/ciao.csv and RUN/master_tournament.csv (the scale's
-// measures_every).
+// measures_every), and their figures as `micro3d plot --kind ciao` and
+// `--kind master-tournament` draw them: DIR/figures/ciao-RUN.svg/.png and
+// master-RUN.svg/.png.
 #include <filesystem>
 #include <vector>
 

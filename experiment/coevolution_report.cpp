@@ -257,7 +257,10 @@ Stage coevolution_report_stage(const CoevolutionContext& c,
   Stage s{"report", {c.out / "robustness.csv"}, {c.out / "report.md"}, [&c, start] {
             write_report(c, start);
           }};
-  for (const fs::path& run : measured_runs(c)) s.inputs.push_back(run / "master_tournament.csv");
+  for (const fs::path& run : measured_runs(c)) {
+    s.inputs.push_back(run / "master_tournament.csv");
+    s.inputs.push_back(c.out / "figures" / ("ciao-" + run.filename().string() + ".png"));
+  }
   for (const char* i : {"arms-race", "final"})
     s.inputs.push_back(c.out / "replays" / i / "index.json");
   if (!c.o.no_videos)

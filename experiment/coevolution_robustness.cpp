@@ -84,7 +84,7 @@ std::string champion_name(const std::string& what, int seed, const Champion& ch)
 
 Player one_sided(const fs::path& run, const std::string& what) {
   const std::string name = "runs/" + run.filename().string() + "/front.csv";
-  const Individual& m = front_member(read_front(run / "front.csv"), name, "most-damage-done");
+  const Individual m = front_member(read_front(run / "front.csv"), name, "most-damage-done");
   return {"one-sided " + what + " (" + name + " most damage done; id " + std::to_string(m.id) + ")",
           "one-sided", m.genome};
 }

@@ -86,7 +86,7 @@ Stage zealots_experiment_stage(const CoevolutionContext& c) {
   const fs::path front = c.vulture_run() / "front.csv";
   return {"experiments/zealots.yaml", {front}, {c.zealots_experiment()}, [&c, front] {
             const std::string name = "runs/vultures-seed-01/front.csv";
-            const Individual& m = front_member(read_front(front), name, "most-damage-done");
+            const Individual m = front_member(read_front(front), name, "most-damage-done");
             write_file_atomically(
                 c.zealots_experiment().string(),
                 stage_experiment_yaml(c.vultures, "coevolution-reference-zealots",

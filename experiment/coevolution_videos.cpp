@@ -104,10 +104,8 @@ void record_arms_race(const CoevolutionContext& c) {
     const Champion& o = r.stored.champions[1][g];
     const std::string name = "gen-" + three(g) + "_id" + id_text(p) + "_vs_id" + id_text(o) + "_" +
                              r.spec.scenarios[k] + ".m3r";
-    record_champion(
-        c, r, p,
-        "generation " + std::to_string(g) + " champion vs opponent champion id " + id_text(o),
-        chromosome_source(bits_to_string(o.member.genome)), k, dir / name);
+    record_champion(c, r, p, "generation " + std::to_string(g) + " champion vs id " + id_text(o),
+                    chromosome_source(bits_to_string(o.member.genome)), k, dir / name);
     index.replays.push_back({name, 0, r.spec.scenarios[k]});
   }
   replay::write_replay_index((dir / "index.json").string(), index);
@@ -120,7 +118,7 @@ void record_final(const CoevolutionContext& c) {
   fs::create_directories(dir);
   const Champion& p = r.final_champion(0);
   const Champion& o = r.final_champion(1);
-  const Individual& one_z = front_member(read_front(c.zealot_run() / "front.csv"),
+  const Individual one_z = front_member(read_front(c.zealot_run() / "front.csv"),
                                          "runs/zealots-seed-01/front.csv", "most-damage-done");
   struct Versus {
     std::string file, role;

@@ -73,6 +73,13 @@ add_executable(coevolve_cli_test coevolve_cli_test.cpp)
 target_link_libraries(coevolve_cli_test PRIVATE micro3d_test_support GTest::gtest_main)
 add_dependencies(coevolve_cli_test micro3d)
 gtest_discover_tests(coevolve_cli_test DISCOVERY_TIMEOUT 60)
+# micro3d experiment coevolution on a shrunk quick scale: every stage's
+# files, videos decoding, and resuming doing nothing.
+add_executable(experiment_coevolution_cli_test experiment_coevolution_cli_test.cpp)
+target_link_libraries(experiment_coevolution_cli_test PRIVATE micro3d_experiment_checks
+  GTest::gtest_main)
+add_dependencies(experiment_coevolution_cli_test micro3d micro3d-render)
+gtest_discover_tests(experiment_coevolution_cli_test DISCOVERY_TIMEOUT 60)
 
 # Formatting is part of the suite: a file clang-format would change fails it.
 find_program(CLANG_FORMAT clang-format)
