@@ -119,7 +119,7 @@ void record_final(const CoevolutionContext& c) {
   const Champion& p = r.final_champion(0);
   const Champion& o = r.final_champion(1);
   const Individual one_z = front_member(read_front(c.zealot_run() / "front.csv"),
-                                         "runs/zealots-seed-01/front.csv", "most-damage-done");
+                                        "runs/zealots-seed-01/front.csv", "most-damage-done");
   struct Versus {
     std::string file, role;
     ControllerSource opponent;
