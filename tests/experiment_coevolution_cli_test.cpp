@@ -72,6 +72,13 @@ std::vector<std::string> csv_lines(const fs::path& p) {
   return lines;
 }
 
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::istringstream in(line);
+  for (std::string f; std::getline(in, f, ',');) out.push_back(f);
+  return out;
+}
+
 int field_count(const std::string& line) {
   int n = 1;
   for (char ch : line) n += ch == ',';
@@ -135,6 +142,25 @@ TEST(ExperimentCoevolutionCli, EveryStageWritesItsFilesAndAgainDoesNothing) {
   }
   EXPECT_EQ(random, 4 + 7 * 2);
   EXPECT_EQ(mixed, 7);
+  // The table scores with evolution's problem what the co-evolution's game
+  // played: a final champion against the other side's final champion, on
+  // the training scenarios, is ciao.csv's last cell, bit for bit.
+  for (const char* r : {"coevolution-seed-01", "coevolution-seed-02", "mixed-seed-01"}) {
+    const std::vector<std::string> cell = fields(csv_lines(d / "runs" / r / "ciao.csv").back());
+    const std::string seed = r == std::string("coevolution-seed-02") ? "seed 2" : "seed 1";
+    const std::string group = r == std::string("mixed-seed-01") ? "mixed" : "vultures-zealots";
+    int found = 0;
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+      const std::vector<std::string> f = fields(rows[k]);
+      if (f[0] != group || f[2] != "co-evolved" || f[3] != "player" || f[5] != "co-evolved" ||
+          f[7] != "training" || f[1].find(seed) == std::string::npos)
+        continue;
+      ++found;
+      EXPECT_EQ(std::stod(f[9]), std::stod(cell[4])) << r << ": " << rows[k];
+      EXPECT_EQ(std::stod(f[10]), std::stod(cell[5])) << r << ": " << rows[k];
+    }
+    EXPECT_EQ(found, 1) << r;
+  }
 
   // 4. Replays naming their members, and videos that decode.
   const std::string arms = slurp(d / "replays" / "arms-race" / "index.json");
