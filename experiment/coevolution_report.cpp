@@ -196,7 +196,12 @@ void videos(const CoevolutionContext& c, std::string& md) {
   md +=
       "- `replays/final/` (index.json): its final player champion against the baseline "
       "FZealots, the one-sided FZealot and the co-evolved FZealot champion\n";
-  for (const char* v : {"arms-race.mp4", "compare-final.mp4"})
+  md +=
+      "- `replays/mixed-final/` (index.json): runs/mixed-seed-01's final player champion "
+      "against the baseline mix, the one-sided mixed member and the co-evolved mixed opponent "
+      "champion, on " +
+      c.mixed.scenarios.front() + "\n";
+  for (const char* v : {"arms-race.mp4", "compare-final.mp4", "compare-mixed.mp4"})
     if (fs::exists(c.out / "videos" / v))
       md += std::string("- [videos/") + v + "](videos/" + v + ")\n";
   if (c.o.no_videos) md += "- videos: not rendered (--no-videos)\n";
@@ -261,10 +266,10 @@ Stage coevolution_report_stage(const CoevolutionContext& c,
     s.inputs.push_back(run / "master_tournament.csv");
     s.inputs.push_back(c.out / "figures" / ("ciao-" + run.filename().string() + ".png"));
   }
-  for (const char* i : {"arms-race", "final"})
+  for (const char* i : {"arms-race", "final", "mixed-final"})
     s.inputs.push_back(c.out / "replays" / i / "index.json");
   if (!c.o.no_videos)
-    for (const char* v : {"arms-race.mp4", "compare-final.mp4"})
+    for (const char* v : {"arms-race.mp4", "compare-final.mp4", "compare-mixed.mp4"})
       s.inputs.push_back(c.out / "videos" / v);
   return s;
 }

@@ -111,33 +111,62 @@ void record_arms_race(const CoevolutionContext& c) {
   replay::write_replay_index((dir / "index.json").string(), index);
 }
 
-void record_final(const CoevolutionContext& c) {
-  const CoevolutionResult r = read_coevolution_result(c, c.coevolution_run(1));
-  const int k = reel_scenario_index(c, r.spec);
-  const fs::path dir = c.out / "replays" / "final";
+// The final player champion of `r` against each opponent, on scenario `k`,
+// into `dir`.
+struct Versus {
+  std::string file, role;
+  ControllerSource opponent;
+};
+void record_versus(const CoevolutionContext& c, const CoevolutionResult& r, int k,
+                   const fs::path& dir, const std::string& what, const std::vector<Versus>& all) {
   fs::create_directories(dir);
   const Champion& p = r.final_champion(0);
-  const Champion& o = r.final_champion(1);
-  const Individual one_z = front_member(read_front(c.zealot_run() / "front.csv"),
-                                        "runs/zealots-seed-01/front.csv", "most-damage-done");
-  struct Versus {
-    std::string file, role;
-    ControllerSource opponent;
-  };
-  const std::vector<Versus> all{
-      {"vs-baseline", "final champion vs baseline FZealots", baseline_source(c.sim)},
-      {"vs-one-sided-zealots", "final champion vs one-sided FZealot id " + std::to_string(one_z.id),
-       chromosome_source(bits_to_string(one_z.genome))},
-      {"vs-coevolved-zealots", "final champion vs co-evolved FZealot champion id " + id_text(o),
-       chromosome_source(bits_to_string(o.member.genome))}};
   replay::ReplayIndex index;
-  index.title = title(c, "the final champion against each opponent");
+  index.title = title(c, what);
   for (const Versus& v : all) {
     const std::string name = v.file + "_id" + id_text(p) + "_" + r.spec.scenarios[k] + ".m3r";
     record_champion(c, r, p, v.role, v.opponent, k, dir / name);
     index.replays.push_back({name, 0, r.spec.scenarios[k]});
   }
   replay::write_replay_index((dir / "index.json").string(), index);
+}
+
+Individual most_damage_member(const fs::path& run) {
+  return front_member(read_front(run / "front.csv"),
+                      "runs/" + run.filename().string() + "/front.csv", "most-damage-done");
+}
+
+void record_final(const CoevolutionContext& c) {
+  const CoevolutionResult r = read_coevolution_result(c, c.coevolution_run(1));
+  const Champion& o = r.final_champion(1);
+  const Individual one_z = most_damage_member(c.zealot_run());
+  record_versus(
+      c, r, reel_scenario_index(c, r.spec), c.out / "replays" / "final",
+      "the final champion against each opponent",
+      {{"vs-baseline", "final champion vs baseline FZealots", baseline_source(c.sim)},
+       {"vs-one-sided-zealots",
+        "final champion vs one-sided FZealot id " + std::to_string(one_z.id),
+        chromosome_source(bits_to_string(one_z.genome))},
+       {"vs-coevolved-zealots", "final champion vs co-evolved FZealot champion id " + id_text(o),
+        chromosome_source(bits_to_string(o.member.genome))}});
+}
+
+// The mixed run's final player champion against the baseline mix, the
+// one-sided mixed member (driving the opponent's side, of the same
+// composition) and the final opponent champion, on the mixed run's first
+// training scenario.
+void record_mixed_final(const CoevolutionContext& c) {
+  const CoevolutionResult r = read_coevolution_result(c, c.mixed_run());
+  const Champion& o = r.final_champion(1);
+  const Individual one = most_damage_member(c.mixed_reference_run());
+  record_versus(
+      c, r, 0, c.out / "replays" / "mixed-final",
+      "mixed sides: the final champion against each opponent",
+      {{"vs-baseline", "final mixed champion vs baseline mix", baseline_source(c.sim)},
+       {"vs-one-sided-mix", "final mixed champion vs one-sided mix id " + std::to_string(one.id),
+        chromosome_source(bits_to_string(one.genome))},
+       {"vs-coevolved-mix", "final mixed champion vs co-evolved mix champion id " + id_text(o),
+        chromosome_source(bits_to_string(o.member.genome))}});
 }
 
 std::vector<std::string> indexed_files(const fs::path& dir) {
@@ -179,9 +208,15 @@ std::vector<Stage> coevolution_replay_stages(const CoevolutionContext& c) {
            inputs,
            {c.out / "replays" / "arms-race" / "index.json"},
            [&c] { record_arms_race(c); }},
-          {"replays final", final_inputs, {c.out / "replays" / "final" / "index.json"}, [&c] {
-             record_final(c);
-           }}};
+          {"replays final",
+           final_inputs,
+           {c.out / "replays" / "final" / "index.json"},
+           [&c] { record_final(c); }},
+          {"replays mixed-final",
+           {c.mixed_run() / "checkpoint.json", c.mixed_run() / "champions.csv",
+            c.mixed_reference_run() / "front.csv"},
+           {c.out / "replays" / "mixed-final" / "index.json"},
+           [&c] { record_mixed_final(c); }}};
 }
 
 std::vector<Stage> coevolution_video_stages(const CoevolutionContext& c) {
@@ -193,13 +228,21 @@ std::vector<Stage> coevolution_video_stages(const CoevolutionContext& c) {
       "reel", {(arms / "index.json").string()}, (c.out / "videos" / "arms-race.mp4").string()};
   const RenderJob compare{"compare", final_files,
                           (c.out / "videos" / "compare-final.mp4").string()};
+  const fs::path mixed = c.out / "replays" / "mixed-final";
+  const std::vector<std::string> mixed_files = indexed_files(mixed);
+  const RenderJob compare_mixed{"compare", mixed_files,
+                                (c.out / "videos" / "compare-mixed.mp4").string()};
+  const double mixed_speed = speed_of(mixed_files.front());
   Stage reel_stage{"video arms-race.mp4", {arms / "index.json"}, {reel.output}, {}};
   for (const std::string& f : indexed_files(arms)) reel_stage.inputs.push_back(f);
   reel_stage.work = [&c, reel, speed] { render(c, reel, speed); };
   Stage compare_stage{"video compare-final.mp4", {fin / "index.json"}, {compare.output}, {}};
   for (const std::string& f : final_files) compare_stage.inputs.push_back(f);
   compare_stage.work = [&c, compare, speed] { render(c, compare, speed); };
-  return {reel_stage, compare_stage};
+  Stage mixed_stage{"video compare-mixed.mp4", {mixed / "index.json"}, {compare_mixed.output}, {}};
+  for (const std::string& f : mixed_files) mixed_stage.inputs.push_back(f);
+  mixed_stage.work = [&c, compare_mixed, mixed_speed] { render(c, compare_mixed, mixed_speed); };
+  return {reel_stage, compare_stage, mixed_stage};
 }
 
 }  // namespace micro3d

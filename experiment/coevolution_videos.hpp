@@ -9,7 +9,12 @@
 //   - the final player champion against the baseline FZealots, the one-sided
 //     zealot run's member with the most damage done and the final opponent
 //     champion, into DIR/replays/final/, side by side
-//     (`micro3d-render compare`) in DIR/videos/compare-final.mp4.
+//     (`micro3d-render compare`) in DIR/videos/compare-final.mp4;
+//   - the same for the mixed run's final player champion against the
+//     baseline mix, the one-sided mixed run's member with the most damage
+//     done (driving the opponent's side, of the same composition) and the
+//     final opponent champion, on the mixed run's first training scenario:
+//     DIR/replays/mixed-final/, DIR/videos/compare-mixed.mp4.
 // Every replay names its member (replay::Metadata::member: the run, a role
 // saying whom it plays, the champion's id and objectives as scored in its
 // generation, its place in that generation's front); both sides are

@@ -166,19 +166,23 @@ TEST(ExperimentCoevolutionCli, EveryStageWritesItsFilesAndAgainDoesNothing) {
   const std::string arms = slurp(d / "replays" / "arms-race" / "index.json");
   for (const char* gen : {"gen-000_", "gen-002_"}) EXPECT_NE(arms.find(gen), std::string::npos);
   std::size_t replays = 0;
-  for (const char* group : {"arms-race", "final"})
+  for (const char* group : {"arms-race", "final", "mixed-final"})
     for (const auto& f : fs::directory_iterator(d / "replays" / group)) {
       if (f.path().extension() != ".m3r") continue;
       ++replays;
       const CommandResult info = run("replay info --json " + f.path().string());
       ASSERT_EQ(info.code, 0) << info.err;
       EXPECT_NE(info.out.find("champion"), std::string::npos) << info.out;
-      EXPECT_NE(info.out.find("runs/coevolution-seed-01/player"), std::string::npos);
+      const std::string origin = group == std::string("mixed-final")
+                                     ? "runs/mixed-seed-01/player"
+                                     : "runs/coevolution-seed-01/player";
+      EXPECT_NE(info.out.find(origin), std::string::npos) << info.out;
       EXPECT_EQ(run("replay verify " + f.path().string()).code, 0) << f.path();
     }
-  EXPECT_EQ(replays, 2u + 3);
+  EXPECT_EQ(replays, 2u + 3 + 3);
   EXPECT_GT(decoded_frames(d / "videos" / "arms-race.mp4"), 0);
   EXPECT_GT(decoded_frames(d / "videos" / "compare-final.mp4"), 0);
+  EXPECT_GT(decoded_frames(d / "videos" / "compare-mixed.mp4"), 0);
 
   // 5. The report.
   const std::string report = slurp(d / "report.md");
