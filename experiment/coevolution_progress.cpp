@@ -61,7 +61,7 @@ std::vector<Stage> progress_stages(const CoevolutionContext& c) {
   std::vector<Stage> stages;
   for (const fs::path& run : measured_runs(c))
     stages.push_back({"measures " + run.filename().string(),
-                      {run / "checkpoint.json", run / "champions.csv"},
+                      {c.settings.file, run / "checkpoint.json", run / "champions.csv"},
                       {run / "ciao.csv", run / "master_tournament.csv"},
                       [&c, run] { write_measures(c, run); }});
   for (const fs::path& run : measured_runs(c)) {

@@ -209,7 +209,8 @@ std::vector<RobustnessRow> read_robustness_csv(const std::string& path) {
 }
 
 Stage robustness_stage(const CoevolutionContext& c) {
-  Stage s{"robustness", {}, {c.out / "robustness.csv"}, [&c] { write_robustness(c); }};
+  Stage s{
+      "robustness", {c.settings.file}, {c.out / "robustness.csv"}, [&c] { write_robustness(c); }};
   for (int seed = 1; seed <= c.scale.seeds; ++seed)
     s.inputs.push_back(c.coevolution_run(seed) / "checkpoint.json");
   s.inputs.push_back(c.mixed_run() / "checkpoint.json");

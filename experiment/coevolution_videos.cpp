@@ -201,7 +201,8 @@ std::vector<int> reel_generations(int last, int every) {
 
 std::vector<Stage> coevolution_replay_stages(const CoevolutionContext& c) {
   const fs::path run = c.coevolution_run(1);
-  const std::vector<fs::path> inputs{run / "checkpoint.json", run / "champions.csv"};
+  const std::vector<fs::path> inputs{c.settings.file, run / "checkpoint.json",
+                                     run / "champions.csv"};
   std::vector<fs::path> final_inputs = inputs;
   final_inputs.push_back(c.zealot_run() / "front.csv");
   return {{"replays arms-race",
@@ -214,7 +215,7 @@ std::vector<Stage> coevolution_replay_stages(const CoevolutionContext& c) {
            [&c] { record_final(c); }},
           {"replays mixed-final",
            {c.mixed_run() / "checkpoint.json", c.mixed_run() / "champions.csv",
-            c.mixed_reference_run() / "front.csv"},
+            c.mixed_reference_run() / "front.csv", c.settings.file},
            {c.out / "replays" / "mixed-final" / "index.json"},
            [&c] { record_mixed_final(c); }}};
 }
