@@ -49,10 +49,12 @@ std::string game_key(const Genome& g0, const Genome& g1, int scenario) {
 }
 
 double game_margin(const GameResult& r) {
-  double margin = 0;
-  for (double v : r.objectives[0]) margin += v;
-  for (double v : r.objectives[1]) margin -= v;
-  return margin;
+  // Each side's sum on its own, so that equal sums (dd0 = dd1 in the micro
+  // game, where sv = 1 - the other's dd) give exactly 0, a draw.
+  double sums[kGameSides] = {0, 0};
+  for (int s = 0; s < kGameSides; ++s)
+    for (double v : r.objectives[s]) sums[s] += v;
+  return sums[0] - sums[1];
 }
 
 int game_winner(const GameResult& r) {

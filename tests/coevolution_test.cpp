@@ -221,6 +221,22 @@ TEST(ChampionGames, DrawsCountHalf) {
   EXPECT_DOUBLE_EQ(s[0].score, 0.5);
 }
 
+TEST(GameMargin, EqualSumsAreADrawToTheLastBit) {
+  // The micro game's shape: survival is 1 minus the other's damage done.
+  for (double x : {0.0, 0.1, 0.3, 1.0 / 3, 0.7, 0.123456789}) {
+    GameResult r;
+    r.objectives[0] = {x, 1 - x};
+    r.objectives[1] = {x, 1 - x};
+    EXPECT_EQ(game_margin(r), 0.0) << x;
+    EXPECT_EQ(game_winner(r), -1) << x;
+  }
+  GameResult r;
+  r.objectives[0] = {0.5, 0.8};  // dealt half the other's hp, lost a fifth of its own
+  r.objectives[1] = {0.2, 0.5};
+  EXPECT_DOUBLE_EQ(game_margin(r), 0.6);  // 2 (0.5 - 0.2)
+  EXPECT_EQ(game_winner(r), 0);
+}
+
 TEST(MeasuresCsv, WritesAndReadsBack) {
   CountingGame game;
   std::vector<Champion> c0 = {{0, member(1)}, {3, member(2)}}, c1 = {{0, member(5)}};
