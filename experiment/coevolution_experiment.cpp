@@ -3,8 +3,10 @@
 // only what is missing or older than its inputs.
 #include "experiment/coevolution_experiment.hpp"
 
+#include <algorithm>
 #include <chrono>
 
+#include "base/input_error.hpp"
 #include "evolve/parallel.hpp"
 #include "experiment/coevolution_context.hpp"
 #include "experiment/coevolution_progress.hpp"
@@ -40,6 +42,11 @@ void run_coevolution_experiment(const CoevolutionExperimentOptions& o) {
   const CoevolutionContext c{
       o,     sim,      settings,        scale, coevolution,
       mixed, vultures, mixed_reference, o.out, o.threads > 0 ? o.threads : default_thread_count()};
+  // Checked before the long stages start.
+  const auto& training = coevolution.scenarios;
+  if (std::find(training.begin(), training.end(), scale.reel_scenario) == training.end())
+    throw InputError(settings.file + ": scales." + scale.name + ".reel_scenario '" +
+                     scale.reel_scenario + "' is not a training scenario of " + coevolution.file);
   for (const char* sub : {"runs", "experiments", "figures", "replays"})
     fs::create_directories(c.out / sub);
   c.say(scale.name + " scale into " + c.out.string());

@@ -208,6 +208,17 @@ TEST(ExperimentCoevolutionCli, EveryStageWritesItsFilesAndAgainDoesNothing) {
   EXPECT_EQ(fs::last_write_time(d / "robustness.csv"), times[(d / "robustness.csv").string()]);
 
   expect_bad_input(base + " --scale huge", "--scale 'huge'");
+  // A reel scenario the co-evolution does not train on is refused before
+  // any stage runs.
+  const fs::path settings = configs / "experiments" / "coevolution-experiment.yaml";
+  std::string text = slurp(settings);
+  text.replace(text.rfind("reel_scenario: vulture-cloud"), 28, "reel_scenario: mixed-clumps");
+  write(settings, text);
+  const std::string fresh = temp_path("coevolution-experiment-refused");
+  expect_bad_input("experiment coevolution --quiet --scale quick --config-dir " + configs.string() +
+                       " --out " + fresh,
+                   "reel_scenario 'mixed-clumps'");
+  EXPECT_FALSE(fs::exists(fs::path(fresh) / "runs"));
 }
 
 }  // namespace
