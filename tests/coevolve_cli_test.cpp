@@ -3,6 +3,7 @@
 // files, and bad input refused with one line and exit code 2.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -106,6 +107,34 @@ TEST(CoevolveCli, ThreadsAndResumeNeverChangeAByte) {
   }
   expect_bad_input("coevolve-measures --run " + temp_path("nothing"), "no run.yaml");
   fs::remove_all(one), fs::remove_all(two), fs::remove_all(split);
+}
+
+// Ctrl-C: the generation in progress is written, exit code 130, and
+// --resume continues from it.
+TEST(CoevolveCli, InterruptStopsAtAConsistentCheckpoint) {
+  const std::string dir = temp_path("co_interrupted");
+  const CommandResult r = run_program(
+      "timeout", "--preserve-status -s INT 2 " MICRO3D_BINARY " coevolve --config " + kQuick +
+                     " --out " + dir + " --generations 500 --threads 1 --quiet");
+  ASSERT_EQ(r.code, 130) << r.err;
+  EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+  std::istringstream counts(slurp(dir + "/generations.csv"));
+  std::string line, last;
+  while (std::getline(counts, line)) last = line;
+  const int done = std::stoi(last.substr(0, last.find(',')));
+  EXPECT_GE(done, 0);
+  char games[32];
+  std::snprintf(games, sizeof games, "/games/gen-%03d.csv", done);
+  EXPECT_TRUE(fs::exists(dir + games)) << games;
+  const CommandResult more =
+      run("coevolve --config " + kQuick + " --out " + dir + " --resume --generations " +
+          std::to_string(done + 2) + " --quiet");
+  EXPECT_EQ(more.code, 0) << more.err;
+  std::istringstream after(slurp(dir + "/generations.csv"));
+  int rows = -1;
+  while (std::getline(after, line)) ++rows;
+  EXPECT_EQ(rows, done + 2);
+  fs::remove_all(dir);
 }
 
 TEST(CoevolveCli, BadConfigurationsExitTwoWithOneLine) {
