@@ -159,6 +159,44 @@ Card caption_of(const Clip& clip, const replay::IndexedReplay& entry) {
   return {"member " + std::to_string(m.member) + " (" + m.role + ")", lines};
 }
 
+// How a replay names a side's controller (recorder/skirmish_inputs.hpp),
+// for a card; an unknown name is shown as it is.
+std::string controller_phrase(const std::string& name) {
+  if (name == "baseline") return "the baseline AI";
+  if (name == "chromosome") return "evolved chromosomes";
+  if (name == "params") return "a parameter file";
+  return name;
+}
+
+}  // namespace
+
+std::vector<std::string> reel_title_lines(const replay::ReplayIndex& index,
+                                          const std::vector<const replay::Metadata*>& metas) {
+  bool members = true;
+  std::vector<std::string> opponents;
+  for (std::size_t k = 0; k < index.replays.size(); ++k) {
+    const replay::Metadata& meta = *metas[k];
+    members = members && meta.member.present;
+    const int other = 1 - index.replays[k].member_side;
+    const std::string who = meta.sides[other].name + " " + replay::side_composition(meta, other) +
+                            " (" + controller_phrase(meta.sides[other].controller) + ")";
+    if (std::find(opponents.begin(), opponents.end(), who) == opponents.end())
+      opponents.push_back(who);
+  }
+  std::vector<std::string> lines = {
+      members ? "Pareto-front members evolved by NSGA-II" : "Skirmish replays",
+      std::to_string(index.replays.size()) + " skirmishes, damage done and survival"};
+  if (opponents.size() <= 2) {
+    for (std::size_t k = 0; k < opponents.size(); ++k)
+      lines.push_back((k == 0 ? "against " : "and ") + opponents[k]);
+  } else {
+    lines.push_back("against " + std::to_string(opponents.size()) + " different opponents");
+  }
+  return lines;
+}
+
+namespace {
+
 // The index (written by replays/replay_index, as `micro3d record` and the
 // experiment write it) and its replays, each read and checked.
 Reel read_reel(const std::string& index_arg, const RenderStyle& style) {
@@ -166,14 +204,13 @@ Reel read_reel(const std::string& index_arg, const RenderStyle& style) {
   const replay::ReplayIndex index = replay::read_replay_index(path);
   if (index.replays.empty()) throw BadInput(path + ": lists no replays");
   Reel reel;
-  reel.title = {index.title,
-                {"Pareto-front members evolved by NSGA-II",
-                 std::to_string(index.replays.size()) + " skirmishes",
-                 "damage done and survival, against the baseline AI"}};
   for (const replay::IndexedReplay& entry : index.replays) {
     reel.clips.push_back(load_clip((fs::path(path).parent_path() / entry.file).string(), style));
     reel.captions.push_back(caption_of(*reel.clips.back(), entry));
   }
+  std::vector<const replay::Metadata*> metas;
+  for (const auto& clip : reel.clips) metas.push_back(&clip->replay.meta);
+  reel.title = {index.title, reel_title_lines(index, metas)};
   return reel;
 }
 
@@ -207,9 +244,11 @@ void play_reel(const Reel& reel, const RenderStyle& style, const OutputOptions& 
       emit(1);
     }
   }
+  // The back-end that really drew the frames (OSMesa or EGL), and the encoder.
+  const std::string backend = std::string(gl->backend()) == "egl" ? "EGL" : "OSMesa";
   compositor.card("micro3d",
                   {"after Louis and Liu, \"Multi-objective evolution for 3D RTS Micro\"",
-                   "rendered off-screen with OSMesa, encoded with libx264"},
+                   "rendered off-screen with " + backend + ", encoded with libx264"},
                   image);
   emit(title_frames);
   sink->finish();

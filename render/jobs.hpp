@@ -5,6 +5,8 @@
 #include <vector>
 
 #include "render/style.hpp"
+#include "replays/replay.hpp"
+#include "replays/replay_index.hpp"
 
 namespace micro3d::render {
 
@@ -25,5 +27,11 @@ void run_compare(const std::vector<std::string>& replays, const RenderStyle& sty
 // `micro3d experiment paper` write it, or the folder holding it; each
 // caption from the replay itself.
 void run_reel(const std::string& index, const RenderStyle& style, const OutputOptions& out);
+
+// The reel's title card lines, from its replays (metas[k] of index entry
+// k): front members or plain skirmishes, how many, and whom the members
+// played (each distinct opponent: its side, units and controller).
+std::vector<std::string> reel_title_lines(const replay::ReplayIndex& index,
+                                          const std::vector<const replay::Metadata*>& metas);
 
 }  // namespace micro3d::render

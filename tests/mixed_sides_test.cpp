@@ -99,8 +99,11 @@ TEST(MixedScenarios, ShippedCompositionsCountsAndGeometry) {
   // A clump of radius 200 inside a shell of radius 500 +/- 10.
   for (const UnitPlacement& u : place_units(find_scenario(c, "mixed-clump-in-cloud"), 4)) {
     const double r = (u.position - Eigen::Vector3d(5000, 5000, 500)).norm();
-    if (u.side == kPlayer) EXPECT_LE(r, 200.0);
-    if (u.side == kOpponent) EXPECT_NEAR(r, 500.0, 10.0);
+    if (u.side == kPlayer) {
+      EXPECT_LE(r, 200.0);
+    } else {
+      EXPECT_NEAR(r, 500.0, 10.0);
+    }
   }
 }
 

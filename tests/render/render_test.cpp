@@ -13,6 +13,7 @@
 
 #include "render/compositor.hpp"
 #include "render/gl_context.hpp"
+#include "render/jobs.hpp"
 #include "render/playback.hpp"
 #include "render/render_error.hpp"
 #include "render/style.hpp"
@@ -526,6 +527,44 @@ TEST(Render, BadInputIsOneLineExitTwoAndLeavesNothing) {
   for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))
     EXPECT_EQ(e.path().filename().string().find(fs::path(out).filename().string() + ".tmp"),
               std::string::npos);
+}
+
+}  // namespace
+}  // namespace micro3d::render
+
+namespace micro3d::render {
+namespace {
+
+replay::Metadata reel_meta(const std::string& opponent_controller, int zealots, bool member) {
+  replay::Metadata m;
+  m.types = {{"FVulture", 80, 64, 160, 1.5, 20}, {"FZealot", 100, 40, 40, 1.4, 16}};
+  m.units = {{0, 0}};
+  for (int k = 0; k < zealots; ++k) m.units.push_back({1, 1});
+  m.sides = {replay::SideInfo{"player", "chromosome", ""},
+             replay::SideInfo{"opponent", opponent_controller, ""}};
+  m.member.present = member;
+  return m;
+}
+
+// The title card names what the reel really holds: whom its members played.
+TEST(ReelTitle, NamesTheOpponentsTheReplaysHold) {
+  replay::ReplayIndex index{"run", {{"a.m3r", 0, "s"}, {"b.m3r", 0, "s"}}};
+  const replay::Metadata base = reel_meta("baseline", 30, true);
+  std::vector<std::string> lines = reel_title_lines(index, {&base, &base});
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "Pareto-front members evolved by NSGA-II");
+  EXPECT_EQ(lines[1], "2 skirmishes, damage done and survival");
+  EXPECT_EQ(lines[2], "against opponent 30 FZealot (the baseline AI)");
+  // Co-evolved opponents, and a plain replay among members.
+  const replay::Metadata evolved = reel_meta("chromosome", 30, false);
+  lines = reel_title_lines(index, {&base, &evolved});
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[0], "Skirmish replays");
+  EXPECT_EQ(lines[3], "and opponent 30 FZealot (evolved chromosomes)");
+  // A member on side 1 played side 0.
+  index.replays = {{"c.m3r", 1, "s"}};
+  lines = reel_title_lines(index, {&evolved});
+  EXPECT_EQ(lines.back(), "against player 1 FVulture (evolved chromosomes)");
 }
 
 }  // namespace
