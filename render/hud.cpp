@@ -513,8 +513,12 @@ void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const H
 
   draw_panel(cr, p.x, p.y, p.w, p.h, 0.6 * fs, style);
 
+  // The title shows what fits whole: the scenario and its seed, else the
+  // scenario alone (a 19-digit seed cut to "seed 16792352..." says nothing).
   TextLine line;
   fit_text(cr, style.font, state.scenario, true, fs, cw, 0.8, line);
+  if (line.text == line.buf && !state.scenario_name.empty())
+    fit_text(cr, style.font, state.scenario_name, true, fs, cw, 0.8, line);
   set_rgb(cr, style.text);
   show_text(cr, style.font, line, x, baseline_in(rows.title_y, kTitleRow * fs, line.size));
 

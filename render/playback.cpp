@@ -171,6 +171,7 @@ HudState Playback::hud_at(double t) const {
   std::snprintf(line, sizeof line, "%s, seed %llu", meta.scenario.c_str(),
                 static_cast<unsigned long long>(meta.seed));
   h.scenario = line;
+  h.scenario_name = meta.scenario;
   if (meta.member.present) {
     std::snprintf(line, sizeof line, "member %llu (%s)  damage done %.3f  survival %.3f",
                   static_cast<unsigned long long>(meta.member.id), meta.member.role.c_str(),

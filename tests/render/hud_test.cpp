@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -280,6 +282,32 @@ TEST(Hud, BannerTextIsCentredAndBright) {
   }
   ASSERT_GE(hi, 0);
   EXPECT_NEAR(lo, 1280 - 1 - hi, 4);
+}
+
+// A title that would be cut shows the scenario alone, whole, rather than
+// "seed 66863168..."; one that fits keeps its seed.
+TEST(Hud, TitleShowsWhatFitsWhole) {
+  auto draw = [](const std::string& scenario, const std::string& name) {
+    auto c = std::make_unique<Canvas>(1280, 720);
+    c->fill(kSky);
+    HudState s = sample_state();
+    s.scenario = scenario;
+    s.scenario_name = name;
+    draw_hud(c->cr(), 1280, 720, s, HudStyle{});
+    return c;
+  };
+  auto same_image = [](Canvas& a, Canvas& b) {
+    for (int y = 0; y < a.height(); ++y)
+      for (int x = 0; x < a.width(); ++x)
+        if (!same(a.at(x, y), b.at(x, y))) return false;
+    return true;
+  };
+  const std::string name = "mixed-clump-in-cloud";
+  auto cut = draw(name + ", seed 6686316862349291755", name);
+  auto alone = draw(name, "");
+  EXPECT_TRUE(same_image(*cut, *alone));
+  auto fits = draw(name + ", seed 42", name);
+  EXPECT_FALSE(same_image(*fits, *alone));
 }
 
 TEST(Hud, LongStringsStayInside) {
