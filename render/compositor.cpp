@@ -48,18 +48,41 @@ std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& styl
   return clip;
 }
 
-std::vector<Viewport> grid_viewports(int count, int width, int height) {
-  if (count < 1 || count > 9) throw BadInput("a comparison takes 2 to 9 replays");
-  const int columns = count <= 1 ? 1 : count == 2 ? 2 : count <= 4 ? 2 : 3;
-  const int rows = (count + columns - 1) / columns;
-  std::vector<Viewport> out;
-  for (int k = 0; k < count; ++k) {
+namespace {
+
+// Cell k of the grid that holds `count` tiles.
+struct Grid {
+  int columns, rows;
+  explicit Grid(int count)
+      : columns(count <= 1   ? 1
+                : count == 2 ? 2
+                : count <= 4 ? 2
+                             : 3),
+        rows((count + columns - 1) / columns) {}
+  Viewport cell(int k, int width, int height) const {
     const int c = k % columns, r = k / columns;
     const int x0 = c * width / columns, x1 = (c + 1) * width / columns;
     const int y0 = r * height / rows, y1 = (r + 1) * height / rows;
     // A one-pixel gap between tiles keeps them apart.
-    out.push_back({x0 + (c > 0), y0 + (r > 0), x1 - x0 - (c > 0), y1 - y0 - (r > 0)});
+    return {x0 + (c > 0), y0 + (r > 0), x1 - x0 - (c > 0), y1 - y0 - (r > 0)};
   }
+};
+
+}  // namespace
+
+std::vector<Viewport> grid_viewports(int count, int width, int height) {
+  if (count < 1 || count > 9) throw BadInput("a comparison takes 2 to 9 replays");
+  const Grid grid(count);
+  std::vector<Viewport> out;
+  for (int k = 0; k < count; ++k) out.push_back(grid.cell(k, width, height));
+  return out;
+}
+
+std::vector<Viewport> spare_viewports(int count, int width, int height) {
+  if (count < 1 || count > 9) throw BadInput("a comparison takes 2 to 9 replays");
+  const Grid grid(count);
+  std::vector<Viewport> out;
+  for (int k = count; k < grid.columns * grid.rows; ++k) out.push_back(grid.cell(k, width, height));
   return out;
 }
 
@@ -103,6 +126,14 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
       draw_tile_label(fc.cr, t.viewport.width, t.viewport.height, hud, style_.hud);
     cairo_restore(fc.cr);
   }
+  for (const Viewport& v : spare_cells_) {
+    cairo_save(fc.cr);
+    cairo_rectangle(fc.cr, v.x, v.y, v.width, v.height);
+    cairo_clip(fc.cr);
+    cairo_translate(fc.cr, v.x, v.y);
+    draw_card(fc.cr, v.width, v.height, spare_title_, spare_lines_, style_.hud);
+    cairo_restore(fc.cr);
+  }
 }
 
 void Compositor::card(const std::string& title, const std::vector<std::string>& lines, Image& out) {
@@ -110,6 +141,13 @@ void Compositor::card(const std::string& title, const std::vector<std::string>& 
     out = Image(style_.width, style_.height);
   FrameCairo fc(out);
   draw_card(fc.cr, out.width, out.height, title, lines, style_.hud);
+}
+
+void Compositor::set_spare_card(std::vector<Viewport> cells, std::string title,
+                                std::vector<std::string> lines) {
+  spare_cells_ = std::move(cells);
+  spare_title_ = std::move(title);
+  spare_lines_ = std::move(lines);
 }
 
 }  // namespace micro3d::render

@@ -41,12 +41,19 @@ struct Tile {
 // The tiles of a grid of `count` (2 to 9) in width x height: 2 side by side,
 // 3-4 as 2x2, 5-6 as 3x2, 7-9 as 3x3, row by row.
 std::vector<Viewport> grid_viewports(int count, int width, int height);
+// The cells of that grid that no tile fills (3 in 2x2 leaves one): a
+// comparison puts its legend there rather than leave them black.
+std::vector<Viewport> spare_viewports(int count, int width, int height);
 
 class Compositor {
  public:
   Compositor(const GlContext& gl, const RenderStyle& style, const Clip& first);
   void render(const std::vector<Tile>& tiles, Image& out);
   void card(const std::string& title, const std::vector<std::string>& lines, Image& out);
+  // A card drawn into `cells` after the tiles of every render(): a grid's
+  // spare cells carry the comparison's title and legend.
+  void set_spare_card(std::vector<Viewport> cells, std::string title,
+                      std::vector<std::string> lines);
 
  private:
   double game_time(const Clip& clip, int frame) const;
@@ -54,6 +61,9 @@ class Compositor {
   RenderStyle style_;
   SceneRenderer scene_;
   std::vector<SceneFrame> frames_;  // one per tile, reused
+  std::vector<Viewport> spare_cells_;
+  std::string spare_title_;
+  std::vector<std::string> spare_lines_;
 };
 
 }  // namespace micro3d::render

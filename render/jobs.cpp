@@ -70,6 +70,37 @@ void play(Compositor& compositor, FrameSink& sink, int count, const OutputOption
 
 namespace {
 
+// A card: its title and lines.
+struct Card {
+  std::string title;
+  std::vector<std::string> lines;
+};
+
+// A comparison's title and legend for its grid's spare cells: the common
+// scenario, how the tiles run, and each side's name and units (the card's
+// colour bars under the title are the sides' colours).
+Card comparison_legend(const std::vector<const replay::Metadata*>& metas) {
+  bool one_scenario = true, one_composition = true;
+  const replay::Metadata& first = *metas.front();
+  for (const replay::Metadata* m : metas) {
+    one_scenario = one_scenario && m->scenario == first.scenario;
+    for (int s = 0; s < 2; ++s)
+      one_composition = one_composition &&
+                        replay::side_composition(*m, s) == replay::side_composition(first, s) &&
+                        m->sides[s].name == first.sides[s].name;
+  }
+  Card card{one_scenario ? first.scenario : "Comparison", {}};
+  card.lines.push_back(std::to_string(metas.size()) +
+                       " skirmishes side by side, synchronised in game time");
+  if (one_composition) {
+    for (int s = 0; s < 2; ++s)
+      card.lines.push_back((s == 0 ? "left bar: " : "right bar: ") + first.sides[s].name + ", " +
+                           replay::side_composition(first, s));
+  }
+  card.lines.push_back("each tile names its member and outcome");
+  return card;
+}
+
 // One replay full frame with its HUD, or several in a grid with tile labels;
 // all synchronised in game time and lasting as long as the longest.
 void render_clips(const std::vector<std::string>& paths, const RenderStyle& style,
@@ -86,6 +117,14 @@ void render_clips(const std::vector<std::string>& paths, const RenderStyle& styl
   const std::vector<Viewport> tiles =
       grid_viewports(static_cast<int>(clips.size()), style.width, style.height);
   const Label label = clips.size() == 1 ? Label::kHud : Label::kTile;
+  if (clips.size() > 1 && style.show_hud) {
+    std::vector<const replay::Metadata*> metas;
+    for (const auto& clip : clips) metas.push_back(&clip->replay.meta);
+    const Card legend = comparison_legend(metas);
+    compositor.set_spare_card(
+        spare_viewports(static_cast<int>(clips.size()), style.width, style.height), legend.title,
+        legend.lines);
+  }
   auto at = [&](int j) {
     std::vector<Tile> t;
     for (std::size_t k = 0; k < clips.size(); ++k)
@@ -119,12 +158,6 @@ std::string fixed3(double v) {
   std::snprintf(s, sizeof s, "%.3f", v);
   return s;
 }
-
-// A card: its title and lines.
-struct Card {
-  std::string title;
-  std::vector<std::string> lines;
-};
 
 // The reel of an index: its title card, and each replay's clip with the
 // caption card before it.

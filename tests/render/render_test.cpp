@@ -227,6 +227,16 @@ TEST(Render, GridLayouts) {
   EXPECT_EQ(nine[8].x + nine[8].width, 1920);
   EXPECT_EQ(nine[8].y + nine[8].height, 1080);
   EXPECT_THROW(grid_viewports(10, 1280, 720), BadInput);
+  // The cells no tile fills: 3 in 2x2 leaves the bottom right, 7 in 3x3 two.
+  EXPECT_TRUE(spare_viewports(2, 1280, 720).empty());
+  EXPECT_TRUE(spare_viewports(4, 1280, 720).empty());
+  const auto three = spare_viewports(3, 1280, 720);
+  ASSERT_EQ(three.size(), 1u);
+  EXPECT_EQ(three[0].x, four[3].x);
+  EXPECT_EQ(three[0].y, four[3].y);
+  EXPECT_EQ(three[0].width, four[3].width);
+  EXPECT_EQ(spare_viewports(5, 1280, 720).size(), 1u);
+  EXPECT_EQ(spare_viewports(7, 1920, 1080).size(), 2u);
 }
 
 TEST(Render, CompareLastsAsLongAsTheLongestAndReelAddsItsCards) {
@@ -239,7 +249,8 @@ TEST(Render, CompareLastsAsLongAsTheLongestAndReelAddsItsCards) {
   // and 15 holding the end.
   EXPECT_EQ(probe_video(out).frames, 11 + 15);
   EXPECT_EQ(probe_video(out).width, 480);
-  // The still of a comparison shows three tiles and the empty fourth of a 2x2 grid.
+  // The still of a comparison shows three tiles, and the fourth cell of the
+  // 2x2 grid carries the title and legend: never a black tile.
   const std::string still = temp_path("cmp.png");
   ASSERT_EQ(render("compare " + a + " " + b + " " + c + " --frame 1 -o " + still + common).code, 0);
   cairo_surface_t* png = cairo_image_surface_create_from_png(still.c_str());
@@ -254,7 +265,12 @@ TEST(Render, CompareLastsAsLongAsTheLongestAndReelAddsItsCards) {
   EXPECT_GT(brightness(40, 30), 20);   // tile 1: sky and ground
   EXPECT_GT(brightness(280, 30), 20);  // tile 2
   EXPECT_GT(brightness(40, 170), 20);  // tile 3
-  EXPECT_LT(brightness(280, 170), 1);  // no fourth replay: black
+  EXPECT_GT(brightness(280, 170), 5);  // no fourth replay: the legend card
+  int brightest = 0;                   // its text
+  for (int y = 136; y < 270; ++y)
+    for (int x = 241; x < 480; ++x)
+      brightest = std::max<int>(brightest, data[y * stride + 4 * x + 1]);
+  EXPECT_GT(brightest, 150);
   cairo_surface_destroy(png);
 
   // A reel: 2.5 s title, per replay a 2 s caption and its clip, 2.5 s closing.
