@@ -3,12 +3,14 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <span>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "app/cli_support.hpp"
+#include "base/input_error.hpp"
 #include "loaders/sim_config.hpp"
 #include "recorder/replay_recorder.hpp"
 #include "recorder/skirmish_inputs.hpp"
@@ -100,8 +102,17 @@ void run_simulate(const SimulateOptions& opt) {
   };
   ControllerSource player = baseline_source(config);
   if (!opt.chromosome.empty()) {
+    try {
+      const std::vector<std::uint8_t> bits = parse_chromosome_blocks(opt.chromosome);
+      const bool one_block = bits.size() == static_cast<std::size_t>(kChromosomeBits);
+      const std::vector<int> types = side_composition(scenario, kPlayer).types;
+      decode_side(bits, one_block ? std::span<const int>{} : std::span<const int>(types));
+    } catch (const InputError& e) {
+      std::string_view message = e.what();
+      if (message.starts_with("chromosome: ")) message.remove_prefix(12);
+      throw InputError("--chromosome: " + std::string(message));
+    }
     player = chromosome_source(opt.chromosome);
-    check("--chromosome", player, kPlayer);
   }
   if (!opt.params.empty()) {
     player = params_source(opt.params);

@@ -69,7 +69,12 @@ TEST(Cli, ChromosomeAndTickLimit) {
 TEST(Cli, BadInputIsOneLineAndExitTwo) {
   expect_bad_input("simulate --scenario nowhere", "unknown scenario 'nowhere'");
   expect_bad_input("simulate", "--scenario");
-  expect_bad_input("simulate --scenario random --chromosome 0101", "expected 226 characters");
+  expect_bad_input("simulate --scenario random --chromosome 0101",
+                   "--chromosome: expected a multiple of 226 characters");
+  // 452 bits are two blocks: a side of two unit types, not the random
+  // scenario's one.
+  expect_bad_input("simulate --scenario random --chromosome " + std::string(452, '0'),
+                   "--chromosome: 452 bits for a side of 1 unit type");
   expect_bad_input("simulate --scenario random --chromosome " + std::string(225, '0') + "x",
                    "character 226 is not 0 or 1");
   expect_bad_input("simulate --scenario random --params /no/such/file.yaml",
