@@ -1,7 +1,7 @@
 # The base every module stands on: the standard library only (the error
 # type for bad input, the seeded generator, atomic output files, small text
-# formats).
-add_library(micro3d_base STATIC atomic_file.cpp text_formats.cpp)
+# formats, the CSV table reader).
+add_library(micro3d_base STATIC atomic_file.cpp csv_table.cpp text_formats.cpp)
 target_include_directories(micro3d_base PUBLIC ${PROJECT_SOURCE_DIR})
 
 # The one strict YAML reader (file, line, column and key in every error;

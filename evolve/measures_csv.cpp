@@ -1,33 +1,14 @@
 #include "evolve/measures_csv.hpp"
 
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <functional>
 
+#include "base/csv_table.hpp"
 #include "base/input_error.hpp"
 #include "base/text_formats.hpp"
 
 namespace micro3d {
 namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) return fields;
-    start = comma + 1;
-  }
-}
-
-std::string joined(const std::vector<std::string>& columns) {
-  std::string s;
-  for (const auto& c : columns) s.append(s.empty() ? "" : ",").append(c);
-  return s;
-}
 
 template <typename T>
 T parse_cell(const std::string& cell, const std::string& column, const std::string& where) {
@@ -39,31 +20,6 @@ T parse_cell(const std::string& cell, const std::string& column, const std::stri
     if (!std::isfinite(v)) throw InputError(where + column + ": '" + cell + "' is not finite");
   }
   return v;
-}
-
-// Reads a CSV with exactly `columns`, calling `row` for each data line with
-// its cells and the "FILE:LINE: " prefix of messages.
-void read_csv(const std::string& path, const std::vector<std::string>& columns,
-              const std::function<void(const std::vector<std::string>&, const std::string&)>& row) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  std::string line;
-  if (!std::getline(in, line))
-    throw InputError(path + ":1: empty file (expected the header '" + joined(columns) + "')");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != joined(columns))
-    throw InputError(path + ":1: expected the header '" + joined(columns) + "'");
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
-    const std::string where = path + ":" + std::to_string(number) + ": ";
-    if (cells.size() != columns.size())
-      throw InputError(where + std::to_string(cells.size()) + " fields, the header has " +
-                       std::to_string(columns.size()));
-    row(cells, where);
-  }
-  if (in.bad()) throw InputError(path + ": cannot read: " + std::strerror(errno));
 }
 
 std::vector<std::string> ciao_columns(const std::vector<std::string>& names) {
@@ -85,7 +41,7 @@ std::vector<std::string> master_columns(const std::vector<std::string>& names) {
 
 std::string ciao_csv(const std::vector<ChampionGame>& games,
                      const std::vector<std::string>& names) {
-  std::string out = joined(ciao_columns(names)) + "\n";
+  std::string out = csv_header(ciao_columns(names)) + "\n";
   for (const auto& g : games) {
     out.append(std::to_string(g.generations[0])).append(",").append(std::to_string(g.ids[0]));
     out.append(",").append(std::to_string(g.generations[1]));
@@ -103,28 +59,29 @@ std::vector<ChampionGame> read_ciao_csv(const std::string& path,
   const std::vector<std::string> columns = ciao_columns(names);
   const std::size_t m = names.size();
   std::vector<ChampionGame> games;
-  read_csv(path, columns, [&](const std::vector<std::string>& cells, const std::string& where) {
-    ChampionGame g;
-    for (int s = 0; s < 2; ++s) {
-      g.generations[s] = parse_cell<int>(cells[2 * s], columns[2 * s], where);
-      g.ids[s] = parse_cell<std::uint64_t>(cells[2 * s + 1], columns[2 * s + 1], where);
-      for (std::size_t k = 0; k < m; ++k)
-        g.objectives[s].push_back(
-            parse_cell<double>(cells[4 + s * m + k], columns[4 + s * m + k], where));
-    }
-    g.margin = parse_cell<double>(cells[4 + 2 * m], "margin", where);
-    g.winner = parse_cell<int>(cells[5 + 2 * m], "winner", where);
-    if (g.winner < -1 || g.winner > 1) throw InputError(where + "winner: expected -1, 0 or 1");
-    if (g.generations[0] < 0 || g.generations[1] < 0)
-      throw InputError(where + "a generation is negative");
-    games.push_back(std::move(g));
-  });
+  read_csv_rows(
+      path, columns, [&](const std::vector<std::string>& cells, const std::string& where) {
+        ChampionGame g;
+        for (int s = 0; s < 2; ++s) {
+          g.generations[s] = parse_cell<int>(cells[2 * s], columns[2 * s], where);
+          g.ids[s] = parse_cell<std::uint64_t>(cells[2 * s + 1], columns[2 * s + 1], where);
+          for (std::size_t k = 0; k < m; ++k)
+            g.objectives[s].push_back(
+                parse_cell<double>(cells[4 + s * m + k], columns[4 + s * m + k], where));
+        }
+        g.margin = parse_cell<double>(cells[4 + 2 * m], "margin", where);
+        g.winner = parse_cell<int>(cells[5 + 2 * m], "winner", where);
+        if (g.winner < -1 || g.winner > 1) throw InputError(where + "winner: expected -1, 0 or 1");
+        if (g.generations[0] < 0 || g.generations[1] < 0)
+          throw InputError(where + "a generation is negative");
+        games.push_back(std::move(g));
+      });
   return games;
 }
 
 std::string master_tournament_csv(const std::vector<MasterScore>& scores,
                                   const std::vector<std::string>& names) {
-  std::string out = joined(master_columns(names)) + "\n";
+  std::string out = csv_header(master_columns(names)) + "\n";
   for (const auto& s : scores) {
     out.append(std::to_string(s.side)).append(",").append(std::to_string(s.generation));
     out.append(",").append(std::to_string(s.id)).append(",").append(std::to_string(s.wins));
@@ -140,20 +97,21 @@ std::vector<MasterScore> read_master_tournament_csv(const std::string& path,
                                                     const std::vector<std::string>& names) {
   const std::vector<std::string> columns = master_columns(names);
   std::vector<MasterScore> scores;
-  read_csv(path, columns, [&](const std::vector<std::string>& cells, const std::string& where) {
-    MasterScore s;
-    s.side = parse_cell<int>(cells[0], "side", where);
-    if (s.side != 0 && s.side != 1) throw InputError(where + "side: expected 0 or 1");
-    s.generation = parse_cell<int>(cells[1], "generation", where);
-    s.id = parse_cell<std::uint64_t>(cells[2], "id", where);
-    s.wins = parse_cell<int>(cells[3], "wins", where);
-    s.draws = parse_cell<int>(cells[4], "draws", where);
-    s.losses = parse_cell<int>(cells[5], "losses", where);
-    s.score = parse_cell<double>(cells[6], "score", where);
-    for (std::size_t k = 0; k < names.size(); ++k)
-      s.mean_objectives.push_back(parse_cell<double>(cells[7 + k], columns[7 + k], where));
-    scores.push_back(std::move(s));
-  });
+  read_csv_rows(
+      path, columns, [&](const std::vector<std::string>& cells, const std::string& where) {
+        MasterScore s;
+        s.side = parse_cell<int>(cells[0], "side", where);
+        if (s.side != 0 && s.side != 1) throw InputError(where + "side: expected 0 or 1");
+        s.generation = parse_cell<int>(cells[1], "generation", where);
+        s.id = parse_cell<std::uint64_t>(cells[2], "id", where);
+        s.wins = parse_cell<int>(cells[3], "wins", where);
+        s.draws = parse_cell<int>(cells[4], "draws", where);
+        s.losses = parse_cell<int>(cells[5], "losses", where);
+        s.score = parse_cell<double>(cells[6], "score", where);
+        for (std::size_t k = 0; k < names.size(); ++k)
+          s.mean_objectives.push_back(parse_cell<double>(cells[7 + k], columns[7 + k], where));
+        scores.push_back(std::move(s));
+      });
   return scores;
 }
 

@@ -1,15 +1,13 @@
 #include "evolve/run_directory.hpp"
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <string_view>
 
+#include "base/csv_table.hpp"
 #include "base/input_error.hpp"
 #include "base/text_formats.hpp"
 
@@ -34,16 +32,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  for (std::size_t start = 0;;) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) return fields;
-    start = comma + 1;
-  }
-}
-
 template <typename T>
 bool parse_number(const std::string& s, T& v) {
   const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -55,12 +43,6 @@ std::vector<std::string> columns_of(const std::vector<std::string>& objective_na
   columns.insert(columns.end(), objective_names.begin(), objective_names.end());
   columns.push_back("chromosome");
   return columns;
-}
-
-std::string joined(const std::vector<std::string>& columns) {
-  std::string s;
-  for (const auto& c : columns) s.append(s.empty() ? "" : ",").append(c);
-  return s;
 }
 
 // One row of a population CSV; `where` is "FILE:LINE: ".
@@ -82,18 +64,6 @@ Individual parse_row(const std::vector<std::string>& cells, const std::vector<st
   }
   if (!bits_to_genome(cells.back(), ind.genome)) fail("chromosome: not a 0/1 string");
   return ind;
-}
-
-void check_header(const std::string& path, const std::string& line,
-                  const std::vector<std::string>& columns) {
-  const std::string expected = joined(columns);
-  if (line == expected) return;
-  const std::vector<std::string> header = split(line);
-  for (const auto& c : columns)
-    if (std::find(header.begin(), header.end(), c) == header.end())
-      throw InputError(path + ":1: no column '" + c + "' in the header (expected '" + expected +
-                       "')");
-  throw InputError(path + ":1: expected the header '" + expected + "'");
 }
 
 bool dominates(const std::vector<double>& a, const std::vector<double>& b) {
@@ -150,7 +120,7 @@ std::map<int, std::string> generation_files(const std::string& run_dir) {
 std::string population_csv(const std::vector<Individual>& individuals,
                            const std::vector<std::string>& names) {
   // Appends piece by piece (GCC 12 warns falsely on "," + string).
-  std::string out = joined(columns_of(names));
+  std::string out = csv_header(columns_of(names));
   out.append("\n");
   for (const auto& ind : individuals) {
     out.append(std::to_string(ind.id)).append(",").append(std::to_string(ind.rank));
@@ -163,26 +133,11 @@ std::string population_csv(const std::vector<Individual>& individuals,
 
 std::vector<Individual> read_population_csv(const std::string& path,
                                             const std::vector<std::string>& names) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
-  const std::vector<std::string> columns = columns_of(names);
-  std::string line;
-  if (!std::getline(in, line))
-    throw InputError(path + ":1: empty file (expected the header '" + joined(columns) + "')");
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  check_header(path, line, columns);
   std::vector<Individual> out;
-  for (int number = 2; std::getline(in, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const std::vector<std::string> cells = split(line);
-    const std::string where = path + ":" + std::to_string(number) + ": ";
-    if (cells.size() != columns.size())
-      throw InputError(where + std::to_string(cells.size()) + " fields, the header has " +
-                       std::to_string(columns.size()));
-    out.push_back(parse_row(cells, names, where));
-  }
-  if (in.bad()) throw InputError(path + ": cannot read: " + std::strerror(errno));
+  read_csv_rows(path, columns_of(names),
+                [&](const std::vector<std::string>& cells, const std::string& where) {
+                  out.push_back(parse_row(cells, names, where));
+                });
   return out;
 }
 

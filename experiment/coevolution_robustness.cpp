@@ -1,10 +1,9 @@
 #include "experiment/coevolution_robustness.hpp"
 
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "base/atomic_file.hpp"
+#include "base/csv_table.hpp"
 #include "base/input_error.hpp"
 #include "base/text_formats.hpp"
 #include "evolve/experiment_setup.hpp"
@@ -143,15 +142,6 @@ void write_robustness(const CoevolutionContext& c) {
   write_file_atomically((c.out / "robustness.csv").string(), robustness_csv(rows));
 }
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream s(line);
-  std::string f;
-  while (std::getline(s, f, ',')) fields.push_back(f);
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
-}
-
 }  // namespace
 
 std::string robustness_csv(const std::vector<RobustnessRow>& rows) {
@@ -170,41 +160,35 @@ std::string robustness_csv(const std::vector<RobustnessRow>& rows) {
 }
 
 std::vector<RobustnessRow> read_robustness_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::string line;
-  if (!std::getline(in, line) || line != kHeader)
-    throw InputError(path + ":1: expected the header " + std::string(kHeader));
   std::vector<RobustnessRow> rows;
-  for (int number = 2; std::getline(in, line); ++number) {
-    const std::string where = path + ":" + std::to_string(number) + ": ";
-    const std::vector<std::string> f = split(line);
-    if (f.size() != 11) throw InputError(where + "expected 11 fields");
-    RobustnessRow r;
-    r.group = f[0];
-    r.evaluated = f[1];
-    r.evaluated_kind = f[2];
-    if (f[3] != "player" && f[3] != "opponent")
-      throw InputError(where + "side: expected player or opponent");
-    r.side = f[3] == "player" ? 0 : 1;
-    r.opponent = f[4];
-    r.opponent_kind = f[5];
-    if (f[6] != "yes" && f[6] != "no") throw InputError(where + "trained_against: yes or no");
-    r.trained_against = f[6] == "yes";
-    r.scenarios = f[7];
-    try {
-      std::size_t used = 0;
-      r.skirmishes = std::stoi(f[8], &used);
-      if (used != f[8].size()) throw std::invalid_argument(f[8]);
-      r.damage_done = std::stod(f[9], &used);
-      if (used != f[9].size()) throw std::invalid_argument(f[9]);
-      r.survival = std::stod(f[10], &used);
-      if (used != f[10].size()) throw std::invalid_argument(f[10]);
-    } catch (const std::exception&) {
-      throw InputError(where + "skirmishes, damage_done and survival must be numbers");
-    }
-    rows.push_back(r);
-  }
+  read_csv_rows(
+      path, split_csv_line(kHeader),
+      [&](const std::vector<std::string>& f, const std::string& where) {
+        RobustnessRow r;
+        r.group = f[0];
+        r.evaluated = f[1];
+        r.evaluated_kind = f[2];
+        if (f[3] != "player" && f[3] != "opponent")
+          throw InputError(where + "side: expected player or opponent");
+        r.side = f[3] == "player" ? 0 : 1;
+        r.opponent = f[4];
+        r.opponent_kind = f[5];
+        if (f[6] != "yes" && f[6] != "no") throw InputError(where + "trained_against: yes or no");
+        r.trained_against = f[6] == "yes";
+        r.scenarios = f[7];
+        try {
+          std::size_t used = 0;
+          r.skirmishes = std::stoi(f[8], &used);
+          if (used != f[8].size()) throw std::invalid_argument(f[8]);
+          r.damage_done = std::stod(f[9], &used);
+          if (used != f[9].size()) throw std::invalid_argument(f[9]);
+          r.survival = std::stod(f[10], &used);
+          if (used != f[10].size()) throw std::invalid_argument(f[10]);
+        } catch (const std::exception&) {
+          throw InputError(where + "skirmishes, damage_done and survival must be numbers");
+        }
+        rows.push_back(r);
+      });
   return rows;
 }
 
