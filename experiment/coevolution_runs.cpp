@@ -7,6 +7,7 @@
 #include "evolve/experiment_setup.hpp"
 #include "evolve/run_directory.hpp"
 #include "evolve/run_yaml.hpp"
+#include "experiment/evolution_stage.hpp"
 #include "experiment/fronts_stage.hpp"
 #include "experiment/stage_experiment.hpp"
 
@@ -36,28 +37,6 @@ void coevolve_run(const CoevolutionContext& c, const CoevolutionSpec& spec, std:
     throw InputError(dir.string() + ": interrupted; run the same command again to continue");
 }
 
-// As `micro3d evolve --config FILE --out DIR --seed SEED` (experiment/
-// evolution_stage.cpp for the paper's experiment).
-void evolve_run(const CoevolutionContext& c, const std::string& experiment_file, std::uint64_t seed,
-                const fs::path& dir) {
-  c.say("run " + dir.filename().string());
-  const ExperimentSpec e = load_experiment(experiment_file);
-  const MicroProblemSpec spec = make_problem_spec(c.sim, e, seed, c.threads);
-  MicroProblem problem(spec);
-  RunSettings s;
-  s.dir = dir.string();
-  s.generations = e.generations;
-  s.resume = fs::exists(dir / "checkpoint.json");
-  s.run_yaml = run_yaml_text(effective_config_yaml(c.sim, e, spec), seed, e.generations,
-                             experiment_file, c.sim.dir);
-  s.ga = {e.population, e.crossover_probability, e.mutation_probability};
-  s.seed = seed;
-  s.progress = !c.o.quiet;
-  if (!s.resume) fs::create_directories(dir / "population");
-  if (run_evolution(problem, s) == RunResult::kInterrupted)
-    throw InputError(dir.string() + ": interrupted; run the same command again to continue");
-}
-
 // A run writes each generation's populations, then its other files, the
 // checkpoint last: with the last population an input, a run killed between
 // the two is not done and continues from its checkpoint.
@@ -73,10 +52,7 @@ Stage coevolution_stage(const CoevolutionContext& c, const CoevolutionSpec& spec
 
 Stage evolution_run_stage(const CoevolutionContext& c, const fs::path& experiment_file,
                           int generations, const fs::path& dir) {
-  return {"run " + dir.filename().string(),
-          {experiment_file, dir / generation_file_name(generations - 1)},
-          {dir / "front.csv", dir / "checkpoint.json"},
-          [&c, experiment_file, dir] { evolve_run(c, experiment_file.string(), 1, dir); }};
+  return evolution_stage(c.sim, c.threads, c.o.quiet, experiment_file, generations, 1, dir);
 }
 
 // experiments/zealots.yaml: FZealots against the vulture run's front member

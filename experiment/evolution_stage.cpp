@@ -13,21 +13,21 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void evolve_run(const PaperContext& c, const std::string& experiment_file, std::uint64_t seed,
-                const fs::path& dir) {
-  c.say("run " + dir.filename().string());
+void evolve_run(const SimConfig& sim, int threads, bool quiet, const std::string& experiment_file,
+                std::uint64_t seed, const fs::path& dir) {
+  if (!quiet) std::fprintf(stderr, "experiment: run %s\n", dir.filename().string().c_str());
   const ExperimentSpec e = load_experiment(experiment_file);
-  const MicroProblemSpec spec = make_problem_spec(c.sim, e, seed, c.threads);
+  const MicroProblemSpec spec = make_problem_spec(sim, e, seed, threads);
   MicroProblem problem(spec);
   RunSettings s;
   s.dir = dir.string();
   s.generations = e.generations;
   s.resume = fs::exists(dir / "checkpoint.json");
-  s.run_yaml = run_yaml_text(effective_config_yaml(c.sim, e, spec), seed, e.generations,
-                             experiment_file, c.sim.dir);
+  s.run_yaml = run_yaml_text(effective_config_yaml(sim, e, spec), seed, e.generations,
+                             experiment_file, sim.dir);
   s.ga = {e.population, e.crossover_probability, e.mutation_probability};
   s.seed = seed;
-  s.progress = !c.o.quiet;
+  s.progress = !quiet;
   if (!s.resume) fs::create_directories(dir / "population");
   if (run_evolution(problem, s) == RunResult::kInterrupted)
     throw InputError(dir.string() + ": interrupted; run the same command again to continue");
@@ -41,17 +41,25 @@ std::string run_name(const std::string& side, int seed) {
   return side + "-seed-" + number;
 }
 
-Stage evolution_stage(const PaperContext& c, const fs::path& experiment_file, std::uint64_t seed,
+Stage evolution_stage(const SimConfig& sim, int threads, bool quiet,
+                      const fs::path& experiment_file, int generations, std::uint64_t seed,
                       const fs::path& dir) {
   // Evolution writes each generation's population, then the front, then
   // the checkpoint. With the last population as an input, a front and
   // checkpoint older than it (a run killed between the two files) leave the
   // run not done, and it continues from its checkpoint.
-  const int last = c.vultures.generations - 1;
   return {"run " + dir.filename().string(),
-          {experiment_file, dir / generation_file_name(last)},
+          {experiment_file, dir / generation_file_name(generations - 1)},
           {dir / "front.csv", dir / "checkpoint.json"},
-          [&c, experiment_file, seed, dir] { evolve_run(c, experiment_file.string(), seed, dir); }};
+          [&sim, threads, quiet, experiment_file, seed, dir] {
+            evolve_run(sim, threads, quiet, experiment_file.string(), seed, dir);
+          }};
+}
+
+Stage evolution_stage(const PaperContext& c, const fs::path& experiment_file, std::uint64_t seed,
+                      const fs::path& dir) {
+  return evolution_stage(c.sim, c.threads, c.o.quiet, experiment_file, c.vultures.generations, seed,
+                         dir);
 }
 
 }  // namespace micro3d
