@@ -1,6 +1,7 @@
 #pragma once
-// Where rendered frames go: an MP4 file (H.264), a folder of PNG files, raw
-// RGBA on a stream, or one PNG still. Every sink that writes files makes them
+// Where rendered frames go: a video file (H.264 in MP4, VP9 in WebM, GIF or
+// animated WebP, by its extension), a folder of PNG files, raw RGBA on a
+// stream, or one PNG still. Every sink that writes files makes them
 // appear only when complete: finish() renames them into place; a sink
 // destroyed before finish() removes what it wrote.
 #include <cstdio>
@@ -22,13 +23,26 @@ struct VideoSettings {
   int width = 1280;
   int height = 720;
   int fps = 30;
-  int crf = 20;                   // libx264 constant rate factor, 0..51
-  std::string preset = "medium";  // libx264 preset
+  int crf = 20;                   // libx264 constant rate factor, 0..51 (MP4 only)
+  std::string preset = "medium";  // libx264 preset (MP4 only)
 };
+
+// The video format `path`'s extension names (render/video_format.hpp): .mp4
+// (make_mp4_sink), .webm (VP9, constant quality), .gif (make_gif_sink) or
+// .webp (animated, lossy, looping). Throws BadInput for another extension,
+// a bad size or rate, or a path that cannot be created; RenderFailure if
+// the codec fails.
+std::unique_ptr<FrameSink> make_video_sink(const std::string& path, const VideoSettings& settings);
 
 // H.264 (libx264) in MP4: yuv420p, BT.709 (limited range), +faststart.
 // Throws BadInput if `path` cannot be created, RenderFailure if the codec fails.
+// Whatever `path`'s name.
 std::unique_ptr<FrameSink> make_mp4_sink(const std::string& path, const VideoSettings& settings);
+// GIF: one palette of 255 colours for the whole clip (median cut over every
+// frame's colours) and a transparent entry for pixels unchanged since the
+// last frame; each frame dithered (Floyd-Steinberg). The frames wait in a
+// temporary file until finish(), when the palette is known.
+std::unique_ptr<FrameSink> make_gif_sink(const std::string& path, const VideoSettings& settings);
 // DIR/frame-00000.png, ...; DIR is created if missing (files appear as written;
 // the folder is complete when finish() returns).
 std::unique_ptr<FrameSink> make_png_frames_sink(const std::string& dir);

@@ -13,6 +13,7 @@
 #include "render/jobs.hpp"
 #include "render/render_error.hpp"
 #include "render/style.hpp"
+#include "render/video_format.hpp"
 
 namespace {
 
@@ -29,7 +30,9 @@ struct Common {
 
 void add_common(CLI::App& cmd, Common& c, bool still) {
   cmd.add_option("-o,--out", c.out.out,
-                 still ? "Output MP4 file (or the PNG of --frame)" : "Output MP4 file");
+                 std::string("Output video: .mp4 (H.264), .webm (VP9), .gif or .webp (animated; ") +
+                     "480 px wide at 15 fps unless --size, --fps)" +
+                     (still ? "; or the PNG of --frame" : ""));
   if (still)
     cmd.add_option("--frame", c.out.frame_time, "Write one still PNG at this game time (seconds)")
         ->check(CLI::NonNegativeNumber);
@@ -40,8 +43,9 @@ void add_common(CLI::App& cmd, Common& c, bool still) {
   cmd.add_option("--fps", c.fps, "Video frames per second (default 30)")->check(CLI::Range(1, 240));
   cmd.add_option("--speed", c.speed, "Game seconds per video second (default 4)")
       ->check(CLI::Range(0.01, 1000.0));
-  cmd.add_option("--crf", c.crf, "libx264 quality, 0..51 (default 20)")->check(CLI::Range(0, 51));
-  cmd.add_option("--preset", c.preset, "libx264 preset (default medium)")
+  cmd.add_option("--crf", c.crf, "libx264 quality, 0..51 (default 20; .mp4 only)")
+      ->check(CLI::Range(0, 51));
+  cmd.add_option("--preset", c.preset, "libx264 preset (default medium; .mp4 only)")
       ->check(CLI::IsMember(x264_presets()));
   cmd.add_option("--camera", c.camera, "Camera: " + micro3d::name_list(kCameraModeNames))
       ->check(CLI::IsMember(micro3d::names_of(kCameraModeNames)));
@@ -80,13 +84,27 @@ RenderStyle resolve(const Common& c) {
   }
   if (c.im_targets) s.show_im_targets = true;
   if (c.no_hud) s.show_hud = false;
+  // A video's format is its extension's, checked before anything is read.
+  if (!c.out.out.empty() && c.out.frame_time < 0) {
+    const VideoFormat format = video_format_of(c.out.out);
+    if (format != VideoFormat::kMp4 && (c.crf >= 0 || !c.preset.empty()))
+      throw BadInput(c.out.out + ": --crf and --preset set libx264, which only .mp4 uses");
+    if (is_animation_format(format)) {
+      if (c.size.empty()) {
+        s.height = height_for_width(kAnimationDefaultWidth, s.width, s.height);
+        s.width = kAnimationDefaultWidth;
+      }
+      if (c.fps <= 0) s.fps = kAnimationDefaultFps;
+    }
+  }
   return s;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"micro3d-render: skirmish replays (.m3r) into H.264 videos, off-screen"};
+  CLI::App app{
+      "micro3d-render: skirmish replays (.m3r) into videos (MP4, WebM, GIF, WebP), off-screen"};
   app.set_version_flag("--version", "micro3d-render " MICRO3D_VERSION);
   app.require_subcommand(1);
 
