@@ -24,3 +24,18 @@ target_compile_definitions(render_test PRIVATE MICRO3D_RENDER_BINARY="$<TARGET_F
 # micro3d records the mixed skirmish of the end-to-end mixed-sides test.
 add_dependencies(render_test micro3d-render micro3d)
 gtest_discover_tests(render_test DISCOVERY_TIMEOUT 60)
+
+# The web formats (issue 15): WebM, GIF and animated WebP read back
+# (webp_probe reads WebP by its chunks, FFmpeg 5.1 decoding only stills),
+# and GIF's palette and dither on their own.
+add_library(micro3d_sink_test_frames STATIC synthetic_frame.cpp webp_probe.cpp)
+target_include_directories(micro3d_sink_test_frames PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(micro3d_sink_test_frames PUBLIC PkgConfig::LIBAV_TEST)
+target_link_libraries(frame_sink_test PRIVATE micro3d_sink_test_frames)
+add_executable(web_formats_test web_formats_test.cpp)
+target_link_libraries(web_formats_test PRIVATE micro3d_render_output micro3d_video_probe
+                      micro3d_sink_test_frames GTest::gtest_main)
+gtest_discover_tests(web_formats_test DISCOVERY_TIMEOUT 60)
+add_executable(gif_palette_test gif_palette_test.cpp)
+target_link_libraries(gif_palette_test PRIVATE micro3d_render_output GTest::gtest_main)
+gtest_discover_tests(gif_palette_test DISCOVERY_TIMEOUT 60)
