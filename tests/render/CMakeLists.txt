@@ -39,3 +39,11 @@ gtest_discover_tests(web_formats_test DISCOVERY_TIMEOUT 60)
 add_executable(gif_palette_test gif_palette_test.cpp)
 target_link_libraries(gif_palette_test PRIVATE micro3d_render_output GTest::gtest_main)
 gtest_discover_tests(gif_palette_test DISCOVERY_TIMEOUT 60)
+# micro3d-render's formats end to end, and played in headless Chromium.
+add_executable(render_web_formats_test render_web_formats_test.cpp)
+target_link_libraries(render_web_formats_test PRIVATE micro3d_render micro3d_video_probe
+  micro3d_sink_test_frames micro3d_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(render_web_formats_test PRIVATE
+  MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>")
+add_dependencies(render_web_formats_test micro3d-render)
+gtest_discover_tests(render_web_formats_test DISCOVERY_TIMEOUT 60)
