@@ -11,8 +11,9 @@ namespace micro3d {
 
 enum ExitCode : int {
   kExitOk = 0,
-  kExitFailure = 1,   // the program itself failed (I/O error, internal error)
-  kExitBadInput = 2,  // the user's input was wrong: options, files, values
+  kExitFailure = 1,        // the program itself failed (I/O error, internal error)
+  kExitBadInput = 2,       // the user's input was wrong: options, files, values
+  kExitInterrupted = 130,  // Ctrl-C: stopped at a consistent checkpoint
 };
 
 // A seed option's check: decimal digits that fit 64 bits; anything else is

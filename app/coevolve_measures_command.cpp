@@ -15,6 +15,7 @@
 #include "evolve/coevolution_measures.hpp"
 #include "evolve/coevolution_run.hpp"
 #include "evolve/coevolution_setup.hpp"
+#include "evolve/evaluation_backend.hpp"
 #include "evolve/parallel.hpp"
 #include "evolve/run_yaml.hpp"
 
@@ -53,7 +54,8 @@ int run_measures(const MeasuresOptions& opt) {
     throw InputError(opt.run +
                      ": the experiment or simulator files changed since the run; its champions "
                      "cannot be replayed faithfully");
-  MicroGame game(game_spec);
+  const std::unique_ptr<MicroGame> game_ptr = make_micro_game(sim, game_spec);
+  MicroGame& game = *game_ptr;
   const StoredCoevolution co = read_stored_coevolution(opt.run, game);
   const std::vector<Champion> side0 = every_nth(co.champions[0], opt.every);
   const std::vector<Champion> side1 = every_nth(co.champions[1], opt.every);

@@ -23,6 +23,7 @@
 
 #include "app/cli_support.hpp"
 #include "base/input_error.hpp"
+#include "evolve/evaluation_backend.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/parallel.hpp"
 #include "evolve/run_files.hpp"
@@ -202,7 +203,8 @@ class EvaluationProgress {
 std::vector<double> evaluate_genomes(MicroProblem& problem, const std::vector<Genome>& genomes,
                                      int generation) {
   const int scenarios = static_cast<int>(problem.spec().scenarios.size());
-  const std::size_t batch = std::max(1, 64 * problem.spec().threads / scenarios);
+  const std::size_t batch =
+      std::max(1, 64 * evaluation_parallelism(problem.spec().threads) / scenarios);
   std::vector<double> values(2 * genomes.size());
   EvaluationProgress progress(genomes.size());
   for (std::size_t first = 0; first < genomes.size(); first += batch) {
@@ -253,9 +255,9 @@ void run_evaluate(const EvaluateOptions& o) {
   Inputs in = load_inputs(o);
   apply_opponent(o, in.experiment);
   const int threads = o.threads > 0 ? o.threads : default_thread_count();
-  MicroProblem problem(
-      evaluation_problem_spec(in.sim, in.experiment, random_scenarios, in.seed, threads));
-  const std::vector<double> values = evaluate_genomes(problem, in.genomes, in.generation);
+  const std::unique_ptr<MicroProblem> problem = make_micro_problem(
+      in.sim, evaluation_problem_spec(in.sim, in.experiment, random_scenarios, in.seed, threads));
+  const std::vector<double> values = evaluate_genomes(*problem, in.genomes, in.generation);
   if (!o.csv.empty()) write_file_atomically(o.csv, csv_text(in.genomes, values));
   const report::ObjectiveStats stats = report::summarise_objectives(values);
   if (o.json)

@@ -1,5 +1,7 @@
 // micro3d: the simulator and evolution command line. Each subcommand lives in
-// its own *_command.cpp; this file only dispatches and maps errors to exit codes.
+// its own *_command.cpp; this file only dispatches and maps errors to exit
+// codes. Under mpirun every rank but 0 becomes a worker before any option is
+// parsed (cluster/session.hpp), and rank 0 runs the command unchanged.
 #include <cstdio>
 #include <exception>
 
@@ -17,9 +19,13 @@
 #include "app/replay_command.hpp"
 #include "app/simulate_command.hpp"
 #include "base/input_error.hpp"
+#include "cluster/session.hpp"
+#include "evolve/interrupt.hpp"
 #include "replays/replay_error.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_command(int argc, char** argv) {
   CLI::App app{"micro3d: multi-objective evolution of 3D RTS micro (Louis and Liu)"};
   app.set_version_flag("--version", "micro3d " MICRO3D_VERSION);
   app.require_subcommand(1);
@@ -58,9 +64,22 @@ int main(int argc, char** argv) {
   } catch (const micro3d::InputError& e) {
     std::fprintf(stderr, "micro3d: %s\n", e.what());
     return micro3d::kExitBadInput;
+  } catch (const micro3d::EvaluationInterrupted&) {
+    // Under mpirun, a Ctrl-C while a command scored genomes outside a run
+    // driver (evaluate, the experiment's statistics): nothing was written.
+    std::fprintf(stderr, "micro3d: interrupted\n");
+    return micro3d::kExitInterrupted;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "micro3d: error: %s\n", e.what());
     return micro3d::kExitFailure;
   }
   return micro3d::kExitOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  micro3d::cluster::Session session(argc, argv);
+  if (session.worker()) return session.serve();
+  return session.finish(run_command(argc, argv));
 }

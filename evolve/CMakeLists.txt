@@ -8,7 +8,7 @@ target_link_libraries(micro3d_run_directory PUBLIC micro3d_base)
 # parallel, run files and the run driver; co-evolution of two populations over
 # a two-player game, its run driver and progress measures; the ZDT test problems.
 add_library(micro3d_nsga2 STATIC
-  codings.cpp evolution_run.cpp interrupt.cpp nsga2.cpp parallel.cpp pareto.cpp progress.cpp
+  background_writer.cpp codings.cpp evolution_run.cpp interrupt.cpp nsga2.cpp parallel.cpp pareto.cpp progress.cpp
   run_files.cpp variation.cpp zdt.cpp
   coevolution.cpp coevolution_files.cpp coevolution_measures.cpp coevolution_run.cpp knee.cpp
   opponent_selection.cpp)
@@ -19,7 +19,7 @@ target_link_libraries(micro3d_nsga2 PUBLIC micro3d_base micro3d_run_directory Th
 
 # The paper's problem and experiments: join the configuration and the
 # simulator to the engine.
-add_library(micro3d_evolve STATIC coevolution_setup.cpp experiment_setup.cpp front_selection.cpp
-  micro_game.cpp micro_problem.cpp run_yaml.cpp)
+add_library(micro3d_evolve STATIC coevolution_setup.cpp evaluation_backend.cpp experiment_setup.cpp
+  front_selection.cpp micro_game.cpp micro_problem.cpp run_yaml.cpp)
 target_compile_definitions(micro3d_evolve PRIVATE MICRO3D_VERSION="${PROJECT_VERSION}")
 target_link_libraries(micro3d_evolve PUBLIC micro3d_nsga2 micro3d_loaders micro3d_sim PRIVATE yaml-cpp)

@@ -95,17 +95,23 @@ RunResult run_coevolution(TwoPlayerGame& game, const CoevolutionRunSettings& set
     if (settings.progress)
       progress.update(co->generation(), latest, co->games_simulated(), latest[0].seconds);
   };
-  if (co->generation() < 0) {
-    co->initialize();
-    record();
-    report();
-  }
   RunResult result = RunResult::kFinished;
-  while (co->generation() + 1 < settings.generations) {
-    if (guard.stop_requested()) break;
-    co->advance();
-    record();
-    report();
+  try {
+    if (co->generation() < 0) {
+      co->initialize();
+      record();
+      report();
+    }
+    while (co->generation() + 1 < settings.generations) {
+      if (guard.stop_requested()) break;
+      co->advance();
+      record();
+      report();
+    }
+  } catch (const EvaluationInterrupted&) {
+    // Games given up part-way: the generation's files were never written,
+    // and the last checkpoint is where --resume continues.
+    result = RunResult::kInterrupted;
   }
   if (guard.stop_requested()) result = RunResult::kInterrupted;
   if (settings.progress) progress.finish();

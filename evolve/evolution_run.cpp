@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "base/rng.hpp"
+#include "evolve/background_writer.hpp"
 #include "evolve/interrupt.hpp"
 #include "evolve/progress.hpp"
 #include "evolve/run_files.hpp"
@@ -29,18 +30,24 @@ RunResult run_evolution(Problem& problem, const RunSettings& settings) {
     return seconds_before +
            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   };
+  // The files are written while the next generation is evaluated
+  // (evolve/background_writer.hpp), from copies taken now.
+  BackgroundWriter writer;
   auto record = [&] {
-    // Data files first, the checkpoint last: a run killed in between redoes
-    // this generation and rewrites the same bytes.
     const GenerationRecord r = summarise(*ga, reference, elapsed());
     state.history.push_back(r);
-    write_file_atomically((dir / generation_file_name(r.generation)).string(),
-                          population_csv(ga->population(), names));
-    write_file_atomically((dir / "front.csv").string(), population_csv(ga->first_front(), names));
-    write_file_atomically((dir / "generations.csv").string(),
-                          generations_csv(state.history, names));
     state.snapshot = ga->snapshot();
-    write_file_atomically(checkpoint_path, checkpoint_json(state));
+    writer.submit([dir, names, checkpoint_path, state, front = ga->first_front()] {
+      // Data files first, the checkpoint last: a run killed in between
+      // redoes this generation and rewrites the same bytes.
+      const GenerationRecord& last = state.history.back();
+      write_file_atomically((dir / generation_file_name(last.generation)).string(),
+                            population_csv(state.snapshot.population, names));
+      write_file_atomically((dir / "front.csv").string(), population_csv(front, names));
+      write_file_atomically((dir / "generations.csv").string(),
+                            generations_csv(state.history, names));
+      write_file_atomically(checkpoint_path, checkpoint_json(state));
+    });
     return r;
   };
 
@@ -56,20 +63,29 @@ RunResult run_evolution(Problem& problem, const RunSettings& settings) {
     fs::create_directories(dir / "population");
     write_file_atomically((dir / "run.yaml").string(), settings.run_yaml);
     ga = std::make_unique<Nsga2>(problem, settings.ga, algorithm_seed(settings.seed));
-    ga->initialize();
-    const GenerationRecord r = record();
-    if (settings.progress) progress->update(r, ga->cache().hits());
   }
   RunResult result = RunResult::kFinished;
-  while (ga->generation() + 1 < settings.generations) {
-    if (guard.stop_requested()) {
-      result = RunResult::kInterrupted;
-      break;
+  try {
+    if (ga->generation() < 0) {
+      ga->initialize();
+      const GenerationRecord r = record();
+      if (settings.progress) progress->update(r, ga->cache().hits());
     }
-    ga->advance();
-    const GenerationRecord r = record();
-    if (settings.progress) progress->update(r, ga->cache().hits());
+    while (ga->generation() + 1 < settings.generations) {
+      if (guard.stop_requested()) {
+        result = RunResult::kInterrupted;
+        break;
+      }
+      ga->advance();
+      const GenerationRecord r = record();
+      if (settings.progress) progress->update(r, ga->cache().hits());
+    }
+  } catch (const EvaluationInterrupted&) {
+    // Evaluations given up part-way: the generation's files were never
+    // written, and the last checkpoint is where --resume continues.
+    result = RunResult::kInterrupted;
   }
+  writer.wait();  // the last generation's files, whatever stopped the run
   if (guard.stop_requested()) result = RunResult::kInterrupted;
   if (settings.progress) progress->finish();
   return result;

@@ -15,6 +15,14 @@ extern "C" void on_interrupt(int) {
 
 }  // namespace
 
+void request_stop() noexcept {
+  stop_flag = true;
+}
+
+bool stop_pending() noexcept {
+  return stop_flag;
+}
+
 InterruptGuard::InterruptGuard() {
   stop_flag = false;
   previous_ = std::signal(SIGINT, on_interrupt);

@@ -2,7 +2,25 @@
 // SIGINT for long runs (evolve, coevolve): while a guard lives, a first
 // Ctrl-C only asks the run to stop after the work in progress has been
 // written; a second ends the process at once (the last checkpoint holds).
+//
+// Under mpirun a Ctrl-C reaches rank 0 as SIGTERM, and mpirun kills the job
+// a second later: the MPI session (cluster/session.hpp) asks for a stop
+// with request_stop(), and evaluations that cannot finish in time give up
+// with EvaluationInterrupted, which the run drivers treat as a stop before
+// the generation in progress (whose files were never written).
+#include <stdexcept>
+
 namespace micro3d {
+
+// What a Ctrl-C does to every guard; safe in a signal handler.
+void request_stop() noexcept;
+// Whether a stop was asked for (a Ctrl-C under a guard, or request_stop()).
+bool stop_pending() noexcept;
+
+class EvaluationInterrupted : public std::runtime_error {
+ public:
+  EvaluationInterrupted() : std::runtime_error("interrupted") {}
+};
 
 class InterruptGuard {
  public:

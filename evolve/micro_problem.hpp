@@ -39,6 +39,16 @@ class MicroProblem : public Problem {
   std::uint64_t placement_seed(int index, int generation) const;
   const MicroProblemSpec& spec() const { return spec_; }
 
+  // evaluate() in its pieces, for back-ends that play the skirmishes
+  // elsewhere (evolve/evaluation_backend.hpp): every scenario's units in
+  // `generation`; one skirmish, `genome` on `placement`; and the objectives
+  // of out.size() / 2 genomes from their skirmishes, genome g's scenario s at
+  // g S + s, added in scenario order as evaluate() adds them (the same bits).
+  std::vector<std::vector<UnitPlacement>> placements(int generation) const;
+  SideObjectives play(const Genome& genome, const std::vector<UnitPlacement>& placement) const;
+  static void mean_objectives(std::span<const SideObjectives> skirmishes, int scenarios,
+                              std::span<double> out);
+
  private:
   MicroProblemSpec spec_;
 };

@@ -20,7 +20,7 @@ std::string run_yaml_text(const std::string& config, std::uint64_t seed, int gen
 }
 
 std::string comparable_config(const YAML::Node& root, const std::string& path) {
-  return comparable_config(root, path, {"experiment", "ga", "simulator"});
+  return comparable_config(root, path, kEvolutionBlocks);
 }
 
 std::string comparable_config(const YAML::Node& root, const std::string& path,
@@ -36,7 +36,7 @@ std::string comparable_config(const YAML::Node& root, const std::string& path,
 }
 
 StoredRun read_stored_run(const std::string& path) {
-  return read_stored_run(path, {"experiment", "ga", "simulator"});
+  return read_stored_run(path, kEvolutionBlocks);
 }
 
 StoredRun read_stored_run(const std::string& path, const std::vector<std::string>& blocks) {

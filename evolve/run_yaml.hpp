@@ -14,6 +14,9 @@ namespace micro3d {
 std::string run_yaml_text(const std::string& config, std::uint64_t seed, int generations,
                           const std::string& experiment_file, const std::string& config_dir);
 
+// The configuration blocks of an evolution run.yaml.
+inline const std::vector<std::string> kEvolutionBlocks = {"experiment", "ga", "simulator"};
+
 struct StoredRun {
   std::uint64_t seed = 0;
   int generations = 0;

@@ -7,6 +7,7 @@
 
 #include "base/input_error.hpp"
 #include "evolve/coevolution_setup.hpp"
+#include "evolve/evaluation_backend.hpp"
 #include "evolve/run_yaml.hpp"
 #include "experiment/evolution_stage.hpp"
 
@@ -50,7 +51,7 @@ CoevolutionResult read_coevolution_result(const CoevolutionContext& c, const fs:
     throw InputError(dir.string() +
                      ": the experiment or simulator files changed since the run; its champions "
                      "cannot be replayed faithfully");
-  r.game = std::make_unique<MicroGame>(game_spec);
+  r.game = make_micro_game(c.sim, game_spec);
   r.stored = read_stored_coevolution(dir.string(), *r.game);
   if (r.stored.champions[0].empty() || r.stored.champions[1].empty())
     throw InputError(dir.string() + ": the run has no champions yet");

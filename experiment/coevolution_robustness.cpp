@@ -6,6 +6,7 @@
 #include "base/csv_table.hpp"
 #include "base/input_error.hpp"
 #include "base/text_formats.hpp"
+#include "evolve/evaluation_backend.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "experiment/fronts_stage.hpp"
 #include "sim/chromosome.hpp"
@@ -57,7 +58,9 @@ RobustnessRow score(const CoevolutionContext& c, const CoevolutionSpec& co, std:
                     const Match& m, int random_scenarios) {
   const ExperimentSpec e = match_experiment(co, m.side, *m.opponent);
   const std::uint64_t seed = random_scenarios > 0 ? c.settings.statistics_seed : run_seed;
-  MicroProblem problem(evaluation_problem_spec(c.sim, e, random_scenarios, seed, c.threads));
+  const std::unique_ptr<MicroProblem> scored = make_micro_problem(
+      c.sim, evaluation_problem_spec(c.sim, e, random_scenarios, seed, c.threads));
+  MicroProblem& problem = *scored;
   std::vector<double> out(2);
   const std::vector<Genome> genomes{m.evaluated->genome};
   problem.evaluate(genomes, 0, out);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/atomic_file.hpp"
+#include "evolve/evaluation_backend.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "experiment/fronts_stage.hpp"
 #include "report/objective_stats.hpp"
@@ -19,10 +20,11 @@ namespace fs = std::filesystem;
 // standard deviation over the genomes.
 report::ObjectiveStats evaluate_stats(const PaperContext& c, const ExperimentSpec& e,
                                       int random_scenarios, const std::vector<Genome>& genomes) {
-  MicroProblem problem(
+  const std::unique_ptr<MicroProblem> problem = make_micro_problem(
+      c.sim,
       evaluation_problem_spec(c.sim, e, random_scenarios, c.settings.statistics_seed, c.threads));
   std::vector<double> out(2 * genomes.size());
-  problem.evaluate(genomes, 0, out);
+  problem->evaluate(genomes, 0, out);
   return report::summarise_objectives(out);
 }
 

@@ -130,3 +130,17 @@ gtest_discover_tests(recorder_test DISCOVERY_TIMEOUT 60)
 add_subdirectory(fuzz)
 add_subdirectory(render)
 add_subdirectory(report)
+# Master/worker evaluation (issue 14): the protocol in-process, and (where
+# MPI was found) micro3d under mpirun. Open MPI refuses to run as root unless
+# told; the variables are set for this test only, not for the machine.
+add_executable(cluster_test cluster_test.cpp)
+target_link_libraries(cluster_test PRIVATE micro3d_cluster micro3d_test_support GTest::gtest_main)
+gtest_discover_tests(cluster_test DISCOVERY_TIMEOUT 60)
+if(MICRO3D_HAVE_MPI)
+  add_executable(mpi_cli_test mpi_cli_test.cpp)
+  target_link_libraries(mpi_cli_test PRIVATE micro3d_test_support GTest::gtest_main)
+  add_dependencies(mpi_cli_test micro3d)
+  add_test(NAME mpi_cli COMMAND mpi_cli_test)
+  set_tests_properties(mpi_cli PROPERTIES TIMEOUT 1800 ENVIRONMENT
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()
