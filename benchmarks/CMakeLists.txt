@@ -19,3 +19,10 @@ target_compile_definitions(render_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3
 # Not a Google Benchmark: ZDT fronts of our codings beside pagmo2's (docs/EVOLUTION.md).
 add_executable(zdt_comparison zdt_comparison.cpp)
 target_link_libraries(zdt_comparison PRIVATE micro3d_nsga2)
+
+# Issue 15's rendering goals: render only, encode only (ffmpeg) and end to
+# end on two clips at presets medium and veryfast, in one interleaved run.
+add_executable(render_speed_benchmark render_speed_benchmark.cpp)
+target_link_libraries(render_speed_benchmark PRIVATE micro3d_render micro3d_recorder
+                      benchmark::benchmark)
+target_compile_definitions(render_speed_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")

@@ -7,7 +7,8 @@ video:
   speed: 4            # game seconds per video second
   crf: 20             # libx264 quality: lower is better and larger (0..51)
   preset: medium      # libx264 preset (ultrafast .. veryslow)
-  samples: 4          # multisample anti-aliasing
+  samples: 1          # multisample anti-aliasing; 1: none (lines and unit edges are
+                      # antialiased by their shaders; 4 doubles the cost of a frame)
   hold_seconds: 1.5   # the last frame held this long at the end, with the outcome
 colours:              # [r, g, b] in 0..1
   player: [0.25, 0.65, 1.0]

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "render/render_error.hpp"
+#include "render/wide_lines.hpp"
 
 namespace micro3d::render {
 namespace {
@@ -59,23 +60,6 @@ void main() {
   vec3 lit = v_colour.rgb * (0.30 + 0.25 * sky + 0.65 * diffuse);
   o_colour = vec4(min(lit, vec3(1.0)), v_colour.a);
 }
-)";
-
-const char* kLineVertex = R"(#version 330 core
-layout(location = 0) in vec3 a_position;
-layout(location = 1) in vec4 a_colour;
-uniform mat4 u_view_projection;
-out vec4 v_colour;
-void main() {
-  v_colour = a_colour;
-  gl_Position = u_view_projection * vec4(a_position, 1.0);
-}
-)";
-
-const char* kLineFragment = R"(#version 330 core
-in vec4 v_colour;
-out vec4 o_colour;
-void main() { o_colour = v_colour; }
 )";
 
 // Sky, ground and grid in one full-screen pass (a triangle from gl_VertexID,
@@ -164,23 +148,26 @@ void set_matrix(const GlApi& gl, unsigned program, const char* name, const Eigen
   gl.UniformMatrix4fv(gl.GetUniformLocation(program, name), 1, GL_FALSE, f.data());
 }
 
-void push_line(std::vector<float>& out, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-               const Rgb& c, double alpha_a, double alpha_b) {
-  for (int k = 0; k < 2; ++k) {
-    const Eigen::Vector3d& p = k == 0 ? a : b;
-    out.insert(out.end(),
-               {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()),
-                static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b),
-                static_cast<float>(k == 0 ? alpha_a : alpha_b)});
+// Attributes of kWideLineVertex: from, to, colour, corner.
+void line_layout(const GlApi& gl) {
+  const int sizes[] = {3, 3, 4, 2};
+  int offset = 0;
+  for (int a = 0; a < 4; ++a) {
+    gl.EnableVertexAttribArray(a);
+    gl.VertexAttribPointer(a, sizes[a], GL_FLOAT, GL_FALSE, kWideLineFloats * sizeof(float),
+                           reinterpret_cast<void*>(offset * sizeof(float)));
+    offset += sizes[a];
   }
 }
 
-void line_layout(const GlApi& gl) {
-  gl.EnableVertexAttribArray(0);
-  gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 7 * sizeof(float), nullptr);
-  gl.EnableVertexAttribArray(1);
-  gl.VertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 7 * sizeof(float),
-                         reinterpret_cast<void*>(3 * sizeof(float)));
+// The uniforms both wide-line programs share (wide_lines.hpp).
+void set_line_uniforms(const GlApi& gl, unsigned program, const Eigen::Matrix4d& view_proj,
+                       const Viewport& vp) {
+  set_matrix(gl, program, "u_view_projection", view_proj);
+  gl.Uniform2f(gl.GetUniformLocation(program, "u_half_viewport"), 0.5f * vp.width,
+               0.5f * vp.height);
+  gl.Uniform1f(gl.GetUniformLocation(program, "u_reach"), kLineReach);
+  gl.Uniform1f(gl.GetUniformLocation(program, "u_half_width"), kLineHalfWidth);
 }
 
 // "0x0502": GL error codes are written in hex everywhere else.
@@ -191,6 +178,9 @@ std::string gl_error_text(GLenum e) {
 }
 
 constexpr int kInstanceFloats = 11;  // position 3, heading 3, colour 4, size 1
+// The fringe's brightness: about the mean of a lit mesh's faces (kMeshFragment
+// gives 0.3 to 1.2 times the side colour).
+constexpr float kFringeShade = 0.8f;
 constexpr double kMinUnitPixels = 20;
 
 }  // namespace
@@ -208,10 +198,12 @@ void SceneRenderer::build_framebuffers() {
   msaa_fbo_ = gen_framebuffer(gl_);
   msaa_colour_ = gen_renderbuffer(gl_);
   msaa_depth_ = gen_renderbuffer(gl_);
+  // One sample: a plain framebuffer, read back directly with no resolve pass.
+  const int samples = style_.samples > 1 ? style_.samples : 0;
   gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_colour_.get());
-  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, style_.samples, GL_RGBA8, width_, height_);
+  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, width_, height_);
   gl_.BindRenderbuffer(GL_RENDERBUFFER, msaa_depth_.get());
-  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, style_.samples, GL_DEPTH_COMPONENT24, width_,
+  gl_.RenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, width_,
                                      height_);
   gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
   gl_.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
@@ -222,6 +214,10 @@ void SceneRenderer::build_framebuffers() {
     throw RenderFailure("the multisampled framebuffer is incomplete (" + std::to_string(width_) +
                         "x" + std::to_string(height_) + ", " + std::to_string(style_.samples) +
                         " samples)");
+  if (samples == 0) {
+    pack_invert_ = probe_pack_invert();
+    return;
+  }
   resolve_fbo_ = gen_framebuffer(gl_);
   resolve_colour_ = gen_renderbuffer(gl_);
   gl_.BindRenderbuffer(GL_RENDERBUFFER, resolve_colour_.get());
@@ -232,14 +228,19 @@ void SceneRenderer::build_framebuffers() {
   if (gl_.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw RenderFailure("the resolve framebuffer is incomplete");
 
+  pack_invert_ = probe_pack_invert();
+}
+
+bool SceneRenderer::probe_pack_invert() {
   gl_.GetError();
   gl_.PixelStorei(kPackInvertMesa, 1);
-  pack_invert_ = gl_.GetError() == GL_NO_ERROR;
+  return gl_.GetError() == GL_NO_ERROR;
 }
 
 void SceneRenderer::build_programs() {
   mesh_program_ = link(gl_, kMeshVertex, kMeshFragment);
-  line_program_ = link(gl_, kLineVertex, kLineFragment);
+  line_program_ = link(gl_, kWideLineVertex.c_str(), kWideLineFragment);
+  edge_program_ = link(gl_, kMeshEdgeVertex.c_str(), kWideLineFragment);
   sky_program_ = link(gl_, kSkyVertex, kSkyFragment);
   sky_vao_ = gen_vertex_array(gl_);
 }
@@ -275,6 +276,32 @@ void SceneRenderer::build_meshes() {
       gl_.VertexAttribDivisor(2 + a, 1);
       offset += sizes[a];
     }
+    // Its edges for the silhouette's fringe: from, to, corner; then the
+    // same per-instance attributes one location on.
+    const std::vector<float> edges = mesh_edge_vertices(vertices);
+    m.edge_vertices = static_cast<int>(edges.size() / kMeshEdgeFloats);
+    m.edge_vao = gen_vertex_array(gl_);
+    m.edge_vbo = gen_buffer(gl_);
+    gl_.BindVertexArray(m.edge_vao.get());
+    gl_.BindBuffer(GL_ARRAY_BUFFER, m.edge_vbo.get());
+    gl_.BufferData(GL_ARRAY_BUFFER, edges.size() * sizeof(float), edges.data(), GL_STATIC_DRAW);
+    const int edge_sizes[] = {3, 3, 2};
+    offset = 0;
+    for (int a = 0; a < 3; ++a) {
+      gl_.EnableVertexAttribArray(a);
+      gl_.VertexAttribPointer(a, edge_sizes[a], GL_FLOAT, GL_FALSE, kMeshEdgeFloats * sizeof(float),
+                              reinterpret_cast<void*>(offset * sizeof(float)));
+      offset += edge_sizes[a];
+    }
+    gl_.BindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());
+    offset = 0;
+    for (int a = 0; a < 4; ++a) {
+      gl_.EnableVertexAttribArray(3 + a);
+      gl_.VertexAttribPointer(3 + a, sizes[a], GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(offset * sizeof(float)));
+      gl_.VertexAttribDivisor(3 + a, 1);
+      offset += sizes[a];
+    }
   }
   instances_by_mesh_.resize(meshes_.size());
 }
@@ -290,8 +317,8 @@ void SceneRenderer::build_lines() {
                                 {hi.x(), hi.y(), hi.z()}, {lo.x(), hi.y(), hi.z()}};
   const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
                             {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-  for (const auto& e : edges) push_line(lines, c[e[0]], c[e[1]], style_.grid, 0.6, 0.6);
-  static_line_vertices_ = static_cast<int>(lines.size() / 7);
+  for (const auto& e : edges) push_wide_line(lines, c[e[0]], c[e[1]], style_.grid, 0.6, 0.6);
+  static_line_vertices_ = static_cast<int>(lines.size() / kWideLineFloats);
   static_lines_vao_ = gen_vertex_array(gl_);
   static_lines_vbo_ = gen_buffer(gl_);
   gl_.BindVertexArray(static_lines_vao_.get());
@@ -345,7 +372,7 @@ void SceneRenderer::draw(const SceneFrame& frame, const Camera& camera, const Vi
   gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LEQUAL);
-  draw_lines(frame, view_proj);
+  draw_lines(frame, vp, view_proj);
   draw_units(frame, camera, vp, view_proj);
   gl_.DepthMask(GL_TRUE);
   gl_.BindVertexArray(0);
@@ -377,37 +404,38 @@ void SceneRenderer::draw_ground_and_sky(const Camera& camera, const Eigen::Matri
 // The world's bounds, then drop lines from each unit to the ground, fading
 // trails and shot tracers: all of a frame's lines in one draw call. Lines
 // write no depth.
-void SceneRenderer::draw_lines(const SceneFrame& frame, const Eigen::Matrix4d& view_proj) {
+void SceneRenderer::draw_lines(const SceneFrame& frame, const Viewport& vp,
+                               const Eigen::Matrix4d& view_proj) {
   gl_.UseProgram(line_program_.get());
-  set_matrix(gl_, line_program_.get(), "u_view_projection", view_proj);
+  set_line_uniforms(gl_, line_program_.get(), view_proj, vp);
   gl_.DepthMask(GL_FALSE);
   gl_.BindVertexArray(static_lines_vao_.get());
-  gl_.DrawArrays(GL_LINES, 0, static_line_vertices_);
+  gl_.DrawArrays(GL_TRIANGLES, 0, static_line_vertices_);
 
   const auto& sides = style_.hud.side_colours;
   dynamic_lines_.clear();
   for (const UnitDraw& u : frame.units) {
     if (!u.alive) continue;
-    push_line(dynamic_lines_, u.position, {u.position.x(), u.position.y(), 0}, sides[u.side & 1],
-              0.45, 0.1);
+    push_wide_line(dynamic_lines_, u.position, {u.position.x(), u.position.y(), 0},
+                   sides[u.side & 1], 0.45, 0.1);
   }
   for (const TrailDraw& t : frame.trails) {
     const std::size_t n = t.points.size();
     for (std::size_t k = 1; k < n; ++k)
-      push_line(dynamic_lines_, t.points[k - 1], t.points[k], sides[t.side & 1],
-                0.7 * double(k - 1) / (n - 1), 0.7 * double(k) / (n - 1));
+      push_wide_line(dynamic_lines_, t.points[k - 1], t.points[k], sides[t.side & 1],
+                     0.7 * double(k - 1) / (n - 1), 0.7 * double(k) / (n - 1));
   }
   const Rgb hot{1.0, 1.0, 0.8};
   for (const TracerDraw& tr : frame.tracers) {
     const double fade = 1 - tr.age;
-    push_line(dynamic_lines_, tr.from, tr.to, hot, 0.95 * fade, 0.95 * fade);
+    push_wide_line(dynamic_lines_, tr.from, tr.to, hot, 0.95 * fade, 0.95 * fade);
   }
   if (dynamic_lines_.empty()) return;
   gl_.BindVertexArray(dynamic_lines_vao_.get());
   gl_.BindBuffer(GL_ARRAY_BUFFER, dynamic_lines_vbo_.get());
   gl_.BufferData(GL_ARRAY_BUFFER, dynamic_lines_.size() * sizeof(float), dynamic_lines_.data(),
                  GL_STREAM_DRAW);
-  gl_.DrawArrays(GL_LINES, 0, static_cast<int>(dynamic_lines_.size() / 7));
+  gl_.DrawArrays(GL_TRIANGLES, 0, static_cast<int>(dynamic_lines_.size() / kWideLineFloats));
 }
 
 // Shadows flattened onto the ground (no depth written), then the lit units,
@@ -423,16 +451,27 @@ void SceneRenderer::draw_units(const SceneFrame& frame, const Camera& camera, co
   gl_.UseProgram(program);
   set_matrix(gl_, program, "u_view_projection", view_proj);
   gl_.Uniform4f(gl_.GetUniformLocation(program, "u_shadow_colour"), 0.02f, 0.03f, 0.03f, 0.45f);
-  for (int pass = 0; pass < 2; ++pass) {
-    gl_.Uniform1f(gl_.GetUniformLocation(program, "u_shadow"), pass == 0 ? 1.0f : 0.0f);
-    gl_.DepthMask(pass == 0 ? GL_FALSE : GL_TRUE);
+  // Passes: 0 shadows, 1 the silhouettes' fringe (only without multisampling,
+  // which blends the edges itself), 2 the lit meshes over it.
+  for (int pass = 0; pass < 3; ++pass) {
+    if (pass == 1 && style_.samples > 1) continue;
+    const unsigned p = pass == 1 ? edge_program_.get() : program;
+    gl_.UseProgram(p);
+    if (pass == 1) {
+      set_line_uniforms(gl_, p, view_proj, vp);
+      gl_.Uniform1f(gl_.GetUniformLocation(p, "u_shade"), kFringeShade);
+    } else {
+      gl_.Uniform1f(gl_.GetUniformLocation(p, "u_shadow"), pass == 0 ? 1.0f : 0.0f);
+    }
+    gl_.DepthMask(pass == 2 ? GL_TRUE : GL_FALSE);
     for (std::size_t m = 0; m < meshes_.size(); ++m) {
       const auto& inst = instances_by_mesh_[m];
       if (inst.empty()) continue;
-      gl_.BindVertexArray(meshes_[m].vao.get());
+      const Mesh& mesh = meshes_[m];
+      gl_.BindVertexArray(pass == 1 ? mesh.edge_vao.get() : mesh.vao.get());
       gl_.BindBuffer(GL_ARRAY_BUFFER, instance_vbo_.get());
       gl_.BufferData(GL_ARRAY_BUFFER, inst.size() * sizeof(float), inst.data(), GL_STREAM_DRAW);
-      gl_.DrawArraysInstanced(GL_TRIANGLES, 0, meshes_[m].vertices,
+      gl_.DrawArraysInstanced(GL_TRIANGLES, 0, pass == 1 ? mesh.edge_vertices : mesh.vertices,
                               static_cast<int>(inst.size() / kInstanceFloats));
     }
   }
@@ -443,10 +482,12 @@ void SceneRenderer::read(Image& out) {
     out = Image(width_, height_);
   gl_.Disable(GL_SCISSOR_TEST);
   gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, msaa_fbo_.get());
-  gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
-  gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
-                      GL_NEAREST);
-  gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
+  if (resolve_fbo_.get() != 0) {  // multisampled: resolved into the one-sample buffer first
+    gl_.BindFramebuffer(GL_DRAW_FRAMEBUFFER, resolve_fbo_.get());
+    gl_.BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                        GL_NEAREST);
+    gl_.BindFramebuffer(GL_READ_FRAMEBUFFER, resolve_fbo_.get());
+  }
   gl_.PixelStorei(GL_PACK_ALIGNMENT, 4);
   gl_.ReadPixels(0, 0, width_, height_, GL_BGRA, GL_UNSIGNED_BYTE, out.pixels.data());
   if (!pack_invert_) {

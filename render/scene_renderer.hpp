@@ -1,10 +1,14 @@
 #pragma once
-// Draws a SceneFrame with OpenGL 3.3 core into a 4x multisampled framebuffer
-// object (the off-screen default framebuffer has no samples), resolves it and
-// reads it back as a top-down BGRA image. The scene: a sky gradient, the
-// ground grid at altitude 0 and the world's bounds, each unit as a lit
-// oriented mesh with a ground shadow and a drop line so altitude reads in 3D.
-// Trails, tracers, hp bars and flashes are the 2D overlay's (overlay.hpp).
+// Draws a SceneFrame with OpenGL 3.3 core into a framebuffer object and reads
+// it back as a top-down BGRA image. By default (style samples 1) the buffer
+// has one sample and the edges are antialiased by the shaders: the ground
+// grid analytically (the sky pass), lines and the units' silhouettes as
+// screen-space quads that fade over their last pixel (wide_lines.hpp). With
+// samples > 1 the buffer is multisampled and resolved before the read, which
+// on llvmpipe about doubles the cost of a frame (docs/PERFORMANCE.md). The scene: a sky gradient,
+// the ground grid at altitude 0 and the world's bounds, each unit as a lit oriented mesh with a
+// ground shadow and a drop line so altitude reads in 3D. Trails, tracers, hp bars and flashes are
+// the 2D overlay's (overlay.hpp).
 #include <string>
 #include <vector>
 
@@ -37,13 +41,15 @@ class SceneRenderer {
   // of a viewport, so only the gaps between tiles need it).
   void clear(bool colour);
   void draw(const SceneFrame& frame, const Camera& camera, const Viewport& viewport);
-  // Resolves the samples and reads the whole image back.
+  // Resolves the samples (if multisampled) and reads the whole image back.
   void read(Image& out);
 
  private:
   struct Mesh {
     GlObject vao, vbo;
     int vertices = 0;
+    GlObject edge_vao, edge_vbo;  // its edges as wide-line quads (wide_lines.hpp)
+    int edge_vertices = 0;
   };
 
   void build_framebuffers();
@@ -51,7 +57,9 @@ class SceneRenderer {
   void build_meshes();
   void build_lines();
   void draw_ground_and_sky(const Camera& camera, const Eigen::Matrix4d& view_proj);
-  void draw_lines(const SceneFrame& frame, const Eigen::Matrix4d& view_proj);
+  void draw_lines(const SceneFrame& frame, const Viewport& viewport,
+                  const Eigen::Matrix4d& view_proj);
+  bool probe_pack_invert();
   void draw_units(const SceneFrame& frame, const Camera& camera, const Viewport& viewport,
                   const Eigen::Matrix4d& view_proj);
   void upload_instances(const SceneFrame& frame, double min_size);
@@ -67,7 +75,7 @@ class SceneRenderer {
   GlObject resolve_fbo_, resolve_colour_;
   bool pack_invert_ = false;
 
-  GlObject mesh_program_, line_program_, sky_program_;
+  GlObject mesh_program_, line_program_, edge_program_, sky_program_;
   GlObject sky_vao_;
   GlObject instance_vbo_;
   std::vector<Mesh> meshes_;  // indexed by UnitMesh
