@@ -26,3 +26,13 @@ add_executable(render_speed_benchmark render_speed_benchmark.cpp)
 target_link_libraries(render_speed_benchmark PRIVATE micro3d_render micro3d_recorder
                       benchmark::benchmark)
 target_compile_definitions(render_speed_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
+
+# Master/worker evaluation: plainly, or under mpirun (docs/PERFORMANCE.md, "Cluster").
+add_executable(cluster_benchmark cluster_benchmark.cpp)
+target_link_libraries(cluster_benchmark PRIVATE micro3d_cluster_session benchmark::benchmark)
+target_compile_definitions(cluster_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
+
+# Not a Google Benchmark: the scaling model of docs/PERFORMANCE.md, "Cluster".
+add_executable(cluster_model cluster_model.cpp)
+target_link_libraries(cluster_model PRIVATE micro3d_cluster)
+target_compile_definitions(cluster_model PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")

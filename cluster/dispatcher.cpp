@@ -5,7 +5,6 @@
 
 #include <cerrno>
 #include <cstdlib>
-#include <deque>
 #include <map>
 #include <stdexcept>
 
@@ -25,9 +24,17 @@ std::string this_host() {
 
 }  // namespace
 
+namespace {
+
+// MICRO3D_MPI_PACKET, read for every batch (the benchmark varies it).
+int fixed_packet() {
+  const char* fixed = std::getenv("MICRO3D_MPI_PACKET");
+  return fixed && *fixed ? std::max(1, std::atoi(fixed)) : 0;
+}
+
+}  // namespace
+
 Dispatcher::Dispatcher(Transport& transport) : transport_(transport) {
-  if (const char* fixed = std::getenv("MICRO3D_MPI_PACKET"); fixed && *fixed)
-    fixed_packet_ = std::max(1, std::atoi(fixed));
   workers_.resize(transport_.size() - 1);
   int hellos = 0;
   while (hellos < static_cast<int>(workers_.size())) {
@@ -72,34 +79,40 @@ void Dispatcher::run(std::uint32_t id, int generation, int tasks,
                      std::span<double> out, std::span<const int> order, BatchStats* stats) {
   if (tasks <= 0) return;
   if (stats) stats->task_micros.assign(tasks, 0);
+  const int fixed = fixed_packet();
   struct Packet {
     int worker = 0;
-    std::vector<int> tasks;
+    std::vector<int> tasks;  // by slot
+    int left = 0;
   };
   std::map<std::uint64_t, Packet> in_flight;
+  std::vector<int> held(workers_.size(), 0);  // each worker's unfinished tasks
   int next = 0, done = 0;
   auto task_at = [&](int k) { return order.empty() ? k : order[k]; };
-  auto send_to = [&](int w) {
-    const int n = packet_size(tasks - next, workers_[w].threads, total_threads_, fixed_packet_);
-    if (n == 0) return;
-    const std::uint64_t packet = next_packet_++;
-    ByteWriter msg;
-    msg.u64(packet);
-    msg.u32(id);
-    msg.i32(generation);
-    msg.u32(static_cast<std::uint32_t>(n));
-    Packet& p = in_flight[packet];
-    p.worker = w;
-    for (int k = 0; k < n; ++k) {
-      const int t = task_at(next++);
-      p.tasks.push_back(t);
-      write_task(t, msg);
+  // Tops worker w up (cluster/packet_plan.hpp).
+  auto feed = [&](int w) {
+    for (int n; (n = packet_size(tasks - next, workers_[w].threads, total_threads_, held[w],
+                                 fixed)) > 0;) {
+      const std::uint64_t packet = next_packet_++;
+      ByteWriter msg;
+      msg.u64(packet);
+      msg.u32(id);
+      msg.i32(generation);
+      msg.u32(static_cast<std::uint32_t>(n));
+      Packet& p = in_flight[packet];
+      p.worker = w;
+      p.left = n;
+      for (int k = 0; k < n; ++k) {
+        const int t = task_at(next++);
+        p.tasks.push_back(t);
+        write_task(t, msg);
+      }
+      if (stats) ++stats->packets, stats->bytes_sent += msg.bytes().size();
+      transport_.send(workers_[w].rank, Tag::kWork, msg.take());
+      held[w] += n;
     }
-    if (stats) ++stats->packets, stats->bytes_sent += msg.bytes().size();
-    transport_.send(workers_[w].rank, Tag::kWork, msg.take());
   };
-  for (int depth = 0; depth < kPacketsInFlight; ++depth)
-    for (std::size_t w = 0; w < workers_.size(); ++w) send_to(static_cast<int>(w));
+  for (std::size_t w = 0; w < workers_.size(); ++w) feed(static_cast<int>(w));
   while (done < tasks) {
     if (stop_pending()) throw EvaluationInterrupted();
     const std::optional<Message> m = transport_.receive(kPoll);
@@ -110,20 +123,28 @@ void Dispatcher::run(std::uint32_t id, int generation, int tasks,
     }
     if (m->tag != Tag::kResult)
       throw std::runtime_error("cluster: unexpected message from rank " + std::to_string(m->rank));
+    if (stats) stats->bytes_received += m->bytes.size();
     ByteReader in(m->bytes);
-    const auto it = in_flight.find(in.u64());
-    if (it == in_flight.end()) continue;  // a packet of a batch given up earlier
-    const Packet p = std::move(it->second);
-    in_flight.erase(it);
-    if (in.u32() != p.tasks.size()) throw std::runtime_error("cluster: result count mismatch");
-    for (const int t : p.tasks) {
-      for (int k = 0; k < doubles_per_task; ++k) out[t * doubles_per_task + k] = in.f64();
+    for (std::uint32_t k = 0, n = in.u32(); k < n; ++k) {
+      const std::uint64_t packet = in.u64();
+      const std::uint32_t slot = in.u32();
+      const std::uint32_t doubles = in.u32();
+      const auto it = in_flight.find(packet);
+      if (it == in_flight.end()) {  // a task of a batch given up earlier
+        for (std::uint32_t d = 0; d <= doubles; ++d) d < doubles ? (void)in.f64() : (void)in.u32();
+        continue;
+      }
+      if (static_cast<int>(doubles) != doubles_per_task || slot >= it->second.tasks.size())
+        throw std::runtime_error("cluster: malformed result from rank " + std::to_string(m->rank));
+      const int t = it->second.tasks[slot];
+      for (int d = 0; d < doubles_per_task; ++d) out[t * doubles_per_task + d] = in.f64();
       const std::uint32_t micros = in.u32();
       if (stats) stats->task_micros[t] = micros;
+      --held[it->second.worker];
+      ++done;
+      if (--it->second.left == 0) in_flight.erase(it);
     }
-    if (stats) stats->bytes_received += m->bytes.size();
-    done += static_cast<int>(p.tasks.size());
-    send_to(p.worker);
+    feed(m->rank - 1);
   }
 }
 

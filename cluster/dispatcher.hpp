@@ -2,8 +2,9 @@
 // Rank 0's side of master/worker evaluation: knows the workers (their
 // thread counts from their hellos), sends them recipes, and runs batches of
 // tasks over them in packets (cluster/packet_plan.hpp), dynamically: a
-// worker gets its next packet when it returns one, so fast and slow
-// workers, and short and long skirmishes, balance themselves. Results land
+// worker returns each result when its task is done and is topped up then,
+// so fast and slow workers, and short and long skirmishes, balance
+// themselves. Results land
 // by task index, so neither the packet sizes, nor the order in which tasks
 // are handed out, nor which worker plays a task, can change a bit of them.
 //
@@ -69,7 +70,6 @@ class Dispatcher {
   int total_threads_ = 0;
   std::uint32_t next_recipe_ = 1;
   std::uint64_t next_packet_ = 1;
-  int fixed_packet_ = 0;  // MICRO3D_MPI_PACKET
 };
 
 }  // namespace micro3d::cluster

@@ -9,9 +9,11 @@
 //   master -> worker  kWork    packet id (u64), recipe id, generation (i32),
 //                              task count (u32), each task: scenario (u32)
 //                              and one genome (problems) or two (games)
-//   worker -> master  kResult  packet id (u64), task count (u32), each
-//                              task's objectives (f64: 2 for a problem, 4
-//                              for a game) and its wall time (u32, us)
+//   worker -> master  kResult  count (u32), then for each task finished
+//                              since the last kResult: packet id (u64),
+//                              slot in the packet (u32), objective count
+//                              (u32), the objectives (f64: 2 for a problem,
+//                              4 for a game), its wall time (u32, us)
 //   worker -> master  kError   what went wrong (text)
 //   master -> worker  kStop    (empty)
 //

@@ -2,7 +2,6 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -35,7 +34,7 @@ struct Task {
   Genome genomes[2];
 };
 
-// A packet being played: results fill in as its tasks finish.
+// A packet being played: each task's result is sent when it is done.
 struct Job {
   std::uint64_t packet = 0;
   std::shared_ptr<Recipe> recipe;
@@ -44,7 +43,6 @@ struct Job {
   std::vector<Task> tasks;
   std::vector<double> results;
   std::vector<std::uint32_t> micros;
-  std::atomic<int> remaining{0};
   std::mutex error_mutex;
   std::string error;
 };
@@ -90,14 +88,14 @@ class Pool {
     }
     wake_.notify_all();
   }
-  // A finished job, waiting at most `wait`.
-  std::shared_ptr<Job> finished(std::chrono::microseconds wait) {
+  // The tasks finished since the last call (each job and slot), waiting
+  // at most `wait` for the first.
+  std::vector<std::pair<std::shared_ptr<Job>, int>> finished(std::chrono::microseconds wait) {
     std::unique_lock lock(mutex_);
     done_cv_.wait_for(lock, wait, [this] { return !done_.empty(); });
-    if (done_.empty()) return nullptr;
-    std::shared_ptr<Job> job = std::move(done_.front());
-    done_.pop_front();
-    return job;
+    std::vector<std::pair<std::shared_ptr<Job>, int>> out(done_.begin(), done_.end());
+    done_.clear();
+    return out;
   }
 
  private:
@@ -123,20 +121,18 @@ class Pool {
           static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::microseconds>(
                                          std::chrono::steady_clock::now() - start)
                                          .count());
-      if (job.remaining.fetch_sub(1) == 1) {
-        {
-          std::lock_guard lock(mutex_);
-          done_.push_back(std::move(item.first));
-        }
-        done_cv_.notify_one();
+      {
+        std::lock_guard lock(mutex_);
+        done_.push_back(std::move(item));
       }
+      done_cv_.notify_one();
     }
   }
 
   std::mutex mutex_;
   std::condition_variable wake_, done_cv_;
   std::deque<std::pair<std::shared_ptr<Job>, int>> queue_;
-  std::deque<std::shared_ptr<Job>> done_;
+  std::deque<std::pair<std::shared_ptr<Job>, int>> done_;
   bool closing_ = false;
   std::vector<std::thread> threads_;
 };
@@ -176,21 +172,26 @@ class Worker {
     }
   }
 
-  // Sends the results of every finished job, waiting at most `wait`.
+  // Sends the results of the tasks finished meanwhile, in one message,
+  // waiting at most `wait` for the first.
   void reply(std::chrono::microseconds wait) {
-    while (std::shared_ptr<Job> job = pool_.finished(wait)) {
-      wait = std::chrono::microseconds(0);
-      if (!job->error.empty()) throw std::runtime_error(job->error);
-      ByteWriter out;
-      out.u64(job->packet);
-      out.u32(static_cast<std::uint32_t>(job->tasks.size()));
-      const int d = doubles_per_task(job->recipe->kind);
-      for (std::size_t t = 0; t < job->tasks.size(); ++t) {
-        for (int k = 0; k < d; ++k) out.f64(job->results[t * d + k]);
-        out.u32(job->micros[t]);
+    const auto finished = pool_.finished(wait);
+    if (finished.empty()) return;
+    ByteWriter out;
+    out.u32(static_cast<std::uint32_t>(finished.size()));
+    for (const auto& [job, t] : finished) {
+      {
+        std::lock_guard lock(job->error_mutex);
+        if (!job->error.empty()) throw std::runtime_error(job->error);
       }
-      transport_.send(0, Tag::kResult, out.take());
+      const int d = doubles_per_task(job->recipe->kind);
+      out.u64(job->packet);
+      out.u32(static_cast<std::uint32_t>(t));
+      out.u32(static_cast<std::uint32_t>(d));
+      for (int k = 0; k < d; ++k) out.f64(job->results[t * d + k]);
+      out.u32(job->micros[t]);
     }
+    transport_.send(0, Tag::kResult, out.take());
   }
 
  private:
@@ -223,7 +224,6 @@ class Worker {
     const int d = doubles_per_task(r.kind);
     job->results.assign(job->tasks.size() * d, 0);
     job->micros.assign(job->tasks.size(), 0);
-    job->remaining = static_cast<int>(job->tasks.size());
     return job;
   }
 

@@ -2,9 +2,9 @@
 // A worker rank's whole life (ranks 1..N-1 under mpirun): say hello with its
 // thread count, then rebuild each recipe rank 0 defines (cluster/
 // micro_recipe.hpp) and play the packets it sends on `threads` threads,
-// returning every task's objectives, until kStop. Tasks of the packets it
-// holds share one pool, so its threads start the next packet while the
-// last skirmishes of the previous one finish. A worker reads no file and
+// returning each task's objectives as soon as it is done (those finished
+// together in one message), until kStop. Tasks of the packets it holds
+// share one pool, so no thread waits for the rest of a packet. A worker reads no file and
 // writes none: everything it knows came in a message.
 #include "cluster/transport.hpp"
 

@@ -3,6 +3,7 @@
 #include "base/atomic_file.hpp"
 #include "base/input_error.hpp"
 #include "evolve/coevolution_setup.hpp"
+#include "evolve/evaluation_backend.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/run_directory.hpp"
@@ -22,7 +23,7 @@ void coevolve_run(const CoevolutionContext& c, const CoevolutionSpec& spec, std:
                   const fs::path& dir) {
   c.say("co-evolution " + dir.filename().string());
   const MicroGameSpec game_spec = make_game_spec(c.sim, spec, seed, c.threads);
-  MicroGame game(game_spec);
+  const std::unique_ptr<MicroGame> game = make_micro_game(c.sim, game_spec);
   CoevolutionRunSettings s;
   s.dir = dir.string();
   s.generations = spec.generations;
@@ -33,7 +34,7 @@ void coevolve_run(const CoevolutionContext& c, const CoevolutionSpec& spec, std:
   s.seed = seed;
   s.progress = !c.o.quiet;
   fs::create_directories(dir);
-  if (run_coevolution(game, s) == RunResult::kInterrupted)
+  if (run_coevolution(*game, s) == RunResult::kInterrupted)
     throw InputError(dir.string() + ": interrupted; run the same command again to continue");
 }
 

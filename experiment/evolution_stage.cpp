@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "base/input_error.hpp"
+#include "evolve/evaluation_backend.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/run_directory.hpp"
@@ -18,7 +19,7 @@ void evolve_run(const SimConfig& sim, int threads, bool quiet, const std::string
   if (!quiet) std::fprintf(stderr, "experiment: run %s\n", dir.filename().string().c_str());
   const ExperimentSpec e = load_experiment(experiment_file);
   const MicroProblemSpec spec = make_problem_spec(sim, e, seed, threads);
-  MicroProblem problem(spec);
+  const std::unique_ptr<MicroProblem> problem = make_micro_problem(sim, spec);
   RunSettings s;
   s.dir = dir.string();
   s.generations = e.generations;
@@ -29,7 +30,7 @@ void evolve_run(const SimConfig& sim, int threads, bool quiet, const std::string
   s.seed = seed;
   s.progress = !quiet;
   if (!s.resume) fs::create_directories(dir / "population");
-  if (run_evolution(problem, s) == RunResult::kInterrupted)
+  if (run_evolution(*problem, s) == RunResult::kInterrupted)
     throw InputError(dir.string() + ": interrupted; run the same command again to continue");
 }
 

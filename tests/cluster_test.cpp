@@ -111,19 +111,26 @@ TEST(ClusterRecipe, AGameRebuiltFromItsRecipePlaysTheSameBits) {
       expect_same_bits(a[k].objectives[side], b[k].objectives[side]);
 }
 
-TEST(ClusterPackets, GuidedSizesShrinkToSingleSkirmishesAndCoverEveryTask) {
+TEST(ClusterPackets, GuidedSizesTopWorkersUpAndShrinkAtTheEnd) {
+  // A worker of 4 threads holds 5 tasks (one a thread, a quarter more).
+  EXPECT_EQ(tasks_in_flight(4), 5);
+  EXPECT_EQ(tasks_in_flight(1), 2);
+  EXPECT_EQ(tasks_in_flight(32), 40);
   // Two workers of 4 and 2 threads: the larger gets twice the tasks.
-  EXPECT_EQ(packet_size(1200, 4, 6, 0), 400);
-  EXPECT_EQ(packet_size(1200, 2, 6, 0), 200);
-  EXPECT_EQ(packet_size(5, 2, 6, 0), 1);
-  EXPECT_EQ(packet_size(0, 2, 6, 0), 0);
-  EXPECT_EQ(packet_size(1 << 30, 32, 32, 0), kMaxPacket);
-  EXPECT_EQ(packet_size(10, 2, 6, 3), 3);  // a fixed size
-  EXPECT_EQ(packet_size(2, 2, 6, 3), 2);
-  // Handing out until nothing remains takes O(W log R) packets.
+  EXPECT_EQ(packet_size(1200, 4, 6, 0, 0), 400);
+  EXPECT_EQ(packet_size(1200, 2, 6, 0, 0), 200);
+  // Near the end, what tops the worker up; nothing for a full one.
+  EXPECT_EQ(packet_size(5, 2, 6, 0, 0), 3);
+  EXPECT_EQ(packet_size(5, 2, 6, 2, 0), 1);
+  EXPECT_EQ(packet_size(500, 4, 6, 5, 0), 0);
+  EXPECT_EQ(packet_size(0, 2, 6, 0, 0), 0);
+  EXPECT_EQ(packet_size(1 << 30, 32, 32, 0, 0), kMaxPacket);
+  EXPECT_EQ(packet_size(10, 2, 6, 0, 3), 3);  // a fixed size
+  EXPECT_EQ(packet_size(2, 2, 6, 0, 3), 2);
+  // Handing out 100 000 tasks to one of 8 workers takes a few hundred packets.
   std::int64_t remaining = 100000;
   int packets = 0;
-  while (remaining > 0) remaining -= packet_size(remaining, 32, 256, 0), ++packets;
+  while (remaining > 0) remaining -= packet_size(remaining, 32, 256, 0, 0), ++packets;
   EXPECT_LT(packets, 400);
 }
 

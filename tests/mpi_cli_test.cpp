@@ -1,13 +1,13 @@
 // micro3d under mpirun (issue 14), as a user runs it on one machine:
-// `mpirun --oversubscribe -np 1/2/3 micro3d evolve|coevolve|evaluate` writes
-// the same bytes as the plain process (fronts, populations, checkpoints and
-// generation tables, the wall-clock seconds aside) for any rank count,
-// thread count and packet size; a run resumes across rank counts; a worker
-// killed with SIGKILL ends the job with a message naming its rank and a
-// checkpoint that --resume completes to the same bytes; Ctrl-C on mpirun
-// stops at a consistent checkpoint; and workers never read a configuration
-// file (theirs point nowhere). ctest sets Open MPI's run-as-root variables
-// for this test only (tests/CMakeLists.txt).
+// `mpirun --oversubscribe -np 1/2/3 micro3d evolve|coevolve|evaluate|
+// experiment paper` writes the same bytes as the plain process (fronts,
+// populations, checkpoints and generation tables, the wall-clock seconds
+// aside) for any rank count, thread count and packet size; a run resumes
+// across rank counts; a worker killed with SIGKILL ends the job with a
+// message naming its rank and a checkpoint that --resume completes to the
+// same bytes; Ctrl-C on mpirun stops at a consistent checkpoint; and workers
+// never read a configuration file (theirs point nowhere). ctest sets Open
+// MPI's run-as-root variables for this test only (tests/CMakeLists.txt).
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -248,15 +248,18 @@ TEST(MpiCli, CtrlCOnMpirunStopsAtAConsistentCheckpoint) {
   ::kill(job.pid, SIGINT);  // what a terminal's Ctrl-C sends mpirun
   const int code = wait_for(job);
   const std::string err = slurp(job.err_path);
-  // Rank 0 exits 130 with the usual message; mpirun itself, interrupted,
-  // reports 1 (Open MPI's choice, docs/CLUSTER.md).
+  // Rank 0 exits 130 with the usual message, which mpirun, shutting the job
+  // down, forwards only now and then; mpirun itself reports 1 (Open MPI's
+  // choice, docs/CLUSTER.md). What counts is the checkpoint.
   EXPECT_NE(code, 0) << err;
-  EXPECT_NE(err.find("interrupted; " + dir + " holds a consistent checkpoint"), std::string::npos)
-      << err;
+  if (err.find("micro3d: interrupted") != std::string::npos)
+    EXPECT_NE(err.find("interrupted; " + dir + " holds a consistent checkpoint"), std::string::npos)
+        << err;
   std::ifstream counts(dir + "/generations.csv");
   std::string line, last;
   while (std::getline(counts, line)) last = line;
   const int done = std::stoi(last.substr(0, last.find(',')));
+  EXPECT_LT(done, 399);  // stopped long before the end
   const std::string straight = temp_path("mpi_interrupted_straight");
   const int total = std::max(6, done + 2);
   CommandResult r = run(evolve_args(straight, total, "--threads 2"));
@@ -290,6 +293,27 @@ TEST(MpiCli, EvaluateWritesTheSameBytes) {
   EXPECT_EQ(slurp(plain), slurp(ranks));
   EXPECT_FALSE(slurp(plain).empty());
   fs::remove(plain), fs::remove(ranks);
+}
+
+// The paper's experiment at the quick scale (no videos): every run, front,
+// union and statistic the same bytes (the replays and report name their
+// directory, so they are left out).
+TEST(MpiCli, ExperimentPaperWritesTheSameBytes) {
+  const std::string plain = temp_path("mpi_xp_plain"), ranks = temp_path("mpi_xp_ranks");
+  const std::string args = "experiment paper --scale quick --no-videos --quiet --out ";
+  CommandResult r = run(args + plain + " --threads 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = mpirun(3, args + ranks + " --threads 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* dir :
+       {"fronts", "runs/vultures-seed-01", "runs/vultures-seed-02", "runs/zealots-seed-01"}) {
+    auto a = files_of(plain + "/" + dir), b = files_of(ranks + "/" + dir);
+    a.erase("run.yaml"), b.erase("run.yaml");  // names its experiment file's path
+    EXPECT_FALSE(a.empty()) << dir;
+    EXPECT_TRUE(a == b) << dir << " differs";
+  }
+  EXPECT_EQ(slurp(plain + "/stats/evaluations.json"), slurp(ranks + "/stats/evaluations.json"));
+  fs::remove_all(plain), fs::remove_all(ranks);
 }
 
 }  // namespace

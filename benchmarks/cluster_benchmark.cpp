@@ -1,0 +1,147 @@
+// Master/worker evaluation (docs/PERFORMANCE.md, "Cluster"): evaluations per
+// second of the paper's problem through this process's back-end, and the
+// cost of a packet's round trip. Run it plainly for one process, and under
+// mpirun for rank 0 and N-1 workers (rank 0 runs the benchmarks, the other
+// ranks serve, exactly as `micro3d evolve` under mpirun):
+//   build/benchmarks/cluster_benchmark --benchmark_filter=Evaluations
+//   mpirun -np 3 build/benchmarks/cluster_benchmark --threads 1
+// Counters: evaluations_per_s (genomes over the three training scenarios);
+// for the round trip (needs workers), per packet: the wall time at rank 0
+// less the worker's time in skirmishes (us), and the bytes each way.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <numeric>
+
+#include "cluster/cluster_backend.hpp"
+#include "cluster/session.hpp"
+#include "cluster/worker.hpp"
+#include "evolve/evaluation_backend.hpp"
+#include "evolve/experiment_setup.hpp"
+#include "sim/chromosome.hpp"
+
+namespace {
+
+using namespace micro3d;
+
+cluster::Session* session = nullptr;
+int threads = 1;
+
+const SimConfig& sim() {
+  static const SimConfig c = load_sim_config(MICRO3D_CONFIG_DIR);
+  return c;
+}
+
+MicroProblemSpec paper_spec() {
+  const ExperimentSpec e = load_experiment(MICRO3D_CONFIG_DIR "/experiments/paper-vultures.yaml");
+  return make_problem_spec(sim(), e, 1, threads);
+}
+
+// 48 fresh random genomes per iteration (the cache never helps), scored on
+// the paper's three training scenarios against the baseline zealots.
+void BM_Evaluations(benchmark::State& state) {
+  const std::unique_ptr<MicroProblem> problem = make_micro_problem(sim(), paper_spec());
+  std::uint64_t seed = 1, evaluations = 0;
+  std::vector<double> out(2 * 48);
+  for (auto _ : state) {
+    const std::vector<Genome> genomes = random_genomes(48, kChromosomeBits, seed++);
+    problem->evaluate(genomes, 0, out);
+    evaluations += genomes.size();
+  }
+  state.counters["evaluations_per_s"] =
+      benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
+  state.counters["skirmish_threads"] = evaluation_parallelism(threads);
+}
+BENCHMARK(BM_Evaluations)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(20);
+
+// One packet of range(0) skirmishes, alone in flight, to one worker: its
+// wall time at rank 0 less the time its worker spent in the skirmishes.
+void BM_PacketRoundTrip(benchmark::State& state) {
+  cluster::ClusterBackend* backend = session ? session->backend() : nullptr;
+  if (!backend) {
+    state.SkipWithError("needs workers: run under mpirun -np 2 or more");
+    return;
+  }
+  const int tasks = static_cast<int>(state.range(0));
+  ::setenv("MICRO3D_MPI_PACKET", std::to_string(tasks).c_str(), 1);
+  // A problem made now reads the packet size; one genome a scenario.
+  const std::unique_ptr<MicroProblem> problem = make_micro_problem(sim(), paper_spec());
+  const int genomes = (tasks + 2) / 3;  // three scenarios each: a packet or so
+  std::uint64_t seed = 100;
+  double overhead = 0, sent = 0, received = 0, packets = 0, best = 1e300;
+  for (auto _ : state) {
+    const std::vector<Genome> g = random_genomes(genomes, kChromosomeBits, seed++);
+    std::vector<double> out(2 * g.size());
+    const auto start = std::chrono::steady_clock::now();
+    problem->evaluate(g, 0, out);
+    const double wall =
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    const cluster::BatchStats& s = backend->last_batch();
+    const double work = std::accumulate(s.task_micros.begin(), s.task_micros.end(), 0.0);
+    // Only meaningful with one worker of one thread: then the packets run
+    // one after the other and wall = sum of skirmishes + the round trips.
+    overhead += wall - work, sent += s.bytes_sent, received += s.bytes_received,
+        packets += s.packets;
+    best = std::min(best, (wall - work) / s.packets);
+  }
+  ::unsetenv("MICRO3D_MPI_PACKET");
+  state.counters["overhead_us_per_packet"] = overhead / packets;
+  // The least of the iterations: the round trip when neither rank was
+  // descheduled (this machine is shared and loaded).
+  state.counters["best_overhead_us_per_packet"] = best;
+  state.counters["bytes_sent_per_packet"] = sent / packets;
+  state.counters["bytes_back_per_packet"] = received / packets;
+}
+BENCHMARK(BM_PacketRoundTrip)
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(30)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(10);
+
+// The spread of skirmish lengths (for the generation barrier of the
+// scaling model): every skirmish of 200 random genomes on the training
+// scenarios, timed on one thread.
+void BM_SkirmishSpread(benchmark::State& state) {
+  const MicroProblem problem(paper_spec());
+  const auto placed = problem.placements(0);
+  std::vector<double> micros;
+  for (auto _ : state) {
+    micros.clear();
+    for (const Genome& g : random_genomes(200, kChromosomeBits, 77))
+      for (const auto& p : placed) {
+        const auto start = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(problem.play(g, p));
+        micros.push_back(
+            std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+                .count());
+      }
+  }
+  std::sort(micros.begin(), micros.end());
+  const double mean = std::accumulate(micros.begin(), micros.end(), 0.0) / micros.size();
+  double var = 0;
+  for (double m : micros) var += (m - mean) * (m - mean);
+  state.counters["mean_us"] = mean;
+  state.counters["sd_us"] = std::sqrt(var / (micros.size() - 1));
+  state.counters["max_us"] = micros.back();
+  state.counters["p99_us"] = micros[micros.size() * 99 / 100];
+  state.counters["median_us"] = micros[micros.size() / 2];
+}
+BENCHMARK(BM_SkirmishSpread)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  cluster::Session s(argc, argv);
+  if (s.worker()) return s.serve();
+  session = &s;
+  threads = cluster::worker_threads(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return s.finish(0);
+}
