@@ -47,3 +47,8 @@ target_compile_definitions(render_web_formats_test PRIVATE
   MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>")
 add_dependencies(render_web_formats_test micro3d-render)
 gtest_discover_tests(render_web_formats_test DISCOVERY_TIMEOUT 60)
+# Antialiasing without multisampling: lines and silhouettes (wide_lines.hpp).
+add_executable(antialias_test antialias_test.cpp)
+target_link_libraries(antialias_test PRIVATE micro3d_render GTest::gtest_main)
+target_compile_definitions(antialias_test PRIVATE MICRO3D_TEST_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
+gtest_discover_tests(antialias_test DISCOVERY_TIMEOUT 60)
