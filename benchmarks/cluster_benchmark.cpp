@@ -6,7 +6,7 @@
 //   build/benchmarks/cluster_benchmark --benchmark_filter=Evaluations
 //   mpirun -np 3 build/benchmarks/cluster_benchmark --threads 1
 // Counters: evaluations_per_s (genomes over the three training scenarios);
-// for the round trip (needs workers), per packet: the wall time at rank 0
+// for the round trip (needs workers of one thread), the wall time at rank 0
 // less the worker's time in skirmishes (us), and the bytes each way.
 #include <benchmark/benchmark.h>
 
@@ -17,6 +17,7 @@
 #include <numeric>
 
 #include "cluster/cluster_backend.hpp"
+#include "cluster/micro_recipe.hpp"
 #include "cluster/session.hpp"
 #include "cluster/worker.hpp"
 #include "evolve/evaluation_backend.hpp"
@@ -57,48 +58,52 @@ void BM_Evaluations(benchmark::State& state) {
 }
 BENCHMARK(BM_Evaluations)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(20);
 
-// One packet of range(0) skirmishes, alone in flight, to one worker: its
-// wall time at rank 0 less the time its worker spent in the skirmishes.
+// A round trip: one packet of range(0) skirmishes (zealot-cloud, the
+// shortest scenario) to the first worker, run with one thread, alone in
+// flight; rank 0's wall time from sending it to the last result, less the
+// skirmishes' time on the worker, is the packet's trip out and the last
+// result's trip back, with their encoding and decoding.
 void BM_PacketRoundTrip(benchmark::State& state) {
   cluster::ClusterBackend* backend = session ? session->backend() : nullptr;
-  if (!backend) {
-    state.SkipWithError("needs workers: run under mpirun -np 2 or more");
+  if (!backend || threads != 1) {
+    state.SkipWithError("needs workers of one thread: mpirun -np 2 ... --threads 1");
     return;
   }
   const int tasks = static_cast<int>(state.range(0));
+  cluster::Dispatcher& dispatcher = backend->dispatcher();
+  const std::uint32_t recipe = dispatcher.define(cluster::RecipeKind::kProblem,
+                                                 cluster::problem_recipe(sim(), paper_spec()));
   ::setenv("MICRO3D_MPI_PACKET", std::to_string(tasks).c_str(), 1);
-  // A problem made now reads the packet size; one genome a scenario.
-  const std::unique_ptr<MicroProblem> problem = make_micro_problem(sim(), paper_spec());
-  const int genomes = (tasks + 2) / 3;  // three scenarios each: a packet or so
   std::uint64_t seed = 100;
-  double overhead = 0, sent = 0, received = 0, packets = 0, best = 1e300;
+  double overhead = 0, sent = 0, received = 0, best = 1e300;
+  std::int64_t trips = 0;
   for (auto _ : state) {
-    const std::vector<Genome> g = random_genomes(genomes, kChromosomeBits, seed++);
+    const std::vector<Genome> g = random_genomes(tasks, kChromosomeBits, seed++);
     std::vector<double> out(2 * g.size());
+    cluster::BatchStats stats;
     const auto start = std::chrono::steady_clock::now();
-    problem->evaluate(g, 0, out);
+    dispatcher.run(
+        recipe, 0, tasks, [&](int t, cluster::ByteWriter& w) { w.u32(1), w.genome(g[t]); }, 2, out,
+        {}, &stats);
     const double wall =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
-    const cluster::BatchStats& s = backend->last_batch();
-    const double work = std::accumulate(s.task_micros.begin(), s.task_micros.end(), 0.0);
-    // Only meaningful with one worker of one thread: then the packets run
-    // one after the other and wall = sum of skirmishes + the round trips.
-    overhead += wall - work, sent += s.bytes_sent, received += s.bytes_received,
-        packets += s.packets;
-    best = std::min(best, (wall - work) / s.packets);
+    const double work = std::accumulate(stats.task_micros.begin(), stats.task_micros.end(), 0.0);
+    overhead += wall - work, sent += stats.bytes_sent, received += stats.bytes_received, ++trips;
+    best = std::min(best, wall - work);
   }
   ::unsetenv("MICRO3D_MPI_PACKET");
-  state.counters["overhead_us_per_packet"] = overhead / packets;
-  // The least of the iterations: the round trip when neither rank was
+  dispatcher.forget(recipe);
+  state.counters["round_trip_us"] = overhead / trips;
+  // The least of the iterations: the trip when neither rank was
   // descheduled (this machine is shared and loaded).
-  state.counters["best_overhead_us_per_packet"] = best;
-  state.counters["bytes_sent_per_packet"] = sent / packets;
-  state.counters["bytes_back_per_packet"] = received / packets;
+  state.counters["best_round_trip_us"] = best;
+  state.counters["bytes_out"] = sent / trips;
+  state.counters["bytes_back"] = received / trips;
 }
 BENCHMARK(BM_PacketRoundTrip)
     ->Arg(1)
-    ->Arg(3)
-    ->Arg(30)
+    ->Arg(8)
+    ->Arg(32)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(10);

@@ -26,8 +26,10 @@ class ClusterBackend : public EvaluationBackend {
   std::unique_ptr<MicroGame> micro_game(const SimConfig& sim, MicroGameSpec spec) override;
   int parallelism(int) const override { return dispatcher_.total_threads(); }
 
-  // The last batch's measures (benchmarks/cluster_benchmark.cpp).
+  // The last batch's measures, and the dispatcher itself
+  // (benchmarks/cluster_benchmark.cpp).
   const BatchStats& last_batch() const { return last_; }
+  Dispatcher& dispatcher() { return dispatcher_; }
 
  private:
   friend class RemoteProblem;
