@@ -2,10 +2,13 @@
 // resume equivalence (also after a kill), and a short run that improves.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "base/input_error.hpp"
+#include "evolve/background_writer.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/micro_problem.hpp"
@@ -214,6 +217,25 @@ TEST(FrontMember, ChosenByIdOrExtreme) {
   EXPECT_THROW(front_member_controller(dir + "/front.csv", "99", {}), InputError);
   EXPECT_THROW(front_member_controller(dir + "/front.csv", "best", {}), InputError);
   fs::remove_all(dir);
+}
+
+// The run's files are written on a thread of their own, one generation's
+// after the other's, and a failed write is not lost.
+TEST(BackgroundWriter, JobsRunInOrderAndErrorsReachTheRun) {
+  BackgroundWriter writer;
+  std::string order;
+  writer.submit([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    order += 'a';
+  });
+  writer.submit([&] { order += 'b'; });  // waits for the first
+  writer.wait();
+  EXPECT_EQ(order, "ab");
+  writer.submit([] { throw std::runtime_error("disk full"); });
+  EXPECT_THROW(writer.wait(), std::runtime_error);
+  writer.submit([] { throw std::runtime_error("disk full"); });
+  EXPECT_THROW(writer.submit([] {}), std::runtime_error);  // reported by the next job
+  writer.wait();
 }
 
 }  // namespace
