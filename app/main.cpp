@@ -13,6 +13,7 @@
 #include "app/evaluate_command.hpp"
 #include "app/evolve_command.hpp"
 #include "app/experiment_command.hpp"
+#include "app/gallery_command.hpp"
 #include "app/nsga2_bench_command.hpp"
 #include "app/plot_command.hpp"
 #include "app/record_command.hpp"
@@ -38,6 +39,7 @@ int run_command(int argc, char** argv) {
   micro3d::register_record_command(app);
   micro3d::register_plot_command(app);
   micro3d::register_experiment_command(app);
+  micro3d::register_gallery_command(app);
   micro3d::register_replay_command(app);
   // CLI11 would only say "a subcommand is required"; name what was typed.
   if (argc > 1 && argv[1][0] != '-' &&

@@ -15,7 +15,11 @@ add_library(micro3d_experiment STATIC
   evolution_stage.cpp
   figures_stage.cpp
   fronts_stage.cpp
+  gallery_model.cpp
+  gallery_stage.cpp
+  gallery_videos.cpp
   member_recording.cpp
+  mp4_size.cpp
   opponent_chain.cpp
   paper_experiment.cpp
   paper_replays.cpp
@@ -33,4 +37,6 @@ target_link_libraries(micro3d_experiment
   PUBLIC micro3d_evolve micro3d_recorder micro3d_replay_index micro3d_replays micro3d_loaders
          micro3d_sim
   PRIVATE micro3d_report micro3d_run_directory nlohmann_json::nlohmann_json yaml-cpp)
-target_compile_definitions(micro3d_experiment PRIVATE MICRO3D_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(micro3d_experiment PRIVATE MICRO3D_VERSION="${PROJECT_VERSION}"
+  # The gallery's side colours are those micro3d-render draws with by default.
+  MICRO3D_RENDER_STYLE="${MICRO3D_CONFIG_DIR}/render.yaml")

@@ -14,6 +14,7 @@
 #include "experiment/coevolution_robustness.hpp"
 #include "experiment/coevolution_runs.hpp"
 #include "experiment/coevolution_videos.hpp"
+#include "experiment/gallery_stage.hpp"
 
 namespace micro3d {
 namespace {
@@ -57,6 +58,8 @@ void run_coevolution_experiment(const CoevolutionExperimentOptions& o) {
   run_stages(coevolution_replay_stages(c));
   if (!o.no_videos) run_stages(coevolution_video_stages(c));
   run_stage(coevolution_report_stage(c, start));
+  run_stages(gallery_stages({c.out, o.render, o.video_size, o.no_videos,
+                             [&c](const std::string& line) { c.say(line); }}));
 }
 
 }  // namespace micro3d

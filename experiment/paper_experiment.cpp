@@ -14,6 +14,7 @@
 #include "evolve/parallel.hpp"
 #include "evolve/run_files.hpp"
 #include "experiment/figures_stage.hpp"
+#include "experiment/gallery_stage.hpp"
 #include "experiment/opponent_chain.hpp"
 #include "experiment/paper_context.hpp"
 #include "experiment/paper_replays.hpp"
@@ -91,6 +92,8 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
             (c.out / "videos").string());
   }
   run_stage(report_stage(c, plan, start));
+  run_stages(gallery_stages({c.out, o.render, o.video_size, o.no_videos,
+                             [&c](const std::string& line) { c.say(line); }}));
 }
 
 }  // namespace micro3d

@@ -81,6 +81,27 @@ target_link_libraries(experiment_coevolution_cli_test PRIVATE micro3d_experiment
 add_dependencies(experiment_coevolution_cli_test micro3d micro3d-render)
 gtest_discover_tests(experiment_coevolution_cli_test DISCOVERY_TIMEOUT 60)
 
+# The gallery: its page writer in-process, then both experiments on a shrunk
+# quick scale (one ctest test: the cases share the experiments), then each
+# page checked in headless Chromium over the DevTools protocol
+# (tests/browser/gallery_check.py), skipped (exit 77) when there is none.
+add_executable(gallery_test gallery_test.cpp)
+target_link_libraries(gallery_test PRIVATE micro3d_report micro3d_experiment_checks
+  nlohmann_json::nlohmann_json GTest::gtest_main)
+set(GALLERY_TEST_DIR "${CMAKE_CURRENT_BINARY_DIR}/gallery-test")
+target_compile_definitions(gallery_test PRIVATE MICRO3D_GALLERY_TEST_DIR="${GALLERY_TEST_DIR}")
+add_dependencies(gallery_test micro3d micro3d-render)
+add_test(NAME gallery COMMAND gallery_test)
+set_tests_properties(gallery PROPERTIES FIXTURES_SETUP gallery_pages TIMEOUT 900)
+find_package(Python3 COMPONENTS Interpreter)
+foreach(kind paper coevolution)
+  add_test(NAME gallery_browser_${kind}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/gallery_check.py
+                   ${GALLERY_TEST_DIR}/${kind}/gallery/index.html)
+  set_tests_properties(gallery_browser_${kind} PROPERTIES FIXTURES_REQUIRED gallery_pages
+                       SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
+
 # Formatting is part of the suite: a file clang-format would change fails it.
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
