@@ -246,6 +246,10 @@ int worker_threads(int argc, char** argv) {
     if (a == "--threads" && k + 1 < argc) return std::max(1, std::atoi(argv[k + 1]));
     if (a.rfind("--threads=", 0) == 0) return std::max(1, std::atoi(a.c_str() + 10));
   }
+  // Ranks sharing a node share its cores (Open MPI's and MPICH's names).
+  for (const char* v : {"OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS"})
+    if (const char* e = std::getenv(v); e && std::atoi(e) > 1)
+      return std::max(1, default_thread_count() / std::atoi(e));
   return default_thread_count();
 }
 

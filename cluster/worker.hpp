@@ -15,8 +15,8 @@ namespace micro3d::cluster {
 int serve(Transport& transport, int threads);
 
 // The thread count of a worker: its command line's --threads N (or
-// --threads=N), the same option rank 0 parses, else every hardware thread
-// of its node.
+// --threads=N), the same option rank 0 parses, else the hardware threads of
+// its node divided among the ranks mpirun placed there.
 int worker_threads(int argc, char** argv);
 
 }  // namespace micro3d::cluster

@@ -20,6 +20,7 @@
 #include "cluster/worker.hpp"
 #include "evolve/coevolution_setup.hpp"
 #include "evolve/experiment_setup.hpp"
+#include "evolve/parallel.hpp"
 #include "loaders/controller_writer.hpp"
 #include "sim/chromosome.hpp"
 #include "tests/test_support.hpp"
@@ -132,6 +133,22 @@ TEST(ClusterPackets, GuidedSizesTopWorkersUpAndShrinkAtTheEnd) {
   int packets = 0;
   while (remaining > 0) remaining -= packet_size(remaining, 32, 256, 0, 0), ++packets;
   EXPECT_LT(packets, 400);
+}
+
+TEST(ClusterWorker, ThreadsFromTheCommandLineElseTheNodesShare) {
+  char prog[] = "micro3d", evolve[] = "evolve", opt[] = "--threads", three[] = "3",
+       eq[] = "--threads=5";
+  char* spaced[] = {prog, evolve, opt, three};
+  char* joined[] = {prog, evolve, eq};
+  char* none[] = {prog, evolve};
+  EXPECT_EQ(worker_threads(4, spaced), 3);
+  EXPECT_EQ(worker_threads(3, joined), 5);
+  ::unsetenv("MPI_LOCALNRANKS");
+  ::setenv("OMPI_COMM_WORLD_LOCAL_SIZE", "1", 1);
+  EXPECT_EQ(worker_threads(2, none), default_thread_count());
+  ::setenv("OMPI_COMM_WORLD_LOCAL_SIZE", "1000000", 1);  // more ranks than threads: one each
+  EXPECT_EQ(worker_threads(2, none), 1);
+  ::unsetenv("OMPI_COMM_WORLD_LOCAL_SIZE");
 }
 
 // Rank 0 in this thread, workers on threads of their own.
