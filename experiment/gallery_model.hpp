@@ -34,7 +34,9 @@ struct GalleryOptions {
 report::GalleryPage gallery_page(const GalleryOptions& options);
 
 // The files the page is made from, for a stage's inputs: report.md, the
-// indexes and their replays, the member's fronts and the videos.
+// indexes and their replays, fronts/*.csv and every file of videos/. A
+// run's generation files, which the run figures read, are not listed: the
+// replays of its members are recorded after them, so always newer.
 std::vector<std::filesystem::path> gallery_sources(const std::filesystem::path& dir);
 
 }  // namespace micro3d
