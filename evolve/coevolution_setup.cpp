@@ -14,14 +14,15 @@ MicroGameSpec make_game_spec(const SimConfig& sim, const CoevolutionSpec& c, std
   g.model.world = sim.world;
   if (c.tick_limit > 0) g.model.world.tick_limit = c.tick_limit;
   g.model.types = sim.units;
-  for (const auto& name : c.scenarios) {
-    try {
-      g.scenarios.push_back(find_scenario(sim, name));
-    } catch (const InputError& err) {
-      throw InputError(c.file + ": coevolution.scenarios: " + err.what());
-    }
+  const std::string where = c.file + ": coevolution.scenarios";
+  g.scenarios = find_scenarios(sim, c.scenarios, where);
+  if (g.scenarios.empty()) throw InputError(where + ": no training scenarios");
+  for (int side = 0; side < kSideCount; ++side) {
+    g.composition[side] = evolving_composition(g.scenarios, side, sim.units, where);
+    if (g.composition[side].empty())
+      throw InputError(where + ": scenario '" + g.scenarios.front().name +
+                       "' has no units on side " + std::to_string(side));
   }
-  g.composition = shared_compositions(g.scenarios, sim.units, c.file);
   g.seed = c.placements == Placements::kShared ? c.placement_seed : seed;
   g.redraw_placements = c.placements == Placements::kEveryGeneration;
   g.threads = threads;

@@ -74,31 +74,54 @@ SideController front_member_controller(const std::string& path, const std::strin
   }
 }
 
+namespace {
+
+// "FVulture + FZealot", the types in a message.
+std::string type_list(const std::vector<int>& types, const UnitCatalog& catalog) {
+  std::string s;
+  for (int t : types) {
+    s += s.empty() ? "" : " + ";
+    s += t >= 0 && t < static_cast<int>(catalog.size()) ? catalog[t].name : std::to_string(t);
+  }
+  return s.empty() ? "no units" : s;
+}
+
+}  // namespace
+
+std::vector<ScenarioSpec> find_scenarios(const SimConfig& sim,
+                                         const std::vector<std::string>& names,
+                                         const std::string& where) {
+  std::vector<ScenarioSpec> scenarios;
+  for (const auto& name : names) {
+    try {
+      scenarios.push_back(find_scenario(sim, name));
+    } catch (const InputError& err) {
+      throw InputError(where + ": " + err.what());
+    }
+  }
+  return scenarios;
+}
+
 std::vector<int> evolving_composition(const std::vector<ScenarioSpec>& scenarios, int side,
-                                      const std::string& file) {
+                                      const UnitCatalog& catalog, const std::string& where) {
   std::vector<int> composition;
   for (std::size_t k = 0; k < scenarios.size(); ++k) {
     const std::vector<int> types = side_composition(scenarios[k], side).types;
     if (k == 0) composition = types;
     if (types != composition)
-      throw InputError(file + ": experiment.scenarios: scenario '" + scenarios[k].name +
-                       "' gives the " + (side == kPlayer ? "player" : "opponent") +
-                       " other unit types than '" + scenarios[0].name +
-                       "' (one chromosome layout needs one composition)");
+      throw InputError(where + ": scenario '" + scenarios[k].name + "' gives the " +
+                       (side == kPlayer ? "player" : "opponent") + " side the unit types " +
+                       type_list(types, catalog) + ", scenario '" + scenarios[0].name + "' " +
+                       type_list(composition, catalog) +
+                       " (one chromosome layout needs one composition)");
   }
   return composition;
 }
 
 int experiment_genome_bits(const SimConfig& sim, const ExperimentSpec& e) {
-  std::vector<ScenarioSpec> scenarios;
-  for (const auto& name : e.scenarios) {
-    try {
-      scenarios.push_back(find_scenario(sim, name));
-    } catch (const InputError& err) {
-      throw InputError(e.file + ": experiment.scenarios: " + err.what());
-    }
-  }
-  const auto types = evolving_composition(scenarios, e.evolving_side, e.file);
+  const std::string where = e.file + ": experiment.scenarios";
+  const auto types = evolving_composition(find_scenarios(sim, e.scenarios, where), e.evolving_side,
+                                          sim.units, where);
   return chromosome_bits(std::max<int>(1, static_cast<int>(types.size())));
 }
 
@@ -110,15 +133,11 @@ MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& e
   spec.model.types = sim.units;
   spec.evolving_side = e.evolving_side;
   const int fixed_side = 1 - e.evolving_side;
-  for (const auto& name : e.scenarios) {
-    try {
-      spec.scenarios.push_back(find_scenario(sim, name));
-    } catch (const InputError& err) {
-      throw InputError(e.file + ": experiment.scenarios: " + err.what());
-    }
-  }
-  spec.composition = evolving_composition(spec.scenarios, e.evolving_side, e.file);
-  const std::vector<int> fixed_types = evolving_composition(spec.scenarios, fixed_side, e.file);
+  const std::string where = e.file + ": experiment.scenarios";
+  spec.scenarios = find_scenarios(sim, e.scenarios, where);
+  spec.composition = evolving_composition(spec.scenarios, e.evolving_side, sim.units, where);
+  const std::vector<int> fixed_types =
+      evolving_composition(spec.scenarios, fixed_side, sim.units, where);
   SideController fixed = sim.baseline;
   switch (e.fixed.kind) {
     case FixedController::Kind::kBaseline:

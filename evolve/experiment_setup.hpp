@@ -23,10 +23,18 @@ Genome front_member_genome(const std::string& front_path, const std::string& mem
 SideController front_member_controller(const std::string& front_path, const std::string& member,
                                        std::span<const int> composition);
 
+// The scenarios named in `names`, from the configuration; an unknown name
+// throws InputError prefixed by `where` ("FILE: experiment.scenarios").
+std::vector<ScenarioSpec> find_scenarios(const SimConfig& sim,
+                                         const std::vector<std::string>& names,
+                                         const std::string& where);
+
 // The unit types `side` has in every one of `scenarios` (they must agree:
-// a chromosome's blocks follow them); throws InputError naming `file`.
+// a chromosome's blocks follow them, in evolution and co-evolution alike);
+// throws InputError prefixed by `where`, naming the first scenario that
+// differs and both compositions.
 std::vector<int> evolving_composition(const std::vector<ScenarioSpec>& scenarios, int side,
-                                      const std::string& file);
+                                      const UnitCatalog& catalog, const std::string& where);
 
 // The length of the experiment's genomes: a 226-bit block per unit type of
 // the evolving side.

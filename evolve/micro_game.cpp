@@ -11,41 +11,7 @@ namespace {
 // The micro problem's placement streams (evolve/micro_problem.cpp).
 constexpr std::uint64_t kPlacementStreams = 1000;
 
-std::string type_list(const std::vector<int>& types, const UnitCatalog& catalog) {
-  std::string s;
-  for (int t : types) {
-    s += s.empty() ? "" : " + ";
-    s += t >= 0 && t < static_cast<int>(catalog.size()) ? catalog[t].name : std::to_string(t);
-  }
-  return s.empty() ? "no units" : s;
-}
-
 }  // namespace
-
-std::array<std::vector<int>, kSideCount> shared_compositions(
-    const std::vector<ScenarioSpec>& scenarios, const UnitCatalog& catalog,
-    const std::string& file) {
-  std::array<std::vector<int>, kSideCount> first;
-  if (scenarios.empty()) throw InputError(file + ": no training scenarios");
-  for (int side = 0; side < kSideCount; ++side) {
-    first[side] = side_composition(scenarios.front(), side).types;
-    if (first[side].empty())
-      throw InputError(file + ": scenario '" + scenarios.front().name + "' has no units on side " +
-                       std::to_string(side));
-  }
-  for (const ScenarioSpec& s : scenarios) {
-    for (int side = 0; side < kSideCount; ++side) {
-      const std::vector<int> types = side_composition(s, side).types;
-      if (types != first[side])
-        throw InputError(file + ": scenario '" + s.name + "' gives the " +
-                         (side == kPlayer ? "player" : "opponent") + " side the unit types " +
-                         type_list(types, catalog) + ", scenario '" + scenarios.front().name +
-                         "' " + type_list(first[side], catalog) +
-                         "; a co-evolved side needs the same composition in every scenario");
-    }
-  }
-  return first;
-}
 
 MicroGame::MicroGame(MicroGameSpec spec) : spec_(std::move(spec)) {}
 

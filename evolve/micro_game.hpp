@@ -26,13 +26,6 @@ struct MicroGameSpec {
   int threads = 1;
 };
 
-// Each side's composition, which every scenario must share (a genome has one
-// layout). Throws InputError naming `file` and the first scenario that
-// differs from the first one.
-std::array<std::vector<int>, kSideCount> shared_compositions(
-    const std::vector<ScenarioSpec>& scenarios, const UnitCatalog& catalog,
-    const std::string& file);
-
 class MicroGame : public TwoPlayerGame {
  public:
   explicit MicroGame(MicroGameSpec spec);
