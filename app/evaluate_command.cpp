@@ -151,12 +151,12 @@ Inputs load_inputs(const EvaluateOptions& o) {
 void apply_opponent(const EvaluateOptions& o, ExperimentSpec& e) {
   if (o.opponent.empty()) return;
   if (o.opponent_member.empty()) {
-    e.fixed = {FixedController::Kind::kParams, o.opponent, "", ""};
+    e.fixed = {FixedController::Kind::kParams, o.opponent, "", "", ""};
     return;
   }
   const std::string front =
       fs::is_directory(o.opponent) ? (fs::path(o.opponent) / "front.csv").string() : o.opponent;
-  e.fixed = {FixedController::Kind::kFront, front, o.opponent_member, ""};
+  e.fixed = {FixedController::Kind::kFront, front, o.opponent_member, "", ""};
 }
 
 std::string opponent_text(const ExperimentSpec& e) {

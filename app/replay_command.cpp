@@ -110,6 +110,7 @@ void print_info_json(const std::string& file, std::uint64_t bytes, const Replay&
                           {"units", units},
                           {"composition", replay::side_composition(m, side)},
                           {"controller", m.sides[side].controller},
+                          {"controller_label", replay::controller_label(m, side)},
                           {"alive", r.summary.alive[side]},
                           {"damage_dealt", r.summary.damage_dealt[side]},
                           {"total_hp", r.summary.total_hp[side]},
@@ -135,7 +136,8 @@ void print_info_json(const std::string& file, std::uint64_t bytes, const Replay&
                    {"damage_done", m.member.damage_done},
                    {"survival", m.member.survival},
                    {"front_index", m.member.front_index},
-                   {"front_size", m.member.front_size}};
+                   {"front_size", m.member.front_size},
+                   {"side", m.sides[m.member.side].name}};
   j["outcome"] = {{"ticks", r.summary.ticks},
                   {"winner", r.summary.winner < 0 ? nlohmann::json(nullptr)
                                                   : nlohmann::json(m.sides[r.summary.winner].name)},
@@ -174,16 +176,16 @@ void print_info_text(const std::string& file, std::uint64_t bytes, const Replay&
               m.world_min[2], m.world_max[0], m.world_max[1], m.world_max[2]);
   if (m.member.present)
     std::printf(
-        "  member    %llu (%s, %d of %d on the front of %s): damage done %.4f, survival "
-        "%.4f\n",
+        "  member    %llu (%s, %d of %d on the front of %s, driving the %s): damage done %.4f, "
+        "survival %.4f\n",
         static_cast<unsigned long long>(m.member.id), m.member.role.c_str(),
-        m.member.front_index + 1, m.member.front_size, m.member.run.c_str(), m.member.damage_done,
-        m.member.survival);
+        m.member.front_index + 1, m.member.front_size, m.member.run.c_str(),
+        m.sides[m.member.side].name.c_str(), m.member.damage_done, m.member.survival);
   for (int side = 0; side < replay::kSides; ++side) {
-    std::printf("  %-9s %s, controller %s: alive %d, damage dealt %.1f, %d shots\n",
+    std::printf("  %-9s %s, controller %s (%s): alive %d, damage dealt %.1f, %d shots\n",
                 m.sides[side].name.c_str(), replay::side_composition(m, side).c_str(),
-                m.sides[side].controller.c_str(), r.summary.alive[side],
-                r.summary.damage_dealt[side], side_shots(r, side));
+                m.sides[side].controller.c_str(), replay::controller_label(m, side).c_str(),
+                r.summary.alive[side], r.summary.damage_dealt[side], side_shots(r, side));
     print_behaviour_text(behaviour.sides[side], 12);
     // A side of several types: each type's own count, outcome and behaviour.
     if (behaviour.types[side].size() < 2) continue;

@@ -70,7 +70,7 @@ Stage zealots_experiment_stage(const CoevolutionContext& c) {
                                       "FZealots evolving against the FVulture with the most "
                                       "damage done, " +
                                           member_text(m, name),
-                                      1, m));
+                                      1, m, member_label(m, front)));
           }};
 }
 

@@ -10,6 +10,7 @@
 #include "experiment/fronts_stage.hpp"
 #include "experiment/paper_videos.hpp"
 #include "experiment/renderer.hpp"
+#include "experiment/stage_experiment.hpp"
 #include "recorder/replay_recorder.hpp"
 #include "recorder/skirmish_inputs.hpp"
 #include "replays/replay_index.hpp"
@@ -46,6 +47,15 @@ std::pair<int, int> front_place(const fs::path& side_dir, const Champion& ch) {
   return {0, static_cast<int>(front.size())};
 }
 
+std::string id_text(const Champion& ch) {
+  return std::to_string(ch.member.id);
+}
+
+// "co-evolved champion 8 of generation 74": a side's controller in videos.
+std::string champion_label(const Champion& ch) {
+  return "co-evolved champion " + id_text(ch) + " of generation " + std::to_string(ch.generation);
+}
+
 // A skirmish of the player champion `ch` of run `r` against `opponent` on
 // scenario `k` of the run, recorded into `path`, the replay naming the
 // champion as its member with `role`.
@@ -55,9 +65,9 @@ void record_champion(const CoevolutionContext& c, const CoevolutionResult& r, co
   const MicroGameSpec& g = r.game->spec();
   const std::string scenario = r.spec.scenarios[k];
   const std::uint64_t seed = r.game->placement_seed(k, r.stored.generation);
-  const SkirmishSetup setup =
-      setup_from_config(c.sim, scenario, seed, g.model.world.tick_limit,
-                        {chromosome_source(bits_to_string(ch.member.genome)), opponent});
+  const SkirmishSetup setup = setup_from_config(
+      c.sim, scenario, seed, g.model.world.tick_limit,
+      {chromosome_source(bits_to_string(ch.member.genome), champion_label(ch)), opponent});
   replay::Metadata meta = metadata_of(setup);
   const auto [index, size] = front_place(r.dir / "player", ch);
   meta.member = {true,
@@ -67,7 +77,8 @@ void record_champion(const CoevolutionContext& c, const CoevolutionResult& r, co
                  ch.member.objectives[0],
                  ch.member.objectives[1],
                  index,
-                 size};
+                 size,
+                 0};  // the player champion
   const PreparedSkirmish p = prepare(setup, c.sim.dir);
   ReplayRecorder recorder(path.string(), meta);
   const Outcome o = run_skirmish(p.model, p.scenario, p.seed, &recorder);
@@ -84,9 +95,7 @@ std::string three(int g) {
   return s;
 }
 
-std::string id_text(const Champion& ch) {
-  return std::to_string(ch.member.id);
-}
+
 
 std::string title(const CoevolutionContext& c, const std::string& what) {
   return "micro3d co-evolution: " + what + " (" + c.scale.name + " scale, seed 1)";
@@ -105,7 +114,8 @@ void record_arms_race(const CoevolutionContext& c) {
     const std::string name = "gen-" + three(g) + "_id" + id_text(p) + "_vs_id" + id_text(o) + "_" +
                              r.spec.scenarios[k] + ".m3r";
     record_champion(c, r, p, "generation " + std::to_string(g) + " champion vs id " + id_text(o),
-                    chromosome_source(bits_to_string(o.member.genome)), k, dir / name);
+                    chromosome_source(bits_to_string(o.member.genome), champion_label(o)), k,
+                    dir / name);
     index.replays.push_back({name, 0, r.spec.scenarios[k]});
   }
   replay::write_replay_index((dir / "index.json").string(), index);
@@ -146,9 +156,10 @@ void record_final(const CoevolutionContext& c) {
       {{"vs-baseline", "final champion vs baseline FZealots", baseline_source(c.sim)},
        {"vs-one-sided-zealots",
         "final champion vs one-sided FZealot id " + std::to_string(one_z.id),
-        chromosome_source(bits_to_string(one_z.genome))},
+        chromosome_source(bits_to_string(one_z.genome),
+                          "one-sided " + member_label(one_z, c.zealot_run() / "front.csv"))},
        {"vs-coevolved-zealots", "final champion vs co-evolved FZealot champion id " + id_text(o),
-        chromosome_source(bits_to_string(o.member.genome))}});
+        chromosome_source(bits_to_string(o.member.genome), champion_label(o))}});
 }
 
 // The mixed run's final player champion against the baseline mix, the
@@ -164,9 +175,10 @@ void record_mixed_final(const CoevolutionContext& c) {
       "mixed sides: the final champion against each opponent",
       {{"vs-baseline", "final mixed champion vs baseline mix", baseline_source(c.sim)},
        {"vs-one-sided-mix", "final mixed champion vs one-sided mix id " + std::to_string(one.id),
-        chromosome_source(bits_to_string(one.genome))},
+        chromosome_source(bits_to_string(one.genome),
+                          "one-sided " + member_label(one, c.mixed_reference_run() / "front.csv"))},
        {"vs-coevolved-mix", "final mixed champion vs co-evolved mix champion id " + id_text(o),
-        chromosome_source(bits_to_string(o.member.genome))}});
+        chromosome_source(bits_to_string(o.member.genome), champion_label(o))}});
 }
 
 std::vector<std::string> indexed_files(const fs::path& dir) {

@@ -49,6 +49,17 @@ bool is_replay_of(const fs::path& path, const ChosenMember& m, const ScenarioCho
   }
 }
 
+// "evolved member 83 (knee)", "evolved member 12 (most-damage-done, knee)";
+// a member chosen by its id has no role to tell.
+std::string member_label(const ChosenMember& m) {
+  std::string label = "evolved member " + std::to_string(m.member->id);
+  if (m.role.empty() || m.role == "member") return label;
+  std::string role = m.role;
+  for (std::size_t at = role.find('+'); at != std::string::npos; at = role.find('+', at))
+    role.replace(at, 1, ", ");
+  return label + " (" + role + ")";
+}
+
 // Both sides' controllers: the member on the evolving side, the experiment's
 // fixed controller on the other.
 std::array<ControllerSource, kSideCount> controllers_of(const MemberRecording& r,
@@ -58,7 +69,8 @@ std::array<ControllerSource, kSideCount> controllers_of(const MemberRecording& r
     throw InputError(r.origin + ": member " + std::to_string(m.member->id) + " is not a " +
                      std::to_string(bits) + "-bit chromosome");
   std::array<ControllerSource, kSideCount> controllers;
-  controllers[r.spec->evolving_side] = chromosome_source(bits_to_string(m.member->genome));
+  controllers[r.spec->evolving_side] =
+      chromosome_source(bits_to_string(m.member->genome), member_label(m));
   controllers[1 - r.spec->evolving_side] = r.fixed;
   return controllers;
 }
@@ -77,7 +89,8 @@ Outcome record_one(const MemberRecording& r, const ChosenMember& m, const Scenar
                  m.member->objectives[0],
                  m.member->objectives[1],
                  m.front_index,
-                 r.front_size};
+                 r.front_size,
+                 r.spec->evolving_side};
   const PreparedSkirmish p = prepare(setup, r.sim->dir);
   ReplayRecorder recorder(path.string(), meta);
   return run_skirmish(p.model, p.scenario, p.seed, &recorder);

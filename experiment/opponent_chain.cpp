@@ -33,9 +33,10 @@ Stage stage_experiment_stage(const PaperContext& c, const StageExperiment& e) {
   const fs::path path = c.out / "experiments" / e.file;
   return {"experiments/" + e.file, {e.front}, {path}, [&c, e, path] {
             const Individual opponent = e.pick(read_front(e.front));
-            write_file_atomically(path.string(),
-                                  stage_experiment_yaml(c.vultures, e.name, e.describe(opponent),
-                                                        e.evolving_side, opponent));
+            write_file_atomically(
+                path.string(),
+                stage_experiment_yaml(c.vultures, e.name, e.describe(opponent), e.evolving_side,
+                                      opponent, member_label(opponent, e.front)));
           }};
 }
 

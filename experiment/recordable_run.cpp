@@ -11,18 +11,31 @@
 
 namespace micro3d {
 
-ControllerSource fixed_source(const SimConfig& sim, const ExperimentSpec& e) {
+namespace {
+
+ControllerSource unlabelled_fixed_source(const SimConfig& sim, const ExperimentSpec& e) {
+  namespace fs = std::filesystem;
   switch (e.fixed.kind) {
     case FixedController::Kind::kParams:
       return params_source(e.fixed.path);
     case FixedController::Kind::kChromosome:
-      return chromosome_source(e.fixed.bits);
+      return chromosome_source(e.fixed.bits, "fixed chromosome");
     case FixedController::Kind::kFront:
-      return chromosome_source(bits_to_string(front_member_genome(e.fixed.path, e.fixed.member)));
+      return chromosome_source(bits_to_string(front_member_genome(e.fixed.path, e.fixed.member)),
+                               "member " + e.fixed.member + " of " +
+                                   fs::path(e.fixed.path).parent_path().filename().string());
     case FixedController::Kind::kBaseline:
       break;
   }
   return baseline_source(sim);
+}
+
+}  // namespace
+
+ControllerSource fixed_source(const SimConfig& sim, const ExperimentSpec& e) {
+  ControllerSource s = unlabelled_fixed_source(sim, e);
+  if (!e.fixed.label.empty()) s.label = e.fixed.label;
+  return s;
 }
 
 RecordableRun load_recordable_run(const std::string& run_dir, const std::string& config_dir) {

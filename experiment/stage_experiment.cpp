@@ -13,7 +13,7 @@ namespace micro3d {
 
 std::string stage_experiment_yaml(const ExperimentSpec& base, const std::string& name,
                                   const std::string& description, int evolving_side,
-                                  const Individual& opponent) {
+                                  const Individual& opponent, const std::string& label) {
   if (opponent.genome.empty() || opponent.genome.size() % kChromosomeBits != 0)
     throw InputError("member " + std::to_string(opponent.id) + " is not a chromosome of " +
                      std::to_string(kChromosomeBits) + "-bit blocks");
@@ -26,7 +26,8 @@ std::string stage_experiment_yaml(const ExperimentSpec& base, const std::string&
   y << YAML::Key << "evolving_side" << YAML::Value << (evolving_side == 0 ? "player" : "opponent");
   y << YAML::Key << "scenarios" << YAML::Value << YAML::Flow << base.scenarios;
   y << YAML::Key << "fixed_controller" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
-    << "chromosome" << YAML::Value << YAML::DoubleQuoted << bits << YAML::EndMap;
+    << "chromosome" << YAML::Value << YAML::DoubleQuoted << bits << YAML::Key << "label"
+    << YAML::Value << label << YAML::EndMap;
   y << YAML::Key << "placements" << YAML::Value << placements_name(base.placements);
   if (base.placements == Placements::kShared)
     y << YAML::Key << "placement_seed" << YAML::Value << base.placement_seed;
@@ -50,6 +51,10 @@ std::string member_text(const Individual& m, const std::string& front) {
   std::snprintf(objectives, sizeof objectives, "its damage done %.3f, survival %.3f",
                 m.objectives[0], m.objectives[1]);
   return "member " + std::to_string(m.id) + " of " + front + " (" + objectives + ")";
+}
+
+std::string member_label(const Individual& m, const std::filesystem::path& front) {
+  return "member " + std::to_string(m.id) + " of " + front.parent_path().filename().string();
 }
 
 }  // namespace micro3d

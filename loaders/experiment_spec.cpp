@@ -49,7 +49,8 @@ ExperimentSpec load_experiment(const std::string& path) {
     if (fixed.IsScalar()) {
       if (fixed.Scalar() != "baseline")
         x.fail("fixed_controller",
-               "expected baseline, {params: FILE}, {chromosome: BITS} or {front: FILE, member: M}");
+               "expected baseline, {params: FILE}, {chromosome: BITS} or {front: FILE, member: M} "
+               "(each with an optional label)");
       e.fixed.kind = FixedController::Kind::kBaseline;
     } else {
       MapReader f = x.map("fixed_controller");
@@ -66,6 +67,7 @@ ExperimentSpec load_experiment(const std::string& path) {
       } else {
         f.fail_here("expected one of params, chromosome, front");
       }
+      if (f.has("label")) e.fixed.label = f.string("label");
       f.finish();
     }
     const std::string placements =

@@ -19,6 +19,7 @@ struct FixedController {
   std::string path;    // params file or front file (resolved against the experiment file)
   std::string member;  // front member: an id, "most-damage-done" or "most-survival"
   std::string bits;    // chromosome
+  std::string label;   // in words, for videos ("member 51 of vultures-seed-01"); optional
 };
 
 struct ExperimentSpec {

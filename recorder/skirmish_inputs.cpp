@@ -4,6 +4,7 @@
 #include "base/yaml_reader.hpp"
 
 #include <array>
+#include <filesystem>
 #include <utility>
 
 namespace micro3d {
@@ -36,16 +37,17 @@ ControllerKind controller_kind_of(const std::string& name, const std::string& fi
                    "' (expected chromosome, params or baseline)");
 }
 
-ControllerSource chromosome_source(const std::string& bits) {
-  return {ControllerKind::kChromosome, "chromosome: " + bits + "\n"};
+ControllerSource chromosome_source(const std::string& bits, std::string label) {
+  return {ControllerKind::kChromosome, "chromosome: " + bits + "\n", std::move(label)};
 }
 
 ControllerSource baseline_source(const SimConfig& config) {
-  return {ControllerKind::kBaseline, config.baseline_text};
+  return {ControllerKind::kBaseline, config.baseline_text, "baseline AI"};
 }
 
 ControllerSource params_source(const std::string& path) {
-  return {ControllerKind::kParams, read_text_file(path)};
+  return {ControllerKind::kParams, read_text_file(path),
+          std::filesystem::path(path).filename().string()};
 }
 
 SkirmishSetup setup_from_config(const SimConfig& config, const std::string& scenario,
@@ -89,7 +91,7 @@ replay::Metadata metadata_of(const SkirmishSetup& setup) {
   m.seed = setup.seed;
   for (int side = 0; side < kSideCount; ++side)
     m.sides[side] = {kSideNames[side], controller_kind_name(setup.controllers[side].kind),
-                     setup.controllers[side].text};
+                     setup.controllers[side].text, setup.controllers[side].label};
   m.inputs = {{"world.yaml", setup.world_text},
               {"units.yaml", setup.units_text},
               {"scenarios.yaml", setup.scenarios_text}};
@@ -112,7 +114,7 @@ SkirmishSetup setup_of(const replay::Metadata& meta, const std::string& file) {
   s.seed = meta.seed;
   for (int side = 0; side < kSideCount; ++side)
     s.controllers[side] = {controller_kind_of(meta.sides[side].controller, file),
-                           meta.sides[side].controller_text};
+                           meta.sides[side].controller_text, meta.sides[side].label};
   return s;
 }
 

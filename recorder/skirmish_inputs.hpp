@@ -20,12 +20,16 @@ ControllerKind controller_kind_of(const std::string& name, const std::string& fi
 
 struct ControllerSource {
   ControllerKind kind = ControllerKind::kBaseline;
-  std::string text;  // a parameter file's contents
+  std::string text;   // a parameter file's contents
+  std::string label;  // in words, for videos (replay::SideInfo::label)
 };
 
-ControllerSource chromosome_source(const std::string& bits);
-ControllerSource baseline_source(const SimConfig& config);
-// A parameter file as read from disk (throws InputError if unreadable).
+// `label` says whose chromosome it is ("evolved member 83 (knee)"); empty
+// when nothing more is known than that it is one.
+ControllerSource chromosome_source(const std::string& bits, std::string label = "");
+ControllerSource baseline_source(const SimConfig& config);  // "baseline AI"
+// A parameter file as read from disk (throws InputError if unreadable),
+// labelled by its file name.
 ControllerSource params_source(const std::string& path);
 
 struct SkirmishSetup {

@@ -37,7 +37,8 @@ constexpr double kTimeRow = 1.15;
 constexpr double kTimeBar = 0.14;
 constexpr double kAfterTime = 0.6;
 constexpr double kSideRow = 1.35;
-constexpr double kLegendRow = 1.05;  // a side's unit types, under its row (mixed sides only)
+constexpr double kControllerRow = 1.0;  // a side's controller, under its row
+constexpr double kLegendRow = 1.05;     // a side's unit types, under its row (mixed sides only)
 constexpr double kAfterSides = 0.45;
 constexpr double kBarLabelRow = 1.15;
 constexpr double kBar = 0.42;
@@ -205,8 +206,18 @@ double banner_top(double h, double band_h, double clear_from, double clear_to) {
   return clear_from <= hi ? std::clamp(centred, clear_from, hi) : centred;
 }
 
-// Row positions of the panel, shared by hud_layout and draw_hud; `legend`
-// adds a unit-type row under each side's row.
+// What rows the panel has beyond the fixed ones.
+struct PanelContent {
+  bool controllers = false;  // a controller line under each side's row
+  bool legend = false;       // a unit-type row under each side's row (and its controller)
+};
+
+PanelContent panel_content(const HudState& state) {
+  return {!state.side_controllers[0].empty() || !state.side_controllers[1].empty(),
+          has_type_legend(state)};
+}
+
+// Row positions of the panel, shared by hud_layout and draw_hud.
 struct PanelRows {
   HudLayout layout;
   double pad = 0;
@@ -214,22 +225,23 @@ struct PanelRows {
   std::array<double, 2> side_y{};
 };
 
-PanelRows panel_rows(int width, int height, const HudStyle& style, bool legend) {
+PanelRows panel_rows(int width, int height, const HudStyle& style, PanelContent content) {
   PanelRows rows;
   HudLayout& l = rows.layout;
   if (width <= 0 || height <= 0) return rows;
   const double w = width, h = height;
-  const double legend_rows = legend ? 2 * kLegendRow : 0;
-  const double panel_height = kPanelHeight + legend_rows;
+  const double under_row =
+      (content.controllers ? kControllerRow : 0) + (content.legend ? kLegendRow : 0);
+  const double panel_height = kPanelHeight + 2 * under_row;
   double fs = std::max(kHudFont * std::min(w, h), kMinHudPx) * sane_scale(style.font_scale);
   // Shrinking beats spilling when a large font_scale or an odd aspect ratio
   // would not leave room for the panel, the footer and their margins.
   fs = std::min(
       {fs, h / (panel_height + kFooterRow + 3 * kMargin), w / (kPanelWidth + 2 * kMargin)});
-  // The legend's taller panel must still leave the outcome banner its band
-  // between the panel and the footer (a one-type HUD is laid out as it
-  // always was, where that room is there down to 426x240).
-  if (legend) fs = std::min(fs, h / (panel_height + kFooterRow + kBannerBand + 1 + 3 * kMargin));
+  // A taller panel must still leave the outcome banner its band between
+  // the panel and the footer (the plain HUD has that room down to 426x240).
+  if (under_row > 0)
+    fs = std::min(fs, h / (panel_height + kFooterRow + kBannerBand + 1 + 3 * kMargin));
   l.font_px = fs;
   l.margin = kMargin * fs;
   const double m = l.margin;
@@ -243,16 +255,17 @@ PanelRows panel_rows(int width, int height, const HudStyle& style, bool legend) 
   y += kTimeRow * fs;
   l.time_bar = {x, y, cw, kTimeBar * fs};
   y += (kTimeBar + kAfterTime) * fs;
-  if (legend) {
-    const double row = (kSideRow + kLegendRow) * fs;
-    rows.side_y = {y, y + row};
-    for (int side = 0; side < 2; ++side)
-      l.legend[side] = {x, rows.side_y[side] + kSideRow * fs, cw, kLegendRow * fs};
-    y += 2 * row + kAfterSides * fs;
-  } else {
-    rows.side_y = {y, y + kSideRow * fs};
-    y += (2 * kSideRow + kAfterSides) * fs;
+  const double row = (kSideRow + under_row) * fs;
+  rows.side_y = {y, y + row};
+  for (int side = 0; side < 2; ++side) {
+    double under = rows.side_y[side] + kSideRow * fs;
+    if (content.controllers) {
+      l.controller[side] = {x, under, cw, kControllerRow * fs};
+      under += kControllerRow * fs;
+    }
+    if (content.legend) l.legend[side] = {x, under, cw, kLegendRow * fs};
   }
+  y += 2 * row + kAfterSides * fs;
   rows.damage_label_y = y;
   y += kBarLabelRow * fs;
   l.damage_bar = {x, y, cw, kBar * fs};
@@ -289,11 +302,22 @@ void draw_side_row(cairo_t* cr, const PanelRows& rows, int side, const HudState&
   show_text(cr, style.font, alive, right - alive.width(), baseline_in(y, row_h, alive.size));
 
   const double name_x = x + sw + 0.5 * fs;
+  const std::string& units = state.side_units[side];
   TextLine name;
-  fit_text(cr, style.font, state.side_names[side], true, 0.9 * fs,
+  fit_text(cr, style.font, units.empty() ? state.side_names[side] : units, true, 0.9 * fs,
            right - alive.width() - 0.6 * fs - name_x, 0.8, name);
   set_rgb(cr, style.text, alpha);
   show_text(cr, style.font, name, name_x, baseline_in(y, row_h, name.size));
+
+  // The controller, under the name, in the side's colour: who played.
+  const HudRect& c = l.controller[side];
+  if (c.w > 0 && !state.side_controllers[side].empty()) {
+    TextLine controller;
+    fit_text(cr, style.font, state.side_controllers[side], false, 0.78 * fs, right - name_x, 0.8,
+             controller);
+    set_rgb(cr, mix(style.side_colours[side], style.text, 0.35), alpha);
+    show_text(cr, style.font, controller, name_x, baseline_in(c.y, c.h, controller.size));
+  }
 }
 
 // A unit type's mesh as a small flat glyph in a size x size box: the dart an
@@ -490,11 +514,11 @@ void draw_card_background(cairo_t* cr, double w, double h, const HudStyle& style
 }  // namespace
 
 HudLayout hud_layout(int width, int height, const HudStyle& style) {
-  return panel_rows(width, height, style, false).layout;
+  return panel_rows(width, height, style, {}).layout;
 }
 
 HudLayout hud_layout(int width, int height, const HudStyle& style, const HudState& state) {
-  return panel_rows(width, height, style, has_type_legend(state)).layout;
+  return panel_rows(width, height, style, panel_content(state)).layout;
 }
 
 bool has_type_legend(const HudState& state) {
@@ -505,7 +529,7 @@ void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const H
   if (!usable(cr, width, height)) return;
   Scope scope(cr, width, height);
   const bool legend = has_type_legend(state);
-  const PanelRows rows = panel_rows(width, height, style, legend);
+  const PanelRows rows = panel_rows(width, height, style, panel_content(state));
   const HudLayout& l = rows.layout;
   const double fs = l.font_px;
   const HudRect& p = l.panel;

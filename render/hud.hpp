@@ -44,7 +44,13 @@ struct HudUnitType {
 struct HudState {
   double game_time = 0;    // seconds
   double game_length = 0;  // seconds of the whole skirmish; 0: unknown, not shown
+  // Short names, which also begin the outcome ("FZealots win") and so pick
+  // the banner's colour.
   std::array<std::string, 2> side_names{"player", "opponent"};
+  // Each side's row: its units ("3 FVultures") and, under it when not
+  // empty, its controller in words ("evolved member 83 (knee)").
+  std::array<std::string, 2> side_units{};
+  std::array<std::string, 2> side_controllers{};
   std::array<int, 2> alive{}, units{};
   // Each side's unit types. When either side has two or more, the panel has
   // a legend row under each side's row (glyph, name, alive/units per type);
@@ -67,19 +73,21 @@ struct HudRect {
 // in the context's user space. Text-sized elements (the pill, the banner's
 // text) are measured while drawing and only bounded by these.
 struct HudLayout {
-  double font_px = 0;             // the base text size every element derives from
-  double margin = 0;              // distance of the panel and the footer from the frame edges
-  HudRect panel;                  // the top-left panel
-  HudRect time_bar;               // thin progress line of game_time / game_length
-  std::array<HudRect, 2> legend;  // each side's unit-type row (zero size: no legend)
-  HudRect damage_bar;             // track of "damage done"; the fill spans x .. x + w * damage_done
-  HudRect survival_bar;           // track of "survival"
-  HudRect footer;                 // the row the behaviour pill and member line may use
-  HudRect banner;                 // the band of the outcome banner
+  double font_px = 0;                 // the base text size every element derives from
+  double margin = 0;                  // distance of the panel and the footer from the frame edges
+  HudRect panel;                      // the top-left panel
+  HudRect time_bar;                   // thin progress line of game_time / game_length
+  std::array<HudRect, 2> controller;  // each side's controller line (zero size: none)
+  std::array<HudRect, 2> legend;      // each side's unit-type row (zero size: no legend)
+  HudRect damage_bar;    // track of "damage done"; the fill spans x .. x + w * damage_done
+  HudRect survival_bar;  // track of "survival"
+  HudRect footer;        // the row the behaviour pill and member line may use
+  HudRect banner;        // the band of the outcome banner
 };
 
 HudLayout hud_layout(int width, int height, const HudStyle& style);
-// The layout of `state`'s HUD: with the legend rows when it has them.
+// The layout of `state`'s HUD: with the controller lines and legend rows
+// when it has them.
 HudLayout hud_layout(int width, int height, const HudStyle& style, const HudState& state);
 
 // Whether `state` has the unit-type legend: some side has several types.

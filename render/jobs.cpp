@@ -80,22 +80,27 @@ struct Card {
 // scenario, how the tiles run, and each side's name and units (the card's
 // colour bars under the title are the sides' colours).
 Card comparison_legend(const std::vector<const replay::Metadata*>& metas) {
-  bool one_scenario = true, one_composition = true;
+  bool one_scenario = true;
+  std::array<bool, 2> one_units{true, true}, one_side{true, true};
   const replay::Metadata& first = *metas.front();
   for (const replay::Metadata* m : metas) {
     one_scenario = one_scenario && m->scenario == first.scenario;
-    for (int s = 0; s < 2; ++s)
-      one_composition = one_composition &&
-                        replay::side_composition(*m, s) == replay::side_composition(first, s) &&
-                        m->sides[s].name == first.sides[s].name;
+    for (int s = 0; s < 2; ++s) {
+      one_units[s] = one_units[s] && replay::side_units(*m, s) == replay::side_units(first, s);
+      one_side[s] =
+          one_side[s] && replay::side_description(*m, s) == replay::side_description(first, s);
+    }
   }
   Card card{one_scenario ? first.scenario : "Comparison", {}};
   card.lines.push_back(std::to_string(metas.size()) +
                        " skirmishes side by side, synchronised in game time");
-  if (one_composition) {
-    for (int s = 0; s < 2; ++s)
-      card.lines.push_back((s == 0 ? "left bar: " : "right bar: ") + first.sides[s].name + ", " +
-                           replay::side_composition(first, s));
+  for (int s = 0; s < 2; ++s) {
+    const std::string bar = s == 0 ? "left bar: " : "right bar: ";
+    if (one_side[s])
+      card.lines.push_back(bar + replay::side_description(first, s));
+    else if (one_units[s])
+      card.lines.push_back(bar + replay::side_units(first, s) + ", a different " +
+                           first.sides[s].name + " in each tile");
   }
   card.lines.push_back("each tile names its member and outcome");
   return card;
@@ -167,9 +172,9 @@ struct Reel {
   std::vector<Card> captions;
 };
 
-// What a replay says of itself (its member, this skirmish for the member's
-// side) and the behaviour label replays/ gives that side; when a side has
-// several unit types, both sides' compositions as well.
+// What a replay says of itself (its member, both sides by units and
+// controller, this skirmish for the member's side) and the behaviour label
+// replays/ gives that side.
 Card caption_of(const Clip& clip, const replay::IndexedReplay& entry) {
   const replay::Metadata& meta = clip.replay.meta;
   const replay::MemberReplay m =
@@ -183,22 +188,12 @@ Card caption_of(const Clip& clip, const replay::IndexedReplay& entry) {
   if (m.has_member)
     lines.push_back("front: damage done " + fixed3(m.member_damage_done) + ", survival " +
                     fixed3(m.member_survival));
-  if (b.types[0].size() > 1 || b.types[1].size() > 1)
-    lines.push_back(meta.sides[0].name + ": " + replay::side_composition(meta, 0) + "  against  " +
-                    meta.sides[1].name + ": " + replay::side_composition(meta, 1));
+  lines.push_back(replay::side_description(meta, 0) + "  against  " +
+                  replay::side_description(meta, 1));
   lines.push_back(skirmish);
   lines.push_back(behaviour);
   if (!m.has_member) return {fs::path(entry.file).filename().string(), lines};
   return {"member " + std::to_string(m.member) + " (" + m.role + ")", lines};
-}
-
-// How a replay names a side's controller (recorder/skirmish_inputs.hpp),
-// for a card; an unknown name is shown as it is.
-std::string controller_phrase(const std::string& name) {
-  if (name == "baseline") return "the baseline AI";
-  if (name == "chromosome") return "evolved chromosomes";
-  if (name == "params") return "a parameter file";
-  return name;
 }
 
 }  // namespace
@@ -211,8 +206,7 @@ std::vector<std::string> reel_title_lines(const replay::ReplayIndex& index,
     const replay::Metadata& meta = *metas[k];
     members = members && meta.member.present;
     const int other = 1 - index.replays[k].member_side;
-    const std::string who = meta.sides[other].name + " " + replay::side_composition(meta, other) +
-                            " (" + controller_phrase(meta.sides[other].controller) + ")";
+    const std::string who = replay::side_description(meta, other);
     if (std::find(opponents.begin(), opponents.end(), who) == opponents.end())
       opponents.push_back(who);
   }

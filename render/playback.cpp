@@ -137,6 +137,23 @@ void Playback::scene_at(double t, SceneFrame& out) const {
   }
 }
 
+namespace {
+
+// The sides' short names: their unit type in the plural ("FZealots") when
+// each side has one type and the two differ, else the sides' own names
+// ("player", "opponent").
+std::array<std::string, 2> short_side_names(const replay::Behaviour& behaviour,
+                                            const replay::Metadata& meta) {
+  std::array<std::string, 2> names{meta.sides[0].name, meta.sides[1].name};
+  const auto& types = behaviour.types;
+  if (types[0].size() != 1 || types[1].size() != 1 || types[0][0].type == types[1][0].type)
+    return names;
+  for (int side = 0; side < 2; ++side) names[side] = meta.types[types[side][0].type].name + "s";
+  return names;
+}
+
+}  // namespace
+
 HudState Playback::hud_at(double t) const {
   int k;
   double a;
@@ -146,7 +163,12 @@ HudState Playback::hud_at(double t) const {
   HudState h;
   h.game_time = std::clamp(t, 0.0, duration());
   h.game_length = duration();
-  h.side_names = {meta.sides[0].name, meta.sides[1].name};
+  for (int side = 0; side < 2; ++side) {
+    h.side_units[side] = replay::side_units(meta, side);
+    h.side_controllers[side] = replay::controller_label(meta, side);
+  }
+  const std::array<std::string, 2> names = short_side_names(behaviour_, meta);
+  h.side_names = names;
   // Each side's types in the catalog's order (behaviour_.types has them).
   std::array<std::vector<int>, 2> slot;  // per side, per type: index in h.types, or -1
   for (int side = 0; side < 2; ++side) {
@@ -178,15 +200,17 @@ HudState Playback::hud_at(double t) const {
                   meta.member.damage_done, meta.member.survival);
     h.member = line;
   } else {
-    h.member = meta.sides[0].name + ": " + meta.sides[0].controller;
+    h.member = replay::side_description(meta, 0);
   }
-  // The side a front member's chromosome drives (the opponent in a zealot run).
-  const int evolving =
-      meta.sides[1].controller == "chromosome" && meta.sides[0].controller != "chromosome" ? 1 : 0;
+  // The side a front member's chromosome drives (the opponent in a zealot
+  // run); without a member, the player.
+  const int evolving = meta.member.present ? meta.member.side : 0;
   h.behaviour = replay::behaviour_text(behaviour_, meta, evolving);
   if (t >= duration() && duration() > 0) {
     const int w = replay_.summary.winner;
-    h.outcome = w < 0 ? "no winner" : meta.sides[w].name + " wins";
+    // "FZealots win", "player wins".
+    const bool plural = w >= 0 && names[w] != meta.sides[w].name;
+    h.outcome = w < 0 ? "no winner" : names[w] + (plural ? " win" : " wins");
   }
   return h;
 }

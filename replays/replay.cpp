@@ -8,7 +8,9 @@ void Frame::resize(int units) {
   alive.assign(units, 0);
 }
 
-std::string side_composition(const Metadata& meta, int side) {
+namespace {
+
+std::string composition_text(const Metadata& meta, int side, bool plural) {
   std::vector<int> counts(meta.types.size(), 0);
   for (const UnitInfo& u : meta.units)
     if (u.side == side && u.type >= 0 && u.type < static_cast<int>(counts.size())) ++counts[u.type];
@@ -17,8 +19,33 @@ std::string side_composition(const Metadata& meta, int side) {
     if (!counts[t]) continue;
     if (!text.empty()) text += " + ";
     text += std::to_string(counts[t]) + " " + meta.types[t].name;
+    if (plural && counts[t] != 1) text += "s";
   }
   return text;
+}
+
+}  // namespace
+
+std::string side_composition(const Metadata& meta, int side) {
+  return composition_text(meta, side, false);
+}
+
+std::string side_units(const Metadata& meta, int side) {
+  return composition_text(meta, side, true);
+}
+
+std::string controller_label(const Metadata& meta, int side) {
+  const SideInfo& s = meta.sides[side & 1];
+  if (!s.label.empty()) return s.label;
+  if (s.controller == "baseline") return "baseline AI";
+  if (s.controller == "params") return "parameter file";
+  if (s.controller == "chromosome") return "evolved chromosome";
+  return s.controller;
+}
+
+std::string side_description(const Metadata& meta, int side) {
+  const std::string units = side_units(meta, side);
+  return units.empty() ? controller_label(meta, side) : units + ": " + controller_label(meta, side);
 }
 
 }  // namespace micro3d::replay

@@ -31,6 +31,10 @@ struct SideInfo {
   std::string name;             // "player", "opponent"
   std::string controller;       // "chromosome", "params", "baseline"
   std::string controller_text;  // a parameter file's contents (YAML; a chromosome is one key)
+  // The controller in words, for people (videos, cards): "evolved member 83
+  // (knee)", "kiting.yaml". Empty: say what `controller` is (version 1
+  // files have none).
+  std::string label;
 };
 
 // Where a replay's controller came from when it is a member of a run's front.
@@ -43,6 +47,9 @@ struct MemberInfo {
   double survival = 0;
   int front_index = 0;  // position in the front sorted by damage done, ascending
   int front_size = 0;
+  // The side the member's chromosome drives (1 in a zealot run). Version 1
+  // files do not say: the reader takes the one chromosome side, else 0.
+  int side = 0;
 };
 
 struct Metadata {
@@ -114,5 +121,15 @@ struct Replay {
 // has, in the metadata's type order, with its count (`replay info`, the
 // renderer's reel captions).
 std::string side_composition(const Metadata& meta, int side);
+
+// The same in the plural, as videos name a side: "3 FVultures + 1 FZealot".
+std::string side_units(const Metadata& meta, int side);
+
+// A side's controller in words: its label, or else what its kind says
+// ("baseline AI", "parameter file", "evolved chromosome").
+std::string controller_label(const Metadata& meta, int side);
+
+// "3 FVultures: evolved member 83 (knee)", how videos and cards name a side.
+std::string side_description(const Metadata& meta, int side);
 
 }  // namespace micro3d::replay

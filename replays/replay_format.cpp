@@ -31,6 +31,7 @@ void encode_metadata(const Metadata& m, const Quantisation& q, int chunk_frames,
     out.string(s.name);
     out.string(s.controller);
     out.string(s.controller_text);
+    out.string(s.label);
   }
   out.u8(m.member.present ? 1 : 0);
   if (m.member.present) {
@@ -41,6 +42,7 @@ void encode_metadata(const Metadata& m, const Quantisation& q, int chunk_frames,
     out.f64(m.member.survival);
     out.varint(m.member.front_index);
     out.varint(m.member.front_size);
+    out.u8(static_cast<std::uint8_t>(m.member.side));
   }
   out.varint(m.inputs.size());
   for (const auto& [name, text] : m.inputs) {
@@ -49,7 +51,8 @@ void encode_metadata(const Metadata& m, const Quantisation& q, int chunk_frames,
   }
 }
 
-void decode_metadata(ByteReader& in, Metadata& m, Quantisation& q, int& chunk_frames) {
+void decode_metadata(ByteReader& in, std::uint32_t version, Metadata& m, Quantisation& q,
+                     int& chunk_frames) {
   m.program = in.string();
   m.scenario = in.string();
   m.seed = in.u64();
@@ -99,6 +102,7 @@ void decode_metadata(ByteReader& in, Metadata& m, Quantisation& q, int& chunk_fr
     s.name = in.string();
     s.controller = in.string();
     s.controller_text = in.string();
+    s.label = version >= 2 ? in.string() : std::string();
   }
   const std::uint64_t member_at = in.offset();
   const std::uint8_t present = in.u8();
@@ -113,6 +117,15 @@ void decode_metadata(ByteReader& in, Metadata& m, Quantisation& q, int& chunk_fr
     m.member.survival = in.f64();
     m.member.front_index = static_cast<int>(in.count(0, 1 << 30, "front index"));
     m.member.front_size = static_cast<int>(in.count(0, 1 << 30, "front size"));
+    if (version >= 2) {
+      const std::uint64_t side_at = in.offset();
+      m.member.side = in.u8();
+      if (m.member.side >= kSides) in.fail_at(side_at, "member side must be 0 or 1");
+    } else {
+      // Version 1 wrote no side: the one side a chromosome drives, else 0.
+      m.member.side =
+          m.sides[1].controller == "chromosome" && m.sides[0].controller != "chromosome";
+    }
   }
   const int inputs = static_cast<int>(in.count(0, 1 << 16, "input count"));
   m.inputs.clear();

@@ -15,7 +15,9 @@ namespace micro3d::replay::format {
 // went through a text-mode transfer is recognised as damaged.
 inline constexpr std::array<std::uint8_t, 8> kMagic = {0x89, 'M', '3', 'R', '\r', '\n', 0x1A, '\n'};
 inline constexpr std::array<std::uint8_t, 4> kFooterMagic = {'M', '3', 'R', 'E'};
-inline constexpr std::uint32_t kVersion = 1;
+inline constexpr std::uint32_t kVersion = 2;
+// The oldest version this reader still reads (1: sides without a label).
+inline constexpr std::uint32_t kOldestVersion = 1;
 inline constexpr int kHeaderBytes = 16;    // magic, version, CRC
 inline constexpr int kFooterBytes = 16;    // index offset, magic, CRC
 inline constexpr int kChunkOverhead = 12;  // tag, length, CRC
@@ -46,7 +48,9 @@ struct ChunkEntry {
 
 void encode_metadata(const Metadata& meta, const Quantisation& q, int chunk_frames,
                      ByteWriter& out);
-void decode_metadata(ByteReader& in, Metadata& meta, Quantisation& q, int& chunk_frames);
+// `version` is the file's (kOldestVersion..kVersion).
+void decode_metadata(ByteReader& in, std::uint32_t version, Metadata& meta, Quantisation& q,
+                     int& chunk_frames);
 void encode_summary(const Summary& s, ByteWriter& out);
 void decode_summary(ByteReader& in, Summary& s);
 

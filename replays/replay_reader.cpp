@@ -39,14 +39,15 @@ ReplayReader::ReplayReader(std::string path) : path_(std::move(path)) {
       throw ReplayError(path_, size_, "truncated: " + std::to_string(size_) + " bytes");
     ByteReader r(head, 0, path_);
     r.u64();
-    const std::uint32_t version = r.u32();
+    version_ = r.u32();
     if (crc32(std::span(head).first(12)) != r.u32())
       throw ReplayError(path_, 12, "header checksum mismatch");
-    if (version != format::kVersion)
+    if (version_ < format::kOldestVersion || version_ > format::kVersion)
       throw ReplayError(path_, 8,
-                        "unsupported replay version " + std::to_string(version) +
-                            " (this program reads version " + std::to_string(format::kVersion) +
-                            ")");
+                        "unsupported replay version " + std::to_string(version_) +
+                            " (this program reads versions " +
+                            std::to_string(format::kOldestVersion) + " to " +
+                            std::to_string(format::kVersion) + ")");
   }
   const std::uint64_t footer_at = size_ - format::kFooterBytes;
   std::uint64_t index_offset = 0;
@@ -68,7 +69,7 @@ ReplayReader::ReplayReader(std::string path) : path_(std::move(path)) {
                                             format::kMetaTag, "metadata");
     ByteReader r(payload, format::kHeaderBytes + 8, path_);
     int chunk_frames = 0;
-    format::decode_metadata(r, meta_, q_, chunk_frames);
+    format::decode_metadata(r, version_, meta_, q_, chunk_frames);
     for (std::size_t c = 0; c < chunks_.size(); ++c)
       if (chunks_[c].frames > chunk_frames)
         throw ReplayError(

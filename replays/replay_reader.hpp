@@ -25,6 +25,7 @@ class ReplayReader {
   const Summary& summary() const { return summary_; }
   const Quantisation& quantisation() const { return q_; }
   std::uint64_t file_size() const { return size_; }
+  std::uint32_t version() const { return version_; }  // the file's format version
   int frame_count() const { return frame_count_; }
 
   // The state at `tick` (0 .. frame_count() - 1). The reference stays valid
@@ -46,6 +47,7 @@ class ReplayReader {
   void read_index(std::uint64_t index_offset);
 
   std::string path_;
+  std::uint32_t version_ = 0;
   std::ifstream in_;
   std::uint64_t size_ = 0;
   Metadata meta_;

@@ -121,6 +121,8 @@ target_link_libraries(behaviour_test PRIVATE micro3d_replays GTest::gtest_main)
 gtest_discover_tests(behaviour_test DISCOVERY_TIMEOUT 60)
 add_executable(replay_format_test replay_format_test.cpp)
 target_link_libraries(replay_format_test PRIVATE micro3d_replays GTest::gtest_main)
+target_compile_definitions(replay_format_test PRIVATE
+  MICRO3D_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(replay_format_test DISCOVERY_TIMEOUT 60)
 # The real coding and the convergence metric need the generic engine only.
 add_executable(real_coding_test real_coding_test.cpp)

@@ -212,12 +212,14 @@ TEST(StageExperiment, ReadsBackAsTheBaseExperimentAgainstTheMember) {
   EXPECT_EQ(member_text(m, "runs/x/front.csv"),
             "member 57 of runs/x/front.csv (its damage done 0.512, survival 0.833)");
   TempDir dir("stage-experiment");
-  std::ofstream(dir / "e.yaml") << stage_experiment_yaml(base, "paper-zealots", description, 1, m);
+  std::ofstream(dir / "e.yaml") << stage_experiment_yaml(base, "paper-zealots", description, 1, m,
+                                                         member_label(m, "runs/x/front.csv"));
   const ExperimentSpec e = load_experiment((dir / "e.yaml").string());
   EXPECT_EQ(e.name, "paper-zealots");
   EXPECT_EQ(e.description, description);
   EXPECT_EQ(e.evolving_side, 1);
   EXPECT_EQ(e.fixed.kind, FixedController::Kind::kChromosome);
+  EXPECT_EQ(e.fixed.label, "member 57 of x");
   ASSERT_EQ(e.fixed.bits.size(), static_cast<std::size_t>(kChromosomeBits));
   for (int k = 0; k < kChromosomeBits; ++k) EXPECT_EQ(e.fixed.bits[k], k % 3 == 0 ? '1' : '0');
   EXPECT_EQ(e.scenarios, base.scenarios);
@@ -229,7 +231,7 @@ TEST(StageExperiment, ReadsBackAsTheBaseExperimentAgainstTheMember) {
   EXPECT_EQ(e.crossover_probability, base.crossover_probability);
   EXPECT_EQ(e.mutation_probability, base.mutation_probability);
   m.genome.pop_back();
-  EXPECT_THROW(stage_experiment_yaml(base, "x", "y", 1, m), InputError);
+  EXPECT_THROW(stage_experiment_yaml(base, "x", "y", 1, m, "z"), InputError);
 }
 
 }  // namespace

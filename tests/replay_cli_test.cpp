@@ -117,8 +117,9 @@ TEST(ReplayCli, InfoLabelsEachTypeOfAMixedSide) {
   const CommandResult text = run("replay info " + path);
   ASSERT_EQ(text.code, 0) << text.err;
   const std::string& out = text.out;
-  EXPECT_NE(out.find("player    3 FVulture + 10 FZealot, controller params: alive 13"),
-            std::string::npos)
+  EXPECT_NE(
+      out.find("player    3 FVulture + 10 FZealot, controller params (parameter file): alive 13"),
+      std::string::npos)
       << out;
   // Each type's count, outcome and behaviour, after its side's line.
   const std::size_t vultures = out.find("3 FVulture: alive 3, damage dealt 1140.0, 57 shots");

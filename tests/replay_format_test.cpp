@@ -48,9 +48,9 @@ Replay constructed_replay(int frames, int death_tick) {
   r.meta.world_max = {1000, 1000, 100};
   r.meta.types = {{"Flyer", 80, 64, 256, 1.1, 20}, {"Walker", 160, 40, 224, 1.24, 32}};
   r.meta.units = {{0, 0}, {0, 0}, {1, 1}};
-  r.meta.sides[0] = {"player", "params", "target: nearest-enemy\n"};
-  r.meta.sides[1] = {"opponent", "baseline", "x: 1\n"};
-  r.meta.member = {true, "runs/a", "knee", 17, 0.25, 0.75, 3, 9};
+  r.meta.sides[0] = {"player", "params", "target: nearest-enemy\n", "kiting.yaml"};
+  r.meta.sides[1] = {"opponent", "baseline", "x: 1\n", ""};
+  r.meta.member = {true, "runs/a", "knee", 17, 0.25, 0.75, 3, 9, 1};
   r.meta.inputs = {{"world.yaml", "world: {}\n"}, {"units.yaml", "units: {}\n"}};
   double hp_walker = 160;
   for (int t = 0; t < frames; ++t) {
@@ -137,6 +137,9 @@ TEST(ReplayFormat, RoundTripKeepsEverythingWithinTheGrid) {
   EXPECT_EQ(back.meta.member.role, "knee");
   EXPECT_EQ(back.meta.member.id, 17u);
   EXPECT_EQ(back.meta.member.front_size, 9);
+  EXPECT_EQ(back.meta.member.side, 1);
+  EXPECT_EQ(back.meta.sides[0].label, "kiting.yaml");
+  EXPECT_EQ(back.meta.sides[1].label, "");
   EXPECT_EQ(back.meta.inputs, original.meta.inputs);
   EXPECT_EQ(back.summary.ticks, 299);
   EXPECT_EQ(back.summary.winner, 0);
@@ -160,6 +163,37 @@ TEST(ReplayFormat, RoundTripKeepsEverythingWithinTheGrid) {
   }
   ASSERT_EQ(back.deaths.size(), 1u);
   EXPECT_EQ(back.deaths[0].tick, 77);
+}
+
+// A file of version 1's writer (micro3d before side labels: `micro3d
+// simulate --scenario random --seed 1 --ticks 20 --record`) still reads, its
+// sides without labels and a member-less metadata.
+TEST(ReplayFormat, VersionOneFilesStillRead) {
+  const Replay r = load_replay(MICRO3D_TEST_DATA_DIR "/replay-v1.m3r");
+  EXPECT_EQ(r.meta.scenario, "random");
+  EXPECT_EQ(r.meta.seed, 1u);
+  EXPECT_EQ(r.frames.size(), 21u);
+  for (int side = 0; side < kSides; ++side) {
+    EXPECT_EQ(r.meta.sides[side].controller, "baseline");
+    EXPECT_EQ(r.meta.sides[side].label, "");
+    EXPECT_EQ(controller_label(r.meta, side), "baseline AI");
+  }
+  EXPECT_FALSE(r.meta.member.present);
+  EXPECT_EQ(side_description(r.meta, 0), "3 FVultures: baseline AI");
+  EXPECT_EQ(side_description(r.meta, 1), "30 FZealots: baseline AI");
+  EXPECT_EQ(side_composition(r.meta, 1), "30 FZealot");
+}
+
+TEST(ReplayFormat, SidesAreDescribedByUnitsAndController) {
+  Replay r = constructed_replay(3, 100);
+  r.meta.units = {{0, 0}, {0, 0}, {1, 0}, {1, 1}};
+  EXPECT_EQ(side_units(r.meta, 0), "2 Flyers + 1 Walker");
+  EXPECT_EQ(side_description(r.meta, 0), "2 Flyers + 1 Walker: kiting.yaml");
+  EXPECT_EQ(side_description(r.meta, 1), "1 Walker: baseline AI");
+  r.meta.sides[0].label.clear();
+  EXPECT_EQ(controller_label(r.meta, 0), "parameter file");
+  r.meta.sides[0].controller = "chromosome";
+  EXPECT_EQ(controller_label(r.meta, 0), "evolved chromosome");
 }
 
 TEST(ReplayFormat, SeekingGivesTheSameFramesAsReadingInOrder) {

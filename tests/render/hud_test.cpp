@@ -703,5 +703,42 @@ TEST(Hud, InvalidUtf8LeavesTheContextUsable) {
   EXPECT_GT(text, 0);
 }
 
+// Each side's row names its units, and a line under it its controller in a
+// tint of the side's colour; without controllers the panel is as it was.
+TEST(HudSides, UnitsAndControllerNameEachSide) {
+  const HudStyle style;
+  HudState s = sample_state();
+  const HudLayout plain = hud_layout(1280, 720, style, s);
+  EXPECT_EQ(plain.controller[0].w, 0);
+  s.side_units = {"3 FVultures", "30 FZealots"};
+  s.side_controllers = {"evolved member 83 (knee)", "baseline AI"};
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}, std::pair{426, 240}}) {
+    const HudLayout l = hud_layout(w, h, style, s);
+    EXPECT_GT(l.controller[0].w, 0);
+    EXPECT_LT(l.controller[0].y + l.controller[0].h, l.controller[1].y + 1e-9);
+    EXPECT_LT(l.controller[1].y + l.controller[1].h, l.damage_bar.y);
+    EXPECT_LE(l.survival_bar.y + l.survival_bar.h, l.panel.y + l.panel.h);
+    EXPECT_LT(l.panel.y + l.panel.h, l.banner.y);
+    EXPECT_LT(l.banner.y + l.banner.h, l.footer.y);
+  }
+  const HudLayout l = hud_layout(1280, 720, style, s);
+  Canvas with(1280, 720), without(1280, 720);
+  with.fill(kSky);
+  without.fill(kSky);
+  draw_hud(with.cr(), 1280, 720, s, style);
+  HudState none = s;
+  none.side_controllers = {"", ""};
+  draw_hud(without.cr(), 1280, 720, none, style);
+  for (int side = 0; side < 2; ++side) {
+    const HudRect& r = l.controller[side];
+    const Rgb tint = mix(style.side_colours[side], style.text, 0.35);
+    int tinted = 0;
+    for (int y = static_cast<int>(r.y); y < static_cast<int>(r.y + r.h); ++y)
+      for (int x = static_cast<int>(r.x); x < static_cast<int>(r.x + r.w); ++x)
+        tinted += close_to(with.at(x, y), tint, 12) && !same(with.at(x, y), without.at(x, y));
+    EXPECT_GT(tinted, 3 * l.font_px) << side;  // text, in the side's tint
+  }
+}
+
 }  // namespace
 }  // namespace micro3d::render

@@ -556,8 +556,8 @@ replay::Metadata reel_meta(const std::string& opponent_controller, int zealots, 
   m.types = {{"FVulture", 80, 64, 160, 1.5, 20}, {"FZealot", 100, 40, 40, 1.4, 16}};
   m.units = {{0, 0}};
   for (int k = 0; k < zealots; ++k) m.units.push_back({1, 1});
-  m.sides = {replay::SideInfo{"player", "chromosome", ""},
-             replay::SideInfo{"opponent", opponent_controller, ""}};
+  m.sides = {replay::SideInfo{"player", "chromosome", "", ""},
+             replay::SideInfo{"opponent", opponent_controller, "", ""}};
   m.member.present = member;
   return m;
 }
@@ -570,17 +570,23 @@ TEST(ReelTitle, NamesTheOpponentsTheReplaysHold) {
   ASSERT_EQ(lines.size(), 3u);
   EXPECT_EQ(lines[0], "Pareto-front members evolved by NSGA-II");
   EXPECT_EQ(lines[1], "2 skirmishes, damage done and survival");
-  EXPECT_EQ(lines[2], "against opponent 30 FZealot (the baseline AI)");
+  EXPECT_EQ(lines[2], "against 30 FZealots: baseline AI");
   // Co-evolved opponents, and a plain replay among members.
   const replay::Metadata evolved = reel_meta("chromosome", 30, false);
   lines = reel_title_lines(index, {&base, &evolved});
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[0], "Skirmish replays");
-  EXPECT_EQ(lines[3], "and opponent 30 FZealot (evolved chromosomes)");
+  EXPECT_EQ(lines[3], "and 30 FZealots: evolved chromosome");
   // A member on side 1 played side 0.
   index.replays = {{"c.m3r", 1, "s"}};
   lines = reel_title_lines(index, {&evolved});
-  EXPECT_EQ(lines.back(), "against player 1 FVulture (evolved chromosomes)");
+  EXPECT_EQ(lines.back(), "against 1 FVulture: evolved chromosome");
+  // A labelled side is named by its label.
+  replay::Metadata labelled = reel_meta("chromosome", 30, true);
+  labelled.sides[1].label = "co-evolved champion 8 of generation 74";
+  index.replays = {{"d.m3r", 0, "s"}};
+  lines = reel_title_lines(index, {&labelled});
+  EXPECT_EQ(lines.back(), "against 30 FZealots: co-evolved champion 8 of generation 74");
 }
 
 }  // namespace
