@@ -263,7 +263,11 @@ TEST_F(QuickExperiment, ResumingRedoesOnlyWhatIsMissing) {
     if (!timed) {
       EXPECT_EQ(now.second, was.second) << file;
     }
-    if (timed || file == "stats/evaluations.json" || file.rfind("figures/", 0) == 0) {
+    // The gallery reads the report's table, so it is written again after it
+    // (the same bytes: the table's numbers did not change).
+    const bool after_report = file == "gallery/index.html";
+    if (timed || after_report || file == "stats/evaluations.json" ||
+        file.rfind("figures/", 0) == 0) {
       EXPECT_GT(now.first, was.first) << file;
     } else {
       EXPECT_EQ(now.first, was.first) << file;
