@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -49,14 +50,20 @@ bool is_replay_of(const fs::path& path, const ChosenMember& m, const ScenarioCho
   }
 }
 
-// "evolved member 83 (knee)", "evolved member 12 (most-damage-done, knee)";
-// a member chosen by its id has no role to tell.
+// "evolved member 83 (knee)", "evolved member 12 (most damage, knee)": short
+// enough for a HUD line; a member chosen by its id has no role to tell.
 std::string member_label(const ChosenMember& m) {
   std::string label = "evolved member " + std::to_string(m.member->id);
   if (m.role.empty() || m.role == "member") return label;
-  std::string role = m.role;
-  for (std::size_t at = role.find('+'); at != std::string::npos; at = role.find('+', at))
-    role.replace(at, 1, ", ");
+  std::string role;
+  for (std::size_t start = 0; start <= m.role.size();) {
+    const std::size_t plus = std::min(m.role.find('+', start), m.role.size());
+    std::string part = m.role.substr(start, plus - start);
+    if (part == "most-damage-done") part = "most damage";
+    if (part == "most-survival") part = "most survival";
+    role += (role.empty() ? "" : ", ") + part;
+    start = plus + 1;
+  }
   return label + " (" + role + ")";
 }
 

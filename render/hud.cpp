@@ -313,7 +313,7 @@ void draw_side_row(cairo_t* cr, const PanelRows& rows, int side, const HudState&
   const HudRect& c = l.controller[side];
   if (c.w > 0 && !state.side_controllers[side].empty()) {
     TextLine controller;
-    fit_text(cr, style.font, state.side_controllers[side], false, 0.78 * fs, right - name_x, 0.8,
+    fit_text(cr, style.font, state.side_controllers[side], false, 0.78 * fs, right - name_x, 0.7,
              controller);
     set_rgb(cr, mix(style.side_colours[side], style.text, 0.35), alpha);
     show_text(cr, style.font, controller, name_x, baseline_in(c.y, c.h, controller.size));
