@@ -664,6 +664,15 @@ void draw_card(cairo_t* cr, int width, int height, const std::string& title,
   TextLine line;
   if (has_title) {
     fit_text(cr, style.font, title, true, title_px, max_w, 0.4, line);
+    // A title that would be cut ("micro3d paper experiment (quick scal...")
+    // breaks at its first ": " instead, the rest its first line.
+    const std::size_t colon = title.find(": ");
+    if (line.text == line.buf && colon != std::string::npos && colon > 0) {
+      std::vector<std::string> more{title.substr(colon + 2)};
+      more.insert(more.end(), lines.begin(), lines.end());
+      draw_card(cr, width, height, title.substr(0, colon), more, style);
+      return;
+    }
     set_rgb(cr, style.text);
     show_text(cr, style.font, line, w / 2 - line.width() / 2,
               baseline_in(y, 1.25 * title_px, line.size));

@@ -569,6 +569,27 @@ TEST(Card, FillsTheAreaAndCentresTheTitle) {
   }
 }
 
+// A title too long for the card breaks at its first ": ", the rest becoming
+// the first line, rather than being cut; a title that fits stays whole.
+TEST(Card, ALongTitleBreaksAtItsColon) {
+  const HudStyle style;
+  const std::string head = "micro3d paper experiment (quick scale)";
+  const std::string rest = "P_last's extremes and knee, the zealot run's extremes, every scenario";
+  Canvas broken(640, 360), expected(640, 360), whole(640, 360), short_title(640, 360);
+  draw_card(broken.cr(), 640, 360, head + ": " + rest, {"a line"}, style);
+  draw_card(expected.cr(), 640, 360, head, {rest, "a line"}, style);
+  int differ = 0;
+  for (int y = 0; y < 360; ++y)
+    for (int x = 0; x < 640; ++x) differ += !same(broken.at(x, y), expected.at(x, y));
+  EXPECT_EQ(differ, 0);
+  draw_card(whole.cr(), 640, 360, "run: 3", {"a line"}, style);
+  draw_card(short_title.cr(), 640, 360, "run", {"3", "a line"}, style);
+  differ = 0;
+  for (int y = 0; y < 360; ++y)
+    for (int x = 0; x < 640; ++x) differ += !same(whole.at(x, y), short_title.at(x, y));
+  EXPECT_GT(differ, 0);
+}
+
 TEST(Card, LongLinesShrinkToFit) {
   const HudStyle style;
   Canvas c(1280, 720);
