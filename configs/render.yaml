@@ -6,7 +6,8 @@ video:
   fps: 30
   speed: 4            # game seconds per video second
   crf: 20             # libx264 quality: lower is better and larger (0..51)
-  preset: medium      # libx264 preset (ultrafast .. veryslow)
+  preset: veryfast    # libx264 preset (ultrafast .. veryslow); medium: files a third larger
+                      # for 0.55 dB more PSNR, twice the encoding time (docs/PERFORMANCE.md)
   samples: 1          # multisample anti-aliasing; 1: none (lines and unit edges are
                       # antialiased by their shaders; 4 doubles the cost of a frame)
   hold_seconds: 1.5   # the last frame held this long at the end, with the outcome

@@ -23,8 +23,8 @@ struct VideoSettings {
   int width = 1280;
   int height = 720;
   int fps = 30;
-  int crf = 20;                   // libx264 constant rate factor, 0..51 (MP4 only)
-  std::string preset = "medium";  // libx264 preset (MP4 only)
+  int crf = 20;                     // libx264 constant rate factor, 0..51 (MP4 only)
+  std::string preset = "veryfast";  // libx264 preset (MP4 only)
 };
 
 // The video format `path`'s extension names (render/video_format.hpp): .mp4

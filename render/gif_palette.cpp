@@ -75,13 +75,24 @@ std::vector<Rgb> ColourHistogram::median_cut(int colours) const {
     std::stable_sort(
         entries.begin() + box.begin, entries.begin() + box.end,
         [axis](const Entry& a, const Entry& b) { return a.mean[axis] < b.mean[axis]; });
-    std::uint64_t total = 0;
-    for (std::size_t i = box.begin; i < box.end; ++i) total += entries[i].count;
-    // The weighted median, keeping at least one bin on each side.
+    // The cut along that axis that leaves the least squared error in the
+    // two halves (prefix sums over the sorted bins): it splits a few
+    // pixels of a far colour off first, where the weighted median would
+    // cut through the crowd beside them.
+    double n = 0, sum = 0, sum2 = 0;
+    for (std::size_t i = box.begin; i < box.end; ++i) {
+      const double w = static_cast<double>(entries[i].count), v = entries[i].mean[axis];
+      n += w, sum += w * v, sum2 += w * v * v;
+    }
+    double ln = 0, ls = 0, ls2 = 0, best = -1;
     std::size_t cut = box.begin + 1;
-    for (std::uint64_t below = entries[box.begin].count; cut < box.end - 1 && 2 * below < total;
-         ++cut)
-      below += entries[cut].count;
+    for (std::size_t k = box.begin + 1; k < box.end; ++k) {
+      const double w = static_cast<double>(entries[k - 1].count), v = entries[k - 1].mean[axis];
+      ln += w, ls += w * v, ls2 += w * v * v;
+      const double rn = n - ln, rs = sum - ls, rs2 = sum2 - ls2;
+      const double error = (ls2 - ls * ls / ln) + (rs2 - rs * rs / rn);
+      if (best < 0 || error < best) best = error, cut = k;
+    }
     Box low{box.begin, cut}, high{cut, box.end};
     measure(low);
     measure(high);

@@ -9,8 +9,10 @@
 //    frame (a histogram at 5 bits a channel keeping each bin's exact mean),
 //    so the whole clip shares one global palette and no frame's colours
 //    shift against another's. The box split next is the one with the
-//    largest squared error, not the most pixels, so a few pixels of a
-//    distinct colour (a side's units, a tracer) still get their own entry.
+//    largest squared error, not the most pixels, and it is cut where the
+//    halves' squared error is least, not at the median, so a small patch
+//    of a distinct colour (a side's units, a tracer; 0.04% of the pixels
+//    in gif_palette_test) gets its own entry.
 //  - Floyd-Steinberg error diffusion, serpentine, on the exact colours. Plain
 //    error diffusion makes a still background shimmer from frame to frame
 //    (a change anywhere shifts the error of everything after it), which

@@ -45,7 +45,7 @@ void add_common(CLI::App& cmd, Common& c, bool still) {
       ->check(CLI::Range(0.01, 1000.0));
   cmd.add_option("--crf", c.crf, "libx264 quality, 0..51 (default 20; .mp4 only)")
       ->check(CLI::Range(0, 51));
-  cmd.add_option("--preset", c.preset, "libx264 preset (default medium; .mp4 only)")
+  cmd.add_option("--preset", c.preset, "libx264 preset (default veryfast; .mp4 only)")
       ->check(CLI::IsMember(x264_presets()));
   cmd.add_option("--camera", c.camera, "Camera: " + micro3d::name_list(kCameraModeNames))
       ->check(CLI::IsMember(micro3d::names_of(kCameraModeNames)));

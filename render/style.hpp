@@ -54,7 +54,7 @@ struct RenderStyle {
   int fps = 30;
   double speed = 4;  // game seconds per video second
   int crf = 20;
-  std::string preset = "medium";
+  std::string preset = "veryfast";
   int samples = 1;            // MSAA; 1: none, the shaders antialias (scene_renderer.hpp)
   double hold_seconds = 1.5;  // video seconds the last frame is held, with the outcome
   // The sides' colours are hud.side_colours, the one place the scene, its

@@ -101,12 +101,9 @@ EncoderSpec spec_of(VideoFormat format, const VideoSettings& s) {
     case VideoFormat::kWebp:
       // Each frame lossy. The muxer's loop count (1 by default: play once)
       // goes into the animation's header: 0 loops for ever, as GIFs do.
-      return {"webp",
-              "libwebp_anim",
-              ".webp",
-              AV_PIX_FMT_BGRA,
-              false,
-              {{"quality", std::string(kWebpQuality)}, {"lossless", "0"}},
+      return {"webp",         "libwebp_anim",
+              ".webp",        AV_PIX_FMT_BGRA,
+              false,          {{"quality", std::string(kWebpQuality)}, {"lossless", "0"}},
               {{"loop", "0"}}};
     case VideoFormat::kGif:
       break;

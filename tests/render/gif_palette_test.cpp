@@ -33,17 +33,24 @@ TEST(GifPalette, AFewColoursAreKeptExactly) {
             std::set<Rgb>(colours.begin(), colours.end()));
 }
 
+// A picture of many colours (a red-green gradient: 1024 of the histogram's
+// bins) and 100 pixels of a far colour beside its 262 144 (0.04%, less than
+// one unit's dart in one 720p frame): the cut by squared error gives them
+// their own entry, where a cut by population folds them into the
+// gradient's nearest box. (20 pixels are folded: 0.008% is not worth an
+// entry against the gradient's own error.)
 TEST(GifPalette, AFewPixelsOfADistinctColourGetTheirOwnEntry) {
   ColourHistogram histogram;
-  std::vector<std::uint8_t> greys;
-  for (int v = 0; v < 256; ++v)
-    for (int k = 0; k < 400; ++k)
-      greys.insert(greys.end(), {std::uint8_t(v), std::uint8_t(v), std::uint8_t(v)});
-  histogram.add(greys.data(), greys.size() / 3);
-  const auto orange = flat(20, {250, 120, 40});  // 20 pixels in 102 420
-  histogram.add(orange.data(), 20);
-  const std::vector<Rgb> palette = histogram.median_cut(16);
-  EXPECT_EQ(palette.size(), 16u);
+  std::vector<std::uint8_t> gradient;
+  for (int r = 0; r < 256; ++r)
+    for (int g = 0; g < 256; ++g)
+      for (int k = 0; k < 4; ++k)
+        gradient.insert(gradient.end(), {std::uint8_t(r), std::uint8_t(g), 128});
+  histogram.add(gradient.data(), gradient.size() / 3);
+  const auto orange = flat(100, {250, 120, 40});
+  histogram.add(orange.data(), 100);
+  const std::vector<Rgb> palette = histogram.median_cut(255);
+  EXPECT_EQ(palette.size(), 255u);
   EXPECT_NE(std::find(palette.begin(), palette.end(), Rgb{250, 120, 40}), palette.end());
 }
 

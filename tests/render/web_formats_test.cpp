@@ -163,7 +163,7 @@ TEST_F(WebFormatsTest, GifHasOnePaletteForTheClipAndDecodesBack) {
     ASSERT_EQ(h, 160);
     // 255 colours for gradients in all three channels, a hard case: FFmpeg's
     // palettegen + paletteuse make 24.7 dB of these 20 frames on average
-    // (21.7 at worst), this sink 24.7 (21.7); these three make 24.4 to 26.4.
+    // (21.7 at worst), this sink 24.8 (21.9).
     EXPECT_GT(psnr_rgb(rgb, to_rgb(synthetic_frame(w, h, index))), 24.0) << "frame " << index;
   }
 }
