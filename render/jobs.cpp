@@ -10,6 +10,7 @@
 #include "render/gl_context.hpp"
 #include "render/progress.hpp"
 #include "render/render_error.hpp"
+#include "render/video_format.hpp"
 #include "replays/behaviour.hpp"
 #include "replays/member_replay.hpp"
 #include "replays/replay_index.hpp"
@@ -271,11 +272,14 @@ void play_reel(const Reel& reel, const RenderStyle& style, const OutputOptions& 
       emit(1);
     }
   }
-  // The back-end that really drew the frames (OSMesa or EGL), and the encoder.
+  // The back-end that really drew the frames (OSMesa or EGL), and the
+  // encoding of the file being written (none for raw or PNG frames).
   const std::string backend = std::string(gl->backend()) == "egl" ? "EGL" : "OSMesa";
+  std::string made = "rendered off-screen with " + backend;
+  if (!o.out.empty() && o.frame_time < 0 && o.png_frames.empty() && o.raw.empty())
+    made += ", encoded as " + encoding_of(video_format_of(o.out));
   compositor.card("micro3d",
-                  {"after Louis and Liu, \"Multi-objective evolution for 3D RTS Micro\"",
-                   "rendered off-screen with " + backend + ", encoded with libx264"},
+                  {"after Louis and Liu, \"Multi-objective evolution for 3D RTS Micro\"", made},
                   image);
   emit(title_frames);
   sink->finish();

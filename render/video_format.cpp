@@ -39,4 +39,18 @@ int height_for_width(int width, int style_w, int style_h) {
   return std::max(16, static_cast<int>(h + (h % 2)));
 }
 
+std::string encoding_of(VideoFormat format) {
+  switch (format) {
+    case VideoFormat::kMp4:
+      return "H.264 (libx264)";
+    case VideoFormat::kWebm:
+      return "VP9 (libvpx-vp9)";
+    case VideoFormat::kGif:
+      return "GIF (a palette per clip, dithered)";
+    case VideoFormat::kWebp:
+      return "animated WebP (libwebp)";
+  }
+  return "";
+}
+
 }  // namespace micro3d::render

@@ -26,6 +26,11 @@ VideoFormat video_format_of(const std::string& path);
 // ".mp4", ".webm", ".gif", ".webp".
 std::string extension_of(VideoFormat format);
 
+// How the format is encoded, for a reel's closing card: "H.264 (libx264)",
+// "VP9 (libvpx-vp9)", "GIF (a palette per clip, dithered)", "animated WebP
+// (libwebp)".
+std::string encoding_of(VideoFormat format);
+
 // GIF and animated WebP are for READMEs, slides and issue trackers, where a
 // 720p 30 fps animation is tens of megabytes and plays badly: unless the user
 // asks for a size or a rate, they are written 480 pixels wide (the height

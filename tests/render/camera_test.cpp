@@ -32,8 +32,8 @@ replay::Replay constructed(double seconds) {
   r.meta.world_max = {3000, 2000, 500};
   r.meta.types = {{"FVulture", 80, 64, 256, 1.1, 20}, {"FZealot", 160, 40, 224, 1.24, 32}};
   r.meta.units = {{0, 0}, {1, 1}};
-  r.meta.sides[0] = {"player", "params", ""};
-  r.meta.sides[1] = {"opponent", "baseline", ""};
+  r.meta.sides[0] = {"player", "params", "", ""};
+  r.meta.sides[1] = {"opponent", "baseline", "", ""};
   const int frames = static_cast<int>(std::lround(seconds / 0.1)) + 1;
   for (int t = 0; t < frames; ++t) {
     replay::Frame f;

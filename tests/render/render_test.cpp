@@ -17,6 +17,7 @@
 #include "render/playback.hpp"
 #include "render/render_error.hpp"
 #include "render/style.hpp"
+#include "render/video_format.hpp"
 #include "replays/replay_index.hpp"
 #include "replays/replay_reader.hpp"
 #include "replays/replay_writer.hpp"
@@ -49,8 +50,8 @@ replay::Replay tiny_replay(double seconds, double radius = 150) {
   r.meta.world_max = {2000, 2000, 500};
   r.meta.types = {{"FVulture", 80, 64, 256, 1.1, 20}, {"FZealot", 160, 40, 224, 1.24, 32}};
   r.meta.units = {{0, 0}, {1, 1}};
-  r.meta.sides[0] = {"player", "params", ""};
-  r.meta.sides[1] = {"opponent", "baseline", ""};
+  r.meta.sides[0] = {"player", "params", "", ""};
+  r.meta.sides[1] = {"opponent", "baseline", "", ""};
   const int frames = static_cast<int>(std::lround(seconds / 0.1)) + 1;
   for (int t = 0; t < frames; ++t) {
     replay::Frame f;
@@ -560,6 +561,14 @@ replay::Metadata reel_meta(const std::string& opponent_controller, int zealots, 
              replay::SideInfo{"opponent", opponent_controller, "", ""}};
   m.member.present = member;
   return m;
+}
+
+// The reel's closing card says how the file it closes is encoded.
+TEST(ReelClosing, NamesTheEncodingOfEachFormat) {
+  EXPECT_EQ(encoding_of(video_format_of("a.mp4")), "H.264 (libx264)");
+  EXPECT_EQ(encoding_of(video_format_of("a.WEBM")), "VP9 (libvpx-vp9)");
+  EXPECT_EQ(encoding_of(video_format_of("a.gif")), "GIF (a palette per clip, dithered)");
+  EXPECT_EQ(encoding_of(video_format_of("a.webp")), "animated WebP (libwebp)");
 }
 
 // The title card names what the reel really holds: whom its members played.
