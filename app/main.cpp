@@ -66,6 +66,10 @@ int run_command(int argc, char** argv) {
   } catch (const micro3d::InputError& e) {
     std::fprintf(stderr, "micro3d: %s\n", e.what());
     return micro3d::kExitBadInput;
+  } catch (const micro3d::RunInterrupted& e) {
+    // An experiment's run stopped at its checkpoint (Ctrl-C).
+    std::fprintf(stderr, "micro3d: %s\n", e.what());
+    return micro3d::kExitInterrupted;
   } catch (const micro3d::EvaluationInterrupted&) {
     // Under mpirun, a Ctrl-C while a command scored genomes outside a run
     // driver (evaluate, the experiment's statistics): nothing was written.

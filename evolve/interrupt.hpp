@@ -22,6 +22,14 @@ class EvaluationInterrupted : public std::runtime_error {
   EvaluationInterrupted() : std::runtime_error("interrupted") {}
 };
 
+// A run stopped by Ctrl-C at a consistent checkpoint, seen by a caller that
+// cannot return the run driver's RunResult (an experiment's stage): the
+// command exits 130 with this message, as `evolve` does.
+class RunInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class InterruptGuard {
  public:
   InterruptGuard();

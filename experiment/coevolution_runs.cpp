@@ -6,6 +6,7 @@
 #include "evolve/evaluation_backend.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
+#include "evolve/interrupt.hpp"
 #include "evolve/run_directory.hpp"
 #include "evolve/run_yaml.hpp"
 #include "experiment/evolution_stage.hpp"
@@ -35,7 +36,7 @@ void coevolve_run(const CoevolutionContext& c, const CoevolutionSpec& spec, std:
   s.progress = !c.o.quiet;
   fs::create_directories(dir);
   if (run_coevolution(*game, s) == RunResult::kInterrupted)
-    throw InputError(dir.string() + ": interrupted; run the same command again to continue");
+    throw RunInterrupted(dir.string() + ": interrupted; run the same command again to continue");
 }
 
 // A run writes each generation's populations, then its other files, the

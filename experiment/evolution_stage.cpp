@@ -6,6 +6,7 @@
 #include "evolve/evaluation_backend.hpp"
 #include "evolve/evolution_run.hpp"
 #include "evolve/experiment_setup.hpp"
+#include "evolve/interrupt.hpp"
 #include "evolve/run_directory.hpp"
 #include "evolve/run_yaml.hpp"
 
@@ -31,7 +32,7 @@ void evolve_run(const SimConfig& sim, int threads, bool quiet, const std::string
   s.progress = !quiet;
   if (!s.resume) fs::create_directories(dir / "population");
   if (run_evolution(*problem, s) == RunResult::kInterrupted)
-    throw InputError(dir.string() + ": interrupted; run the same command again to continue");
+    throw RunInterrupted(dir.string() + ": interrupted; run the same command again to continue");
 }
 
 }  // namespace

@@ -90,6 +90,20 @@ TEST(ExperimentCli, PaperChainRunsItsStagesInOrderAndKeepsItsChain) {
   fs::remove_all(configs);
 }
 
+// Ctrl-C during a run stage: the run stops at its checkpoint and the
+// command exits 130, as `evolve` does (not 2, bad input), saying how to go on.
+TEST(ExperimentCli, InterruptExitsOneThirty) {
+  const std::string dir = temp_path("paper-interrupted");
+  const std::string command =
+      "experiment paper --scale quick --quiet --no-videos --threads 1 --out " + dir;
+  const CommandResult r =
+      run_program("timeout", "--preserve-status -s INT 2 " MICRO3D_BINARY " " + command);
+  ASSERT_EQ(r.code, 130) << r.err;
+  EXPECT_NE(r.err.find("interrupted; run the same command again to continue"), std::string::npos)
+      << r.err;
+  fs::remove_all(dir);
+}
+
 TEST(ExperimentCli, BadScaleIsBadInput) {
   expect_bad_input("experiment paper --scale huge --out " + temp_path("x"), "--scale");
   expect_bad_input("experiment paper", "--out");
