@@ -34,5 +34,5 @@ target_compile_definitions(cluster_benchmark PRIVATE MICRO3D_CONFIG_DIR="${MICRO
 
 # Not a Google Benchmark: the scaling model of docs/PERFORMANCE.md, "Cluster".
 add_executable(cluster_model cluster_model.cpp)
-target_link_libraries(cluster_model PRIVATE micro3d_cluster)
+target_link_libraries(cluster_model PRIVATE micro3d_cluster CLI11::CLI11)
 target_compile_definitions(cluster_model PRIVATE MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")

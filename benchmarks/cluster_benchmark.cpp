@@ -10,6 +10,7 @@
 // less the worker's time in skirmishes (us), and the bytes each way.
 #include <benchmark/benchmark.h>
 
+#include <time.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -107,6 +108,57 @@ BENCHMARK(BM_PacketRoundTrip)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(10);
+
+// Rank 0's cost per message (the scaling model's `--master-us`): a batch of
+// 4096 one-tick skirmishes, which a worker plays in microseconds, so result
+// messages reach rank 0 about as fast as the protocol can move them. Rank
+// 0's process CPU time per result message (receiving, decoding, refilling
+// the worker: everything it does per message, MPI's share included), its
+// in-dispatcher handling time alone, and the share of its wall time it was
+// on a core (near 1: the CPU figure is the saturated cost; lower: it also
+// holds the polls of an idle rank 0, so it is an upper bound).
+void BM_MasterPerMessage(benchmark::State& state) {
+  cluster::ClusterBackend* backend = session ? session->backend() : nullptr;
+  if (!backend) {
+    state.SkipWithError("needs workers: mpirun -np 2 ...");
+    return;
+  }
+  ExperimentSpec e = load_experiment(MICRO3D_CONFIG_DIR "/experiments/paper-vultures.yaml");
+  e.tick_limit = 1;
+  cluster::Dispatcher& dispatcher = backend->dispatcher();
+  const std::uint32_t recipe =
+      dispatcher.define(cluster::RecipeKind::kProblem,
+                        cluster::problem_recipe(sim(), make_problem_spec(sim(), e, 1, threads)));
+  constexpr int kTasks = 4096;
+  const std::vector<Genome> g = random_genomes(64, kChromosomeBits, 5);
+  std::vector<double> out(2 * kTasks);
+  double cpu_us = 0, wall_us = 0, handling_us = 0, messages = 0, results = 0;
+  auto cpu_now = [] {
+    timespec t{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e6 + t.tv_nsec * 1e-3;
+  };
+  for (auto _ : state) {
+    cluster::BatchStats stats;
+    const double cpu0 = cpu_now();
+    const auto start = std::chrono::steady_clock::now();
+    dispatcher.run(
+        recipe, 0, kTasks,
+        [&](int t, cluster::ByteWriter& w) { w.u32(t % 3), w.genome(g[t % g.size()]); }, 2, out, {},
+        &stats);
+    wall_us +=
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+    cpu_us += cpu_now() - cpu0;
+    handling_us += stats.handling_us, messages += stats.result_messages, results += kTasks;
+  }
+  dispatcher.forget(recipe);
+  state.counters["cpu_us_per_message"] = cpu_us / messages;
+  state.counters["handling_us_per_message"] = handling_us / messages;
+  state.counters["results_per_message"] = results / messages;
+  state.counters["wall_us_per_message"] = wall_us / messages;
+  state.counters["rank0_busy"] = cpu_us / wall_us;
+}
+BENCHMARK(BM_MasterPerMessage)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5);
 
 // The spread of skirmish lengths (for the generation barrier of the
 // scaling model): every skirmish of 200 random genomes on the training

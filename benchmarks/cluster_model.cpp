@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "cluster/packet_plan.hpp"
 #include "evolve/experiment_setup.hpp"
 #include "evolve/micro_problem.hpp"
@@ -66,7 +68,7 @@ struct Policy {
 
 struct Costs {
   double round_trip_us;  // one packet there and back, less the skirmishes
-  double master_us;      // rank 0's own time per packet (encode, send, receive, decode)
+  double master_us;      // rank 0's own time per message it sends or receives
   double serial_ms;      // rank 0's serial work per generation (NSGA-II)
 };
 
@@ -102,7 +104,7 @@ double simulate(const std::vector<double>& d, const std::vector<int>& scenario,
   int next = 0;
   double master_free = 0;
   const int total = nodes * threads;
-  // As Dispatcher::run: top worker w up, rank 0 busy master_us per packet.
+  // As Dispatcher::run: top worker w up, rank 0 busy master_us per packet sent.
   auto feed = [&](int w, double t) {
     for (int k;
          (k = cluster::packet_size(n - next, threads, total, held[w], policy.fixed_packet)) > 0;) {
@@ -147,30 +149,53 @@ double simulate(const std::vector<double>& d, const std::vector<int>& scenario,
   return end + 1000 * c.serial_ms;
 }
 
-double arg(int argc, char** argv, const std::string& name, double fallback) {
-  for (int k = 1; k + 1 < argc; ++k)
-    if (argv[k] == name) return std::atof(argv[k + 1]);
-  return fallback;
-}
-
-std::string text_arg(int argc, char** argv, const std::string& name) {
-  for (int k = 1; k + 1 < argc; ++k)
-    if (argv[k] == name) return argv[k + 1];
-  return "";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string population = text_arg(argc, argv, "--population");
-  const int random = static_cast<int>(arg(argc, argv, "--random", population.empty() ? 200 : 0));
-  const Costs costs{arg(argc, argv, "--round-trip-us", 120), arg(argc, argv, "--master-us", 15),
-                    arg(argc, argv, "--serial-ms", 1.8)};
-  const int generations = static_cast<int>(arg(argc, argv, "--generations", 20));
+  CLI::App app{
+      "The cluster scaling model (docs/PERFORMANCE.md, \"Cluster\"): times every skirmish of "
+      "a population here, then simulates a generation's master/worker evaluation on 1 to 32 "
+      "nodes of 32 cores and prints the efficiency.",
+      "cluster_model"};
+  std::string population;
+  int random = -1, generations = 20;
+  Costs costs{120, 15, 1.8};
+  app.add_option("--population", population, "a run's population CSV (population/gen-NNN.csv)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--random", random,
+                 "random chromosomes besides (default: 200 without --population)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--round-trip-us", costs.round_trip_us, "a message's round trip, us")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--master-us", costs.master_us, "rank 0's time per message sent or received, us")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--serial-ms", costs.serial_ms, "rank 0's serial work per generation, ms")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--generations", generations, "generations drawn per point")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return e.get_exit_code() == 0 ? app.exit(e) : (app.exit(e), 2);
+  }
+  if (random < 0) random = population.empty() ? 200 : 0;
   std::vector<Genome> genomes;
-  if (!population.empty())
-    for (const Individual& i : read_population_csv(population, {"damage_done", "survival"}))
-      genomes.push_back(i.genome);
+  try {
+    if (!population.empty())
+      for (const Individual& i : read_population_csv(population, {"damage_done", "survival"}))
+        genomes.push_back(i.genome);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "cluster_model: %s\n", e.what());
+    return 2;
+  }
+  if (genomes.empty() && random == 0) {
+    std::fprintf(stderr, "cluster_model: no genomes (give --population or --random N > 0)\n");
+    return 2;
+  }
   for (const Genome& g : random_genomes(random, kChromosomeBits, 77)) genomes.push_back(g);
   const Skirmishes s = measure(genomes);
 
@@ -194,7 +219,7 @@ int main(int argc, char** argv) {
     std::printf("  scenario %d: mean %.0f us\n", k, scenario_mean[k]);
   }
   std::printf(
-      "costs: round trip %.0f us per packet, rank 0 %.0f us per packet, serial %.2f ms "
+      "costs: round trip %.0f us per message, rank 0 %.1f us per message, serial %.2f ms "
       "per generation\n\n",
       costs.round_trip_us, costs.master_us, costs.serial_ms);
 

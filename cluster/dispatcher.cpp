@@ -123,7 +123,8 @@ void Dispatcher::run(std::uint32_t id, int generation, int tasks,
     }
     if (m->tag != Tag::kResult)
       throw std::runtime_error("cluster: unexpected message from rank " + std::to_string(m->rank));
-    if (stats) stats->bytes_received += m->bytes.size();
+    const auto arrived = std::chrono::steady_clock::now();
+    if (stats) stats->bytes_received += m->bytes.size(), ++stats->result_messages;
     ByteReader in(m->bytes);
     for (std::uint32_t k = 0, n = in.u32(); k < n; ++k) {
       const std::uint64_t packet = in.u64();
@@ -145,6 +146,10 @@ void Dispatcher::run(std::uint32_t id, int generation, int tasks,
       if (--it->second.left == 0) in_flight.erase(it);
     }
     feed(m->rank - 1);
+    if (stats)
+      stats->handling_us +=
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - arrived)
+              .count();
   }
 }
 

@@ -33,6 +33,10 @@ struct WorkerInfo {
 struct BatchStats {
   int packets = 0;
   std::uint64_t bytes_sent = 0, bytes_received = 0;
+  int result_messages = 0;
+  // Rank 0's time from a result message's arrival to the worker's refill
+  // sent (decoding, bookkeeping, encoding; not the receive itself).
+  double handling_us = 0;
   std::vector<std::uint32_t> task_micros;  // task t's wall time on its worker, by t
 };
 
