@@ -6,35 +6,14 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "report/html_text.hpp"
+
 namespace micro3d::report {
 namespace {
 
 cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
   static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
   return CAIRO_STATUS_SUCCESS;
-}
-
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
 }
 
 void check_cairo(cairo_status_t status, const std::string& path) {
@@ -60,7 +39,8 @@ std::string render_svg(const std::string& title, const std::string& path, int wi
   if (!title.empty()) {
     const std::size_t open = svg.find("<svg");
     const std::size_t end = open == std::string::npos ? open : svg.find('>', open);
-    if (end != std::string::npos) svg.insert(end + 1, "\n<title>" + xml_escape(title) + "</title>");
+    if (end != std::string::npos)
+      svg.insert(end + 1, "\n<title>" + html_escape(title) + "</title>");
   }
   return svg;
 }

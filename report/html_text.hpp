@@ -9,7 +9,8 @@
 
 namespace micro3d::report {
 
-// & < > " ' escaped: safe in element content and in quoted attributes.
+// & < > " ' escaped: safe in element content and in quoted attributes, in
+// HTML and in XML (the figures' SVG titles).
 std::string html_escape(std::string_view text);
 
 // A table cell's markdown: `code` and **strong** spans become <code> and
