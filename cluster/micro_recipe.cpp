@@ -53,29 +53,53 @@ std::vector<ScenarioSpec> get_scenarios(ByteReader& in, const SimConfig& sim) {
   return scenarios;
 }
 
+// What both recipes begin with: the configuration texts and the tick limit.
+void put_model(ByteWriter& out, const SimConfig& sim, const SkirmishModel& model) {
+  put_sim(out, sim);
+  out.i32(model.world.tick_limit);
+}
+
+// Sets the model's world and unit types; returns the configuration.
+SimConfig get_model(ByteReader& in, SkirmishModel& model) {
+  SimConfig sim = get_sim(in);
+  model.world = sim.world;
+  model.world.tick_limit = in.i32();
+  model.types = sim.units;
+  return sim;
+}
+
+// And what they end with: how placements are drawn, and the threads.
+template <class Spec>
+void put_placement_rule(ByteWriter& out, const Spec& spec) {
+  out.u64(spec.seed);
+  out.u32(spec.redraw_placements ? 1 : 0);
+}
+
+template <class Spec>
+void get_placement_rule(ByteReader& in, int threads, Spec& spec) {
+  spec.seed = in.u64();
+  spec.redraw_placements = in.u32() != 0;
+  spec.threads = threads;
+}
+
 }  // namespace
 
 std::vector<char> problem_recipe(const SimConfig& sim, const MicroProblemSpec& spec) {
   ByteWriter out;
-  put_sim(out, sim);
-  out.i32(spec.model.world.tick_limit);
+  put_model(out, sim, spec.model);
   out.i32(spec.evolving_side);
   put_ints(out, spec.composition);
   put_scenarios(out, spec.scenarios);
   const int fixed = 1 - spec.evolving_side;
   put_ints(out, side_composition(spec.scenarios.at(0), fixed).types);
   out.text(side_controller_yaml(spec.model.controllers[fixed], spec.model.types));
-  out.u64(spec.seed);
-  out.u32(spec.redraw_placements ? 1 : 0);
+  put_placement_rule(out, spec);
   return out.take();
 }
 
 MicroProblemSpec problem_from_recipe(ByteReader& in, int threads) {
-  const SimConfig sim = get_sim(in);
   MicroProblemSpec spec;
-  spec.model.world = sim.world;
-  spec.model.world.tick_limit = in.i32();
-  spec.model.types = sim.units;
+  const SimConfig sim = get_model(in, spec.model);
   spec.evolving_side = in.i32();
   if (spec.evolving_side != kPlayer && spec.evolving_side != kOpponent)
     throw std::runtime_error("problem recipe: bad evolving side");
@@ -86,34 +110,25 @@ MicroProblemSpec problem_from_recipe(ByteReader& in, int threads) {
   spec.model.controllers[fixed] =
       parse_side_controller("fixed controller (from rank 0)", in.text(), sim.units, fixed_types);
   spec.model.controllers[spec.evolving_side] = sim.baseline;  // replaced by each genome
-  spec.seed = in.u64();
-  spec.redraw_placements = in.u32() != 0;
-  spec.threads = threads;
+  get_placement_rule(in, threads, spec);
   return spec;
 }
 
 std::vector<char> game_recipe(const SimConfig& sim, const MicroGameSpec& spec) {
   ByteWriter out;
-  put_sim(out, sim);
-  out.i32(spec.model.world.tick_limit);
+  put_model(out, sim, spec.model);
   for (const auto& c : spec.composition) put_ints(out, c);
   put_scenarios(out, spec.scenarios);
-  out.u64(spec.seed);
-  out.u32(spec.redraw_placements ? 1 : 0);
+  put_placement_rule(out, spec);
   return out.take();
 }
 
 MicroGameSpec game_from_recipe(ByteReader& in, int threads) {
-  const SimConfig sim = get_sim(in);
   MicroGameSpec spec;
-  spec.model.world = sim.world;
-  spec.model.world.tick_limit = in.i32();
-  spec.model.types = sim.units;
+  const SimConfig sim = get_model(in, spec.model);
   for (auto& c : spec.composition) c = get_ints(in);
   spec.scenarios = get_scenarios(in, sim);
-  spec.seed = in.u64();
-  spec.redraw_placements = in.u32() != 0;
-  spec.threads = threads;
+  get_placement_rule(in, threads, spec);
   return spec;
 }
 
