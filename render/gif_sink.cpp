@@ -43,15 +43,7 @@ class GifSink final : public FrameSink {
   }
 
   void consume(const Image& frame) override {
-    if (frame.width != settings_.width || frame.height != settings_.height) {
-      encoder_.fail("a frame of " + std::to_string(frame.width) + "x" +
-                    std::to_string(frame.height) + " came for a video of " +
-                    std::to_string(settings_.width) + "x" + std::to_string(settings_.height));
-    }
-    if (frame.stride < 4 * frame.width ||
-        frame.pixels.size() < static_cast<std::size_t>(frame.stride) * frame.height) {
-      encoder_.fail("a frame's rows do not fit in its pixel buffer");
-    }
+    encoder_.check_frame(frame);
     std::uint8_t* out = rgb_.data();
     for (int y = 0; y < frame.height; ++y) {
       const std::uint8_t* p = frame.row(y);

@@ -96,6 +96,18 @@ void LibavEncoder::finish() {
   finished_ = true;
 }
 
+void LibavEncoder::check_frame(const Image& frame) const {
+  const AVCodecContext& c = *codec_;
+  if (frame.width != c.width || frame.height != c.height) {
+    fail("a frame of " + std::to_string(frame.width) + "x" + std::to_string(frame.height) +
+         " came for a video of " + std::to_string(c.width) + "x" + std::to_string(c.height));
+  }
+  if (frame.stride < 4 * frame.width ||
+      frame.pixels.size() < static_cast<std::size_t>(frame.stride) * frame.height) {
+    fail("a frame's rows do not fit in its pixel buffer");
+  }
+}
+
 void LibavEncoder::fail(const std::string& what) const {
   throw RenderFailure(file_->path() + ": " + what);
 }

@@ -17,6 +17,7 @@ extern "C" {
 }
 
 #include "base/atomic_file.hpp"
+#include "render/image.hpp"
 #include "render/libav_handles.hpp"
 
 namespace micro3d::render {
@@ -50,6 +51,9 @@ class LibavEncoder {
   void finish();
 
   const std::string& path() const { return file_->path(); }
+  // Fails unless `frame` is the video's size and its rows fit its buffer
+  // (the sinks read them through bare pointers).
+  void check_frame(const Image& frame) const;
   [[noreturn]] void fail(const std::string& what) const;
   void check(int code, const std::string& what) const;
 

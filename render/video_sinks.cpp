@@ -115,8 +115,7 @@ EncoderSpec spec_of(VideoFormat format, const VideoSettings& s) {
 class EncodedSink final : public FrameSink {
  public:
   EncodedSink(const std::string& path, VideoFormat format, const VideoSettings& settings)
-      : settings_(settings),
-        encoder_(path, settings.width, settings.height, settings.fps, spec_of(format, settings)) {
+      : encoder_(path, settings.width, settings.height, settings.fps, spec_of(format, settings)) {
     const AVPixelFormat out = spec_of(format, settings).pix_fmt;
     if (out == AV_PIX_FMT_BGRA) return;  // copied as it is
     scaler_.reset(sws_getContext(settings.width, settings.height, AV_PIX_FMT_BGRA, settings.width,
@@ -131,16 +130,7 @@ class EncodedSink final : public FrameSink {
   }
 
   void consume(const Image& frame) override {
-    if (frame.width != settings_.width || frame.height != settings_.height) {
-      encoder_.fail("a frame of " + std::to_string(frame.width) + "x" +
-                    std::to_string(frame.height) + " came for a video of " +
-                    std::to_string(settings_.width) + "x" + std::to_string(settings_.height));
-    }
-    // sws_scale and the copy read the rows through a bare pointer.
-    if (frame.stride < 4 * frame.width ||
-        frame.pixels.size() < static_cast<std::size_t>(frame.stride) * frame.height) {
-      encoder_.fail("a frame's rows do not fit in its pixel buffer");
-    }
+    encoder_.check_frame(frame);
     AVFrame& picture = encoder_.picture();
     if (scaler_) {
       const std::uint8_t* planes[1] = {frame.pixels.data()};
@@ -159,7 +149,6 @@ class EncodedSink final : public FrameSink {
   void finish() override { encoder_.finish(); }
 
  private:
-  VideoSettings settings_;
   LibavEncoder encoder_;
   av::Scaler scaler_;
 };
