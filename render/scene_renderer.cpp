@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "render/instance_frame_glsl.hpp"
 #include "render/render_error.hpp"
 #include "render/wide_lines.hpp"
 
@@ -17,7 +18,7 @@ namespace {
 
 constexpr int kPackInvertMesa = 0x8758;  // GL_MESA_pack_invert: read rows top-down
 
-const char* kMeshVertex = R"(#version 330 core
+const std::string kMeshVertex = std::string("#version 330 core\n") + kInstanceFrameGlsl + R"(
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec3 i_position;
@@ -29,14 +30,10 @@ uniform float u_shadow;  // 1: flattened onto the ground as a shadow
 out vec3 v_normal;
 out vec4 v_colour;
 void main() {
-  vec3 forward = normalize(i_heading);
-  vec3 right = cross(forward, vec3(0.0, 0.0, 1.0));
-  right = length(right) < 1e-4 ? vec3(0.0, -1.0, 0.0) : normalize(right);
-  vec3 up = cross(right, forward);
-  vec3 local = a_position * i_size;
-  vec3 world = i_position + forward * local.x - right * local.y + up * local.z;
+  InstanceFrame f = instance_frame(i_heading);
+  vec3 world = in_frame(f, i_position, a_position * i_size);
   if (u_shadow > 0.5) world.z = 0.5;
-  v_normal = forward * a_normal.x - right * a_normal.y + up * a_normal.z;
+  v_normal = in_frame(f, vec3(0.0), a_normal);
   v_colour = i_colour;
   gl_Position = u_view_projection * vec4(world, 1.0);
 }
@@ -238,7 +235,7 @@ bool SceneRenderer::probe_pack_invert() {
 }
 
 void SceneRenderer::build_programs() {
-  mesh_program_ = link(gl_, kMeshVertex, kMeshFragment);
+  mesh_program_ = link(gl_, kMeshVertex.c_str(), kMeshFragment);
   line_program_ = link(gl_, kWideLineVertex.c_str(), kWideLineFragment);
   edge_program_ = link(gl_, kMeshEdgeVertex.c_str(), kWideLineFragment);
   sky_program_ = link(gl_, kSkyVertex, kSkyFragment);

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include "render/instance_frame_glsl.hpp"
+
 namespace micro3d::render {
 namespace {
 
@@ -55,7 +57,7 @@ void main() {
 )";
 
 // The mesh's own frame to the world exactly as kMeshVertex places it.
-const std::string kMeshEdgeVertex = std::string(kExpand) + R"(
+const std::string kMeshEdgeVertex = std::string(kExpand) + kInstanceFrameGlsl + R"(
 layout(location = 0) in vec3 a_from;
 layout(location = 1) in vec3 a_to;
 layout(location = 2) in vec2 a_corner;
@@ -65,18 +67,11 @@ layout(location = 5) in vec4 i_colour;
 layout(location = 6) in float i_size;
 uniform float u_shade;  // the fringe's brightness against the side colour
 out vec4 v_colour;
-vec3 to_world(vec3 a_position, vec3 forward, vec3 right, vec3 up) {
-  vec3 local = a_position * i_size;
-  return i_position + forward * local.x - right * local.y + up * local.z;
-}
 void main() {
-  vec3 forward = normalize(i_heading);
-  vec3 right = cross(forward, vec3(0.0, 0.0, 1.0));
-  right = length(right) < 1e-4 ? vec3(0.0, -1.0, 0.0) : normalize(right);
-  vec3 up = cross(right, forward);
+  InstanceFrame f = instance_frame(i_heading);
   v_colour = vec4(min(i_colour.rgb * u_shade, vec3(1.0)), i_colour.a);
-  gl_Position = wide_line_vertex(to_world(a_from, forward, right, up),
-                                 to_world(a_to, forward, right, up), a_corner);
+  gl_Position = wide_line_vertex(in_frame(f, i_position, a_from * i_size),
+                                 in_frame(f, i_position, a_to * i_size), a_corner);
 }
 )";
 
