@@ -419,7 +419,7 @@ void draw_bar_block(cairo_t* cr, const PanelRows& rows, double label_y, const Hu
   draw_bar(cr, bar, v, fill, 1.0, style);
 }
 
-// The bottom-left capsule: the behaviour in a pill of side 0's colour, then
+// The bottom-left capsule: the behaviour in a pill of its side's colour, then
 // the member line, sized to its text.
 void draw_footer(cairo_t* cr, const HudLayout& l, const HudState& state, const HudStyle& style) {
   if (state.behaviour.empty() && state.member.empty()) return;
@@ -449,7 +449,7 @@ void draw_footer(cairo_t* cr, const HudLayout& l, const HudState& state, const H
   if (pill_w > 0) {
     const double py = f.y + inset;
     rounded_rect(cr, f.x + inset, py, pill_w, pill_h, pill_h / 2);
-    set_rgb(cr, style.side_colours[0]);
+    set_rgb(cr, style.side_colours[state.behaviour_side & 1]);
     cairo_fill(cr);
     set_rgb(cr, style.panel);
     show_text(cr, style.font, pill, f.x + inset + pill_pad, baseline_in(py, pill_h, pill.size));
@@ -621,7 +621,7 @@ void draw_tile_label(cairo_t* cr, int width, int height, const HudState& state,
   if (pill_w > 0) {
     const double py = y + (row_h - pill_h) / 2;
     rounded_rect(cr, x, py, pill_w, pill_h, pill_h / 2);
-    set_rgb(cr, style.side_colours[0]);
+    set_rgb(cr, style.side_colours[state.behaviour_side & 1]);
     cairo_fill(cr);
     set_rgb(cr, style.panel);
     show_text(cr, style.font, pill, x + pill_pad, baseline_in(py, pill_h, pill.size));

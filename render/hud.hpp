@@ -56,11 +56,12 @@ struct HudState {
   // a legend row under each side's row (glyph, name, alive/units per type);
   // otherwise the HUD is the one of a one-type skirmish.
   std::array<std::vector<HudUnitType>, 2> types;
-  double damage_done = 0;     // so far, 0..1 (side 0's damage dealt / side 1's total hp)
-  double survival = 1;        // so far, 0..1
-  std::string member;         // e.g. "member 69 (knee)  damage done 0.035  survival 0.556"
-  std::string behaviour;      // e.g. "kiting"
-  std::string scenario;       // e.g. "vulture-cloud, seed 42"
+  double damage_done = 0;  // so far, 0..1 (side 0's damage dealt / side 1's total hp)
+  double survival = 1;     // so far, 0..1
+  std::string member;      // e.g. "member 69 (knee)  damage done 0.035  survival 0.556"
+  std::string behaviour;   // e.g. "kiting"
+  int behaviour_side = 0;  // the side it describes (the evolved one), whose colour its pill takes
+  std::string scenario;    // e.g. "vulture-cloud, seed 42"
   std::string scenario_name;  // "vulture-cloud": the title when `scenario` would be cut
   std::string outcome;        // shown when not empty (the end of a skirmish): "opponent wins"
 };

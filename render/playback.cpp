@@ -137,23 +137,6 @@ void Playback::scene_at(double t, SceneFrame& out) const {
   }
 }
 
-namespace {
-
-// The sides' short names: their unit type in the plural ("FZealots") when
-// each side has one type and the two differ, else the sides' own names
-// ("player", "opponent").
-std::array<std::string, 2> short_side_names(const replay::Behaviour& behaviour,
-                                            const replay::Metadata& meta) {
-  std::array<std::string, 2> names{meta.sides[0].name, meta.sides[1].name};
-  const auto& types = behaviour.types;
-  if (types[0].size() != 1 || types[1].size() != 1 || types[0][0].type == types[1][0].type)
-    return names;
-  for (int side = 0; side < 2; ++side) names[side] = meta.types[types[side][0].type].name + "s";
-  return names;
-}
-
-}  // namespace
-
 HudState Playback::hud_at(double t) const {
   int k;
   double a;
@@ -167,8 +150,7 @@ HudState Playback::hud_at(double t) const {
     h.side_units[side] = replay::side_units(meta, side);
     h.side_controllers[side] = replay::controller_label(meta, side);
   }
-  const std::array<std::string, 2> names = short_side_names(behaviour_, meta);
-  h.side_names = names;
+  h.side_names = replay::short_side_names(meta);
   // Each side's types in the catalog's order (behaviour_.types has them).
   std::array<std::vector<int>, 2> slot;  // per side, per type: index in h.types, or -1
   for (int side = 0; side < 2; ++side) {
@@ -206,11 +188,12 @@ HudState Playback::hud_at(double t) const {
   // run); without a member, the player.
   const int evolving = meta.member.present ? meta.member.side : 0;
   h.behaviour = replay::behaviour_text(behaviour_, meta, evolving);
+  h.behaviour_side = evolving;
   if (t >= duration() && duration() > 0) {
     const int w = replay_.summary.winner;
     // "FZealots win", "player wins".
-    const bool plural = w >= 0 && names[w] != meta.sides[w].name;
-    h.outcome = w < 0 ? "no winner" : names[w] + (plural ? " win" : " wins");
+    const bool plural = w >= 0 && h.side_names[w] != meta.sides[w].name;
+    h.outcome = w < 0 ? "no winner" : h.side_names[w] + (plural ? " win" : " wins");
   }
   return h;
 }

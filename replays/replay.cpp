@@ -24,6 +24,17 @@ std::string composition_text(const Metadata& meta, int side, bool plural) {
   return text;
 }
 
+// The one unit type side `side` has, or -1 if it has none or several.
+int only_type(const Metadata& meta, int side) {
+  int type = -1;
+  for (const UnitInfo& u : meta.units) {
+    if (u.side != side) continue;
+    if (type >= 0 && u.type != type) return -1;
+    type = u.type;
+  }
+  return type;
+}
+
 }  // namespace
 
 std::string side_composition(const Metadata& meta, int side) {
@@ -41,6 +52,17 @@ std::string controller_label(const Metadata& meta, int side) {
   if (s.controller == "params") return "parameter file";
   if (s.controller == "chromosome") return "evolved chromosome";
   return s.controller;
+}
+
+std::array<std::string, kSides> short_side_names(const Metadata& meta) {
+  std::array<std::string, kSides> names{meta.sides[0].name, meta.sides[1].name};
+  const int types[kSides] = {only_type(meta, 0), only_type(meta, 1)};
+  const int known = static_cast<int>(meta.types.size());
+  if (types[0] < 0 || types[1] < 0 || types[0] == types[1] || types[0] >= known ||
+      types[1] >= known)
+    return names;
+  for (int side = 0; side < kSides; ++side) names[side] = meta.types[types[side]].name + "s";
+  return names;
 }
 
 std::string side_description(const Metadata& meta, int side) {

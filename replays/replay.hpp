@@ -129,6 +129,11 @@ std::string side_units(const Metadata& meta, int side);
 // ("baseline AI", "parameter file", "evolved chromosome").
 std::string controller_label(const Metadata& meta, int side);
 
+// The sides in a word, for the banner ("FZealots win"): each side's unit
+// type in the plural when each side has one type and the two differ, else
+// the sides' own names ("player", "opponent").
+std::array<std::string, kSides> short_side_names(const Metadata& meta);
+
 // "3 FVultures: evolved member 83 (knee)", how videos and cards name a side.
 std::string side_description(const Metadata& meta, int side);
 

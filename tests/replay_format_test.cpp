@@ -182,6 +182,8 @@ TEST(ReplayFormat, VersionOneFilesStillRead) {
   EXPECT_EQ(side_description(r.meta, 0), "3 FVultures: baseline AI");
   EXPECT_EQ(side_description(r.meta, 1), "30 FZealots: baseline AI");
   EXPECT_EQ(side_composition(r.meta, 1), "30 FZealot");
+  EXPECT_EQ(short_side_names(r.meta)[0], "FVultures");
+  EXPECT_EQ(short_side_names(r.meta)[1], "FZealots");
 }
 
 TEST(ReplayFormat, SidesAreDescribedByUnitsAndController) {
@@ -190,6 +192,14 @@ TEST(ReplayFormat, SidesAreDescribedByUnitsAndController) {
   EXPECT_EQ(side_units(r.meta, 0), "2 Flyers + 1 Walker");
   EXPECT_EQ(side_description(r.meta, 0), "2 Flyers + 1 Walker: kiting.yaml");
   EXPECT_EQ(side_description(r.meta, 1), "1 Walker: baseline AI");
+  // A mixed side has no one type to name it by: both keep their names.
+  EXPECT_EQ(short_side_names(r.meta)[0], r.meta.sides[0].name);
+  EXPECT_EQ(short_side_names(r.meta)[1], r.meta.sides[1].name);
+  r.meta.units = {{0, 0}, {0, 1}};  // the same one type on both sides
+  EXPECT_EQ(short_side_names(r.meta)[0], r.meta.sides[0].name);
+  r.meta.units = {{0, 0}, {1, 1}};
+  EXPECT_EQ(short_side_names(r.meta)[0], "Flyers");
+  EXPECT_EQ(short_side_names(r.meta)[1], "Walkers");
   r.meta.sides[0].label.clear();
   EXPECT_EQ(controller_label(r.meta, 0), "parameter file");
   r.meta.sides[0].controller = "chromosome";

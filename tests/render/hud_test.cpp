@@ -230,6 +230,20 @@ TEST(Hud, FooterShowsBehaviourPillInSideColour) {
   for (int x = 0; x < 1280; ++x) pill += close_to(c.at(x, y), style.side_colours[0]) ? 1 : 0;
   EXPECT_GT(pill, 2 * l.font_px);  // "kiting" and its padding
 
+  // The behaviour of an evolved opponent (a zealot run) is in its colour.
+  HudState zealots = sample_state();
+  zealots.behaviour_side = 1;
+  Canvas z(1280, 720);
+  z.fill(kSky);
+  draw_hud(z.cr(), 1280, 720, zealots, style);
+  int theirs = 0, ours = 0;
+  for (int x = 0; x < 1280; ++x) {
+    theirs += close_to(z.at(x, y), style.side_colours[1]) ? 1 : 0;
+    ours += close_to(z.at(x, y), style.side_colours[0]) ? 1 : 0;
+  }
+  EXPECT_GT(theirs, 2 * l.font_px);
+  EXPECT_EQ(ours, 0);
+
   HudState none = sample_state();
   none.member.clear();
   none.behaviour.clear();
