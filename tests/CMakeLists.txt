@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(micro3d_test_support STATIC cli_runner.cpp test_support.cpp)
+add_library(micro3d_test_support STATIC cli_runner.cpp test_files.cpp test_support.cpp
+  tiny_configs.cpp)
 target_link_libraries(micro3d_test_support PUBLIC micro3d_loaders micro3d_sim GTest::gtest)
 target_compile_definitions(micro3d_test_support PUBLIC
   MICRO3D_TEST_CONFIG_DIR="${MICRO3D_CONFIG_DIR}"

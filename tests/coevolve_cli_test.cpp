@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "tests/cli_runner.hpp"
+#include "tests/test_files.hpp"
 
 namespace micro3d::test {
 namespace {
@@ -18,41 +20,8 @@ namespace fs = std::filesystem;
 
 const std::string kQuick = MICRO3D_TEST_CONFIG_DIR "/experiments/coevolution-quick.yaml";
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// The run's files; the sides' generations.csv without the wall-clock
-// seconds column, and not the checkpoint (which holds the seconds too).
-std::map<std::string, std::string> files_of(const std::string& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
-    const std::string rel = fs::relative(e.path(), dir).string();
-    if (rel == "checkpoint.json" || rel == "run.yaml") continue;
-    std::string text = slurp(e.path().string());
-    if (rel == "player/generations.csv" || rel == "opponent/generations.csv") {
-      std::string kept, line;
-      std::istringstream in(text);
-      while (std::getline(in, line)) kept += line.substr(0, line.rfind(',')) + "\n";
-      text = kept;
-    }
-    files[rel] = text;
-  }
-  return files;
-}
-
-void expect_same_run(const std::string& a, const std::string& b) {
-  const auto fa = files_of(a), fb = files_of(b);
-  EXPECT_EQ(fa.size(), fb.size());
-  for (const auto& [name, text] : fa) {
-    ASSERT_TRUE(fb.count(name)) << name;
-    EXPECT_EQ(text, fb.at(name)) << name;
-  }
-}
+// The checkpoint and run.yaml hold the wall-clock seconds and the command.
+const std::set<std::string> kClockFiles{"checkpoint.json", "run.yaml"};
 
 TEST(CoevolveCli, HelpNamesTheOptions) {
   const CommandResult r = run("coevolve --help");
@@ -71,7 +40,7 @@ TEST(CoevolveCli, ThreadsAndResumeNeverChangeAByte) {
   ASSERT_EQ(r.code, 0) << r.err;
   r = run(base + " --out " + two + " --threads 2");
   ASSERT_EQ(r.code, 0) << r.err;
-  expect_same_run(one, two);
+  expect_same_run(one, two, kClockFiles);
   for (const char* f : {"run.yaml", "generations.csv", "champions.csv", "hall_of_fame.csv",
                         "opponents.csv", "games/gen-002.csv", "player/front.csv",
                         "opponent/population/gen-002.csv", "checkpoint.json"})
@@ -81,7 +50,7 @@ TEST(CoevolveCli, ThreadsAndResumeNeverChangeAByte) {
   ASSERT_EQ(r.code, 0) << r.err;
   r = run("coevolve --config " + kQuick + " --quiet --resume --generations 3 --out " + split);
   ASSERT_EQ(r.code, 0) << r.err;
-  expect_same_run(one, split);
+  expect_same_run(one, split, kClockFiles);
   EXPECT_EQ(slurp(one + "/run.yaml").size() > 0, true);
 
   expect_bad_input("coevolve --config " + kQuick + " --out " + one, "already holds a run");

@@ -18,13 +18,6 @@ namespace micro3d::test {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<Individual> front_file(const fs::path& p) {
   return read_population_csv(p.string(), {"damage_done", "survival"});
 }

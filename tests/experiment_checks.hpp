@@ -6,10 +6,9 @@
 #include <vector>
 
 #include "evolve/individual.hpp"
+#include "tests/test_files.hpp"
 
 namespace micro3d::test {
-
-std::string slurp(const std::filesystem::path& p);
 
 // A front or population file of (damage done, survival).
 std::vector<Individual> front_file(const std::filesystem::path& p);

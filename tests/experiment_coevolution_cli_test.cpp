@@ -13,55 +13,29 @@
 
 #include "tests/cli_runner.hpp"
 #include "tests/experiment_checks.hpp"
+#include "tests/tiny_configs.hpp"
 
 namespace micro3d::test {
 namespace {
 
 namespace fs = std::filesystem;
 
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
-
-std::string coevolution_yaml(const std::string& name, const std::string& scenarios) {
-  return "coevolution:\n  name: " + name + "\n  scenarios: [" + scenarios +
-         "]\n  placements: shared\n  placement_seed: 1\n  tick_limit: 120\n  generations: 3\n"
-         "opponents:\n  sample: 1\n  sampling: shared\n  hall_of_fame: 1\n"
-         "  hall_of_fame_choice: uniform\npopulations:\n"
-         "  player: {population: 4, crossover_probability: 0.9, mutation_probability: 0.05}\n"
-         "  opponent: {population: 4, crossover_probability: 0.9, mutation_probability: 0.05}\n";
-}
-
-std::string experiment_yaml(const std::string& name, const std::string& scenarios) {
-  return "experiment:\n  name: " + name + "\n  evolving_side: player\n  scenarios: [" + scenarios +
-         "]\n  fixed_controller: baseline\n  placements: shared\n  placement_seed: 1\n"
-         "  tick_limit: 120\nga:\n  population: 4\n  generations: 2\n"
-         "  crossover_probability: 0.9\n  mutation_probability: 0.05\n";
-}
-
 // A copy of configs/ whose quick scale runs in seconds.
 fs::path tiny_configs() {
-  const fs::path configs = temp_path("coevolution-experiment-configs");
-  fs::create_directories(configs);
-  for (const char* f : {"world.yaml", "units.yaml", "scenarios.yaml", "baseline.yaml"})
-    fs::copy_file(fs::path(MICRO3D_TEST_CONFIG_DIR) / f, configs / f);
-  fs::copy(fs::path(MICRO3D_TEST_CONFIG_DIR) / "experiments", configs / "experiments");
+  const fs::path configs = copy_configs("coevolution-experiment-configs");
   const fs::path e = configs / "experiments";
   const std::string vz = "clump-vs-clump, vulture-cloud", mixed = "mixed-clumps";
-  write(e / "tiny-coevolution.yaml", coevolution_yaml("tiny-coevolution", vz));
-  write(e / "tiny-coevolution-mixed.yaml", coevolution_yaml("tiny-mixed", mixed));
-  write(e / "tiny-vultures.yaml", experiment_yaml("tiny-vultures", vz));
-  write(e / "tiny-mixed.yaml", experiment_yaml("tiny-mixed-reference", mixed));
-  std::string settings = slurp(e / "coevolution-experiment.yaml");
-  const std::size_t quick = settings.find("    quick:");
-  EXPECT_NE(quick, std::string::npos);
-  settings = settings.substr(0, quick) +
-             "    quick:\n      coevolution: tiny-coevolution.yaml\n      seeds: 2\n"
-             "      mixed: tiny-coevolution-mixed.yaml\n      vultures: tiny-vultures.yaml\n"
-             "      mixed_reference: tiny-mixed.yaml\n      random_scenarios: 2\n"
-             "      measures_every: 1\n      reel_every: 2\n      reel_scenario: vulture-cloud\n";
-  write(e / "coevolution-experiment.yaml", settings);
+  write_file(e / "tiny-coevolution.yaml", tiny_coevolution_yaml("tiny-coevolution", vz));
+  write_file(e / "tiny-coevolution-mixed.yaml", tiny_coevolution_yaml("tiny-mixed", mixed));
+  write_file(e / "tiny-vultures.yaml", tiny_experiment_yaml("tiny-vultures", vz, 120));
+  write_file(e / "tiny-mixed.yaml", tiny_experiment_yaml("tiny-mixed-reference", mixed, 120));
+  const std::string settings = replace_scale(
+      slurp(e / "coevolution-experiment.yaml"), "    quick:",
+      "    quick:\n      coevolution: tiny-coevolution.yaml\n      seeds: 2\n"
+      "      mixed: tiny-coevolution-mixed.yaml\n      vultures: tiny-vultures.yaml\n"
+      "      mixed_reference: tiny-mixed.yaml\n      random_scenarios: 2\n"
+      "      measures_every: 1\n      reel_every: 2\n      reel_scenario: vulture-cloud\n");
+  write_file(e / "coevolution-experiment.yaml", settings);
   return configs;
 }
 
@@ -213,7 +187,7 @@ TEST(ExperimentCoevolutionCli, EveryStageWritesItsFilesAndAgainDoesNothing) {
   const fs::path settings = configs / "experiments" / "coevolution-experiment.yaml";
   std::string text = slurp(settings);
   text.replace(text.rfind("reel_scenario: vulture-cloud"), 28, "reel_scenario: mixed-clumps");
-  write(settings, text);
+  write_file(settings, text);
   const std::string fresh = temp_path("coevolution-experiment-refused");
   expect_bad_input("experiment coevolution --quiet --scale quick --config-dir " + configs.string() +
                        " --out " + fresh,

@@ -20,6 +20,7 @@
 #include "report/html_text.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/experiment_checks.hpp"
+#include "tests/tiny_configs.hpp"
 
 namespace micro3d::test {
 namespace {
@@ -136,53 +137,24 @@ TEST(GallerySvg, PutsEachMemberWhereTheAxesDo) {
 
 // --- The experiments -----------------------------------------------------
 
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
-
-std::string experiment_yaml(const std::string& name, const std::string& scenarios) {
-  return "experiment:\n  name: " + name + "\n  evolving_side: player\n  scenarios: [" + scenarios +
-         "]\n  fixed_controller: baseline\n  placements: shared\n  placement_seed: 1\n"
-         "  tick_limit: 150\nga:\n  population: 4\n  generations: 2\n"
-         "  crossover_probability: 0.9\n  mutation_probability: 0.05\n";
-}
-
-std::string coevolution_yaml(const std::string& name, const std::string& scenarios) {
-  return "coevolution:\n  name: " + name + "\n  scenarios: [" + scenarios +
-         "]\n  placements: shared\n  placement_seed: 1\n  tick_limit: 120\n  generations: 3\n"
-         "opponents:\n  sample: 1\n  sampling: shared\n  hall_of_fame: 1\n"
-         "  hall_of_fame_choice: uniform\npopulations:\n"
-         "  player: {population: 4, crossover_probability: 0.9, mutation_probability: 0.05}\n"
-         "  opponent: {population: 4, crossover_probability: 0.9, mutation_probability: 0.05}\n";
-}
-
-std::string replace_scale(std::string settings, const std::string& marker,
-                          const std::string& scale) {
-  const std::size_t at = settings.find(marker);
-  EXPECT_NE(at, std::string::npos) << marker;
-  return settings.substr(0, at) + scale;
-}
-
 // A copy of configs/ whose quick scales, of both experiments, run in seconds.
 fs::path tiny_configs() {
-  const fs::path configs = temp_path("gallery-configs");
-  fs::create_directories(configs);
-  for (const char* f : {"world.yaml", "units.yaml", "scenarios.yaml", "baseline.yaml"})
-    fs::copy_file(fs::path(MICRO3D_TEST_CONFIG_DIR) / f, configs / f);
-  fs::copy(fs::path(MICRO3D_TEST_CONFIG_DIR) / "experiments", configs / "experiments");
+  const fs::path configs = copy_configs("gallery-configs");
   const fs::path e = configs / "experiments";
   const std::string vz = "clump-vs-clump, vulture-cloud";
-  write(e / "tiny-vultures.yaml", experiment_yaml("tiny-vultures", vz));
-  write(e / "tiny-mixed.yaml", experiment_yaml("tiny-mixed-reference", "mixed-clumps"));
-  write(e / "tiny-coevolution.yaml", coevolution_yaml("tiny-coevolution", vz));
-  write(e / "tiny-coevolution-mixed.yaml", coevolution_yaml("tiny-mixed", "mixed-clumps"));
-  write(e / "paper.yaml",
-        replace_scale(slurp(e / "paper.yaml"), "    quick:",
-                      "    quick:\n      experiment: tiny-vultures.yaml\n      chain: baseline\n"
-                      "      seeds: 2\n      random_chromosomes: 4\n      random_scenarios: 2\n"
-                      "      plot_every: 1\n"));
-  write(
+  write_file(e / "tiny-vultures.yaml", tiny_experiment_yaml("tiny-vultures", vz, 150));
+  write_file(e / "tiny-mixed.yaml",
+             tiny_experiment_yaml("tiny-mixed-reference", "mixed-clumps", 150));
+  write_file(e / "tiny-coevolution.yaml", tiny_coevolution_yaml("tiny-coevolution", vz));
+  write_file(e / "tiny-coevolution-mixed.yaml",
+             tiny_coevolution_yaml("tiny-mixed", "mixed-clumps"));
+  write_file(
+      e / "paper.yaml",
+      replace_scale(slurp(e / "paper.yaml"), "    quick:",
+                    "    quick:\n      experiment: tiny-vultures.yaml\n      chain: baseline\n"
+                    "      seeds: 2\n      random_chromosomes: 4\n      random_scenarios: 2\n"
+                    "      plot_every: 1\n"));
+  write_file(
       e / "coevolution-experiment.yaml",
       replace_scale(slurp(e / "coevolution-experiment.yaml"), "    quick:",
                     "    quick:\n      coevolution: tiny-coevolution.yaml\n      seeds: 1\n"
@@ -279,7 +251,7 @@ TEST_F(Galleries, BadInputIsOneLine) {
   // A damaged index names its file.
   const fs::path copy = temp_path("gallery-damaged");
   fs::copy(dirs_[0], copy, fs::copy_options::recursive);
-  write(copy / "replays" / "zealots" / "index.json", "{\"format\": 1");
+  write_file(copy / "replays" / "zealots" / "index.json", "{\"format\": 1");
   expect_bad_input("gallery --experiment " + copy.string(), "zealots/index.json");
   fs::remove_all(copy);
 }

@@ -19,10 +19,12 @@
 #include <fstream>
 #include <map>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <thread>
 
 #include "tests/cli_runner.hpp"
+#include "tests/test_files.hpp"
 
 namespace micro3d::test {
 namespace {
@@ -31,13 +33,6 @@ namespace fs = std::filesystem;
 
 const std::string kQuick = MICRO3D_TEST_CONFIG_DIR "/experiments/quick.yaml";
 const std::string kCoQuick = MICRO3D_TEST_CONFIG_DIR "/experiments/coevolution-quick.yaml";
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // `mpirun -np N micro3d ARGS`, with `env` (NAME=VALUE ...) exported to
 // every rank.
@@ -52,41 +47,13 @@ CommandResult mpirun(int ranks, const std::string& args, const std::string& env 
   return run_program("env", mpirun_command(ranks, args, env));
 }
 
-// A run directory's files, byte for byte, except the wall-clock seconds
-// (the last column of generations.csv, "seconds" in the checkpoint), which
-// differ between any two runs.
-std::map<std::string, std::string> files_of(const std::string& dir) {
-  std::map<std::string, std::string> files;
-  const std::regex seconds("\"seconds\": *[-+0-9.eE]+");
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    if (!e.is_regular_file()) continue;
-    const std::string rel = fs::relative(e.path(), dir).string();
-    std::string text = slurp(e.path().string());
-    if (e.path().filename() == "checkpoint.json") text = std::regex_replace(text, seconds, "");
-    if (e.path().filename() == "generations.csv" &&
-        text.substr(0, text.find('\n')).ends_with(",seconds")) {
-      std::string kept, line;
-      std::istringstream in(text);
-      while (std::getline(in, line)) kept += line.substr(0, line.rfind(',')) + "\n";
-      text = kept;
-    }
-    files[rel] = text;
-  }
-  return files;
-}
-
 // A run resumed with more generations than it started with names the
 // first count in its run.yaml (as without MPI): `started_shorter` leaves
 // run.yaml out.
-void expect_same_run(const std::string& expected, const std::string& got,
-                     bool started_shorter = false) {
-  auto a = files_of(expected), b = files_of(got);
-  if (started_shorter) a.erase("run.yaml"), b.erase("run.yaml");
-  EXPECT_EQ(a.size(), b.size()) << got;
-  for (const auto& [name, text] : a) {
-    ASSERT_TRUE(b.count(name)) << got << ": " << name;
-    EXPECT_TRUE(text == b.at(name)) << got << ": " << name << " differs";
-  }
+void expect_same_mpi_run(const std::string& expected, const std::string& got,
+                         bool started_shorter = false) {
+  expect_same_run(expected, got,
+                  started_shorter ? std::set<std::string>{"run.yaml"} : std::set<std::string>{});
 }
 
 std::string evolve_args(const std::string& dir, int generations, const std::string& more = "") {
@@ -119,7 +86,7 @@ TEST(MpiCli, EvolveWritesTheSameBytesForAnyRanksThreadsAndPackets) {
     const std::string dir = temp_path("mpi_evolve_" + std::to_string(c.ranks));
     const CommandResult r = mpirun(c.ranks, evolve_args(dir, 6, c.threads), c.env);
     ASSERT_EQ(r.code, 0) << c.ranks << " ranks " << c.env << "\n" << r.err;
-    expect_same_run(reference_run(), dir);
+    expect_same_mpi_run(reference_run(), dir);
     fs::remove_all(dir);
   }
 }
@@ -134,7 +101,7 @@ TEST(MpiCli, ARunResumesAcrossRankCounts) {
   ASSERT_EQ(r.code, 0) << r.err;
   r = mpirun(1, evolve_args(dir, 6, "--resume"));
   ASSERT_EQ(r.code, 0) << r.err;
-  expect_same_run(reference_run(), dir, /*started_shorter=*/true);
+  expect_same_mpi_run(reference_run(), dir, /*started_shorter=*/true);
   fs::remove_all(dir);
 }
 
@@ -151,7 +118,7 @@ TEST(MpiCli, WorkersNeverReadConfigurationFiles) {
       " : -np 2 -x MICRO3D_CONFIG_DIR=/nonexistent " MICRO3D_BINARY " " + worker_args;
   const CommandResult r = run_program("env", line);
   ASSERT_EQ(r.code, 0) << r.err;
-  expect_same_run(reference_run(), dir);
+  expect_same_mpi_run(reference_run(), dir);
   EXPECT_FALSE(fs::exists("/nonexistent"));
   fs::remove_all(dir);
 }
@@ -236,7 +203,7 @@ TEST(MpiCli, AKilledWorkerEndsTheJobNamingItsRankAndResumeCompletesTheRun) {
   ASSERT_EQ(r.code, 0) << r.err;
   r = mpirun(2, evolve_args(dir, total, "--resume --threads 2"));
   ASSERT_EQ(r.code, 0) << r.err;
-  expect_same_run(straight, dir, /*started_shorter=*/true);
+  expect_same_mpi_run(straight, dir, /*started_shorter=*/true);
   fs::remove_all(dir), fs::remove_all(straight), fs::remove(job.err_path);
 }
 
@@ -252,9 +219,10 @@ TEST(MpiCli, CtrlCOnMpirunStopsAtAConsistentCheckpoint) {
   // down, forwards only now and then; mpirun itself reports 1 (Open MPI's
   // choice, docs/CLUSTER.md). What counts is the checkpoint.
   EXPECT_NE(code, 0) << err;
-  if (err.find("micro3d: interrupted") != std::string::npos)
+  if (err.find("micro3d: interrupted") != std::string::npos) {
     EXPECT_NE(err.find("interrupted; " + dir + " holds a consistent checkpoint"), std::string::npos)
         << err;
+  }
   std::ifstream counts(dir + "/generations.csv");
   std::string line, last;
   while (std::getline(counts, line)) last = line;
@@ -266,7 +234,7 @@ TEST(MpiCli, CtrlCOnMpirunStopsAtAConsistentCheckpoint) {
   ASSERT_EQ(r.code, 0) << r.err;
   r = run(evolve_args(dir, total, "--resume --threads 2"));
   ASSERT_EQ(r.code, 0) << r.err;
-  expect_same_run(straight, dir, /*started_shorter=*/true);
+  expect_same_mpi_run(straight, dir, /*started_shorter=*/true);
   fs::remove_all(dir), fs::remove_all(straight), fs::remove(job.err_path);
 }
 
@@ -277,7 +245,7 @@ TEST(MpiCli, CoevolveWritesTheSameBytes) {
   ASSERT_EQ(r.code, 0) << r.err;
   r = mpirun(3, args + " --out " + ranks + " --threads 1");
   ASSERT_EQ(r.code, 0) << r.err;
-  expect_same_run(plain, ranks);
+  expect_same_mpi_run(plain, ranks);
   fs::remove_all(plain), fs::remove_all(ranks);
 }
 
@@ -307,7 +275,7 @@ TEST(MpiCli, ExperimentPaperWritesTheSameBytes) {
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* dir :
        {"fronts", "runs/vultures-seed-01", "runs/vultures-seed-02", "runs/zealots-seed-01"}) {
-    auto a = files_of(plain + "/" + dir), b = files_of(ranks + "/" + dir);
+    auto a = run_files(plain + "/" + dir), b = run_files(ranks + "/" + dir);
     a.erase("run.yaml"), b.erase("run.yaml");  // names its experiment file's path
     EXPECT_FALSE(a.empty()) << dir;
     EXPECT_TRUE(a == b) << dir << " differs";

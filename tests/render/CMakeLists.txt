@@ -2,6 +2,10 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBAV_TEST REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 add_library(micro3d_video_probe STATIC video_probe.cpp)
+# The hand-built two-unit replay the renderer's tests draw.
+add_library(micro3d_two_unit_replay STATIC two_unit_replay.cpp)
+target_include_directories(micro3d_two_unit_replay PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(micro3d_two_unit_replay PUBLIC micro3d_replays Eigen3::Eigen)
 target_include_directories(micro3d_video_probe PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_video_probe PUBLIC PkgConfig::LIBAV_TEST)
 
@@ -14,11 +18,12 @@ target_link_libraries(hud_test PRIVATE micro3d_render_hud micro3d_render_output 
 gtest_discover_tests(hud_test DISCOVERY_TIMEOUT 60)
 
 add_executable(camera_test camera_test.cpp)
-target_link_libraries(camera_test PRIVATE micro3d_render GTest::gtest_main)
+target_link_libraries(camera_test PRIVATE micro3d_render micro3d_two_unit_replay GTest::gtest_main)
 gtest_discover_tests(camera_test DISCOVERY_TIMEOUT 60)
 
 add_executable(render_test render_test.cpp)
 target_link_libraries(render_test PRIVATE micro3d_render micro3d_replay_index micro3d_video_probe
+                      micro3d_two_unit_replay
                       micro3d_test_support GTest::gtest_main)
 target_compile_definitions(render_test PRIVATE MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>")
 # micro3d records the mixed skirmish of the end-to-end mixed-sides test.
@@ -42,6 +47,7 @@ gtest_discover_tests(gif_palette_test DISCOVERY_TIMEOUT 60)
 # micro3d-render's formats end to end, and played in headless Chromium.
 add_executable(render_web_formats_test render_web_formats_test.cpp)
 target_link_libraries(render_web_formats_test PRIVATE micro3d_render micro3d_video_probe
+  micro3d_two_unit_replay
   micro3d_sink_test_frames micro3d_test_support nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(render_web_formats_test PRIVATE
   MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>")

@@ -11,6 +11,7 @@
 #include "render/render_error.hpp"
 #include "render/style.hpp"
 #include "replays/replay.hpp"
+#include "tests/render/two_unit_replay.hpp"
 
 namespace micro3d::render {
 namespace {
@@ -22,35 +23,12 @@ constexpr double kSpeed = 1;  // one game second per video second
 // Unit 0 flies along +x at 100 units/s from (500, 1000, 300); unit 1 stands
 // at (1500, 1000, 100); `seconds` of game time at 10 Hz.
 replay::Replay constructed(double seconds) {
-  replay::Replay r;
-  r.meta.program = "test";
-  r.meta.scenario = "cameras";
-  r.meta.seed = 1;
-  r.meta.dt = 0.1;
-  r.meta.tick_limit = 100000;
-  r.meta.world_min = {0, 0, 0};
-  r.meta.world_max = {3000, 2000, 500};
-  r.meta.types = {{"FVulture", 80, 64, 256, 1.1, 20}, {"FZealot", 160, 40, 224, 1.24, 32}};
-  r.meta.units = {{0, 0}, {1, 1}};
-  r.meta.sides[0] = {"player", "params", "", ""};
-  r.meta.sides[1] = {"opponent", "baseline", "", ""};
-  const int frames = static_cast<int>(std::lround(seconds / 0.1)) + 1;
-  for (int t = 0; t < frames; ++t) {
-    replay::Frame f;
-    f.resize(2);
-    f.tick = t;
+  return test::two_unit_replay("cameras", seconds, {3000, 2000, 500}, [](int t, replay::Frame& f) {
     f.px[0] = 500 + 10.0 * t, f.py[0] = 1000, f.pz[0] = 300;
     f.vx[0] = 100, f.hx[0] = 1;
     f.px[1] = 1500, f.py[1] = 1000, f.pz[1] = 100;
     f.hx[1] = -1;
-    f.hp = {80, 160};
-    f.alive = {1, 1};
-    r.frames.push_back(f);
-  }
-  r.summary.ticks = frames - 1;
-  r.summary.alive = {1, 1};
-  r.summary.total_hp = {80, 160};
-  return r;
+  });
 }
 
 CameraStyle style_of(CameraMode mode) {

@@ -22,6 +22,7 @@
 #include "replays/replay_reader.hpp"
 #include "replays/replay_writer.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/render/two_unit_replay.hpp"
 #include "tests/render/video_probe.hpp"
 
 namespace micro3d::render {
@@ -40,37 +41,14 @@ test::CommandResult render(const std::string& args) {
 // A vulture (side 0) circling at the centre of the world and a zealot (side 1)
 // standing off to the east; `seconds` of game time at 10 Hz.
 replay::Replay tiny_replay(double seconds, double radius = 150) {
-  replay::Replay r;
-  r.meta.program = "test";
-  r.meta.scenario = "tiny";
-  r.meta.seed = 1;
-  r.meta.dt = 0.1;
-  r.meta.tick_limit = 100000;
-  r.meta.world_min = {0, 0, 0};
-  r.meta.world_max = {2000, 2000, 500};
-  r.meta.types = {{"FVulture", 80, 64, 256, 1.1, 20}, {"FZealot", 160, 40, 224, 1.24, 32}};
-  r.meta.units = {{0, 0}, {1, 1}};
-  r.meta.sides[0] = {"player", "params", "", ""};
-  r.meta.sides[1] = {"opponent", "baseline", "", ""};
-  const int frames = static_cast<int>(std::lround(seconds / 0.1)) + 1;
-  for (int t = 0; t < frames; ++t) {
-    replay::Frame f;
-    f.resize(2);
-    f.tick = t;
+  return test::two_unit_replay("tiny", seconds, {2000, 2000, 500}, [&](int t, replay::Frame& f) {
     const double a = 0.05 * t;
     f.px[0] = 1000 + radius * std::cos(a), f.py[0] = 1000 + radius * std::sin(a), f.pz[0] = 200;
     f.hx[0] = -std::sin(a), f.hy[0] = std::cos(a), f.hz[0] = 0;
     f.vx[0] = 30 * f.hx[0], f.vy[0] = 30 * f.hy[0];
     f.px[1] = 1400, f.py[1] = 1000, f.pz[1] = 200;
     f.hx[1] = -1, f.hy[1] = 0, f.hz[1] = 0;
-    f.hp = {80, 160};
-    f.alive = {1, 1};
-    r.frames.push_back(f);
-  }
-  r.summary.ticks = frames - 1;
-  r.summary.alive = {1, 1};
-  r.summary.total_hp = {80, 160};
-  return r;
+  });
 }
 
 std::string write_tiny(const std::string& name, double seconds) {

@@ -22,6 +22,7 @@
 #include "render/style.hpp"
 #include "replays/replay_writer.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/render/two_unit_replay.hpp"
 #include "tests/render/video_probe.hpp"
 #include "tests/render/webp_probe.hpp"
 
@@ -38,36 +39,15 @@ test::CommandResult render(const std::string& args) {
 
 // A vulture circling a standing zealot for `seconds` of game time at 10 Hz.
 replay::Replay circling(double seconds) {
-  replay::Replay r;
-  r.meta.program = "test";
-  r.meta.scenario = "web-formats";
-  r.meta.seed = 1;
-  r.meta.dt = 0.1;
-  r.meta.tick_limit = 100000;
-  r.meta.world_min = {0, 0, 0};
-  r.meta.world_max = {2000, 2000, 500};
-  r.meta.types = {{"FVulture", 80, 64, 256, 1.1, 20}, {"FZealot", 160, 40, 224, 1.24, 32}};
-  r.meta.units = {{0, 0}, {1, 1}};
-  r.meta.sides[0].name = "player", r.meta.sides[0].controller = "params";
-  r.meta.sides[1].name = "opponent", r.meta.sides[1].controller = "baseline";
-  const int ticks = static_cast<int>(std::lround(seconds / 0.1)) + 1;
-  for (int t = 0; t < ticks; ++t) {
-    replay::Frame f;
-    f.resize(2);
-    f.tick = t;
-    const double a = 0.05 * t;
-    f.px[0] = 1000 + 150 * std::cos(a), f.py[0] = 1000 + 150 * std::sin(a), f.pz[0] = 200;
-    f.hx[0] = -std::sin(a), f.hy[0] = std::cos(a), f.hz[0] = 0;
-    f.px[1] = 1400, f.py[1] = 1000, f.pz[1] = 200;
-    f.hx[1] = -1, f.hy[1] = 0, f.hz[1] = 0;
-    f.hp = {80, 160};
-    f.alive = {1, 1};
-    r.frames.push_back(f);
-  }
-  r.summary.ticks = ticks - 1;
-  r.summary.alive = {1, 1};
-  r.summary.total_hp = {80, 160};
-  return r;
+  return test::two_unit_replay("web-formats", seconds, {2000, 2000, 500},
+                               [](int t, replay::Frame& f) {
+                                 const double a = 0.05 * t;
+                                 f.px[0] = 1000 + 150 * std::cos(a);
+                                 f.py[0] = 1000 + 150 * std::sin(a), f.pz[0] = 200;
+                                 f.hx[0] = -std::sin(a), f.hy[0] = std::cos(a), f.hz[0] = 0;
+                                 f.px[1] = 1400, f.py[1] = 1000, f.pz[1] = 200;
+                                 f.hx[1] = -1, f.hy[1] = 0, f.hz[1] = 0;
+                               });
 }
 
 class RenderWebFormats : public ::testing::Test {
