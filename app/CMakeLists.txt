@@ -10,3 +10,8 @@ add_executable(micro3d main.cpp cli_support.cpp coevolve_command.cpp coevolve_me
 target_link_libraries(micro3d PRIVATE micro3d_experiment micro3d_cluster_session micro3d_evolve micro3d_recorder
   micro3d_report micro3d_loaders micro3d_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(micro3d PRIVATE MICRO3D_VERSION="${PROJECT_VERSION}")
+# Every command file includes CLI11, which is header-only, and generating
+# its code took 8 of a command file's 13 seconds at -O3; compiled in two
+# batches, CLI11's code is generated twice instead of 16 times (the
+# programs' build on two cores: about 75 s shorter; docs/PERFORMANCE.md).
+set_target_properties(micro3d PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
