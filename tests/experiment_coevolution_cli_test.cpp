@@ -20,25 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A copy of configs/ whose quick scale runs in seconds.
-fs::path tiny_configs() {
-  const fs::path configs = copy_configs("coevolution-experiment-configs");
-  const fs::path e = configs / "experiments";
-  const std::string vz = "clump-vs-clump, vulture-cloud", mixed = "mixed-clumps";
-  write_file(e / "tiny-coevolution.yaml", tiny_coevolution_yaml("tiny-coevolution", vz));
-  write_file(e / "tiny-coevolution-mixed.yaml", tiny_coevolution_yaml("tiny-mixed", mixed));
-  write_file(e / "tiny-vultures.yaml", tiny_experiment_yaml("tiny-vultures", vz, 120));
-  write_file(e / "tiny-mixed.yaml", tiny_experiment_yaml("tiny-mixed-reference", mixed, 120));
-  const std::string settings = replace_scale(
-      slurp(e / "coevolution-experiment.yaml"), "    quick:",
-      "    quick:\n      coevolution: tiny-coevolution.yaml\n      seeds: 2\n"
-      "      mixed: tiny-coevolution-mixed.yaml\n      vultures: tiny-vultures.yaml\n"
-      "      mixed_reference: tiny-mixed.yaml\n      random_scenarios: 2\n"
-      "      measures_every: 1\n      reel_every: 2\n      reel_scenario: vulture-cloud\n");
-  write_file(e / "coevolution-experiment.yaml", settings);
-  return configs;
-}
-
 std::vector<std::string> csv_lines(const fs::path& p) {
   std::vector<std::string> lines;
   std::istringstream in(slurp(p));
@@ -69,7 +50,7 @@ int decoded_frames(const fs::path& video) {
 }
 
 TEST(ExperimentCoevolutionCli, EveryStageWritesItsFilesAndAgainDoesNothing) {
-  const fs::path configs = tiny_configs();
+  const fs::path configs = tiny_coevolution_configs("coevolution-experiment-configs");
   const fs::path d = temp_path("coevolution-experiment");
   const std::string base = "experiment coevolution --quiet --video-size 160x96 --config-dir " +
                            configs.string() + " --out " + d.string();

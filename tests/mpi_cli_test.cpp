@@ -25,6 +25,7 @@
 
 #include "tests/cli_runner.hpp"
 #include "tests/test_files.hpp"
+#include "tests/tiny_configs.hpp"
 
 namespace micro3d::test {
 namespace {
@@ -71,6 +72,13 @@ const std::string& reference_run() {
   }();
   return dir;
 }
+
+// The shared reference run goes when the tests are done.
+struct RemoveReferenceRun : ::testing::Environment {
+  void TearDown() override { fs::remove_all(temp_path("mpi_reference")); }
+};
+[[maybe_unused]] const auto* const kRemoveReferenceRun =
+    ::testing::AddGlobalTestEnvironment(new RemoveReferenceRun);
 
 TEST(MpiCli, EvolveWritesTheSameBytesForAnyRanksThreadsAndPackets) {
   struct Case {
@@ -282,6 +290,34 @@ TEST(MpiCli, ExperimentPaperWritesTheSameBytes) {
   }
   EXPECT_EQ(slurp(plain + "/stats/evaluations.json"), slurp(ranks + "/stats/evaluations.json"));
   fs::remove_all(plain), fs::remove_all(ranks);
+}
+
+// The co-evolution experiment on a copy of configs/ whose quick scale runs
+// in seconds (no videos): every co-evolution, reference run and measure,
+// and the robustness table, the same bytes.
+TEST(MpiCli, ExperimentCoevolutionWritesTheSameBytes) {
+  const fs::path configs = tiny_coevolution_configs("mpi_xc_configs");
+  const std::string plain = temp_path("mpi_xc_plain"), ranks = temp_path("mpi_xc_ranks");
+  const std::string args =
+      "experiment coevolution --scale quick --no-videos --quiet --config-dir " + configs.string() +
+      " --out ";
+  CommandResult r = run(args + plain + " --threads 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = mpirun(3, args + ranks + " --threads 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  int runs = 0;
+  for (const auto& e : fs::directory_iterator(plain + "/runs")) {
+    const std::string dir = "/runs/" + e.path().filename().string();
+    auto a = run_files(plain + dir), b = run_files(ranks + dir);
+    a.erase("run.yaml"), b.erase("run.yaml");  // names its experiment file's path
+    EXPECT_FALSE(a.empty()) << dir;
+    EXPECT_TRUE(a == b) << dir << " differs";
+    ++runs;
+  }
+  EXPECT_EQ(runs, 6);  // two co-evolutions, the mixed one, three references
+  EXPECT_EQ(slurp(plain + "/robustness.csv"), slurp(ranks + "/robustness.csv"));
+  EXPECT_FALSE(slurp(plain + "/robustness.csv").empty());
+  fs::remove_all(plain), fs::remove_all(ranks), fs::remove_all(configs);
 }
 
 }  // namespace

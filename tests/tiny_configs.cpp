@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/cli_runner.hpp"
+#include "tests/test_files.hpp"
 
 namespace micro3d::test {
 
@@ -41,6 +42,25 @@ std::string replace_scale(const std::string& settings, const std::string& marker
   const std::size_t at = settings.find(marker);
   EXPECT_NE(at, std::string::npos) << marker;
   return settings.substr(0, at) + scale;
+}
+
+fs::path tiny_coevolution_configs(const std::string& name) {
+  const fs::path configs = copy_configs(name);
+  const fs::path e = configs / "experiments";
+  const std::string vz = "clump-vs-clump, vulture-cloud", mixed = "mixed-clumps";
+  write_file(e / "tiny-coevolution.yaml", tiny_coevolution_yaml("tiny-coevolution", vz));
+  write_file(e / "tiny-coevolution-mixed.yaml", tiny_coevolution_yaml("tiny-mixed", mixed));
+  write_file(e / "tiny-vultures.yaml", tiny_experiment_yaml("tiny-vultures", vz, 120));
+  write_file(e / "tiny-mixed.yaml", tiny_experiment_yaml("tiny-mixed-reference", mixed, 120));
+  write_file(e / "coevolution-experiment.yaml",
+             replace_scale(slurp(e / "coevolution-experiment.yaml"), "    quick:",
+                           "    quick:\n      coevolution: tiny-coevolution.yaml\n      seeds: 2\n"
+                           "      mixed: tiny-coevolution-mixed.yaml\n"
+                           "      vultures: tiny-vultures.yaml\n"
+                           "      mixed_reference: tiny-mixed.yaml\n      random_scenarios: 2\n"
+                           "      measures_every: 1\n      reel_every: 2\n"
+                           "      reel_scenario: vulture-cloud\n"));
+  return configs;
 }
 
 }  // namespace micro3d::test

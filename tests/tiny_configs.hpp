@@ -21,6 +21,12 @@ std::string tiny_experiment_yaml(const std::string& name, const std::string& sce
 // and a hall of fame of one, ticks limited to 120.
 std::string tiny_coevolution_yaml(const std::string& name, const std::string& scenarios);
 
+// copy_configs(name) whose `experiment coevolution --scale quick` runs in
+// seconds: two co-evolutions of three generations on clump-vs-clump and
+// vulture-cloud, a mixed one on mixed-clumps, the one-sided references,
+// measures every generation and a reel of every second.
+std::filesystem::path tiny_coevolution_configs(const std::string& name);
+
 // `settings` (an experiment file's text) with everything from `marker`
 // ("    quick:", the last scale) on replaced by `scale`.
 std::string replace_scale(const std::string& settings, const std::string& marker,
