@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli_runner.hpp"
+#include "tests/test_files.hpp"
 
 namespace {
 
@@ -21,13 +22,6 @@ namespace fs = std::filesystem;
 
 const std::string kConfigs = MICRO3D_TEST_CONFIG_DIR;
 const std::string kQuick = kConfigs + "/experiments/quick.yaml";
-
-std::string slurp(const std::string& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct Row {
   std::string first;                              // the first column: id or index

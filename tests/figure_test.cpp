@@ -24,6 +24,7 @@
 #include "report/figure.hpp"
 #include "report/front_files.hpp"
 #include "report/objective_stats.hpp"
+#include "tests/test_files.hpp"
 
 namespace micro3d::report {
 namespace {
@@ -50,13 +51,6 @@ class TempDir {
  private:
   fs::path path_;
 };
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 void write_text(const std::string& path, const std::string& text) {
   fs::create_directories(fs::path(path).parent_path());
@@ -169,7 +163,7 @@ TEST(FigureTest, SvgIsWellFormedWithSizeAndTitle) {
   s.label = "gen 0";
   f.series = {s};
   write_to(f, dir / "f.svg", 640, 480);
-  const std::string svg = read_file(dir / "f.svg");
+  const std::string svg = test::slurp(dir / "f.svg");
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
   const std::size_t root = svg.find("<svg");
   ASSERT_NE(root, std::string::npos);
@@ -190,7 +184,7 @@ TEST(FigureTest, SvgTitleIsEscaped) {
   Figure f;
   f.title = "a < b & \"c\"";
   write_to(f, dir / "f.svg");
-  const std::string svg = read_file(dir / "f.svg");
+  const std::string svg = test::slurp(dir / "f.svg");
   std::string why;
   EXPECT_TRUE(balanced_xml(svg, why)) << why;
   EXPECT_NE(svg.find("<title>a &lt; b &amp; &quot;c&quot;</title>"), std::string::npos);
@@ -337,7 +331,7 @@ TEST(FigureTest, WriteReplacesAnExistingFile) {
   Figure f;
   f.title = "new";
   write_to(f, dir / "f.svg");
-  EXPECT_NE(read_file(dir / "f.svg").find("<title>new</title>"), std::string::npos);
+  EXPECT_NE(test::slurp(dir / "f.svg").find("<title>new</title>"), std::string::npos);
   EXPECT_EQ(names_in(dir.path()), std::vector<std::string>{"f.svg"});
 }
 
@@ -537,7 +531,7 @@ TEST(PlotCommandTest, CommandLineWritesTheFigure) {
   EXPECT_EQ(png.width(), 400);
   EXPECT_EQ(png.height(), 300);
   run_cli("--run " + (dir / "a") + " --kind front-evolution --every 2 --out " + (dir / "f.svg"));
-  EXPECT_NE(read_file(dir / "f.svg").find("<title>a: first front every 2 generations</title>"),
+  EXPECT_NE(test::slurp(dir / "f.svg").find("<title>a: first front every 2 generations</title>"),
             std::string::npos);
 }
 
@@ -683,7 +677,7 @@ TEST(PlotCommandTest, ExperimentKindsWriteFiguresOfTheRequestedSize) {
     EXPECT_EQ(png.height(), 480);
     run_cli("--experiment " + (dir / "exp") + " --kind " + kind + " --out " +
             (dir / (kind + ".svg")));
-    const std::string svg = read_file(dir / (kind + ".svg"));
+    const std::string svg = test::slurp(dir / (kind + ".svg"));
     EXPECT_EQ(svg.rfind("<?xml", 0), 0u) << kind;
     EXPECT_NE(svg.find("width=\"800px\""), std::string::npos) << kind;
     std::string why;
