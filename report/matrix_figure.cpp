@@ -80,7 +80,11 @@ void draw_axis(cairo_t* cr, const MatrixFigure& f, const Frame& a, double s) {
   show_text_at(cr, f.y_label, -text_width(cr, f.y_label) / 2, 0);
   cairo_restore(cr);
   if (!f.title.empty()) {
+    // Within the matrix's width: wider, it would run into the colour bar's
+    // label above the bar, so a long title is set smaller.
     set_font(cr, kTitleFont * s);
+    const double room = a.right - a.left, wide = text_width(cr, f.title);
+    if (wide > room) set_font(cr, kTitleFont * s * std::max(0.6, room / wide));
     cairo_font_extents(cr, &fe);
     show_text_at(cr, f.title, (a.left + a.right) / 2 - text_width(cr, f.title) / 2,
                  a.top - 10 * s - fe.descent);
