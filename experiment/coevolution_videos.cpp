@@ -51,9 +51,11 @@ std::string id_text(const Champion& ch) {
   return std::to_string(ch.member.id);
 }
 
-// "co-evolved champion 8 of generation 74": a side's controller in videos.
+// "co-evolved, generation 74 (id 8)": a champion as videos name its side.
+// The generation first: the HUD's controller line has room for about 38
+// characters at 720p, and the generation is what an arms race is about.
 std::string champion_label(const Champion& ch) {
-  return "co-evolved champion " + id_text(ch) + " of generation " + std::to_string(ch.generation);
+  return "co-evolved, generation " + std::to_string(ch.generation) + " (id " + id_text(ch) + ")";
 }
 
 // A skirmish of the player champion `ch` of run `r` against `opponent` on
