@@ -13,5 +13,5 @@ target_compile_definitions(micro3d PRIVATE MICRO3D_VERSION="${PROJECT_VERSION}")
 # Every command file includes CLI11, which is header-only, and generating
 # its code took 8 of a command file's 13 seconds at -O3; compiled in two
 # batches, CLI11's code is generated twice instead of 16 times (the
-# programs' build on two cores: about 75 s shorter; docs/PERFORMANCE.md).
+# programs' build on two cores: 261 s instead of 356; docs/PERFORMANCE.md).
 set_target_properties(micro3d PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
