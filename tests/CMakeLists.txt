@@ -165,6 +165,12 @@ if(MICRO3D_HAVE_MPI)
   target_link_libraries(mpi_cli_test PRIVATE micro3d_test_support GTest::gtest_main)
   add_dependencies(mpi_cli_test micro3d)
   add_test(NAME mpi_cli COMMAND mpi_cli_test)
+  # Under scripts/test --sanitize, LeakSanitizer reports what Open MPI 4.1
+  # allocates in its components and never frees; it unloads them in
+  # MPI_Finalize, so the frames show as "<unknown module>" and no
+  # suppression can name them. Leak checking is off for these runs only
+  # (AddressSanitizer's other errors still abort); the protocol's code is
+  # leak-checked by cluster_test over in-process transports.
   set_tests_properties(mpi_cli PROPERTIES TIMEOUT 1800 ENVIRONMENT
-    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1")
+    "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_btl_vader_single_copy_mechanism=none;OMPI_MCA_rmaps_base_oversubscribe=1;ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
