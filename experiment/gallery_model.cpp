@@ -100,12 +100,6 @@ std::string role_head(const std::string& role) {
   return vs == std::string::npos ? role : role.substr(0, vs);
 }
 
-std::string controller_text(const replay::SideInfo& s) {
-  if (s.controller == "baseline") return "baseline AI";
-  if (s.controller == "chromosome") return "evolved chromosome";
-  return "parameter file";
-}
-
 std::string chromosome_of(const replay::SideInfo& s) {
   if (s.controller != "chromosome") return "";
   try {
@@ -236,11 +230,10 @@ GalleryMember member_of(const Context& c, const std::string& key, const std::vec
   m.chromosome = chromosome_of(first.meta.sides[first.side]);
   for (const Recorded& r : rs) {
     const int other = 1 - r.side;
-    m.skirmishes.push_back(
-        {r.scenario_label, roles.size() > 1 ? r.meta.member.role : "",
-         replay::side_composition(r.meta, other) + ", " + controller_text(r.meta.sides[other]),
-         r.behaviour, r.opponent_behaviour, r.result.damage_done, r.result.survival, r.ticks,
-         page_src("replays/" + r.file)});
+    m.skirmishes.push_back({r.scenario_label, roles.size() > 1 ? r.meta.member.role : "",
+                            replay::side_description(r.meta, other), r.behaviour,
+                            r.opponent_behaviour, r.result.damage_done, r.result.survival, r.ticks,
+                            page_src("replays/" + r.file)});
   }
   // Its own videos first, then the comparisons it is in; only those rendered.
   std::vector<const VideoSpec*> own;

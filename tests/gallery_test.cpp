@@ -226,6 +226,10 @@ TEST_F(Galleries, EachExperimentWritesItsGalleryLast) {
     for (const std::string& f : files) EXPECT_TRUE(fs::exists(page(k).parent_path() / f)) << f;
     EXPECT_NE(html.find("<table"), std::string::npos);
   }
+  // Each skirmish names its opponent as the videos do: units, then who
+  // played them (the baseline, or the other side's champion by generation).
+  EXPECT_NE(slurp(page(0)).find("30 FZealots: baseline AI"), std::string::npos);
+  EXPECT_NE(slurp(page(1)).find("30 FZealots: co-evolved, generation 0 (id "), std::string::npos);
   // The co-evolution's arms-race champions each have a clip of their own.
   EXPECT_FALSE(fs::is_empty(dirs_[1] / "videos" / "arms-race"));
 }
