@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "benchmarks/render_reference.hpp"
 #include "loaders/sim_config.hpp"
 #include "recorder/replay_recorder.hpp"
 #include "recorder/skirmish_inputs.hpp"
@@ -38,9 +39,7 @@ using namespace micro3d::render;
 constexpr double kClipSeconds = 60;
 
 std::string scratch(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("micro3d_render_bench_" + std::to_string(::getpid()) + name))
-      .string();
+  return bench::scratch_path("render_bench", name);
 }
 
 struct Fixture {
@@ -106,17 +105,12 @@ void BM_EncodeOnlyFfmpeg(benchmark::State& state) {
       compositor.render({{f.clip.get(), j, full, Label::kHud}}, f.frames[j]);
   }
   const std::string out = scratch("_ffmpeg.mp4");
-  char command[512];
-  std::snprintf(command, sizeof command,
-                "ffmpeg -y -loglevel error -f rawvideo -pix_fmt bgra -s %dx%d -r %d -i - "
-                "-c:v libx264 -preset %s -crf %d -pix_fmt yuv420p -colorspace bt709 "
-                "-color_primaries bt709 -color_trc bt709 -movflags +faststart %s",
-                f.style.width, f.style.height, f.style.fps, f.style.preset.c_str(), f.style.crf,
-                out.c_str());
+  const std::string command = bench::x264_reference_command(
+      "-", f.style.width, f.style.height, f.style.fps, f.style.preset, f.style.crf, out);
   double seconds = 0;
   for (auto _ : state) {
     const double t0 = now();
-    FILE* pipe = ::popen(command, "w");
+    FILE* pipe = ::popen(command.c_str(), "w");
     if (!pipe) {
       state.SkipWithError("cannot run ffmpeg");
       return;

@@ -28,6 +28,7 @@
 #include <memory>
 #include <string>
 
+#include "benchmarks/render_reference.hpp"
 #include "loaders/sim_config.hpp"
 #include "recorder/replay_recorder.hpp"
 #include "recorder/skirmish_inputs.hpp"
@@ -43,9 +44,7 @@ using namespace micro3d;
 using namespace micro3d::render;
 
 std::string scratch(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("micro3d_render_speed_" + std::to_string(::getpid()) + "_" + name))
-      .string();
+  return bench::scratch_path("render_speed", name);
 }
 
 double now() {
@@ -129,17 +128,12 @@ void BM_EncodeOnly(benchmark::State& state) {
     std::fclose(raw);
   }
   const std::string out = scratch("ffmpeg.mp4");
-  char command[1024];
-  std::snprintf(command, sizeof command,
-                "ffmpeg -y -loglevel error -f rawvideo -pix_fmt bgra -s %dx%d -r %d -i %s "
-                "-c:v libx264 -preset %s -crf %d -pix_fmt yuv420p -colorspace bt709 "
-                "-color_primaries bt709 -color_trc bt709 -movflags +faststart %s",
-                c.style.width, c.style.height, c.style.fps, c.raw_path.c_str(), preset.c_str(),
-                c.style.crf, out.c_str());
+  const std::string command = bench::x264_reference_command(
+      c.raw_path, c.style.width, c.style.height, c.style.fps, preset, c.style.crf, out);
   double seconds = 0;
   for (auto _ : state) {
     const double t0 = now();
-    if (std::system(command) != 0) {
+    if (std::system(command.c_str()) != 0) {
       state.SkipWithError("ffmpeg failed (is it installed?)");
       return;
     }
