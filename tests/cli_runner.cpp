@@ -37,6 +37,14 @@ CommandResult run_program(const std::string& binary, const std::string& args) {
   return r;
 }
 
+CommandResult run_interrupted(const std::string& args, const std::string& ready) {
+  const std::string script = std::string(MICRO3D_BINARY) + " " + args +
+                             " & p=$!; n=0; while [ ! -e " + ready +
+                             " ] && [ $n -lt 600 ]; do sleep 0.05; n=$((n+1)); done; "
+                             "kill -INT $p; wait $p";
+  return run_program("sh", "-c '" + script + "'");
+}
+
 int lines(const std::string& s) {
   int n = 0;
   for (char c : s) n += c == '\n';

@@ -82,9 +82,9 @@ TEST(CoevolveCli, ThreadsAndResumeNeverChangeAByte) {
 // --resume continues from it.
 TEST(CoevolveCli, InterruptStopsAtAConsistentCheckpoint) {
   const std::string dir = temp_path("co_interrupted");
-  const CommandResult r = run_program(
-      "timeout", "--preserve-status -s INT 2 " MICRO3D_BINARY " coevolve --config " + kQuick +
-                     " --out " + dir + " --generations 500 --threads 1 --quiet");
+  const CommandResult r = run_interrupted(
+      "coevolve --config " + kQuick + " --out " + dir + " --generations 500 --threads 1 --quiet",
+      dir + "/generations.csv");
   ASSERT_EQ(r.code, 130) << r.err;
   EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
   std::istringstream counts(slurp(dir + "/generations.csv"));

@@ -96,8 +96,7 @@ TEST(ExperimentCli, InterruptExitsOneThirty) {
   const std::string dir = temp_path("paper-interrupted");
   const std::string command =
       "experiment paper --scale quick --quiet --no-videos --threads 1 --out " + dir;
-  const CommandResult r =
-      run_program("timeout", "--preserve-status -s INT 2 " MICRO3D_BINARY " " + command);
+  const CommandResult r = run_interrupted(command, dir + "/runs/vultures-seed-01/generations.csv");
   ASSERT_EQ(r.code, 130) << r.err;
   EXPECT_NE(r.err.find("interrupted; run the same command again to continue"), std::string::npos)
       << r.err;

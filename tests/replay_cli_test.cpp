@@ -70,8 +70,8 @@ micro3d::replay::Replay kiters_and_runners(bool mixed = true) {
   r.meta.world_min = {-40000, -1000, 0};
   r.meta.world_max = {10000, 30000, 1000};
   r.meta.types = {{"FVulture", 80, 64, 256, 1.1, 20}, {"FZealot", 160, 40, 224, 1.24, 32}};
-  r.meta.sides[0] = {"player", "params", ""};
-  r.meta.sides[1] = {"opponent", "baseline", ""};
+  r.meta.sides[0] = {"player", "params", "", ""};
+  r.meta.sides[1] = {"opponent", "baseline", "", ""};
   struct Placed {
     int type, side;
     double x, y, vx, vy;
