@@ -13,6 +13,7 @@ add_library(micro3d_experiment STATIC
   coevolution_settings.cpp
   coevolution_videos.cpp
   evolution_stage.cpp
+  experiment_identity.cpp
   figures_stage.cpp
   fronts_stage.cpp
   gallery_model.cpp

@@ -14,6 +14,7 @@
 #include "experiment/coevolution_robustness.hpp"
 #include "experiment/coevolution_runs.hpp"
 #include "experiment/coevolution_videos.hpp"
+#include "experiment/experiment_identity.hpp"
 #include "experiment/gallery_stage.hpp"
 
 namespace micro3d {
@@ -48,6 +49,7 @@ void run_coevolution_experiment(const CoevolutionExperimentOptions& o) {
   if (std::find(training.begin(), training.end(), scale.reel_scenario) == training.end())
     throw InputError(settings.file + ": scales." + scale.name + ".reel_scenario '" +
                      scale.reel_scenario + "' is not a training scenario of " + coevolution.file);
+  settle_experiment_identity(c.out, {ExperimentKind::kCoevolution, scale.name, ""});
   for (const char* sub : {"runs", "experiments", "figures", "replays"})
     fs::create_directories(c.out / sub);
   c.say(scale.name + " scale into " + c.out.string());

@@ -131,11 +131,10 @@ std::string shell_line(const std::vector<std::string>& words) {
 struct Context {
   const GalleryOptions& o;
   ExperimentKind kind;
-  std::string scale;  // from report.md's title, or "SCALE"
+  std::vector<std::string> arguments;  // of `micro3d experiment` (experiment_identity.hpp)
 };
 
-// report.md's first line, "# micro3d ... (quick scale, ...)": the title, and
-// the scale the experiment ran at, which no other file records.
+// report.md's first line, "# micro3d ... (quick scale, ...)": the page's title.
 std::string report_title(const fs::path& dir) {
   const std::string md = slurp(dir / "report.md");
   std::string first = md.substr(0, md.find('\n'));
@@ -143,26 +142,18 @@ std::string report_title(const fs::path& dir) {
   return first;
 }
 
-std::string scale_of(const std::string& title) {
-  const std::size_t at = title.find(" scale");
-  if (at == std::string::npos) return "SCALE";
-  const std::size_t open = title.rfind('(', at);
-  return open == std::string::npos ? "SCALE" : title.substr(open + 1, at - open - 1);
+// experiment.json's experiment, scale and chain; a directory from before
+// the file has no scale recorded, shown as a placeholder.
+std::vector<std::string> identity_arguments(const fs::path& dir, ExperimentKind kind) {
+  ExperimentIdentity id = read_experiment_identity(dir).value_or(ExperimentIdentity{kind, "", ""});
+  if (id.scale.empty()) id.scale = "SCALE";
+  return experiment_arguments(id);
 }
 
 std::string experiment_line(const Context& c) {
-  std::vector<std::string> words{
-      c.o.program, "experiment",     c.kind == ExperimentKind::kPaper ? "paper" : "coevolution",
-      "--out",     c.o.dir.string(), "--scale",
-      c.scale};
-  if (c.kind == ExperimentKind::kPaper) {
-    try {
-      const std::string chain =
-          YAML::Load(slurp(c.o.dir / "chain.json"))["chain"].as<std::string>();
-      words.insert(words.end(), {"--chain", chain});
-    } catch (const YAML::Exception&) {
-    }
-  }
+  std::vector<std::string> words{c.o.program, "experiment"};
+  words.insert(words.end(), c.arguments.begin(), c.arguments.end());
+  words.insert(words.end(), {"--out", c.o.dir.string()});
   return shell_line(words);
 }
 
@@ -320,7 +311,7 @@ report::GalleryPage gallery_page(const GalleryOptions& o) {
   const fs::path& dir = o.dir;
   const ExperimentKind kind = experiment_kind(dir);
   const std::string title = report_title(dir);
-  const Context c{o, kind, scale_of(title)};
+  const Context c{o, kind, identity_arguments(dir, kind)};
   GalleryPage page;
   read_style(o.style, page);
   page.title = title.empty() ? "micro3d experiment" : title;

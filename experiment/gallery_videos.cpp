@@ -68,6 +68,7 @@ std::string arms_race_clip(const std::string& replay_file) {
 ExperimentKind experiment_kind(const fs::path& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": no such experiment directory");
+  if (fs::exists(dir / "experiment.json", ec)) return read_experiment_identity(dir)->kind;
   if (fs::exists(dir / "fronts" / "Plast.csv", ec)) return ExperimentKind::kPaper;
   if (fs::is_directory(dir / "runs" / "coevolution-seed-01", ec))
     return ExperimentKind::kCoevolution;

@@ -12,14 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "experiment/experiment_identity.hpp"
 #include "experiment/video_choice.hpp"
 
 namespace micro3d {
 
-enum class ExperimentKind { kPaper, kCoevolution };
-
-// From the files present: fronts/Plast.csv (paper) or
-// runs/coevolution-seed-01 (co-evolution). Throws InputError naming `dir`.
+// From DIR/experiment.json, or in a directory from before it, the files
+// present: fronts/Plast.csv (paper) or runs/coevolution-seed-01
+// (co-evolution). Throws InputError naming `dir`.
 ExperimentKind experiment_kind(const std::filesystem::path& dir);
 
 struct VideoSpec {

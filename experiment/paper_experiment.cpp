@@ -8,11 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
 #include "base/input_error.hpp"
 #include "evolve/parallel.hpp"
-#include "evolve/run_files.hpp"
+#include "experiment/experiment_identity.hpp"
 #include "experiment/figures_stage.hpp"
 #include "experiment/gallery_stage.hpp"
 #include "experiment/opponent_chain.hpp"
@@ -26,32 +24,6 @@ namespace micro3d {
 namespace {
 
 namespace fs = std::filesystem;
-
-// DIR/chain.json names the chain the directory was started with: its runs
-// and generated experiment files belong to that chain, and another chain
-// continuing them would mix two experiments. A directory from before the
-// file existed ran the baseline chain, the only one there was.
-void settle_chain(const fs::path& out, OpponentChain chain) {
-  const fs::path file = out / "chain.json";
-  std::string recorded;
-  std::error_code ec;
-  if (fs::exists(file)) {
-    try {
-      recorded = nlohmann::json::parse(read_file(file.string())).at("chain").get<std::string>();
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(file.string() + ": " + e.what());
-    }
-    parse_chain(recorded, file.string() + ": chain");
-  } else if (fs::is_directory(out / "runs", ec) && !fs::is_empty(out / "runs", ec)) {
-    recorded = chain_name(OpponentChain::kBaseline);
-  }
-  if (!recorded.empty() && recorded != chain_name(chain))
-    throw InputError(out.string() + ": was started with the " + recorded + " chain, not " +
-                     chain_name(chain) + "; continue it with --chain " + recorded +
-                     ", or choose another --out");
-  fs::create_directories(out);
-  write_file_if_changed(file.string(), nlohmann::json{{"chain", chain_name(chain)}}.dump() + "\n");
-}
 
 // Runs the stages not done; returns how many were.
 int run_stages(const std::vector<Stage>& stages) {
@@ -76,7 +48,7 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
   const PaperContext c{
       o,        sim,   settings, scale,
       vultures, chain, o.out,    o.threads > 0 ? o.threads : default_thread_count()};
-  settle_chain(c.out, chain);
+  settle_experiment_identity(c.out, {ExperimentKind::kPaper, scale.name, chain_name(chain)});
   for (const char* sub : {"runs", "fronts", "stats", "figures", "experiments"})
     fs::create_directories(c.out / sub);
   c.say(std::string("chain ") + chain_name(chain));

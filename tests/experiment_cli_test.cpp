@@ -9,6 +9,7 @@
 
 #include "tests/cli_runner.hpp"
 #include "tests/experiment_checks.hpp"
+#include "tests/test_files.hpp"
 
 namespace {
 
@@ -29,7 +30,8 @@ TEST(ExperimentCli, PaperChainRunsItsStagesInOrderAndKeepsItsChain) {
                         "figures/zealots-front-evolution.png", "figures/unions.png",
                         "replays/index.json", "report.md"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
-  EXPECT_EQ(slurp(d / "chain.json"), "{\"chain\":\"paper\"}\n");
+  EXPECT_EQ(slurp(d / "experiment.json"),
+            "{\"experiment\":\"paper\",\"scale\":\"quick\",\"chain\":\"paper\"}\n");
 
   // Each generated experiment file plays the front member with the most
   // damage done of the stage before, and names it.
@@ -65,9 +67,18 @@ TEST(ExperimentCli, PaperChainRunsItsStagesInOrderAndKeepsItsChain) {
   for (const auto& [file, time] : times) EXPECT_EQ(fs::last_write_time(file), time) << file;
   EXPECT_EQ(slurp(d / "stats" / "evaluations.json"), stats);
 
-  // Another chain (named, or the configured default, baseline) is refused.
-  expect_bad_input(command + " --chain baseline", "started with the paper chain");
-  expect_bad_input(command, "started with the paper chain");
+  // Another chain (named, or the configured default, baseline), another
+  // scale or the other experiment is refused before anything runs, saying
+  // how to continue.
+  const std::string holds = "holds the paper experiment at scale quick with the paper chain";
+  expect_bad_input(command + " --chain baseline", holds);
+  expect_bad_input(command, holds + ", not the paper experiment at scale quick with the baseline");
+  expect_bad_input("experiment paper --scale full --chain paper --quiet --out " + dir,
+                   holds +
+                       ", not the paper experiment at scale full with the paper chain; "
+                       "continue it with `experiment paper --scale quick --chain paper`");
+  expect_bad_input("experiment coevolution --scale quick --quiet --out " + dir,
+                   holds + ", not the coevolution experiment");
   // The default is configuration: with a copy of configs/ whose quick scale
   // chains as the paper, the directory continues without --chain.
   const fs::path configs = temp_path("paper-chain-configs");
@@ -83,9 +94,20 @@ TEST(ExperimentCli, PaperChainRunsItsStagesInOrderAndKeepsItsChain) {
   std::ofstream(configs / "experiments" / "paper.yaml") << settings;
   const CommandResult configured = run(command + " --config-dir " + configs.string());
   EXPECT_EQ(configured.code, 0) << configured.err;
-  // A directory from before chain.json ran the baseline chain.
+  // A directory from before experiment.json: its chain.json names the
+  // chain, and any scale continues it; with neither file its runs were of
+  // the baseline chain, the only one there was.
+  fs::remove(d / "experiment.json");
+  write_file(d / "chain.json", "{\"chain\":\"paper\"}\n");
+  expect_bad_input(command + " --chain baseline",
+                   "holds the paper experiment with the paper chain");
+  const CommandResult legacy = run(command + " --chain paper");
+  EXPECT_EQ(legacy.code, 0) << legacy.err;
+  EXPECT_NE(slurp(d / "experiment.json").find("\"scale\":\"quick\""), std::string::npos);
+  fs::remove(d / "experiment.json");
   fs::remove(d / "chain.json");
-  expect_bad_input(command + " --chain paper", "started with the baseline chain");
+  expect_bad_input(command + " --chain paper",
+                   "holds the paper experiment with the baseline chain");
   fs::remove_all(dir);
   fs::remove_all(configs);
 }

@@ -163,6 +163,14 @@ TEST(ExperimentCoevolutionCli, EveryStageWritesItsFilesAndAgainDoesNothing) {
   EXPECT_EQ(fs::last_write_time(d / "robustness.csv"), times[(d / "robustness.csv").string()]);
 
   expect_bad_input(base + " --scale huge", "--scale 'huge'");
+  // Another scale, or the paper experiment, over this directory is refused.
+  EXPECT_EQ(slurp(d / "experiment.json"), "{\"experiment\":\"coevolution\",\"scale\":\"quick\"}\n");
+  expect_bad_input(
+      base + " --scale full",
+      "holds the coevolution experiment at scale quick, not the coevolution "
+      "experiment at scale full; continue it with `experiment coevolution --scale quick`");
+  expect_bad_input("experiment paper --quiet --scale quick --out " + d.string(),
+                   "holds the coevolution experiment at scale quick, not the paper experiment");
   // A reel scenario the co-evolution does not train on is refused before
   // any stage runs.
   const fs::path settings = configs / "experiments" / "coevolution-experiment.yaml";

@@ -230,6 +230,11 @@ TEST_F(Galleries, EachExperimentWritesItsGalleryLast) {
   // played them (the baseline, or the other side's champion by generation).
   EXPECT_NE(slurp(page(0)).find("30 FZealots: baseline AI"), std::string::npos);
   EXPECT_NE(slurp(page(1)).find("30 FZealots: co-evolved, generation 0 (id "), std::string::npos);
+  // The commands that re-run an experiment name its scale and chain, from
+  // experiment.json.
+  EXPECT_NE(slurp(page(0)).find("experiment paper --scale quick --chain baseline --out "),
+            std::string::npos);
+  EXPECT_NE(slurp(page(1)).find("experiment coevolution --scale quick --out "), std::string::npos);
   // The co-evolution's arms-race champions each have a clip of their own.
   EXPECT_FALSE(fs::is_empty(dirs_[1] / "videos" / "arms-race"));
 }
