@@ -212,8 +212,8 @@ GalleryMember member_of(const Context& c, const std::string& key, const std::vec
     m.title += heads[k];
   }
   m.side_index = first.side;
-  m.side = replay::side_composition(first.meta, first.side) + " (" +
-           first.meta.sides[first.side].name + ")";
+  m.side =
+      replay::side_units(first.meta, first.side) + " (" + first.meta.sides[first.side].name + ")";
   m.id = info.id;
   m.run = run;
   m.damage_done = info.damage_done;

@@ -229,6 +229,8 @@ TEST_F(Galleries, EachExperimentWritesItsGalleryLast) {
   // Each skirmish names its opponent as the videos do: units, then who
   // played them (the baseline, or the other side's champion by generation).
   EXPECT_NE(slurp(page(0)).find("30 FZealots: baseline AI"), std::string::npos);
+  // A member's side, as the videos name it: its units in the plural.
+  EXPECT_NE(slurp(page(0)).find("3 FVultures (player)"), std::string::npos);
   EXPECT_NE(slurp(page(1)).find("30 FZealots: co-evolved, generation 0 (id "), std::string::npos);
   // The commands that re-run an experiment name its scale and chain, from
   // experiment.json.
