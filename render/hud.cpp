@@ -32,6 +32,13 @@ constexpr double kMinTilePx = 11;
 constexpr double kMargin = 0.9;
 constexpr double kPad = 0.75;
 constexpr double kPanelWidth = 16.5;
+// The panel grows, up to this share of the frame's width, until each side's
+// controller line fits whole at its size: it is what says who played
+// ("evolved member 96 (most damage)"), and a cut one says nothing.
+constexpr double kMaxPanelShare = 0.45;
+constexpr double kControllerText = 0.78;  // the controller line's size
+constexpr double kSwatch = 0.72;          // a side's colour square, and the gap after it
+constexpr double kSwatchGap = 0.5;
 constexpr double kTitleRow = 1.4;
 constexpr double kTimeRow = 1.15;
 constexpr double kTimeBar = 0.14;
@@ -206,15 +213,53 @@ double banner_top(double h, double band_h, double clear_from, double clear_to) {
   return clear_from <= hi ? std::clamp(centred, clear_from, hi) : centred;
 }
 
-// What rows the panel has beyond the fixed ones.
+// What rows the panel has beyond the fixed ones, and how wide its widest
+// controller line is.
 struct PanelContent {
   bool controllers = false;  // a controller line under each side's row
   bool legend = false;       // a unit-type row under each side's row (and its controller)
+  double controller_em = 0;  // the widest controller line's width in HUD font sizes
 };
 
-PanelContent panel_content(const HudState& state) {
-  return {!state.side_controllers[0].empty() || !state.side_controllers[1].empty(),
-          has_type_legend(state)};
+// The HUD's base text size in pixels for a frame of w x h and the panel's rows.
+double hud_font_px(double w, double h, const HudStyle& style, const PanelContent& content) {
+  const double under_row =
+      (content.controllers ? kControllerRow : 0) + (content.legend ? kLegendRow : 0);
+  const double panel_height = kPanelHeight + 2 * under_row;
+  double fs = std::max(kHudFont * std::min(w, h), kMinHudPx) * sane_scale(style.font_scale);
+  // Shrinking beats spilling when a large font_scale or an odd aspect ratio
+  // would not leave room for the panel, the footer and their margins.
+  fs = std::min(
+      {fs, h / (panel_height + kFooterRow + 3 * kMargin), w / (kPanelWidth + 2 * kMargin)});
+  // A taller panel must still leave the outcome banner its band between
+  // the panel and the footer (the plain HUD has that room down to 426x240).
+  if (under_row > 0)
+    fs = std::min(fs, h / (panel_height + kFooterRow + kBannerBand + 1 + 3 * kMargin));
+  return fs;
+}
+
+// Measured at the size the line is drawn, hinting included.
+PanelContent panel_content(cairo_t* cr, int width, int height, const HudState& state,
+                           const HudStyle& style) {
+  PanelContent c{!state.side_controllers[0].empty() || !state.side_controllers[1].empty(),
+                 has_type_legend(state), 0};
+  if (!c.controllers || width <= 0 || height <= 0) return c;
+  const double fs = hud_font_px(width, height, style, c);
+  for (const std::string& text : state.side_controllers) {
+    if (text.empty()) continue;
+    TextLine line;
+    fit_text(cr, style.font, text, false, kControllerText * fs, 1e9, 1.0, line);
+    c.controller_em = std::max(c.controller_em, line.width() / fs);
+  }
+  return c;
+}
+
+// The panel's width in units of the HUD font: wide enough for the widest
+// controller line, within kPanelWidth .. kMaxPanelShare of the frame.
+double panel_width(double frame_width, double fs, const PanelContent& content) {
+  const double needed = 2 * kPad + kSwatch + kSwatchGap + content.controller_em + 0.1;
+  const double most = std::max(kPanelWidth, kMaxPanelShare * frame_width / fs);
+  return std::clamp(needed, kPanelWidth, most);
 }
 
 // Row positions of the panel, shared by hud_layout and draw_hud.
@@ -233,20 +278,12 @@ PanelRows panel_rows(int width, int height, const HudStyle& style, PanelContent 
   const double under_row =
       (content.controllers ? kControllerRow : 0) + (content.legend ? kLegendRow : 0);
   const double panel_height = kPanelHeight + 2 * under_row;
-  double fs = std::max(kHudFont * std::min(w, h), kMinHudPx) * sane_scale(style.font_scale);
-  // Shrinking beats spilling when a large font_scale or an odd aspect ratio
-  // would not leave room for the panel, the footer and their margins.
-  fs = std::min(
-      {fs, h / (panel_height + kFooterRow + 3 * kMargin), w / (kPanelWidth + 2 * kMargin)});
-  // A taller panel must still leave the outcome banner its band between
-  // the panel and the footer (the plain HUD has that room down to 426x240).
-  if (under_row > 0)
-    fs = std::min(fs, h / (panel_height + kFooterRow + kBannerBand + 1 + 3 * kMargin));
+  const double fs = hud_font_px(w, h, style, content);
   l.font_px = fs;
   l.margin = kMargin * fs;
   const double m = l.margin;
   rows.pad = kPad * fs;
-  l.panel = {m, m, kPanelWidth * fs, panel_height * fs};
+  l.panel = {m, m, panel_width(w, fs, content) * fs, panel_height * fs};
   const double x = m + rows.pad, cw = l.panel.w - 2 * rows.pad;
   double y = m + rows.pad;
   rows.title_y = y;
@@ -289,7 +326,7 @@ void draw_side_row(cairo_t* cr, const PanelRows& rows, int side, const HudState&
   const bool out = state.units[side] > 0 && state.alive[side] <= 0;
   const double alpha = out ? 0.45 : 1.0;
 
-  const double sw = 0.72 * fs;
+  const double sw = kSwatch * fs;
   rounded_rect(cr, x, y + (row_h - sw) / 2, sw, sw, 0.2 * fs);
   set_rgb(cr, style.side_colours[side], alpha);
   cairo_fill(cr);
@@ -301,7 +338,7 @@ void draw_side_row(cairo_t* cr, const PanelRows& rows, int side, const HudState&
   set_rgb(cr, style.text, 0.78 * alpha);
   show_text(cr, style.font, alive, right - alive.width(), baseline_in(y, row_h, alive.size));
 
-  const double name_x = x + sw + 0.5 * fs;
+  const double name_x = x + sw + kSwatchGap * fs;
   const std::string& units = state.side_units[side];
   TextLine name;
   fit_text(cr, style.font, units.empty() ? state.side_names[side] : units, true, 0.9 * fs,
@@ -313,8 +350,8 @@ void draw_side_row(cairo_t* cr, const PanelRows& rows, int side, const HudState&
   const HudRect& c = l.controller[side];
   if (c.w > 0 && !state.side_controllers[side].empty()) {
     TextLine controller;
-    fit_text(cr, style.font, state.side_controllers[side], false, 0.78 * fs, right - name_x, 0.7,
-             controller);
+    fit_text(cr, style.font, state.side_controllers[side], false, kControllerText * fs,
+             right - name_x, 0.7, controller);
     set_rgb(cr, mix(style.side_colours[side], style.text, 0.35), alpha);
     show_text(cr, style.font, controller, name_x, baseline_in(c.y, c.h, controller.size));
   }
@@ -518,7 +555,13 @@ HudLayout hud_layout(int width, int height, const HudStyle& style) {
 }
 
 HudLayout hud_layout(int width, int height, const HudStyle& style, const HudState& state) {
-  return panel_rows(width, height, style, panel_content(state)).layout;
+  // A scratch context to measure the controller lines with, as draw_hud does.
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surface);
+  const PanelContent content = panel_content(cr, width, height, state, style);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  return panel_rows(width, height, style, content).layout;
 }
 
 bool has_type_legend(const HudState& state) {
@@ -529,7 +572,8 @@ void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const H
   if (!usable(cr, width, height)) return;
   Scope scope(cr, width, height);
   const bool legend = has_type_legend(state);
-  const PanelRows rows = panel_rows(width, height, style, panel_content(state));
+  const PanelRows rows =
+      panel_rows(width, height, style, panel_content(cr, width, height, state, style));
   const HudLayout& l = rows.layout;
   const double fs = l.font_px;
   const HudRect& p = l.panel;

@@ -775,5 +775,35 @@ TEST(HudSides, UnitsAndControllerNameEachSide) {
   }
 }
 
+// A controller line too long for the panel widens it until the line fits
+// whole at its size (it says who played), but never past 45% of the frame.
+TEST(HudSides, ALongControllerWidensThePanelToFitWhole) {
+  const HudStyle style;
+  HudState s = sample_state();
+  s.side_units = {"3 FVultures", "30 FZealots"};
+  s.side_controllers = {"baseline AI", "baseline AI"};
+  const double plain = hud_layout(1280, 720, style, s).panel.w;
+  const std::string label = "evolved member 96 (most damage, knee, most survival)";
+  s.side_controllers[0] = label;
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{960, 540}}) {
+    const HudLayout l = hud_layout(w, h, style, s);
+    EXPECT_GT(l.panel.w, plain * w / 1280 + 1) << w;
+    EXPECT_LE(l.panel.x + l.panel.w, 0.45 * w + l.panel.x) << w;
+    // The line's room, after the side's colour square and its gap (0.72 +
+    // 0.5 font sizes), holds the label at the controller size (0.78).
+    Canvas c(w, h);
+    cairo_select_font_face(c.cr(), style.font.c_str(), CAIRO_FONT_SLANT_NORMAL,
+                           CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(c.cr(), 0.78 * l.font_px);
+    cairo_text_extents_t e;
+    cairo_text_extents(c.cr(), label.c_str(), &e);
+    EXPECT_LE(e.x_advance, l.controller[0].w - 1.22 * l.font_px) << w;
+  }
+  // One too long even for 45% of the frame stops there (and is cut).
+  s.side_controllers[0] = std::string(400, 'm');
+  const HudLayout capped = hud_layout(1280, 720, style, s);
+  EXPECT_NEAR(capped.panel.w, 0.45 * 1280, 1e-6);
+}
+
 }  // namespace
 }  // namespace micro3d::render
