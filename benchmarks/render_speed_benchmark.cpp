@@ -35,6 +35,7 @@
 #include "render/compositor.hpp"
 #include "render/frame_sink.hpp"
 #include "render/gl_context.hpp"
+#include "render/heap_tuning.hpp"
 #include "render/image.hpp"
 #include "render/style.hpp"
 
@@ -188,6 +189,7 @@ BENCHMARK(BM_EndToEnd)
 }  // namespace
 
 int main(int argc, char** argv) {
+  tune_heap_for_frames();  // as micro3d-render does
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -10,6 +10,7 @@
 
 #include "base/enum_names.hpp"
 #include "base/text_formats.hpp"
+#include "render/heap_tuning.hpp"
 #include "render/jobs.hpp"
 #include "render/render_error.hpp"
 #include "render/style.hpp"
@@ -103,6 +104,7 @@ RenderStyle resolve(const Common& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  tune_heap_for_frames();
   CLI::App app{
       "micro3d-render: skirmish replays (.m3r) into videos (MP4, WebM, GIF, WebP), off-screen"};
   app.set_version_flag("--version", "micro3d-render " MICRO3D_VERSION);
