@@ -3,7 +3,11 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "evolve/background_writer.hpp"
 #include "evolve/coevolution_files.hpp"
 #include "evolve/interrupt.hpp"
 #include "evolve/progress.hpp"
@@ -43,38 +47,45 @@ RunResult run_coevolution(TwoPlayerGame& game, const CoevolutionRunSettings& set
   };
   auto side_dir = [&](int s) { return dir / settings.side_names[s]; };
   std::vector<GenerationRecord> latest(kGameSides);
+  // A generation's files are formatted here and written in order, the
+  // checkpoint last, on the writer's thread while the next generation plays
+  // (evolve/background_writer.hpp). A run killed in between redoes this
+  // generation and rewrites the same bytes.
+  BackgroundWriter writer;
   auto record = [&] {
-    // Data files first, the checkpoint last: a run killed in between redoes
-    // this generation and rewrites the same bytes.
     const double seconds = elapsed();
     const int generation = co->generation();
+    std::vector<std::pair<std::string, std::string>> files;
+    auto add = [&files](const fs::path& path, std::string content) {
+      files.emplace_back(path.string(), std::move(content));
+    };
     for (int s = 0; s < kGameSides; ++s) {
       const Nsga2& ga = co->side(s);
       latest[s] = summarise(ga, reference, seconds);
       state.history[s].push_back(latest[s]);
-      write_file_atomically((side_dir(s) / generation_file_name(generation)).string(),
-                            population_csv(ga.population(), names));
-      write_file_atomically((side_dir(s) / "front.csv").string(),
-                            population_csv(ga.first_front(), names));
-      write_file_atomically((side_dir(s) / "generations.csv").string(),
-                            generations_csv(state.history[s], names));
+      add(side_dir(s) / generation_file_name(generation), population_csv(ga.population(), names));
+      add(side_dir(s) / "front.csv", population_csv(ga.first_front(), names));
+      add(side_dir(s) / "generations.csv", generations_csv(state.history[s], names));
     }
     const GenerationGames& games = co->last_games();
     const std::vector<OpponentRow> opponents = opponent_rows(games);
     state.opponents.insert(state.opponents.end(), opponents.begin(), opponents.end());
     state.counts.push_back(
         {generation, static_cast<int>(games.games.size()), games.distinct_games});
-    write_file_atomically((dir / games_file_name(generation)).string(), games_csv(games, names));
-    write_file_atomically((dir / "opponents.csv").string(), opponents_csv(state.opponents));
-    write_file_atomically((dir / "generations.csv").string(), game_counts_csv(state.counts));
+    add(dir / games_file_name(generation), games_csv(games, names));
+    add(dir / "opponents.csv", opponents_csv(state.opponents));
+    add(dir / "generations.csv", game_counts_csv(state.counts));
     const std::array<std::vector<Champion>, kGameSides> champions = {co->champions(0),
                                                                      co->champions(1)};
     const std::array<std::vector<Champion>, kGameSides> hall = {co->hall_of_fame(0),
                                                                 co->hall_of_fame(1)};
-    write_file_atomically((dir / "champions.csv").string(), champions_csv(champions, names));
-    write_file_atomically((dir / "hall_of_fame.csv").string(), hall_of_fame_csv(hall, names));
+    add(dir / "champions.csv", champions_csv(champions, names));
+    add(dir / "hall_of_fame.csv", hall_of_fame_csv(hall, names));
     state.snapshot = co->snapshot();
-    write_file_atomically(checkpoint_path, coevolution_checkpoint_json(state));
+    add(checkpoint_path, coevolution_checkpoint_json(state));
+    writer.submit([files = std::move(files)] {
+      for (const auto& [path, content] : files) write_file_atomically(path, content);
+    });
   };
 
   int done_generations = 0;
@@ -113,6 +124,7 @@ RunResult run_coevolution(TwoPlayerGame& game, const CoevolutionRunSettings& set
     // and the last checkpoint is where --resume continues.
     result = RunResult::kInterrupted;
   }
+  writer.wait();  // the last generation's files, whatever stopped the run
   if (guard.stop_requested()) result = RunResult::kInterrupted;
   if (settings.progress) progress.finish();
   return result;
