@@ -221,20 +221,25 @@ struct PanelContent {
   double controller_em = 0;  // the widest controller line's width in HUD font sizes
 };
 
+// The rows under each side's row, and the panel's height, in font sizes.
+double under_side_rows(const PanelContent& content) {
+  return (content.controllers ? kControllerRow : 0) + (content.legend ? kLegendRow : 0);
+}
+double panel_height(const PanelContent& content) {
+  return kPanelHeight + 2 * under_side_rows(content);
+}
+
 // The HUD's base text size in pixels for a frame of w x h and the panel's rows.
 double hud_font_px(double w, double h, const HudStyle& style, const PanelContent& content) {
-  const double under_row =
-      (content.controllers ? kControllerRow : 0) + (content.legend ? kLegendRow : 0);
-  const double panel_height = kPanelHeight + 2 * under_row;
+  const double under_row = under_side_rows(content);
+  const double panel_em = panel_height(content);
   double fs = std::max(kHudFont * std::min(w, h), kMinHudPx) * sane_scale(style.font_scale);
   // Shrinking beats spilling when a large font_scale or an odd aspect ratio
   // would not leave room for the panel, the footer and their margins.
-  fs = std::min(
-      {fs, h / (panel_height + kFooterRow + 3 * kMargin), w / (kPanelWidth + 2 * kMargin)});
+  fs = std::min({fs, h / (panel_em + kFooterRow + 3 * kMargin), w / (kPanelWidth + 2 * kMargin)});
   // A taller panel must still leave the outcome banner its band between
   // the panel and the footer (the plain HUD has that room down to 426x240).
-  if (under_row > 0)
-    fs = std::min(fs, h / (panel_height + kFooterRow + kBannerBand + 1 + 3 * kMargin));
+  if (under_row > 0) fs = std::min(fs, h / (panel_em + kFooterRow + kBannerBand + 1 + 3 * kMargin));
   return fs;
 }
 
@@ -275,15 +280,13 @@ PanelRows panel_rows(int width, int height, const HudStyle& style, PanelContent 
   HudLayout& l = rows.layout;
   if (width <= 0 || height <= 0) return rows;
   const double w = width, h = height;
-  const double under_row =
-      (content.controllers ? kControllerRow : 0) + (content.legend ? kLegendRow : 0);
-  const double panel_height = kPanelHeight + 2 * under_row;
+  const double under_row = under_side_rows(content);
   const double fs = hud_font_px(w, h, style, content);
   l.font_px = fs;
   l.margin = kMargin * fs;
   const double m = l.margin;
   rows.pad = kPad * fs;
-  l.panel = {m, m, panel_width(w, fs, content) * fs, panel_height * fs};
+  l.panel = {m, m, panel_width(w, fs, content) * fs, panel_height(content) * fs};
   const double x = m + rows.pad, cw = l.panel.w - 2 * rows.pad;
   double y = m + rows.pad;
   rows.title_y = y;
