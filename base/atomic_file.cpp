@@ -4,8 +4,12 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
+#include <vector>
 
 namespace micro3d {
 namespace {
@@ -82,6 +86,38 @@ void write_file_atomically(const std::string& path, std::string_view bytes) {
   AtomicFile file(path);
   file.write(bytes);
   file.commit();
+}
+
+bool is_temporary_name(std::string_view name) {
+  // ".tmp." then the PID's digits, a dot and the counter's digits, then
+  // nothing or a kept extension (".mp4").
+  for (std::size_t at = name.find(".tmp."); at != std::string_view::npos;
+       at = name.find(".tmp.", at + 1)) {
+    std::size_t i = at + 5;
+    const auto digits = [&] {
+      const std::size_t from = i;
+      while (i < name.size() && std::isdigit(static_cast<unsigned char>(name[i]))) ++i;
+      return i > from;
+    };
+    if (at == 0 || !digits() || i >= name.size() || name[i] != '.') continue;
+    ++i;
+    if (!digits()) continue;
+    if (i == name.size() || (name[i] == '.' && name.find('.', i + 1) == std::string_view::npos))
+      return true;
+  }
+  return false;
+}
+
+int remove_abandoned_temporaries(const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<fs::path> found;
+  for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec) && is_temporary_name(it->path().filename().string()))
+      found.push_back(it->path());
+  int removed = 0;
+  for (const fs::path& p : found) removed += fs::remove(p, ec) ? 1 : 0;
+  return removed;
 }
 
 }  // namespace micro3d

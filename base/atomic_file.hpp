@@ -51,4 +51,14 @@ class AtomicFile {
 // A whole file at once: AtomicFile, write, commit.
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
+// Whether `name` (a file name, no directory) is an AtomicFile temporary:
+// NAME.tmp.PID.N, with or without a kept extension.
+bool is_temporary_name(std::string_view name);
+
+// Removes the temporaries that writers killed before commit() left anywhere
+// under `dir` (a SIGKILL gives no destructor a chance: mpirun ends a job so
+// a second after Ctrl-C), and returns how many. Only for a directory about
+// to be written again by its one writer, e.g. a run being resumed.
+int remove_abandoned_temporaries(const std::string& dir);
+
 }  // namespace micro3d

@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "base/atomic_file.hpp"
 #include "evolve/background_writer.hpp"
 #include "evolve/coevolution_files.hpp"
 #include "evolve/interrupt.hpp"
@@ -90,6 +91,9 @@ RunResult run_coevolution(TwoPlayerGame& game, const CoevolutionRunSettings& set
 
   int done_generations = 0;
   if (settings.resume && fs::exists(checkpoint_path)) {
+    // A run killed mid-write (mpirun kills a second after Ctrl-C) left
+    // temporaries beside the files it was replacing.
+    remove_abandoned_temporaries(dir.string());
     state = read_coevolution_checkpoint(checkpoint_path, genome_bits(game), game.objective_count());
     seconds_before = state.history[0].back().seconds;
     co = std::make_unique<Coevolution>(game, settings.coevolution, state.snapshot);

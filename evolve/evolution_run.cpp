@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 
+#include "base/atomic_file.hpp"
 #include "base/rng.hpp"
 #include "evolve/background_writer.hpp"
 #include "evolve/interrupt.hpp"
@@ -53,6 +54,9 @@ RunResult run_evolution(Problem& problem, const RunSettings& settings) {
 
   std::unique_ptr<GenerationProgress> progress;
   if (settings.resume && fs::exists(checkpoint_path)) {
+    // A run killed mid-write (mpirun kills a second after Ctrl-C) left
+    // temporaries beside the files it was replacing.
+    remove_abandoned_temporaries(dir.string());
     state = read_checkpoint(checkpoint_path, problem.genome_bits(), problem.objective_count());
     seconds_before = state.history.back().seconds;
     ga = std::make_unique<Nsga2>(problem, settings.ga, state.snapshot);

@@ -2,6 +2,7 @@
 // module shares.
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -92,6 +93,38 @@ TEST(AtomicFile, ByNameAfterTheStreamIsReleased) {
   EXPECT_THROW(f.write("x"), IoError);
   f.commit();
   EXPECT_EQ(contents(path), "video");
+}
+
+// What a writer killed before commit() leaves (its destructor never ran):
+// the temporaries its own names take, and only those, are found anywhere
+// under a directory and removed.
+TEST(AtomicFile, AbandonedTemporariesAreRemovedAndNothingElse) {
+  TempDir dir;
+  fs::create_directories(dir.path / "population");
+  std::string kept_tmp, kept_mp4;
+  {
+    AtomicFile a((dir.path / "population" / "gen-0003.csv").string());
+    AtomicFile b((dir.path / "reel.mp4").string(), ".mp4");
+    kept_tmp = a.temporary_path(), kept_mp4 = b.temporary_path();
+    // Copies stand in for what a killed writer leaves.
+    fs::copy_file(a.temporary_path(), a.temporary_path() + "x");  // not a temporary's name
+    fs::copy_file(a.temporary_path(), dir.path / "left.csv.tmp.41.7");
+    fs::copy_file(b.temporary_path(), dir.path / "left.mp4.tmp.41.8.mp4");
+  }
+  write_file_atomically((dir.path / "front.csv").string(), "kept");
+  write_file_atomically((dir.path / "notes.tmp.txt").string(), "kept");
+  EXPECT_TRUE(is_temporary_name(fs::path(kept_tmp).filename().string()));
+  EXPECT_TRUE(is_temporary_name(fs::path(kept_mp4).filename().string()));
+  EXPECT_FALSE(is_temporary_name("notes.tmp.txt"));
+  EXPECT_FALSE(is_temporary_name(".tmp.1.2"));
+  EXPECT_FALSE(is_temporary_name("a.tmp.1.2.mp4.old"));
+  EXPECT_EQ(remove_abandoned_temporaries(dir.path.string()), 2);
+  std::vector<std::string> names = dir.names();
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"front.csv", "notes.tmp.txt", "population"}));
+  EXPECT_EQ(fs::directory_iterator(dir.path / "population")->path().filename().string(),
+            fs::path(kept_tmp + "x").filename().string());
+  EXPECT_EQ(remove_abandoned_temporaries((dir.path / "missing").string()), 0);
 }
 
 TEST(AtomicFile, FailuresAreIoErrorsNamingThePathAndLeaveNothing) {
