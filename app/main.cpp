@@ -19,6 +19,7 @@
 #include "app/record_command.hpp"
 #include "app/replay_command.hpp"
 #include "app/simulate_command.hpp"
+#include "app/sweep_command.hpp"
 #include "base/input_error.hpp"
 #include "cluster/session.hpp"
 #include "evolve/interrupt.hpp"
@@ -41,6 +42,7 @@ int run_command(int argc, char** argv) {
   micro3d::register_experiment_command(app);
   micro3d::register_gallery_command(app);
   micro3d::register_replay_command(app);
+  micro3d::register_sweep_command(app);
   // CLI11 would only say "a subcommand is required"; name what was typed.
   if (argc > 1 && argv[1][0] != '-' &&
       app.get_subcommands([&](CLI::App* sub) { return sub->check_name(argv[1]); }).empty()) {

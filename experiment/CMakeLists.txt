@@ -32,6 +32,10 @@ add_library(micro3d_experiment STATIC
   stage.cpp
   stage_experiment.cpp
   statistics_stage.cpp
+  sweep_config.cpp
+  sweep_design.cpp
+  sweep_run.cpp
+  sweep_tables.cpp
   video_choice.cpp)
 target_include_directories(micro3d_experiment PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_experiment

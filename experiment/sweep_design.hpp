@@ -1,0 +1,71 @@
+#pragma once
+// A sweep's design file (docs/SWEEP.md, configs/sweeps/): factors, each a set
+// of named levels and each level a set of configuration edits (file, key
+// path, value), and a design that says which combinations of levels are the
+// cells: the full factorial, or a two-level fractional factorial built from
+// base factors and named generators, of a stated minimum resolution.
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+namespace micro3d {
+
+// One edit of a configuration file: the node at `path` (mapping keys and
+// sequence indices) of `file` (relative to the configuration directory)
+// becomes `value`.
+struct ConfigEdit {
+  std::string file;
+  std::vector<std::string> path;
+  YAML::Node value;
+  std::string where;  // "DESIGN:LINE:COL" of the edit, for messages
+};
+
+struct FactorLevel {
+  std::string name;
+  std::vector<ConfigEdit> edits;
+};
+
+struct SweepFactor {
+  std::string name, description;
+  std::vector<FactorLevel> levels;  // two-level designs: the first is -1, the second +1
+};
+
+enum class DesignKind { kFull, kFractional };
+
+struct SweepDesign {
+  std::string file, text;  // where it was read from, and its bytes (the sweep's identity)
+  std::string description;
+  std::string experiment;  // the pipeline each cell runs: "paper"
+  std::string scale;       // a scale of the cells' experiments/paper.yaml
+  std::vector<SweepFactor> factors;
+  DesignKind kind = DesignKind::kFull;
+  // Fractional: the base factors (a full factorial in them gives the cells)
+  // and, for every other factor, the product of base factors it follows.
+  std::vector<int> base;  // factor indices
+  std::vector<std::vector<int>>
+      generators;      // per factor: base factor indices; empty for a base factor
+  int resolution = 0;  // fractional: the design's resolution (computed)
+  // The cells: level index of every factor, in run order.
+  std::vector<std::vector<int>> cells;
+};
+
+// Reads and checks a design file: unknown keys, unknown factors in the
+// design, duplicate names, a fractional design below its stated resolution
+// or whose generators repeat a column: InputError "FILE:LINE:COL: ...".
+SweepDesign load_sweep_design(const std::string& path);
+SweepDesign parse_sweep_design(const std::string& name, const std::string& text);
+
+// The resolution of a two-level fractional design: the length of the
+// shortest word of its defining relation (generators as products of base
+// factors); 0 when two factors share a column or a factor is constant.
+int design_resolution(int factor_count, const std::vector<int>& base,
+                      const std::vector<std::vector<int>>& generators);
+
+// -1 or +1 of factor `f` in `cell` (two-level factors).
+int coded_level(const SweepDesign& design, int cell, int f);
+
+// "cell-07": a cell's directory name.
+std::string cell_name(int cell);
+
+}  // namespace micro3d

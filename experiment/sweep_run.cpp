@@ -1,0 +1,197 @@
+#include "experiment/sweep_run.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "base/atomic_file.hpp"
+#include "base/input_error.hpp"
+#include "base/yaml_reader.hpp"
+#include "experiment/paper_experiment.hpp"
+#include "experiment/sweep_config.hpp"
+#include "experiment/sweep_design.hpp"
+#include "experiment/sweep_tables.hpp"
+#include "loaders/sim_config.hpp"
+#include "report/paper_claims.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+void say(const SweepOptions& o, const std::string& line) {
+  if (!o.quiet) std::fprintf(stderr, "sweep: %s\n", line.c_str());
+}
+
+nlohmann::json files_json(const ConfigFiles& files) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, text] : files) j[name] = text;
+  return j;
+}
+
+// The first file that differs between two configurations, or "".
+std::string first_difference(const ConfigFiles& a, const ConfigFiles& b) {
+  for (const auto& [name, text] : a) {
+    const auto other = b.find(name);
+    if (other == b.end() || other->second != text) return name;
+  }
+  for (const auto& [name, text] : b)
+    if (!a.count(name)) return name;
+  return "";
+}
+
+// DIR/sweep.json: created on the first run, checked on every later one.
+void settle_sweep_identity(const SweepOptions& o, const SweepDesign& design,
+                           const ConfigFiles& base, const std::string& base_dir) {
+  const fs::path file = fs::path(o.out) / "sweep.json";
+  if (!fs::exists(file)) {
+    const nlohmann::json j = {{"design_file", design.file},
+                              {"design", design.text},
+                              {"config_dir", base_dir},
+                              {"config", files_json(base)}};
+    fs::create_directories(o.out);
+    write_file_atomically(file.string(), j.dump(1) + "\n");
+    return;
+  }
+  nlohmann::json j;
+  ConfigFiles recorded;
+  try {
+    j = nlohmann::json::parse(read_text_file(file.string()));
+    for (const auto& [name, text] : j.at("config").items())
+      recorded[name] = text.get<std::string>();
+    if (j.at("design").get<std::string>() != design.text)
+      throw InputError(file.string() + ": this sweep was made from a design (" +
+                       j.at("design_file").get<std::string>() + ") other than " + design.file +
+                       " as it is now; use another --out, or the design it was made from");
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(file.string() + ": " + e.what());
+  }
+  const std::string changed = first_difference(recorded, base);
+  if (!changed.empty())
+    throw InputError(file.string() + ": the base configuration's " + changed +
+                     " differs from the one this sweep was made from (" +
+                     j.at("config_dir").get<std::string>() + "); use another --out");
+}
+
+// The random scenario's units per side: R_last - R0 in units' worth.
+std::pair<int, int> random_scenario_units(const std::string& config_dir) {
+  const SimConfig sim = load_sim_config(config_dir);
+  const ScenarioSpec& random = find_scenario(sim, "random");
+  int counts[2] = {0, 0};
+  for (int side = 0; side < 2; ++side)
+    for (const int n : side_composition(random, side).counts) counts[side] += n;
+  return {counts[1], counts[0]};
+}
+
+std::string levels_text(const SweepDesign& d, int cell) {
+  std::string s;
+  for (std::size_t f = 0; f < d.factors.size(); ++f)
+    if (d.cells[cell][f] != 0)
+      s += (s.empty() ? "" : ", ") + d.factors[f].name + "=" +
+           d.factors[f].levels[d.cells[cell][f]].name;
+  return s.empty() ? "every factor at its first level" : s;
+}
+
+// One cell: its configuration (written once, then checked), its experiment
+// (resumed by the experiment itself), its claims.
+void run_cell(const SweepOptions& o, const SweepDesign& d, int cell, const ConfigFiles& base) {
+  const fs::path dir = fs::path(o.out) / "cells" / cell_name(cell);
+  const fs::path claims_file = dir / "claims.json";
+  const ConfigFiles files = cell_config(d, cell, base);
+  const fs::path config = dir / "config";
+  if (fs::exists(config)) {
+    const std::string changed = first_difference(read_config_files(config.string()), files);
+    if (!changed.empty())
+      throw InputError((config / changed).string() +
+                       ": differs from what the design gives this cell; use another --out");
+  } else {
+    // Written whole under a temporary name, then renamed: a killed sweep
+    // never leaves half a configuration that a resume would then trust.
+    const fs::path tmp = dir / "config.tmp";
+    fs::remove_all(tmp);
+    write_config_files(tmp.string(), files);
+    fs::rename(tmp, config);
+  }
+  if (fs::exists(claims_file)) return;
+  const std::string head = "cell " + std::to_string(cell + 1) + "/" +
+                           std::to_string(d.cells.size()) + " (" + levels_text(d, cell) + ")";
+  say(o, head + ": running");
+  const auto start = std::chrono::steady_clock::now();
+  PaperExperimentOptions e;
+  e.out = (dir / "run").string();
+  e.scale = d.scale;
+  e.config_dir = config.string();
+  e.threads = o.threads;
+  e.quiet = o.quiet || !o.verbose;
+  e.no_videos = true;
+  run_paper_experiment(e);
+  const auto [zealots, vultures] = random_scenario_units(config.string());
+  const report::PaperClaims claims = report::score_paper_claims(e.out, zealots, vultures);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  nlohmann::json j = report::paper_claims_json(claims);
+  j["seconds"] = seconds;
+  write_file_atomically(claims_file.string(), j.dump(1) + "\n");
+  char buf[96];
+  std::snprintf(buf, sizeof buf, ": %d of 8 claims met (%.0f s)", claims.met_count(), seconds);
+  say(o, head + buf);
+}
+
+// The finished cells' claims, by cell (absent cells: std::nullopt).
+std::vector<std::optional<report::PaperClaims>> read_cells(const SweepOptions& o,
+                                                           const SweepDesign& d) {
+  std::vector<std::optional<report::PaperClaims>> out(d.cells.size());
+  for (std::size_t c = 0; c < d.cells.size(); ++c) {
+    const fs::path f = fs::path(o.out) / "cells" / cell_name(static_cast<int>(c)) / "claims.json";
+    if (!fs::exists(f)) continue;
+    try {
+      out[c] = report::paper_claims_from_json(nlohmann::json::parse(read_text_file(f.string())),
+                                              f.string());
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(f.string() + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+void run_sweep(const SweepOptions& o) {
+  const SweepDesign design = load_sweep_design(o.design);
+  const std::string base_dir = resolve_config_dir(o.config_dir);
+  const ConfigFiles base = read_config_files(base_dir);
+  for (const int c : o.cells)
+    if (c < 0 || c >= static_cast<int>(design.cells.size()))
+      throw InputError("--cells: the design has cells 1 to " + std::to_string(design.cells.size()));
+  // Every cell's edits must apply before the first long experiment starts.
+  for (std::size_t c = 0; c < design.cells.size(); ++c)
+    cell_config(design, static_cast<int>(c), base);
+  settle_sweep_identity(o, design, base, base_dir);
+  say(o, std::to_string(design.cells.size()) + " cells of " +
+             std::to_string(design.factors.size()) + " factors" +
+             (design.kind == DesignKind::kFractional
+                  ? ", resolution " + std::to_string(design.resolution)
+                  : std::string(", full factorial")) +
+             ", scale " + design.scale);
+  if (!o.summarise_only) {
+    std::vector<int> cells = o.cells;
+    if (cells.empty())
+      for (std::size_t c = 0; c < design.cells.size(); ++c) cells.push_back(static_cast<int>(c));
+    for (const int c : cells) {
+      run_cell(o, design, c, base);
+      write_sweep_tables(o.out, design, read_cells(o, design));
+    }
+  }
+  const SweepSummary summary = write_sweep_tables(o.out, design, read_cells(o, design));
+  say(o,
+      std::to_string(summary.finished) + " of " + std::to_string(design.cells.size()) +
+          " cells finished; " + (fs::path(o.out) / "sweep.csv").string() +
+          (summary.effects ? ", effects.csv, effects.png" : " (effects once every cell is done)"));
+}
+
+}  // namespace micro3d

@@ -1,0 +1,28 @@
+#pragma once
+// `micro3d sweep`: every cell of a design (experiment/sweep_design.hpp) as a
+// resumable experiment directory, DIR/cells/cell-NN/{config,run}, each
+// scored on the paper's claims (report/paper_claims.hpp) into claims.json;
+// then DIR/sweep.csv (a row per finished cell), DIR/effects.csv and
+// DIR/effects.{png,svg} (main effects and two-factor interactions, once
+// every cell is done). DIR/sweep.json records what the sweep was made from
+// (the design's text and the base configuration's files): another design or
+// a changed base configuration under the same DIR is refused. docs/SWEEP.md.
+#include <string>
+#include <vector>
+
+namespace micro3d {
+
+struct SweepOptions {
+  std::string design;           // the design file
+  std::string out;              // the sweep directory
+  std::string config_dir;       // the base configuration (empty: resolve_config_dir's)
+  std::vector<int> cells;       // 0-based cells to run (empty: all); e.g. one Slurm array task each
+  bool summarise_only = false;  // run no cell; only rewrite the tables and figure
+  int threads = 0;
+  bool quiet = false;    // no progress at all
+  bool verbose = false;  // the cells' experiments' own progress too
+};
+
+void run_sweep(const SweepOptions& options);
+
+}  // namespace micro3d

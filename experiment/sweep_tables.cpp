@@ -1,0 +1,110 @@
+#include "experiment/sweep_tables.hpp"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "base/atomic_file.hpp"
+#include "base/csv_table.hpp"
+#include "report/effects_figure.hpp"
+#include "report/factorial_effects.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string join(const std::vector<std::string>& parts, const char* sep) {
+  std::string s;
+  for (const std::string& p : parts) s += (s.empty() ? "" : sep) + p;
+  return s;
+}
+
+}  // namespace
+
+std::vector<std::string> sweep_response_names() {
+  std::vector<std::string> names = {"claims_met"};
+  for (int k = 0; k < report::kClaimCount; ++k) names.push_back(report::claim_name(k));
+  for (const std::string& f : report::claim_figure_names()) names.push_back(f);
+  return names;
+}
+
+std::vector<double> sweep_responses(const report::PaperClaims& claims) {
+  std::vector<double> r = {static_cast<double>(claims.met_count())};
+  for (int k = 0; k < report::kClaimCount; ++k) r.push_back(claims.met[k] ? 1 : 0);
+  for (const report::ClaimFigure& f : claims.figures) r.push_back(f.value);
+  return r;
+}
+
+SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& design,
+                                const std::vector<std::optional<report::PaperClaims>>& cells) {
+  SweepSummary summary;
+  std::vector<std::string> columns = {"cell"};
+  for (const SweepFactor& f : design.factors) columns.push_back(f.name);
+  const std::vector<std::string> responses = sweep_response_names();
+  columns.insert(columns.end(), responses.begin(), responses.end());
+  std::string csv = csv_header(columns) + "\n";
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    if (!cells[c]) continue;
+    ++summary.finished;
+    std::vector<std::string> row = {cell_name(static_cast<int>(c))};
+    for (std::size_t f = 0; f < design.factors.size(); ++f)
+      row.push_back(design.factors[f].levels[design.cells[c][f]].name);
+    for (const double v : sweep_responses(*cells[c])) row.push_back(number(v));
+    csv += join(row, ",") + "\n";
+  }
+  write_file_atomically((fs::path(dir) / "sweep.csv").string(), csv);
+
+  // Effects need every cell (a fraction of a fraction is unbalanced) and
+  // two-level factors.
+  const fs::path effects_csv = fs::path(dir) / "effects.csv";
+  bool two_level = true;
+  for (const SweepFactor& f : design.factors) two_level = two_level && f.levels.size() == 2;
+  if (summary.finished != static_cast<int>(cells.size()) || !two_level) {
+    for (const char* name : {"effects.csv", "effects.png", "effects.svg"})
+      fs::remove(fs::path(dir) / name);
+    return summary;
+  }
+  std::vector<std::string> factors;
+  for (const SweepFactor& f : design.factors) factors.push_back(f.name);
+  std::vector<std::vector<int>> coded;
+  std::vector<std::vector<double>> values;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    std::vector<int> row;
+    for (std::size_t f = 0; f < factors.size(); ++f)
+      row.push_back(coded_level(design, static_cast<int>(c), static_cast<int>(f)));
+    coded.push_back(row);
+    values.push_back(sweep_responses(*cells[c]));
+  }
+  const std::vector<report::EffectRow> rows = report::factorial_effects(factors, coded, values);
+  std::vector<std::string> header = {"term", "kind", "aliases"};
+  header.insert(header.end(), responses.begin(), responses.end());
+  std::string out = csv_header(header) + "\n";
+  report::EffectsFigure fig;
+  fig.title = "Effects on the paper's claims: " + fs::path(design.file).filename().string() + ", " +
+              std::to_string(cells.size()) + " cells (second level minus first)";
+  fig.columns = {"claims met"};
+  for (int k = 0; k < report::kClaimCount; ++k) fig.columns.push_back(report::claim_name(k));
+  for (const report::EffectRow& r : rows) {
+    std::vector<std::string> line = {r.term, r.interaction ? "interaction" : "main",
+                                     join(r.aliases, " ")};
+    for (const double e : r.effects) line.push_back(number(e));
+    out += join(line, ",") + "\n";
+    fig.rows.push_back(r.aliases.empty() ? r.term : r.term + " = " + join(r.aliases, " = "));
+    for (std::size_t k = 0; k < fig.columns.size(); ++k) fig.values.push_back(r.effects[k]);
+  }
+  write_file_atomically(effects_csv.string(), out);
+  report::write_effects_figure(fig, (fs::path(dir) / "effects.png").string(),
+                               report::FigureFormat::kPng);
+  report::write_effects_figure(fig, (fs::path(dir) / "effects.svg").string(),
+                               report::FigureFormat::kSvg);
+  summary.effects = true;
+  return summary;
+}
+
+}  // namespace micro3d
