@@ -39,11 +39,22 @@ void set_at(YAML::Node node, const ConfigEdit& e, std::size_t i) {
       set_at(node[index], e, i + 1);
     return;
   }
-  if (!node.IsMap() || !node[key]) throw missing();
-  if (last)
-    node[key] = YAML::Clone(e.value);
-  else
-    set_at(node[key], e, i + 1);
+  if (!node.IsMap()) throw missing();
+  if (last) {
+    // The last key may be new (a key the loaders read but this file leaves
+    // out, e.g. a group's heading) or null, which removes it (a clump's
+    // radius when it becomes a cube); the loaders reject a misspelt one
+    // when every cell's configuration is checked, before any cell runs.
+    if (e.value.IsNull()) {
+      if (!node[key]) throw missing();
+      node.remove(key);
+    } else {
+      node[key] = YAML::Clone(e.value);
+    }
+    return;
+  }
+  if (!node[key]) throw missing();
+  set_at(node[key], e, i + 1);
 }
 
 }  // namespace

@@ -18,9 +18,9 @@ using ConfigFiles = std::map<std::string, std::string>;
 // The base directory's files (what a cell copies).
 ConfigFiles read_config_files(const std::string& dir);
 
-// Applies `edits` in order; an edit whose file or key path does not exist
-// throws InputError naming the edit's place in the design file (a typo must
-// not silently add a key the loaders would then reject far from its cause).
+// Applies `edits` in order. Every key above the last must exist; the last
+// may be new (added) or, with a null value, removed. A missing file or key
+// throws InputError naming the edit's place in the design file.
 void apply_config_edits(ConfigFiles& files, const std::vector<ConfigEdit>& edits);
 
 // The files of `cell` of `design`: the base with every factor's level's edits.

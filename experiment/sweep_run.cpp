@@ -16,6 +16,7 @@
 #include "experiment/sweep_config.hpp"
 #include "experiment/sweep_design.hpp"
 #include "experiment/sweep_tables.hpp"
+#include "loaders/experiment_spec.hpp"
 #include "loaders/sim_config.hpp"
 #include "report/paper_claims.hpp"
 
@@ -159,6 +160,29 @@ std::vector<std::optional<report::PaperClaims>> read_cells(const SweepOptions& o
   return out;
 }
 
+// Every cell's configuration is built and loaded before the first long
+// experiment starts (and before sweep.json exists), so an edit that the
+// loaders reject stops the sweep at once, naming the file and key.
+void check_cells(const SweepOptions& o, const SweepDesign& d, const ConfigFiles& base) {
+  const fs::path tmp = fs::path(o.out) / ".check";
+  for (std::size_t c = 0; c < d.cells.size(); ++c) {
+    fs::remove_all(tmp);
+    const fs::path config = tmp / cell_name(static_cast<int>(c));
+    write_config_files(config.string(), cell_config(d, static_cast<int>(c), base));
+    try {
+      const SimConfig sim = load_sim_config(config.string());
+      find_scenario(sim, "random");
+      const PaperSettings settings = load_paper_settings(config.string() + "/experiments/paper.yaml");
+      load_experiment(find_paper_scale(settings, d.scale).experiment_file);
+    } catch (const InputError& e) {
+      fs::remove_all(tmp);
+      throw InputError(std::string(e.what()) + " (the configuration of " +
+                       cell_name(static_cast<int>(c)) + ", made by " + d.file + ")");
+    }
+  }
+  fs::remove_all(tmp);
+}
+
 }  // namespace
 
 void run_sweep(const SweepOptions& o) {
@@ -168,9 +192,7 @@ void run_sweep(const SweepOptions& o) {
   for (const int c : o.cells)
     if (c < 0 || c >= static_cast<int>(design.cells.size()))
       throw InputError("--cells: the design has cells 1 to " + std::to_string(design.cells.size()));
-  // Every cell's edits must apply before the first long experiment starts.
-  for (std::size_t c = 0; c < design.cells.size(); ++c)
-    cell_config(design, static_cast<int>(c), base);
+  check_cells(o, design, base);
   settle_sweep_identity(o, design, base, base_dir);
   say(o, std::to_string(design.cells.size()) + " cells of " +
              std::to_string(design.factors.size()) + " factors" +

@@ -20,6 +20,17 @@ paper:
       random_chromosomes: 3750
       random_scenarios: 100
       plot_every: 5           # generations between the plotted fronts
+    screen:                   # the fidelity sweep's cells (configs/sweeps/fidelity.yaml, docs/SWEEP.md)
+      # The paper's runs (population 50, 75 generations) with fewer of them:
+      # two vulture runs, 300 random chromosomes on 50 random scenarios. A
+      # cell costs about a tenth of the full scale, so 32 cells fit in an
+      # hour on two cores; the best cells are then confirmed at full scale.
+      experiment: paper-vultures.yaml
+      chain: baseline
+      seeds: 2
+      random_chromosomes: 300
+      random_scenarios: 50
+      plot_every: 5
     quick:                    # the same pipeline in minutes (the demo, the tests)
       experiment: quick.yaml
       chain: baseline
