@@ -98,7 +98,8 @@ void run_simulate(const SimulateOptions& opt) {
   const ScenarioSpec& scenario = find_scenario(config, opt.scenario);
   // Each controller is read here first so that its errors name its file.
   auto check = [&](const std::string& name, const ControllerSource& source, int side) {
-    parse_side_controller(name, source.text, config.units, side_composition(scenario, side).types);
+    parse_side_controller(name, source.text, config.units, side_composition(scenario, side).types,
+                          chromosome_reading(config.world));
   };
   ControllerSource player = baseline_source(config);
   if (!opt.chromosome.empty()) {
@@ -106,7 +107,8 @@ void run_simulate(const SimulateOptions& opt) {
       const std::vector<std::uint8_t> bits = parse_chromosome_blocks(opt.chromosome);
       const bool one_block = bits.size() == static_cast<std::size_t>(kChromosomeBits);
       const std::vector<int> types = side_composition(scenario, kPlayer).types;
-      decode_side(bits, one_block ? std::span<const int>{} : std::span<const int>(types));
+      decode_side(bits, one_block ? std::span<const int>{} : std::span<const int>(types),
+                  chromosome_reading(config.world));
     } catch (const InputError& e) {
       std::string_view message = e.what();
       if (message.starts_with("chromosome: ")) message.remove_prefix(12);

@@ -27,7 +27,8 @@ SimConfig get_sim(ByteReader& in) {
   c.world = parse_world(c.dir + "/world.yaml", c.world_text);
   c.units = parse_units(c.dir + "/units.yaml", c.units_text);
   c.scenarios = parse_scenarios(c.dir + "/scenarios.yaml", c.scenarios_text, c.units);
-  c.baseline = parse_controller(c.dir + "/baseline.yaml", c.baseline_text);
+  c.baseline =
+      parse_controller(c.dir + "/baseline.yaml", c.baseline_text, chromosome_reading(c.world));
   return c;
 }
 
@@ -108,7 +109,8 @@ MicroProblemSpec problem_from_recipe(ByteReader& in, int threads) {
   const int fixed = 1 - spec.evolving_side;
   const std::vector<int> fixed_types = get_ints(in);
   spec.model.controllers[fixed] =
-      parse_side_controller("fixed controller (from rank 0)", in.text(), sim.units, fixed_types);
+      parse_side_controller("fixed controller (from rank 0)", in.text(), sim.units, fixed_types,
+                            chromosome_reading(sim.world));
   spec.model.controllers[spec.evolving_side] = sim.baseline;  // replaced by each genome
   get_placement_rule(in, threads, spec);
   return spec;

@@ -4,7 +4,8 @@
 # tiles) and 15 (melee: "A Zealot is a melee unit with short attack range").
 # Sight plays no part: "we disable fog of war" (docs/MODEL.md, "Units"). climb_rate is its r_c = 2 per tick at dt = 0.1 s. The paper leaves
 # acceleration and turn rate open: a unit reaches top speed in one second and
-# turns around (180 degrees) in one second (docs/MODEL.md).
+# turns around (180 degrees) in one second (docs/MODEL.md). armor (optional,
+# absent: 0) is taken off each hit a unit receives, never below 0.
 units:
   FVulture:
     hp: 80
@@ -16,6 +17,7 @@ units:
     hits: 1              # hits per attack
     range: 160           # Table I's 256 is its sight
     cooldown: 1.1        # seconds
+    armor: 0             # taken off each hit received; Table I has none (FastEcslent's ent.h: 0)
   FZealot:
     hp: 160
     max_speed: 40
@@ -26,3 +28,4 @@ units:
     hits: 2
     range: 15            # melee; Table I's 224 is its sight
     cooldown: 1.24
+    armor: 0             # Table I has none (FastEcslent's ent.h: 1)

@@ -64,11 +64,12 @@ Genome front_member_genome(const std::string& path, const std::string& member) {
 }
 
 SideController front_member_controller(const std::string& path, const std::string& member,
-                                       std::span<const int> composition) {
+                                       std::span<const int> composition,
+                                       const ChromosomeReading& reading) {
   const Genome genome = front_member_genome(path, member);
   const bool one_block = genome.size() == static_cast<std::size_t>(kChromosomeBits);
   try {
-    return decode_side(genome, one_block ? std::span<const int>{} : composition);
+    return decode_side(genome, one_block ? std::span<const int>{} : composition, reading);
   } catch (const InputError& e) {
     throw InputError(path + ": member " + member + ": " + e.what());
   }
@@ -143,20 +144,22 @@ MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& e
     case FixedController::Kind::kBaseline:
       break;
     case FixedController::Kind::kParams:
-      fixed =
-          parse_side_controller(e.fixed.path, read_text_file(e.fixed.path), sim.units, fixed_types);
+      fixed = parse_side_controller(e.fixed.path, read_text_file(e.fixed.path), sim.units,
+                                    fixed_types, chromosome_reading(sim.world));
       break;
     case FixedController::Kind::kChromosome:
       try {
         const std::vector<std::uint8_t> bits = parse_chromosome_blocks(e.fixed.bits);
         const bool one_block = bits.size() == static_cast<std::size_t>(kChromosomeBits);
-        fixed = decode_side(bits, one_block ? std::span<const int>{} : fixed_types);
+        fixed = decode_side(bits, one_block ? std::span<const int>{} : fixed_types,
+                            chromosome_reading(sim.world));
       } catch (const InputError& err) {
         throw InputError(e.file + ": experiment.fixed_controller.chromosome: " + err.what());
       }
       break;
     case FixedController::Kind::kFront:
-      fixed = front_member_controller(e.fixed.path, e.fixed.member, fixed_types);
+      fixed = front_member_controller(e.fixed.path, e.fixed.member, fixed_types,
+                                      chromosome_reading(sim.world));
       break;
   }
   spec.model.controllers[fixed_side] = fixed;

@@ -19,9 +19,11 @@ const Individual& front_member(const std::vector<Individual>& front, const std::
                                const std::string& member);
 // Its controller, the front read from the file.
 Genome front_member_genome(const std::string& front_path, const std::string& member);
-// A 226-bit member decodes for every type; a longer one onto `composition`.
+// A 226-bit member decodes for every type; a longer one onto `composition`;
+// genes read by `reading` (the experiment's world's chromosome_reading).
 SideController front_member_controller(const std::string& front_path, const std::string& member,
-                                       std::span<const int> composition);
+                                       std::span<const int> composition,
+                                       const ChromosomeReading& reading = {});
 
 // The scenarios named in `names`, from the configuration; an unknown name
 // throws InputError prefixed by `where` ("FILE: experiment.scenarios").

@@ -38,7 +38,8 @@ void MicroGame::play(std::span<const GamePairing> pairings, int generation,
     const GamePairing& p = pairings[i];
     SkirmishModel model = spec_.model;
     for (int side = 0; side < kSideCount; ++side)
-      model.controllers[side] = decode_side(*p.genomes[side], spec_.composition[side]);
+      model.controllers[side] =
+          decode_side(*p.genomes[side], spec_.composition[side], chromosome_reading(model.world));
     Skirmish skirmish(model, placements[p.scenario]);
     const Outcome outcome = skirmish.run();
     for (int side = 0; side < kSideCount; ++side) {

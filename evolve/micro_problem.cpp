@@ -38,7 +38,8 @@ std::vector<std::vector<UnitPlacement>> MicroProblem::placements(int generation)
 SideObjectives MicroProblem::play(const Genome& genome,
                                   const std::vector<UnitPlacement>& placement) const {
   SkirmishModel model = spec_.model;
-  model.controllers[spec_.evolving_side] = decode_side(genome, spec_.composition);
+  model.controllers[spec_.evolving_side] =
+      decode_side(genome, spec_.composition, chromosome_reading(model.world));
   Skirmish skirmish(model, placement);
   return objectives_of(skirmish.run(), spec_.evolving_side);
 }

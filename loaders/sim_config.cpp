@@ -14,7 +14,7 @@ namespace {
 constexpr double kHuge = 1e9;
 
 // world.yaml's motion: section (docs/MODEL.md, "Movement").
-MotionRules parse_motion(MapReader m) {
+MotionRules parse_motion(MapReader m, const WorldSpec& world) {
   MotionRules r;
   r.speed_law = m.choice("speed_law", {"desired-speed", "top-speed"}) == "top-speed"
                     ? MotionRules::SpeedLaw::kTopSpeed
@@ -26,8 +26,37 @@ MotionRules parse_motion(MapReader m) {
                        ? MotionRules::VerticalLaw::kAltitudeTarget
                        : MotionRules::VerticalLaw::kHeading;
   r.altitude_gain = m.number("altitude_gain", 0, kHuge);
+  // The keys below are optional: absent in files written before they
+  // existed, they give the earlier behaviour.
+  r.altitude_aim_floor = world.min.z();
+  if (m.has("altitude_aim_floor")) {
+    r.altitude_aim_floor = m.number("altitude_aim_floor", world.min.z(), world.max.z());
+  }
+  if (m.has("altitude_clamp")) {
+    r.altitude_clamp = m.choice("altitude_clamp", {"box", "none"}) == "none"
+                           ? MotionRules::AltitudeClamp::kNone
+                           : MotionRules::AltitudeClamp::kBox;
+  }
+  if (m.has("arrival")) {
+    r.arrival = m.choice("arrival", {"none", "coast"}) == "coast" ? MotionRules::Arrival::kCoast
+                                                                  : MotionRules::Arrival::kNone;
+  }
+  if (m.has("arrival_radius")) r.arrival_radius = m.number("arrival_radius", 0, kHuge);
+  if (r.arrival == MotionRules::Arrival::kCoast && !m.has("arrival_radius"))
+    m.fail("arrival", "coast needs arrival_radius");
   m.finish();
   return r;
+}
+
+// world.yaml's optional chromosome: section (absent: the paper's decoder).
+ChromosomeDecoder parse_decoder(MapReader& root) {
+  if (!root.has("chromosome")) return ChromosomeDecoder::kPaper;
+  MapReader c = root.map("chromosome");
+  const ChromosomeDecoder d = c.choice("decoder", {"paper", "fastecslent"}) == "fastecslent"
+                                  ? ChromosomeDecoder::kFastEcslent
+                                  : ChromosomeDecoder::kPaper;
+  c.finish();
+  return d;
 }
 
 }  // namespace
@@ -52,6 +81,21 @@ WorldSpec parse_world(const std::string& path, const std::string& text) {
     w.im_ownership = im.choice("ownership", {"enemy-map", "own-map"}) == "own-map"
                          ? InfluenceOwnership::kOwnMap
                          : InfluenceOwnership::kEnemyMap;
+    // Optional (absent in files written before they existed: the earlier
+    // behaviour, a rebuild at tick 0 and centroid ties).
+    if (im.has("first_rebuild")) {
+      w.im_first_rebuild = im.choice("first_rebuild", {"start", "after-interval"}) == "start"
+                               ? FirstRebuild::kStart
+                               : FirstRebuild::kAfterInterval;
+    }
+    if (im.has("initial_target")) w.im_initial_target = im.vector3("initial_target");
+    if (w.im_first_rebuild == FirstRebuild::kAfterInterval && !im.has("initial_target"))
+      im.fail("first_rebuild", "after-interval needs initial_target");
+    if (im.has("tie_break")) {
+      w.im_tie_break = im.choice("tie_break", {"centroid", "entity-order"}) == "centroid"
+                           ? TieBreak::kCentroid
+                           : TieBreak::kEntityOrder;
+    }
     im.finish();
     for (int a = 0; a < 3; ++a) {
       if ((w.max[a] - w.min[a]) / w.im_cell_size > 4096)
@@ -68,9 +112,15 @@ WorldSpec parse_world(const std::string& path, const std::string& text) {
     w.weapons.targeting = weapons.choice("targeting", {"nearest", "closest-ever"}) == "nearest"
                               ? WeaponRules::Targeting::kNearest
                               : WeaponRules::Targeting::kClosestEver;
+    // Optional (absent in files written before it existed: carry).
+    if (weapons.has("cooldown_reset")) {
+      w.weapons.cooldown_reset = weapons.choice("cooldown_reset", {"carry", "restart"}) == "restart"
+                                     ? WeaponRules::CooldownReset::kRestart
+                                     : WeaponRules::CooldownReset::kCarry;
+    }
     weapons.finish();
   }
-  w.motion = parse_motion(root.map("motion"));
+  w.motion = parse_motion(root.map("motion"), w);
   {
     MapReader fields = root.map("fields");
     w.target_law = fields.choice("target_law", {"bounded", "fastecslent"}) == "bounded"
@@ -78,6 +128,7 @@ WorldSpec parse_world(const std::string& path, const std::string& text) {
                        : TargetLaw::kFastEcslent;
     fields.finish();
   }
+  w.chromosome_decoder = parse_decoder(root);
   root.finish();
   return w;
 }
@@ -99,6 +150,8 @@ UnitCatalog parse_units(const std::string& path, const std::string& text) {
     t.hits_per_attack = u.integer("hits", 1, 1000);
     t.weapon_range = u.number("range", 0, kHuge);
     t.weapon_cooldown = u.number("cooldown", 1e-6, kHuge);
+    // Optional: absent in files written before it existed, no armour.
+    if (u.has("armor")) t.armor = u.number("armor", 0, kHuge);
     u.finish();
     catalog.push_back(t);
   }
@@ -129,14 +182,26 @@ std::vector<ScenarioSpec> parse_scenarios(const std::string& path, const std::st
       group.unit_type = find_unit_type(catalog, type);
       if (group.unit_type < 0) g.fail("type", "unknown unit type '" + type + "'");
       group.count = g.integer("count", 1, 100000);
-      const std::string shape = g.choice("shape", {"clump", "cloud"});
-      group.shape = shape == "clump" ? Shape::kClump : Shape::kCloud;
+      const std::string shape = g.choice("shape", {"clump", "cloud", "cube", "spread"});
+      group.shape = shape == "clump"   ? Shape::kClump
+                    : shape == "cloud" ? Shape::kCloud
+                    : shape == "cube"  ? Shape::kCube
+                                       : Shape::kSpread;
       group.center = g.vector3("center");
-      group.radius = g.number("radius", 0, kHuge);
+      if (group.shape == Shape::kCube) {
+        group.half_side = g.number("half_side", 0, kHuge);
+      } else {
+        group.radius = g.number("radius", 0, kHuge);
+      }
       if (group.shape == Shape::kCloud) {
         group.shell_half_width = g.number("thickness", 0, kHuge);
-        group.centre_on_ground = g.choice("centring", {"group", "ground"}) == "ground";
+      } else if (group.shape == Shape::kSpread) {
+        // FastEcslent's spread: an integer, the half-width of the radius
+        // and of the direction lattice.
+        group.shell_half_width = g.integer("thickness", 1, 1000000);
       }
+      if (group.shape == Shape::kCloud || group.shape == Shape::kSpread)
+        group.centre_on_ground = g.choice("centring", {"group", "ground"}) == "ground";
       if (g.has("heading")) {
         YAML::Node h = g.node("heading");
         if (h.IsScalar() && h.Scalar() == "random") {
@@ -177,7 +242,9 @@ ControllerParams read_explicit_block(MapReader& root) {
   for (int f = 0; f < kFieldCount; ++f) {
     MapReader field = fields.map(std::string(kFieldNames[f]));
     p.fields[f].c = field.number("c", -kMaxCoefficient, kMaxCoefficient);
-    p.fields[f].e = field.number("e", kMinExponent, kMaxExponent);
+    // -8..8: the paper's -7..8, and FastEcslent's decoded exponents
+    // (-7 .. 7.0625 in its c / x^e) negated into micro3d's c x^e.
+    p.fields[f].e = field.number("e", -kMaxExponent, kMaxExponent);
     field.finish();
   }
   fields.finish();
@@ -195,14 +262,15 @@ ControllerParams read_explicit_block(MapReader& root) {
 
 // `chromosome:` (226 k bits, decoded onto `composition` when k > 1) with an
 // optional `target`, or an explicit block for every type.
-SideController read_side_block(MapReader& root, std::span<const int> composition) {
+SideController read_side_block(MapReader& root, std::span<const int> composition,
+                               const ChromosomeReading& reading) {
   if (!root.has("chromosome")) return read_explicit_block(root);
   const std::string text = root.string("chromosome");
   SideController side;
   try {
     const std::vector<std::uint8_t> bits = parse_chromosome_blocks(text);
     const bool one_block = bits.size() == static_cast<std::size_t>(kChromosomeBits);
-    side = decode_side(bits, one_block ? std::span<const int>{} : composition);
+    side = decode_side(bits, one_block ? std::span<const int>{} : composition, reading);
   } catch (const InputError& e) {
     std::string_view message = e.what();
     if (message.starts_with("chromosome: ")) message.remove_prefix(12);  // the key says it
@@ -217,12 +285,13 @@ SideController read_side_block(MapReader& root, std::span<const int> composition
 
 }  // namespace
 
-ControllerParams parse_controller(const std::string& path, const std::string& text) {
+ControllerParams parse_controller(const std::string& path, const std::string& text,
+                                  const ChromosomeReading& reading) {
   MapReader root(path, parse_yaml(path, text), "");
   ControllerParams p;
   if (root.has("chromosome")) {
     try {
-      p = decode(parse_chromosome(root.string("chromosome")));
+      p = decode(parse_chromosome(root.string("chromosome")), reading);
     } catch (const InputError& e) {
       root.fail("chromosome", e.what());
     }
@@ -235,10 +304,11 @@ ControllerParams parse_controller(const std::string& path, const std::string& te
 }
 
 SideController parse_side_controller(const std::string& path, const std::string& text,
-                                     const UnitCatalog& units, std::span<const int> composition) {
+                                     const UnitCatalog& units, std::span<const int> composition,
+                                     const ChromosomeReading& reading) {
   MapReader root(path, parse_yaml(path, text), "");
   if (!root.has("types")) {
-    SideController side = read_side_block(root, composition);
+    SideController side = read_side_block(root, composition, reading);
     root.finish();
     return side;
   }
@@ -248,7 +318,7 @@ SideController parse_side_controller(const std::string& path, const std::string&
     const int type = find_unit_type(units, name);
     if (type < 0) types.fail(name, "unknown unit type '" + name + "'");
     MapReader block = types.map(name);
-    const SideController one = read_side_block(block, {});
+    const SideController one = read_side_block(block, {}, reading);
     if (one.blocks.size() != 1) block.fail("chromosome", "a type's block has 226 bits");
     side.blocks.push_back({type, one.blocks[0].params});
     block.finish();
@@ -274,8 +344,8 @@ std::vector<ScenarioSpec> load_scenarios(const std::string& path, const UnitCata
   return parse_scenarios(path, read_text_file(path), units);
 }
 
-ControllerParams load_controller(const std::string& path) {
-  return parse_controller(path, read_text_file(path));
+ControllerParams load_controller(const std::string& path, const ChromosomeReading& reading) {
+  return parse_controller(path, read_text_file(path), reading);
 }
 
 SimConfig load_sim_config(const std::string& dir) {
@@ -288,7 +358,8 @@ SimConfig load_sim_config(const std::string& dir) {
   c.world = parse_world(dir + "/world.yaml", c.world_text);
   c.units = parse_units(dir + "/units.yaml", c.units_text);
   c.scenarios = parse_scenarios(dir + "/scenarios.yaml", c.scenarios_text, c.units);
-  c.baseline = parse_controller(dir + "/baseline.yaml", c.baseline_text);
+  c.baseline =
+      parse_controller(dir + "/baseline.yaml", c.baseline_text, chromosome_reading(c.world));
   return c;
 }
 

@@ -77,9 +77,9 @@ PreparedSkirmish prepare(const SkirmishSetup& setup, const std::string& origin) 
   p.seed = setup.seed;
   for (int side = 0; side < kSideCount; ++side) {
     const SideComposition composition = side_composition(p.scenario, side);
-    p.model.controllers[side] =
-        parse_side_controller(origin + ":" + controller_input_name(side),
-                              setup.controllers[side].text, p.model.types, composition.types);
+    p.model.controllers[side] = parse_side_controller(
+        origin + ":" + controller_input_name(side), setup.controllers[side].text, p.model.types,
+        composition.types, chromosome_reading(p.model.world));
   }
   return p;
 }

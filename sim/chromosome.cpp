@@ -76,6 +76,53 @@ std::string to_string(const Chromosome& chromosome) {
   return s;
 }
 
+namespace {
+
+// FastEcslent's gene: bits [start, start + bits) least significant first,
+// code k onto lo + k (hi - lo) / 2^bits (the top of the range is never
+// reached). All its values are exact in double.
+double fastecslent_gene(const Chromosome& c, int start, int bits, double lo, double hi) {
+  unsigned code = 0;
+  for (int k = 0; k < bits; ++k) code |= static_cast<unsigned>(c[start + k]) << k;
+  return lo + (hi - lo) / static_cast<double>(1u << bits) * static_cast<double>(code);
+}
+
+// gameMgr.cpp's extractParametersFromChromosome: the 13 (c, e) genes in the
+// paper's order and split, then r, falloff, w1, w2, w3 in 3 + 3 + 4 + 4 + 4
+// bits. Its fields are c / x^e, micro3d's c x^-e, except the target field
+// under the fastecslent target law, which reads e as FastEcslent does.
+ControllerParams decode_fastecslent(const Chromosome& c, TargetLaw target_law) {
+  ControllerParams p;
+  for (int f = 0; f < kFieldCount; ++f) {
+    const int at = f * kFieldBits;
+    p.fields[f].c = fastecslent_gene(c, at, kCoefficientBits, -kMaxCoefficient, kMaxCoefficient);
+    const double e =
+        fastecslent_gene(c, at + kCoefficientBits, kExponentBits, kMinExponent, kMaxExponent);
+    const bool as_is = f == kTarget && target_law == TargetLaw::kFastEcslent;
+    p.fields[f].e = as_is ? e : -e;
+  }
+  const int im = kFieldCount * kFieldBits;
+  p.im.radius = static_cast<int>(fastecslent_gene(c, im, 3, 0, 8));
+  p.im.falloff = fastecslent_gene(c, im + 3, 3, 0, 1);
+  p.im.w_health = fastecslent_gene(c, im + 6, 4, 0, 1);
+  p.im.w_cooldown = fastecslent_gene(c, im + 10, 4, 0, 1);
+  p.im.w_const = fastecslent_gene(c, im + 14, 4, 0, 8);
+  p.target = TargetRule::kInfluenceMap;
+  return p;
+}
+
+}  // namespace
+
+ChromosomeReading chromosome_reading(const WorldSpec& world) {
+  return {world.chromosome_decoder, world.target_law};
+}
+
+ControllerParams decode(const Chromosome& chromosome, const ChromosomeReading& reading) {
+  if (reading.decoder == ChromosomeDecoder::kFastEcslent)
+    return decode_fastecslent(chromosome, reading.target_law);
+  return decode(chromosome);
+}
+
 ControllerParams decode(const Chromosome& chromosome) {
   BitReader in(chromosome);
   ControllerParams p;
@@ -143,7 +190,8 @@ std::string bits_to_string(std::span<const std::uint8_t> bits) {
   return s;
 }
 
-SideController decode_side(std::span<const std::uint8_t> bits, std::span<const int> composition) {
+SideController decode_side(std::span<const std::uint8_t> bits, std::span<const int> composition,
+                           const ChromosomeReading& reading) {
   const int blocks = composition.empty() ? 1 : static_cast<int>(composition.size());
   if (static_cast<int>(bits.size()) != chromosome_bits(blocks)) {
     throw InputError("chromosome: " + std::to_string(bits.size()) + " bits for a side of " +
@@ -154,7 +202,7 @@ SideController decode_side(std::span<const std::uint8_t> bits, std::span<const i
   for (int k = 0; k < blocks; ++k) {
     Chromosome c{};
     std::copy_n(bits.begin() + k * kChromosomeBits, kChromosomeBits, c.begin());
-    side.blocks.push_back({composition.empty() ? kEveryType : composition[k], decode(c)});
+    side.blocks.push_back({composition.empty() ? kEveryType : composition[k], decode(c, reading)});
   }
   return side;
 }

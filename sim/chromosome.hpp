@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/controller.hpp"
+#include "sim/world.hpp"
 
 namespace micro3d {
 
@@ -30,10 +31,23 @@ using Chromosome = std::array<std::uint8_t, kChromosomeBits>;  // each element 0
 Chromosome parse_chromosome(std::string_view text);
 std::string to_string(const Chromosome& chromosome);
 
-// Decodes with the influence-map target rule (the paper's evolved player).
+// How genes become parameters: world.yaml's decoder, and its target law,
+// which decides the sign of FastEcslent's target exponent here (the
+// fastecslent target law reads (c, e) as FastEcslent's c / (d + 1)^e; every
+// other field is micro3d's c x^e, so FastEcslent's e is negated).
+struct ChromosomeReading {
+  ChromosomeDecoder decoder = ChromosomeDecoder::kPaper;
+  TargetLaw target_law = TargetLaw::kBounded;
+};
+ChromosomeReading chromosome_reading(const WorldSpec& world);
+
+// Decodes with the influence-map target rule (the paper's evolved player);
+// the one-argument form reads as the paper does.
 ControllerParams decode(const Chromosome& chromosome);
+ControllerParams decode(const Chromosome& chromosome, const ChromosomeReading& reading);
 // The chromosome whose decoding is nearest to `params` (each gene rounded to
-// its nearest code); decode(encode(decode(x))) == decode(x).
+// its nearest code) under the paper's reading; decode(encode(decode(x))) ==
+// decode(x).
 Chromosome encode(const ControllerParams& params);
 
 // A side with several unit types (its composition, sim/scenario.hpp's
@@ -47,6 +61,7 @@ std::string bits_to_string(std::span<const std::uint8_t> bits);
 // Block k of `bits` decodes into the block of composition[k]. An empty
 // composition takes one block, for every type. Throws InputError when the
 // length is not chromosome_bits(composition.size()).
-SideController decode_side(std::span<const std::uint8_t> bits, std::span<const int> composition);
+SideController decode_side(std::span<const std::uint8_t> bits, std::span<const int> composition,
+                           const ChromosomeReading& reading);
 
 }  // namespace micro3d

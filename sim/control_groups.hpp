@@ -22,6 +22,9 @@ struct ControlGroup {
   // The influence-map target (target rule kInfluenceMap), as last rebuilt.
   int im_cell = -1;
   Eigen::Vector3d im_target = Eigen::Vector3d::Zero();
+  // Whether im_target holds a point: a cell's centre, or world.yaml's
+  // initial_target before the first rebuild (first_rebuild: after-interval).
+  bool im_on = false;
 };
 
 // The groups of a skirmish's units (state.side and state.type set). Throws

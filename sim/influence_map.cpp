@@ -253,6 +253,7 @@ void InfluenceMap::fill_by_prefix_sums(const Box& box, int r) {
 void InfluenceMap::build(const std::vector<InfluenceSource>& sources,
                          const InfluenceMapParams& params) {
   const int r = std::max(0, params.radius);
+  radius_ = r;
   const std::size_t n = sources.size();
   cell_.resize(n), start_.resize(n), decrease_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -360,6 +361,40 @@ int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
         const int linear = linear_index({ix, iy, iz});
         if (best < 0 || d2 < best_d2 || (d2 == best_d2 && linear < best))
           best = linear, best_d2 = d2;
+      }
+    }
+  }
+  return best;
+}
+
+int InfluenceMap::lowest_cell_in_source_order() const {
+  // Every cell of a source's cube lies in the source's box (group_sources).
+  box_of_.resize(cell_.size());
+  for (std::size_t b = 0; b < boxes_.size(); ++b) {
+    for (int k = boxes_[b].first; k < boxes_[b].first + boxes_[b].count; ++k)
+      box_of_[order_[k]] = static_cast<int>(b);
+  }
+  const int r = radius_;
+  std::int64_t lowest = kNone;
+  int best = -1;
+  for (std::size_t s = 0; s < cell_.size(); ++s) {
+    const Box& b = boxes_[box_of_[s]];
+    const Cell d = b.dim();
+    const Cell& c = cell_[s];
+    const int x0 = std::max(0, c[0] - r), x1 = std::min(dims_[0] - 1, c[0] + r);
+    const int y0 = std::max(0, c[1] - r), y1 = std::min(dims_[1] - 1, c[1] + r);
+    const int z0 = std::max(0, c[2] - r), z1 = std::min(dims_[2] - 1, c[2] + r);
+    // FastEcslent's loops run x, then its y (up: micro3d's z), then its z
+    // (micro3d's y).
+    for (int x = x0; x <= x1; ++x) {
+      for (int z = z0; z <= z1; ++z) {
+        for (int y = y0; y <= y1; ++y) {
+          const std::size_t i =
+              b.offset + (static_cast<std::size_t>(z - b.lo[2]) * d[1] + (y - b.lo[1])) * d[0] +
+              (x - b.lo[0]);
+          const std::int64_t v = value_at(i);
+          if (v < lowest) lowest = v, best = linear_index({x, y, z});
+        }
       }
     }
   }

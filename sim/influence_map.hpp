@@ -48,6 +48,11 @@ class InfluenceMap {
   // go to the cell whose centre is nearest `centroid`, then to the lowest
   // linear index. -1 when there were no sources.
   int lowest_cell(const Eigen::Vector3d& centroid) const;
+  // The lowest-valued cell as FastEcslent's setMinMax finds it: source by
+  // source in the order given to build, each source's cube scanned by x,
+  // then altitude (z), then y, keeping the first strictly lower cell. -1
+  // when there were no sources.
+  int lowest_cell_in_source_order() const;
 
   std::array<int, 3> dims() const { return dims_; }
   std::array<int, 3> cell_of(const Eigen::Vector3d& p) const;
@@ -87,6 +92,7 @@ class InfluenceMap {
   Eigen::Vector3d origin_;
   double cell_size_;
   std::array<int, 3> dims_{};
+  int radius_ = 0;  // r of the last build
 
   // Per source of the last build.
   std::vector<std::array<int, 3>> cell_;
@@ -108,6 +114,7 @@ class InfluenceMap {
   static constexpr std::int64_t kNone = INT64_MAX;
   std::int64_t chunk_lowest(std::size_t chunk) const;
   mutable std::vector<std::int64_t> chunk_lowest_;  // lowest_cell scratch
+  mutable std::vector<int> box_of_;                 // lowest_cell_in_source_order scratch
 };
 
 }  // namespace micro3d

@@ -118,14 +118,17 @@ void steer_general(SkirmishState& s, int i, const MotionLimits& lim, double fx, 
     // reading its vertical part as an altitude offset.
     const int living = s.alive_count[0] + s.alive_count[1];
     const double aim =
-        std::clamp(z0 + rules.altitude_gain * living * fz, world.min.z(), world.max.z());
+        std::clamp(z0 + rules.altitude_gain * living * fz, rules.altitude_aim_floor, world.max.z());
     z1 = z0 + std::clamp(aim - z0, -lim.climb_rate * dt, lim.climb_rate * dt);
   } else {
     z1 = z0 + std::clamp(speed * hz, -lim.climb_rate, lim.climb_rate) * dt;
   }
   const double x1 = std::clamp(x0 + speed * hx * dt, world.min.x(), world.max.x());
   const double y1 = std::clamp(y0 + speed * hy * dt, world.min.y(), world.max.y());
-  z1 = std::clamp(z1, world.min.z(), world.max.z());
+  // FastEcslent discards its altitude clamp: a unit below the floor stays
+  // there until its climb (toward an aim of at least the floor) lifts it.
+  if (rules.altitude_clamp == MotionRules::AltitudeClamp::kBox)
+    z1 = std::clamp(z1, world.min.z(), world.max.z());
   s.px[i] = x1, s.py[i] = y1, s.pz[i] = z1;
   s.vx[i] = (x1 - x0) / dt, s.vy[i] = (y1 - y0) / dt, s.vz[i] = (z1 - z0) / dt;
   s.hx[i] = hx, s.hy[i] = hy, s.hz[i] = hz;

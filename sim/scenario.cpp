@@ -24,15 +24,32 @@ Eigen::Vector3d on_unit_sphere(Rng& rng) {
   }
 }
 
+// An integer uniform in -t + 1 .. t, as FastEcslent's t - random() % (2 t).
+double lattice_step(Rng& rng, int t) {
+  return static_cast<double>(t) - static_cast<double>(rng.below(2 * static_cast<std::uint64_t>(t)));
+}
+
 Eigen::Vector3d place_one(const GroupSpec& g, Rng& rng) {
   if (g.shape == Shape::kClump) return g.center + g.radius * in_unit_ball(rng);
+  if (g.shape == Shape::kCube) {
+    const double h = g.half_side;
+    return g.center + Eigen::Vector3d(rng.uniform(-h, h), rng.uniform(-h, h), rng.uniform(-h, h));
+  }
+  Eigen::Vector3d centre = g.center;
+  if (g.centre_on_ground) centre.z() = 0;
+  if (g.shape == Shape::kSpread) {
+    const int t = static_cast<int>(g.shell_half_width);
+    const double r = g.radius + lattice_step(rng, t);
+    Eigen::Vector3d v;
+    for (int a = 0; a < 3; ++a) v[a] = lattice_step(rng, t);
+    const double n = v.norm();
+    return n > 0 ? Eigen::Vector3d(centre + r * (v / n)) : centre;
+  }
   // Uniform in the shell's volume: radius with density proportional to r^2.
   const double lo = std::max(0.0, g.radius - g.shell_half_width);
   const double hi = g.radius + g.shell_half_width;
   const double u = rng.uniform();
   const double r = std::cbrt(lo * lo * lo + u * (hi * hi * hi - lo * lo * lo));
-  Eigen::Vector3d centre = g.center;
-  if (g.centre_on_ground) centre.z() = 0;
   return centre + r * on_unit_sphere(rng);
 }
 

@@ -19,6 +19,12 @@ enum Side : int { kPlayer = 0, kOpponent = 1 };
 enum class Shape {
   kClump,  // uniform in the ball of `radius` around `center`
   kCloud,  // uniform in the shell radius +/- shell_half_width around `center`
+  kCube,   // uniform in the cube of half-side `half_side` around `center` (FastEcslent's Clump)
+  // FastEcslent's Spread: radius an integer uniform in radius - t + 1 ..
+  // radius + t, direction the normalised integer vector whose coordinates
+  // are uniform in -t + 1 .. t (t = shell_half_width, an integer); the zero
+  // vector leaves the unit at the centre, as there.
+  kSpread,
 };
 
 struct GroupSpec {
@@ -28,8 +34,9 @@ struct GroupSpec {
   Shape shape = Shape::kClump;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
   double radius = 0;
-  double shell_half_width = 0;  // clouds only
-  // Clouds only: centred on `center` (the paper), or on the point of
+  double shell_half_width = 0;  // clouds and spreads
+  double half_side = 0;         // cubes only
+  // Clouds and spreads: centred on `center` (the paper), or on the point of
   // altitude 0 below it (FastEcslent's Spread ignores its centre and uses the
   // world's origin, 400 below its clumps).
   bool centre_on_ground = false;

@@ -52,7 +52,7 @@ Skirmish::Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> un
                   std::cos(turn), std::sin(turn),
                   t.climb_rate,   turn};
     weapons_[i] = {t.weapon_range * t.weapon_range, t.weapon_cooldown, t.damage_per_hit,
-                   t.hits_per_attack};
+                   t.hits_per_attack, t.armor};
     max_hp_[i] = t.max_hp;
     if (model.world.weapons.start_loaded) s.cooldown[i] = t.weapon_cooldown;
   }
@@ -71,6 +71,18 @@ Skirmish::Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> un
         throw InputError(
             "influence_map.ownership own-map needs one parameter block per side; side " +
             std::to_string(side) + " has several (use enemy-map for mixed sides)");
+    }
+  }
+  if (model.world.im_first_rebuild == FirstRebuild::kAfterInterval) {
+    // FastEcslent's lowest cell starts at its map's first cell, whose
+    // centre world.yaml gives; every influence-map target is there until
+    // the first rebuild.
+    std::array<bool, kSideCount> first{true, true};
+    for (ControlGroup& grp : groups_) {
+      if (grp.params->target != TargetRule::kInfluenceMap) continue;
+      grp.im_target = model.world.im_initial_target;
+      grp.im_on = true;
+      if (first[grp.side]) s.im_target[grp.side] = grp.im_target, first[grp.side] = false;
     }
   }
   motion_table_.assign(motion_);
@@ -123,8 +135,11 @@ void Skirmish::update_influence_targets() {
                                           ? *enemy_params(side)
                                           : *g.params;
       influence_map_.build(sources_, owner.im);
-      g.im_cell = influence_map_.lowest_cell(centroid);
-      if (g.im_cell >= 0) g.im_target = influence_map_.cell_center(g.im_cell);
+      g.im_cell = model_.world.im_tie_break == TieBreak::kEntityOrder
+                      ? influence_map_.lowest_cell_in_source_order()
+                      : influence_map_.lowest_cell(centroid);
+      g.im_on = g.im_cell >= 0;
+      if (g.im_on) g.im_target = influence_map_.cell_center(g.im_cell);
       // The state (and replays) carry one target per side: its first group's.
       if (first) {
         s.im_target_cell[side] = g.im_cell;
@@ -224,7 +239,7 @@ void Skirmish::compute_fields() {
       if (c.target == TargetRule::kNearestEnemy && nearest >= 0) {
         own.target_x[k] = s.px[nearest], own.target_y[k] = s.py[nearest];
         own.target_z[k] = s.pz[nearest], own.target_on[k] = 1;
-      } else if (c.target == TargetRule::kInfluenceMap && g.im_cell >= 0) {
+      } else if (c.target == TargetRule::kInfluenceMap && g.im_on) {
         own.target_x[k] = g.im_target.x(), own.target_y[k] = g.im_target.y();
         own.target_z[k] = g.im_target.z(), own.target_on[k] = 1;
       }
@@ -234,6 +249,24 @@ void Skirmish::compute_fields() {
       const int i = own.unit[k];
       fx_[i] = own.fx[k], fy_[i] = own.fy[k], fz_[i] = own.fz[k];
     }
+    if (c.target == TargetRule::kInfluenceMap && g.im_on) coast_near_target(g);
+  }
+}
+
+void Skirmish::coast_near_target(const ControlGroup& g) {
+  // FastEcslent's Micro::done(): near its target a unit keeps its heading
+  // and altitude (a field along its own horizontal heading, or its 3D
+  // heading under the heading law); the speed law is unchanged.
+  const MotionRules& rules = model_.world.motion;
+  if (rules.arrival != MotionRules::Arrival::kCoast) return;
+  const SkirmishState& s = state_;
+  const bool planar = rules.vertical_law == MotionRules::VerticalLaw::kAltitudeTarget;
+  const double r2 = rules.arrival_radius * rules.arrival_radius;
+  for (const int i : g.members) {
+    if (!s.alive[i]) continue;
+    const Eigen::Vector3d p(s.px[i], s.py[i], s.pz[i]);
+    if ((p - g.im_target).squaredNorm() > r2) continue;
+    fx_[i] = s.hx[i], fy_[i] = s.hy[i], fz_[i] = planar ? 0.0 : s.hz[i];
   }
 }
 
@@ -246,7 +279,8 @@ void Skirmish::step() {
   SkirmishState& s = state_;
   s.shots.clear();
   s.deaths.clear();
-  if (s.tick % model_.world.im_rebuild_interval == 0) update_influence_targets();
+  const bool rebuild_now = s.tick > 0 || model_.world.im_first_rebuild == FirstRebuild::kStart;
+  if (s.tick % model_.world.im_rebuild_interval == 0 && rebuild_now) update_influence_targets();
   gather_blocks();
   compute_fields();
   if (model_.world.weapons.targeting == WeaponRules::Targeting::kClosestEver) {

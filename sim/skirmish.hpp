@@ -60,6 +60,9 @@ class Skirmish {
   void update_influence_targets();
   void gather_blocks();
   void compute_fields();
+  // world.motion.arrival coast: group g's units near its target keep their
+  // heading and altitude (fx_, fy_, fz_ replaced).
+  void coast_near_target(const ControlGroup& g);
   void move_units();
   int side_group_count(int side) const;
   const ControllerParams* enemy_params(int side) const;

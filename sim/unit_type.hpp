@@ -16,6 +16,7 @@ struct UnitType {
   int hits_per_attack = 1;     // hits delivered by one attack (the zealot's 16 x 2)
   double weapon_range = 0;     // units, centre to centre
   double weapon_cooldown = 0;  // seconds between attacks
+  double armor = 0;            // taken off each hit this unit receives (FastEcslent's ent.h)
 };
 
 using UnitCatalog = std::vector<UnitType>;

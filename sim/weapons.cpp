@@ -18,17 +18,22 @@ void fire_weapons(SkirmishState& s, const std::vector<WeaponSpec>& weapons,
     // period by a whole tick.
     if (s.cooldown[i] > kReadyEpsilon && (in_range || !while_engaged)) s.cooldown[i] -= dt;
     if (s.cooldown[i] > kReadyEpsilon || !in_range) continue;
-    // Overkill is wasted: each hit takes at most what the target has left.
+    // Armour is taken off each hit (never below 0); overkill is wasted: each
+    // hit takes at most what the target has left.
+    const double per_hit = std::max(0.0, w.damage_per_hit - weapons[target].armor);
     double dealt = 0;
     for (int h = 0; h < w.hits; ++h) {
-      const double hit = std::min(w.damage_per_hit, s.hp[target]);
+      const double hit = std::min(per_hit, s.hp[target]);
       s.hp[target] -= hit;
       dealt += hit;
     }
     s.damage_dealt[s.side[i]] += dealt;
     // Carry the part of a tick by which the weapon was late, so the mean
-    // period is the cooldown itself and not a whole number of ticks.
-    s.cooldown[i] = std::max(s.cooldown[i], -dt) + w.cooldown;
+    // period is the cooldown itself and not a whole number of ticks; or
+    // restart the full cooldown (a whole number of ticks, FastEcslent).
+    s.cooldown[i] = rules.cooldown_reset == WeaponRules::CooldownReset::kRestart
+                        ? w.cooldown
+                        : std::max(s.cooldown[i], -dt) + w.cooldown;
     s.shots.push_back({s.tick, i, target, dealt});
     if (rules.stop_to_fire) s.speed[i] = 0;
   }

@@ -14,6 +14,7 @@ struct WeaponSpec {
   double cooldown = 0;
   double damage_per_hit = 0;
   int hits = 1;
+  double armor = 0;  // this unit's, taken off each hit it receives
 };
 
 // A weapon is ready when its remaining cooldown is at most this; absorbs the

@@ -19,6 +19,12 @@ struct WeaponRules {
   // until a living enemy comes closer than the record).
   enum class Targeting { kNearest, kClosestEver };
   Targeting targeting = Targeting::kNearest;
+  // After an attack: the remaining cooldown grows by the weapon's cooldown,
+  // carrying the part of a tick by which the weapon was late (mean period
+  // the cooldown itself), or is set to the full cooldown (FastEcslent's
+  // unitWeapons.cpp: a whole number of ticks, ceil(cooldown / dt)).
+  enum class CooldownReset { kCarry, kRestart };
+  CooldownReset cooldown_reset = CooldownReset::kCarry;
 };
 
 // How units steer (docs/MODEL.md, "Movement").
@@ -42,10 +48,25 @@ struct MotionRules {
   enum class VerticalLaw { kHeading, kAltitudeTarget };
   VerticalLaw vertical_law = VerticalLaw::kHeading;
   double altitude_gain = 0;
+  // The altitude-target law's aim is clamped to [altitude_aim_floor, max z]
+  // (FastEcslent's micro.cpp clamps the desired altitude to [2, max]).
+  double altitude_aim_floor = 0;
+  // After each move the altitude is clamped to the world box, or not
+  // (FastEcslent's physics3D1.cpp computes that clamp and discards it: a
+  // unit placed below ground climbs back at the climb rate). x and y stay
+  // clamped to the box either way.
+  enum class AltitudeClamp { kBox, kNone };
+  AltitudeClamp altitude_clamp = AltitudeClamp::kBox;
+  // Within arrival_radius of an influence-map target a unit's desired
+  // heading and altitude stop following the field (FastEcslent's
+  // Micro::done(), within sqrt(2) turning radii): it coasts past.
+  enum class Arrival { kNone, kCoast };
+  Arrival arrival = Arrival::kNone;
+  double arrival_radius = 0;
 
   bool is_paper_default() const {
     return speed_law == SpeedLaw::kDesiredSpeed && turn_law == TurnLaw::kRate &&
-           vertical_law == VerticalLaw::kHeading;
+           vertical_law == VerticalLaw::kHeading && altitude_clamp == AltitudeClamp::kBox;
   }
 };
 
@@ -60,6 +81,25 @@ enum class TargetLaw { kBounded, kFastEcslent };
 // targets the lowest cell of the other side's map.
 enum class InfluenceOwnership { kEnemyMap, kOwnMap };
 
+// When the influence-map target is first picked: at tick 0 (then every
+// interval), or only after one interval (FastEcslent's InfluenceMap::tick,
+// whose lowest cell starts at the map's first cell): until then every
+// influence-map target is `initial_target`.
+enum class FirstRebuild { kStart, kAfterInterval };
+
+// Ties for the lowest cell: the cell nearest the side's centroid, then the
+// lowest linear index; or the first strictly lower cell in FastEcslent's
+// setMinMax scan (source by source in unit order, each source's cube by x,
+// then altitude, then y).
+enum class TieBreak { kCentroid, kEntityOrder };
+
+// How a 226-bit chromosome is read (docs/MODEL.md, "Chromosome"): the
+// paper's reading (most significant bit first, top code at the top of each
+// range, integer exponents, influence-map bits 4+4+3+3+4), or FastEcslent's
+// extractParametersFromChromosome (least significant bit first, code k of n
+// bits onto min + k (max - min) / 2^n, bits 3+3+4+4+4, fields c / x^e).
+enum class ChromosomeDecoder { kPaper, kFastEcslent };
+
 struct WorldSpec {
   Eigen::Vector3d min = Eigen::Vector3d::Zero();  // lower corner; z is altitude
   Eigen::Vector3d max = Eigen::Vector3d::Zero();  // upper corner
@@ -68,7 +108,11 @@ struct WorldSpec {
   double im_cell_size = 0;                        // edge of an influence-map cell
   int im_rebuild_interval = 0;                    // ticks between influence-map rebuilds
   InfluenceOwnership im_ownership = InfluenceOwnership::kEnemyMap;
+  FirstRebuild im_first_rebuild = FirstRebuild::kStart;
+  Eigen::Vector3d im_initial_target = Eigen::Vector3d::Zero();  // after-interval only
+  TieBreak im_tie_break = TieBreak::kCentroid;
   TargetLaw target_law = TargetLaw::kBounded;
+  ChromosomeDecoder chromosome_decoder = ChromosomeDecoder::kPaper;
 
   WeaponRules weapons;
   MotionRules motion;

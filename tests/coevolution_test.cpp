@@ -459,8 +459,8 @@ TEST(MicroGame, ScenariosMustShareEachSidesComposition) {
   const GamePairing p{{&a, &b}, 0};
   g.play(std::span<const GamePairing>(&p, 1), 0, out);
   SkirmishModel model = g.spec().model;
-  model.controllers[0] = decode_side(a, g.spec().composition[0]);
-  model.controllers[1] = decode_side(b, g.spec().composition[1]);
+  model.controllers[0] = decode_side(a, g.spec().composition[0], {});
+  model.controllers[1] = decode_side(b, g.spec().composition[1], {});
   const Outcome o = run_skirmish(model, g.spec().scenarios[0], g.placement_seed(0, 0));
   EXPECT_EQ(out[0].objectives[0],
             (std::vector<double>{objectives_of(o, 0).damage_done, objectives_of(o, 0).survival}));

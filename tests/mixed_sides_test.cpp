@@ -42,7 +42,7 @@ TEST(MixedChromosome, OneBlockPerTypeInCompositionOrder) {
   EXPECT_EQ(chromosome_bits(3), 678);
   const std::vector<std::uint8_t> bits = random_bits(chromosome_bits(3), 5);
   const std::vector<int> composition = {4, 1, 7};
-  const SideController side = decode_side(bits, composition);
+  const SideController side = decode_side(bits, composition, {});
   ASSERT_EQ(side.blocks.size(), 3u);
   for (int k = 0; k < 3; ++k) {
     EXPECT_EQ(side.blocks[k].unit_type, composition[k]);
@@ -54,7 +54,7 @@ TEST(MixedChromosome, OneBlockPerTypeInCompositionOrder) {
 
 TEST(MixedChromosome, OneTypeIsThePapersChromosome) {
   const std::vector<std::uint8_t> bits = random_bits(kChromosomeBits, 9);
-  const SideController every = decode_side(bits, {});
+  const SideController every = decode_side(bits, {}, {});
   ASSERT_EQ(every.blocks.size(), 1u);
   EXPECT_EQ(every.blocks[0].unit_type, kEveryType);
   EXPECT_TRUE(same_params(every.blocks[0].params, decode(block(bits, 0))));
@@ -65,8 +65,8 @@ TEST(MixedChromosome, OneTypeIsThePapersChromosome) {
 
 TEST(MixedChromosome, LengthsThatDoNotFitAreErrors) {
   const std::vector<int> two = {0, 1};
-  EXPECT_THROW(decode_side(random_bits(kChromosomeBits, 1), two), InputError);
-  EXPECT_THROW(decode_side(random_bits(3 * kChromosomeBits, 1), two), InputError);
+  EXPECT_THROW(decode_side(random_bits(kChromosomeBits, 1), two, {}), InputError);
+  EXPECT_THROW(decode_side(random_bits(3 * kChromosomeBits, 1), two, {}), InputError);
   EXPECT_THROW(parse_chromosome_blocks(std::string(300, '0')), InputError);
   EXPECT_THROW(parse_chromosome_blocks(""), InputError);
   EXPECT_THROW(parse_chromosome_blocks(std::string(225, '0') + "2"), InputError);
@@ -116,7 +116,7 @@ TEST(MixedParameterFiles, TypesFormChromosomeBlocksAndRoundTrip) {
   const std::string b = bits_to_string(random_bits(kChromosomeBits, 3));
   const std::string text = "types:\n  FZealot: {chromosome: \"" + b +
                            "\", target: nearest-enemy}\n  FVulture: {chromosome: \"" + a + "\"}\n";
-  const SideController side = parse_side_controller("t.yaml", text, c.units, composition);
+  const SideController side = parse_side_controller("t.yaml", text, c.units, composition, {});
   ASSERT_EQ(side.blocks.size(), 2u);
   const ControllerParams& zb = side.blocks[side.block_index(zealot)].params;
   EXPECT_EQ(zb.target, TargetRule::kNearestEnemy);
@@ -125,7 +125,7 @@ TEST(MixedParameterFiles, TypesFormChromosomeBlocksAndRoundTrip) {
       same_params(side.blocks[side.block_index(vulture)].params, decode(parse_chromosome(a))));
   // The writer's text reads back to the same blocks.
   const SideController again = parse_side_controller(
-      "again.yaml", side_controller_yaml(side, c.units), c.units, composition);
+      "again.yaml", side_controller_yaml(side, c.units), c.units, composition, {});
   ASSERT_EQ(again.blocks.size(), 2u);
   for (int k = 0; k < 2; ++k) {
     EXPECT_EQ(again.blocks[k].unit_type, side.blocks[k].unit_type);
@@ -133,7 +133,7 @@ TEST(MixedParameterFiles, TypesFormChromosomeBlocksAndRoundTrip) {
   }
   // A 452-bit chromosome follows the composition.
   const SideController joined =
-      parse_side_controller("j.yaml", "chromosome: \"" + a + b + "\"\n", c.units, composition);
+      parse_side_controller("j.yaml", "chromosome: \"" + a + b + "\"\n", c.units, composition, {});
   EXPECT_TRUE(
       same_params(joined.blocks[joined.block_index(zealot)].params, decode(parse_chromosome(b))));
 }
@@ -145,7 +145,7 @@ TEST(MixedParameterFiles, ErrorsNameTheFileAndKey) {
   const std::string a = bits_to_string(random_bits(kChromosomeBits, 2));
   auto message = [&](const std::string& text, std::vector<int> composition) {
     try {
-      parse_side_controller("bad.yaml", text, c.units, composition);
+      parse_side_controller("bad.yaml", text, c.units, composition, {});
     } catch (const InputError& e) {
       return std::string(e.what());
     }

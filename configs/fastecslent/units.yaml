@@ -15,6 +15,7 @@ units:
     hits: 1
     range: 160
     cooldown: 1.1
+    armor: 0             # Table I has none
   FZealot:
     hp: 160
     max_speed: 40
@@ -25,3 +26,4 @@ units:
     hits: 2
     range: 15
     cooldown: 1.24
+    armor: 0
