@@ -160,5 +160,39 @@ TEST(Chromosome, OtherCharactersAreRejectedWithThePosition) {
   EXPECT_THROW(parse_chromosome(s), InputError);
 }
 
+TEST(Chromosome, FastEcslentDecoderReadsLeastSignificantBitFirst) {
+  Chromosome c{};
+  c[0] = 1;                                           // c1: code 1 (LSB first)
+  c[12] = 1;                                          // e1: code 1
+  for (int k = 204; k < 208; ++k) c[k] = 1;           // e13: code 15
+  c[kImStart] = c[kImStart + 1] = 1;                  // r: 3 bits, code 3
+  c[kImStart + 5] = 1;                                // falloff: 3 bits, code 4
+  c[kImStart + 6] = 1;                                // w1: 4 bits, code 1
+  c[kImStart + 13] = 1;                               // w2: 4 bits, code 8
+  for (int k = 14; k < 18; ++k) c[kImStart + k] = 1;  // w3: 4 bits, code 15
+  const ControllerParams fe = decode(c, {ChromosomeDecoder::kFastEcslent, TargetLaw::kBounded});
+  EXPECT_EQ(fe.fields[0].c, -10000.0 + 20000.0 / 4096);
+  EXPECT_EQ(fe.fields[0].e, 6.0625);  // FastEcslent's -7 + 0.9375 in c / x^e, negated
+  EXPECT_EQ(fe.fields[1].c, -10000.0);
+  EXPECT_EQ(fe.fields[1].e, 7.0);  // code 0: -7 there
+  EXPECT_EQ(fe.fields[kTarget].e, -7.0625);
+  EXPECT_EQ(fe.im.radius, 3);
+  EXPECT_EQ(fe.im.falloff, 0.5);
+  EXPECT_EQ(fe.im.w_health, 1.0 / 16);
+  EXPECT_EQ(fe.im.w_cooldown, 0.5);
+  EXPECT_EQ(fe.im.w_const, 7.5);
+  EXPECT_EQ(fe.target, TargetRule::kInfluenceMap);
+  // Under the fastecslent target law the target's e is FastEcslent's own.
+  EXPECT_EQ(decode(c, {ChromosomeDecoder::kFastEcslent, TargetLaw::kFastEcslent}).fields[kTarget].e,
+            7.0625);
+  // The paper's reading of the same bits: most significant bit first.
+  const ControllerParams paper = decode(c, {});
+  EXPECT_EQ(paper.fields[0].c, decode(c).fields[0].c);
+  EXPECT_NEAR(paper.fields[0].c, -10000.0 + 20000.0 * 2048 / 4095, 1e-9);
+  EXPECT_EQ(paper.fields[0].e, 1.0);  // code 8
+  EXPECT_EQ(paper.fields[kTarget].e, 8.0);
+  EXPECT_EQ(paper.im.radius, 6);  // 1100: code 12
+}
+
 }  // namespace
 }  // namespace micro3d

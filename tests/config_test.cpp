@@ -181,6 +181,62 @@ TEST(Config, FastEcslentProfileLoads) {
   EXPECT_EQ(fe.units.size(), test::paper_config().units.size());
 }
 
+// configs/fastecslent-engine/ loads with the engine's numbers, and both
+// FastEcslent profiles select its choices of docs/MODEL.md.
+TEST(Config, FastEcslentEngineProfileLoads) {
+  const std::string dir = MICRO3D_TEST_CONFIG_DIR;
+  for (const char* profile : {"/fastecslent", "/fastecslent-engine"}) {
+    const SimConfig fe = load_sim_config(dir + profile);
+    EXPECT_EQ(fe.world.weapons.cooldown_reset, WeaponRules::CooldownReset::kRestart);
+    EXPECT_EQ(fe.world.im_first_rebuild, FirstRebuild::kAfterInterval);
+    EXPECT_EQ(fe.world.im_tie_break, TieBreak::kEntityOrder);
+    EXPECT_EQ(fe.world.motion.altitude_clamp, MotionRules::AltitudeClamp::kNone);
+    EXPECT_EQ(fe.world.motion.altitude_aim_floor, 2.0);
+    EXPECT_EQ(fe.world.motion.arrival, MotionRules::Arrival::kCoast);
+    EXPECT_EQ(fe.world.chromosome_decoder, ChromosomeDecoder::kFastEcslent);
+  }
+  const SimConfig engine = load_sim_config(dir + "/fastecslent-engine");
+  const UnitType& zealot = engine.units[find_unit_type(engine.units, "FZealot")];
+  EXPECT_EQ(zealot.armor, 1.0);
+  EXPECT_EQ(zealot.max_hp, 100.0);
+  EXPECT_EQ(zealot.damage_per_hit, 9.0);
+  EXPECT_EQ(engine.scenarios[0].groups[1].count, 25);
+  EXPECT_EQ(engine.scenarios[0].groups[0].shape, Shape::kCube);
+  EXPECT_EQ(engine.scenarios[1].groups[1].shape, Shape::kSpread);
+}
+
+// Files written before the findings' keys existed (replays embed them) read
+// with the earlier behaviour.
+TEST(Config, FindingsKeysAreOptional) {
+  const SimConfig c = test::paper_config();
+  std::string text = c.world_text;
+  for (const char* key :
+       {"  first_rebuild:", "  initial_target:", "  tie_break:", "  cooldown_reset:",
+        "  altitude_aim_floor:", "  altitude_clamp:", "  arrival:", "  arrival_radius:"}) {
+    const std::size_t at = text.find(key);
+    ASSERT_NE(at, std::string::npos) << key;
+    text.erase(at, text.find('\n', at) + 1 - at);
+  }
+  const std::size_t chromosome = text.find("\nchromosome:");
+  ASSERT_NE(chromosome, std::string::npos);
+  text.erase(chromosome + 1);
+  const WorldSpec old = parse_world("old.yaml", text);
+  EXPECT_EQ(old.weapons.cooldown_reset, WeaponRules::CooldownReset::kCarry);
+  EXPECT_EQ(old.im_first_rebuild, FirstRebuild::kStart);
+  EXPECT_EQ(old.im_tie_break, TieBreak::kCentroid);
+  EXPECT_EQ(old.motion.altitude_clamp, MotionRules::AltitudeClamp::kBox);
+  EXPECT_EQ(old.motion.altitude_aim_floor, old.min.z());
+  EXPECT_EQ(old.motion.arrival, MotionRules::Arrival::kNone);
+  EXPECT_EQ(old.chromosome_decoder, ChromosomeDecoder::kPaper);
+  EXPECT_EQ(test::paper_config().units[0].armor, 0.0);
+  // after-interval needs its point, coast its radius.
+  std::string bad = c.world_text;
+  bad.replace(bad.find("first_rebuild: start"), 20, "first_rebuild: after-interval");
+  bad.erase(bad.find("  initial_target:"),
+            bad.find('\n', bad.find("  initial_target:")) + 1 - bad.find("  initial_target:"));
+  EXPECT_THROW(parse_world("bad.yaml", bad), InputError);
+}
+
 TEST(Config, MissingFile) {
   expect_contains(error_of([] { load_units("/nonexistent/units.yaml"); }),
                   "/nonexistent/units.yaml: cannot open file");
@@ -206,11 +262,11 @@ TEST(Config, UnknownKeyIsATypoNotIgnored) {
 
 TEST(Config, ExtraKeyIsRejectedWithItsLine) {
   std::string text = kGoodUnits;
-  text += "    armor: 1\n";
+  text += "    shields: 1\n";  // FastEcslent's, not modelled
   TempFile f(text);
   const std::string e = error_of([&] { load_units(f.path()); });
   expect_contains(e, f.path() + ":12:");
-  expect_contains(e, "units.FVulture.armor: unknown key");
+  expect_contains(e, "units.FVulture.shields: unknown key");
 }
 
 TEST(Config, ValueOutOfRange) {

@@ -261,5 +261,24 @@ TEST(InfluenceMap, SourceOrderDoesNotChangeAnything) {
       for (int z = 0; z < 10; ++z) ASSERT_EQ(a.value({x, y, z}), b.value({x, y, z}));
 }
 
+TEST(InfluenceMap, EntityOrderTiesGoToTheFirstSourcesCell) {
+  InfluenceMap map(world());
+  // Two equal sources: their cells tie. By centroid the cell nearest it
+  // (the second source's); by FastEcslent's scan the first source's cell,
+  // though its linear index is the higher.
+  map.build({{center_of({60, 50, 5}), 1.0, 0.0}, {center_of({50, 50, 5}), 1.0, 0.0}},
+            {0, 0.0, 1.0, 0.0, 0.0});
+  EXPECT_EQ(map.lowest_cell(center_of({50, 50, 5})), map.linear_index({50, 50, 5}));
+  EXPECT_EQ(map.lowest_cell_in_source_order(), map.linear_index({60, 50, 5}));
+  // One flat cube (I_f = 0): the scan's first cell is its lowest x, altitude
+  // and y corner, wherever the centroid is.
+  map.build({{center_of({50, 50, 5}), 1.0, 0.0}}, {1, 0.0, 1.0, 0.0, 0.0});
+  EXPECT_EQ(map.lowest_cell(center_of({60, 60, 9})), map.linear_index({51, 51, 6}));
+  EXPECT_EQ(map.lowest_cell_in_source_order(), map.linear_index({49, 49, 4}));
+  // A strictly lower cell wins whatever the order: the ring of I_f = 1, r = 1.
+  map.build({{center_of({50, 50, 5}), 1.0, 0.0}}, {1, 1.0, 1.0, 0.0, 0.0});
+  EXPECT_NE(map.lowest_cell_in_source_order(), map.linear_index({50, 50, 5}));
+}
+
 }  // namespace
 }  // namespace micro3d

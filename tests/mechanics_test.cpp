@@ -207,5 +207,111 @@ TEST(CloudCentring, GroundCentresTheShellBelowTheGroup) {
   EXPECT_LT(below_ground, 140);
 }
 
+MotionRules altitude_target(MotionRules::AltitudeClamp clamp, double aim_floor) {
+  MotionRules r;
+  r.vertical_law = MotionRules::VerticalLaw::kAltitudeTarget;
+  r.altitude_gain = 10;
+  r.altitude_clamp = clamp;
+  r.altitude_aim_floor = aim_floor;
+  return r;
+}
+
+TEST(AltitudeClamp, NoneLeavesAUnitBelowGroundToClimbBack) {
+  // A unit 100 below the floor (FastEcslent's Spread puts half a cloud
+  // there): the box lifts it at once; without the clamp it climbs back at
+  // the climb rate toward an aim of at least the floor.
+  for (const auto clamp : {MotionRules::AltitudeClamp::kBox, MotionRules::AltitudeClamp::kNone}) {
+    Mover u("FVulture", altitude_target(clamp, 2), {1, 0, 0});
+    u.limits.climb_rate = 2;
+    u.s.pz[0] = -100;
+    u.step({1, 0, -1});  // the field points down: the aim is the floor, 2
+    if (clamp == MotionRules::AltitudeClamp::kBox) {
+      EXPECT_EQ(u.s.pz[0], 0.0);
+    } else {
+      EXPECT_NEAR(u.s.pz[0], -99.8, 1e-9);
+    }
+  }
+  // The ceiling is not enforced either: above it, the aim (at most the
+  // ceiling) brings the unit down at the climb rate.
+  Mover high("FVulture", altitude_target(MotionRules::AltitudeClamp::kNone, 2), {1, 0, 0});
+  high.limits.climb_rate = 2;
+  high.s.pz[0] = 1100;
+  high.step({1, 0, 1});
+  EXPECT_NEAR(high.s.pz[0], 1099.8, 1e-9);
+}
+
+TEST(AltitudeClamp, TheAimFloorKeepsTheAimTwoAboveGround) {
+  // At altitude 1 with a field pointing down: an aim floor of 0 descends,
+  // FastEcslent's 2 climbs.
+  auto after = [](double floor) {
+    Mover u("FVulture", altitude_target(MotionRules::AltitudeClamp::kBox, floor), {1, 0, 0});
+    u.limits.climb_rate = 2;
+    u.s.pz[0] = 1;
+    u.step({1, 0, -1});
+    return u.s.pz[0];
+  };
+  EXPECT_NEAR(after(0), 0.8, 1e-9);
+  EXPECT_NEAR(after(2), 1.2, 1e-9);
+}
+
+// A player unit 100 from its influence-map target (the cell of a dummy
+// enemy), heading +y with the target pulling it toward +x.
+struct NearTarget {
+  SkirmishModel model;
+  std::vector<UnitPlacement> units;
+  NearTarget() {
+    ControllerParams player = test::zero_controller(TargetRule::kInfluenceMap);
+    player.fields[kTarget] = {1000, 0};
+    player.im = {0, 0.0, 0.0, 0.0, 1.0};
+    model = test::paper_model(player, test::zero_controller());
+    model.types.push_back(test::dummy_type(1e9));
+    const int dummy = static_cast<int>(model.types.size()) - 1;
+    const int vulture = find_unit_type(model.types, "FVulture");
+    units = {place(kPlayer, vulture, 4950, 5050, 550), place(kOpponent, dummy, 5050, 5050, 550)};
+    units[0].heading = Eigen::Vector3d::UnitY();
+  }
+  SkirmishState run(int ticks) {
+    model.world.tick_limit = ticks;
+    Skirmish s(model, units);
+    while (!s.finished()) s.step();
+    return s.state();
+  }
+};
+
+TEST(Arrival, CoastHoldsTheHeadingWithinTheRadiusOfTheTarget) {
+  NearTarget none;
+  const SkirmishState turned = none.run(1);
+  EXPECT_GT(turned.hx[0], 0.1);  // turning toward the target
+  NearTarget coast;
+  coast.model.world.motion.arrival = MotionRules::Arrival::kCoast;
+  coast.model.world.motion.arrival_radius = 141.42135623730951;
+  const SkirmishState held = coast.run(1);
+  EXPECT_EQ(held.hx[0], 0.0);
+  EXPECT_EQ(held.hy[0], 1.0);
+  EXPECT_GT(held.py[0], 5050.0);  // and moving on along it
+  // Beyond the radius the field steers again.
+  coast.model.world.motion.arrival_radius = 99;
+  EXPECT_GT(coast.run(1).hx[0], 0.1);
+}
+
+TEST(FirstRebuild, AfterIntervalTargetsTheInitialPointUntilTheFirstRebuild) {
+  NearTarget start;
+  start.model.world.im_rebuild_interval = 20;
+  const SkirmishState at_start = start.run(1);
+  EXPECT_EQ(at_start.im_target_cell[kPlayer] >= 0, true);
+  EXPECT_TRUE(at_start.im_target[kPlayer].isApprox(Eigen::Vector3d(5050, 5050, 550)));
+  EXPECT_GT(at_start.hx[0], 0.1);  // toward +x, the enemy's cell
+  NearTarget later;
+  later.model.world.im_rebuild_interval = 20;
+  later.model.world.im_first_rebuild = FirstRebuild::kAfterInterval;
+  later.model.world.im_initial_target = {39.0625, 39.0625, 39.0625};
+  const SkirmishState before = later.run(1);
+  EXPECT_EQ(before.im_target_cell[kPlayer], -1);
+  EXPECT_EQ(before.im_target[kPlayer], Eigen::Vector3d(39.0625, 39.0625, 39.0625));
+  EXPECT_LT(before.hx[0], -0.1);  // toward the far corner
+  const SkirmishState after = later.run(21);
+  EXPECT_TRUE(after.im_target[kPlayer].isApprox(Eigen::Vector3d(5050, 5050, 550)));
+}
+
 }  // namespace
 }  // namespace micro3d

@@ -124,5 +124,48 @@ TEST(Scenario, FixedHeadingIsUsedNormalised) {
     }
 }
 
+TEST(Scenario, CubeFillsTheCubeUniformly) {
+  ScenarioSpec sc;
+  GroupSpec cube = group(kPlayer, Shape::kCube, 0, 2000);
+  cube.half_side = 100;
+  sc.groups = {cube, group(kOpponent, Shape::kClump, 10, 1)};
+  int corners = 0;
+  for (const auto& u : place_units(sc, 3)) {
+    if (u.side != kPlayer) continue;
+    const Eigen::Vector3d d = u.position - cube.center;
+    EXPECT_LE(d.cwiseAbs().maxCoeff(), 100.0);
+    corners += d.norm() > 100;  // outside the inscribed ball: about 48%
+  }
+  EXPECT_GT(corners, 850);
+  EXPECT_LT(corners, 1050);
+}
+
+TEST(Scenario, SpreadHasIntegerRadiiAndLatticeDirections) {
+  ScenarioSpec sc;
+  GroupSpec spread = group(kOpponent, Shape::kSpread, 500, 500, 10);
+  spread.centre_on_ground = true;
+  sc.groups = {group(kPlayer, Shape::kClump, 10, 1), spread};
+  const Eigen::Vector3d centre(5000, 5000, 0);
+  for (const auto& u : place_units(sc, 5)) {
+    if (u.side != kOpponent) continue;
+    const Eigen::Vector3d d = u.position - centre;
+    const double r = d.norm();
+    if (r == 0) continue;  // FastEcslent's zero lattice vector: at the centre
+    EXPECT_GE(r, 491 - 1e-9);
+    EXPECT_LE(r, 510 + 1e-9);
+    EXPECT_NEAR(r, std::round(r), 1e-9);
+    // The direction is an integer vector of [-9, 10]^3 normalised: some
+    // multiple 1..17 of it (a component's magnitude) is integral.
+    const Eigen::Vector3d u3 = d / r;
+    bool lattice = false;
+    for (int n = 1; n <= 18 && !lattice; ++n) {
+      const double s = n / u3.cwiseAbs().maxCoeff();
+      const Eigen::Vector3d v = u3 * s;
+      lattice = (v - v.array().round().matrix()).cwiseAbs().maxCoeff() < 1e-6;
+    }
+    EXPECT_TRUE(lattice);
+  }
+}
+
 }  // namespace
 }  // namespace micro3d

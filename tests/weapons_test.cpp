@@ -247,5 +247,51 @@ TEST(Weapons, EngagedCooldownElapsesOnlyInRange) {
   EXPECT_EQ(shot_ticks(WeaponRules::CooldownClock::kWhileEngaged), (std::vector<int>{0, 29}));
 }
 
+TEST(Weapons, ArmourIsTakenOffEachHit) {
+  Range r;
+  r.model.types[r.zealot].max_hp = 1e9;
+  auto first_hit = [&](double armor) {
+    r.model.types[r.zealot].armor = armor;
+    Events e = r.run({place(kPlayer, r.vulture, 5000, 5000, 500),
+                      place(kOpponent, r.zealot, 5240, 5000, 500)},  // beyond the zealot's 224
+                     1);
+    EXPECT_EQ(e.shots.size(), 1u);
+    return e.shots.empty() ? -1.0 : e.shots[0].damage;
+  };
+  EXPECT_EQ(first_hit(0), 20.0);
+  EXPECT_EQ(first_hit(1), 19.0);  // FastEcslent's zealot: armor 1
+  EXPECT_EQ(first_hit(25), 0.0);  // never below 0
+}
+
+TEST(Weapons, RestartGivesAWholeNumberOfTicksCarryTheMeanCooldown) {
+  // The zealot's 1.24 s at dt 0.1: carry alternates 12 and 13 ticks (12.4 on
+  // average); restart sets the full 1.24 after each attack, so the timer is
+  // ready on the 13th tick, every time (FastEcslent's strict cooldownTimer <
+  // 0 gives 13 too: 1.24 - 12 x 0.1 = 0.04 is not below 0).
+  auto periods = [](WeaponRules::CooldownReset reset) {
+    Range r;
+    r.model.world.weapons.cooldown_reset = reset;
+    Events e = r.run(
+        {place(kPlayer, r.dummy, 5000, 5000, 500), place(kOpponent, r.zealot, 5100, 5000, 500)},
+        1300);
+    std::vector<int> p;
+    int last = -1;
+    for (const auto& s : e.shots) {
+      if (s.shooter != 1) continue;
+      if (last >= 0) p.push_back(s.tick - last);
+      last = s.tick;
+    }
+    return p;
+  };
+  const std::vector<int> restart = periods(WeaponRules::CooldownReset::kRestart);
+  ASSERT_GE(restart.size(), 90u);
+  for (const int p : restart) EXPECT_EQ(p, 13);
+  const std::vector<int> carry = periods(WeaponRules::CooldownReset::kCarry);
+  ASSERT_GE(carry.size(), 99u);
+  int sum = 0;
+  for (std::size_t k = 0; k < 99; ++k) sum += carry[k];
+  EXPECT_NEAR(sum, 99 * 12.4, 1.0);
+}
+
 }  // namespace
 }  // namespace micro3d
