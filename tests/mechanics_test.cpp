@@ -298,7 +298,7 @@ TEST(FirstRebuild, AfterIntervalTargetsTheInitialPointUntilTheFirstRebuild) {
   NearTarget start;
   start.model.world.im_rebuild_interval = 20;
   const SkirmishState at_start = start.run(1);
-  EXPECT_EQ(at_start.im_target_cell[kPlayer] >= 0, true);
+  EXPECT_GE(at_start.im_target_cell[kPlayer], 0);
   EXPECT_TRUE(at_start.im_target[kPlayer].isApprox(Eigen::Vector3d(5050, 5050, 550)));
   EXPECT_GT(at_start.hx[0], 0.1);  // toward +x, the enemy's cell
   NearTarget later;
