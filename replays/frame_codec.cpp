@@ -121,9 +121,11 @@ void FrameCodec::write_events(const Frame& f, std::span<const Shot> shots,
                               std::span<const Death> deaths, ByteWriter& out) {
   out.varint(shots.size());
   for (const Shot& s : shots) {
+    // A shot at a dead unit is a wasted one (weapons.targeting closest-ever:
+    // the record holder may have died), and takes nothing off.
     if (s.shooter < 0 || s.shooter >= units_ || s.target < 0 || s.target >= units_ ||
-        !alive_before_[s.shooter] || !alive_before_[s.target])
-      throw std::invalid_argument("replay writer: shot by or at a unit not alive");
+        !alive_before_[s.shooter] || (!alive_before_[s.target] && s.damage != 0))
+      throw std::invalid_argument("replay writer: shot by a unit not alive, or damage to one");
     out.varint(s.shooter);
     out.varint(s.target);
     out.svarint(checked_quantise(s.damage, q_.hp_bits, "shot damage"));
@@ -249,11 +251,12 @@ void FrameCodec::read_events(ByteReader& in, int tick, std::vector<Shot>& shots,
     s.tick = tick;
     s.shooter = static_cast<int>(in.count(0, units_ - 1, "shooter"));
     s.target = static_cast<int>(in.count(0, units_ - 1, "target"));
-    if (!alive_before_[s.shooter] || !alive_before_[s.target])
-      in.fail_at(at, "shot by or at a unit that is not alive");
+    if (!alive_before_[s.shooter]) in.fail_at(at, "shot by a unit that is not alive");
     const std::uint64_t damage_at = in.offset();
     const std::int64_t damage = in.svarint();
     if (damage < 0 || damage >= kLimit) in.fail_at(damage_at, "shot damage out of range");
+    if (!alive_before_[s.target] && damage != 0)
+      in.fail_at(at, "shot damage to a unit that is not alive");
     s.damage = dequantise(damage, q_.hp_bits);
     shots.push_back(s);
   }

@@ -280,6 +280,24 @@ TEST(ReplayFormat, WriterRejectsInconsistentEvents) {
   EXPECT_FALSE(fs::exists(path));
 }
 
+TEST(ReplayFormat, WastedShotsAtDeadUnitsRoundTripButDamageToThemIsRejected) {
+  // weapons.targeting closest-ever fires at a record holder that may have
+  // died: the shot is recorded and takes nothing off.
+  Replay r = constructed_replay(30, 20);
+  r.shots.push_back({22, 0, 2, 0.0});
+  const std::string path = temp_path("wasted_shot.m3r");
+  save_replay(path, r);
+  const Replay back = load_replay(path);
+  ASSERT_FALSE(back.shots.empty());
+  EXPECT_EQ(back.shots.back().tick, 22);
+  EXPECT_EQ(back.shots.back().target, 2);
+  EXPECT_EQ(back.shots.back().damage, 0.0);
+  fs::remove(path);
+  r.shots.back().damage = 5;
+  EXPECT_THROW(save_replay(path, r), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(path));
+}
+
 // A small replay for the damage tests: 3 units, 24 frames, a death.
 std::vector<std::uint8_t> small_replay_bytes() {
   const std::string path = temp_path("small.m3r");
