@@ -26,7 +26,8 @@ set(MICRO3D_TESTS
   evolve_test
   replay_cli_test
   experiment_cli_test
-  evaluate_cli_test)
+  evaluate_cli_test
+  sweep_cli_test)
 foreach(test ${MICRO3D_TESTS})
   add_executable(${test} ${test}.cpp)
   target_link_libraries(${test} PRIVATE micro3d_test_support GTest::gtest_main)
@@ -36,6 +37,7 @@ add_dependencies(cli_test micro3d)
 add_dependencies(replay_cli_test micro3d)
 add_dependencies(experiment_cli_test micro3d)
 add_dependencies(evaluate_cli_test micro3d)
+add_dependencies(sweep_cli_test micro3d)
 # Checks of experiment directories shared by the experiment's CLI tests.
 add_library(micro3d_experiment_checks STATIC experiment_checks.cpp)
 target_link_libraries(micro3d_experiment_checks PUBLIC micro3d_test_support micro3d_run_directory
@@ -56,6 +58,11 @@ add_executable(experiment_test experiment_test.cpp)
 target_link_libraries(experiment_test PRIVATE micro3d_experiment micro3d_test_support
   GTest::gtest_main)
 gtest_discover_tests(experiment_test DISCOVERY_TIMEOUT 60)
+# The sweep's designs, edits and effects, and the paper's claims, in-process.
+add_executable(sweep_test sweep_test.cpp)
+target_link_libraries(sweep_test PRIVATE micro3d_experiment micro3d_report micro3d_test_support
+  GTest::gtest_main)
+gtest_discover_tests(sweep_test DISCOVERY_TIMEOUT 60)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(replay_cli_test PRIVATE micro3d_replays micro3d_replay_index
                       nlohmann_json::nlohmann_json)

@@ -1,0 +1,139 @@
+// micro3d sweep as a user runs it: a small design at the quick scale, run,
+// resumed, run cell by cell, and refused when its design or its base
+// configuration changed or an edit is wrong.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/cli_runner.hpp"
+#include "tests/test_files.hpp"
+
+namespace {
+
+using namespace micro3d::test;
+namespace fs = std::filesystem;
+
+// Two readings at the quick scale, full factorial: four cells.
+const char* kDesign =
+    "sweep: {description: two readings, experiment: paper, scale: quick}\n"
+    "factors:\n"
+    "  targeting:\n"
+    "    levels:\n"
+    "      nearest:\n"
+    "      closest-ever:\n"
+    "        world.yaml: {weapons.targeting: closest-ever}\n"
+    "  zealots:\n"
+    "    description: 25 zealots in clump-vs-clump\n"
+    "    levels:\n"
+    "      thirty:\n"
+    "      twenty-five:\n"
+    "        scenarios.yaml: {scenarios.clump-vs-clump.groups.1.count: 25}\n"
+    "design: {kind: full}\n";
+
+std::string write_design(const std::string& name, const std::string& text) {
+  const std::string path = temp_path(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+int rows(const std::string& csv) {
+  return lines(csv) - 1;
+}
+
+TEST(SweepCli, RunsEveryCellScoresTheClaimsAndResumesWithoutRedoingOne) {
+  const std::string design = write_design("design.yaml", kDesign);
+  const std::string out = temp_path("sweep");
+  const std::string command = "sweep --quiet --design " + design + " --out " + out;
+  const CommandResult first = run(command);
+  ASSERT_EQ(first.code, 0) << first.err;
+  const fs::path d(out);
+  const std::string csv = slurp(d / "sweep.csv");
+  EXPECT_EQ(rows(csv), 4);
+  EXPECT_EQ(csv.rfind("cell,targeting,zealots,claims_met,C1,", 0), 0u) << csv;
+  EXPECT_NE(csv.find("cell-04,closest-ever,twenty-five,"), std::string::npos) << csv;
+  for (const char* f : {"effects.csv", "effects.png", "effects.svg", "sweep.json"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  // Main effects, and the one interaction.
+  const std::string effects = slurp(d / "effects.csv");
+  EXPECT_EQ(rows(effects), 3) << effects;
+  EXPECT_NE(effects.find("\ntargeting:zealots,interaction,"), std::string::npos) << effects;
+  // Each cell is an experiment directory made from its own configuration.
+  EXPECT_NE(slurp(d / "cells/cell-04/config/scenarios.yaml").find("count: 25"), std::string::npos);
+  EXPECT_NE(slurp(d / "cells/cell-02/config/world.yaml").find("targeting: closest-ever"),
+            std::string::npos);
+  EXPECT_EQ(slurp(d / "cells/cell-01/config/world.yaml"),
+            slurp(fs::path(MICRO3D_TEST_CONFIG_DIR) / "world.yaml"));
+  EXPECT_TRUE(fs::exists(d / "cells/cell-03/run/stats/evaluations.json"));
+  EXPECT_TRUE(fs::exists(d / "cells/cell-03/run/replays/index.json"));
+
+  // Again: nothing is run twice, and the tables are the same.
+  const auto stamp = fs::last_write_time(d / "cells/cell-02/claims.json");
+  const CommandResult again = run(command);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(fs::last_write_time(d / "cells/cell-02/claims.json"), stamp);
+  EXPECT_EQ(slurp(d / "sweep.csv"), csv);
+
+  // Another design under the same directory is refused, naming sweep.json.
+  const std::string other = write_design("other.yaml", std::string(kDesign) + "# edited\n");
+  expect_bad_input("sweep --quiet --design " + other + " --out " + out, "sweep.json");
+  fs::remove_all(out);
+}
+
+TEST(SweepCli, CellsRunOneByOneAndTheTablesWaitForTheLast) {
+  const std::string design = write_design("design-cells.yaml", kDesign);
+  const std::string out = temp_path("sweep-cells");
+  const std::string command = "sweep --quiet --design " + design + " --out " + out;
+  const CommandResult one = run(command + " --cells 3");
+  ASSERT_EQ(one.code, 0) << one.err;
+  const fs::path d(out);
+  EXPECT_TRUE(fs::exists(d / "cells/cell-03/claims.json"));
+  EXPECT_FALSE(fs::exists(d / "cells/cell-01/claims.json"));
+  EXPECT_EQ(rows(slurp(d / "sweep.csv")), 1);
+  EXPECT_FALSE(fs::exists(d / "effects.csv"));  // a fraction of the design estimates nothing
+  const CommandResult summary = run(command + " --summarise");
+  ASSERT_EQ(summary.code, 0) << summary.err;
+  EXPECT_FALSE(fs::exists(d / "cells/cell-01"));
+  expect_bad_input(command + " --cells 5", "--cells");
+  expect_bad_input(command + " --cells 2-x", "--cells");
+  fs::remove_all(out);
+}
+
+TEST(SweepCli, AChangedBaseConfigurationIsRefusedNamingTheFile) {
+  const std::string config = temp_path("sweep-config");
+  fs::copy(MICRO3D_TEST_CONFIG_DIR, config,
+           fs::copy_options::recursive | fs::copy_options::copy_symlinks);
+  const std::string design = write_design("design-base.yaml", kDesign);
+  const std::string out = temp_path("sweep-base");
+  const std::string command =
+      "sweep --quiet --design " + design + " --out " + out + " --config-dir " + config;
+  ASSERT_EQ(run(command + " --cells 1").code, 0);
+  {
+    std::ofstream units(fs::path(config) / "units.yaml", std::ios::app);
+    units << "# an edit\n";
+  }
+  expect_bad_input(command, "units.yaml");
+  fs::remove_all(out);
+  fs::remove_all(config);
+}
+
+TEST(SweepCli, AWrongEditStopsTheSweepBeforeAnythingRuns) {
+  std::string text = kDesign;
+  text.replace(text.find("weapons.targeting"), 17, "weapons.targetting");
+  const std::string design = write_design("design-typo.yaml", text);
+  const std::string out = temp_path("sweep-typo");
+  // The loaders reject the new key in the cell's world.yaml, and the message
+  // says which cell and which design made it.
+  expect_bad_input("sweep --quiet --design " + design + " --out " + out, "targetting");
+  EXPECT_FALSE(fs::exists(fs::path(out) / "sweep.json"));
+  EXPECT_FALSE(fs::exists(fs::path(out) / "cells"));
+  text = kDesign;
+  text.replace(text.find("scenarios.clump-vs-clump"), 24, "scenarios.clump-vs-clomp");
+  const std::string missing = write_design("design-missing.yaml", text);
+  expect_bad_input("sweep --quiet --design " + missing + " --out " + out,
+                   "has no key 'scenarios.clump-vs-clomp'");
+  expect_bad_input("sweep --quiet --design " + missing, "--out");
+  fs::remove_all(out);
+}
+
+}  // namespace

@@ -1,0 +1,277 @@
+// The sweep's pieces in-process: designs (cells, resolution, balance),
+// configuration edits, the effects of a factorial, and the paper's claims
+// scored from a constructed experiment directory.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "base/input_error.hpp"
+#include "experiment/sweep_config.hpp"
+#include "experiment/sweep_design.hpp"
+#include "report/factorial_effects.hpp"
+#include "report/paper_claims.hpp"
+#include "tests/cli_runner.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kFidelity = MICRO3D_TEST_CONFIG_DIR "/sweeps/fidelity.yaml";
+
+std::string message_of(const std::string& name, const std::string& text) {
+  try {
+    parse_sweep_design(name, text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// A design over factors a, b, c, d with the given design section.
+std::string design_text(const std::string& design) {
+  std::string t = "sweep: {experiment: paper, scale: quick}\nfactors:\n";
+  for (const char* f : {"a", "b", "c", "d"})
+    t += std::string("  ") + f +
+         ":\n    levels:\n      low:\n      high:\n        world.yaml: {world.dt: 0.2}\n";
+  return t + design;
+}
+
+TEST(SweepDesign, FidelityIsSixteenFactorsInThirtyTwoBalancedOrthogonalCells) {
+  const SweepDesign d = load_sweep_design(kFidelity);
+  ASSERT_EQ(d.factors.size(), 16u);
+  ASSERT_EQ(d.cells.size(), 32u);
+  EXPECT_EQ(d.resolution, 4);
+  EXPECT_EQ(d.scale, "screen");
+  for (std::size_t f = 0; f < 16; ++f) {
+    int high = 0;
+    for (int c = 0; c < 32; ++c) high += coded_level(d, c, static_cast<int>(f)) > 0;
+    EXPECT_EQ(high, 16) << d.factors[f].name;
+    for (std::size_t g = f + 1; g < 16; ++g) {
+      int dot = 0;
+      for (int c = 0; c < 32; ++c)
+        dot += coded_level(d, c, static_cast<int>(f)) * coded_level(d, c, static_cast<int>(g));
+      EXPECT_EQ(dot, 0) << d.factors[f].name << " and " << d.factors[g].name;
+    }
+  }
+  // The first cell is configs/ as shipped: every factor at its first level.
+  for (std::size_t f = 0; f < 16; ++f) EXPECT_EQ(d.cells[0][f], 0);
+  EXPECT_EQ(cell_name(0), "cell-01");
+}
+
+TEST(SweepDesign, ResolutionIsTheShortestWordOfTheDefiningRelation) {
+  // 2^(3-1), c = ab: I = abc, resolution III.
+  EXPECT_EQ(design_resolution(3, {0, 1}, {{}, {}, {0, 1}}), 3);
+  // 2^(4-1), d = abc: I = abcd, resolution IV.
+  EXPECT_EQ(design_resolution(4, {0, 1, 2}, {{}, {}, {}, {0, 1, 2}}), 4);
+  // 2^(4-2), c = ab, d = ab: c and d share a column, I = cd.
+  EXPECT_EQ(design_resolution(4, {0, 1}, {{}, {}, {0, 1}, {0, 1}}), 2);
+  // No generator: a full factorial.
+  EXPECT_GE(design_resolution(2, {0, 1}, {{}, {}}), 5);
+}
+
+TEST(SweepDesign, FullFactorialEnumeratesEveryCombinationFirstFactorFastest) {
+  const SweepDesign d = parse_sweep_design("d.yaml", design_text("design: {kind: full}\n"));
+  ASSERT_EQ(d.cells.size(), 16u);
+  EXPECT_EQ(d.cells[1], (std::vector<int>{1, 0, 0, 0}));
+  EXPECT_EQ(d.cells[2], (std::vector<int>{0, 1, 0, 0}));
+  EXPECT_EQ(d.cells[15], (std::vector<int>{1, 1, 1, 1}));
+}
+
+TEST(SweepDesign, FractionalCellsFollowTheirGenerators) {
+  const SweepDesign d = parse_sweep_design(
+      "d.yaml", design_text("design: {kind: fractional, base: [a, b, c], generators: {d: a*b*c}, "
+                            "resolution: 4}\n"));
+  ASSERT_EQ(d.cells.size(), 8u);
+  for (int c = 0; c < 8; ++c)
+    EXPECT_EQ(coded_level(d, c, 3),
+              coded_level(d, c, 0) * coded_level(d, c, 1) * coded_level(d, c, 2));
+}
+
+TEST(SweepDesign, BadDesignsAreRefusedWithTheirPlace) {
+  EXPECT_NE(message_of("d.yaml", design_text("design: {kind: fractional, base: [a, b], generators: "
+                                             "{c: a*b, d: a*b}, resolution: 3}\n"))
+                .find("these generators give 2"),
+            std::string::npos);
+  EXPECT_NE(message_of("d.yaml", design_text("design: {kind: fractional, base: [a, b, c], "
+                                             "generators: {d: a*b}, resolution: 4}\n"))
+                .find("d.yaml:"),
+            std::string::npos);
+  EXPECT_NE(message_of("d.yaml", design_text("design: {kind: fractional, base: [a, b, c], "
+                                             "generators: {d: a*e}, resolution: 3}\n"))
+                .find("names no factor 'e'"),
+            std::string::npos);
+  EXPECT_NE(message_of("d.yaml", design_text("design: {kind: fractional, base: [a, b, c], "
+                                             "generators: {}, resolution: 3}\n"))
+                .find("no generator for factor 'd'"),
+            std::string::npos);
+  EXPECT_NE(message_of("d.yaml", design_text("design: {kind: full, extra: 1}\n")).find("extra"),
+            std::string::npos);
+}
+
+ConfigFiles tiny_files() {
+  return {{"world.yaml", "world:\n  dt: 0.1\n  min: [0, 0, 0]\n"},
+          {"scenarios.yaml", "scenarios:\n  s:\n    groups:\n      - {count: 3, radius: 400}\n"}};
+}
+
+ConfigEdit edit(const std::string& file, std::vector<std::string> path, const std::string& value) {
+  return {file, std::move(path), YAML::Load(value), "d.yaml:7:9"};
+}
+
+TEST(SweepConfig, EditsSetAddAndRemoveKeysAndNameTheirPlaceWhenWrong) {
+  ConfigFiles f = tiny_files();
+  apply_config_edits(f,
+                     {edit("world.yaml", {"world", "dt"}, "0.2"),
+                      edit("scenarios.yaml", {"scenarios", "s", "groups", "0", "half_side"}, "100"),
+                      edit("scenarios.yaml", {"scenarios", "s", "groups", "0", "radius"}, "~")});
+  const YAML::Node w = YAML::Load(f["world.yaml"]);
+  EXPECT_EQ(w["world"]["dt"].as<double>(), 0.2);
+  EXPECT_EQ(w["world"]["min"].size(), 3u);  // the rest of the file is kept
+  const YAML::Node g = YAML::Load(f["scenarios.yaml"])["scenarios"]["s"]["groups"][0];
+  EXPECT_EQ(g["half_side"].as<int>(), 100);
+  EXPECT_FALSE(g["radius"]);
+  EXPECT_EQ(g["count"].as<int>(), 3);
+
+  auto error = [&](const ConfigEdit& e) {
+    ConfigFiles copy = tiny_files();
+    try {
+      apply_config_edits(copy, {e});
+    } catch (const InputError& x) {
+      return std::string(x.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error(edit("world.yaml", {"wrold", "dt"}, "1")),
+            "d.yaml:7:9: world.yaml has no key 'wrold'");
+  EXPECT_EQ(error(edit("units.yaml", {"units"}, "1")),
+            "d.yaml:7:9: the configuration has no file 'units.yaml'");
+  EXPECT_EQ(error(edit("scenarios.yaml", {"scenarios", "s", "groups", "4", "count"}, "1")),
+            "d.yaml:7:9: scenarios.yaml has no key 'scenarios.s.groups.4'");
+  EXPECT_EQ(error(edit("world.yaml", {"world", "nothing"}, "~")),
+            "d.yaml:7:9: world.yaml has no key 'world.nothing'");
+}
+
+TEST(SweepConfig, TwoFactorsSettingOneKeyAreRefused) {
+  const std::string text =
+      "sweep: {experiment: paper, scale: quick}\nfactors:\n"
+      "  a:\n    levels:\n      low:\n      high:\n        world.yaml: {world.dt: 0.2}\n"
+      "  b:\n    levels:\n      low:\n      high:\n        world.yaml: {world: {dt: 0.3}}\n"
+      "design: {kind: full}\n";
+  const SweepDesign d = parse_sweep_design("d.yaml", text);
+  EXPECT_NO_THROW(cell_config(d, 1, tiny_files()));
+  try {
+    cell_config(d, 3, tiny_files());
+    FAIL() << "two factors set world.dt";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("factors 'a' and 'b' both set"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(FactorialEffects, MainEffectsAndInteractionsOfAKnownResponse) {
+  // y = 3 + 2a - b + 0.5ab on a 2^2 full factorial: each effect is twice
+  // its coefficient (the mean at +1 minus the mean at -1).
+  std::vector<std::vector<int>> coded;
+  std::vector<std::vector<double>> y;
+  for (int a : {-1, 1})
+    for (int b : {-1, 1}) {
+      coded.push_back({a, b});
+      y.push_back({3 + 2.0 * a - b + 0.5 * a * b});
+    }
+  const auto rows = report::factorial_effects({"a", "b"}, coded, y);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].term, "a");
+  EXPECT_DOUBLE_EQ(rows[0].effects[0], 4);
+  EXPECT_DOUBLE_EQ(rows[1].effects[0], -2);
+  EXPECT_EQ(rows[2].term, "a:b");
+  EXPECT_TRUE(rows[2].interaction);
+  EXPECT_DOUBLE_EQ(rows[2].effects[0], 1);
+}
+
+TEST(FactorialEffects, AliasedTermsAreOneRowNamingTheOthers) {
+  // 2^(3-1) with c = ab: a:b is c's column, a:c is b's, b:c is a's.
+  std::vector<std::vector<int>> coded;
+  std::vector<std::vector<double>> y;
+  for (int a : {-1, 1})
+    for (int b : {-1, 1}) {
+      coded.push_back({a, b, a * b});
+      y.push_back({static_cast<double>(a)});
+    }
+  const auto rows = report::factorial_effects({"a", "b", "c"}, coded, y);
+  ASSERT_EQ(rows.size(), 3u);  // no interaction has a column of its own
+  EXPECT_EQ(rows[0].aliases, std::vector<std::string>{"b:c"});
+  EXPECT_EQ(rows[2].aliases, std::vector<std::string>{"a:b"});
+  EXPECT_DOUBLE_EQ(rows[0].effects[0], 2);
+  EXPECT_DOUBLE_EQ(rows[1].effects[0], 0);
+}
+
+// A generation file of a run directory: rank-0 rows with these objectives.
+void write_generation(const fs::path& run, const std::vector<std::pair<double, double>>& front) {
+  fs::create_directories(run / "population");
+  std::ofstream out(run / "population" / "gen-074.csv");
+  out << "id,rank,crowding,damage_done,survival,chromosome\n";
+  int id = 0;
+  for (const auto& [d, s] : front) out << id++ << ",0,1," << d << "," << s << ",0101\n";
+  out << id << ",1,1,0,0,0101\n";  // not in the front
+}
+
+void write_stats(const fs::path& dir, double train_dd, double train_sv, double rand_dd,
+                 double rand_sv, double r0_dd, double r0_sv, double rl_dd, double rl_sv) {
+  fs::create_directories(dir / "stats");
+  auto stats = [](double d, double s) {
+    return "{\"count\": 10, \"damage_done\": {\"mean\": " + std::to_string(d) +
+           ", \"std\": 0}, \"survival\": {\"mean\": " + std::to_string(s) + ", \"std\": 0}}";
+  };
+  std::ofstream(dir / "stats" / "evaluations.json")
+      << "{\"random_training\": " << stats(train_dd, train_sv)
+      << ", \"random_random\": " << stats(rand_dd, rand_sv) << ", \"R0\": " << stats(r0_dd, r0_sv)
+      << ", \"Rlast\": " << stats(rl_dd, rl_sv) << "}\n";
+}
+
+TEST(PaperClaims, EachClaimIsMetOnlyWhenItsTargetIs) {
+  const fs::path dir = test::temp_path("claims");
+  // The paper's own figures: every claim met.
+  write_generation(dir / "runs" / "vultures-baseline-seed-01",
+                   {{0.3, 1.0}, {0.6, 0.9}, {0.9, 0.6}});
+  write_generation(dir / "runs" / "zealots-seed-01", {{0.0, 1.0}, {0.5, 0.7}});
+  fs::create_directories(dir / "fronts");
+  {
+    std::ofstream out(dir / "fronts" / "Plast.csv");
+    out << "id,rank,crowding,damage_done,survival,chromosome\n";
+    out << "1,0,1,0.87,1.0,01\n2,0,1,0.95,0.6,01\n3,0,1,0.99,0.32,01\n";
+  }
+  write_stats(dir, 0.05, 0.95, 0.4, 0.7, 0.4, 0.5, 0.55, 0.9);
+  report::PaperClaims c = report::score_paper_claims(dir.string(), 30, 3);
+  EXPECT_EQ(c.met_count(), 8);
+  // R_last - R0: (0.15 x 30, 0.4 x 3) = (4.5 zealots, 1.2 vultures).
+  EXPECT_NEAR(c.figures[11].value, 4.5, 1e-9);
+  EXPECT_NEAR(c.figures[12].value, 1.2, 1e-9);
+
+  // A zealot run that kills every vulture breaks C8 alone.
+  write_generation(dir / "runs" / "zealots-seed-01", {{0.0, 1.0}, {1.0, 0.7}});
+  c = report::score_paper_claims(dir.string(), 30, 3);
+  EXPECT_FALSE(c.met[7]);
+  EXPECT_EQ(c.met_count(), 7);
+  // Random chromosomes that stand and are caught break C4 and C5.
+  write_stats(dir, 0.08, 0.33, 0.19, 0.27, 0.4, 0.5, 0.55, 0.9);
+  c = report::score_paper_claims(dir.string(), 30, 3);
+  EXPECT_FALSE(c.met[3]);
+  EXPECT_FALSE(c.met[4]);
+  // The baseline chain's first run is vultures-seed-01; a one-point front
+  // there breaks C1.
+  fs::remove_all(dir / "runs" / "vultures-baseline-seed-01");
+  write_generation(dir / "runs" / "vultures-seed-01", {{1.0, 1.0}});
+  c = report::score_paper_claims(dir.string(), 30, 3);
+  EXPECT_FALSE(c.met[0]);
+  EXPECT_EQ(c.figures[0].value, 1);
+  // Round trip through claims.json.
+  const report::PaperClaims back =
+      report::paper_claims_from_json(report::paper_claims_json(c), "claims.json");
+  EXPECT_EQ(back.met, c.met);
+  EXPECT_EQ(back.figures.size(), c.figures.size());
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace micro3d
