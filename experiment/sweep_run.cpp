@@ -7,6 +7,8 @@
 #include <optional>
 #include <sstream>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 #include "base/atomic_file.hpp"
@@ -164,7 +166,8 @@ std::vector<std::optional<report::PaperClaims>> read_cells(const SweepOptions& o
 // experiment starts (and before sweep.json exists), so an edit that the
 // loaders reject stops the sweep at once, naming the file and key.
 void check_cells(const SweepOptions& o, const SweepDesign& d, const ConfigFiles& base) {
-  const fs::path tmp = fs::path(o.out) / ".check";
+  // One folder per process: the tasks of a job array check at the same time.
+  const fs::path tmp = fs::path(o.out) / (".check-" + std::to_string(::getpid()));
   for (std::size_t c = 0; c < d.cells.size(); ++c) {
     fs::remove_all(tmp);
     const fs::path config = tmp / cell_name(static_cast<int>(c));
