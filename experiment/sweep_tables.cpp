@@ -1,6 +1,7 @@
 #include "experiment/sweep_tables.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "base/atomic_file.hpp"
@@ -60,24 +61,42 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
   }
   write_file_atomically((fs::path(dir) / "sweep.csv").string(), csv);
 
-  // Effects need every cell (a fraction of a fraction is unbalanced) and
-  // two-level factors.
+  // Effects need two-level factors and a balanced set of finished cells:
+  // all of them, or a part in which every factor is either fixed or at
+  // each level equally often (the first half of a design in standard order
+  // is such a part: a fraction of lower resolution, whose aliases the
+  // effects find from the cells themselves). Any other part estimates
+  // nothing, and no effects file is left from an earlier state.
   const fs::path effects_csv = fs::path(dir) / "effects.csv";
   bool two_level = true;
   for (const SweepFactor& f : design.factors) two_level = two_level && f.levels.size() == 2;
-  if (summary.finished != static_cast<int>(cells.size()) || !two_level) {
+  std::vector<int> done;
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    if (cells[c]) done.push_back(static_cast<int>(c));
+  std::vector<int> varying, fixed;
+  bool balanced = two_level && done.size() >= 2;
+  for (std::size_t f = 0; balanced && f < design.factors.size(); ++f) {
+    int sum = 0;
+    for (const int c : done) sum += coded_level(design, c, static_cast<int>(f));
+    if (sum == 0)
+      varying.push_back(static_cast<int>(f));
+    else if (std::abs(sum) == static_cast<int>(done.size()))
+      fixed.push_back(static_cast<int>(f));
+    else
+      balanced = false;
+  }
+  if (!balanced || varying.empty()) {
     for (const char* name : {"effects.csv", "effects.png", "effects.svg"})
       fs::remove(fs::path(dir) / name);
     return summary;
   }
   std::vector<std::string> factors;
-  for (const SweepFactor& f : design.factors) factors.push_back(f.name);
+  for (const int f : varying) factors.push_back(design.factors[f].name);
   std::vector<std::vector<int>> coded;
   std::vector<std::vector<double>> values;
-  for (std::size_t c = 0; c < cells.size(); ++c) {
+  for (const int c : done) {
     std::vector<int> row;
-    for (std::size_t f = 0; f < factors.size(); ++f)
-      row.push_back(coded_level(design, static_cast<int>(c), static_cast<int>(f)));
+    for (const int f : varying) row.push_back(coded_level(design, c, f));
     coded.push_back(row);
     values.push_back(sweep_responses(*cells[c]));
   }
@@ -87,7 +106,8 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
   std::string out = csv_header(header) + "\n";
   report::EffectsFigure fig;
   fig.title = "Effects on the paper's claims: " + fs::path(design.file).filename().string() + ", " +
-              std::to_string(cells.size()) + " cells (second level minus first)";
+              std::to_string(done.size()) + " of " + std::to_string(cells.size()) +
+              " cells (second level minus first)";
   fig.columns = {"claims met"};
   for (int k = 0; k < report::kClaimCount; ++k) fig.columns.push_back(report::claim_name(k));
   for (const report::EffectRow& r : rows) {
@@ -97,6 +117,14 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
     out += join(line, ",") + "\n";
     fig.rows.push_back(r.aliases.empty() ? r.term : r.term + " = " + join(r.aliases, " = "));
     for (std::size_t k = 0; k < fig.columns.size(); ++k) fig.values.push_back(r.effects[k]);
+  }
+  // A factor held at one level in these cells has no effect to estimate:
+  // its row names the level, with no numbers.
+  for (const int f : fixed) {
+    std::vector<std::string> line = {design.factors[f].name, "fixed",
+                                     design.factors[f].levels[design.cells[done[0]][f]].name};
+    line.resize(header.size());
+    out += join(line, ",") + "\n";
   }
   write_file_atomically(effects_csv.string(), out);
   report::write_effects_figure(fig, (fs::path(dir) / "effects.png").string(),

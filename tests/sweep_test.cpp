@@ -3,12 +3,15 @@
 // scored from a constructed experiment directory.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
+#include "base/csv_table.hpp"
 #include "base/input_error.hpp"
 #include "experiment/sweep_config.hpp"
 #include "experiment/sweep_design.hpp"
+#include "experiment/sweep_tables.hpp"
 #include "report/factorial_effects.hpp"
 #include "report/paper_claims.hpp"
 #include "tests/cli_runner.hpp"
@@ -17,6 +20,10 @@ namespace micro3d {
 namespace {
 
 namespace fs = std::filesystem;
+
+int lines_of(const std::string& s) {
+  return static_cast<int>(std::count(s.begin(), s.end(), '\n'));
+}
 
 const std::string kFidelity = MICRO3D_TEST_CONFIG_DIR "/sweeps/fidelity.yaml";
 
@@ -204,6 +211,53 @@ TEST(FactorialEffects, AliasedTermsAreOneRowNamingTheOthers) {
   EXPECT_EQ(rows[2].aliases, std::vector<std::string>{"a:b"});
   EXPECT_DOUBLE_EQ(rows[0].effects[0], 2);
   EXPECT_DOUBLE_EQ(rows[1].effects[0], 0);
+}
+
+report::PaperClaims claims_with(double figure) {
+  report::PaperClaims c;
+  for (const std::string& name : report::claim_figure_names()) c.figures.push_back({name, 0});
+  c.figures[2].value = figure;  // c2_top_damage
+  c.met[1] = figure >= 0.85;
+  return c;
+}
+
+std::string read_file_text(const fs::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(SweepTables, EffectsWaitForABalancedSetOfCellsAndNameWhatIsFixed) {
+  // 2^(4-1), d = abc, in standard order: the first half has c at its first
+  // level and is a resolution III fraction of a, b and d (d = -ab there).
+  const SweepDesign d = parse_sweep_design(
+      "d.yaml", design_text("design: {kind: fractional, base: [a, b, c], generators: {d: a*b*c}, "
+                            "resolution: 4}\n"));
+  const fs::path dir = test::temp_path("tables");
+  fs::create_directories(dir);
+  std::vector<std::optional<report::PaperClaims>> cells(8);
+  // c2_top_damage = 0.5 + 0.2 a (coded): a's effect is 0.4.
+  auto fill = [&](int c) { cells[c] = claims_with(0.5 + 0.2 * coded_level(d, c, 0)); };
+  for (int c = 0; c < 3; ++c) fill(c);
+  EXPECT_FALSE(write_sweep_tables(dir.string(), d, cells).effects);  // unbalanced
+  EXPECT_FALSE(fs::exists(dir / "effects.csv"));
+  fill(3);
+  ASSERT_TRUE(write_sweep_tables(dir.string(), d, cells).effects);
+  const std::string half = read_file_text(dir / "effects.csv");
+  EXPECT_NE(half.find("\na,main,-b:d,"), std::string::npos) << half;
+  EXPECT_NE(half.find("\nc,fixed,low,"), std::string::npos) << half;
+  const std::vector<std::string> names = sweep_response_names();
+  const std::size_t column = std::find(names.begin(), names.end(), "c2_top_damage") - names.begin();
+  std::vector<std::string> a_row = split_csv_line(half.substr(
+      half.find("\na,") + 1, half.find('\n', half.find("\na,") + 1) - half.find("\na,") - 1));
+  EXPECT_NEAR(std::stod(a_row[3 + column]), 0.4, 1e-12);
+  for (int c = 4; c < 8; ++c) fill(c);
+  ASSERT_TRUE(write_sweep_tables(dir.string(), d, cells).effects);
+  const std::string whole = read_file_text(dir / "effects.csv");
+  EXPECT_EQ(whole.find(",fixed,"), std::string::npos) << whole;
+  EXPECT_NE(whole.find("\na:b,interaction,c:d,"), std::string::npos) << whole;
+  EXPECT_TRUE(fs::exists(dir / "effects.png"));
+  EXPECT_EQ(lines_of(read_file_text(dir / "sweep.csv")), 9);
+  fs::remove_all(dir);
 }
 
 // A generation file of a run directory: rank-0 rows with these objectives.
