@@ -41,6 +41,10 @@ void register_experiment_command(CLI::App& parent) {
   paper->add_option("--threads", opt->threads, "Evaluation threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   paper->add_flag("--quiet", opt->quiet, "No progress on stderr");
+  paper->add_flag("--redo-changed", opt->redo_changed,
+                  "When a file of the configuration changed since the directory was made, "
+                  "remove the stages' outputs that read it and run them again (without it, such "
+                  "a directory is refused)");
   paper->add_option("--render", opt->render,
                     "The micro3d-render program for the videos (default: next to micro3d, or "
                     "../render/micro3d-render from it)");
@@ -72,6 +76,9 @@ void register_experiment_command(CLI::App& parent) {
   coevolution->add_option("--threads", co->threads, "Skirmish threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   coevolution->add_flag("--quiet", co->quiet, "No progress on stderr");
+  coevolution->add_flag("--redo-changed", co->redo_changed,
+                        "When a file of the configuration changed since the directory was made, "
+                        "remove the stages' outputs that read it and run them again");
   coevolution->add_option("--render", co->render,
                           "The micro3d-render program for the videos (default: next to "
                           "micro3d, or ../render/micro3d-render from it)");

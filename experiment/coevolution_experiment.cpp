@@ -49,7 +49,11 @@ void run_coevolution_experiment(const CoevolutionExperimentOptions& o) {
   if (std::find(training.begin(), training.end(), scale.reel_scenario) == training.end())
     throw InputError(settings.file + ": scales." + scale.name + ".reel_scenario '" +
                      scale.reel_scenario + "' is not a training scenario of " + coevolution.file);
-  settle_experiment_identity(c.out, {ExperimentKind::kCoevolution, scale.name, ""});
+  settle_experiment_identity(c.out, {ExperimentKind::kCoevolution, scale.name, ""},
+                             config_record(sim.dir, {settings.file, scale.coevolution, scale.mixed,
+                                                     scale.vultures, scale.mixed_reference}),
+                             o.redo_changed ? ConfigChange::kRedo : ConfigChange::kRefuse,
+                             [&c](const std::string& line) { c.say(line); });
   for (const char* sub : {"runs", "experiments", "figures", "replays"})
     fs::create_directories(c.out / sub);
   c.say(scale.name + " scale into " + c.out.string());

@@ -16,7 +16,8 @@ struct CoevolutionExperimentOptions {
   std::string config_dir;
   int threads = 0;
   bool quiet = false;
-  std::string render;  // micro3d-render, resolved with find_renderer before any stage
+  bool redo_changed = false;  // as PaperExperimentOptions::redo_changed
+  std::string render;         // micro3d-render, resolved with find_renderer before any stage
   bool no_videos = false;
   std::string video_size;  // empty: the render style's
 };

@@ -97,8 +97,6 @@ std::string three(int g) {
   return s;
 }
 
-
-
 std::string title(const CoevolutionContext& c, const std::string& what) {
   return "micro3d co-evolution: " + what + " (" + c.scale.name + " scale, seed 1)";
 }

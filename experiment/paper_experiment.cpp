@@ -48,7 +48,10 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
   const PaperContext c{
       o,        sim,   settings, scale,
       vultures, chain, o.out,    o.threads > 0 ? o.threads : default_thread_count()};
-  settle_experiment_identity(c.out, {ExperimentKind::kPaper, scale.name, chain_name(chain)});
+  settle_experiment_identity(c.out, {ExperimentKind::kPaper, scale.name, chain_name(chain)},
+                             config_record(sim.dir, {settings.file, scale.experiment_file}),
+                             o.redo_changed ? ConfigChange::kRedo : ConfigChange::kRefuse,
+                             [&c](const std::string& line) { c.say(line); });
   for (const char* sub : {"runs", "fronts", "stats", "figures", "experiments"})
     fs::create_directories(c.out / sub);
   c.say(std::string("chain ") + chain_name(chain));

@@ -14,6 +14,9 @@ struct PaperExperimentOptions {
   std::string config_dir;
   int threads = 0;
   bool quiet = false;
+  // A directory whose configuration changed since it was made: refused, or
+  // with this, the stages that read the changed files are redone.
+  bool redo_changed = false;
   // The videos (experiment/paper_videos.hpp): the micro3d-render to run
   // (resolved with find_renderer before any stage starts), no rendering at
   // all, and the frame size (empty: the render style's).

@@ -1,19 +1,10 @@
 #include "experiment/sweep_config.hpp"
 
-#include <filesystem>
-
-#include "base/atomic_file.hpp"
 #include "base/input_error.hpp"
 #include "base/yaml_reader.hpp"
 
 namespace micro3d {
 namespace {
-
-namespace fs = std::filesystem;
-
-// The folders of a configuration directory that its commands read; other
-// folders (other profiles, sweeps) are not part of it.
-constexpr const char* kFolders[] = {"experiments", "controllers"};
 
 bool is_number(const std::string& s) {
   return !s.empty() && s.find_first_not_of("0123456789") == std::string::npos;
@@ -59,25 +50,6 @@ void set_at(YAML::Node node, const ConfigEdit& e, std::size_t i) {
 
 }  // namespace
 
-ConfigFiles read_config_files(const std::string& dir) {
-  ConfigFiles files;
-  if (!fs::is_directory(dir)) throw InputError(dir + ": no such configuration directory");
-  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
-    if (e.is_regular_file())
-      files[e.path().filename().string()] = read_text_file(e.path().string());
-  }
-  for (const char* folder : kFolders) {
-    const fs::path sub = fs::path(dir) / folder;
-    if (!fs::is_directory(sub)) continue;
-    for (const fs::directory_entry& e : fs::directory_iterator(sub)) {
-      if (e.is_regular_file())
-        files[std::string(folder) + "/" + e.path().filename().string()] =
-            read_text_file(e.path().string());
-    }
-  }
-  return files;
-}
-
 void apply_config_edits(ConfigFiles& files, const std::vector<ConfigEdit>& edits) {
   // Edits of one file are applied to one parsed tree, then written once.
   std::map<std::string, YAML::Node> trees;
@@ -122,14 +94,6 @@ ConfigFiles cell_config(const SweepDesign& design, int cell, const ConfigFiles& 
   }
   apply_config_edits(files, edits);
   return files;
-}
-
-void write_config_files(const std::string& dir, const ConfigFiles& files) {
-  for (const auto& [name, text] : files) {
-    const fs::path p = fs::path(dir) / name;
-    fs::create_directories(p.parent_path());
-    write_file_atomically(p.string(), text);
-  }
 }
 
 }  // namespace micro3d

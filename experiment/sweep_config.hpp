@@ -1,22 +1,15 @@
 #pragma once
 // A sweep cell's configuration directory: a copy of the base configuration
-// (its top-level files and its experiments/ and controllers/ folders, links
-// followed) with the cell's levels' edits applied, each edited file written
+// (loaders/config_files.hpp) with the cell's levels' edits applied, each edited file written
 // back as plain YAML. The copy is what the cell's experiment reads and is
 // kept beside it, so a cell states exactly what it ran.
-#include <map>
 #include <string>
 #include <vector>
 
 #include "experiment/sweep_design.hpp"
+#include "loaders/config_files.hpp"
 
 namespace micro3d {
-
-// Relative path -> contents of every file of a cell's configuration.
-using ConfigFiles = std::map<std::string, std::string>;
-
-// The base directory's files (what a cell copies).
-ConfigFiles read_config_files(const std::string& dir);
 
 // Applies `edits` in order. Every key above the last must exist; the last
 // may be new (added) or, with a null value, removed. A missing file or key
@@ -25,8 +18,5 @@ void apply_config_edits(ConfigFiles& files, const std::vector<ConfigEdit>& edits
 
 // The files of `cell` of `design`: the base with every factor's level's edits.
 ConfigFiles cell_config(const SweepDesign& design, int cell, const ConfigFiles& base);
-
-// Writes `files` under `dir` (created), each file atomically.
-void write_config_files(const std::string& dir, const ConfigFiles& files);
 
 }  // namespace micro3d

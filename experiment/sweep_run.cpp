@@ -37,17 +37,6 @@ nlohmann::json files_json(const ConfigFiles& files) {
   return j;
 }
 
-// The first file that differs between two configurations, or "".
-std::string first_difference(const ConfigFiles& a, const ConfigFiles& b) {
-  for (const auto& [name, text] : a) {
-    const auto other = b.find(name);
-    if (other == b.end() || other->second != text) return name;
-  }
-  for (const auto& [name, text] : b)
-    if (!a.count(name)) return name;
-  return "";
-}
-
 // DIR/sweep.json: created on the first run, checked on every later one.
 void settle_sweep_identity(const SweepOptions& o, const SweepDesign& design,
                            const ConfigFiles& base, const std::string& base_dir) {
@@ -175,7 +164,8 @@ void check_cells(const SweepOptions& o, const SweepDesign& d, const ConfigFiles&
     try {
       const SimConfig sim = load_sim_config(config.string());
       find_scenario(sim, "random");
-      const PaperSettings settings = load_paper_settings(config.string() + "/experiments/paper.yaml");
+      const PaperSettings settings =
+          load_paper_settings(config.string() + "/experiments/paper.yaml");
       load_experiment(find_paper_scale(settings, d.scale).experiment_file);
     } catch (const InputError& e) {
       fs::remove_all(tmp);

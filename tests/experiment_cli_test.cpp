@@ -30,8 +30,11 @@ TEST(ExperimentCli, PaperChainRunsItsStagesInOrderAndKeepsItsChain) {
                         "figures/zealots-front-evolution.png", "figures/unions.png",
                         "replays/index.json", "report.md"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
-  EXPECT_EQ(slurp(d / "experiment.json"),
-            "{\"experiment\":\"paper\",\"scale\":\"quick\",\"chain\":\"paper\"}\n");
+  EXPECT_EQ(
+      slurp(d / "experiment.json")
+          .rfind("{\"experiment\":\"paper\",\"scale\":\"quick\",\"chain\":\"paper\",\"config\":{",
+                 0),
+      0u);
 
   // Each generated experiment file plays the front member with the most
   // damage done of the stage before, and names it.
@@ -92,8 +95,16 @@ TEST(ExperimentCli, PaperChainRunsItsStagesInOrderAndKeepsItsChain) {
   settings.replace(settings.find(quick), quick.size(),
                    "experiment: quick.yaml\n      chain: paper");
   std::ofstream(configs / "experiments" / "paper.yaml") << settings;
-  const CommandResult configured = run(command + " --config-dir " + configs.string());
+  // This directory was made with configs/ itself: another paper.yaml is
+  // another configuration, refused naming the file.
+  expect_bad_input(command + " --config-dir " + configs.string(), "paper.yaml: differs");
+  const std::string fresh = temp_path("paper-chain-configured");
+  const CommandResult configured = run("experiment paper --scale quick --quiet --no-videos --out " +
+                                       fresh + " --config-dir " + configs.string());
   EXPECT_EQ(configured.code, 0) << configured.err;
+  EXPECT_NE(slurp(fs::path(fresh) / "experiment.json").find("\"chain\":\"paper\""),
+            std::string::npos);
+  fs::remove_all(fresh);
   // A directory from before experiment.json: its chain.json names the
   // chain, and any scale continues it; with neither file its runs were of
   // the baseline chain, the only one there was.
@@ -109,6 +120,50 @@ TEST(ExperimentCli, PaperChainRunsItsStagesInOrderAndKeepsItsChain) {
   expect_bad_input(command + " --chain paper",
                    "holds the paper experiment with the baseline chain");
   fs::remove_all(dir);
+  fs::remove_all(configs);
+}
+
+// Issue 17's defect: an edit of the configuration under an existing
+// directory used to be taken up by whichever stages ran next, mixing two
+// models in one report. Now it is refused, naming the file, even when some
+// outputs were removed by hand; --redo-changed redoes what reads it.
+TEST(ExperimentCli, AChangedConfigurationIsRefusedOrRedone) {
+  const fs::path configs = temp_path("changed-configs");
+  fs::copy(MICRO3D_TEST_CONFIG_DIR, configs,
+           fs::copy_options::recursive | fs::copy_options::copy_symlinks);
+  const std::string dir = temp_path("changed");
+  const fs::path d(dir);
+  const std::string command = "experiment paper --scale quick --quiet --no-videos --out " + dir +
+                              " --config-dir " + configs.string();
+  ASSERT_EQ(run(command).code, 0);
+  const std::string stats = slurp(d / "stats" / "evaluations.json");
+  const std::string run_yaml = slurp(d / "runs" / "vultures-seed-01" / "run.yaml");
+  std::string units = slurp(configs / "units.yaml");
+  const std::string hp = "hp: 80";
+  ASSERT_NE(units.find(hp), std::string::npos);
+  units.replace(units.find(hp), hp.size(), "hp: 40");
+  write_file(configs / "units.yaml", units);
+  expect_bad_input(command, "units.yaml: differs from the units.yaml that " + dir);
+  fs::remove_all(d / "stats");
+  expect_bad_input(command, "--redo-changed");
+  EXPECT_FALSE(fs::exists(d / "stats"));  // nothing ran
+
+  const CommandResult redo = run(command + " --redo-changed");
+  ASSERT_EQ(redo.code, 0) << redo.err;
+  EXPECT_NE(slurp(d / "stats" / "evaluations.json"), stats);
+  // The runs were made again, with the new configuration's digest.
+  EXPECT_NE(slurp(d / "runs" / "vultures-seed-01" / "run.yaml"), run_yaml);
+  EXPECT_EQ(run(command).code, 0);  // the new configuration is the directory's now
+
+  // The render style alone: only the videos and the gallery are redone.
+  const auto front_time = fs::last_write_time(d / "runs" / "vultures-seed-01" / "front.csv");
+  write_file(configs / "render.yaml", slurp(configs / "render.yaml") + "# restyled\n");
+  expect_bad_input(command, "render.yaml: differs");
+  const CommandResult restyle = run(command + " --redo-changed");
+  ASSERT_EQ(restyle.code, 0) << restyle.err;
+  EXPECT_EQ(fs::last_write_time(d / "runs" / "vultures-seed-01" / "front.csv"), front_time);
+  EXPECT_TRUE(fs::exists(d / "gallery" / "index.html"));
+  fs::remove_all(d);
   fs::remove_all(configs);
 }
 

@@ -164,7 +164,9 @@ TEST(ExperimentCoevolutionCli, EveryStageWritesItsFilesAndAgainDoesNothing) {
 
   expect_bad_input(base + " --scale huge", "--scale 'huge'");
   // Another scale, or the paper experiment, over this directory is refused.
-  EXPECT_EQ(slurp(d / "experiment.json"), "{\"experiment\":\"coevolution\",\"scale\":\"quick\"}\n");
+  EXPECT_EQ(slurp(d / "experiment.json")
+                .rfind("{\"experiment\":\"coevolution\",\"scale\":\"quick\",\"config\":{", 0),
+            0u);
   expect_bad_input(
       base + " --scale full",
       "holds the coevolution experiment at scale quick, not the coevolution "

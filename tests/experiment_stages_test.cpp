@@ -67,8 +67,12 @@ TEST_F(QuickExperiment, RunsAreFinished) {
     EXPECT_TRUE(fs::exists(d() / "runs" / run / "front.csv")) << run;
     EXPECT_TRUE(fs::exists(d() / "runs" / run / generation_file_name(7))) << run;
   }
-  EXPECT_EQ(slurp(d() / "experiment.json"),
-            "{\"experiment\":\"paper\",\"scale\":\"quick\",\"chain\":\"baseline\"}\n");
+  EXPECT_EQ(
+      slurp(d() / "experiment.json")
+          .rfind(
+              "{\"experiment\":\"paper\",\"scale\":\"quick\",\"chain\":\"baseline\",\"config\":{",
+              0),
+      0u);
 }
 
 // P is the non-dominated subset of U, and every member of U is dominated by
