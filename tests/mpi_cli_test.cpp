@@ -292,6 +292,35 @@ TEST(MpiCli, ExperimentPaperWritesTheSameBytes) {
   fs::remove_all(plain), fs::remove_all(ranks);
 }
 
+// A sweep's cell under mpirun: its claims and statistics the same bytes as
+// in one process (docs/SWEEP.md: every evaluation of a cell goes to the
+// workers).
+TEST(MpiCli, SweepCellWritesTheSameClaims) {
+  const std::string design = temp_path("mpi_sweep_design.yaml");
+  std::ofstream(design) << "sweep: {experiment: paper, scale: quick}\n"
+                           "factors:\n"
+                           "  targeting:\n"
+                           "    levels:\n"
+                           "      nearest:\n"
+                           "      closest-ever:\n"
+                           "        world.yaml: {weapons.targeting: closest-ever}\n"
+                           "design: {kind: full}\n";
+  const std::string plain = temp_path("mpi_sweep_plain"), ranks = temp_path("mpi_sweep_ranks");
+  const std::string args = "sweep --quiet --cells 2 --design " + design + " --out ";
+  CommandResult r = run(args + plain + " --threads 2");
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = mpirun(3, args + ranks + " --threads 1");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string cell = "/cells/cell-02/";
+  const std::string a = slurp(plain + cell + "claims.json"), b = slurp(ranks + cell + "claims.json");
+  // All but the seconds it took.
+  EXPECT_EQ(a.substr(0, a.find("\"seconds\"")), b.substr(0, b.find("\"seconds\"")));
+  EXPECT_EQ(slurp(plain + cell + "run/stats/evaluations.json"),
+            slurp(ranks + cell + "run/stats/evaluations.json"));
+  EXPECT_EQ(slurp(plain + "/sweep.csv"), slurp(ranks + "/sweep.csv"));
+  fs::remove_all(plain), fs::remove_all(ranks), fs::remove(design);
+}
+
 // The co-evolution experiment on a copy of configs/ whose quick scale runs
 // in seconds (no videos): every co-evolution, reference run and measure,
 // and the robustness table, the same bytes.
