@@ -62,7 +62,9 @@ motion:
 fields:
   # bounded: c (1 + d/1000)^e toward the target (the paper's "attractive"
   # field with the engine's bounded base) | fastecslent: c / (d + 1)^e from
-  # the target toward the unit (micro.cpp)
+  # the target toward the unit (micro.cpp). The law of influence-map targets
+  # (FastEcslent's only kind); a nearest-enemy target (the paper's baseline)
+  # is always bounded, attracting.
   target_law: bounded
 # How a chromosome's 226 bits are read (docs/MODEL.md, "Chromosome"):
 # paper (most significant bit first, top code at the top of each range,

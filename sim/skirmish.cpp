@@ -244,7 +244,13 @@ void Skirmish::compute_fields() {
         own.target_z[k] = g.im_target.z(), own.target_on[k] = 1;
       }
     }
-    add_target_field(own, c.fields[kTarget], model_.world.target_law);
+    // target_law is the law of the influence-map target, FastEcslent's only
+    // target; the nearest-enemy target is the paper's baseline's ("move
+    // towards ... the closest enemy unit"), which the engine does not have,
+    // and keeps the bounded attraction under either law (docs/MODEL.md).
+    const TargetLaw law =
+        c.target == TargetRule::kNearestEnemy ? TargetLaw::kBounded : model_.world.target_law;
+    add_target_field(own, c.fields[kTarget], law);
     for (int k = 0; k < own.count; ++k) {
       const int i = own.unit[k];
       fx_[i] = own.fx[k], fy_[i] = own.fy[k], fz_[i] = own.fz[k];

@@ -133,6 +133,24 @@ TEST(Baseline, ZealotsCloseOnAndDestroyAStaticTarget) {
   EXPECT_LT(o.ticks, 1200);  // 1500 units at 40/s, then 2000 hp at 5 x 32 per 1.24 s
 }
 
+// FastEcslent's target law is the influence-map target's; the baseline's
+// nearest-enemy target keeps attracting under it (docs/MODEL.md), where
+// c / (d + 1)^e away from the target would send the zealots off.
+TEST(Baseline, ClosesOnItsNearestEnemyUnderEitherTargetLaw) {
+  const SimConfig& c = test::paper_config();
+  for (const TargetLaw law : {TargetLaw::kBounded, TargetLaw::kFastEcslent}) {
+    SkirmishModel model = test::paper_model(test::zero_controller(), c.baseline);
+    model.world.target_law = law;
+    model.types.push_back(test::dummy_type(2000));
+    const int dummy = static_cast<int>(model.types.size()) - 1;
+    const int zealot = find_unit_type(model.types, "FZealot");
+    Skirmish s(model, std::vector<UnitPlacement>{place(kPlayer, dummy, 5000, 5000, 500),
+                                                 place(kOpponent, zealot, 6000, 5000, 500)});
+    for (int t = 0; t < 100; ++t) s.step();
+    EXPECT_LT(test::distance(s.state(), 0, 1), 700) << static_cast<int>(law);
+  }
+}
+
 TEST(Baseline, IsTheNearestEnemyRule) {
   EXPECT_EQ(test::paper_config().baseline.target, TargetRule::kNearestEnemy);
 }
