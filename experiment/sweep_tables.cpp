@@ -6,6 +6,7 @@
 
 #include "base/atomic_file.hpp"
 #include "base/csv_table.hpp"
+#include "base/text_formats.hpp"
 #include "report/effects_figure.hpp"
 #include "report/factorial_effects.hpp"
 
@@ -14,11 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+// Exact decimals (base/text_formats): sweep.csv reads back bit for bit.
+std::string number(double v) { return exact_decimal(v); }
 
 std::string join(const std::vector<std::string>& parts, const char* sep) {
   std::string s;
