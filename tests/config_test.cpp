@@ -205,6 +205,30 @@ TEST(Config, FastEcslentEngineProfileLoads) {
   EXPECT_EQ(engine.scenarios[1].groups[1].shape, Shape::kSpread);
 }
 
+// The fidelity profile is configs/ with FastEcslent's vertical physics and
+// nothing else (docs/MODEL.md, "Profiles").
+TEST(Config, FidelityProfileChangesOnlyTheVerticalPhysics) {
+  const SimConfig& paper = test::paper_config();
+  const SimConfig f = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/fidelity");
+  EXPECT_EQ(f.world.motion.vertical_law, MotionRules::VerticalLaw::kAltitudeTarget);
+  EXPECT_EQ(f.world.motion.altitude_gain, 10.0);
+  EXPECT_EQ(f.world.motion.altitude_aim_floor, 2.0);
+  EXPECT_EQ(f.world.motion.altitude_clamp, MotionRules::AltitudeClamp::kNone);
+  for (const UnitType& t : f.units) EXPECT_EQ(t.climb_rate, 2.0) << t.name;
+  EXPECT_EQ(f.scenarios_text, paper.scenarios_text);
+  EXPECT_EQ(f.baseline_text, paper.baseline_text);
+  WorldSpec w = f.world;
+  w.motion.vertical_law = paper.world.motion.vertical_law;
+  w.motion.altitude_aim_floor = paper.world.motion.altitude_aim_floor;
+  w.motion.altitude_clamp = paper.world.motion.altitude_clamp;
+  EXPECT_TRUE(w.motion.is_paper_default());
+  EXPECT_EQ(w.weapons.targeting, paper.world.weapons.targeting);
+  EXPECT_EQ(w.im_ownership, paper.world.im_ownership);
+  EXPECT_EQ(w.target_law, paper.world.target_law);
+  EXPECT_EQ(w.chromosome_decoder, paper.world.chromosome_decoder);
+  EXPECT_EQ(w.tick_limit, paper.world.tick_limit);
+}
+
 // Files written before the findings' keys existed (replays embed them) read
 // with the earlier behaviour.
 TEST(Config, FindingsKeysAreOptional) {

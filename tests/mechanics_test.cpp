@@ -118,6 +118,7 @@ TEST(VerticalLaw, AltitudeTargetClimbsAtTheClimbRateOnAHorizontalHeading) {
   EXPECT_NEAR(u.s.pz[0], z + 0.01, 1e-9);
   // The paper's heading law climbs along the 3D heading, far faster.
   Mover h("FVulture", paper_rules(), {1, 0, 1});
+  h.limits.climb_rate = 20;  // its climb rate before issue 16: 2 units per tick
   h.s.speed[0] = 64;
   h.step({1, 0, 5});
   EXPECT_GT(h.s.pz[0] - 500, 1.0);

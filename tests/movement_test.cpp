@@ -25,7 +25,12 @@ struct OneUnit {
     world.max = {10000, 10000, 1000};
     const UnitType& t = c.units[find_unit_type(c.units, type_name)];
     const double turn = t.turn_rate * world.dt;
-    limits = {t.max_speed, t.acceleration * world.dt, std::cos(turn), std::sin(turn), t.climb_rate};
+    // These are the 3D-heading law's tests (vertical_law: heading, climb 20
+    // units/s, clamped to the box: the default before issue 16); the
+    // altitude law's are in mechanics_test.
+    world.motion.vertical_law = MotionRules::VerticalLaw::kHeading;
+    world.motion.altitude_clamp = MotionRules::AltitudeClamp::kBox;
+    limits = {t.max_speed, t.acceleration * world.dt, std::cos(turn), std::sin(turn), 20.0};
     s.unit_count = 1;
     for (auto* v : {&s.px, &s.py, &s.pz, &s.vx, &s.vy, &s.vz, &s.hx, &s.hy, &s.hz, &s.speed})
       v->assign(1, 0.0);

@@ -312,7 +312,8 @@ TEST(MpiCli, SweepCellWritesTheSameClaims) {
   r = mpirun(3, args + ranks + " --threads 1");
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string cell = "/cells/cell-02/";
-  const std::string a = slurp(plain + cell + "claims.json"), b = slurp(ranks + cell + "claims.json");
+  const std::string a = slurp(plain + cell + "claims.json"),
+                    b = slurp(ranks + cell + "claims.json");
   // All but the seconds it took.
   EXPECT_EQ(a.substr(0, a.find("\"seconds\"")), b.substr(0, b.find("\"seconds\"")));
   EXPECT_EQ(slurp(plain + cell + "run/stats/evaluations.json"),
