@@ -16,7 +16,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // Exact decimals (base/text_formats): sweep.csv reads back bit for bit.
-std::string number(double v) { return exact_decimal(v); }
+std::string number(double v) {
+  return exact_decimal(v);
+}
 
 std::string join(const std::vector<std::string>& parts, const char* sep) {
   std::string s;
@@ -59,12 +61,13 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
   }
   write_file_atomically((fs::path(dir) / "sweep.csv").string(), csv);
 
-  // Effects need two-level factors and a balanced set of finished cells:
-  // all of them, or a part in which every factor is either fixed or at
-  // each level equally often (the first half of a design in standard order
-  // is such a part: a fraction of lower resolution, whose aliases the
-  // effects find from the cells themselves). Any other part estimates
-  // nothing, and no effects file is left from an earlier state.
+  // Effects need two-level factors and a regular set of finished cells:
+  // all of them, or the first 2^m in standard order (m >= 2: a half, a
+  // quarter, ... of the design, itself a two-level fraction of lower
+  // resolution in the factors that vary there, whose aliases the effects
+  // find from the cells themselves). Any other part estimates nothing (two
+  // cells that differ in eight factors are one contrast, not eight
+  // effects), and no effects file is left from an earlier state.
   const fs::path effects_csv = fs::path(dir) / "effects.csv";
   bool two_level = true;
   for (const SweepFactor& f : design.factors) two_level = two_level && f.levels.size() == 2;
@@ -72,7 +75,10 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
   for (std::size_t c = 0; c < cells.size(); ++c)
     if (cells[c]) done.push_back(static_cast<int>(c));
   std::vector<int> varying, fixed;
-  bool balanced = two_level && done.size() >= 2;
+  const std::size_t n = done.size();
+  const bool leading_power_of_two =
+      n >= 4 && (n & (n - 1)) == 0 && done.back() == static_cast<int>(n) - 1;
+  bool balanced = two_level && (n == cells.size() || leading_power_of_two);
   for (std::size_t f = 0; balanced && f < design.factors.size(); ++f) {
     int sum = 0;
     for (const int c : done) sum += coded_level(design, c, static_cast<int>(f));
