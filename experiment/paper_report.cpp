@@ -29,6 +29,22 @@ std::string stages_section(const PaperReport& r) {
   return md;
 }
 
+// The paper's eight claims, each met or not, with its figures (claims.json).
+std::string claims_section(const PaperReport& r) {
+  std::string md = "## The paper's claims: " + std::to_string(r.claims.met_count()) + " of " +
+                   std::to_string(report::kClaimCount) + " met\n\n";
+  md += "| claim | target | met |\n|---|---|---|\n";
+  for (int k = 0; k < report::kClaimCount; ++k)
+    md += "| " + report::claim_name(k) + " | " + report::claim_target(k) + " | " +
+          (r.claims.met[k] ? "yes" : "no") + " |\n";
+  md += "\nFigures (docs/SWEEP.md, \"The claims\"):";
+  for (std::size_t k = 0; k < r.claims.figures.size(); ++k)
+    md += " `" + r.claims.figures[k].name + "` " + format("%.3f", r.claims.figures[k].value, 0) +
+          (k + 1 < r.claims.figures.size() ? "," : ".");
+  md += "\n\n";
+  return md;
+}
+
 // The commands that recompute this report's numbers, one skirmish at a time
 // as the experiment scored them (docs/EXPERIMENT.md).
 std::string checking_section(const PaperReport& r) {
@@ -93,6 +109,7 @@ std::string paper_report_markdown(const PaperReport& r) {
   md += "| R" + last + " - R0, in units' worth of hit points | " +
         format("%+.1f zealots destroyed, %+.1f vultures surviving", zealots, vultures) +
         " | about +3 zealots, +1 vulture |\n\n";
+  md += claims_section(r);
   md += stages_section(r);
   md += checking_section(r);
   md += "## Figures\n\n";

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "report/objective_stats.hpp"
+#include "report/paper_claims.hpp"
 
 namespace micro3d {
 
@@ -34,6 +35,7 @@ struct PaperReport {
   report::ObjectiveStats random_training, random_random, r0, rlast;
   int random_scenario_zealots = 0, random_scenario_vultures = 0;  // units per side
   std::vector<std::string> videos;                                // file names in DIR/videos
+  report::PaperClaims claims;  // the paper's eight claims (report/paper_claims.hpp)
 };
 
 std::string paper_report_markdown(const PaperReport& r);

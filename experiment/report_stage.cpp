@@ -10,6 +10,7 @@
 #include "evolve/run_files.hpp"
 #include "experiment/fronts_stage.hpp"
 #include "experiment/paper_report.hpp"
+#include "report/paper_claims.hpp"
 
 namespace micro3d {
 namespace {
@@ -85,6 +86,10 @@ void write_report(const PaperContext& c, const ChainPlan& plan,
   r.videos = videos_of(c.out);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.total_seconds = total_seconds(c.out, r.seconds);
+  r.claims = report::score_paper_claims(c.out.string(), r.random_scenario_zealots,
+                                        r.random_scenario_vultures);
+  write_file_atomically((c.out / "claims.json").string(),
+                        report::paper_claims_json(r.claims).dump(1) + "\n");
   write_file_atomically((c.out / "report.md").string(), paper_report_markdown(r));
   c.say("report: " + (c.out / "report.md").string());
 }
@@ -95,7 +100,7 @@ Stage report_stage(const PaperContext& c, const ChainPlan& plan,
                    std::chrono::steady_clock::time_point start) {
   Stage s{"report",
           {c.out / "fronts" / "Plast.csv", c.out / "stats" / "evaluations.json"},
-          {c.out / "report.md"},
+          {c.out / "report.md", c.out / "claims.json"},
           [&c, &plan, start] { write_report(c, plan, start); }};
   for (const auto& v : videos_of(c.out)) s.inputs.push_back(c.out / "videos" / v);
   return s;

@@ -70,16 +70,6 @@ void settle_sweep_identity(const SweepOptions& o, const SweepDesign& design,
                      j.at("config_dir").get<std::string>() + "); use another --out");
 }
 
-// The random scenario's units per side: R_last - R0 in units' worth.
-std::pair<int, int> random_scenario_units(const std::string& config_dir) {
-  const SimConfig sim = load_sim_config(config_dir);
-  const ScenarioSpec& random = find_scenario(sim, "random");
-  int counts[2] = {0, 0};
-  for (int side = 0; side < 2; ++side)
-    for (const int n : side_composition(random, side).counts) counts[side] += n;
-  return {counts[1], counts[0]};
-}
-
 std::string levels_text(const SweepDesign& d, int cell) {
   std::string s;
   for (std::size_t f = 0; f < d.factors.size(); ++f)
@@ -122,8 +112,10 @@ void run_cell(const SweepOptions& o, const SweepDesign& d, int cell, const Confi
   e.quiet = o.quiet || !o.verbose;
   e.no_videos = true;
   run_paper_experiment(e);
-  const auto [zealots, vultures] = random_scenario_units(config.string());
-  const report::PaperClaims claims = report::score_paper_claims(e.out, zealots, vultures);
+  // The experiment's report stage scores the claims (report/paper_claims).
+  const std::string experiment_claims = (fs::path(e.out) / "claims.json").string();
+  const report::PaperClaims claims = report::paper_claims_from_json(
+      nlohmann::json::parse(read_text_file(experiment_claims)), experiment_claims);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json j = report::paper_claims_json(claims);

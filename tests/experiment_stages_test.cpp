@@ -210,6 +210,14 @@ std::string stats_cell(const nlohmann::json& s) {
 // fronts/Plast.csv, the statistics from stats/evaluations.json, and R_last -
 // R0 in units of the 'random' scenario's sides.
 TEST_F(QuickExperiment, ReportTableHoldsTheRunsNumbers) {
+  // The paper's claims, scored by the report stage: claims.json and a
+  // section of report.md that agree.
+  const auto claims = nlohmann::json::parse(slurp(d() / "claims.json"));
+  const std::string report = slurp(d() / "report.md");
+  EXPECT_NE(report.find("## The paper's claims: " +
+                        std::to_string(claims.at("met_count").get<int>()) + " of 8 met"),
+            std::string::npos);
+  EXPECT_NE(report.find("`c2_top_damage` "), std::string::npos);
   const auto t = report_table(slurp(d() / "report.md"));
   const auto p = plast();
   const auto s = nlohmann::json::parse(slurp(d() / "stats" / "evaluations.json"));
@@ -270,7 +278,8 @@ TEST_F(QuickExperiment, ResumingRedoesOnlyWhatIsMissing) {
     }
     // The gallery reads the report's table, so it is written again after it
     // (the same bytes: the table's numbers did not change).
-    const bool after_report = file == "gallery/index.html";
+    // claims.json is the report stage's too: rewritten, the same bytes.
+    const bool after_report = file == "gallery/index.html" || file == "claims.json";
     if (timed || after_report || file == "stats/evaluations.json" ||
         file.rfind("figures/", 0) == 0) {
       EXPECT_GT(now.first, was.first) << file;
