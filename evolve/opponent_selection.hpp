@@ -9,24 +9,10 @@
 #include <span>
 #include <vector>
 
-#include "base/enum_names.hpp"
 #include "base/rng.hpp"
+#include "loaders/opponent_choices.hpp"
 
 namespace micro3d {
-
-enum class Sampling {
-  kShared,  // Rosin and Belew 1997: opponents that beat many, and different, members
-  kRandom,  // uniform, without replacement
-};
-inline constexpr EnumNames<Sampling, 2> kSamplingNames{
-    {{Sampling::kShared, "shared"}, {Sampling::kRandom, "random"}}};
-
-enum class HallOfFameChoice {
-  kUniform,  // Rosin and Belew 1997: uniform among all earlier champions
-  kLatest,   // the most recent champions
-};
-inline constexpr EnumNames<HallOfFameChoice, 2> kHallOfFameChoiceNames{
-    {{HallOfFameChoice::kUniform, "uniform"}, {HallOfFameChoice::kLatest, "latest"}}};
 
 // Rosin and Belew's shared sampling. Candidate c beat the members
 // beaten[c] (ids of the population under test, from the previous

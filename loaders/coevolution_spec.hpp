@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "evolve/opponent_selection.hpp"
 #include "loaders/experiment_spec.hpp"
+#include "loaders/opponent_choices.hpp"
 
 namespace micro3d {
 
