@@ -7,7 +7,7 @@ add_executable(micro3d main.cpp cli_support.cpp coevolve_command.cpp coevolve_me
   evaluate_command.cpp evolve_command.cpp
   experiment_command.cpp gallery_command.cpp nsga2_bench_command.cpp output_file.cpp plot_command.cpp
   record_command.cpp replay_command.cpp simulate_command.cpp sweep_command.cpp)
-target_link_libraries(micro3d PRIVATE micro3d_experiment micro3d_cluster_session micro3d_evolve micro3d_recorder
+target_link_libraries(micro3d PRIVATE micro3d_experiment micro3d_cluster_session micro3d_micro micro3d_recorder
   micro3d_report micro3d_loaders micro3d_sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(micro3d PRIVATE MICRO3D_VERSION="${PROJECT_VERSION}")
 # Every command file includes CLI11, which is header-only, and generating

@@ -7,10 +7,10 @@
 
 #include "app/cli_support.hpp"
 #include "app/run_command.hpp"
-#include "evolve/coevolution_run.hpp"
-#include "evolve/coevolution_setup.hpp"
-#include "evolve/evaluation_backend.hpp"
-#include "evolve/run_yaml.hpp"
+#include "micro/coevolution_setup.hpp"
+#include "micro/evaluation_backend.hpp"
+#include "micro/run_yaml.hpp"
+#include "rundir/coevolution_run.hpp"
 
 namespace micro3d {
 namespace {
@@ -21,10 +21,9 @@ int run_coevolve(RunOptions opt) {
   const RunDirectory dir = check_run_directory(opt, kCoevolutionBlocks);
   const MicroGameSpec game_spec = make_game_spec(sim, spec, opt.seed, run_threads(opt));
   const std::string config = coevolution_config_yaml(sim, spec, game_spec);
-  require_same_configuration(opt, dir, config, kCoevolutionBlocks,
-                             "scenarios, opponents, populations or simulator files");
+  require_same_configuration(opt, dir, config, kCoevolutionBlocks);
   const int generations = run_generations(opt, spec.generations);
-  create_run_directory(opt, dir, "");
+  create_run_directory(opt, dir);
 
   const std::unique_ptr<MicroGame> game = make_micro_game(sim, game_spec);
   CoevolutionRunSettings settings;

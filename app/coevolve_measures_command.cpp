@@ -12,12 +12,13 @@
 #include "app/cli_support.hpp"
 #include "base/atomic_file.hpp"
 #include "base/input_error.hpp"
-#include "evolve/coevolution_measures.hpp"
-#include "evolve/coevolution_run.hpp"
-#include "evolve/coevolution_setup.hpp"
-#include "evolve/evaluation_backend.hpp"
-#include "evolve/parallel.hpp"
-#include "evolve/run_yaml.hpp"
+#include "micro/coevolution_setup.hpp"
+#include "micro/evaluation_backend.hpp"
+#include "micro/run_yaml.hpp"
+#include "nsga2/coevolution_measures.hpp"
+#include "nsga2/parallel.hpp"
+#include "rundir/coevolution_run.hpp"
+#include "rundir/measures_csv.hpp"
 
 namespace micro3d {
 namespace {
@@ -49,11 +50,8 @@ int run_measures(const MeasuresOptions& opt) {
   const CoevolutionSpec spec = load_coevolution(stored.experiment_file);
   const int threads = opt.threads > 0 ? opt.threads : default_thread_count();
   const MicroGameSpec game_spec = make_game_spec(sim, spec, stored.seed, threads);
-  if (comparable_config(YAML::Load(coevolution_config_yaml(sim, spec, game_spec)), run_file,
-                        kCoevolutionBlocks) != stored.config)
-    throw InputError(opt.run +
-                     ": the experiment or simulator files changed since the run; its champions "
-                     "cannot be replayed faithfully");
+  require_same_run_config(opt.run, stored, coevolution_config_yaml(sim, spec, game_spec),
+                          kCoevolutionBlocks, "its champions cannot be replayed faithfully");
   const std::unique_ptr<MicroGame> game_ptr = make_micro_game(sim, game_spec);
   MicroGame& game = *game_ptr;
   const StoredCoevolution co = read_stored_coevolution(opt.run, game);

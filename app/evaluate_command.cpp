@@ -1,5 +1,5 @@
 // `micro3d evaluate`: the scoring itself is evolution's (MicroProblem, built
-// by evolve/experiment_setup's evaluation_problem_spec, the function the
+// by micro/experiment_setup's evaluation_problem_spec, the function the
 // paper experiment's statistics use too), so a number this prints is the
 // number a run or the experiment wrote, bit for bit, for any thread count.
 // This file only gathers the chromosomes, the experiment and the opponent.
@@ -23,12 +23,12 @@
 
 #include "app/cli_support.hpp"
 #include "base/input_error.hpp"
-#include "evolve/evaluation_backend.hpp"
-#include "evolve/experiment_setup.hpp"
-#include "evolve/parallel.hpp"
-#include "evolve/run_files.hpp"
-#include "experiment/recordable_run.hpp"
+#include "experiment/recording_run.hpp"
+#include "micro/evaluation_backend.hpp"
+#include "micro/experiment_setup.hpp"
+#include "nsga2/parallel.hpp"
 #include "report/objective_stats.hpp"
+#include "rundir/run_files.hpp"
 #include "sim/chromosome.hpp"
 
 namespace micro3d {
@@ -174,7 +174,7 @@ std::string opponent_text(const ExperimentSpec& e) {
 }
 
 // A line redrawn in place on a terminal while chromosomes are scored
-// (GenerationProgress, evolve/progress.hpp, reports generations and
+// (GenerationProgress, rundir/progress.hpp, reports generations and
 // hypervolumes, which an evaluation has not); nothing in a log.
 class EvaluationProgress {
  public:

@@ -7,10 +7,10 @@
 
 #include "app/cli_support.hpp"
 #include "app/run_command.hpp"
-#include "evolve/evaluation_backend.hpp"
-#include "evolve/evolution_run.hpp"
-#include "evolve/experiment_setup.hpp"
-#include "evolve/run_yaml.hpp"
+#include "micro/evaluation_backend.hpp"
+#include "micro/experiment_setup.hpp"
+#include "micro/run_yaml.hpp"
+#include "rundir/evolution_run.hpp"
 
 namespace micro3d {
 namespace {
@@ -21,10 +21,9 @@ int run_evolve(RunOptions opt) {
   const RunDirectory dir = check_run_directory(opt, kEvolutionBlocks);
   const MicroProblemSpec spec = make_problem_spec(sim, experiment, opt.seed, run_threads(opt));
   const std::string config = effective_config_yaml(sim, experiment, spec);
-  require_same_configuration(opt, dir, config, kEvolutionBlocks,
-                             "experiment, GA settings or simulator files");
+  require_same_configuration(opt, dir, config, kEvolutionBlocks);
   const int generations = run_generations(opt, experiment.generations);
-  create_run_directory(opt, dir, "population");
+  create_run_directory(opt, dir);
 
   const std::unique_ptr<MicroProblem> problem = make_micro_problem(sim, spec);
   RunSettings settings;

@@ -7,7 +7,8 @@
 #include "app/cli_support.hpp"
 #include "experiment/coevolution_experiment.hpp"
 #include "experiment/paper_experiment.hpp"
-#include "experiment/renderer.hpp"
+#include "experiment/video_renderer.hpp"
+#include "loaders/experiment_spec.hpp"
 
 namespace micro3d {
 
@@ -37,7 +38,7 @@ void register_experiment_command(CLI::App& parent) {
                    "member with the most damage done, the ten vulture runs against the zealot "
                    "run's front member with the most damage done. A directory continues only "
                    "with the chain it was started with")
-      ->check(CLI::IsMember({"baseline", "paper"}));
+      ->check(CLI::IsMember(names_of(kOpponentChainNames)));
   paper->add_option("--threads", opt->threads, "Evaluation threads (default: all cores)")
       ->check(CLI::Range(1, 4096));
   paper->add_flag("--quiet", opt->quiet, "No progress on stderr");

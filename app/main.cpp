@@ -22,8 +22,8 @@
 #include "app/sweep_command.hpp"
 #include "base/input_error.hpp"
 #include "cluster/session.hpp"
-#include "evolve/interrupt.hpp"
 #include "replays/replay_error.hpp"
+#include "rundir/interrupt.hpp"
 
 namespace {
 

@@ -9,10 +9,10 @@
 
 #include "app/cli_support.hpp"
 #include "base/input_error.hpp"
-#include "evolve/nsga2.hpp"
-#include "evolve/pareto.hpp"
-#include "evolve/run_files.hpp"
-#include "evolve/zdt.hpp"
+#include "nsga2/nsga2.hpp"
+#include "nsga2/pareto.hpp"
+#include "nsga2/zdt.hpp"
+#include "rundir/run_files.hpp"
 
 namespace micro3d {
 namespace {

@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/cli_support.hpp"
-#include "experiment/member_recording.hpp"
+#include "experiment/recording_member.hpp"
 
 namespace micro3d {
 namespace {

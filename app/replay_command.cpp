@@ -10,10 +10,10 @@
 
 #include "app/cli_support.hpp"
 #include "app/output_file.hpp"
-#include "evolve/run_files.hpp"
 #include "recorder/replay_verify.hpp"
 #include "replays/behaviour.hpp"
 #include "replays/replay_reader.hpp"
+#include "rundir/run_files.hpp"
 
 namespace micro3d {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "app/cli_support.hpp"
 #include "base/input_error.hpp"
-#include "evolve/parallel.hpp"
+#include "nsga2/parallel.hpp"
 
 namespace micro3d {
 
@@ -53,12 +53,10 @@ RunDirectory check_run_directory(RunOptions& opt, const std::vector<std::string>
 }
 
 void require_same_configuration(const RunOptions& opt, const RunDirectory& dir,
-                                const std::string& config, const std::vector<std::string>& blocks,
-                                const std::string& what) {
-  if (opt.resume &&
-      comparable_config(YAML::Load(config), dir.run_file, blocks) != dir.stored.config)
-    throw InputError(opt.out + ": the run was made with a different configuration (" + what +
-                     " differ); it cannot be resumed with this one");
+                                const std::string& config, const std::vector<std::string>& blocks) {
+  if (opt.resume)
+    require_same_run_config(opt.out, dir.stored, config, blocks,
+                            "it cannot be resumed with this one");
 }
 
 int run_threads(const RunOptions& opt) {
@@ -69,11 +67,10 @@ int run_generations(const RunOptions& opt, int experiment_generations) {
   return opt.generations > 0 ? opt.generations : experiment_generations;
 }
 
-void create_run_directory(const RunOptions& opt, const RunDirectory& dir,
-                          const std::string& subdir) {
+void create_run_directory(const RunOptions& opt, const RunDirectory& dir) {
   if (dir.exists) return;
   std::error_code ec;
-  fs::create_directories(subdir.empty() ? fs::path(opt.out) : fs::path(opt.out) / subdir, ec);
+  fs::create_directories(fs::path(opt.out), ec);
   if (ec) throw InputError(opt.out + ": cannot create the run directory: " + ec.message());
 }
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "evolve/evolution_run.hpp"
-#include "evolve/run_yaml.hpp"
+#include "micro/run_yaml.hpp"
+#include "rundir/evolution_run.hpp"
 
 namespace CLI {
 class App;
@@ -50,21 +50,20 @@ struct RunDirectory {
 RunDirectory check_run_directory(RunOptions& opt, const std::vector<std::string>& blocks);
 
 // Throws InputError unless a resumed run's stored configuration is
-// `config` (the effective configuration YAML); `what` lists what might
-// differ ("experiment, GA settings or simulator files").
+// `config` (the effective configuration YAML), naming the first key that
+// differs (micro/run_yaml.hpp's require_same_run_config).
 void require_same_configuration(const RunOptions& opt, const RunDirectory& dir,
-                                const std::string& config, const std::vector<std::string>& blocks,
-                                const std::string& what);
+                                const std::string& config, const std::vector<std::string>& blocks);
 
 // The thread count: --threads, else every core.
 int run_threads(const RunOptions& opt);
 // Generations: --generations, else the experiment's.
 int run_generations(const RunOptions& opt, int experiment_generations);
 
-// Creates DIR (and DIR/`subdir` if not empty) for a new run, only once
+// Creates DIR for a new run (its folders come with the run driver,
+// rundir/run_lifecycle.hpp), only once
 // every input checked out so that a failed start leaves nothing.
-void create_run_directory(const RunOptions& opt, const RunDirectory& dir,
-                          const std::string& subdir);
+void create_run_directory(const RunOptions& opt, const RunDirectory& dir);
 
 // The exit code after a run: 130 with the interrupted message, or 0 with
 // `complete` (unless --quiet).

@@ -8,6 +8,8 @@
 #include <yaml-cpp/yaml.h>
 #include <Eigen/Core>
 
+#include "base/enum_names.hpp"
+
 namespace micro3d {
 
 // A whole file as text; throws InputError "FILE: cannot open file".
@@ -30,6 +32,11 @@ class MapReader {
   std::string string(const std::string& key);
   // One of `choices`; the error lists them.
   std::string choice(const std::string& key, const std::vector<std::string>& choices);
+  // The enum value named by `key`, one of `table`'s names; the error lists them.
+  template <typename E, std::size_t N>
+  E choice(const std::string& key, const EnumNames<E, N>& table) {
+    return *value_named(table, choice(key, names_of(table)));
+  }
   Eigen::Vector3d vector3(const std::string& key);
   MapReader map(const std::string& key);
   // The keys of this mapping, in file order.

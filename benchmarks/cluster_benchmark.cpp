@@ -21,8 +21,8 @@
 #include "cluster/micro_recipe.hpp"
 #include "cluster/session.hpp"
 #include "cluster/worker.hpp"
-#include "evolve/evaluation_backend.hpp"
-#include "evolve/experiment_setup.hpp"
+#include "micro/evaluation_backend.hpp"
+#include "micro/experiment_setup.hpp"
 #include "sim/chromosome.hpp"
 
 namespace {

@@ -25,9 +25,9 @@
 #include <CLI/CLI.hpp>
 
 #include "cluster/packet_plan.hpp"
-#include "evolve/experiment_setup.hpp"
-#include "evolve/micro_problem.hpp"
-#include "evolve/run_directory.hpp"
+#include "micro/experiment_setup.hpp"
+#include "micro/micro_problem.hpp"
+#include "rundir/run_directory.hpp"
 #include "sim/chromosome.hpp"
 
 namespace {

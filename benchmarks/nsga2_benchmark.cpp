@@ -4,10 +4,10 @@
 // Run: build/benchmarks/nsga2_benchmark
 #include <benchmark/benchmark.h>
 
-#include "evolve/experiment_setup.hpp"
-#include "evolve/micro_problem.hpp"
-#include "evolve/nsga2.hpp"
-#include "evolve/parallel.hpp"
+#include "micro/experiment_setup.hpp"
+#include "micro/micro_problem.hpp"
+#include "nsga2/nsga2.hpp"
+#include "nsga2/parallel.hpp"
 #include "sim/chromosome.hpp"
 
 namespace {

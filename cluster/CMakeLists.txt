@@ -4,7 +4,7 @@
 # and the session over MPI are compiled only where CMake finds MPI, and a
 # build without it gets the session of one plain process.
 add_library(micro3d_cluster STATIC cluster_backend.cpp dispatcher.cpp micro_recipe.cpp worker.cpp)
-target_link_libraries(micro3d_cluster PUBLIC micro3d_evolve micro3d_loaders Threads::Threads)
+target_link_libraries(micro3d_cluster PUBLIC micro3d_micro micro3d_loaders Threads::Threads)
 
 option(MICRO3D_MPI "Build master/worker evaluation over MPI when MPI is found" ON)
 if(MICRO3D_MPI)

@@ -15,7 +15,7 @@
 #include <memory>
 
 #include "cluster/dispatcher.hpp"
-#include "evolve/evaluation_backend.hpp"
+#include "micro/evaluation_backend.hpp"
 
 namespace micro3d::cluster {
 

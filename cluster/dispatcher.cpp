@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "cluster/packet_plan.hpp"
-#include "evolve/interrupt.hpp"
+#include "rundir/interrupt.hpp"
 
 namespace micro3d::cluster {
 namespace {

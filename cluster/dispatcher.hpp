@@ -8,7 +8,7 @@
 // by task index, so neither the packet sizes, nor the order in which tasks
 // are handed out, nor which worker plays a task, can change a bit of them.
 //
-// While it waits it checks stop_pending() (evolve/interrupt.hpp): under
+// While it waits it checks stop_pending() (rundir/interrupt.hpp): under
 // mpirun a Ctrl-C or a dead rank arrives as SIGTERM with a second to live,
 // so it gives up with EvaluationInterrupted instead of finishing the batch.
 #include <cstdint>

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "cluster/wire.hpp"
-#include "evolve/micro_game.hpp"
-#include "evolve/micro_problem.hpp"
 #include "loaders/sim_config.hpp"
+#include "micro/micro_game.hpp"
+#include "micro/micro_problem.hpp"
 
 namespace micro3d::cluster {
 

@@ -10,7 +10,7 @@
 #include "cluster/mpi_transport.hpp"
 #include "cluster/session.hpp"
 #include "cluster/worker.hpp"
-#include "evolve/interrupt.hpp"
+#include "rundir/interrupt.hpp"
 
 namespace micro3d::cluster {
 namespace {

@@ -9,7 +9,7 @@
 //
 // Under mpirun a Ctrl-C reaches every rank as SIGTERM, and so does the end
 // of a job one of whose ranks died; rank 0 turns it into a stop request
-// (evolve/interrupt.hpp), the command ends at its last consistent
+// (rundir/interrupt.hpp), the command ends at its last consistent
 // checkpoint, and finish() names a worker of this host that is gone.
 #include <memory>
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "evolve/problem.hpp"
+#include "nsga2/problem.hpp"
 
 namespace micro3d::cluster {
 

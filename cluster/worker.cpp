@@ -14,7 +14,7 @@
 
 #include "cluster/micro_recipe.hpp"
 #include "cluster/wire.hpp"
-#include "evolve/parallel.hpp"
+#include "nsga2/parallel.hpp"
 
 namespace micro3d::cluster {
 namespace {

@@ -6,10 +6,10 @@
 #include <fstream>
 
 #include "base/input_error.hpp"
-#include "evolve/coevolution_setup.hpp"
-#include "evolve/evaluation_backend.hpp"
-#include "evolve/run_yaml.hpp"
-#include "experiment/evolution_stage.hpp"
+#include "experiment/stage_evolution.hpp"
+#include "micro/coevolution_setup.hpp"
+#include "micro/evaluation_backend.hpp"
+#include "micro/run_yaml.hpp"
 
 namespace micro3d {
 
@@ -46,11 +46,8 @@ CoevolutionResult read_coevolution_result(const CoevolutionContext& c, const fs:
   r.spec = load_coevolution(stored.experiment_file);
   r.seed = stored.seed;
   const MicroGameSpec game_spec = make_game_spec(c.sim, r.spec, stored.seed, c.threads);
-  if (comparable_config(YAML::Load(coevolution_config_yaml(c.sim, r.spec, game_spec)), run_file,
-                        kCoevolutionBlocks) != stored.config)
-    throw InputError(dir.string() +
-                     ": the experiment or simulator files changed since the run; its champions "
-                     "cannot be replayed faithfully");
+  require_same_run_config(dir.string(), stored, coevolution_config_yaml(c.sim, r.spec, game_spec),
+                          kCoevolutionBlocks, "its champions cannot be replayed faithfully");
   r.game = make_micro_game(c.sim, game_spec);
   r.stored = read_stored_coevolution(dir.string(), *r.game);
   if (r.stored.champions[0].empty() || r.stored.champions[1].empty())

@@ -6,13 +6,13 @@
 #include <memory>
 #include <string>
 
-#include "evolve/coevolution_run.hpp"
-#include "evolve/micro_game.hpp"
 #include "experiment/coevolution_experiment.hpp"
 #include "experiment/coevolution_settings.hpp"
 #include "loaders/coevolution_spec.hpp"
 #include "loaders/experiment_spec.hpp"
 #include "loaders/sim_config.hpp"
+#include "micro/micro_game.hpp"
+#include "rundir/coevolution_run.hpp"
 
 namespace micro3d {
 

@@ -7,7 +7,6 @@
 #include <chrono>
 
 #include "base/input_error.hpp"
-#include "evolve/parallel.hpp"
 #include "experiment/coevolution_context.hpp"
 #include "experiment/coevolution_progress.hpp"
 #include "experiment/coevolution_report.hpp"
@@ -16,6 +15,7 @@
 #include "experiment/coevolution_videos.hpp"
 #include "experiment/experiment_identity.hpp"
 #include "experiment/gallery_stage.hpp"
+#include "nsga2/parallel.hpp"
 
 namespace micro3d {
 namespace {
@@ -49,7 +49,7 @@ void run_coevolution_experiment(const CoevolutionExperimentOptions& o) {
   if (std::find(training.begin(), training.end(), scale.reel_scenario) == training.end())
     throw InputError(settings.file + ": scales." + scale.name + ".reel_scenario '" +
                      scale.reel_scenario + "' is not a training scenario of " + coevolution.file);
-  settle_experiment_identity(c.out, {ExperimentKind::kCoevolution, scale.name, ""},
+  settle_experiment_identity(c.out, {ExperimentKind::kCoevolution, scale.name, std::nullopt},
                              config_record(sim.dir, {settings.file, scale.coevolution, scale.mixed,
                                                      scale.vultures, scale.mixed_reference}),
                              o.redo_changed ? ConfigChange::kRedo : ConfigChange::kRefuse,

@@ -1,8 +1,9 @@
 #include "experiment/coevolution_progress.hpp"
 
 #include "base/atomic_file.hpp"
-#include "evolve/coevolution_measures.hpp"
+#include "nsga2/coevolution_measures.hpp"
 #include "report/coevolution_figures.hpp"
+#include "rundir/measures_csv.hpp"
 
 namespace micro3d {
 namespace {

@@ -8,7 +8,7 @@
 #include "base/atomic_file.hpp"
 #include "experiment/coevolution_progress.hpp"
 #include "experiment/coevolution_videos.hpp"
-#include "experiment/fronts_stage.hpp"
+#include "experiment/stage_fronts.hpp"
 
 namespace micro3d {
 namespace {

@@ -6,9 +6,9 @@
 #include "base/csv_table.hpp"
 #include "base/input_error.hpp"
 #include "base/text_formats.hpp"
-#include "evolve/evaluation_backend.hpp"
-#include "evolve/experiment_setup.hpp"
-#include "experiment/fronts_stage.hpp"
+#include "experiment/stage_fronts.hpp"
+#include "micro/evaluation_backend.hpp"
+#include "micro/experiment_setup.hpp"
 #include "sim/chromosome.hpp"
 
 namespace micro3d {

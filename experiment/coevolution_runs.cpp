@@ -2,16 +2,16 @@
 
 #include "base/atomic_file.hpp"
 #include "base/input_error.hpp"
-#include "evolve/coevolution_setup.hpp"
-#include "evolve/evaluation_backend.hpp"
-#include "evolve/evolution_run.hpp"
-#include "evolve/experiment_setup.hpp"
-#include "evolve/interrupt.hpp"
-#include "evolve/run_directory.hpp"
-#include "evolve/run_yaml.hpp"
-#include "experiment/evolution_stage.hpp"
-#include "experiment/fronts_stage.hpp"
+#include "experiment/stage_evolution.hpp"
 #include "experiment/stage_experiment.hpp"
+#include "experiment/stage_fronts.hpp"
+#include "micro/coevolution_setup.hpp"
+#include "micro/evaluation_backend.hpp"
+#include "micro/experiment_setup.hpp"
+#include "micro/run_yaml.hpp"
+#include "rundir/evolution_run.hpp"
+#include "rundir/interrupt.hpp"
+#include "rundir/run_directory.hpp"
 
 namespace micro3d {
 namespace {

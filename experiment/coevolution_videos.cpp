@@ -5,16 +5,16 @@
 #include <cstdio>
 
 #include "base/input_error.hpp"
-#include "evolve/experiment_setup.hpp"
-#include "evolve/run_directory.hpp"
-#include "experiment/fronts_stage.hpp"
 #include "experiment/paper_videos.hpp"
-#include "experiment/renderer.hpp"
 #include "experiment/stage_experiment.hpp"
+#include "experiment/stage_fronts.hpp"
+#include "experiment/video_renderer.hpp"
+#include "micro/experiment_setup.hpp"
 #include "recorder/replay_recorder.hpp"
 #include "recorder/skirmish_inputs.hpp"
 #include "replays/replay_index.hpp"
 #include "replays/replay_reader.hpp"
+#include "rundir/run_directory.hpp"
 #include "sim/chromosome.hpp"
 
 namespace micro3d {

@@ -3,9 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include "base/input_error.hpp"
-#include "evolve/run_files.hpp"
 #include "loaders/config_files.hpp"
 #include "loaders/experiment_spec.hpp"
+#include "rundir/run_files.hpp"
 
 namespace micro3d {
 namespace {
@@ -28,10 +28,10 @@ ExperimentIdentity parse(const fs::path& file) {
                        name_list(kExperimentKindNames));
     id.kind = *k;
     id.scale = j.at("scale").get<std::string>();
-    id.chain = member(j, "chain");
+    const std::string chain = member(j, "chain");
     if (id.kind == ExperimentKind::kPaper)
-      parse_chain(id.chain, file.string() + ": chain");
-    else if (!id.chain.empty())
+      id.chain = parse_chain(chain, file.string() + ": chain");
+    else if (!chain.empty())
       throw InputError(file.string() + ": chain: only the paper experiment has one");
     return id;
   } catch (const nlohmann::json::exception& e) {
@@ -43,7 +43,7 @@ std::string describe(const ExperimentIdentity& id) {
   std::string out =
       std::string("the ") + std::string(name_of(kExperimentKindNames, id.kind)) + " experiment";
   if (!id.scale.empty()) out += " at scale " + id.scale;
-  if (!id.chain.empty()) out += " with the " + id.chain + " chain";
+  if (id.chain) out += std::string(" with the ") + chain_name(*id.chain) + " chain";
   return out;
 }
 
@@ -59,16 +59,16 @@ std::optional<ExperimentIdentity> read_experiment_identity(const fs::path& dir) 
     try {
       const std::string chain =
           nlohmann::json::parse(read_file(chain_file.string())).at("chain").get<std::string>();
-      parse_chain(chain, chain_file.string() + ": chain");
-      return ExperimentIdentity{ExperimentKind::kPaper, "", chain};
+      return ExperimentIdentity{ExperimentKind::kPaper, "",
+                                parse_chain(chain, chain_file.string() + ": chain")};
     } catch (const nlohmann::json::exception& e) {
       throw InputError(chain_file.string() + ": " + e.what());
     }
   }
   if (fs::is_directory(dir / "runs" / "coevolution-seed-01", ec))
-    return ExperimentIdentity{ExperimentKind::kCoevolution, "", ""};
+    return ExperimentIdentity{ExperimentKind::kCoevolution, "", std::nullopt};
   if (fs::is_directory(dir / "runs", ec) && !fs::is_empty(dir / "runs", ec))
-    return ExperimentIdentity{ExperimentKind::kPaper, "", chain_name(OpponentChain::kBaseline)};
+    return ExperimentIdentity{ExperimentKind::kPaper, "", OpponentChain::kBaseline};
   return std::nullopt;
 }
 
@@ -188,7 +188,7 @@ void settle_experiment_identity(const fs::path& dir, const ExperimentIdentity& i
   fs::create_directories(dir);
   nlohmann::ordered_json j{{"experiment", name_of(kExperimentKindNames, id.kind)},
                            {"scale", id.scale}};
-  if (!id.chain.empty()) j["chain"] = id.chain;
+  if (id.chain) j["chain"] = chain_name(*id.chain);
   j["config"] = config.files;
   write_file_if_changed((dir / "experiment.json").string(), j.dump() + "\n");
 }
@@ -196,7 +196,7 @@ void settle_experiment_identity(const fs::path& dir, const ExperimentIdentity& i
 std::vector<std::string> experiment_arguments(const ExperimentIdentity& id) {
   std::vector<std::string> out{std::string(name_of(kExperimentKindNames, id.kind))};
   if (!id.scale.empty()) out.insert(out.end(), {"--scale", id.scale});
-  if (!id.chain.empty()) out.insert(out.end(), {"--chain", id.chain});
+  if (id.chain) out.insert(out.end(), {"--chain", chain_name(*id.chain)});
   return out;
 }
 

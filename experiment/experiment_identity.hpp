@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "base/enum_names.hpp"
+#include "loaders/experiment_spec.hpp"
 
 namespace micro3d {
 
@@ -23,8 +24,8 @@ inline constexpr EnumNames<ExperimentKind, 2> kExperimentKindNames{
 
 struct ExperimentIdentity {
   ExperimentKind kind = ExperimentKind::kPaper;
-  std::string scale;  // a scale of the experiment's configuration file
-  std::string chain;  // the paper's opponent chain (baseline, paper); empty for co-evolution
+  std::string scale;                   // a scale of the experiment's configuration file
+  std::optional<OpponentChain> chain;  // the paper's opponent chain; none for co-evolution
 };
 
 // What DIR/experiment.json records; nullopt when there is none and nothing

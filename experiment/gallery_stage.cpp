@@ -4,10 +4,10 @@
 #include <cstdio>
 
 #include "base/atomic_file.hpp"
-#include "experiment/gallery_model.hpp"
+#include "experiment/gallery_reader.hpp"
 #include "experiment/gallery_videos.hpp"
 #include "experiment/paper_videos.hpp"
-#include "experiment/renderer.hpp"
+#include "experiment/video_renderer.hpp"
 #include "replays/replay_index.hpp"
 #include "replays/replay_reader.hpp"
 #include "report/gallery_html.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 // The gallery as the last stages of `micro3d experiment paper` and
 // `experiment coevolution`, and as `micro3d gallery`: DIR/gallery/
-// index.html (experiment/gallery_model.hpp, report/gallery_html.hpp),
+// index.html (experiment/gallery_reader.hpp, report/gallery_html.hpp),
 // written atomically. Before it, for the co-evolution experiment, one
 // micro3d-render clip per arms-race replay (videos/arms-race/), so that
 // each champion has a video of its own.

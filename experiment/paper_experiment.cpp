@@ -1,5 +1,5 @@
 // `micro3d experiment paper`: the stages in order. The opponent chain
-// decides only which runs play whom (experiment/opponent_chain.hpp);
+// decides only which runs play whom (experiment/paper_opponent_chain.hpp);
 // everything after the runs (statistics, figures, replays, videos, report)
 // is the same for both chains, reading the files the runs left.
 #include "experiment/paper_experiment.hpp"
@@ -9,16 +9,16 @@
 #include <filesystem>
 
 #include "base/input_error.hpp"
-#include "evolve/parallel.hpp"
 #include "experiment/experiment_identity.hpp"
-#include "experiment/figures_stage.hpp"
 #include "experiment/gallery_stage.hpp"
-#include "experiment/opponent_chain.hpp"
 #include "experiment/paper_context.hpp"
+#include "experiment/paper_figures_stage.hpp"
+#include "experiment/paper_opponent_chain.hpp"
 #include "experiment/paper_replays.hpp"
+#include "experiment/paper_report_stage.hpp"
+#include "experiment/paper_statistics_stage.hpp"
 #include "experiment/paper_videos.hpp"
-#include "experiment/report_stage.hpp"
-#include "experiment/statistics_stage.hpp"
+#include "nsga2/parallel.hpp"
 
 namespace micro3d {
 namespace {
@@ -48,7 +48,7 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
   const PaperContext c{
       o,        sim,   settings, scale,
       vultures, chain, o.out,    o.threads > 0 ? o.threads : default_thread_count()};
-  settle_experiment_identity(c.out, {ExperimentKind::kPaper, scale.name, chain_name(chain)},
+  settle_experiment_identity(c.out, {ExperimentKind::kPaper, scale.name, chain},
                              config_record(sim.dir, {settings.file, scale.experiment_file}),
                              o.redo_changed ? ConfigChange::kRedo : ConfigChange::kRefuse,
                              [&c](const std::string& line) { c.say(line); });

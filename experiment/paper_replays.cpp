@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "experiment/fronts_stage.hpp"
-#include "experiment/member_recording.hpp"
+#include "experiment/recording_member.hpp"
+#include "experiment/stage_fronts.hpp"
 
 namespace micro3d {
 namespace {

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "experiment/paper_replays.hpp"
-#include "experiment/renderer.hpp"
 #include "experiment/video_choice.hpp"
+#include "experiment/video_renderer.hpp"
 #include "replays/member_replay.hpp"
 #include "replays/replay_index.hpp"
 #include "replays/replay_reader.hpp"

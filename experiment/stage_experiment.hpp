@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "evolve/individual.hpp"
 #include "loaders/experiment_spec.hpp"
+#include "nsga2/individual.hpp"
 
 namespace micro3d {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "loaders/experiment_spec.hpp"
-#include "loaders/opponent_choices.hpp"
+#include "nsga2/opponent_choices.hpp"
 
 namespace micro3d {
 

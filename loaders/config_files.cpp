@@ -1,10 +1,12 @@
 #include "loaders/config_files.hpp"
+#include "base/digest.hpp"
 
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 
 #include "base/atomic_file.hpp"
+#include "base/digest.hpp"
 #include "base/input_error.hpp"
 #include "base/yaml_reader.hpp"
 
@@ -45,8 +47,7 @@ void write_config_files(const std::string& dir, const ConfigFiles& files) {
 }
 
 std::string config_digest(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (const unsigned char c : text) h = (h ^ c) * 0x100000001b3ull;
+  const std::uint64_t h = fnv1a64(text);
   char buf[32];
   std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
   return buf;

@@ -97,13 +97,12 @@ ExperimentSpec load_experiment(const std::string& path) {
 }
 
 const char* chain_name(OpponentChain c) {
-  return c == OpponentChain::kPaper ? "paper" : "baseline";
+  return name_of(kOpponentChainNames, c).data();  // the table's names are literals
 }
 
 OpponentChain parse_chain(const std::string& name, const std::string& what) {
-  for (OpponentChain c : {OpponentChain::kBaseline, OpponentChain::kPaper})
-    if (name == chain_name(c)) return c;
-  throw InputError(what + " '" + name + "': expected baseline or paper");
+  if (const auto c = value_named(kOpponentChainNames, name)) return *c;
+  throw InputError(what + " '" + name + "': expected " + name_list(kOpponentChainNames));
 }
 
 PaperSettings load_paper_settings(const std::string& path) {
@@ -118,7 +117,7 @@ PaperSettings load_paper_settings(const std::string& path) {
     PaperScale scale;
     scale.name = name;
     scale.experiment_file = resolve_against(path, x.string("experiment"));
-    scale.chain = parse_chain(x.choice("chain", {"baseline", "paper"}), "chain");
+    scale.chain = x.choice("chain", kOpponentChainNames);
     scale.seeds = x.integer("seeds", 1, 99);  // two digits in the run directories' names
     scale.random_chromosomes = x.integer("random_chromosomes", 1, 10000000);
     scale.random_scenarios = x.integer("random_scenarios", 1, 100000);

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "base/enum_names.hpp"
+
 namespace micro3d {
 
 // How the runs place the units of their scenarios (docs/EVOLUTION.md): once
@@ -50,6 +52,8 @@ ExperimentSpec load_experiment(const std::string& path);
 //             member with the most damage done (the paper's "manual
 //             co-evolution").
 enum class OpponentChain { kBaseline, kPaper };
+inline constexpr EnumNames<OpponentChain, 2> kOpponentChainNames{
+    {{OpponentChain::kBaseline, "baseline"}, {OpponentChain::kPaper, "paper"}}};
 const char* chain_name(OpponentChain c);  // baseline, paper
 // InputError "WHAT 'NAME': expected baseline or paper" for anything else.
 OpponentChain parse_chain(const std::string& name, const std::string& what);

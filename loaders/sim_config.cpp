@@ -6,6 +6,7 @@
 
 #include "base/input_error.hpp"
 #include "base/yaml_reader.hpp"
+#include "loaders/sim_names.hpp"
 #include "sim/chromosome.hpp"
 
 namespace micro3d {
@@ -16,15 +17,10 @@ constexpr double kHuge = 1e9;
 // world.yaml's motion: section (docs/MODEL.md, "Movement").
 MotionRules parse_motion(MapReader m, const WorldSpec& world) {
   MotionRules r;
-  r.speed_law = m.choice("speed_law", {"desired-speed", "top-speed"}) == "top-speed"
-                    ? MotionRules::SpeedLaw::kTopSpeed
-                    : MotionRules::SpeedLaw::kDesiredSpeed;
+  r.speed_law = m.choice("speed_law", kSpeedLawNames);
   r.speed_regain = m.number("speed_regain", 1, 1000);
-  r.turn_law = m.choice("turn_law", {"rate", "slerp"}) == "slerp" ? MotionRules::TurnLaw::kSlerp
-                                                                  : MotionRules::TurnLaw::kRate;
-  r.vertical_law = m.choice("vertical_law", {"heading", "altitude-target"}) == "altitude-target"
-                       ? MotionRules::VerticalLaw::kAltitudeTarget
-                       : MotionRules::VerticalLaw::kHeading;
+  r.turn_law = m.choice("turn_law", kTurnLawNames);
+  r.vertical_law = m.choice("vertical_law", kVerticalLawNames);
   r.altitude_gain = m.number("altitude_gain", 0, kHuge);
   // The keys below are optional: absent in files written before they
   // existed, they give the earlier behaviour.
@@ -33,13 +29,10 @@ MotionRules parse_motion(MapReader m, const WorldSpec& world) {
     r.altitude_aim_floor = m.number("altitude_aim_floor", world.min.z(), world.max.z());
   }
   if (m.has("altitude_clamp")) {
-    r.altitude_clamp = m.choice("altitude_clamp", {"box", "none"}) == "none"
-                           ? MotionRules::AltitudeClamp::kNone
-                           : MotionRules::AltitudeClamp::kBox;
+    r.altitude_clamp = m.choice("altitude_clamp", kAltitudeClampNames);
   }
   if (m.has("arrival")) {
-    r.arrival = m.choice("arrival", {"none", "coast"}) == "coast" ? MotionRules::Arrival::kCoast
-                                                                  : MotionRules::Arrival::kNone;
+    r.arrival = m.choice("arrival", kArrivalNames);
   }
   if (m.has("arrival_radius")) r.arrival_radius = m.number("arrival_radius", 0, kHuge);
   if (r.arrival == MotionRules::Arrival::kCoast && !m.has("arrival_radius"))
@@ -52,9 +45,7 @@ MotionRules parse_motion(MapReader m, const WorldSpec& world) {
 ChromosomeDecoder parse_decoder(MapReader& root) {
   if (!root.has("chromosome")) return ChromosomeDecoder::kPaper;
   MapReader c = root.map("chromosome");
-  const ChromosomeDecoder d = c.choice("decoder", {"paper", "fastecslent"}) == "fastecslent"
-                                  ? ChromosomeDecoder::kFastEcslent
-                                  : ChromosomeDecoder::kPaper;
+  const ChromosomeDecoder d = c.choice("decoder", kDecoderNames);
   c.finish();
   return d;
 }
@@ -78,23 +69,17 @@ WorldSpec parse_world(const std::string& path, const std::string& text) {
     MapReader im = root.map("influence_map");
     w.im_cell_size = im.number("cell_size", 1e-3, kHuge);
     w.im_rebuild_interval = im.integer("rebuild_interval", 1, 1000000);
-    w.im_ownership = im.choice("ownership", {"enemy-map", "own-map"}) == "own-map"
-                         ? InfluenceOwnership::kOwnMap
-                         : InfluenceOwnership::kEnemyMap;
+    w.im_ownership = im.choice("ownership", kOwnershipNames);
     // Optional (absent in files written before they existed: the earlier
     // behaviour, a rebuild at tick 0 and centroid ties).
     if (im.has("first_rebuild")) {
-      w.im_first_rebuild = im.choice("first_rebuild", {"start", "after-interval"}) == "start"
-                               ? FirstRebuild::kStart
-                               : FirstRebuild::kAfterInterval;
+      w.im_first_rebuild = im.choice("first_rebuild", kFirstRebuildNames);
     }
     if (im.has("initial_target")) w.im_initial_target = im.vector3("initial_target");
     if (w.im_first_rebuild == FirstRebuild::kAfterInterval && !im.has("initial_target"))
       im.fail("first_rebuild", "after-interval needs initial_target");
     if (im.has("tie_break")) {
-      w.im_tie_break = im.choice("tie_break", {"centroid", "entity-order"}) == "centroid"
-                           ? TieBreak::kCentroid
-                           : TieBreak::kEntityOrder;
+      w.im_tie_break = im.choice("tie_break", kTieBreakNames);
     }
     im.finish();
     for (int a = 0; a < 3; ++a) {
@@ -104,28 +89,20 @@ WorldSpec parse_world(const std::string& path, const std::string& text) {
   }
   {
     MapReader weapons = root.map("weapons");
-    w.weapons.cooldown_clock = weapons.choice("cooldown_clock", {"always", "engaged"}) == "engaged"
-                                   ? WeaponRules::CooldownClock::kWhileEngaged
-                                   : WeaponRules::CooldownClock::kAlways;
-    w.weapons.start_loaded = weapons.choice("start", {"ready", "loaded"}) == "loaded";
-    w.weapons.stop_to_fire = weapons.choice("on_fire", {"keep-moving", "stop"}) == "stop";
-    w.weapons.targeting = weapons.choice("targeting", {"nearest", "closest-ever"}) == "nearest"
-                              ? WeaponRules::Targeting::kNearest
-                              : WeaponRules::Targeting::kClosestEver;
+    w.weapons.cooldown_clock = weapons.choice("cooldown_clock", kCooldownClockNames);
+    w.weapons.start_loaded = weapons.choice("start", kWeaponStartNames);
+    w.weapons.stop_to_fire = weapons.choice("on_fire", kOnFireNames);
+    w.weapons.targeting = weapons.choice("targeting", kTargetingNames);
     // Optional (absent in files written before it existed: carry).
     if (weapons.has("cooldown_reset")) {
-      w.weapons.cooldown_reset = weapons.choice("cooldown_reset", {"carry", "restart"}) == "restart"
-                                     ? WeaponRules::CooldownReset::kRestart
-                                     : WeaponRules::CooldownReset::kCarry;
+      w.weapons.cooldown_reset = weapons.choice("cooldown_reset", kCooldownResetNames);
     }
     weapons.finish();
   }
   w.motion = parse_motion(root.map("motion"), w);
   {
     MapReader fields = root.map("fields");
-    w.target_law = fields.choice("target_law", {"bounded", "fastecslent"}) == "bounded"
-                       ? TargetLaw::kBounded
-                       : TargetLaw::kFastEcslent;
+    w.target_law = fields.choice("target_law", kTargetLawNames);
     fields.finish();
   }
   w.chromosome_decoder = parse_decoder(root);
@@ -177,16 +154,12 @@ std::vector<ScenarioSpec> parse_scenarios(const std::string& path, const std::st
     for (std::size_t k = 0; k < groups.size(); ++k) {
       MapReader g(path, groups[k], sc.path_of("groups") + "[" + std::to_string(k) + "]");
       GroupSpec group;
-      group.side = g.choice("side", {"player", "opponent"}) == "player" ? kPlayer : kOpponent;
+      group.side = g.choice("side", kSideNames);
       const std::string type = g.string("type");
       group.unit_type = find_unit_type(catalog, type);
       if (group.unit_type < 0) g.fail("type", "unknown unit type '" + type + "'");
       group.count = g.integer("count", 1, 100000);
-      const std::string shape = g.choice("shape", {"clump", "cloud", "cube", "spread"});
-      group.shape = shape == "clump"   ? Shape::kClump
-                    : shape == "cloud" ? Shape::kCloud
-                    : shape == "cube"  ? Shape::kCube
-                                       : Shape::kSpread;
+      group.shape = g.choice("shape", kShapeNames);
       group.center = g.vector3("center");
       if (group.shape == Shape::kCube) {
         group.half_side = g.number("half_side", 0, kHuge);
@@ -201,7 +174,7 @@ std::vector<ScenarioSpec> parse_scenarios(const std::string& path, const std::st
         group.shell_half_width = g.integer("thickness", 1, 1000000);
       }
       if (group.shape == Shape::kCloud || group.shape == Shape::kSpread)
-        group.centre_on_ground = g.choice("centring", {"group", "ground"}) == "ground";
+        group.centre_on_ground = g.choice("centring", kCentringNames);
       if (g.has("heading")) {
         YAML::Node h = g.node("heading");
         if (h.IsScalar() && h.Scalar() == "random") {
@@ -229,9 +202,7 @@ std::vector<ScenarioSpec> parse_scenarios(const std::string& path, const std::st
 namespace {
 
 TargetRule read_target_rule(MapReader& m) {
-  return m.choice("target", {"influence-map", "nearest-enemy"}) == "influence-map"
-             ? TargetRule::kInfluenceMap
-             : TargetRule::kNearestEnemy;
+  return m.choice("target", kTargetRuleNames);
 }
 
 // One block's explicit `target`, all 13 `fields` and `influence_map`.

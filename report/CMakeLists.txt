@@ -1,6 +1,6 @@
 # Figures of the paper's experiments (cairo) and the run and experiment
 # files they are made from. Reads runs with the run directory's reader
-# (micro3d_run_directory, std and base only): links neither evolve nor sim.
+# (rundir/, on the generic engine and base): links neither micro/ nor sim.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(REPORT_CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -11,4 +11,4 @@ add_library(micro3d_report STATIC cairo_support.cpp coevolution_figures.cpp expe
   gallery_assets.cpp gallery_html.cpp gallery_svg.cpp html_text.cpp)
 target_include_directories(micro3d_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_report PUBLIC micro3d_base nlohmann_json::nlohmann_json
-  PRIVATE micro3d_run_directory PkgConfig::REPORT_CAIRO)
+  PRIVATE micro3d_rundir PkgConfig::REPORT_CAIRO)

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "base/input_error.hpp"
-#include "evolve/measures_csv.hpp"
+#include "rundir/measures_csv.hpp"
 
 namespace micro3d::report {
 namespace {

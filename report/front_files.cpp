@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "base/input_error.hpp"
-#include "evolve/run_directory.hpp"
+#include "rundir/run_directory.hpp"
 
 namespace micro3d::report {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 // Fronts read back from an evolution run directory as figures need them,
 // (damage done, survival) points, through the run directory's own reader
-// (evolve/run_directory.hpp): DIR/population/gen-NNN.csv, with the columns
+// (rundir/run_directory.hpp): DIR/population/gen-NNN.csv, with the columns
 // id,rank,crowding,damage_done,survival,chromosome.
 //
 // Errors (no such directory, no generation files, a malformed file) throw

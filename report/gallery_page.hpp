@@ -2,7 +2,7 @@
 // The gallery of an experiment (DIR/gallery/index.html, `micro3d gallery`):
 // what the page shows, as plain data, apart from how it is written
 // (report/gallery_html.hpp) and from where it is read
-// (experiment/gallery_model.hpp). Every string here is text, never markup:
+// (experiment/gallery_reader.hpp). Every string here is text, never markup:
 // the writer escapes all of them. Every path is relative to the page's
 // folder, so the page works from file:// wherever DIR is moved.
 #include <cstdint>

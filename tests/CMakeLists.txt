@@ -40,7 +40,7 @@ add_dependencies(evaluate_cli_test micro3d)
 add_dependencies(sweep_cli_test micro3d)
 # Checks of experiment directories shared by the experiment's CLI tests.
 add_library(micro3d_experiment_checks STATIC experiment_checks.cpp)
-target_link_libraries(micro3d_experiment_checks PUBLIC micro3d_test_support micro3d_run_directory
+target_link_libraries(micro3d_experiment_checks PUBLIC micro3d_test_support micro3d_rundir
   micro3d_replay_index micro3d_replays PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(experiment_cli_test PRIVATE micro3d_experiment_checks)
 # The baseline chain at the quick scale, run once and checked stage by stage:
@@ -67,14 +67,14 @@ find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(replay_cli_test PRIVATE micro3d_replays micro3d_replay_index
                       nlohmann_json::nlohmann_json)
 target_link_libraries(evaluate_cli_test PRIVATE nlohmann_json::nlohmann_json)
-target_link_libraries(pareto_test PRIVATE micro3d_nsga2)
+target_link_libraries(pareto_test PRIVATE micro3d_nsga2 micro3d_rundir)
 target_link_libraries(variation_test PRIVATE micro3d_nsga2)
 target_link_libraries(nsga2_test PRIVATE micro3d_nsga2)
-target_link_libraries(evolve_test PRIVATE micro3d_evolve)
+target_link_libraries(evolve_test PRIVATE micro3d_micro)
 # Co-evolution: the generic engine on constructed games, the micro game's
 # runs in-process, and the command line.
 add_executable(coevolution_test coevolution_test.cpp)
-target_link_libraries(coevolution_test PRIVATE micro3d_evolve micro3d_test_support
+target_link_libraries(coevolution_test PRIVATE micro3d_micro micro3d_test_support
   GTest::gtest_main)
 gtest_discover_tests(coevolution_test DISCOVERY_TIMEOUT 60)
 add_executable(coevolve_cli_test coevolve_cli_test.cpp)
@@ -118,6 +118,10 @@ if(CLANG_FORMAT)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
 endif()
 
+# The layout is part of the suite: an include against the flow, or of an
+# outside library a folder may not use, fails it (scripts/check-layout).
+add_test(NAME layout.include_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh)
+
 # The base layer: the standard library only.
 add_executable(base_test base_test.cpp)
 target_link_libraries(base_test PRIVATE micro3d_base GTest::gtest_main)
@@ -142,7 +146,7 @@ add_dependencies(nsga2_bench_cli_test micro3d)
 gtest_discover_tests(nsga2_bench_cli_test DISCOVERY_TIMEOUT 60)
 # The run directory's reader and writer: the standard library and base only.
 add_executable(run_directory_test run_directory_test.cpp)
-target_link_libraries(run_directory_test PRIVATE micro3d_run_directory GTest::gtest_main)
+target_link_libraries(run_directory_test PRIVATE micro3d_rundir GTest::gtest_main)
 gtest_discover_tests(run_directory_test DISCOVERY_TIMEOUT 60)
 # index.json's writer against its reader, and a member's replay read back.
 add_executable(replay_index_test replay_index_test.cpp)

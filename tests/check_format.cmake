@@ -1,10 +1,13 @@
 # Fails when any C++ source of the project is not clang-formatted.
-file(GLOB_RECURSE sources
-  ${ROOT}/sim/*.cpp ${ROOT}/sim/*.hpp ${ROOT}/loaders/*.cpp ${ROOT}/loaders/*.hpp
-  ${ROOT}/app/*.cpp ${ROOT}/app/*.hpp ${ROOT}/evolve/*.cpp ${ROOT}/evolve/*.hpp
-  ${ROOT}/replays/*.cpp ${ROOT}/replays/*.hpp ${ROOT}/render/*.cpp ${ROOT}/render/*.hpp
-  ${ROOT}/recorder/*.cpp ${ROOT}/recorder/*.hpp ${ROOT}/report/*.cpp ${ROOT}/report/*.hpp
-  ${ROOT}/tests/*.cpp ${ROOT}/tests/*.hpp ${ROOT}/benchmarks/*.cpp)
+# Every library folder of the layout (scripts/check-layout has the same list),
+# the tests and the benchmarks.
+set(folders base sim replays loaders recorder nsga2 rundir micro cluster report render experiment app
+    tests benchmarks)
+set(sources)
+foreach(folder ${folders})
+  file(GLOB_RECURSE found ${ROOT}/${folder}/*.cpp ${ROOT}/${folder}/*.hpp)
+  list(APPEND sources ${found})
+endforeach()
 execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror ${sources}
                 RESULT_VARIABLE result ERROR_VARIABLE output)
 if(NOT result EQUAL 0)

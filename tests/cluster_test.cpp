@@ -18,10 +18,10 @@
 #include "cluster/micro_recipe.hpp"
 #include "cluster/packet_plan.hpp"
 #include "cluster/worker.hpp"
-#include "evolve/coevolution_setup.hpp"
-#include "evolve/experiment_setup.hpp"
-#include "evolve/parallel.hpp"
 #include "loaders/controller_writer.hpp"
+#include "micro/coevolution_setup.hpp"
+#include "micro/experiment_setup.hpp"
+#include "nsga2/parallel.hpp"
 #include "sim/chromosome.hpp"
 #include "tests/test_support.hpp"
 

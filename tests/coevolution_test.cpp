@@ -10,14 +10,15 @@
 #include <set>
 
 #include "base/input_error.hpp"
-#include "evolve/coevolution.hpp"
-#include "evolve/coevolution_files.hpp"
-#include "evolve/coevolution_measures.hpp"
-#include "evolve/coevolution_run.hpp"
-#include "evolve/coevolution_setup.hpp"
-#include "evolve/knee.hpp"
-#include "evolve/opponent_selection.hpp"
-#include "evolve/run_files.hpp"
+#include "micro/coevolution_setup.hpp"
+#include "nsga2/coevolution.hpp"
+#include "nsga2/coevolution_measures.hpp"
+#include "nsga2/knee.hpp"
+#include "nsga2/opponent_selection.hpp"
+#include "rundir/coevolution_files.hpp"
+#include "rundir/coevolution_run.hpp"
+#include "rundir/measures_csv.hpp"
+#include "rundir/run_files.hpp"
 #include "sim/chromosome.hpp"
 #include "tests/test_support.hpp"
 

@@ -8,11 +8,12 @@
 #include <thread>
 
 #include "base/input_error.hpp"
-#include "evolve/background_writer.hpp"
-#include "evolve/evolution_run.hpp"
-#include "evolve/experiment_setup.hpp"
-#include "evolve/micro_problem.hpp"
-#include "evolve/run_files.hpp"
+#include "micro/experiment_setup.hpp"
+#include "micro/micro_problem.hpp"
+#include "micro/run_yaml.hpp"
+#include "rundir/background_writer.hpp"
+#include "rundir/evolution_run.hpp"
+#include "rundir/run_files.hpp"
 #include "sim/chromosome.hpp"
 #include "tests/test_support.hpp"
 
@@ -236,6 +237,38 @@ TEST(BackgroundWriter, JobsRunInOrderAndErrorsReachTheRun) {
   writer.submit([] { throw std::runtime_error("disk full"); });
   EXPECT_THROW(writer.submit([] {}), std::runtime_error);  // reported by the next job
   writer.wait();
+}
+
+TEST(RunConfig, TheFirstDifferenceIsNamedByItsKeyPath) {
+  EXPECT_EQ(first_yaml_difference("a: {b: 1, c: [1, 2]}", "a: {b: 1, c: [1, 2]}"), "");
+  EXPECT_EQ(first_yaml_difference("a: {b: 1, c: [1, 2]}", "a: {b: 1, c: [1, 3]}"),
+            "a.c[1]: 2 against 3");
+  EXPECT_EQ(first_yaml_difference("a: {b: 1}", "a: {b: 1, d: x}"), "a.d: (absent) against x");
+  EXPECT_EQ(first_yaml_difference("a: {b: 1, d: x}", "a: {b: 1}"), "a.d: x against (absent)");
+  EXPECT_EQ(first_yaml_difference("a: [1]", "a: [1, 2]"), "a: 1 items against 2");
+  EXPECT_EQ(first_yaml_difference("a: {b: 80}", "a: {b: [80]}"), "a.b: 80 against [80]");
+}
+
+TEST(RunConfig, AChangedRunConfigurationIsRefusedNamingTheKey) {
+  const std::string config =
+      "experiment: {name: e}\nga: {population: 8}\nsimulator: {units: {FVulture: {hp: 80}}}\n";
+  const std::string dir = temp_dir("run-config");
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir + "/run.yaml") << run_yaml_text(config, 7, 3, "e.yaml", "configs"); }
+  const StoredRun stored = read_stored_run(dir + "/run.yaml");
+  EXPECT_NO_THROW(require_same_run_config(dir, stored, config, kEvolutionBlocks, "x"));
+  std::string changed = config;
+  changed.replace(changed.find("80"), 2, "40");
+  try {
+    require_same_run_config(dir, stored, changed, kEvolutionBlocks, "it cannot be resumed");
+    FAIL() << "a changed hp was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              dir +
+                  ": the run was made with a different configuration "
+                  "(simulator.units.FVulture.hp: 80 against 40 now); it cannot be resumed");
+  }
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -9,9 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "evolve/run_directory.hpp"
 #include "replays/member_replay.hpp"
 #include "replays/replay_index.hpp"
+#include "rundir/run_directory.hpp"
 #include "tests/cli_runner.hpp"
 
 namespace micro3d::test {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "evolve/individual.hpp"
+#include "nsga2/individual.hpp"
 #include "tests/test_files.hpp"
 
 namespace micro3d::test {

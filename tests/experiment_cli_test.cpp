@@ -163,6 +163,24 @@ TEST(ExperimentCli, AChangedConfigurationIsRefusedOrRedone) {
   ASSERT_EQ(restyle.code, 0) << restyle.err;
   EXPECT_EQ(fs::last_write_time(d / "runs" / "vultures-seed-01" / "front.csv"), front_time);
   EXPECT_TRUE(fs::exists(d / "gallery" / "index.html"));
+
+  // A run under the directory is checked itself when it is resumed: its
+  // seed, and its configuration with the first key that differs named.
+  const fs::path run1 = d / "runs" / "vultures-seed-01";
+  const std::string stored = slurp(run1 / "run.yaml");
+  fs::remove(run1 / "front.csv");
+  std::string reseeded = stored;
+  ASSERT_NE(reseeded.find("seed: 1\n"), std::string::npos);
+  reseeded.replace(reseeded.find("seed: 1\n"), 8, "seed: 5\n");
+  write_file(run1 / "run.yaml", reseeded);
+  expect_bad_input(command, "vultures-seed-01: the run has seed 5, not 1");
+  std::string edited = stored;
+  ASSERT_NE(edited.find("population: 16"), std::string::npos);
+  edited.replace(edited.find("population: 16"), 14, "population: 18");
+  write_file(run1 / "run.yaml", edited);
+  expect_bad_input(command,
+                   "vultures-seed-01: the run was made with a different configuration "
+                   "(ga.population: 18 against 16 now)");
   fs::remove_all(d);
   fs::remove_all(configs);
 }

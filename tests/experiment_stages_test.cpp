@@ -16,11 +16,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "evolve/pareto.hpp"
-#include "evolve/run_directory.hpp"
 #include "loaders/experiment_spec.hpp"
+#include "nsga2/pareto.hpp"
 #include "replays/member_replay.hpp"
 #include "replays/replay_index.hpp"
+#include "rundir/run_directory.hpp"
 #include "sim/scenario.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/experiment_checks.hpp"

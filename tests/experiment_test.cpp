@@ -12,10 +12,10 @@
 #include <fstream>
 
 #include "base/input_error.hpp"
-#include "experiment/renderer.hpp"
 #include "experiment/stage.hpp"
 #include "experiment/stage_experiment.hpp"
 #include "experiment/video_choice.hpp"
+#include "experiment/video_renderer.hpp"
 #include "loaders/experiment_spec.hpp"
 #include "sim/chromosome.hpp"
 #include "tests/cli_runner.hpp"

@@ -4,9 +4,9 @@
 
 #include <map>
 
-#include "evolve/nsga2.hpp"
-#include "evolve/pareto.hpp"
-#include "evolve/zdt.hpp"
+#include "nsga2/nsga2.hpp"
+#include "nsga2/pareto.hpp"
+#include "nsga2/zdt.hpp"
 
 namespace micro3d {
 namespace {

@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "base/rng.hpp"
-#include "evolve/pareto.hpp"
-#include "evolve/run_directory.hpp"
+#include "nsga2/pareto.hpp"
+#include "rundir/run_directory.hpp"
 
 namespace micro3d {
 namespace {

@@ -6,11 +6,11 @@
 
 #include <cmath>
 
-#include "evolve/codings.hpp"
-#include "evolve/nsga2.hpp"
-#include "evolve/pareto.hpp"
-#include "evolve/variation.hpp"
-#include "evolve/zdt.hpp"
+#include "nsga2/codings.hpp"
+#include "nsga2/nsga2.hpp"
+#include "nsga2/pareto.hpp"
+#include "nsga2/variation.hpp"
+#include "nsga2/zdt.hpp"
 
 namespace micro3d {
 namespace {

@@ -1,4 +1,4 @@
-// The run directory's one reader and writer (evolve/run_directory.hpp): the
+// The run directory's one reader and writer (rundir/run_directory.hpp): the
 // population CSV read back exactly, its rules on inf and NaN, messages that
 // name the file and line, gen-NNN.csv names, and the non-dominated set.
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 #include <limits>
 
 #include "base/input_error.hpp"
-#include "evolve/run_directory.hpp"
+#include "rundir/run_directory.hpp"
 
 namespace micro3d {
 namespace {

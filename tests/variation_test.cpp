@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "evolve/variation.hpp"
+#include "nsga2/variation.hpp"
 
 namespace micro3d {
 namespace {

@@ -1,0 +1,63 @@
+#include "experiment/paper_statistics_stage.hpp"
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "base/atomic_file.hpp"
+#include "experiment/stage_fronts.hpp"
+#include "micro/evaluation_backend.hpp"
+#include "micro/experiment_setup.hpp"
+#include "report/objective_stats.hpp"
+
+namespace micro3d {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Each genome scored (their means over the scenarios), then mean and
+// standard deviation over the genomes.
+report::ObjectiveStats evaluate_stats(const PaperContext& c, const ExperimentSpec& e,
+                                      int random_scenarios, const std::vector<Genome>& genomes) {
+  const std::unique_ptr<MicroProblem> problem = make_micro_problem(
+      c.sim,
+      evaluation_problem_spec(c.sim, e, random_scenarios, c.settings.statistics_seed, c.threads));
+  std::vector<double> out(2 * genomes.size());
+  problem->evaluate(genomes, 0, out);
+  return report::summarise_objectives(out);
+}
+
+std::vector<Genome> genomes_of(const std::vector<Individual>& set) {
+  std::vector<Genome> g;
+  for (const auto& i : set) g.push_back(i.genome);
+  return g;
+}
+
+void write_statistics(const PaperContext& c, const fs::path& runs_experiment) {
+  c.say("evaluating random chromosomes, P0 and P_last");
+  const ExperimentSpec e = load_experiment(runs_experiment.string());
+  const std::vector<Genome> random = random_genomes(
+      c.scale.random_chromosomes, experiment_genome_bits(c.sim, e), c.settings.statistics_seed);
+  const std::vector<Genome> p0 = genomes_of(read_front(c.out / "fronts" / "P0.csv"));
+  const std::vector<Genome> plast = genomes_of(read_front(c.out / "fronts" / "Plast.csv"));
+  const int n = c.scale.random_scenarios;
+  const nlohmann::json json = {
+      {"random_training", report::objective_stats_json(evaluate_stats(c, e, 0, random))},
+      {"random_random", report::objective_stats_json(evaluate_stats(c, e, n, random))},
+      {"R0", report::objective_stats_json(evaluate_stats(c, e, n, p0))},
+      {"Rlast", report::objective_stats_json(evaluate_stats(c, e, n, plast))}};
+  write_file_atomically((c.out / "stats" / "evaluations.json").string(), json.dump(2) + "\n");
+}
+
+}  // namespace
+
+Stage statistics_stage(const PaperContext& c, const fs::path& runs_experiment) {
+  const fs::path fronts = c.out / "fronts";
+  return {"statistics",
+          {fronts / "P0.csv", fronts / "Plast.csv"},
+          {c.out / "stats" / "evaluations.json"},
+          [&c, runs_experiment] { write_statistics(c, runs_experiment); }};
+}
+
+}  // namespace micro3d

@@ -1,0 +1,58 @@
+#pragma once
+// Progress of a long run on stderr: a bar redrawn in place on a terminal,
+// one plain line per generation otherwise (logs, batch jobs).
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "rundir/run_files.hpp"
+
+namespace micro3d {
+
+class GenerationProgress {
+ public:
+  // `done_generations` and `done_evaluations`: what was already done before
+  // this process started (a resumed run), so rates and time left count only
+  // this process's work.
+  GenerationProgress(int total_generations, std::vector<std::string> objective_names,
+                     int done_generations = 0, std::uint64_t done_evaluations = 0,
+                     std::FILE* out = stderr);
+  void update(const GenerationRecord& record, std::uint64_t cache_hits);
+  // Ends the bar's line on a terminal.
+  void finish();
+
+ private:
+  int total_;
+  std::vector<std::string> names_;
+  std::FILE* out_;
+  bool terminal_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  int done_generations_;
+  std::uint64_t done_evaluations_;
+};
+
+// The same for co-evolution: both sides' best objectives and the games
+// simulated per second.
+class CoevolutionProgress {
+ public:
+  CoevolutionProgress(int total_generations, std::vector<std::string> objective_names,
+                      std::vector<std::string> side_names, int done_generations = 0,
+                      std::FILE* out = stderr);
+  // `games`: skirmishes simulated by this process so far.
+  void update(int generation, const std::vector<GenerationRecord>& sides, std::uint64_t games,
+              double seconds);
+  void finish();
+
+ private:
+  int total_;
+  std::vector<std::string> names_, sides_;
+  std::FILE* out_;
+  bool terminal_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  int done_generations_;
+};
+
+}  // namespace micro3d
