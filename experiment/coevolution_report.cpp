@@ -143,15 +143,16 @@ void robustness(const CoevolutionContext& c, const std::vector<RobustnessRow>& r
   md += "|---|---|---|---|---|---|---|\n";
   const std::vector<RobustnessSummary> sums = summarise_robustness(rows);
   for (const RobustnessSummary& s : sums)
-    md += "| " + s.side_name + " | " + s.evaluated_kind + " | " + s.scenarios + " | " +
-          std::to_string(s.controllers) + " | " + std::to_string(s.opponents) + " | " + f3(s.mean) +
-          " | " + f3(s.worst) + " |\n";
+    md += "| " + s.side_name + " | " +
+          std::string(name_of(kControllerOriginNames, s.evaluated_kind)) + " | " + s.scenarios +
+          " | " + std::to_string(s.controllers) + " | " + std::to_string(s.opponents) + " | " +
+          f3(s.mean) + " | " + f3(s.worst) + " |\n";
   md += "\n### Is co-evolved micro more robust than one-sided micro?\n\n";
   int more = 0, less = 0, mixed_verdict = 0;
   for (const RobustnessSummary& co : sums) {
-    if (co.evaluated_kind != "co-evolved") continue;
+    if (co.evaluated_kind != ControllerOrigin::kCoevolved) continue;
     const auto one = std::find_if(sums.begin(), sums.end(), [&](const RobustnessSummary& s) {
-      return s.evaluated_kind == "one-sided" && s.side_name == co.side_name &&
+      return s.evaluated_kind == ControllerOrigin::kOneSided && s.side_name == co.side_name &&
              s.scenarios == co.scenarios;
     });
     if (one == sums.end()) continue;
@@ -224,11 +225,12 @@ void write_report(const CoevolutionContext& c, std::chrono::steady_clock::time_p
 }  // namespace
 
 std::vector<RobustnessSummary> summarise_robustness(const std::vector<RobustnessRow>& rows) {
-  using Key = std::tuple<std::string, int, std::string, std::string>;  // group, side, kind, set
+  using Key =
+      std::tuple<std::string, int, ControllerOrigin, std::string>;  // group, side, kind, set
   std::map<Key, std::vector<const RobustnessRow*>> by;
   std::vector<Key> order;
   for (const RobustnessRow& r : rows) {
-    if (r.trained_against || r.evaluated_kind == "baseline") continue;
+    if (r.trained_against || r.evaluated_kind == ControllerOrigin::kBaseline) continue;
     const Key k{r.group, r.side, r.evaluated_kind, r.scenarios};
     if (!by.count(k)) order.push_back(k);
     by[k].push_back(&r);

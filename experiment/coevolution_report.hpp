@@ -15,7 +15,9 @@ namespace micro3d {
 // the opponents of the table it did not evolve against (or with), by
 // scenario set.
 struct RobustnessSummary {
-  std::string group, evaluated_kind, side_name, scenarios;
+  std::string group;
+  ControllerOrigin evaluated_kind = ControllerOrigin::kCoevolved;
+  std::string side_name, scenarios;
   int controllers = 0;  // evaluated controllers of that kind (seeds)
   int opponents = 0;    // rows
   double mean = 0;      // mean over the rows

@@ -23,8 +23,8 @@ const char* const kHeader =
 // A controller of the table: a name and a genome, or the baseline.
 struct Player {
   std::string name;
-  std::string kind;  // baseline, one-sided, co-evolved
-  Genome genome;     // empty: the baseline
+  ControllerOrigin kind;
+  Genome genome;  // empty: the baseline
 };
 
 // One cell to score: `evaluated` on `side` against `opponent`.
@@ -88,14 +88,14 @@ Player one_sided(const fs::path& run, const std::string& what) {
   const std::string name = "runs/" + run.filename().string() + "/front.csv";
   const Individual m = front_member(read_front(run / "front.csv"), name, "most-damage-done");
   return {"one-sided " + what + " (" + name + " most damage done; id " + std::to_string(m.id) + ")",
-          "one-sided", m.genome};
+          ControllerOrigin::kOneSided, m.genome};
 }
 
 void write_robustness(const CoevolutionContext& c) {
   c.say("robustness table");
-  const Player baseline_v{"baseline FVultures", "baseline", {}};
-  const Player baseline_z{"baseline FZealots", "baseline", {}};
-  const Player baseline_mix{"baseline mix", "baseline", {}};
+  const Player baseline_v{"baseline FVultures", ControllerOrigin::kBaseline, {}};
+  const Player baseline_z{"baseline FZealots", ControllerOrigin::kBaseline, {}};
+  const Player baseline_mix{"baseline mix", ControllerOrigin::kBaseline, {}};
   const Player one_v = one_sided(c.vulture_run(), "FVultures");
   const Player one_z = one_sided(c.zealot_run(), "FZealots");
   const Player one_mix = one_sided(c.mixed_reference_run(), "mixed player");
@@ -113,10 +113,10 @@ void write_robustness(const CoevolutionContext& c) {
   both(c.coevolution, 1, {vz, &one_z, 1, &one_v, true});
   for (int seed = 1; seed <= c.scale.seeds; ++seed) {
     const CoevolutionResult r = read_coevolution_result(c, c.coevolution_run(seed));
-    const Player co_v{champion_name("FVultures", seed, r.final_champion(0)), "co-evolved",
-                      r.final_champion(0).member.genome};
-    const Player co_z{champion_name("FZealots", seed, r.final_champion(1)), "co-evolved",
-                      r.final_champion(1).member.genome};
+    const Player co_v{champion_name("FVultures", seed, r.final_champion(0)),
+                      ControllerOrigin::kCoevolved, r.final_champion(0).member.genome};
+    const Player co_z{champion_name("FZealots", seed, r.final_champion(1)),
+                      ControllerOrigin::kCoevolved, r.final_champion(1).member.genome};
     both(r.spec, r.seed, {vz, &co_v, 0, &baseline_z, false});
     both(r.spec, r.seed, {vz, &co_v, 0, &one_z, false});
     both(r.spec, r.seed, {vz, &co_v, 0, &co_z, true});
@@ -129,10 +129,10 @@ void write_robustness(const CoevolutionContext& c) {
   // scenarios only. The one-sided mixed member is a player's genome; its
   // blocks follow the same composition on the opponent's side.
   const CoevolutionResult m = read_coevolution_result(c, c.mixed_run());
-  const Player co_p{champion_name("mixed player", 1, m.final_champion(0)), "co-evolved",
-                    m.final_champion(0).member.genome};
-  const Player co_o{champion_name("mixed opponent", 1, m.final_champion(1)), "co-evolved",
-                    m.final_champion(1).member.genome};
+  const Player co_p{champion_name("mixed player", 1, m.final_champion(0)),
+                    ControllerOrigin::kCoevolved, m.final_champion(0).member.genome};
+  const Player co_o{champion_name("mixed opponent", 1, m.final_champion(1)),
+                    ControllerOrigin::kCoevolved, m.final_champion(1).member.genome};
   const std::string mx = "mixed";
   for (const Match& match : std::vector<Match>{{mx, &one_mix, 0, &baseline_mix, true},
                                                {mx, &one_mix, 0, &co_o, false},
@@ -153,8 +153,10 @@ std::string robustness_csv(const std::vector<RobustnessRow>& rows) {
     for (const std::string* text : {&r.group, &r.evaluated, &r.opponent, &r.scenarios})
       if (text->find_first_of(",\"\n") != std::string::npos)
         throw std::logic_error("robustness.csv: a text with a comma: " + *text);
-    out += r.group + "," + r.evaluated + "," + r.evaluated_kind + "," +
-           (r.side == 0 ? "player" : "opponent") + "," + r.opponent + "," + r.opponent_kind + "," +
+    out += r.group + "," + r.evaluated + "," +
+           std::string(name_of(kControllerOriginNames, r.evaluated_kind)) + "," +
+           (r.side == 0 ? "player" : "opponent") + "," + r.opponent + "," +
+           std::string(name_of(kControllerOriginNames, r.opponent_kind)) + "," +
            (r.trained_against ? "yes" : "no") + "," + r.scenarios + "," +
            std::to_string(r.skirmishes) + "," + exact_decimal(r.damage_done) + "," +
            exact_decimal(r.survival) + "\n";
@@ -170,12 +172,16 @@ std::vector<RobustnessRow> read_robustness_csv(const std::string& path) {
         RobustnessRow r;
         r.group = f[0];
         r.evaluated = f[1];
-        r.evaluated_kind = f[2];
+        auto origin = [&](const std::string& text, const char* column) {
+          if (const auto o = value_named(kControllerOriginNames, text)) return *o;
+          throw InputError(where + column + ": expected " + name_list(kControllerOriginNames));
+        };
+        r.evaluated_kind = origin(f[2], "evaluated_kind");
         if (f[3] != "player" && f[3] != "opponent")
           throw InputError(where + "side: expected player or opponent");
         r.side = f[3] == "player" ? 0 : 1;
         r.opponent = f[4];
-        r.opponent_kind = f[5];
+        r.opponent_kind = origin(f[5], "opponent_kind");
         if (f[6] != "yes" && f[6] != "no") throw InputError(where + "trained_against: yes or no");
         r.trained_against = f[6] == "yes";
         r.scenarios = f[7];

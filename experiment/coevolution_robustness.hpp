@@ -13,18 +13,26 @@
 #include <string>
 #include <vector>
 
+#include "base/enum_names.hpp"
 #include "experiment/coevolution_context.hpp"
 #include "experiment/stage.hpp"
 
 namespace micro3d {
 
+// What a controller of the table is, by how it was made.
+enum class ControllerOrigin { kBaseline, kOneSided, kCoevolved };
+inline constexpr EnumNames<ControllerOrigin, 3> kControllerOriginNames{
+    {{ControllerOrigin::kBaseline, "baseline"},
+     {ControllerOrigin::kOneSided, "one-sided"},
+     {ControllerOrigin::kCoevolved, "co-evolved"}}};
+
 struct RobustnessRow {
-  std::string group;             // vultures-zealots or mixed
-  std::string evaluated;         // "co-evolved FVultures, seed 1 (champion id 412 of gen 74)"
-  std::string evaluated_kind;    // co-evolved or one-sided
-  int side = 0;                  // the side it plays
-  std::string opponent;          // the fixed controller, named
-  std::string opponent_kind;     // baseline, one-sided or co-evolved
+  std::string group;      // vultures-zealots or mixed
+  std::string evaluated;  // "co-evolved FVultures, seed 1 (champion id 412 of gen 74)"
+  ControllerOrigin evaluated_kind = ControllerOrigin::kCoevolved;  // co-evolved or one-sided
+  int side = 0;                                                    // the side it plays
+  std::string opponent;                                            // the fixed controller, named
+  ControllerOrigin opponent_kind = ControllerOrigin::kBaseline;
   bool trained_against = false;  // the opponent it evolved against (or with)
   std::string scenarios;         // training or random:N
   int skirmishes = 0;
