@@ -1,13 +1,17 @@
 // Whole 33-unit skirmishes (3 vultures against 30 zealots) on one thread,
 // reported as unit-ticks per second: the number that bounds how fast
-// evolution can go. Run: build/benchmarks/sim_benchmark
+// evolution can go, under configs/ (the shipped profile) and under
+// configs/fidelity/ (FastEcslent's vertical physics), whose ratio is what
+// stays comparable between machines. Run: build/benchmarks/sim_benchmark
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <vector>
 
 #include "base/rng.hpp"
 #include "loaders/sim_config.hpp"
 #include "sim/chromosome.hpp"
+#include "sim/movement.hpp"
 #include "sim/skirmish.hpp"
 
 namespace {
@@ -19,14 +23,20 @@ const SimConfig& config() {
   return c;
 }
 
+// configs/fidelity/: the altitude-target motion law (docs/MODEL.md, "Movement").
+const SimConfig& fidelity_config() {
+  static const SimConfig c = load_sim_config(MICRO3D_CONFIG_DIR "/fidelity");
+  return c;
+}
+
 // Each iteration runs the same batch of kBatch skirmishes (seeds 1..kBatch,
 // placements and controllers drawn from the seed), so every iteration does
 // the same work and runs can be compared. The opponent is the baseline.
 constexpr std::uint64_t kBatch = 16;
 
 template <typename MakePlayer>
-void run_skirmishes(benchmark::State& state, const char* scenario_name, MakePlayer make_player) {
-  const SimConfig& c = config();
+void run_skirmishes(benchmark::State& state, const SimConfig& c, const char* scenario_name,
+                    MakePlayer make_player) {
   const ScenarioSpec& scenario = find_scenario(c, scenario_name);
   SkirmishModel model;
   model.world = c.world;
@@ -64,11 +74,16 @@ ControllerParams random_chromosome(std::uint64_t seed) {
 // Random chromosomes (influence-map targets) against the baseline zealots:
 // the mix an evolution run starts from.
 void BM_RandomChromosomes(benchmark::State& state, const char* scenario) {
-  run_skirmishes(state, scenario, random_chromosome);
+  run_skirmishes(state, config(), scenario, random_chromosome);
 }
 
 void BM_BaselineVsBaseline(benchmark::State& state, const char* scenario) {
-  run_skirmishes(state, scenario, [](std::uint64_t) { return config().baseline; });
+  run_skirmishes(state, config(), scenario, [](std::uint64_t) { return config().baseline; });
+}
+
+// The same skirmishes under configs/fidelity/.
+void BM_FidelityRandomChromosomes(benchmark::State& state, const char* scenario) {
+  run_skirmishes(state, fidelity_config(), scenario, random_chromosome);
 }
 
 BENCHMARK_CAPTURE(BM_RandomChromosomes, clump_vs_clump, "clump-vs-clump")
@@ -78,6 +93,12 @@ BENCHMARK_CAPTURE(BM_RandomChromosomes, zealot_cloud, "zealot-cloud")
 BENCHMARK_CAPTURE(BM_RandomChromosomes, vulture_cloud, "vulture-cloud")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BaselineVsBaseline, clump_vs_clump, "clump-vs-clump")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FidelityRandomChromosomes, clump_vs_clump, "clump-vs-clump")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FidelityRandomChromosomes, zealot_cloud, "zealot-cloud")
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FidelityRandomChromosomes, vulture_cloud, "vulture-cloud")
     ->Unit(benchmark::kMillisecond);
 
 // The pair loop alone: one tick's potential fields with every unit alive and
@@ -103,6 +124,58 @@ void BM_FieldsOnlyTick(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(unit_ticks), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_FieldsOnlyTick);
+
+// Movement alone: 33 units (a vulture, then zealots, alternately) steered by
+// fields that swing by up to 90 degrees a tick, so that some units snap to
+// the field and others turn at the limit, as in a skirmish's melee; the
+// fields repeat every 64 ticks. Under configs/ the paper's laws run on lanes;
+// under configs/fidelity/ the altitude-target law.
+void BM_SteerAll(benchmark::State& state, const SimConfig& (*profile)()) {
+  const SimConfig& c = profile();
+  constexpr int kUnits = 33, kTicks = 64;
+  WorldSpec world = c.world;
+  std::vector<MotionLimits> limits(kUnits);
+  SkirmishState s;
+  s.unit_count = kUnits;
+  for (auto* v : {&s.px, &s.py, &s.pz, &s.vx, &s.vy, &s.vz, &s.hx, &s.hy, &s.hz, &s.speed})
+    v->assign(kUnits, 0.0);
+  s.alive.assign(kUnits, 1);
+  s.alive_count = {3, 30};
+  Rng rng(5);
+  for (int i = 0; i < kUnits; ++i) {
+    const UnitType& t = c.units[i % c.units.size()];
+    const double turn = t.turn_rate * world.dt;
+    limits[i] = {
+        t.max_speed, t.acceleration * world.dt, std::cos(turn), std::sin(turn), t.climb_rate, turn};
+    s.px[i] = rng.uniform(4000, 6000), s.py[i] = rng.uniform(4000, 6000),
+    s.pz[i] = rng.uniform(100, 900);
+    s.hx[i] = 1;
+  }
+  MotionTable table;
+  table.assign(limits);
+  std::vector<std::vector<double>> fx(kTicks), fy(kTicks), fz(kTicks);
+  double angle[kUnits] = {};
+  for (int t = 0; t < kTicks; ++t) {
+    fx[t].resize(kUnits), fy[t].resize(kUnits), fz[t].resize(kUnits);
+    for (int i = 0; i < kUnits; ++i) {
+      angle[i] += rng.uniform(-1.5707963267948966, 1.5707963267948966);
+      fx[t][i] = std::cos(angle[i]), fy[t][i] = std::sin(angle[i]);
+      fz[t][i] = rng.uniform(-0.2, 0.2);
+    }
+  }
+  std::uint64_t unit_ticks = 0;
+  int t = 0;
+  for (auto _ : state) {
+    steer_and_move_all(s, table, fx[t], fy[t], fz[t], world);
+    t = (t + 1) % kTicks;
+    unit_ticks += kUnits;
+  }
+  benchmark::DoNotOptimize(s.px.data());
+  state.counters["unit_ticks_per_s"] =
+      benchmark::Counter(static_cast<double>(unit_ticks), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_SteerAll, default, config);
+BENCHMARK_CAPTURE(BM_SteerAll, fidelity, fidelity_config);
 
 // One influence-map rebuild over 30 clumped zealots, by radius r (cells).
 void BM_InfluenceMapBuild(benchmark::State& state, InfluenceMap::FillPolicy policy) {
