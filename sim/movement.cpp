@@ -147,7 +147,8 @@ void steer_and_move(SkirmishState& s, int i, const MotionLimits& lim, double fx,
 
 void MotionTable::assign(const std::vector<MotionLimits>& limits) {
   const std::size_t n = limits.size();
-  for (auto* v : {&max_speed, &speed_step, &cos_turn, &sin_turn, &climb_rate, &turn_fraction})
+  for (auto* v : {&max_speed, &speed_step, &cos_turn, &sin_turn, &climb_rate, &turn_fraction,
+                  &rate_angle, &cos_rate_angle, &sin_rate_angle})
     v->resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     max_speed[i] = limits[i].max_speed;
@@ -156,6 +157,12 @@ void MotionTable::assign(const std::vector<MotionLimits>& limits) {
     sin_turn[i] = limits[i].sin_turn;
     climb_rate[i] = limits[i].climb_rate;
     turn_fraction[i] = limits[i].turn_fraction;
+    // steer_general's expressions for the rate law's angle, its cosine and
+    // its sine, so that the lanes use the very same bits.
+    const double angle = std::atan2(limits[i].sin_turn, limits[i].cos_turn);
+    rate_angle[i] = angle;
+    cos_rate_angle[i] = std::cos(angle);
+    sin_rate_angle[i] = std::sin(angle);
   }
 }
 
@@ -227,19 +234,142 @@ void steer_paper_lanes(SkirmishState& s, const MotionTable& lim, const double* f
   store(&s.speed[i], alive ? speed : zero);
 }
 
+// The combination steer_altitude_lanes computes: the paper's desired speed
+// and rate turn with FastEcslent's horizontal heading and altitude target
+// (configs/fidelity/), the altitude clamped to the box or not.
+bool has_altitude_lanes(const MotionRules& rules) {
+  return rules.speed_law == MotionRules::SpeedLaw::kDesiredSpeed &&
+         rules.turn_law == MotionRules::TurnLaw::kRate &&
+         rules.vertical_law == MotionRules::VerticalLaw::kAltitudeTarget;
+}
+
+// steer_general under has_altitude_lanes, on V's lanes for units i, i + 1,
+// ...: every branch for every lane, then selected, with steer_general's
+// operations in its order, so the same bits. Under the rate law its turn
+// angle is atan2(sin_turn, cos_turn), a per-unit constant whose cosine and
+// sine MotionTable holds; what is left per tick is its test `angle >= theta`
+// when the field is farther than cos_turn. That test calls std::acos, as
+// steer_general does, on those lanes only: a comparison of cosines in its
+// place would hold only as far as acos is monotonic and its rounding agrees
+// with cos's at the threshold, which the C library does not promise.
+template <typename V>
+void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double* fx_all,
+                          const double* fy_all, const double* fz_all, const WorldSpec& world,
+                          double lift, int i) {
+  using lanes::clamp;
+  using lanes::load_as;
+  using lanes::splat_as;
+  using lanes::store;
+  constexpr int kWidth = static_cast<int>(sizeof(V) / sizeof(double));
+  const V one = splat_as<V>(1.0), zero{}, tiny = splat_as<V>(1e-20);
+  const V inf = splat_as<V>(std::numeric_limits<double>::infinity());
+  const V dt = splat_as<V>(world.dt);
+  V alive_lanes{};
+  for (int k = 0; k < kWidth; ++k) alive_lanes[k] = s.alive[i + k];
+  const auto alive = alive_lanes != zero;
+  const V fx = load_as<V>(fx_all + i), fy = load_as<V>(fy_all + i), fz = load_as<V>(fz_all + i);
+  const V hx0 = load_as<V>(&s.hx[i]), hy0 = load_as<V>(&s.hy[i]), hz0 = load_as<V>(&s.hz[i]);
+  // A heading in the horizontal plane, whatever the start (hz == 0, even
+  // -0, is kept as it is, as steer_general keeps it).
+  const auto tilted = hz0 != zero;
+  const V hn = lanes::sqrt(hx0 * hx0 + hy0 * hy0);
+  const auto has_hn = hn > zero;
+  const V hx1 = tilted ? (has_hn ? hx0 / hn : one) : hx0;
+  const V hy1 = tilted ? (has_hn ? hy0 / hn : zero) : hy0;
+  const V hz1 = tilted ? zero : hz0;
+  // The desired speed from the angle to the whole field.
+  const V fn2 = fx * fx + fy * fy + fz * fz;
+  const auto steering = (fn2 > zero) & (fn2 < inf);
+  const V inv = one / lanes::sqrt(fn2);
+  const V desired =
+      steering
+          ? load_as<V>(&lim.max_speed[i]) *
+                (one + clamp(hx1 * fx * inv + hy1 * fy * inv + hz1 * fz * inv, -one, one)) * 0.5
+          : zero;
+  // The heading follows the field's horizontal part (uz: steer_general's 0.0
+  // through the same operations).
+  const V uz0 = zero;
+  const V un2 = fx * fx + fy * fy + uz0 * uz0;
+  const auto turning = steering & (un2 > zero);
+  const V uinv = one / lanes::sqrt(un2);
+  const V ux = fx * uinv, uy = fy * uinv, uz = uz0 * uinv;
+  const V cos_theta = clamp(hx1 * ux + hy1 * uy + hz1 * uz, -one, one);
+  const V angle = load_as<V>(&lim.rate_angle[i]);
+  // steer_general: angle = theta when aligned (so angle >= theta), else the
+  // rate angle, compared with theta = acos(cos_theta).
+  auto snap = cos_theta >= load_as<V>(&lim.cos_turn[i]);
+  for (int k = 0; k < kWidth; ++k) {
+    if (turning[k] && !snap[k]) snap[k] = angle[k] >= std::acos(cos_theta[k]) ? -1 : 0;
+  }
+  const auto rotating = angle > zero;
+  // rotate_toward by the rate angle, as in steer_paper_lanes.
+  V px = ux - cos_theta * hx1, py = uy - cos_theta * hy1, pz = uz - cos_theta * hz1;
+  V pn2 = px * px + py * py + pz * pz;
+  const auto reversed = pn2 < tiny;
+  px = reversed ? -hy1 : px, py = reversed ? hx1 : py, pz = reversed ? zero : pz;
+  pn2 = reversed ? px * px + py * py : pn2;
+  const auto vertical = reversed & (pn2 < tiny);
+  px = vertical ? one : px, py = vertical ? zero : py, pz = vertical ? zero : pz;
+  pn2 = vertical ? one : pn2;
+  const V pinv = one / lanes::sqrt(pn2);
+  const V cos_angle = load_as<V>(&lim.cos_rate_angle[i]);
+  const V sin_angle = load_as<V>(&lim.sin_rate_angle[i]);
+  V tx = cos_angle * hx1 + sin_angle * px * pinv;
+  V ty = cos_angle * hy1 + sin_angle * py * pinv;
+  V tz = cos_angle * hz1 + sin_angle * pz * pinv;
+  const V hinv = one / lanes::sqrt(tx * tx + ty * ty + tz * tz);
+  tx *= hinv, ty *= hinv, tz *= hinv;
+  const V hx = turning ? (snap ? ux : (rotating ? tx : hx1)) : hx1;
+  const V hy = turning ? (snap ? uy : (rotating ? ty : hy1)) : hy1;
+  const V hz = turning ? (snap ? uz : (rotating ? tz : hz1)) : hz1;
+  const V speed0 = load_as<V>(&s.speed[i]), step = load_as<V>(&lim.speed_step[i]);
+  const V speed = speed0 + clamp(desired - speed0, -step, step);
+  // The altitude moves at the climb rate toward its aim.
+  const V x0 = load_as<V>(&s.px[i]), y0 = load_as<V>(&s.py[i]), z0 = load_as<V>(&s.pz[i]);
+  const V aim = clamp(z0 + splat_as<V>(lift) * fz, splat_as<V>(world.motion.altitude_aim_floor),
+                      splat_as<V>(world.max.z()));
+  const V climb = load_as<V>(&lim.climb_rate[i]);
+  V z1 = z0 + clamp(aim - z0, -climb * dt, climb * dt);
+  const V x1 = clamp(x0 + speed * hx * dt, splat_as<V>(world.min.x()), splat_as<V>(world.max.x()));
+  const V y1 = clamp(y0 + speed * hy * dt, splat_as<V>(world.min.y()), splat_as<V>(world.max.y()));
+  if (world.motion.altitude_clamp == MotionRules::AltitudeClamp::kBox)
+    z1 = clamp(z1, splat_as<V>(world.min.z()), splat_as<V>(world.max.z()));
+  store(&s.px[i], alive ? x1 : x0), store(&s.py[i], alive ? y1 : y0),
+      store(&s.pz[i], alive ? z1 : z0);
+  store(&s.vx[i], alive ? (x1 - x0) / dt : zero);
+  store(&s.vy[i], alive ? (y1 - y0) / dt : zero);
+  store(&s.vz[i], alive ? (z1 - z0) / dt : zero);
+  store(&s.hx[i], alive ? hx : hx0), store(&s.hy[i], alive ? hy : hy0),
+      store(&s.hz[i], alive ? hz : hz0);
+  store(&s.speed[i], alive ? speed : zero);
+}
+
 }  // namespace
 
 void steer_and_move_all(SkirmishState& s, const MotionTable& lim, const std::vector<double>& fx_all,
                         const std::vector<double>& fy_all, const std::vector<double>& fz_all,
                         const WorldSpec& world) {
   const int n = s.unit_count;
-  // Only the paper's laws have a lane version; the others go unit by unit.
-  const int lane_end = world.motion.is_paper_default() ? n : 0;
+  const double* fx = fx_all.data();
+  const double* fy = fy_all.data();
+  const double* fz = fz_all.data();
+  // Two combinations of the laws have a lane version; the others, and the
+  // units past the last whole group of four, go unit by unit.
   int i = 0;
-  for (; i + lanes::kWideWidth <= lane_end; i += lanes::kWideWidth)
-    steer_paper_lanes<lanes::Wide>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), world, i);
-  for (; i + lanes::kWidth <= lane_end; i += lanes::kWidth)
-    steer_paper_lanes<lanes::Lanes>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), world, i);
+  if (world.motion.is_paper_default()) {
+    for (; i + lanes::kWideWidth <= n; i += lanes::kWideWidth)
+      steer_paper_lanes<lanes::Wide>(s, lim, fx, fy, fz, world, i);
+    for (; i + lanes::kWidth <= n; i += lanes::kWidth)
+      steer_paper_lanes<lanes::Lanes>(s, lim, fx, fy, fz, world, i);
+  } else if (has_altitude_lanes(world.motion)) {
+    // steer_general's gain x living, one product per tick (the same bits).
+    const int living = s.alive_count[0] + s.alive_count[1];
+    const double lift = world.motion.altitude_gain * living;
+    for (; i + lanes::kWideWidth <= n; i += lanes::kWideWidth)
+      steer_altitude_lanes<lanes::Wide>(s, lim, fx, fy, fz, world, lift, i);
+    for (; i + lanes::kWidth <= n; i += lanes::kWidth)
+      steer_altitude_lanes<lanes::Lanes>(s, lim, fx, fy, fz, world, lift, i);
+  }
   for (; i < n; ++i) {
     if (!s.alive[i]) {
       s.vx[i] = s.vy[i] = s.vz[i] = s.speed[i] = 0;

@@ -7,7 +7,9 @@
 // - FastEcslent's laws, each chosen alone: top speed always (with its
 //   geometric regain after a stop), a Slerp turn (a fraction of the remaining
 //   angle), a horizontal heading with an altitude that climbs toward a target
-//   at the climb rate. These run through the scalar steer_and_move.
+//   at the climb rate. The altitude law with the paper's speed and rate turn
+//   (configs/fidelity/) runs on lanes too; the other combinations through
+//   the scalar steer_and_move.
 #include <vector>
 
 #include "sim/skirmish_state.hpp"
@@ -29,16 +31,20 @@ struct MotionLimits {
 void steer_and_move(SkirmishState& s, int i, const MotionLimits& limits, double fx, double fy,
                     double fz, const WorldSpec& world);
 
-// Every unit's limits, as structure of arrays.
+// Every unit's limits, as structure of arrays, and what the lanes derive
+// from them once: the rate law's turn angle atan2(sin_turn, cos_turn) (the
+// angle steer_and_move turns by under altitude-target) and its cosine and sine.
 struct MotionTable {
   std::vector<double> max_speed, speed_step, cos_turn, sin_turn, climb_rate, turn_fraction;
+  std::vector<double> rate_angle, cos_rate_angle, sin_rate_angle;
   void assign(const std::vector<MotionLimits>& limits);
   MotionLimits at(int i) const;
 };
 
-// Moves every living unit along (fx[i], fy[i], fz[i]), four at a time, with
-// exactly the arithmetic of steer_and_move (so the same bits); dead units
-// stay where they are with zero velocity and speed.
+// Moves every living unit along (fx[i], fy[i], fz[i]), four or eight at a
+// time where the laws have a lane version, with exactly the arithmetic of
+// steer_and_move (so the same bits); dead units stay where they are with
+// zero velocity and speed.
 void steer_and_move_all(SkirmishState& s, const MotionTable& limits, const std::vector<double>& fx,
                         const std::vector<double>& fy, const std::vector<double>& fz,
                         const WorldSpec& world);

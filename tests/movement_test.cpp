@@ -2,7 +2,13 @@
 // world's bounds, on one unit driven by a chosen desired direction.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include "base/rng.hpp"
@@ -195,6 +201,198 @@ TEST(Movement, LaneVersionMatchesTheScalarBitForBit) {
         ASSERT_EQ((lanes.*member)[i], (scalar.*member)[i]) << "unit " << i << " tick " << tick;
     }
   }
+}
+
+// What steer_general decides for one unit's heading under altitude-target
+// and the rate law, by its own arithmetic, so that the lane test below can
+// show every way was taken, the rare one among them: a field just past
+// cos_turn whose acos still does not exceed the rate angle (so the unit
+// snaps to it although cos_theta < cos_turn).
+enum class Turn { kNoField, kAligned, kSnapPastCosTurn, kRotate, kHold, kCount };
+
+Turn altitude_turn(double hx, double hy, double hz, double fx, double fy, double fz,
+                   const MotionLimits& lim) {
+  if (hz != 0) {
+    const double n = std::sqrt(hx * hx + hy * hy);
+    hx = n > 0 ? hx / n : 1.0, hy = n > 0 ? hy / n : 0.0, hz = 0;
+  }
+  const double fn2 = fx * fx + fy * fy + fz * fz;
+  if (!(fn2 > 0 && std::isfinite(fn2))) return Turn::kNoField;
+  const double uz0 = 0.0;
+  const double un2 = fx * fx + fy * fy + uz0 * uz0;
+  if (!(un2 > 0)) return Turn::kNoField;
+  const double uinv = 1.0 / std::sqrt(un2);
+  const double cos_theta =
+      std::clamp(hx * (fx * uinv) + hy * (fy * uinv) + hz * (uz0 * uinv), -1.0, 1.0);
+  if (cos_theta >= lim.cos_turn) return Turn::kAligned;
+  const double angle = std::atan2(lim.sin_turn, lim.cos_turn);
+  if (angle >= std::acos(cos_theta)) return Turn::kSnapPastCosTurn;
+  return angle > 0 ? Turn::kRotate : Turn::kHold;
+}
+
+// Bits, so that NaN positions (a NaN field's altitude) compare too.
+std::uint64_t bits(double v) {
+  return std::bit_cast<std::uint64_t>(v);
+}
+
+// The lane version of the altitude-target law (configs/fidelity/: desired
+// speed, rate turn, altitude_clamp none; and the box clamp) gives
+// steer_general's bits on every unit, over many random states and fields
+// and the edge cases: zero, non-finite, tiny and huge fields, fields exactly
+// reversed, straight up or down, aligned, and at the rate angle to within a
+// few ulps; tilted and vertical headings at the start (flattened), units
+// below the aim's floor and below ground, dead units, no one living (a lift
+// of 0).
+TEST(Movement, AltitudeLaneVersionMatchesTheScalarBitForBit) {
+  const SimConfig c = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/fidelity");
+  ASSERT_EQ(c.world.motion.vertical_law, MotionRules::VerticalLaw::kAltitudeTarget);
+  ASSERT_EQ(c.world.motion.turn_law, MotionRules::TurnLaw::kRate);
+  ASSERT_EQ(c.world.motion.speed_law, MotionRules::SpeedLaw::kDesiredSpeed);
+  const double inf = std::numeric_limits<double>::infinity();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Rng rng(2027);
+  const int n = 23;  // two groups of eight, one of four, three units the scalar way
+  constexpr int kRounds = 400, kTicks = 12;
+  std::array<long, static_cast<int>(Turn::kCount)> turns{};
+  long compared = 0;
+  for (int round = 0; round < kRounds; ++round) {
+    WorldSpec world = c.world;
+    world.motion.altitude_clamp =
+        round % 2 ? MotionRules::AltitudeClamp::kBox : MotionRules::AltitudeClamp::kNone;
+    std::vector<MotionLimits> limits(n);
+    SkirmishState s;
+    s.unit_count = n;
+    for (auto* v : {&s.px, &s.py, &s.pz, &s.vx, &s.vy, &s.vz, &s.hx, &s.hy, &s.hz, &s.speed})
+      v->assign(n, 0.0);
+    s.alive.assign(n, 1);
+    for (int i = 0; i < n; ++i) {
+      const UnitType& t = c.units[i % 2];
+      // The profile's turn rates, none, and any up to 4 radians a tick
+      // (past pi the rate angle wraps), some climb rates beside the profile's.
+      const int kind = static_cast<int>(rng.below(4));
+      const double turn = kind == 0   ? rng.uniform(0, 4)
+                          : kind == 1 ? (rng.below(4) == 0 ? 0.0 : rng.uniform(0, 0.5))
+                                      : t.turn_rate * world.dt;
+      limits[i] = {t.max_speed,
+                   t.acceleration * world.dt,
+                   std::cos(turn),
+                   std::sin(turn),
+                   rng.below(3) == 0 ? rng.uniform(0, 30) : t.climb_rate,
+                   turn};
+      Eigen::Vector3d h(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+      const int start = static_cast<int>(rng.below(8));
+      if (start == 0) h = {0, 0, rng.below(2) ? 1.0 : -1.0};  // vertical: flattened to +x
+      if (start == 1) h.z() = 0;                              // level already
+      h.normalize();
+      if (start == 2) h.z() = -0.0;  // level with a negative zero, kept as it is
+      s.hx[i] = h.x(), s.hy[i] = h.y(), s.hz[i] = h.z();
+      s.px[i] = rng.uniform(-16100, 26100), s.py[i] = rng.uniform(-16000, 26000);
+      if (rng.below(6) == 0) s.px[i] = world.max.x() - rng.uniform(0, 3);  // at a wall
+      // Below ground, below the aim's floor of 2, in the air, above the box.
+      const double z_kinds[] = {rng.uniform(-100, 0), rng.uniform(0, 2), rng.uniform(2, 1000),
+                                rng.uniform(1000, 1100)};
+      s.pz[i] = z_kinds[rng.below(4)];
+      s.speed[i] = rng.uniform(0, t.max_speed);
+      if (rng.below(5) == 0) s.alive[i] = 0;
+    }
+    SkirmishState scalar = s, lanes = s;
+    MotionTable table;
+    table.assign(limits);
+    std::vector<double> fx(n), fy(n), fz(n);
+    for (int tick = 0; tick < kTicks; ++tick) {
+      // A NaN altitude (a NaN field's, or 0 x inf with no one living) only
+      // on a round's last tick: one NaN source per result, so its bits do
+      // not depend on which operand of a commutative operation comes first.
+      const bool last = tick == kTicks - 1;
+      const int living = rng.below(8) == 0 ? 0 : 1 + static_cast<int>(rng.below(33));
+      const int side0 = living == 0 ? 0 : static_cast<int>(rng.below(living + 1));
+      scalar.alive_count = lanes.alive_count = {side0, living - side0};
+      for (int i = 0; i < n; ++i) {
+        // The current heading, level as the law makes it.
+        double hx = scalar.hx[i], hy = scalar.hy[i];
+        if (scalar.hz[i] != 0) {
+          const double hn = std::sqrt(hx * hx + hy * hy);
+          hx = hn > 0 ? hx / hn : 1.0, hy = hn > 0 ? hy / hn : 0.0;
+        }
+        const double scale = rng.uniform(0.01, 100);
+        const double up = rng.uniform(-5, 5);
+        fx[i] = rng.uniform(-5, 5), fy[i] = rng.uniform(-5, 5), fz[i] = up;
+        switch (rng.below(12)) {
+          case 0:  // no field
+            fx[i] = fy[i] = fz[i] = 0;
+            break;
+          case 1:  // exactly reversed, level or with a vertical part
+            fx[i] = -scale * hx, fy[i] = -scale * hy, fz[i] = rng.below(2) ? 0.0 : up;
+            break;
+          case 2:  // exactly reversed in 3D, from the heading as it was
+            fx[i] = -scale * scalar.hx[i], fy[i] = -scale * scalar.hy[i],
+            fz[i] = -scale * scalar.hz[i];
+            break;
+          case 3:  // straight up or down
+            fx[i] = fy[i] = 0;
+            break;
+          case 4:  // aligned
+            fx[i] = scale * hx, fy[i] = scale * hy;
+            break;
+          case 5:
+          case 6: {  // at the rate angle to the heading, to within a few ulps
+            const double a = std::atan2(limits[i].sin_turn, limits[i].cos_turn);
+            const double off = (rng.below(2) ? 1 : -1) * (a + (static_cast<int>(rng.below(9)) - 4) *
+                                                                  0x1p-52 * std::max(a, 1e-3));
+            const double phi = std::atan2(hy, hx) + off;
+            fx[i] = scale * std::cos(phi), fy[i] = scale * std::sin(phi);
+            if (rng.below(2)) fz[i] = 0;
+            break;
+          }
+          case 7: {  // non-finite across, a finite or infinite altitude part
+            const double v[] = {inf, -inf, nan};
+            (rng.below(2) ? fx[i] : fy[i]) = v[rng.below(3)];
+            if (rng.below(2)) fz[i] = rng.below(2) ? inf : -inf;
+            if (living == 0 && !last) fz[i] = up;  // 0 x inf is NaN
+            break;
+          }
+          case 8:  // a NaN or infinite altitude part only
+            fz[i] = last ? (rng.below(2) ? nan : inf) : (living > 0 ? -inf : up);
+            break;
+          case 9:  // tiny: squares underflow (some to zero: no heading to follow)
+            fx[i] *= 1e-161, fy[i] *= rng.below(2) ? 1e-161 : 1e-170,
+                fz[i] *= rng.below(2) ? 1e-150 : 1e-170;
+            break;
+          case 10:  // huge: the squares overflow (no field) or nearly
+            fx[i] *= rng.below(2) ? 1e200 : 1e150, fy[i] *= 1e150, fz[i] *= 1e150;
+            break;
+          default:  // any field
+            break;
+        }
+        if (scalar.alive[i])
+          ++turns[static_cast<int>(altitude_turn(scalar.hx[i], scalar.hy[i], scalar.hz[i], fx[i],
+                                                 fy[i], fz[i], limits[i]))];
+      }
+      for (int i = 0; i < n; ++i) {
+        if (!scalar.alive[i]) {
+          scalar.vx[i] = scalar.vy[i] = scalar.vz[i] = scalar.speed[i] = 0;
+          continue;
+        }
+        steer_and_move(scalar, i, limits[i], fx[i], fy[i], fz[i], world);
+      }
+      steer_and_move_all(lanes, table, fx, fy, fz, world);
+      for (auto member :
+           {&SkirmishState::px, &SkirmishState::py, &SkirmishState::pz, &SkirmishState::vx,
+            &SkirmishState::vy, &SkirmishState::vz, &SkirmishState::hx, &SkirmishState::hy,
+            &SkirmishState::hz, &SkirmishState::speed}) {
+        for (int i = 0; i < n; ++i) {
+          ASSERT_EQ(bits((lanes.*member)[i]), bits((scalar.*member)[i]))
+              << "unit " << i << " round " << round << " tick " << tick << ": "
+              << (lanes.*member)[i] << " against " << (scalar.*member)[i];
+          ++compared;
+        }
+      }
+    }
+  }
+  // Every way through the heading law was taken, many times.
+  for (int k = 0; k < static_cast<int>(Turn::kCount); ++k)
+    EXPECT_GE(turns[k], 20) << "turn case " << k;
+  EXPECT_EQ(compared, 10L * n * kRounds * kTicks);
 }
 
 }  // namespace
