@@ -344,32 +344,40 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   store(&s.speed[i], alive ? speed : zero);
 }
 
+// The altitude law's lane groups; returns the first unit left for the
+// scalar tail. Out of line, so that steer_and_move_all's paper loops compile
+// as they did before it (with this inlined, BM_SteerAll/default ran 6% slower).
+[[gnu::noinline]] int steer_altitude_all(SkirmishState& s, const MotionTable& lim, const double* fx,
+                                         const double* fy, const double* fz,
+                                         const WorldSpec& world) {
+  const int n = s.unit_count;
+  // steer_general's gain x living, one product per tick (the same bits).
+  const int living = s.alive_count[0] + s.alive_count[1];
+  const double lift = world.motion.altitude_gain * living;
+  int i = 0;
+  for (; i + lanes::kWideWidth <= n; i += lanes::kWideWidth)
+    steer_altitude_lanes<lanes::Wide>(s, lim, fx, fy, fz, world, lift, i);
+  for (; i + lanes::kWidth <= n; i += lanes::kWidth)
+    steer_altitude_lanes<lanes::Lanes>(s, lim, fx, fy, fz, world, lift, i);
+  return i;
+}
+
 }  // namespace
 
 void steer_and_move_all(SkirmishState& s, const MotionTable& lim, const std::vector<double>& fx_all,
                         const std::vector<double>& fy_all, const std::vector<double>& fz_all,
                         const WorldSpec& world) {
   const int n = s.unit_count;
-  const double* fx = fx_all.data();
-  const double* fy = fy_all.data();
-  const double* fz = fz_all.data();
   // Two combinations of the laws have a lane version; the others, and the
   // units past the last whole group of four, go unit by unit.
+  const int lane_end = world.motion.is_paper_default() ? n : 0;
   int i = 0;
-  if (world.motion.is_paper_default()) {
-    for (; i + lanes::kWideWidth <= n; i += lanes::kWideWidth)
-      steer_paper_lanes<lanes::Wide>(s, lim, fx, fy, fz, world, i);
-    for (; i + lanes::kWidth <= n; i += lanes::kWidth)
-      steer_paper_lanes<lanes::Lanes>(s, lim, fx, fy, fz, world, i);
-  } else if (has_altitude_lanes(world.motion)) {
-    // steer_general's gain x living, one product per tick (the same bits).
-    const int living = s.alive_count[0] + s.alive_count[1];
-    const double lift = world.motion.altitude_gain * living;
-    for (; i + lanes::kWideWidth <= n; i += lanes::kWideWidth)
-      steer_altitude_lanes<lanes::Wide>(s, lim, fx, fy, fz, world, lift, i);
-    for (; i + lanes::kWidth <= n; i += lanes::kWidth)
-      steer_altitude_lanes<lanes::Lanes>(s, lim, fx, fy, fz, world, lift, i);
-  }
+  for (; i + lanes::kWideWidth <= lane_end; i += lanes::kWideWidth)
+    steer_paper_lanes<lanes::Wide>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), world, i);
+  for (; i + lanes::kWidth <= lane_end; i += lanes::kWidth)
+    steer_paper_lanes<lanes::Lanes>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), world, i);
+  if (has_altitude_lanes(world.motion))
+    i = steer_altitude_all(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), world);
   for (; i < n; ++i) {
     if (!s.alive[i]) {
       s.vx[i] = s.vy[i] = s.vz[i] = s.speed[i] = 0;
