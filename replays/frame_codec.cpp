@@ -5,6 +5,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "replays/replay_format.hpp"
+
 namespace micro3d::replay {
 namespace {
 
@@ -38,13 +40,24 @@ std::optional<std::int64_t> FrameCodec::displacement(std::int64_t v) const {
   return std::llround(d);  // independent of the rounding mode, as the format requires
 }
 
-FrameCodec::FrameCodec(int units, const Quantisation& q, double dt)
+FrameCodec::FrameCodec(int units, const Quantisation& q, double dt, std::uint32_t version)
     : units_(units),
       q_(q),
-      displacement_per_velocity_(dt * grid_scale(q.position_bits) * grid_step(q.velocity_bits)) {
+      tracked_(version >= format::kTrackedPositionVersion),
+      displacement_per_velocity_(dt * grid_scale(q.position_bits) * grid_step(q.velocity_bits)),
+      // Scalings by powers of two: exact (an infinite K stays infinite, and
+      // the first displacement is then refused as before).
+      sub_displacement_per_velocity_(displacement_per_velocity_ * grid_scale(kSubBits)),
+      // Half a velocity step's displacement (K / 2 steps), rounded, plus one
+      // sub-step for the rounding of each tick's displacement; capped so
+      // that no sum of the track overflows 64 bits.
+      loose_margin_(std::llround(std::fmin(displacement_per_velocity_ * grid_scale(kSubBits - 1),
+                                           kMaxQuantised / 2)) +
+                    1) {
   for (auto& c : last_) c.assign(units, 0);
   for (auto& c : before_) c.assign(units, 0);
   alive_.assign(units, 1);
+  tracks_.assign(units, {});
 }
 
 int FrameCodec::alive_count() const {
@@ -82,6 +95,52 @@ std::int64_t FrameCodec::predict(int channel, int i) const {
   const std::int64_t linear = 2 * a - b;
   if (channel == kCooldown) return std::clamp<std::int64_t>(linear, 0, 1ll << q_.cooldown_bits);
   return linear;
+}
+
+// Every quantity below is an int64 sub-step count: positions are below
+// 2^53 steps, so below 2^61 sub-steps; a displacement is below 2^53
+// sub-steps and the loose margin at most 2^52 + 1, so no sum reaches 2^63.
+std::optional<std::int64_t> FrameCodec::predict_position(int axis, int i, std::int64_t v,
+                                                         Track& moved) const {
+  if (!tracked_) {  // versions 1 and 2: last + D(v)
+    const std::optional<std::int64_t> d = displacement(v);
+    if (!d) return std::nullopt;
+    return last_[kPx + axis][i] + *d;
+  }
+  const double d = static_cast<double>(v) * sub_displacement_per_velocity_;
+  if (!(std::fabs(d) < kMaxQuantised)) return std::nullopt;
+  const std::int64_t ds = std::llround(d);  // independent of the rounding mode
+  const Track& t = tracks_[i][axis];
+  moved.loose_lo = t.loose_lo + ds - loose_margin_;
+  moved.loose_hi = t.loose_hi + ds + loose_margin_;
+  moved.tight_lo = std::max(t.tight_lo + ds - 1, moved.loose_lo);
+  moved.tight_hi = std::min(t.tight_hi + ds + 1, moved.loose_hi);
+  if (moved.tight_lo > moved.tight_hi)  // the velocity was not exact: fall back on loose
+    moved.tight_lo = moved.loose_lo, moved.tight_hi = moved.loose_hi;
+  // The tight track's midpoint, rounded half up (a floor shift, C++20).
+  return (moved.tight_lo + moved.tight_hi + (std::int64_t{1} << kSubBits)) >> (kSubBits + 1);
+}
+
+// The stored position z says the truth is within half a step of it.
+void FrameCodec::observe_position(int axis, int i, const Track& moved, std::int64_t z) {
+  const std::int64_t half = std::int64_t{1} << (kSubBits - 1);
+  const std::int64_t lo = z * (std::int64_t{1} << kSubBits) - half;
+  const std::int64_t hi = z * (std::int64_t{1} << kSubBits) + half;
+  Track& t = tracks_[i][axis];
+  t.loose_lo = std::max(moved.loose_lo, lo), t.loose_hi = std::min(moved.loose_hi, hi);
+  if (t.loose_lo > t.loose_hi) t.loose_lo = lo, t.loose_hi = hi;
+  t.tight_lo = std::max(moved.tight_lo, t.loose_lo),
+  t.tight_hi = std::min(moved.tight_hi, t.loose_hi);
+  if (t.tight_lo > t.tight_hi) t.tight_lo = t.loose_lo, t.tight_hi = t.loose_hi;
+}
+
+// A key frame: nothing known but the stored positions.
+void FrameCodec::reset_tracks(int i, const std::array<std::int64_t, kChannels>& now) {
+  const std::int64_t half = std::int64_t{1} << (kSubBits - 1);
+  for (int axis = 0; axis < 3; ++axis) {
+    const std::int64_t z = now[kPx + axis] * (std::int64_t{1} << kSubBits);
+    tracks_[i][axis] = {z - half, z + half, z - half, z + half};
+  }
 }
 
 void FrameCodec::shift(int i, const std::array<std::int64_t, kChannels>& now) {
@@ -187,6 +246,7 @@ void FrameCodec::write_key_units(const Frame& f, ByteWriter& out) {
     for (int c = 0; c < kChannels; ++c) out.svarint(now[c]);
     for (int c = 0; c < kChannels; ++c) last_[c][i] = now[c];
     shift(i, now);
+    reset_tracks(i, now);
   }
 }
 
@@ -200,7 +260,14 @@ void FrameCodec::write_delta_units(const Frame& f, ByteWriter& out) {
     const std::array<std::int64_t, kChannels> now = quantised(f, i);
     for (int c = 0; c < kChannels; ++c) {
       std::int64_t prediction = predict(c, i);
-      if (c >= kPx && c <= kPz) prediction = last_[c][i] + displacement(now[c - kPx]).value();
+      if (c >= kPx && c <= kPz) {
+        const int axis = c - kPx;
+        Track moved;
+        const std::optional<std::int64_t> p = predict_position(axis, i, now[kVx + axis], moved);
+        if (!p) throw std::invalid_argument("replay writer: velocity too large for the format");
+        prediction = *p;
+        if (tracked_) observe_position(axis, i, moved, now[c]);
+      }
       residuals_.push_back(now[c] - prediction);
     }
     shift(i, now);
@@ -312,6 +379,7 @@ std::span<const std::uint8_t> FrameCodec::read_residual_mask(ByteReader& in) {
 void FrameCodec::read_unit(ByteReader& in, bool key, int i, std::span<const std::uint8_t> mask,
                            std::size_t& k) {
   std::array<std::int64_t, kChannels> now{};
+  Track moved;  // this axis's track over the tick (tracked positions)
   for (int c = 0; c < kChannels; ++c) {
     const std::uint64_t at = in.offset();
     std::int64_t residual = 0;
@@ -326,15 +394,19 @@ void FrameCodec::read_unit(ByteReader& in, bool key, int i, std::span<const std:
       ++k;
       prediction = predict(c, i);
       if (c >= kPx && c <= kPz) {
-        const auto d = displacement(now[c - kPx]);
-        if (!d) in.fail_at(at, "velocity out of range");
-        prediction = last_[c][i] + *d;
+        const int axis = c - kPx;
+        const std::optional<std::int64_t> p = predict_position(axis, i, now[kVx + axis], moved);
+        if (!p) in.fail_at(at, "velocity out of range");
+        prediction = *p;
       }
     }
     now[c] = add_checked(in, at, prediction, residual);
+    if (tracked_ && !key && c >= kPx && c <= kPz) observe_position(c - kPx, i, moved, now[c]);
   }
-  if (key)
+  if (key) {
     for (int c = 0; c < kChannels; ++c) last_[c][i] = now[c];
+    reset_tracks(i, now);
+  }
   shift(i, now);
 }
 

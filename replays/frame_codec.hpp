@@ -19,7 +19,9 @@ namespace micro3d::replay {
 
 class FrameCodec {
  public:
-  FrameCodec(int units, const Quantisation& q, double dt);
+  // `version`: the file's format version, which chooses the position
+  // predictor (format::kTrackedPositionVersion onwards: tracked intervals).
+  FrameCodec(int units, const Quantisation& q, double dt, std::uint32_t version);
 
   // Appends the record of `frame` (whose tick follows the previous frame's)
   // and its events. Values of units dead before this tick are not stored:
@@ -52,8 +54,27 @@ class FrameCodec {
   void read_unit(ByteReader& in, bool key, int unit, std::span<const std::uint8_t> mask,
                  std::size_t& mask_bit);
 
+  // Version 3's position predictor (docs/REPLAY_FORMAT.md, "Predictors"):
+  // per unit and axis, where the true position can lie, in sub-steps of
+  // 2^-kSubBits position steps. `loose` widens by the velocity grid's
+  // rounding each tick, so it holds the truth; `tight` assumes the stored
+  // velocity exact (a climb at the climb rate, level flight, a stop), and
+  // locks onto the phase of a motion the grid cannot represent exactly.
+  struct Track {
+    std::int64_t loose_lo = 0, loose_hi = 0, tight_lo = 0, tight_hi = 0;
+  };
+  static constexpr int kSubBits = 8;
+
   std::array<std::int64_t, kChannels> quantised(const Frame& frame, int unit) const;
   std::int64_t predict(int channel, int unit) const;
+  // The position's prediction from this frame's quantised velocity `v` on
+  // the same axis, by the file version's rule (nullopt: a velocity too
+  // large, from a damaged file); `moved` receives the unit's track carried
+  // over the tick, for observe_position (tracked versions only).
+  std::optional<std::int64_t> predict_position(int axis, int unit, std::int64_t v,
+                                               Track& moved) const;
+  void observe_position(int axis, int unit, const Track& moved, std::int64_t z);
+  void reset_tracks(int unit, const std::array<std::int64_t, kChannels>& now);
   int bits_of(int channel) const;
   std::optional<std::int64_t> displacement(std::int64_t velocity) const;
   void shift(int unit, const std::array<std::int64_t, kChannels>& now);
@@ -61,7 +82,11 @@ class FrameCodec {
 
   int units_;
   Quantisation q_;
-  double displacement_per_velocity_;  // position steps per velocity step over one tick
+  bool tracked_;                          // version 3 onwards: the tracked position predictor
+  double displacement_per_velocity_;      // position steps per velocity step over one tick
+  double sub_displacement_per_velocity_;  // the same in sub-steps (exactly 2^kSubBits times)
+  std::int64_t loose_margin_;             // the loose track's widening per tick, in sub-steps
+  std::vector<std::array<Track, 3>> tracks_;
   std::array<std::vector<std::int64_t>, kChannels> last_, before_;  // the previous two frames
   std::vector<std::uint8_t> alive_;                                 // after the previous frame
   std::vector<std::uint8_t> alive_before_;  // scratch: alive_ as the current frame began

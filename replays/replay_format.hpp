@@ -15,9 +15,12 @@ namespace micro3d::replay::format {
 // went through a text-mode transfer is recognised as damaged.
 inline constexpr std::array<std::uint8_t, 8> kMagic = {0x89, 'M', '3', 'R', '\r', '\n', 0x1A, '\n'};
 inline constexpr std::array<std::uint8_t, 4> kFooterMagic = {'M', '3', 'R', 'E'};
-inline constexpr std::uint32_t kVersion = 2;
+inline constexpr std::uint32_t kVersion = 3;
 // The oldest version this reader still reads (1: sides without a label).
 inline constexpr std::uint32_t kOldestVersion = 1;
+// The first version whose positions are predicted from tracked intervals
+// (docs/REPLAY_FORMAT.md, "Predictors"); before it, last + D(v).
+inline constexpr std::uint32_t kTrackedPositionVersion = 3;
 inline constexpr int kHeaderBytes = 16;    // magic, version, CRC
 inline constexpr int kFooterBytes = 16;    // index offset, magic, CRC
 inline constexpr int kChunkOverhead = 12;  // tag, length, CRC

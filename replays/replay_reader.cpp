@@ -166,7 +166,7 @@ void ReplayReader::read_chunk(int index, std::vector<Frame>& frames, std::vector
   // the payload allows is damage, caught before allocating the frames.
   if (static_cast<std::uint64_t>(e.frames) * 3 > r.remaining() + 3)
     r.fail_at(at, "more frames than the chunk can hold");
-  FrameCodec codec(static_cast<int>(meta_.units.size()), q_, meta_.dt);
+  FrameCodec codec(static_cast<int>(meta_.units.size()), q_, meta_.dt, version_);
   frames.resize(e.frames);
   for (int k = 0; k < e.frames; ++k)
     codec.decode(r, k == 0, e.first_tick + k, frames[k], shots, deaths);

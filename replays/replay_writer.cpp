@@ -7,7 +7,7 @@ namespace micro3d::replay {
 
 ReplayWriter::ReplayWriter(std::string path, Metadata meta, int chunk_frames)
     : meta_(std::move(meta)),
-      codec_(static_cast<int>(meta_.units.size()), q_, meta_.dt),
+      codec_(static_cast<int>(meta_.units.size()), q_, meta_.dt, format::kVersion),
       chunk_frames_(chunk_frames) {
   if (chunk_frames_ < 1 || chunk_frames_ > format::kMaxChunkFrames)
     throw std::invalid_argument("replay writer: chunk_frames out of range");

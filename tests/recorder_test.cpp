@@ -170,14 +170,13 @@ TEST(Recorder, SetupSurvivesTheMetadata) {
   EXPECT_EQ(b.controllers[1].text, a.controllers[1].text);
 }
 
-// Bytes per unit-tick on average over the paper's skirmishes (its training
-// scenarios at the full tick limit, with hand-written, random and baseline
-// controllers). The format was asked for 16 and achieves 3.25 (the
-// predictors leave most residuals zero); the bound of 3.5 keeps that, so a
-// predictor that stops predicting fails here.
-TEST(Recorder, PaperSkirmishesTakeAtMostThreeAndAHalfBytesPerUnitTick) {
+// Bytes per unit-tick on average over a profile's paper skirmishes (its
+// training scenarios at the full tick limit, with hand-written, random and
+// baseline controllers against the baseline).
+double bytes_per_unit_tick(const SimConfig& c, const char* name) {
   std::mt19937_64 rng(11);
-  std::vector<ControllerSource> players = {kiting_source(), baseline_source(test::paper_config())};
+  std::vector<ControllerSource> players = {params_source(c.dir + "/controllers/kiting.yaml"),
+                                           baseline_source(c)};
   for (int k = 0; k < 3; ++k) {
     std::string bits(226, '0');
     for (char& b : bits) b = rng() & 1 ? '1' : '0';
@@ -187,7 +186,7 @@ TEST(Recorder, PaperSkirmishesTakeAtMostThreeAndAHalfBytesPerUnitTick) {
   const std::string path = temp_path("size.m3r");
   for (const auto& player : players) {
     for (const char* scenario : {"clump-vs-clump", "zealot-cloud", "vulture-cloud"}) {
-      record(setup_for(scenario, 1, 0, player), path);
+      record(setup_from_config(c, scenario, 1, 0, {player, baseline_source(c)}), path);
       replay::ReplayReader reader(path);
       bytes += reader.file_size();
       unit_ticks +=
@@ -196,10 +195,25 @@ TEST(Recorder, PaperSkirmishesTakeAtMostThreeAndAHalfBytesPerUnitTick) {
   }
   fs::remove(path);
   const double per_unit_tick = static_cast<double>(bytes) / unit_ticks;
-  std::printf("paper skirmishes: %.2f bytes per unit-tick (%llu bytes, %llu unit-ticks)\n",
-              per_unit_tick, static_cast<unsigned long long>(bytes),
-              static_cast<unsigned long long>(unit_ticks));
-  EXPECT_LE(per_unit_tick, 3.5);
+  std::printf("%s: %.2f bytes per unit-tick (%llu bytes, %llu unit-ticks)\n", name, per_unit_tick,
+              static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(unit_ticks));
+  return per_unit_tick;
+}
+
+// The format was asked for 16 and achieves 3.18 since version 3 (3.32 with
+// version 2's positions; the predictors leave most residuals zero); the
+// bound of 3.5 keeps that, so a predictor that stops predicting fails here.
+TEST(Recorder, PaperSkirmishesTakeAtMostThreeAndAHalfBytesPerUnitTick) {
+  EXPECT_LE(bytes_per_unit_tick(test::paper_config(), "paper skirmishes"), 3.5);
+}
+
+// The same under configs/fidelity/, whose altitude moves at the climb rate
+// (0.2 a tick, a phase the position grid cannot hold): 3.36 since version
+// 3's tracked positions, 3.61 with version 2's last + D(v).
+TEST(Recorder, FidelitySkirmishesTakeAtMostThreeAndAHalfBytesPerUnitTick) {
+  const SimConfig fidelity = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/fidelity");
+  ASSERT_EQ(fidelity.world.motion.vertical_law, MotionRules::VerticalLaw::kAltitudeTarget);
+  EXPECT_LE(bytes_per_unit_tick(fidelity, "fidelity skirmishes"), 3.5);
 }
 
 }  // namespace

@@ -165,11 +165,38 @@ TEST(ReplayFormat, RoundTripKeepsEverythingWithinTheGrid) {
   EXPECT_EQ(back.deaths[0].tick, 77);
 }
 
+// FNV-1a over everything a replay's frames and events hold, on the grids
+// the file stores them on: equal digests, the same decoded replay.
+std::uint64_t frames_digest(const Replay& r) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  auto mix = [&h](std::int64_t v) {
+    for (int k = 0; k < 8; ++k)
+      h = (h ^ ((static_cast<std::uint64_t>(v) >> (8 * k)) & 0xFF)) * 0x100000001b3ull;
+  };
+  auto q = [](double v) { return std::llround(v * 65536); };  // every grid is at most 2^16 here
+  for (const Frame& f : r.frames) {
+    mix(f.tick);
+    for (const auto* v :
+         {&f.px, &f.py, &f.pz, &f.vx, &f.vy, &f.vz, &f.hx, &f.hy, &f.hz, &f.hp, &f.cooldown})
+      for (double x : *v) mix(q(x));
+    for (std::uint8_t a : f.alive) mix(a);
+    for (int s = 0; s < kSides; ++s) {
+      mix(f.im_cell[s]);
+      for (double x : f.im_target[s]) mix(q(x));
+    }
+  }
+  for (const Shot& s : r.shots) mix(s.tick), mix(s.shooter), mix(s.target), mix(q(s.damage));
+  for (const Death& d : r.deaths) mix(d.tick), mix(d.unit);
+  return h;
+}
+
 // A file of version 1's writer (micro3d before side labels: `micro3d
 // simulate --scenario random --seed 1 --ticks 20 --record`) still reads, its
 // sides without labels and a member-less metadata.
 TEST(ReplayFormat, VersionOneFilesStillRead) {
   const Replay r = load_replay(MICRO3D_TEST_DATA_DIR "/replay-v1.m3r");
+  // What version 2's reader decoded from it, before version 3.
+  EXPECT_EQ(frames_digest(r), 0xf74d3dfc0521c78cull);
   EXPECT_EQ(r.meta.scenario, "random");
   EXPECT_EQ(r.meta.seed, 1u);
   EXPECT_EQ(r.frames.size(), 21u);
@@ -184,6 +211,62 @@ TEST(ReplayFormat, VersionOneFilesStillRead) {
   EXPECT_EQ(side_composition(r.meta, 1), "30 FZealot");
   EXPECT_EQ(short_side_names(r.meta)[0], "FVultures");
   EXPECT_EQ(short_side_names(r.meta)[1], "FZealots");
+}
+
+// A file of version 2's writer (positions predicted as last + D(v): `micro3d
+// simulate --scenario vulture-cloud --seed 2 --ticks 150 --params
+// configs/controllers/kiting.yaml --config-dir configs/fidelity --record`;
+// two chunks, shots, a death, units climbing at the climb rate) decodes to
+// what version 2's reader decoded.
+TEST(ReplayFormat, VersionTwoFilesStillRead) {
+  ReplayReader reader(MICRO3D_TEST_DATA_DIR "/replay-v2.m3r");
+  EXPECT_EQ(reader.version(), 2u);
+  const Replay r = load_replay(MICRO3D_TEST_DATA_DIR "/replay-v2.m3r");
+  EXPECT_EQ(r.frames.size(), 151u);
+  EXPECT_EQ(r.deaths.size(), 1u);
+  EXPECT_EQ(r.meta.sides[0].label, "kiting.yaml");
+  EXPECT_EQ(frames_digest(r), 0x646aa46340fd566bull);
+}
+
+// The writer writes version 3; its positions follow tracked intervals, so a
+// unit climbing 0.2 a tick (51.2 position steps: a phase the grid cannot
+// hold, which last + D(v) missed one tick in five) costs after a few ticks
+// no more position residuals than one standing still.
+TEST(ReplayFormat, VersionThreeTracksAConstantClimb) {
+  auto one_unit = [](double climb_per_tick) {
+    Replay r = constructed_replay(1, 100);
+    r.meta.units = {{0, 0}};
+    r.meta.tick_limit = 255;
+    r.shots.clear(), r.deaths.clear();
+    r.frames.clear();
+    for (int t = 0; t < 256; ++t) {
+      Frame f;
+      f.resize(1);
+      f.tick = t;
+      f.px[0] = 500.3, f.py[0] = 400.7, f.pz[0] = 10.013 + climb_per_tick * t;
+      f.vz[0] = t > 0 ? climb_per_tick / 0.1 : 0;
+      f.hx[0] = 1, f.hp[0] = 80, f.alive[0] = 1;
+      r.frames.push_back(f);
+    }
+    r.summary = {255, {1, 0}, {0, 0}, {80, 0}, -1, 0, 1};
+    return r;
+  };
+  const std::string climbing = temp_path("climb.m3r"), standing = temp_path("stand.m3r");
+  save_replay(climbing, one_unit(0.2), 256);
+  save_replay(standing, one_unit(0), 256);
+  EXPECT_EQ(ReplayReader(climbing).version(), 3u);
+  const std::vector<std::uint8_t> header = read_bytes(climbing);
+  EXPECT_EQ(header[8], 3);
+  const Replay back = load_replay(climbing);
+  for (int t = 0; t < 256; ++t)
+    ASSERT_LE(std::fabs(back.frames[t].pz[0] - (10.013 + 0.2 * t)), 1.0 / 512) << t;
+  // The same metadata and events, and a first vz residual of one byte: the
+  // rest is the climb's position residuals, a handful while the phase locks.
+  const auto extra = static_cast<std::int64_t>(fs::file_size(climbing)) -
+                     static_cast<std::int64_t>(fs::file_size(standing));
+  EXPECT_LE(extra, 8) << "a climb costs " << extra << " bytes over 255 ticks";
+  fs::remove(climbing);
+  fs::remove(standing);
 }
 
 TEST(ReplayFormat, SidesAreDescribedByUnitsAndController) {
