@@ -1,8 +1,9 @@
 // Whole 33-unit skirmishes (3 vultures against 30 zealots) on one thread,
 // reported as unit-ticks per second: the number that bounds how fast
-// evolution can go, under configs/ (the shipped profile) and under
-// configs/fidelity/ (FastEcslent's vertical physics), whose ratio is what
-// stays comparable between machines. Run: build/benchmarks/sim_benchmark
+// evolution can go, under configs/ (the shipped default, FastEcslent's
+// vertical physics) and under configs/paper-words/ (the 3D-heading law, the
+// default until issue 16), whose ratio is what stays comparable between
+// machines. Run: build/benchmarks/sim_benchmark
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -23,9 +24,10 @@ const SimConfig& config() {
   return c;
 }
 
-// configs/fidelity/: the altitude-target motion law (docs/MODEL.md, "Movement").
-const SimConfig& fidelity_config() {
-  static const SimConfig c = load_sim_config(MICRO3D_CONFIG_DIR "/fidelity");
+// configs/paper-words/: the paper's 3D-heading motion law (docs/MODEL.md,
+// "Movement"); configs/ has the altitude-target law.
+const SimConfig& paper_words_config() {
+  static const SimConfig c = load_sim_config(MICRO3D_CONFIG_DIR "/paper-words");
   return c;
 }
 
@@ -81,9 +83,9 @@ void BM_BaselineVsBaseline(benchmark::State& state, const char* scenario) {
   run_skirmishes(state, config(), scenario, [](std::uint64_t) { return config().baseline; });
 }
 
-// The same skirmishes under configs/fidelity/.
-void BM_FidelityRandomChromosomes(benchmark::State& state, const char* scenario) {
-  run_skirmishes(state, fidelity_config(), scenario, random_chromosome);
+// The same skirmishes under configs/paper-words/.
+void BM_PaperWordsRandomChromosomes(benchmark::State& state, const char* scenario) {
+  run_skirmishes(state, paper_words_config(), scenario, random_chromosome);
 }
 
 BENCHMARK_CAPTURE(BM_RandomChromosomes, clump_vs_clump, "clump-vs-clump")
@@ -94,11 +96,11 @@ BENCHMARK_CAPTURE(BM_RandomChromosomes, vulture_cloud, "vulture-cloud")
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BaselineVsBaseline, clump_vs_clump, "clump-vs-clump")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FidelityRandomChromosomes, clump_vs_clump, "clump-vs-clump")
+BENCHMARK_CAPTURE(BM_PaperWordsRandomChromosomes, clump_vs_clump, "clump-vs-clump")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FidelityRandomChromosomes, zealot_cloud, "zealot-cloud")
+BENCHMARK_CAPTURE(BM_PaperWordsRandomChromosomes, zealot_cloud, "zealot-cloud")
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FidelityRandomChromosomes, vulture_cloud, "vulture-cloud")
+BENCHMARK_CAPTURE(BM_PaperWordsRandomChromosomes, vulture_cloud, "vulture-cloud")
     ->Unit(benchmark::kMillisecond);
 
 // The pair loop alone: one tick's potential fields with every unit alive and
@@ -128,8 +130,8 @@ BENCHMARK(BM_FieldsOnlyTick);
 // Movement alone: 33 units (a vulture, then zealots, alternately) steered by
 // fields that swing by up to 90 degrees a tick, so that some units snap to
 // the field and others turn at the limit, as in a skirmish's melee; the
-// fields repeat every 64 ticks. Under configs/ the paper's laws run on lanes;
-// under configs/fidelity/ the altitude-target law.
+// fields repeat every 64 ticks. Under configs/ the altitude-target law runs
+// on lanes; under configs/paper-words/ the paper's 3D-heading laws.
 void BM_SteerAll(benchmark::State& state, const SimConfig& (*profile)()) {
   const SimConfig& c = profile();
   constexpr int kUnits = 33, kTicks = 64;
@@ -175,7 +177,7 @@ void BM_SteerAll(benchmark::State& state, const SimConfig& (*profile)()) {
       benchmark::Counter(static_cast<double>(unit_ticks), benchmark::Counter::kIsRate);
 }
 BENCHMARK_CAPTURE(BM_SteerAll, default, config);
-BENCHMARK_CAPTURE(BM_SteerAll, fidelity, fidelity_config);
+BENCHMARK_CAPTURE(BM_SteerAll, paper_words, paper_words_config);
 
 // One influence-map rebuild over 30 clumped zealots, by radius r (cells).
 void BM_InfluenceMapBuild(benchmark::State& state, InfluenceMap::FillPolicy policy) {

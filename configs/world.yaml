@@ -1,3 +1,9 @@
+# The shipped default (docs/MODEL.md, "Profiles"; docs/RESULTS.md, issue
+# 16): the paper's words, with FastEcslent's vertical physics in the motion
+# section (a horizontal heading; the altitude climbs at r_c = 2 units/s
+# toward an aim set by the field), the reading of "a climb rate, r_c, of 2"
+# that the authors' engine decides and that met the most of the paper's
+# claims. configs/paper-words/ keeps the 3D-heading reading.
 # The arena and the clock (docs/MODEL.md, "World").
 world:
   # x, y, altitude. The paper bounds only the altitude (0 to 1000); x and y
@@ -48,13 +54,14 @@ motion:
   # heading (altitude follows a 3D heading, vertical speed bounded by the
   # climb rate) | altitude-target (a horizontal heading; altitude moves at the
   # climb rate toward z + altitude_gain n F_z, n the living units)
-  vertical_law: heading
+  # The default: altitude-target, FastEcslent's (docs/RESULTS.md, issue 16).
+  vertical_law: altitude-target
   altitude_gain: 10         # altitude-target only; FastEcslent's deltaAltitude, (max - min altitude) / 100
-  altitude_aim_floor: 0     # altitude-target only: its aim is at least this (FastEcslent's micro.cpp: 2)
+  altitude_aim_floor: 2     # altitude-target only: its aim is at least this (FastEcslent's micro.cpp: 2)
   # box (the altitude is clamped to the world box after each move) | none
   # (not clamped: FastEcslent's physics3D1.cpp discards its clamp; x and y
   # stay clamped to the box)
-  altitude_clamp: box
+  altitude_clamp: none
   # none | coast (within arrival_radius of an influence-map target the
   # desired heading and altitude are held: FastEcslent's Micro::done())
   arrival: none

@@ -236,7 +236,7 @@ void steer_paper_lanes(SkirmishState& s, const MotionTable& lim, const double* f
 
 // The combination steer_altitude_lanes computes: the paper's desired speed
 // and rate turn with FastEcslent's horizontal heading and altitude target
-// (configs/fidelity/), the altitude clamped to the box or not.
+// (configs/, the default), the altitude clamped to the box or not.
 bool has_altitude_lanes(const MotionRules& rules) {
   return rules.speed_law == MotionRules::SpeedLaw::kDesiredSpeed &&
          rules.turn_law == MotionRules::TurnLaw::kRate &&

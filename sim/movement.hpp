@@ -8,7 +8,7 @@
 //   geometric regain after a stop), a Slerp turn (a fraction of the remaining
 //   angle), a horizontal heading with an altitude that climbs toward a target
 //   at the climb rate. The altitude law with the paper's speed and rate turn
-//   (configs/fidelity/) runs on lanes too; the other combinations through
+//   (configs/, the default) runs on lanes too; the other combinations through
 //   the scalar steer_and_move.
 #include <vector>
 

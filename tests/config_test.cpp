@@ -63,7 +63,9 @@ const char* kGoodUnits = R"(units:
 )";
 
 TEST(Config, ShippedConfigsLoad) {
-  const SimConfig& c = test::paper_config();
+  const SimConfig& c = test::default_config();
+  EXPECT_EQ(c.world.motion.vertical_law, MotionRules::VerticalLaw::kAltitudeTarget);
+  EXPECT_EQ(test::paper_config().world.motion.vertical_law, MotionRules::VerticalLaw::kHeading);
   EXPECT_EQ(c.world.dt, 0.1);
   EXPECT_EQ(c.world.tick_limit, 3000);
   EXPECT_EQ(c.world.max.z(), 1000.0);
@@ -81,7 +83,11 @@ TEST(Config, ShippedConfigsLoad) {
   EXPECT_EQ(z.hits_per_attack, 2);
   EXPECT_EQ(z.weapon_range, 15);  // melee
   EXPECT_EQ(z.weapon_cooldown, 1.24);
-  EXPECT_EQ(v.climb_rate * c.world.dt, 2.0);  // the paper's r_c = 2 per tick
+  // The paper's r_c = 2: units per second toward the altitude aim in the
+  // default (FastEcslent's climbrate x dtime), per tick in the paper-words
+  // profile's 3D-heading reading.
+  EXPECT_EQ(v.climb_rate, 2.0);
+  EXPECT_EQ(test::paper_config().units[0].climb_rate * c.world.dt, 2.0);
   EXPECT_GE(c.scenarios.size(), 4u);
   load_controller(c.dir + "/controllers/kiting.yaml");
 }
@@ -205,11 +211,11 @@ TEST(Config, FastEcslentEngineProfileLoads) {
   EXPECT_EQ(engine.scenarios[1].groups[1].shape, Shape::kSpread);
 }
 
-// The fidelity profile is configs/ with FastEcslent's vertical physics and
-// nothing else (docs/MODEL.md, "Profiles").
-TEST(Config, FidelityProfileChangesOnlyTheVerticalPhysics) {
+// The shipped default is the paper-words profile with FastEcslent's vertical
+// physics and nothing else (docs/MODEL.md, "Profiles").
+TEST(Config, TheDefaultChangesOnlyTheVerticalPhysicsOfThePapersWords) {
   const SimConfig& paper = test::paper_config();
-  const SimConfig f = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/fidelity");
+  const SimConfig& f = test::default_config();
   EXPECT_EQ(f.world.motion.vertical_law, MotionRules::VerticalLaw::kAltitudeTarget);
   EXPECT_EQ(f.world.motion.altitude_gain, 10.0);
   EXPECT_EQ(f.world.motion.altitude_aim_floor, 2.0);

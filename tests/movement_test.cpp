@@ -235,7 +235,7 @@ std::uint64_t bits(double v) {
   return std::bit_cast<std::uint64_t>(v);
 }
 
-// The lane version of the altitude-target law (configs/fidelity/: desired
+// The lane version of the altitude-target law (configs/, the default: desired
 // speed, rate turn, altitude_clamp none; and the box clamp) gives
 // steer_general's bits on every unit, over many random states and fields
 // and the edge cases: zero, non-finite, tiny and huge fields, fields exactly
@@ -244,7 +244,7 @@ std::uint64_t bits(double v) {
 // below the aim's floor and below ground, dead units, no one living (a lift
 // of 0).
 TEST(Movement, AltitudeLaneVersionMatchesTheScalarBitForBit) {
-  const SimConfig c = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/fidelity");
+  const SimConfig& c = test::default_config();
   ASSERT_EQ(c.world.motion.vertical_law, MotionRules::VerticalLaw::kAltitudeTarget);
   ASSERT_EQ(c.world.motion.turn_law, MotionRules::TurnLaw::kRate);
   ASSERT_EQ(c.world.motion.speed_law, MotionRules::SpeedLaw::kDesiredSpeed);

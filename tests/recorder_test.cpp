@@ -207,13 +207,14 @@ TEST(Recorder, PaperSkirmishesTakeAtMostThreeAndAHalfBytesPerUnitTick) {
   EXPECT_LE(bytes_per_unit_tick(test::paper_config(), "paper skirmishes"), 3.5);
 }
 
-// The same under configs/fidelity/, whose altitude moves at the climb rate
-// (0.2 a tick, a phase the position grid cannot hold): 3.36 since version
-// 3's tracked positions, 3.61 with version 2's last + D(v).
-TEST(Recorder, FidelitySkirmishesTakeAtMostThreeAndAHalfBytesPerUnitTick) {
-  const SimConfig fidelity = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/fidelity");
-  ASSERT_EQ(fidelity.world.motion.vertical_law, MotionRules::VerticalLaw::kAltitudeTarget);
-  EXPECT_LE(bytes_per_unit_tick(fidelity, "fidelity skirmishes"), 3.5);
+// The same under the shipped default (configs/: FastEcslent's vertical
+// physics), whose altitude moves at the climb rate (0.2 a tick, a phase the
+// position grid cannot hold): 3.36 since version 3's tracked positions,
+// 3.61 with version 2's last + D(v).
+TEST(Recorder, DefaultSkirmishesTakeAtMostThreeAndAHalfBytesPerUnitTick) {
+  const SimConfig& shipped = test::default_config();
+  ASSERT_EQ(shipped.world.motion.vertical_law, MotionRules::VerticalLaw::kAltitudeTarget);
+  EXPECT_LE(bytes_per_unit_tick(shipped, "default skirmishes"), 3.5);
 }
 
 }  // namespace

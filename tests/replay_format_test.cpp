@@ -215,9 +215,9 @@ TEST(ReplayFormat, VersionOneFilesStillRead) {
 
 // A file of version 2's writer (positions predicted as last + D(v): `micro3d
 // simulate --scenario vulture-cloud --seed 2 --ticks 150 --params
-// configs/controllers/kiting.yaml --config-dir configs/fidelity --record`;
-// two chunks, shots, a death, units climbing at the climb rate) decodes to
-// what version 2's reader decoded.
+// configs/controllers/kiting.yaml --record` under the vertical physics of
+// the default, then configs/fidelity/; two chunks, shots, a death, units climbing at the climb
+// rate) decodes to what version 2's reader decoded.
 TEST(ReplayFormat, VersionTwoFilesStillRead) {
   ReplayReader reader(MICRO3D_TEST_DATA_DIR "/replay-v2.m3r");
   EXPECT_EQ(reader.version(), 2u);

@@ -5,6 +5,11 @@
 namespace micro3d::test {
 
 const SimConfig& paper_config() {
+  static const SimConfig config = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/paper-words");
+  return config;
+}
+
+const SimConfig& default_config() {
   static const SimConfig config = load_sim_config(MICRO3D_TEST_CONFIG_DIR);
   return config;
 }

@@ -8,8 +8,12 @@
 
 namespace micro3d::test {
 
-// configs/ of the source tree, loaded once.
+// configs/paper-words/ of the source tree (the paper's words throughout,
+// the 3D-heading reading of the climb rate), loaded once: the unit tests'
+// model, fixed whatever the shipped default reads.
 const SimConfig& paper_config();
+// configs/ of the source tree (the shipped default), loaded once.
+const SimConfig& default_config();
 
 // A controller with every field off.
 ControllerParams zero_controller(TargetRule rule = TargetRule::kNearestEnemy);

@@ -1,9 +1,9 @@
 # The fidelity sweep (issue 16, docs/SWEEP.md, docs/RESULTS.md): every
 # reading of the paper that the authors' engine (FastEcslent) decides
 # otherwise, and the opponent chain, as two-level factors. The first level of
-# each factor is configs/ as shipped (the paper's words); the second is the
-# engine's (docs/MODEL.md names the FastEcslent file of each). 16 factors in
-# 32 cells: a two-level fractional factorial of resolution IV (main effects
+# each factor is configs/ as shipped (the paper's words, with FastEcslent's
+# vertical physics since issue 16); the second is the other reading
+# (docs/MODEL.md names the FastEcslent file of each). 16 factors in 32 cells: a two-level fractional factorial of resolution IV (main effects
 # are not aliased with two-factor interactions; two-factor interactions are
 # aliased in chains with one another, listed in effects.csv).
 #
@@ -36,12 +36,12 @@ factors:
         world.yaml: {motion.turn_law: slerp}
         units.yaml: {units.FVulture.turn_rate: 5.5, units.FZealot.turn_rate: 5.5}
   vertical:
-    description: horizontal heading, altitude aimed at z + 10 n F_z (at least 2), climb 2 units/s, no altitude clamp (micro.cpp, physics3D1.cpp)
+    description: horizontal heading, altitude aimed at z + 10 n F_z (at least 2), climb 2 units/s, no altitude clamp (micro.cpp, physics3D1.cpp; the shipped default since issue 16), against the paper-words profile's 3D heading with a climb of 20 units/s
     levels:
-      heading:
       altitude-target:
-        world.yaml: {motion.vertical_law: altitude-target, motion.altitude_gain: 10, motion.altitude_aim_floor: 2, motion.altitude_clamp: none}
-        units.yaml: {units.FVulture.climb_rate: 2, units.FZealot.climb_rate: 2}
+      heading:
+        world.yaml: {motion.vertical_law: heading, motion.altitude_aim_floor: 0, motion.altitude_clamp: box}
+        units.yaml: {units.FVulture.climb_rate: 20, units.FZealot.climb_rate: 20}
   targeting:
     description: weapons fire at the closest enemy ever recorded (distanceMgr.cpp)
     levels:

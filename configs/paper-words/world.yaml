@@ -1,9 +1,8 @@
-# The fidelity profile (docs/MODEL.md, "Profiles"; docs/RESULTS.md, issue
-# 16): configs/ (the paper's words) with FastEcslent's vertical physics, the
-# one reading that changed here, in this file's motion section and in
-# units.yaml's climb rates. The best combination measured, with the paper's
-# opponent chain: micro3d experiment paper --scale full --chain paper
-# --config-dir configs/fidelity. The other files are configs/'s (links).
+# The paper-words profile (docs/MODEL.md, "Profiles"; docs/RESULTS.md, issue
+# 16): the shipped default until issue 16, the paper's words throughout with
+# the altitude following a 3D heading (vertical speed bounded by a climb rate
+# of 20 units/s). --config-dir configs/paper-words. The other files are
+# configs/'s (links).
 # The arena and the clock (docs/MODEL.md, "World").
 world:
   # x, y, altitude. The paper bounds only the altitude (0 to 1000); x and y
@@ -54,14 +53,13 @@ motion:
   # heading (altitude follows a 3D heading, vertical speed bounded by the
   # climb rate) | altitude-target (a horizontal heading; altitude moves at the
   # climb rate toward z + altitude_gain n F_z, n the living units)
-  # This profile: altitude-target, FastEcslent's (docs/RESULTS.md, issue 16).
-  vertical_law: altitude-target
+  vertical_law: heading
   altitude_gain: 10         # altitude-target only; FastEcslent's deltaAltitude, (max - min altitude) / 100
-  altitude_aim_floor: 2     # altitude-target only: its aim is at least this (FastEcslent's micro.cpp: 2)
+  altitude_aim_floor: 0     # altitude-target only: its aim is at least this (FastEcslent's micro.cpp: 2)
   # box (the altitude is clamped to the world box after each move) | none
   # (not clamped: FastEcslent's physics3D1.cpp discards its clamp; x and y
   # stay clamped to the box)
-  altitude_clamp: none
+  altitude_clamp: box
   # none | coast (within arrival_radius of an influence-map target the
   # desired heading and altitude are held: FastEcslent's Micro::done())
   arrival: none
