@@ -13,6 +13,7 @@ option(MICRO3D_NATIVE "Tune for this machine's CPU (-march=native)" ON)
 option(MICRO3D_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MICRO3D_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MICRO3D_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MICRO3D_PYTHON "Build the Python module (python/) when pybind11, Python 3 and NumPy are found" ON)
 
 # Bit-identical results are a feature: no fused multiply-add contraction and no
 # fast-math, so vector width and instruction selection never change a result.
@@ -30,6 +31,32 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+
+# The Python module (python/, issue 27) links the libraries into a shared
+# object, so they are compiled position-independent when it is built;
+# -fno-semantic-interposition keeps GCC inlining across functions as it does
+# without -fPIC (the same bits either way: -ffp-contract=off above).
+set(MICRO3D_PYTHON_FOUND OFF)
+if(MICRO3D_PYTHON)
+  # Debian's interpreter, whose dist-packages hold python3-numpy and
+  # pybind11: the python3 first on a PATH may be a pyenv one with neither.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_FOUND AND Python3_NumPy_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+    set(MICRO3D_PYTHON_FOUND ON)
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    add_compile_options(-fno-semantic-interposition)
+    message(STATUS "micro3d: the Python module, for ${Python3_EXECUTABLE} (pybind11 ${pybind11_VERSION})")
+  else()
+    message(STATUS "micro3d: no Python module (needs pybind11-dev, python3-dev and python3-numpy; "
+                   "scripts/setup installs them)")
+  endif()
+endif()
 
 # Where the programs look for configs/ when neither --config-dir nor
 # MICRO3D_CONFIG_DIR says otherwise.
@@ -52,6 +79,10 @@ add_subdirectory(render)
 if(MICRO3D_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# After enable_testing: python/ adds its pytest run as a ctest test.
+if(MICRO3D_PYTHON_FOUND)
+  add_subdirectory(python)
 endif()
 if(MICRO3D_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -32,16 +32,4 @@ CLI::Validator seed_validator() {
       "SEED", "seed");
 }
 
-void require_writable_location(const std::string& path) {
-  namespace fs = std::filesystem;
-  fs::path dir = fs::path(path).parent_path();
-  if (dir.empty()) dir = ".";
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec))
-    throw InputError(path + ": the directory " + dir.string() + " does not exist");
-  if (::access(dir.c_str(), W_OK) != 0)
-    throw InputError(path + ": the directory " + dir.string() + " is not writable");
-  if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file");
-}
-
 }  // namespace micro3d

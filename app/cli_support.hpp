@@ -2,6 +2,8 @@
 // What every micro3d subcommand shares: exit codes and option helpers.
 #include <string>
 
+#include "base/atomic_file.hpp"
+
 namespace CLI {
 class App;
 class Validator;
@@ -23,9 +25,6 @@ CLI::Validator seed_validator();
 // Adds --config-dir to `app`, storing into `dir`.
 void add_config_dir_option(CLI::App& app, std::string& dir);
 
-// Throws InputError unless a file can be created at `path` (its directory
-// exists and is writable): checked before long work starts, so a typo in an
-// output path costs nothing.
-void require_writable_location(const std::string& path);
+// require_writable_location, which the commands call before long work.
 
 }  // namespace micro3d

@@ -59,20 +59,6 @@ struct Inputs {
   std::string what;  // where they came from: "random, seed 1" or a file, for the summary
 };
 
-// "training" is 0 random scenarios; "random:N" is N.
-int random_scenario_count(const std::string& spec) {
-  if (spec == "training") return 0;
-  if (spec.rfind("random:", 0) == 0) {
-    const std::string n = spec.substr(7);
-    if (!n.empty() && n.size() <= 6 &&
-        std::all_of(n.begin(), n.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
-        std::stoi(n) >= 1)
-      return std::stoi(n);
-  }
-  throw InputError("--scenarios '" + spec +
-                   "': expected training or random:N (N from 1 to 999999)");
-}
-
 // One 226-bit chromosome a line; blank lines and # comments are skipped.
 std::vector<Genome> read_chromosome_file(const std::string& path) {
   std::istringstream in(read_file(path));
@@ -101,16 +87,6 @@ std::vector<Genome> read_front_genomes(const std::string& path) {
   }
   if (genomes.empty()) throw InputError(path + ": no members");
   return genomes;
-}
-
-// Every genome must have the experiment's length (a block per unit type).
-void check_genome_lengths(const std::vector<Genome>& genomes, int bits, const std::string& what) {
-  for (std::size_t k = 0; k < genomes.size(); ++k) {
-    if (static_cast<int>(genomes[k].size()) != bits)
-      throw InputError(what + ": chromosome " + std::to_string(k + 1) + " has " +
-                       std::to_string(genomes[k].size()) + " bits; the experiment's have " +
-                       std::to_string(bits));
-  }
 }
 
 Inputs load_inputs(const EvaluateOptions& o) {
@@ -144,19 +120,6 @@ Inputs load_inputs(const EvaluateOptions& o) {
     in.what = "random, seed " + std::to_string(in.seed);
   }
   return in;
-}
-
-// --opponent replaces the experiment's fixed controller, read by the loader
-// the experiment file's fixed_controller uses (and simulate --opponent).
-void apply_opponent(const EvaluateOptions& o, ExperimentSpec& e) {
-  if (o.opponent.empty()) return;
-  if (o.opponent_member.empty()) {
-    e.fixed = {FixedController::Kind::kParams, o.opponent, "", "", ""};
-    return;
-  }
-  const std::string front =
-      fs::is_directory(o.opponent) ? (fs::path(o.opponent) / "front.csv").string() : o.opponent;
-  e.fixed = {FixedController::Kind::kFront, front, o.opponent_member, "", ""};
 }
 
 std::string opponent_text(const ExperimentSpec& e) {
@@ -250,10 +213,12 @@ void run_evaluate(const EvaluateOptions& o) {
   if (given != 1) throw InputError("give one of --chromosomes, --front or --random");
   if (!o.opponent_member.empty() && o.opponent.empty())
     throw InputError("--opponent-member needs --opponent (a front file or run directory)");
-  const int random_scenarios = random_scenario_count(o.scenarios);
+  const int random_scenarios = evaluation_scenario_count(o.scenarios);
   if (!o.csv.empty()) require_writable_location(o.csv);
   Inputs in = load_inputs(o);
-  apply_opponent(o, in.experiment);
+  // --opponent replaces the experiment's fixed controller, read by the loader
+  // the experiment file's fixed_controller uses (and simulate --opponent).
+  replace_fixed_controller(in.experiment, o.opponent, o.opponent_member);
   const int threads = o.threads > 0 ? o.threads : default_thread_count();
   const std::unique_ptr<MicroProblem> problem = make_micro_problem(
       in.sim, evaluation_problem_spec(in.sim, in.experiment, random_scenarios, in.seed, threads));

@@ -96,38 +96,11 @@ void print_outcome(const SimulateOptions& opt, const SkirmishModel& model, const
 void run_simulate(const SimulateOptions& opt) {
   const SimConfig config = load_sim_config(resolve_config_dir(opt.config_dir));
   const ScenarioSpec& scenario = find_scenario(config, opt.scenario);
-  // Each controller is read here first so that its errors name its file.
-  auto check = [&](const std::string& name, const ControllerSource& source, int side) {
-    parse_side_controller(name, source.text, config.units, side_composition(scenario, side).types,
-                          chromosome_reading(config.world));
-  };
-  ControllerSource player = baseline_source(config);
-  if (!opt.chromosome.empty()) {
-    try {
-      const std::vector<std::uint8_t> bits = parse_chromosome_blocks(opt.chromosome);
-      const bool one_block = bits.size() == static_cast<std::size_t>(kChromosomeBits);
-      const std::vector<int> types = side_composition(scenario, kPlayer).types;
-      decode_side(bits, one_block ? std::span<const int>{} : std::span<const int>(types),
-                  chromosome_reading(config.world));
-    } catch (const InputError& e) {
-      std::string_view message = e.what();
-      if (message.starts_with("chromosome: ")) message.remove_prefix(12);
-      throw InputError("--chromosome: " + std::string(message));
-    }
-    player = chromosome_source(opt.chromosome);
-  }
-  if (!opt.params.empty()) {
-    player = params_source(opt.params);
-    check(opt.params, player, kPlayer);
-  }
-  ControllerSource opponent = baseline_source(config);
-  if (!opt.opponent.empty()) {
-    opponent = params_source(opt.opponent);
-    check(opt.opponent, opponent, kOpponent);
-  }
+  const std::array<ControllerSource, kSideCount> controllers =
+      skirmish_controllers(config, scenario, opt.chromosome, opt.params, opt.opponent);
   if (!opt.record.empty()) require_writable_location(opt.record);
   const SkirmishSetup setup =
-      setup_from_config(config, opt.scenario, opt.seed, opt.ticks, {player, opponent});
+      setup_from_config(config, opt.scenario, opt.seed, opt.ticks, controllers);
   const PreparedSkirmish p = prepare(setup, config.dir);
   std::unique_ptr<ReplayRecorder> recorder;
   if (!opt.record.empty())

@@ -11,6 +11,8 @@
 #include <system_error>
 #include <vector>
 
+#include "base/input_error.hpp"
+
 namespace micro3d {
 namespace {
 
@@ -118,6 +120,18 @@ int remove_abandoned_temporaries(const std::string& dir) {
   int removed = 0;
   for (const fs::path& p : found) removed += fs::remove(p, ec) ? 1 : 0;
   return removed;
+}
+
+void require_writable_location(const std::string& path) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(path).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec))
+    throw InputError(path + ": the directory " + dir.string() + " does not exist");
+  if (::access(dir.c_str(), W_OK) != 0)
+    throw InputError(path + ": the directory " + dir.string() + " is not writable");
+  if (fs::is_directory(path, ec)) throw InputError(path + ": is a folder, not a file");
 }
 
 }  // namespace micro3d

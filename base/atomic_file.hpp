@@ -51,6 +51,11 @@ class AtomicFile {
 // A whole file at once: AtomicFile, write, commit.
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
+// Throws InputError unless a file can be created at `path` (its directory
+// exists and is writable, and no folder is in the way): checked before long
+// work starts, so a typo in an output path costs nothing.
+void require_writable_location(const std::string& path);
+
 // Whether `name` (a file name, no directory) is an AtomicFile temporary:
 // NAME.tmp.PID.N, with or without a kept extension.
 bool is_temporary_name(std::string_view name);

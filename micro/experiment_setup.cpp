@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <filesystem>
 
 #include "base/digest.hpp"
 #include "base/input_error.hpp"
@@ -177,6 +178,41 @@ MicroProblemSpec evaluation_problem_spec(const SimConfig& sim, const ExperimentS
   random.scenarios.assign(random_scenarios, "random");
   random.placements = Placements::kOnce;
   return make_problem_spec(sim, random, seed, threads);
+}
+
+int evaluation_scenario_count(const std::string& spec) {
+  if (spec == "training") return 0;
+  if (spec.rfind("random:", 0) == 0) {
+    const std::string n = spec.substr(7);
+    if (!n.empty() && n.size() <= 6 &&
+        std::all_of(n.begin(), n.end(), [](char c) { return c >= '0' && c <= '9'; }) &&
+        std::stoi(n) >= 1)
+      return std::stoi(n);
+  }
+  throw InputError("--scenarios '" + spec +
+                   "': expected training or random:N (N from 1 to 999999)");
+}
+
+void check_genome_lengths(const std::vector<Genome>& genomes, int bits, const std::string& what) {
+  for (std::size_t k = 0; k < genomes.size(); ++k) {
+    if (static_cast<int>(genomes[k].size()) != bits)
+      throw InputError(what + ": chromosome " + std::to_string(k + 1) + " has " +
+                       std::to_string(genomes[k].size()) + " bits; the experiment's have " +
+                       std::to_string(bits));
+  }
+}
+
+void replace_fixed_controller(ExperimentSpec& e, const std::string& opponent,
+                              const std::string& member) {
+  if (opponent.empty()) return;
+  if (member.empty()) {
+    e.fixed = {FixedController::Kind::kParams, opponent, "", "", ""};
+    return;
+  }
+  const std::string front = std::filesystem::is_directory(opponent)
+                                ? (std::filesystem::path(opponent) / "front.csv").string()
+                                : opponent;
+  e.fixed = {FixedController::Kind::kFront, front, member, "", ""};
 }
 
 std::vector<Genome> random_genomes(int count, int bits, std::uint64_t seed) {

@@ -54,6 +54,23 @@ MicroProblemSpec make_problem_spec(const SimConfig& sim, const ExperimentSpec& e
 MicroProblemSpec evaluation_problem_spec(const SimConfig& sim, const ExperimentSpec& experiment,
                                          int random_scenarios, std::uint64_t seed, int threads);
 
+// The number of random scenarios an evaluation's scenario choice names:
+// "training" is 0 (the experiment's own), "random:N" is N (1 to 999999);
+// anything else throws InputError. `micro3d evaluate --scenarios` and the
+// Python module's evaluate(scenarios=...) read it here alike.
+int evaluation_scenario_count(const std::string& spec);
+
+// Throws InputError unless every genome has `bits` bits (a block per unit
+// type of the evolving side), naming `what` and the first one that differs.
+void check_genome_lengths(const std::vector<Genome>& genomes, int bits, const std::string& what);
+
+// Replaces the experiment's fixed controller by `opponent`: a parameter
+// file (explicit parameters or `chromosome: BITS`) when `member` is empty,
+// else member `member` of a front file or of a run directory's front.csv.
+// An empty `opponent` leaves it as it is (`micro3d evaluate --opponent`).
+void replace_fixed_controller(ExperimentSpec& experiment, const std::string& opponent,
+                              const std::string& member);
+
 // `count` random genomes of `bits` bits, every bit uniform: bit k of genome
 // g is the top bit of the (bits g + k)-th draw of xoshiro256** seeded with
 // derive_seed(seed, 1), the stream (and order) of a run's generation 0, so

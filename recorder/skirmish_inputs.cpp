@@ -5,7 +5,12 @@
 
 #include <array>
 #include <filesystem>
+#include <span>
+#include <string_view>
 #include <utility>
+#include <vector>
+
+#include "sim/chromosome.hpp"
 
 namespace micro3d {
 namespace {
@@ -48,6 +53,43 @@ ControllerSource baseline_source(const SimConfig& config) {
 ControllerSource params_source(const std::string& path) {
   return {ControllerKind::kParams, read_text_file(path),
           std::filesystem::path(path).filename().string()};
+}
+
+std::array<ControllerSource, kSideCount> skirmish_controllers(const SimConfig& config,
+                                                              const ScenarioSpec& scenario,
+                                                              const std::string& chromosome,
+                                                              const std::string& params,
+                                                              const std::string& opponent) {
+  // Each controller is read here first so that its errors name its file.
+  auto check = [&](const std::string& name, const ControllerSource& source, int side) {
+    parse_side_controller(name, source.text, config.units, side_composition(scenario, side).types,
+                          chromosome_reading(config.world));
+  };
+  std::array<ControllerSource, kSideCount> sources{baseline_source(config),
+                                                   baseline_source(config)};
+  if (!chromosome.empty()) {
+    try {
+      const std::vector<std::uint8_t> bits = parse_chromosome_blocks(chromosome);
+      const bool one_block = bits.size() == static_cast<std::size_t>(kChromosomeBits);
+      const std::vector<int> types = side_composition(scenario, kPlayer).types;
+      decode_side(bits, one_block ? std::span<const int>{} : std::span<const int>(types),
+                  chromosome_reading(config.world));
+    } catch (const InputError& e) {
+      std::string_view message = e.what();
+      if (message.starts_with("chromosome: ")) message.remove_prefix(12);
+      throw InputError("--chromosome: " + std::string(message));
+    }
+    sources[kPlayer] = chromosome_source(chromosome);
+  }
+  if (!params.empty()) {
+    sources[kPlayer] = params_source(params);
+    check(params, sources[kPlayer], kPlayer);
+  }
+  if (!opponent.empty()) {
+    sources[kOpponent] = params_source(opponent);
+    check(opponent, sources[kOpponent], kOpponent);
+  }
+  return sources;
 }
 
 SkirmishSetup setup_from_config(const SimConfig& config, const std::string& scenario,

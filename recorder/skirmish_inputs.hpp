@@ -32,6 +32,19 @@ ControllerSource baseline_source(const SimConfig& config);  // "baseline AI"
 // labelled by its file name.
 ControllerSource params_source(const std::string& path);
 
+// The two controllers `micro3d simulate` plays (and the Python module's
+// simulate and Skirmish): the player's from `chromosome` (226 bits, or a
+// block per type of the scenario's player side) or the parameter file
+// `params`, the opponent's from the parameter file `opponent`, each the
+// baseline when empty. Each is checked against `scenario`'s sides first, so
+// that an error names its input ("--chromosome: ...", or the file), as
+// InputError.
+std::array<ControllerSource, kSideCount> skirmish_controllers(const SimConfig& config,
+                                                              const ScenarioSpec& scenario,
+                                                              const std::string& chromosome,
+                                                              const std::string& params,
+                                                              const std::string& opponent);
+
 struct SkirmishSetup {
   std::string world_text, units_text, scenarios_text;
   int tick_limit = 0;  // 0: world.yaml's

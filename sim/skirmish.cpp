@@ -280,7 +280,7 @@ void Skirmish::move_units() {
   steer_and_move_all(state_, motion_table_, fx_, fy_, fz_, model_.world);
 }
 
-void Skirmish::step() {
+void Skirmish::step(SteeringOverride* steering) {
   if (finished()) return;
   SkirmishState& s = state_;
   s.shots.clear();
@@ -289,6 +289,7 @@ void Skirmish::step() {
   if (s.tick % model_.world.im_rebuild_interval == 0 && rebuild_now) update_influence_targets();
   gather_blocks();
   compute_fields();
+  if (steering) steering->steer(s, fx_, fy_, fz_);
   if (model_.world.weapons.targeting == WeaponRules::Targeting::kClosestEver) {
     // FastEcslent's DistanceMgr lowers each unit's record and never raises it.
     for (int i = 0; i < s.unit_count; ++i) {

@@ -42,13 +42,31 @@ class SkirmishObserver {
   virtual void on_end(const SkirmishModel&, const SkirmishState&, const Outcome&) {}
 };
 
+// Overrides units' desired directions for one tick (Skirmish::step's
+// argument), for controllers that live outside the simulator (the Python
+// module's step API, python/). steer() is called after the potential fields
+// have set every unit's desired direction for this tick and before the
+// weapons fire and the units move; fx, fy, fz hold those directions (one
+// entry per unit, indexed as the state's arrays) and it may overwrite any of
+// them. Movement reads a direction as the fields' own: its heading is the
+// direction, the desired speed follows from the angle to the current
+// heading (sim/movement.hpp), and a zero vector keeps the heading and asks
+// for speed 0. Without an override, step() costs one null test more.
+class SteeringOverride {
+ public:
+  virtual ~SteeringOverride() = default;
+  virtual void steer(const SkirmishState& state, std::span<double> fx, std::span<double> fy,
+                     std::span<double> fz) = 0;
+};
+
 class Skirmish {
  public:
   // `model` must outlive the skirmish. Throws InputError for a placement of an
   // unknown unit type or side, or units not ordered side 0 then side 1.
   Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> units);
 
-  void step();
+  // One tick; `steering` (may be null) overrides desired directions in it.
+  void step(SteeringOverride* steering = nullptr);
   bool finished() const;
   // Steps until finished, telling `observer` (may be null) about each tick.
   Outcome run(SkirmishObserver* observer = nullptr);

@@ -2,7 +2,7 @@
 # Every library folder of the layout (scripts/check-layout has the same list),
 # the tests and the benchmarks.
 set(folders base sim replays loaders recorder nsga2 rundir micro cluster report render experiment app
-    tests benchmarks)
+    python tests benchmarks)
 set(sources)
 foreach(folder ${folders})
   file(GLOB_RECURSE found ${ROOT}/${folder}/*.cpp ${ROOT}/${folder}/*.hpp)

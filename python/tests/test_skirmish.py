@@ -1,0 +1,125 @@
+import numpy as np
+import pytest
+
+import micro3d
+from conftest import KITING, as_strings, random_chromosomes
+
+KEYS = ["positions", "velocities", "headings", "speed", "hp", "cooldown", "alive", "im_target",
+        "im_cell"]
+
+
+def assert_same_state(a, b):
+    assert a["tick"] == b["tick"]
+    for key in KEYS:
+        assert np.array_equal(a[key], b[key]), key  # bit for bit
+
+
+@pytest.mark.parametrize("scenario,seed,kwargs", [
+    ("vulture-cloud", 3, {"params": KITING}),
+    ("random", 12, {"chromosome": as_strings(random_chromosomes(1, seed=9))[0]}),
+    ("mixed-clumps", 2, {}),
+])
+def test_stepping_to_the_end_is_simulate(scenario, seed, kwargs):
+    s = micro3d.Skirmish(scenario, seed, **kwargs)
+    ticks = 0
+    while not s.done:
+        s.step()
+        ticks += 1
+    o = s.outcome()
+    ref = micro3d.simulate(scenario, seed=seed, record=True, **kwargs)
+    assert (o.ticks, o.winner, o.damage_done, o.survival) == (ref.ticks, ref.winner,
+                                                              ref.damage_done, ref.survival)
+    assert ticks == ref.ticks
+    assert np.array_equal(s.observe()["positions"], ref.positions[-1])
+    assert s.terminated != s.truncated
+
+
+@pytest.mark.parametrize("scenario,seed,kwargs", [
+    ("vulture-cloud", 3, {"params": KITING}),
+    ("random", 12, {"chromosome": as_strings(random_chromosomes(1, seed=9))[0]}),
+    ("mixed-clump-in-cloud", 4, {}),
+])
+def test_the_fields_own_directions_as_actions_change_nothing(scenario, seed, kwargs):
+    ref = micro3d.Skirmish(scenario, seed, **kwargs)
+    driven = micro3d.Skirmish(scenario, seed, **kwargs)
+    assert ref.field_directions is None
+    assert_same_state(ref.observe(), driven.observe())
+    while not ref.done:
+        expected = ref.step()
+        chosen = ref.field_directions
+        assert chosen.shape == (ref.player_units, 3)
+        got = driven.step(chosen.copy())
+        assert_same_state(got, expected)
+        assert np.array_equal(driven.field_directions, chosen)
+    assert driven.done
+    assert driven.outcome().damage_done == micro3d.simulate(scenario, seed=seed,
+                                                            **kwargs).damage_done
+
+
+def test_actions_steer_the_player_and_only_the_player():
+    ref = micro3d.Skirmish("clump-vs-clump", 7)
+    stop = micro3d.Skirmish("clump-vs-clump", 7)
+    n = stop.player_units
+    for _ in range(5):  # let both get up to speed under the baseline
+        ref.step()
+        stop.step()
+    before = stop.observe()
+    speeds = [before["speed"][:n]]
+    for _ in range(10):
+        ref.step()
+        speeds.append(stop.step(np.zeros((n, 3)))["speed"][:n])
+    speeds = np.array(speeds)
+    # a zero direction asks for speed 0: the player's units slow down tick after tick
+    assert (np.diff(speeds, axis=0) <= 0).all() and speeds[-1].sum() < speeds[0].sum()
+    # their headings are kept
+    assert np.array_equal(stop.observe()["headings"][:n], before["headings"][:n])
+    assert not np.array_equal(stop.observe()["positions"][:n], ref.observe()["positions"][:n])
+
+
+def test_a_direction_is_followed():
+    s = micro3d.Skirmish("clump-vs-clump", 7)
+    n = s.player_units
+    up = np.tile([0.0, 0.0, 1.0], (n, 1))
+    start = s.observe()["positions"][:n, 2]
+    for _ in range(30):
+        obs = s.step(up)
+    assert (obs["positions"][:n, 2] > start).all()
+    assert (obs["headings"][:n, 2] > 0.9).all()
+
+
+def test_reset_places_the_units_again():
+    s = micro3d.Skirmish("random", 5)
+    first = s.observe()
+    for _ in range(20):
+        s.step()
+    assert s.observe()["tick"] == 20
+    assert_same_state(s.reset(), first)
+    other = s.reset(seed=6)
+    assert other["tick"] == 0 and s.seed == 6
+    assert not np.array_equal(other["positions"], first["positions"])
+
+
+def test_observation_shapes_and_units():
+    s = micro3d.Skirmish("mixed-clumps", 2)
+    obs = s.observe()
+    units = len(s.unit_side)
+    assert obs["positions"].shape == obs["velocities"].shape == (units, 3)
+    assert obs["hp"].shape == obs["cooldown"].shape == obs["alive"].shape == (units,)
+    assert obs["alive"].all() and obs["im_target"].shape == (2, 3)
+    assert s.player_units == (s.unit_side == 0).sum() == 13
+    names = [t["name"] for t in micro3d.Config().unit_types]
+    assert {names[t] for t in s.unit_type[:13]} == {"FVulture", "FZealot"}
+
+
+def test_bad_actions_are_refused():
+    s = micro3d.Skirmish("clump-vs-clump", 7)
+    n = s.player_units
+    with pytest.raises(micro3d.InputError, match=rf"^actions: expected an array of shape \({n}, 3\)"):
+        s.step(np.zeros((n + 1, 3)))
+    bad = np.zeros((n, 3))
+    bad[1, 2] = np.nan
+    with pytest.raises(micro3d.InputError, match="^actions: row 1 is not finite$"):
+        s.step(bad)
+    assert s.observe()["tick"] == 0  # a refused step takes no tick
+    with pytest.raises(micro3d.InputError):
+        micro3d.Skirmish("nope", 1)
