@@ -38,12 +38,14 @@ def main():
     seconds = np.arange(r.positions.shape[0]) * r.metadata["dt"]
     types = [t["name"] for t in r.metadata["types"]]
     fig, (paths, hp) = plt.subplots(1, 2, figsize=(12, 5))
-    for unit in range(r.positions.shape[1]):
+    # the opponent first, so the player's few paths are drawn on top
+    for unit in sorted(range(r.positions.shape[1]), key=lambda u: -r.unit_side[u]):
         side = r.unit_side[unit]
         alive = r.alive[:, unit]
         last = np.nonzero(alive)[0][-1]  # its path ends where it died
         xy = r.positions[: last + 1, unit, :2]
-        paths.plot(xy[:, 0], xy[:, 1], color=COLOURS[side], lw=0.8, alpha=0.7)
+        paths.plot(xy[:, 0], xy[:, 1], color=COLOURS[side], lw=1.2 if side == 0 else 0.6,
+                   alpha=0.9 if side == 0 else 0.5)
         marker = "o" if alive[-1] else "x"
         paths.plot(*xy[-1], marker, color=COLOURS[side], ms=4)
     paths.set_aspect("equal")
