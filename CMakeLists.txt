@@ -37,7 +37,12 @@ find_package(Threads REQUIRED)
 # -fno-semantic-interposition keeps GCC inlining across functions as it does
 # without -fPIC (the same bits either way: -ffp-contract=off above).
 set(MICRO3D_PYTHON_FOUND OFF)
-if(MICRO3D_PYTHON)
+if(MICRO3D_PYTHON AND MICRO3D_SANITIZE)
+  # An ASan-built module cannot be loaded into a Python that was not (the
+  # sanitizer's runtime must come first): scripts/test --sanitize checks the
+  # C++ code, the plain build the module.
+  message(STATUS "micro3d: no Python module in a sanitizer build")
+elseif(MICRO3D_PYTHON)
   # Debian's interpreter, whose dist-packages hold python3-numpy and
   # pybind11: the python3 first on a PATH may be a pyenv one with neither.
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
