@@ -33,8 +33,14 @@ scene:
   hud: true
   hud_font_scale: 1.0
   hud_font: DejaVu Sans
+  min_unit_pixels: 20 # a unit is drawn at least this long, however far the camera
+  inset: top          # overview inset with the director: none, top, side (--inset: any camera)
+  inset_fraction: 0.24  # its width, of the frame's
+  timeline: true      # the event timeline under the HUD: deaths and the playhead
+  rings: false        # --rings: each player unit's weapon reach and cooldown
+  ring_alpha: 0.35
 camera:
-  mode: auto          # auto, orbit, top, side, iso, follow
+  mode: director      # director, auto, orbit, top, side, iso, follow
   elevation_degrees: 35
   azimuth_degrees: -60
   fov_degrees: 40
@@ -42,3 +48,41 @@ camera:
   smoothing_seconds: 1.5
   orbit_degrees_per_second: 6
   min_radius: 300     # world units
+  director:           # --camera director (docs/RENDER.md, "The director")
+    # A living unit's interest: its side's weight, times combat_multiplier when
+    # within reach_factor x the larger weapon range of an enemy, plus
+    # shot_weight per shot it fired and hit_weight per hit it took in the last
+    # event_seconds (game seconds); a unit that died in them scores
+    # death_weight at its last position. Units scoring frame_threshold or more
+    # are framed (the player side's always).
+    player_weight: 10
+    opponent_weight: 1
+    combat_multiplier: 10   # StarCraft observers weight units in combat x10
+    reach_factor: 1.5
+    shot_weight: 5
+    hit_weight: 5
+    death_weight: 20
+    event_seconds: 2
+    frame_threshold: 5
+    # Shots (video seconds): held at least min, at most max; after the
+    # minimum a shot changes when another frames the interest-weighted units
+    # reframe_gain times as close (event_gain after a death or the first
+    # shot fired since it began). Candidates: `azimuths` directions evenly
+    # around from azimuth_degrees, one view or a split screen (two views side
+    # by side), which must be split_penalty times closer to be chosen.
+    min_shot_seconds: 3
+    max_shot_seconds: 10
+    azimuths: 8
+    split_penalty: 2
+    reframe_gain: 0.75
+    event_gain: 0.95
+    # Framing: the framed units span at most `fill` of each axis of a view,
+    # never less than min_view_height world units tall; pans are smoothed
+    # exponentially over pan_seconds of video (the same at any fps); the next
+    # shot cuts instead when its target is cut_distance view heights away or
+    # it looks cut_degrees or more another way.
+    fill: 0.8
+    min_view_height: 500
+    pan_seconds: 0.6
+    cut_distance: 1
+    cut_degrees: 60

@@ -1,6 +1,7 @@
 #include "render/camera.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -47,6 +48,13 @@ Projected project(const Eigen::Matrix4d& vp, int width, int height, const Eigen:
   out.x = (nx + 1) * 0.5 * width;
   out.y = (1 - ny) * 0.5 * height;
   return out;
+}
+
+double drawn_unit_size(const Camera& c, int viewport_height, double size, double min_pixels) {
+  const double world_per_pixel = 2 * (c.eye - c.target).norm() *
+                                 std::tan(c.fov_y_degrees * std::numbers::pi / 360) /
+                                 viewport_height;
+  return std::max(size, min_pixels * world_per_pixel);
 }
 
 }  // namespace micro3d::render

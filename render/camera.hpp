@@ -29,4 +29,10 @@ struct Projected {
 Projected project(const Eigen::Matrix4d& view_projection, int width, int height,
                   const Eigen::Vector3d& point);
 
+// The length in world units a unit of `size` is drawn with in a viewport
+// `viewport_height` pixels tall: its size, or more so that at the camera's
+// target distance it is min_pixels long (a skirmish seen whole stays
+// legible). The scene and the camera log both use it.
+double drawn_unit_size(const Camera& camera, int viewport_height, double size, double min_pixels);
+
 }  // namespace micro3d::render

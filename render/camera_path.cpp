@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "render/director.hpp"
 #include "render/render_error.hpp"
 
 namespace micro3d::render {
@@ -59,6 +60,7 @@ Camera frame_camera(const CameraStyle& style, const Sphere& framed, const Sphere
   const double elevation = style.elevation_degrees * kDegrees;
   const double azimuth = style.azimuth_degrees * kDegrees;
   switch (style.mode) {
+    case CameraMode::kDirector:  // render/director.cpp
     case CameraMode::kAuto:
     case CameraMode::kFollow:
       return look(framed, elevation, azimuth, style);
@@ -78,7 +80,13 @@ Camera frame_camera(const CameraStyle& style, const Sphere& framed, const Sphere
 }  // namespace
 
 CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int fps, double speed,
-                       int frames) {
+                       int frames, double aspect) {
+  if (style.mode == CameraMode::kDirector) {
+    Direction d = direct(style, playback, fps, speed, frames, aspect);
+    framings_ = std::move(d.framings);
+    shots_ = std::move(d.shots);
+    return;
+  }
   const bool follow = style.mode == CameraMode::kFollow;
   const int units = static_cast<int>(playback.replay().meta.units.size());
   if (follow && (style.follow_unit < 0 || style.follow_unit >= units))
@@ -90,7 +98,7 @@ CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int f
   const double keep = std::exp(-1.0 / (fps * std::max(style.smoothing_seconds, 1e-3)));
   std::vector<Eigen::Vector3d> points;
   Sphere smooth;
-  cameras_.reserve(frames);
+  framings_.reserve(frames);
   for (int j = 0; j < frames; ++j) {
     const double t = j * speed / fps;
     Sphere target;
@@ -113,12 +121,23 @@ CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int f
     if (!follow)
       framed.radius =
           std::max(smooth.radius, (target.centre - smooth.centre).norm() + target.radius);
-    cameras_.push_back(frame_camera(style, framed, whole, static_cast<double>(j) / fps));
+    Framing f;
+    f.views[0].camera = frame_camera(style, framed, whole, static_cast<double>(j) / fps);
+    framings_.push_back(std::move(f));
   }
 }
 
+double frame_game_time(int frame, int frames, int fps, double speed, double duration) {
+  if (frame >= frames - 1) return duration;
+  return frame * speed / fps;
+}
+
+const Framing& CameraPath::framing(int frame) const {
+  return framings_[std::clamp<int>(frame, 0, static_cast<int>(framings_.size()) - 1)];
+}
+
 const Camera& CameraPath::at(int frame) const {
-  return cameras_[std::clamp<int>(frame, 0, static_cast<int>(cameras_.size()) - 1)];
+  return framing(frame).views[0].camera;
 }
 
 }  // namespace micro3d::render

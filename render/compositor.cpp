@@ -7,6 +7,7 @@
 
 #include "render/hud.hpp"
 #include "render/overlay.hpp"
+#include "render/overview.hpp"
 #include "render/render_error.hpp"
 #include "replays/replay_error.hpp"
 #include "replays/replay_reader.hpp"
@@ -29,22 +30,67 @@ struct FrameCairo {
   }
 };
 
+// Units in the overview are small marks, not the main view's legible minimum.
+constexpr double kInsetUnitPixels = 4;
+
+// The line between the two views of a split screen.
+void draw_divider(cairo_t* cr, const Viewport& right) {
+  cairo_save(cr);
+  cairo_set_source_rgba(cr, 0.02, 0.03, 0.05, 0.9);
+  cairo_rectangle(cr, right.x - 1.5, right.y, 3, right.height);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
 }  // namespace
 
-std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style) {
-  auto clip = std::make_unique<Clip>();
-  clip->path = path;
+bool shows_inset(const RenderStyle& style) {
+  if (style.inset == InsetMode::kNone) return false;
+  return style.inset_forced || style.camera.mode == CameraMode::kDirector;
+}
+
+Viewport view_viewport(const Viewport& tile, const View& view) {
+  const int x0 = static_cast<int>(std::lround(view.x0 * tile.width));
+  const int x1 = static_cast<int>(std::lround(view.x1 * tile.width));
+  return {tile.x + x0, tile.y, x1 - x0, tile.height};
+}
+
+Viewport inset_viewport(const Viewport& tile, const RenderStyle& style) {
+  const int w = std::max(16, static_cast<int>(std::lround(style.inset_fraction * tile.width)));
+  const int h = std::max(16, static_cast<int>(std::lround(double(w) * tile.height / tile.width)));
+  const int margin = std::max(2, static_cast<int>(std::lround(0.015 * tile.height)));
+  return {tile.x + tile.width - w - margin, tile.y + margin, w, h};
+}
+
+std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style, double aspect) {
+  replay::Replay replay;
   try {
-    clip->replay = replay::load_replay(path);
+    replay = replay::load_replay(path);
   } catch (const replay::ReplayError& e) {
     throw BadInput(e.what());
   }
+  auto clip = make_clip(std::move(replay), style, aspect);
+  clip->path = path;
+  return clip;
+}
+
+std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style, double aspect) {
+  auto clip = std::make_unique<Clip>();
+  clip->replay = std::move(replay);
   clip->playback = std::make_unique<Playback>(clip->replay, style);
   clip->frames =
       static_cast<int>(std::floor(clip->playback->duration() / style.speed * style.fps + 1e-9)) + 1;
   clip->hold = static_cast<int>(std::lround(style.hold_seconds * style.fps));
   clip->camera = std::make_unique<CameraPath>(style.camera, *clip->playback, style.fps, style.speed,
-                                              clip->frames);
+                                              clip->frames, aspect);
+  if (shows_inset(style)) {
+    CameraStyle overview = style.camera;
+    overview.mode = style.inset == InsetMode::kSide ? CameraMode::kSide : CameraMode::kTop;
+    overview.margin = 1.05;
+    overview.min_radius = 1;
+    clip->inset =
+        std::make_unique<CameraPath>(overview, *clip->playback, style.fps, style.speed, 1, aspect);
+  }
   return clip;
 }
 
@@ -92,8 +138,7 @@ Compositor::Compositor(const GlContext& gl, const RenderStyle& style, const Clip
 // The last frame shows the skirmish's very end (its outcome), even when the
 // end falls between two video frames.
 double Compositor::game_time(const Clip& clip, int frame) const {
-  if (frame >= clip.frames - 1) return clip.playback->duration();
-  return frame * style_.speed / style_.fps;
+  return frame_game_time(frame, clip.frames, style_.fps, style_.speed, clip.playback->duration());
 }
 
 void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
@@ -104,7 +149,13 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
     // A clip that ended holds its last frame.
     const int f = std::min(t.frame, t.clip->frames - 1);
     t.clip->playback->scene_at(game_time(*t.clip, f), frames_[k]);
-    scene_.draw(frames_[k], t.clip->camera->at(f), t.viewport);
+    const Framing& framing = t.clip->camera->framing(f);
+    for (int v = 0; v < framing.view_count; ++v)
+      scene_.draw(frames_[k], framing.views[v].camera, view_viewport(t.viewport, framing.views[v]),
+                  style_.min_unit_pixels);
+    if (t.clip->inset)
+      scene_.draw(frames_[k], t.clip->inset->at(0), inset_viewport(t.viewport, style_),
+                  kInsetUnitPixels);
   }
   scene_.read(out);
   FrameCairo fc(out);
@@ -112,7 +163,14 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
     const Tile& t = tiles[k];
     const int last = t.clip->frames - 1;
     const int f = std::min(t.frame, last);
-    draw_overlay(fc.cr, t.viewport, frames_[k], t.clip->camera->at(f), style_);
+    const Framing& framing = t.clip->camera->framing(f);
+    for (int v = 0; v < framing.view_count; ++v)
+      draw_overlay(fc.cr, view_viewport(t.viewport, framing.views[v]), frames_[k],
+                   framing.views[v].camera, style_);
+    if (framing.view_count > 1) draw_divider(fc.cr, view_viewport(t.viewport, framing.views[1]));
+    if (t.clip->inset)
+      draw_inset_frame(fc.cr, t.viewport, inset_viewport(t.viewport, style_), t.clip->inset->at(0),
+                       framing);
     if (t.label == Label::kNone || !style_.show_hud) continue;
     HudState hud = t.clip->playback->hud_at(game_time(*t.clip, f));
     if (t.frame < last) hud.outcome.clear();

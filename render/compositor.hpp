@@ -21,13 +21,28 @@ struct Clip {
   replay::Replay replay;
   std::unique_ptr<Playback> playback;
   std::unique_ptr<CameraPath> camera;
-  int frames = 0;  // video frames from game time 0 to the end
-  int hold = 0;    // frames the end is held after that (style.hold_seconds)
+  std::unique_ptr<CameraPath> inset;  // the overview's fixed camera; null: no inset
+  int frames = 0;                     // video frames from game time 0 to the end
+  int hold = 0;                       // frames the end is held after that (style.hold_seconds)
   int total() const { return frames + hold; }
 };
 
-// Reads and checks a replay (BadInput naming the file and byte offset).
-std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style);
+// Reads and checks a replay (BadInput naming the file and byte offset), for
+// tiles of width/height `aspect` (the director frames to it).
+std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style,
+                                double aspect = 16.0 / 9.0);
+// The same for a replay in memory (the tests').
+std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style,
+                                double aspect = 16.0 / 9.0);
+
+// Whether a style shows the overview inset: with the director unless
+// scene.inset is none, with another camera only when --inset asked.
+bool shows_inset(const RenderStyle& style);
+
+// The part of a tile one view of a framing fills.
+Viewport view_viewport(const Viewport& tile, const View& view);
+// The overview inset's place in a tile: its top-right corner.
+Viewport inset_viewport(const Viewport& tile, const RenderStyle& style);
 
 enum class Label { kHud, kTile, kNone };
 

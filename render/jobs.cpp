@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <memory>
 
+#include "render/camera_log.hpp"
 #include "render/compositor.hpp"
 #include "render/frame_sink.hpp"
 #include "render/gl_context.hpp"
@@ -52,18 +53,23 @@ int still_frame(double game_time, const RenderStyle& style, int frames) {
   return std::clamp(f, 0, frames - 1);
 }
 
-// Renders frames [0, count) of `tiles_at(j)` into the sink.
+// Renders frames [0, count) of `tiles_at(j)` into the sink, and logs each
+// tile's cameras (tile k is clip k).
 template <typename TilesAt>
-void play(Compositor& compositor, FrameSink& sink, int count, const OutputOptions& o,
-          const std::string& what, TilesAt tiles_at) {
+void play(Compositor& compositor, FrameSink& sink, CameraLog& log, const RenderStyle& style,
+          int count, const OutputOptions& o, const std::string& what, TilesAt tiles_at) {
   Image image;
   Progress progress(what, count, !o.quiet);
   for (int j = 0; j < count; ++j) {
-    compositor.render(tiles_at(j), image);
+    const std::vector<Tile> tiles = tiles_at(j);
+    compositor.render(tiles, image);
+    for (std::size_t k = 0; k < tiles.size(); ++k)
+      log.add(static_cast<int>(k), j, *tiles[k].clip, tiles[k].frame, tiles[k].viewport, style);
     sink.consume(image);
     progress.update(j + 1);
   }
   sink.finish();
+  log.finish();
   progress.finish();
 }
 
@@ -111,17 +117,18 @@ Card comparison_legend(const std::vector<const replay::Metadata*>& metas) {
 // all synchronised in game time and lasting as long as the longest.
 void render_clips(const std::vector<std::string>& paths, const RenderStyle& style,
                   const OutputOptions& o, const std::string& what) {
+  const std::vector<Viewport> tiles =
+      grid_viewports(static_cast<int>(paths.size()), style.width, style.height);
   std::vector<std::unique_ptr<Clip>> clips;
   int frames = 0;
-  for (const auto& p : paths) {
-    clips.push_back(load_clip(p, style));
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    clips.push_back(load_clip(paths[k], style, double(tiles[k].width) / tiles[k].height));
     frames = std::max(frames, clips.back()->total());
   }
   auto sink = open_sink(o, style);
+  CameraLog log(o.camera_log);
   auto gl = open_gl(o);
   Compositor compositor(*gl, style, *clips.front());
-  const std::vector<Viewport> tiles =
-      grid_viewports(static_cast<int>(clips.size()), style.width, style.height);
   const Label label = clips.size() == 1 ? Label::kHud : Label::kTile;
   if (clips.size() > 1 && style.show_hud) {
     std::vector<const replay::Metadata*> metas;
@@ -139,10 +146,10 @@ void render_clips(const std::vector<std::string>& paths, const RenderStyle& styl
   };
   if (o.frame_time >= 0) {
     const int f = still_frame(o.frame_time, style, frames);
-    play(compositor, *sink, 1, o, "still", [&](int) { return at(f); });
+    play(compositor, *sink, log, style, 1, o, "still", [&](int) { return at(f); });
     return;
   }
-  play(compositor, *sink, frames, o, what, at);
+  play(compositor, *sink, log, style, frames, o, what, at);
 }
 
 }  // namespace
@@ -246,6 +253,7 @@ Reel read_reel(const std::string& index_arg, const RenderStyle& style) {
 // two cards, 2 s for each caption.
 void play_reel(const Reel& reel, const RenderStyle& style, const OutputOptions& o) {
   auto sink = open_sink(o, style);
+  CameraLog log(o.camera_log);
   auto gl = open_gl(o);
   Compositor compositor(*gl, style, *reel.clips.front());
   const int title_frames = static_cast<int>(std::lround(2.5 * style.fps));
@@ -269,6 +277,7 @@ void play_reel(const Reel& reel, const RenderStyle& style, const OutputOptions& 
     emit(caption_frames);
     for (int j = 0; j < reel.clips[c]->total(); ++j) {
       compositor.render({{reel.clips[c].get(), j, full, Label::kHud}}, image);
+      log.add(static_cast<int>(c), done, *reel.clips[c], j, full, style);
       emit(1);
     }
   }
@@ -283,6 +292,7 @@ void play_reel(const Reel& reel, const RenderStyle& style, const OutputOptions& 
                   image);
   emit(title_frames);
   sink->finish();
+  log.finish();
   progress.finish();
 }
 

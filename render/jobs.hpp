@@ -15,6 +15,7 @@ struct OutputOptions {
   double frame_time = -1;  // --frame T: a still at game time T
   std::string png_frames;  // --png-frames DIR
   std::string raw;         // --raw -
+  std::string camera_log;  // --camera-log FILE.csv (render/camera_log.hpp)
   std::string gl = "auto";
   bool verbose = false;
   bool quiet = false;

@@ -22,10 +22,10 @@ using namespace micro3d::render;
 
 struct Common {
   std::string style_file = MICRO3D_RENDER_STYLE;
-  std::string size, camera, preset;
+  std::string size, camera, preset, inset;
   int fps = 0, crf = -1, follow = -1;
   double speed = 0;
-  bool im_targets = false, no_hud = false;
+  bool im_targets = false, no_hud = false, rings = false;
   OutputOptions out;
 };
 
@@ -52,6 +52,13 @@ void add_common(CLI::App& cmd, Common& c, bool still) {
       ->check(CLI::IsMember(micro3d::names_of(kCameraModeNames)));
   cmd.add_option("--follow", c.follow, "Unit to follow (with --camera follow)")
       ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--inset", c.inset,
+                 "Overview inset: " + micro3d::name_list(kInsetModeNames) +
+                     " (default top with the director camera, none with the others)")
+      ->check(CLI::IsMember(micro3d::names_of(kInsetModeNames)));
+  cmd.add_flag("--rings", c.rings, "Each player unit's weapon reach and cooldown");
+  cmd.add_option("--camera-log", c.out.camera_log,
+                 "Write what every frame shows of each living unit as CSV (docs/RENDER.md)");
   cmd.add_flag("--im-targets", c.im_targets, "Mark each side's influence-map target");
   cmd.add_flag("--no-hud", c.no_hud, "No HUD");
   cmd.add_option("--gl", c.out.gl,
@@ -83,6 +90,11 @@ RenderStyle resolve(const Common& c) {
     s.camera.follow_unit = c.follow;
     if (c.camera.empty()) s.camera.mode = CameraMode::kFollow;
   }
+  if (!c.inset.empty()) {
+    s.inset = *micro3d::value_named(kInsetModeNames, c.inset);
+    s.inset_forced = true;
+  }
+  if (c.rings) s.rings = true;
   if (c.im_targets) s.show_im_targets = true;
   if (c.no_hud) s.show_hud = false;
   // A video's format is its extension's, checked before anything is read.

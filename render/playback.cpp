@@ -66,6 +66,13 @@ bool Playback::alive_at(int i, int k, double a, double* since_death) const {
   return false;
 }
 
+bool Playback::alive(int unit, double t) const {
+  int k;
+  double a;
+  locate(t, k, a);
+  return alive_at(unit, k, a, nullptr);
+}
+
 void Playback::living_positions(double t, std::vector<Eigen::Vector3d>& out) const {
   out.clear();
   int k;

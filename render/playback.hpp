@@ -27,6 +27,10 @@ class Playback {
   // Positions of the units alive at `t` (for camera framing).
   void living_positions(double t, std::vector<Eigen::Vector3d>& out) const;
   Eigen::Vector3d position_at(int unit, double t) const;
+  // Whether `unit` is alive at `t` (shown until game time d dt when it dies
+  // in tick d), and that tick (-1: it survived).
+  bool alive(int unit, double t) const;
+  int death_tick(int unit) const { return death_tick_[unit]; }
 
  private:
   // (frame index k, fraction a) of game time t: state = frames[k] + a (frames[k+1] - frames[k]).

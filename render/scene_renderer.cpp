@@ -178,7 +178,6 @@ constexpr int kInstanceFloats = 11;  // position 3, heading 3, colour 4, size 1
 // The fringe's brightness: about the mean of a lit mesh's faces (kMeshFragment
 // gives 0.3 to 1.2 times the side colour).
 constexpr float kFringeShade = 0.8f;
-constexpr double kMinUnitPixels = 20;
 
 }  // namespace
 
@@ -339,22 +338,25 @@ void SceneRenderer::clear(bool colour) {
   gl_.Clear(colour ? GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT : GL_DEPTH_BUFFER_BIT);
 }
 
-void SceneRenderer::upload_instances(const SceneFrame& frame, double min_size) {
+void SceneRenderer::upload_instances(const SceneFrame& frame, const Camera& camera,
+                                     int viewport_height, double min_unit_pixels) {
   for (auto& v : instances_by_mesh_) v.clear();
   for (const UnitDraw& u : frame.units) {
     if (!u.alive) continue;
     const Rgb& c = style_.hud.side_colours[u.side & 1];
     auto& out = instances_by_mesh_[static_cast<std::size_t>(u.mesh)];
-    out.insert(out.end(),
-               {static_cast<float>(u.position.x()), static_cast<float>(u.position.y()),
-                static_cast<float>(u.position.z()), static_cast<float>(u.heading.x()),
-                static_cast<float>(u.heading.y()), static_cast<float>(u.heading.z()),
-                static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b), 1.0f,
-                static_cast<float>(std::max(u.size, min_size))});
+    out.insert(
+        out.end(),
+        {static_cast<float>(u.position.x()), static_cast<float>(u.position.y()),
+         static_cast<float>(u.position.z()), static_cast<float>(u.heading.x()),
+         static_cast<float>(u.heading.y()), static_cast<float>(u.heading.z()),
+         static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b), 1.0f,
+         static_cast<float>(drawn_unit_size(camera, viewport_height, u.size, min_unit_pixels))});
   }
 }
 
-void SceneRenderer::draw(const SceneFrame& frame, const Camera& camera, const Viewport& vp) {
+void SceneRenderer::draw(const SceneFrame& frame, const Camera& camera, const Viewport& vp,
+                         double min_unit_pixels) {
   gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
   // GL's origin is bottom-left; viewports are given top-left.
   const int gl_y = height_ - vp.y - vp.height;
@@ -370,7 +372,7 @@ void SceneRenderer::draw(const SceneFrame& frame, const Camera& camera, const Vi
   gl_.Enable(GL_DEPTH_TEST);
   gl_.DepthFunc(GL_LEQUAL);
   draw_lines(frame, vp, view_proj);
-  draw_units(frame, camera, vp, view_proj);
+  draw_units(frame, camera, vp, view_proj, min_unit_pixels);
   gl_.DepthMask(GL_TRUE);
   gl_.BindVertexArray(0);
 }
@@ -438,12 +440,8 @@ void SceneRenderer::draw_lines(const SceneFrame& frame, const Viewport& vp,
 // Shadows flattened onto the ground (no depth written), then the lit units,
 // instanced per mesh.
 void SceneRenderer::draw_units(const SceneFrame& frame, const Camera& camera, const Viewport& vp,
-                               const Eigen::Matrix4d& view_proj) {
-  // Units stay at least kMinUnitPixels long however far the camera pulls back.
-  const double world_per_pixel = 2 * (camera.eye - camera.target).norm() *
-                                 std::tan(camera.fov_y_degrees * std::numbers::pi / 360) /
-                                 vp.height;
-  upload_instances(frame, kMinUnitPixels * world_per_pixel);
+                               const Eigen::Matrix4d& view_proj, double min_unit_pixels) {
+  upload_instances(frame, camera, vp.height, min_unit_pixels);
   const unsigned program = mesh_program_.get();
   gl_.UseProgram(program);
   set_matrix(gl_, program, "u_view_projection", view_proj);

@@ -40,7 +40,9 @@ class SceneRenderer {
   // Clears depth, and colour when asked (the ground pass covers every pixel
   // of a viewport, so only the gaps between tiles need it).
   void clear(bool colour);
-  void draw(const SceneFrame& frame, const Camera& camera, const Viewport& viewport);
+  // Units are drawn at least `min_unit_pixels` long (drawn_unit_size).
+  void draw(const SceneFrame& frame, const Camera& camera, const Viewport& viewport,
+            double min_unit_pixels);
   // Resolves the samples (if multisampled) and reads the whole image back.
   void read(Image& out);
 
@@ -61,8 +63,9 @@ class SceneRenderer {
                   const Eigen::Matrix4d& view_proj);
   bool probe_pack_invert();
   void draw_units(const SceneFrame& frame, const Camera& camera, const Viewport& viewport,
-                  const Eigen::Matrix4d& view_proj);
-  void upload_instances(const SceneFrame& frame, double min_size);
+                  const Eigen::Matrix4d& view_proj, double min_unit_pixels);
+  void upload_instances(const SceneFrame& frame, const Camera& camera, int viewport_height,
+                        double min_unit_pixels);
 
   const GlApi& gl_;
   int width_, height_;

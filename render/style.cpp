@@ -91,9 +91,41 @@ void read_scene(MapReader sc, RenderStyle& s) {
   optional_number(sc, "death_flash_seconds", s.death_flash_seconds, 0.01, 60);
   optional_flag(sc, "influence_map_targets", s.show_im_targets);
   optional_flag(sc, "hud", s.show_hud);
+  optional_number(sc, "min_unit_pixels", s.min_unit_pixels, 0, 1000);
+  if (sc.has("inset")) s.inset = enum_choice(sc, "inset", kInsetModeNames);
+  optional_number(sc, "inset_fraction", s.inset_fraction, 0.05, 0.5);
+  optional_flag(sc, "timeline", s.timeline);
+  optional_flag(sc, "rings", s.rings);
+  optional_number(sc, "ring_alpha", s.ring_alpha, 0, 1);
   optional_number(sc, "hud_font_scale", s.hud.font_scale, 0.1, 10);
   if (sc.has("hud_font")) s.hud.font = sc.string("hud_font");
   sc.finish();
+}
+
+void read_director(MapReader d, DirectorStyle& s) {
+  optional_number(d, "player_weight", s.player_weight, 0, 1e6);
+  optional_number(d, "opponent_weight", s.opponent_weight, 0, 1e6);
+  optional_number(d, "combat_multiplier", s.combat_multiplier, 1, 1e6);
+  optional_number(d, "reach_factor", s.reach_factor, 0, 100);
+  optional_number(d, "shot_weight", s.shot_weight, 0, 1e6);
+  optional_number(d, "hit_weight", s.hit_weight, 0, 1e6);
+  optional_number(d, "death_weight", s.death_weight, 0, 1e6);
+  optional_number(d, "event_seconds", s.event_seconds, 0, 600);
+  optional_number(d, "frame_threshold", s.frame_threshold, 0, 1e6);
+  optional_number(d, "min_shot_seconds", s.min_shot_seconds, 0.1, 600);
+  optional_number(d, "max_shot_seconds", s.max_shot_seconds, 0.1, 600);
+  optional_integer(d, "azimuths", s.azimuths, 1, 72);
+  optional_number(d, "split_penalty", s.split_penalty, 1, 1e6);
+  optional_number(d, "reframe_gain", s.reframe_gain, 0.01, 1);
+  optional_number(d, "event_gain", s.event_gain, 0.01, 1);
+  optional_number(d, "fill", s.fill, 0.1, 1);
+  optional_number(d, "min_view_height", s.min_view_height, 1, 1e6);
+  optional_number(d, "pan_seconds", s.pan_seconds, 0.001, 60);
+  optional_number(d, "cut_distance", s.cut_distance, 0, 1000);
+  optional_number(d, "cut_degrees", s.cut_degrees, 0, 180);
+  if (s.max_shot_seconds < s.min_shot_seconds)
+    d.fail("max_shot_seconds", "must not be less than min_shot_seconds");
+  d.finish();
 }
 
 void read_camera(MapReader c, CameraStyle& camera) {
@@ -105,6 +137,7 @@ void read_camera(MapReader c, CameraStyle& camera) {
   optional_number(c, "smoothing_seconds", camera.smoothing_seconds, 0.001, 60);
   optional_number(c, "orbit_degrees_per_second", camera.orbit_degrees_per_second, -360, 360);
   optional_number(c, "min_radius", camera.min_radius, 1, 1e6);
+  if (c.has("director")) read_director(c.map("director"), camera.director);
   c.finish();
 }
 

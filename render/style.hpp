@@ -11,22 +11,58 @@
 
 namespace micro3d::render {
 
+// director chooses shots by what is interesting (render/director.hpp),
 // auto frames the living units, orbit circles them, top, side and iso are
 // fixed views of the whole skirmish, follow follows one unit
 // (render/camera_path.hpp).
-enum class CameraMode { kAuto, kOrbit, kTop, kSide, kIso, kFollow };
-inline constexpr EnumNames<CameraMode, 6> kCameraModeNames{{{CameraMode::kAuto, "auto"},
+enum class CameraMode { kDirector, kAuto, kOrbit, kTop, kSide, kIso, kFollow };
+inline constexpr EnumNames<CameraMode, 7> kCameraModeNames{{{CameraMode::kDirector, "director"},
+                                                            {CameraMode::kAuto, "auto"},
                                                             {CameraMode::kOrbit, "orbit"},
                                                             {CameraMode::kTop, "top"},
                                                             {CameraMode::kSide, "side"},
                                                             {CameraMode::kIso, "iso"},
                                                             {CameraMode::kFollow, "follow"}}};
 
+// The overview inset: none, a top-down or a side view of the whole
+// skirmish in a corner, with the main camera's view drawn on it.
+enum class InsetMode { kNone, kTop, kSide };
+inline constexpr EnumNames<InsetMode, 3> kInsetModeNames{
+    {{InsetMode::kNone, "none"}, {InsetMode::kTop, "top"}, {InsetMode::kSide, "side"}}};
+
+// The director's scoring and shot rules (camera.director in
+// configs/render.yaml; docs/RENDER.md, "The director", says what each does).
+struct DirectorStyle {
+  // What is interesting: a living unit's score.
+  double player_weight = 10;      // a player-side unit, always framed
+  double opponent_weight = 1;     // an opponent unit
+  double combat_multiplier = 10;  // either, within weapon reach of an enemy
+  double reach_factor = 1.5;      // "within reach": this times the larger weapon range
+  double shot_weight = 5;         // per shot it fired in the last event_seconds
+  double hit_weight = 5;          // per hit it took in the last event_seconds
+  double death_weight = 20;       // a unit that died in the last event_seconds
+  double event_seconds = 2;       // game seconds an event stays interesting
+  double frame_threshold = 5;     // units scoring this or more are framed
+  // Shots.
+  double min_shot_seconds = 3;   // video seconds; never shorter except at the clip's end
+  double max_shot_seconds = 10;  // video seconds; then a different shot
+  int azimuths = 8;              // candidate view directions, evenly around from azimuth_degrees
+  double split_penalty = 2;      // a split screen must frame this many times tighter
+  double reframe_gain = 0.75;    // after the minimum, change when a shot is this much better
+  double event_gain = 0.95;      // the same after a death or the first shot since the shot began
+  // Framing and motion.
+  double fill = 0.8;             // the framed units span at most this of each axis
+  double min_view_height = 500;  // world units: never closer than this is tall
+  double pan_seconds = 0.6;      // video seconds: exponential smoothing of a pan
+  double cut_distance = 1;       // cut when the next target is this many view heights away
+  double cut_degrees = 60;       // or its view direction turns more than this
+};
+
 // libx264's presets, fastest first (video.preset, --preset).
 const std::vector<std::string>& x264_presets();
 
 struct CameraStyle {
-  CameraMode mode = CameraMode::kAuto;
+  CameraMode mode = CameraMode::kDirector;
   int follow_unit = 0;            // for follow
   double elevation_degrees = 35;  // above the horizon (auto, orbit, iso)
   double azimuth_degrees = -60;   // around z, from +x
@@ -35,6 +71,7 @@ struct CameraStyle {
   double smoothing_seconds = 1.5;       // video seconds for the auto camera to settle
   double orbit_degrees_per_second = 6;  // video seconds
   double min_radius = 300;              // never frame tighter than this (world units)
+  DirectorStyle director;
 };
 
 struct UnitTypeStyle {
@@ -69,6 +106,13 @@ struct RenderStyle {
   double death_flash_seconds = 0.8;
   bool show_im_targets = false;
   bool show_hud = true;
+  double min_unit_pixels = 20;        // a unit is drawn at least this long on screen
+  InsetMode inset = InsetMode::kTop;  // with the director; other cameras: none unless --inset
+  bool inset_forced = false;          // --inset given: applies to every camera
+  double inset_fraction = 0.24;       // the inset's width, of the tile's
+  bool timeline = true;               // the event timeline under the HUD
+  bool rings = false;                 // weapon reach rings and cooldown arcs of player units
+  double ring_alpha = 0.35;
   CameraStyle camera;
   HudStyle hud;
 };

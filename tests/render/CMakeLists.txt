@@ -58,3 +58,12 @@ add_executable(antialias_test antialias_test.cpp)
 target_link_libraries(antialias_test PRIVATE micro3d_render GTest::gtest_main)
 target_compile_definitions(antialias_test PRIVATE MICRO3D_TEST_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
 gtest_discover_tests(antialias_test DISCOVERY_TIMEOUT 60)
+# The director camera (issue 25) on constructed skirmishes and the kiting
+# maps, measured with the camera log; micro3d records the maps.
+add_executable(render_director_test render_director_test.cpp)
+target_link_libraries(render_director_test PRIVATE micro3d_render micro3d_test_support
+                      GTest::gtest_main)
+target_compile_definitions(render_director_test PRIVATE
+  MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>" MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
+add_dependencies(render_director_test micro3d-render micro3d)
+gtest_discover_tests(render_director_test DISCOVERY_TIMEOUT 60)

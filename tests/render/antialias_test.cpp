@@ -40,7 +40,7 @@ Image draw(int samples, const SceneFrame& frame, const Camera& camera) {
   world.min = {0, 0, 0}, world.max = {2000, 2000, 500};
   SceneRenderer scene(gl->gl(), kW, kH, style, world);
   scene.clear(true);
-  scene.draw(frame, camera, {0, 0, kW, kH});
+  scene.draw(frame, camera, {0, 0, kW, kH}, style.min_unit_pixels);
   Image out;
   scene.read(out);
   return out;

@@ -516,7 +516,9 @@ TEST(Render, BadInputIsOneLineExitTwoAndLeavesNothing) {
       style + ":2:20: unit_types.FVulture.mesh: 'cube' is not one of: dart, diamond");
   std::ofstream(style) << "camera:\n  mode: sideways\n";
   bad("video " + path + " -o " + out + " --style " + style,
-      style + ":2:9: camera.mode: 'sideways' is not one of: auto, orbit, top, side, iso, follow");
+      style +
+          ":2:9: camera.mode: 'sideways' is not one of: director, auto, orbit, top, side, iso, "
+          "follow");
   for (const auto& f : {path, cut, style}) fs::remove(f);
   // No temporary left next to the output either.
   for (const auto& e : fs::directory_iterator(fs::temp_directory_path()))

@@ -1,0 +1,331 @@
+// The director camera (render/director.hpp) on constructed skirmishes whose
+// events are known, measured with the camera log (render/camera_log.hpp),
+// and on the three training maps played by the kiting vultures.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "render/camera_log.hpp"
+#include "render/compositor.hpp"
+#include "render/director.hpp"
+#include "render/style.hpp"
+#include "replays/replay.hpp"
+#include "replays/replay_writer.hpp"
+#include "tests/cli_runner.hpp"
+
+namespace micro3d::render {
+namespace {
+
+const std::string kStyle = MICRO3D_CONFIG_DIR "/render.yaml";
+
+// Three FVultures (side 0) and four FZealots (side 1), `seconds` long at
+// 10 Hz. The vultures start together at (5000, 5000, 500); vultures 0 and 1
+// then fly apart along -y and +y at `speed` units/s, each chased by two
+// zealots 150 behind (inside the vulture's reach), shooting its nearer
+// chaser every 1.1 s; vulture 2 stays put and dies at 10 s, zealot 3 at 25 s.
+replay::Replay kiting_apart(double seconds, double speed) {
+  replay::Replay r;
+  r.meta.program = "test";
+  r.meta.scenario = "kiting-apart";
+  r.meta.seed = 1;
+  r.meta.dt = 0.1;
+  r.meta.tick_limit = 100000;
+  r.meta.world_min = {0, 0, 0};
+  r.meta.world_max = {10000, 10000, 1000};
+  r.meta.types = {{"FVulture", 80, 64, 160, 1.1, 20}, {"FZealot", 160, 40, 15, 1.24, 32}};
+  r.meta.units = {{0, 0}, {0, 0}, {0, 0}, {1, 1}, {1, 1}, {1, 1}, {1, 1}};
+  r.meta.sides[0] = {"player", "params", "", ""};
+  r.meta.sides[1] = {"opponent", "baseline", "", ""};
+  const int n = 7;
+  const int frames = static_cast<int>(std::lround(seconds / r.meta.dt)) + 1;
+  for (int t = 0; t < frames; ++t) {
+    replay::Frame f;
+    f.resize(n);
+    f.tick = t;
+    const double s = t * r.meta.dt;
+    const double y = speed * s;
+    auto put = [&](int i, double x, double yy, double z, double hy) {
+      f.px[i] = x, f.py[i] = yy, f.pz[i] = z, f.hy[i] = hy, f.vy[i] = hy * speed;
+      f.hp[i] = r.meta.types[r.meta.units[i].type].max_hp;
+      f.alive[i] = 1;
+    };
+    put(0, 5000, 5000 - 60 - y, 500, -1);
+    put(1, 5000, 5000 + 60 + y, 520, 1);
+    put(2, 5060, 5000, 480, 1);
+    put(3, 4950, 5000 - 60 - y + 150, 450, -1);
+    put(4, 5050, 5000 - 60 - y + 170, 460, -1);
+    put(5, 4950, 5000 + 60 + y - 150, 450, 1);
+    put(6, 5050, 5000 + 60 + y - 170, 460, 1);
+    if (t >= 100) f.alive[2] = 0, f.hp[2] = 0;
+    if (t >= 250) f.alive[3] = 0, f.hp[3] = 0;
+    r.frames.push_back(f);
+  }
+  for (int tick = 11; tick < frames; tick += 11) {
+    r.shots.push_back({tick, 0, tick < 250 ? 3 : 4, 20});
+    r.shots.push_back({tick, 1, 5, 20});
+  }
+  for (const replay::Death d : {replay::Death{100, 2}, replay::Death{250, 3}})
+    if (d.tick < frames) r.deaths.push_back(d);
+  r.summary.ticks = frames - 1;
+  r.summary.alive = {3 - (frames > 100), 4 - (frames > 250)};
+  r.summary.total_hp = {240, 640};
+  return r;
+}
+
+RenderStyle director_style() {
+  RenderStyle s = load_style(kStyle);
+  s.camera.mode = CameraMode::kDirector;
+  s.speed = 1;
+  return s;
+}
+
+std::vector<CameraLogRow> whole_log(const Clip& clip, const RenderStyle& s) {
+  std::vector<CameraLogRow> rows;
+  const Viewport full{0, 0, s.width, s.height};
+  for (int j = 0; j < clip.frames; ++j)
+    for (const CameraLogRow& r : camera_log_rows(0, j, clip, j, full, s)) rows.push_back(r);
+  return rows;
+}
+
+TEST(Director, NoShotIsShorterThanItsMinimumOrLongerThanItsMaximum) {
+  // Short holds make many shots; the default ones too.
+  for (const auto& [min_s, max_s] : {std::pair{3.0, 10.0}, {1.0, 2.0}, {0.5, 0.7}}) {
+    RenderStyle s = director_style();
+    s.camera.director.min_shot_seconds = min_s;
+    s.camera.director.max_shot_seconds = max_s;
+    const auto clip = make_clip(kiting_apart(40, 100), s);
+    const auto& shots = clip->camera->shots();
+    ASSERT_FALSE(shots.empty());
+    const int min_frames = static_cast<int>(std::lround(min_s * s.fps));
+    const int max_frames = static_cast<int>(std::lround(max_s * s.fps));
+    EXPECT_EQ(shots.front().first, 0);
+    EXPECT_EQ(shots.back().last, clip->frames - 1);
+    for (std::size_t k = 0; k < shots.size(); ++k) {
+      const int length = shots[k].last - shots[k].first + 1;
+      if (k > 0) {
+        EXPECT_EQ(shots[k].first, shots[k - 1].last + 1);
+      }
+      // The clip (1201 frames) is longer than any minimum, and no shot
+      // starts within the minimum of its end: the last is as long too.
+      EXPECT_GE(length, min_frames) << "shot " << k + 1 << " of " << shots.size();
+      // Only the last may pass the maximum, by at most the minimum.
+      EXPECT_LE(length, max_frames + (k + 1 == shots.size() ? min_frames : 0)) << "shot " << k + 1;
+    }
+    if (min_s < 1) {
+      EXPECT_GT(shots.size(), 20u) << "short holds make many shots";
+    }
+    for (int j = 0; j < clip->frames; ++j) {
+      const int shot = clip->camera->framing(j).shot;
+      EXPECT_GE(j, shots[shot - 1].first);
+      EXPECT_LE(j, shots[shot - 1].last);
+    }
+  }
+}
+
+TEST(Director, EveryLivingPlayerUnitIsInsideEveryFrame) {
+  const RenderStyle s = director_style();
+  const auto clip = make_clip(kiting_apart(40, 100), s);
+  int player_rows = 0;
+  for (const CameraLogRow& r : whole_log(*clip, s)) {
+    if (r.side != 0) continue;
+    ++player_rows;
+    EXPECT_TRUE(r.inside) << "unit " << r.unit << " at frame " << r.frame << " (" << r.x << ", "
+                          << r.y << ")";
+  }
+  EXPECT_GT(player_rows, 2 * clip->frames);
+}
+
+TEST(Director, SplitsTheScreenWhenThePlayerGroupsAreFarApart) {
+  const RenderStyle s = director_style();
+  const auto clip = make_clip(kiting_apart(40, 100), s);
+  // Together at first: one view.
+  EXPECT_EQ(clip->camera->framing(0).view_count, 1);
+  // 40 s in, vultures 0 and 1 are 8 km apart with their chasers: two views,
+  // each with its vulture and both of its chasers, 0 and 1 apart.
+  const int last = clip->frames - 1;
+  const Framing& f = clip->camera->framing(last);
+  ASSERT_EQ(f.view_count, 2);
+  ASSERT_EQ(f.unit_view.size(), 7u);
+  EXPECT_NE(f.unit_view[0], f.unit_view[1]);
+  EXPECT_EQ(f.unit_view[4], f.unit_view[0]);
+  EXPECT_EQ(f.unit_view[5], f.unit_view[1]);
+  EXPECT_EQ(f.unit_view[6], f.unit_view[1]);
+  // Each view is close to its own fight: far closer than one view of both.
+  for (int v = 0; v < 2; ++v) {
+    const Camera& c = f.views[v].camera;
+    EXPECT_LT((c.eye - c.target).norm(), 3000) << "view " << v;
+  }
+  // The unit's own view puts it inside, drawn larger than the 20-pixel floor.
+  for (const CameraLogRow& r : camera_log_rows(0, last, *clip, last, {0, 0, s.width, s.height}, s))
+    if (r.side == 0) {
+      EXPECT_GT(r.length_px, 2 * s.min_unit_pixels) << "unit " << r.unit;
+    }
+}
+
+TEST(Director, FramesTheFightTighterThanTheAutoCamera) {
+  RenderStyle s = director_style();
+  const auto director = make_clip(kiting_apart(40, 100), s);
+  s.camera.mode = CameraMode::kAuto;
+  const auto autocam = make_clip(kiting_apart(40, 100), s);
+  auto median_player_length = [&](const Clip& clip) {
+    std::vector<double> lengths;
+    for (const CameraLogRow& r : whole_log(clip, s))
+      if (r.side == 0) lengths.push_back(r.length_px);
+    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+    return lengths[lengths.size() / 2];
+  };
+  EXPECT_GT(median_player_length(*director), 2 * median_player_length(*autocam));
+}
+
+TEST(Director, WithinAShotTheCameraMovesSmoothly) {
+  const RenderStyle s = director_style();
+  const auto clip = make_clip(kiting_apart(40, 100), s);
+  for (int j = 1; j < clip->frames; ++j) {
+    const Framing& a = clip->camera->framing(j - 1);
+    const Framing& b = clip->camera->framing(j);
+    if (a.shot != b.shot) continue;
+    for (int v = 0; v < b.view_count; ++v) {
+      const Camera& ca = a.views[v].camera;
+      const Camera& cb = b.views[v].camera;
+      const double height =
+          2 * (ca.eye - ca.target).norm() * std::tan(ca.fov_y_degrees * M_PI / 360);
+      // A frame's step is a small part of what the view shows.
+      EXPECT_LT((cb.target - ca.target).norm(), 0.05 * height) << "frame " << j;
+    }
+  }
+}
+
+TEST(Director, SmoothingIsTheSameAtAnyFrameRate) {
+  RenderStyle s = director_style();
+  s.camera.director.min_shot_seconds = s.camera.director.max_shot_seconds = 100;  // one shot
+  s.fps = 30;
+  const auto at30 = make_clip(kiting_apart(20, 100), s);
+  s.fps = 60;
+  const auto at60 = make_clip(kiting_apart(20, 100), s);
+  ASSERT_EQ(at30->camera->shots().size(), 1u);
+  // The same game time, 2 s after the start and later: within 2% of the view.
+  for (int j = 60; j < at30->frames - 1; j += 30) {
+    const Camera& a = at30->camera->at(j);
+    const Camera& b = at60->camera->at(2 * j);
+    const double distance = (a.eye - a.target).norm();
+    EXPECT_LT((a.target - b.target).norm(), 0.02 * distance) << "frame " << j;
+    EXPECT_NEAR((b.eye - b.target).norm(), distance, 0.02 * distance) << "frame " << j;
+  }
+}
+
+TEST(Director, TheSameReplayGivesTheSameLogTwice) {
+  const RenderStyle s = director_style();
+  std::string text[2];
+  for (std::string& t : text) {
+    const auto clip = make_clip(kiting_apart(30, 100), s);
+    for (const CameraLogRow& r : whole_log(*clip, s)) t += camera_log_line(r);
+  }
+  EXPECT_EQ(text[0], text[1]);
+  EXPECT_GT(text[0].size(), 10000u);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// micro3d-render as a user runs it, twice on one replay: the same video and
+// camera log, byte for byte; and the log's rows are what the library says.
+TEST(Director, TheProgramWritesTheSameBytesTwice) {
+  const std::string replay = test::temp_path("director-bytes.m3r");
+  replay::save_replay(replay, kiting_apart(12, 100));
+  std::string video[2], log[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string out = test::temp_path("director-bytes-" + std::to_string(k) + ".mp4");
+    const std::string csv = test::temp_path("director-bytes-" + std::to_string(k) + ".csv");
+    const test::CommandResult r =
+        test::run_program(MICRO3D_RENDER_BINARY, "video " + replay + " -o " + out +
+                                                     " --size 320x180 --quiet --camera-log " + csv);
+    ASSERT_EQ(r.code, 0) << r.err;
+    video[k] = slurp(out), log[k] = slurp(csv);
+  }
+  EXPECT_GT(video[0].size(), 1000u);
+  EXPECT_EQ(video[0], video[1]);
+  EXPECT_EQ(log[0], log[1]);
+  EXPECT_EQ(log[0].substr(0, log[0].find('\n') + 1), camera_log_header());
+  // 12 s at speed 4, 30 fps: 91 frames; vulture 2 dies in tick 100 and is
+  // shown until 10 s, so frames 0 to 74 log 7 units and 75 to 90 six.
+  const int rows = static_cast<int>(std::count(log[0].begin(), log[0].end(), '\n')) - 1;
+  EXPECT_EQ(rows, 75 * 7 + 16 * 6);
+  EXPECT_NE(log[0].find(",player,"), std::string::npos);
+}
+
+TEST(Director, BadCameraLogPathsAreBadInput) {
+  const std::string replay = test::temp_path("director-bad.m3r");
+  replay::save_replay(replay, kiting_apart(2, 100));
+  const test::CommandResult r = test::run_program(
+      MICRO3D_RENDER_BINARY, "video " + replay + " -o " + test::temp_path("bad.mp4") +
+                                 " --quiet --camera-log /nonexistent-folder/log.csv");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(test::lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("/nonexistent-folder/log.csv"), std::string::npos) << r.err;
+  const test::CommandResult i = test::run_program(
+      MICRO3D_RENDER_BINARY,
+      "video " + replay + " -o " + test::temp_path("bad.mp4") + " --quiet --inset corner");
+  EXPECT_EQ(i.code, 2);
+  EXPECT_EQ(test::lines(i.err), 1) << i.err;
+}
+
+// What a camera shows of the player side over a clip: the fraction of
+// frames with every living player unit inside, and the median drawn length
+// of the player units over every frame.
+struct PlayerView {
+  double all_inside = 0;
+  double median_length = 0;
+};
+
+PlayerView player_view(const Clip& clip, const RenderStyle& s) {
+  std::vector<int> out_of_frame(clip.frames, 0);
+  std::vector<double> lengths;
+  for (const CameraLogRow& r : whole_log(clip, s)) {
+    if (r.side != 0) continue;
+    lengths.push_back(r.length_px);
+    if (!r.inside) out_of_frame[r.frame] += 1;
+  }
+  PlayerView v;
+  v.all_inside = double(std::count(out_of_frame.begin(), out_of_frame.end(), 0)) / clip.frames;
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  v.median_length = lengths[lengths.size() / 2];
+  return v;
+}
+
+// Issue 25's check: the three training maps with the kiting vultures (seed
+// 2, 900 ticks), recorded by micro3d, at the shipped style. The director
+// keeps every living player unit inside at least 95% of the frames and draws
+// them at least twice as long (median) as the auto camera. The numbers are
+// docs/RENDER.md's table.
+TEST(DirectorOnTheKitingMaps, KeepsThePlayerUnitsInsideAndTwiceAsLarge) {
+  for (const std::string map : {"clump-vs-clump", "zealot-cloud", "vulture-cloud"}) {
+    const std::string path = test::temp_path("kiting-" + map + ".m3r");
+    const test::CommandResult r =
+        test::run("simulate --scenario " + map + " --seed 2 --ticks 900 --params " +
+                  MICRO3D_CONFIG_DIR "/controllers/kiting.yaml --record " + path);
+    ASSERT_EQ(r.code, 0) << r.err;
+    RenderStyle s = load_style(kStyle);
+    ASSERT_EQ(s.camera.mode, CameraMode::kDirector) << "the shipped default";
+    const PlayerView director = player_view(*load_clip(path, s), s);
+    s.camera.mode = CameraMode::kAuto;
+    const PlayerView autocam = player_view(*load_clip(path, s), s);
+    std::printf("| %s | %.1f%% | %.1f%% | %.1f px | %.1f px | %.2f |\n", map.c_str(),
+                100 * director.all_inside, 100 * autocam.all_inside, director.median_length,
+                autocam.median_length, director.median_length / autocam.median_length);
+    EXPECT_GE(director.all_inside, 0.95) << map;
+    EXPECT_GE(director.median_length, 2 * autocam.median_length) << map;
+  }
+}
+
+}  // namespace
+}  // namespace micro3d::render
