@@ -76,12 +76,17 @@ camera:
     split_penalty: 2
     reframe_gain: 0.75
     event_gain: 0.95
-    # Framing: the framed units span at most `fill` of each axis of a view,
-    # never less than min_view_height world units tall; pans are smoothed
+    # Framing: the framed units span at most `fill` of each axis of a view's
+    # window (the view less top_clearance of its height at the top, where the
+    # HUD panel and the inset are, and bottom_clearance at the bottom, the
+    # HUD's footer; none without HUD and inset), never less than
+    # min_view_height world units tall; pans are smoothed
     # exponentially over pan_seconds of video (the same at any fps); the next
     # shot cuts instead when its target is cut_distance view heights away or
     # it looks cut_degrees or more another way.
     fill: 0.8
+    top_clearance: 0.4
+    bottom_clearance: 0.08
     min_view_height: 500
     pan_seconds: 0.6
     cut_distance: 1

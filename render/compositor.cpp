@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/director.hpp"
 #include "render/hud.hpp"
 #include "render/overlay.hpp"
 #include "render/overview.hpp"
@@ -81,16 +82,13 @@ std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style,
   clip->frames =
       static_cast<int>(std::floor(clip->playback->duration() / style.speed * style.fps + 1e-9)) + 1;
   clip->hold = static_cast<int>(std::lround(style.hold_seconds * style.fps));
-  clip->camera = std::make_unique<CameraPath>(style.camera, *clip->playback, style.fps, style.speed,
+  CameraStyle camera = style.camera;
+  if (!style.show_hud && !shows_inset(style))
+    camera.director.top_clearance = camera.director.bottom_clearance = 0;  // nothing to keep clear
+  clip->camera = std::make_unique<CameraPath>(camera, *clip->playback, style.fps, style.speed,
                                               clip->frames, aspect);
-  if (shows_inset(style)) {
-    CameraStyle overview = style.camera;
-    overview.mode = style.inset == InsetMode::kSide ? CameraMode::kSide : CameraMode::kTop;
-    overview.margin = 1.05;
-    overview.min_radius = 1;
-    clip->inset =
-        std::make_unique<CameraPath>(overview, *clip->playback, style.fps, style.speed, 1, aspect);
-  }
+  if (shows_inset(style))
+    clip->inset = overview_camera(*clip->playback, style.inset, style.camera.fov_degrees, aspect);
   return clip;
 }
 
@@ -154,8 +152,7 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
       scene_.draw(frames_[k], framing.views[v].camera, view_viewport(t.viewport, framing.views[v]),
                   style_.min_unit_pixels);
     if (t.clip->inset)
-      scene_.draw(frames_[k], t.clip->inset->at(0), inset_viewport(t.viewport, style_),
-                  kInsetUnitPixels);
+      scene_.draw(frames_[k], *t.clip->inset, inset_viewport(t.viewport, style_), kInsetUnitPixels);
   }
   scene_.read(out);
   FrameCairo fc(out);
@@ -169,7 +166,7 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
                    framing.views[v].camera, style_);
     if (framing.view_count > 1) draw_divider(fc.cr, view_viewport(t.viewport, framing.views[1]));
     if (t.clip->inset)
-      draw_inset_frame(fc.cr, t.viewport, inset_viewport(t.viewport, style_), t.clip->inset->at(0),
+      draw_inset_frame(fc.cr, t.viewport, inset_viewport(t.viewport, style_), *t.clip->inset,
                        framing);
     if (t.label == Label::kNone || !style_.show_hud) continue;
     HudState hud = t.clip->playback->hud_at(game_time(*t.clip, f));

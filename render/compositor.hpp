@@ -2,6 +2,7 @@
 // Composes output frames: one or more replays' scenes in tiles (GL, then the
 // 2D overlay and HUD with cairo on the same pixels), or a full-frame card.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,9 +22,9 @@ struct Clip {
   replay::Replay replay;
   std::unique_ptr<Playback> playback;
   std::unique_ptr<CameraPath> camera;
-  std::unique_ptr<CameraPath> inset;  // the overview's fixed camera; null: no inset
-  int frames = 0;                     // video frames from game time 0 to the end
-  int hold = 0;                       // frames the end is held after that (style.hold_seconds)
+  std::optional<Camera> inset;  // the overview's fixed camera; none: no inset
+  int frames = 0;               // video frames from game time 0 to the end
+  int hold = 0;                 // frames the end is held after that (style.hold_seconds)
   int total() const { return frames + hold; }
 };
 

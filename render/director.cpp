@@ -108,15 +108,27 @@ Basis basis(double elevation, double azimuth) {
   return b;
 }
 
-// What fits a viewport: a unit at camera depth z is inside when its offsets
-// along r and u are within kx z and ky z.
+// What fits a viewport: a unit at camera depth z is inside when its offset
+// along r is within kx z either way and along u within up z above and
+// down z below. The window is the viewport less the clearances kept for the
+// HUD and the inset, shrunk to `fill` around its middle; `middle` is that
+// middle's height on screen (in tan units: offset / depth).
 struct Lens {
-  double kx = 1, ky = 1, min_distance = 1;
+  double kx = 1, up = 1, down = 1, middle = 0, min_distance = 1;
 };
 
 Lens lens_of(const DirectorStyle& d, double fov_degrees, double aspect) {
   const double t = std::tan(fov_degrees * kDegrees / 2);
-  return {d.fill * aspect * t, d.fill * t, d.min_view_height / 2 / t};
+  // The window in normalised device coordinates (y up).
+  const double top = 1 - 2 * d.top_clearance, bottom = -1 + 2 * d.bottom_clearance;
+  const double middle = (top + bottom) / 2, half = d.fill * (top - bottom) / 2;
+  Lens l;
+  l.kx = d.fill * aspect * t;
+  l.up = std::max(1e-3, middle + half) * t;
+  l.down = std::max(1e-3, half - middle) * t;
+  l.middle = middle * t;
+  l.min_distance = d.min_view_height / 2 / t;
+  return l;
 }
 
 // The least distance from `centre` along b.d at which every point is inside.
@@ -125,9 +137,9 @@ double required(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3
   double distance = lens.min_distance;
   for (const Eigen::Vector3d& p : points) {
     const Eigen::Vector3d q = p - centre;
-    const double along = q.dot(b.d);
+    const double along = q.dot(b.d), v = q.dot(b.u);
     distance = std::max({distance, std::fabs(q.dot(b.r)) / lens.kx + along,
-                         std::fabs(q.dot(b.u)) / lens.ky + along});
+                         (v >= 0 ? v / lens.up : -v / lens.down) + along});
   }
   return distance;
 }
@@ -137,8 +149,9 @@ struct Fit {
   double distance = 0;
 };
 
-// The ideal view of `points`: centred on their extent's middle in the
-// camera's axes, as close as they allow.
+// The ideal view of `points`: centred on their extent's middle across and
+// along the view, and placed so that their extent's middle up the screen
+// falls on the window's middle, as close as they allow.
 Fit fit(const std::vector<Eigen::Vector3d>& points, const Basis& b, const Lens& lens) {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
   for (const Eigen::Vector3d& p : points) {
@@ -146,8 +159,11 @@ Fit fit(const std::vector<Eigen::Vector3d>& points, const Basis& b, const Lens& 
     lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
   }
   const Eigen::Vector3d mid = (lo + hi) / 2;
+  // The distance ignoring perspective, to place the window's middle.
+  const double guess = std::max({lens.min_distance, (hi.x() - lo.x()) / 2 / lens.kx,
+                                 (hi.y() - lo.y()) / (lens.up + lens.down)});
   Fit f;
-  f.centre = mid.x() * b.r + mid.y() * b.u + mid.z() * b.d;
+  f.centre = mid.x() * b.r + (mid.y() - lens.middle * guess) * b.u + mid.z() * b.d;
   f.distance = required(points, f.centre, b, lens);
   return f;
 }
@@ -501,6 +517,41 @@ class Director {
 };
 
 }  // namespace
+
+Camera overview_camera(const Playback& playback, InsetMode mode, double fov_degrees,
+                       double aspect) {
+  // Everything the skirmish covers, sampled as the fixed cameras sample it.
+  std::vector<Eigen::Vector3d> points, all;
+  const double step = std::max(playback.replay().meta.dt, playback.duration() / 200);
+  for (double t = 0; t <= playback.duration() + 1e-9; t += step) {
+    playback.living_positions(t, points);
+    all.insert(all.end(), points.begin(), points.end());
+  }
+  if (all.empty()) all.push_back((playback.world().min + playback.world().max) / 2);
+  DirectorStyle whole;
+  whole.fill = 0.9;
+  whole.top_clearance = whole.bottom_clearance = 0;
+  whole.min_view_height = 200;
+  const Lens lens = lens_of(whole, fov_degrees, aspect);
+  // Nearly straight down (85 degrees keeps the screen's up the camera's own,
+  // as view_matrix makes it) or from the side; whichever way round puts the
+  // skirmish's long axis across the inset.
+  const double elevation = (mode == InsetMode::kSide ? 3 : 85) * kDegrees;
+  Camera best;
+  double best_distance = kInfinity;
+  for (const double azimuth : {-90 * kDegrees, 0.0}) {
+    const Basis b = basis(elevation, azimuth);
+    const Fit f = fit(all, b, lens);
+    if (f.distance >= best_distance) continue;
+    best_distance = f.distance;
+    best.fov_y_degrees = fov_degrees;
+    best.target = f.centre;
+    best.eye = f.centre + f.distance * b.d;
+    best.near_plane = std::max(1.0, 0.02 * f.distance);
+    best.far_plane = 60 * f.distance + 20000;
+  }
+  return best;
+}
 
 std::vector<ScoredUnit> framed_units(const DirectorStyle& style, const Playback& playback,
                                      double t) {

@@ -55,6 +55,10 @@ struct Direction {
 Direction direct(const CameraStyle& style, const Playback& playback, int fps, double speed,
                  int frames, double aspect);
 
+// The overview inset's fixed camera: everything the skirmish covers, seen
+// from above (or the side) as closely as it fits a viewport of `aspect`.
+Camera overview_camera(const Playback& playback, InsetMode mode, double fov_degrees, double aspect);
+
 // One unit as the director sees it at a moment.
 struct ScoredUnit {
   int unit = 0;

@@ -119,6 +119,8 @@ void read_director(MapReader d, DirectorStyle& s) {
   optional_number(d, "reframe_gain", s.reframe_gain, 0.01, 1);
   optional_number(d, "event_gain", s.event_gain, 0.01, 1);
   optional_number(d, "fill", s.fill, 0.1, 1);
+  optional_number(d, "top_clearance", s.top_clearance, 0, 0.45);
+  optional_number(d, "bottom_clearance", s.bottom_clearance, 0, 0.45);
   optional_number(d, "min_view_height", s.min_view_height, 1, 1e6);
   optional_number(d, "pan_seconds", s.pan_seconds, 0.001, 60);
   optional_number(d, "cut_distance", s.cut_distance, 0, 1000);

@@ -51,11 +51,13 @@ struct DirectorStyle {
   double reframe_gain = 0.75;    // after the minimum, change when a shot is this much better
   double event_gain = 0.95;      // the same after a death or the first shot since the shot began
   // Framing and motion.
-  double fill = 0.8;             // the framed units span at most this of each axis
-  double min_view_height = 500;  // world units: never closer than this is tall
-  double pan_seconds = 0.6;      // video seconds: exponential smoothing of a pan
-  double cut_distance = 1;       // cut when the next target is this many view heights away
-  double cut_degrees = 60;       // or its view direction turns more than this
+  double fill = 0.8;               // the framed units span at most this of each axis
+  double top_clearance = 0.4;      // of a view's height kept clear at the top (HUD, inset)
+  double bottom_clearance = 0.08;  // and at the bottom (the HUD's footer)
+  double min_view_height = 500;    // world units: never closer than this is tall
+  double pan_seconds = 0.6;        // video seconds: exponential smoothing of a pan
+  double cut_distance = 1;         // cut when the next target is this many view heights away
+  double cut_degrees = 60;         // or its view direction turns more than this
 };
 
 // libx264's presets, fastest first (video.preset, --preset).

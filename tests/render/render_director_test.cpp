@@ -14,6 +14,7 @@
 #include "render/camera_log.hpp"
 #include "render/compositor.hpp"
 #include "render/director.hpp"
+#include "render/hud.hpp"
 #include "render/style.hpp"
 #include "replays/replay.hpp"
 #include "replays/replay_writer.hpp"
@@ -282,21 +283,31 @@ TEST(Director, BadCameraLogPathsAreBadInput) {
 // What a camera shows of the player side over a clip: the fraction of
 // frames with every living player unit inside, and the median drawn length
 // of the player units over every frame.
+// Also the fraction with every one inside and clear of the HUD's panel and
+// the inset (whose corners cover a unit drawn there).
 struct PlayerView {
-  double all_inside = 0;
+  double all_inside = 0, all_clear = 0;
   double median_length = 0;
 };
 
 PlayerView player_view(const Clip& clip, const RenderStyle& s) {
-  std::vector<int> out_of_frame(clip.frames, 0);
+  std::vector<int> out_of_frame(clip.frames, 0), covered(clip.frames, 0);
   std::vector<double> lengths;
+  const HudRect panel = hud_layout(s.width, s.height, s.hud).panel;
+  const Viewport inset = inset_viewport({0, 0, s.width, s.height}, s);
   for (const CameraLogRow& r : whole_log(clip, s)) {
     if (r.side != 0) continue;
     lengths.push_back(r.length_px);
     if (!r.inside) out_of_frame[r.frame] += 1;
+    const bool under_panel =
+        r.x >= panel.x && r.x <= panel.x + panel.w && r.y >= panel.y && r.y <= panel.y + panel.h;
+    const bool under_inset = r.x >= inset.x && r.x <= inset.x + inset.width && r.y >= inset.y &&
+                             r.y <= inset.y + inset.height;
+    if (!r.inside || under_panel || under_inset) covered[r.frame] += 1;
   }
   PlayerView v;
   v.all_inside = double(std::count(out_of_frame.begin(), out_of_frame.end(), 0)) / clip.frames;
+  v.all_clear = double(std::count(covered.begin(), covered.end(), 0)) / clip.frames;
   std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
   v.median_length = lengths[lengths.size() / 2];
   return v;
@@ -319,10 +330,12 @@ TEST(DirectorOnTheKitingMaps, KeepsThePlayerUnitsInsideAndTwiceAsLarge) {
     const PlayerView director = player_view(*load_clip(path, s), s);
     s.camera.mode = CameraMode::kAuto;
     const PlayerView autocam = player_view(*load_clip(path, s), s);
-    std::printf("| %s | %.1f%% | %.1f%% | %.1f px | %.1f px | %.2f |\n", map.c_str(),
-                100 * director.all_inside, 100 * autocam.all_inside, director.median_length,
+    std::printf("| %s | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.1f px | %.1f px | %.2f |\n",
+                map.c_str(), 100 * director.all_inside, 100 * autocam.all_inside,
+                100 * director.all_clear, 100 * autocam.all_clear, director.median_length,
                 autocam.median_length, director.median_length / autocam.median_length);
     EXPECT_GE(director.all_inside, 0.95) << map;
+    EXPECT_GE(director.all_clear, 0.95) << map << ": clear of the HUD and the inset";
     EXPECT_GE(director.median_length, 2 * autocam.median_length) << map;
   }
 }
