@@ -85,7 +85,7 @@ camera:
     # shot cuts instead when its target is cut_distance view heights away or
     # it looks cut_degrees or more another way.
     fill: 0.8
-    top_clearance: 0.4
+    top_clearance: 0.44
     bottom_clearance: 0.08
     min_view_height: 500
     pan_seconds: 0.6

@@ -108,64 +108,78 @@ Basis basis(double elevation, double azimuth) {
   return b;
 }
 
-// What fits a viewport: a unit at camera depth z is inside when its offset
-// along r is within kx z either way and along u within up z above and
-// down z below. The window is the viewport less the clearances kept for the
-// HUD and the inset, shrunk to `fill` around its middle; `middle` is that
-// middle's height on screen (in tan units: offset / depth).
+// What fits a viewport. A view is placed by its subject point g and its
+// distance D: the camera looks along -d from g + D d, turned up or down so
+// that g shows at the height of the window's middle (the viewport less the
+// clearances kept for the HUD and the inset): it aims at g - middle D u. A
+// point p, with q = p - g and a = q.d, is then inside when
+//   |q.r| <= kx (D - a)   and   |q.u + middle a| <= half (D - a),
+// lengths in tan units (offset / depth), the window shrunk to `fill`.
 struct Lens {
-  double kx = 1, up = 1, down = 1, middle = 0, min_distance = 1;
+  double kx = 1, half = 1, middle = 0, min_distance = 1;
 };
 
 Lens lens_of(const DirectorStyle& d, double fov_degrees, double aspect) {
   const double t = std::tan(fov_degrees * kDegrees / 2);
   // The window in normalised device coordinates (y up).
   const double top = 1 - 2 * d.top_clearance, bottom = -1 + 2 * d.bottom_clearance;
-  const double middle = (top + bottom) / 2, half = d.fill * (top - bottom) / 2;
   Lens l;
   l.kx = d.fill * aspect * t;
-  l.up = std::max(1e-3, middle + half) * t;
-  l.down = std::max(1e-3, half - middle) * t;
-  l.middle = middle * t;
+  l.half = d.fill * (top - bottom) / 2 * t;
+  l.middle = (top + bottom) / 2 * t;
   l.min_distance = d.min_view_height / 2 / t;
   return l;
 }
 
-// The least distance from `centre` along b.d at which every point is inside.
-double required(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& centre,
+// The least distance at which every point is inside the view of subject g.
+double required(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& g,
                 const Basis& b, const Lens& lens) {
   double distance = lens.min_distance;
   for (const Eigen::Vector3d& p : points) {
-    const Eigen::Vector3d q = p - centre;
-    const double along = q.dot(b.d), v = q.dot(b.u);
-    distance = std::max({distance, std::fabs(q.dot(b.r)) / lens.kx + along,
-                         (v >= 0 ? v / lens.up : -v / lens.down) + along});
+    const Eigen::Vector3d q = p - g;
+    const double a = q.dot(b.d);
+    distance = std::max({distance, std::fabs(q.dot(b.r)) / lens.kx + a,
+                         std::fabs(q.dot(b.u) + lens.middle * a) / lens.half + a});
   }
   return distance;
 }
 
 struct Fit {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d subject = Eigen::Vector3d::Zero();  // g
   double distance = 0;
 };
 
-// The ideal view of `points`: centred on their extent's middle across and
-// along the view, and placed so that their extent's middle up the screen
-// falls on the window's middle, as close as they allow.
+// The ideal view of `points`: the subject in the middle of their extent
+// across the screen, along the view and (depth-corrected) up the window,
+// as close as they allow.
 Fit fit(const std::vector<Eigen::Vector3d>& points, const Basis& b, const Lens& lens) {
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(kInfinity), hi = -lo;
+  double lo_r = kInfinity, hi_r = -kInfinity, lo_d = kInfinity, hi_d = -kInfinity;
   for (const Eigen::Vector3d& p : points) {
-    const Eigen::Vector3d c(p.dot(b.r), p.dot(b.u), p.dot(b.d));
-    lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+    lo_r = std::min(lo_r, p.dot(b.r)), hi_r = std::max(hi_r, p.dot(b.r));
+    lo_d = std::min(lo_d, p.dot(b.d)), hi_d = std::max(hi_d, p.dot(b.d));
   }
-  const Eigen::Vector3d mid = (lo + hi) / 2;
-  // The distance ignoring perspective, to place the window's middle.
-  const double guess = std::max({lens.min_distance, (hi.x() - lo.x()) / 2 / lens.kx,
-                                 (hi.y() - lo.y()) / (lens.up + lens.down)});
+  const double gd = (lo_d + hi_d) / 2;
+  double lo_u = kInfinity, hi_u = -kInfinity;
+  for (const Eigen::Vector3d& p : points) {
+    const double w = p.dot(b.u) + lens.middle * (p.dot(b.d) - gd);
+    lo_u = std::min(lo_u, w), hi_u = std::max(hi_u, w);
+  }
   Fit f;
-  f.centre = mid.x() * b.r + (mid.y() - lens.middle * guess) * b.u + mid.z() * b.d;
-  f.distance = required(points, f.centre, b, lens);
+  f.subject = (lo_r + hi_r) / 2 * b.r + (lo_u + hi_u) / 2 * b.u + gd * b.d;
+  f.distance = required(points, f.subject, b, lens);
   return f;
+}
+
+// The camera of a view of subject g at `distance`.
+Camera camera_for(const Eigen::Vector3d& g, double distance, const Basis& b, const Lens& lens,
+                  double fov_degrees) {
+  Camera c;
+  c.fov_y_degrees = fov_degrees;
+  c.target = g - lens.middle * distance * b.u;
+  c.eye = c.target + distance * b.d;
+  c.near_plane = std::max(1.0, 0.02 * distance);
+  c.far_plane = 60 * distance + 20000;
+  return c;
 }
 
 // A frame's framed units and, when the player side's living units are two
@@ -366,21 +380,16 @@ class Director {
     close(frames_ - 1);
   }
 
-  // Per view of the current shot: the smoothed centre and distance.
+  // Per view of the current shot: the smoothed subject point and distance.
   struct ViewState {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     double distance = 1;
+    Fit last;  // the ideal it followed at the last frame
     bool set = false;
   };
 
-  Camera camera_of(const ViewState& v, const Basis& b) const {
-    Camera c;
-    c.fov_y_degrees = style_.fov_degrees;
-    c.target = v.centre;
-    c.eye = v.centre + v.distance * b.d;
-    c.near_plane = std::max(1.0, 0.02 * v.distance);
-    c.far_plane = 60 * v.distance + 20000;
-    return c;
+  Camera camera_of(const ViewState& v, const Basis& b, const Lens& lens) const {
+    return camera_for(v.centre, v.distance, b, lens, style_.fov_degrees);
   }
 
   // The groups of frame j in view order: at a shot's first frame the one
@@ -407,7 +416,16 @@ class Director {
   }
 
   void film(std::vector<Framing>& out) {
-    const double alpha = 1 - std::exp(-1.0 / (fps_ * d_.pan_seconds));
+    // Exponential smoothing, dx/dt = (ideal - x) / pan_seconds, solved
+    // exactly over each frame with the ideal moving linearly from the last
+    // frame's to this one's: a target moving steadily is followed with the
+    // same lag (pan_seconds of its motion) at any fps, not one that shrinks
+    // by half a frame as plain x += (1 - k)(ideal - x) does.
+    const double keep = std::exp(-1.0 / (fps_ * d_.pan_seconds));
+    const double alpha = 1 - keep, ramp = d_.pan_seconds * fps_ * (1 - keep);
+    auto follow = [&](auto& x, const auto& last, const auto& ideal) {
+      x = ideal + (x - last) * keep - (ideal - last) * ramp;
+    };
     const int n = static_cast<int>(playback_.replay().meta.units.size());
     out.resize(frames_);
     std::array<ViewState, 2> state;
@@ -435,7 +453,7 @@ class Director {
             const Fit ideal = fit(pts, nb, lens_[views - 1]);
             const double height =
                 2 * state[v].distance * std::tan(style_.fov_degrees * kDegrees / 2);
-            cut = (ideal.centre - state[v].centre).norm() > d_.cut_distance * height;
+            cut = (ideal.subject - state[v].centre).norm() > d_.cut_distance * height;
           }
           if (cut) {
             azimuth = c.azimuth;
@@ -463,13 +481,14 @@ class Director {
           const Fit ideal = fit(pts, b, lens);
           ViewState& st = state[v];
           if (!st.set) {
-            st.centre = ideal.centre, st.distance = ideal.distance, st.set = true;
+            st.centre = ideal.subject, st.distance = ideal.distance, st.set = true;
           } else {
-            st.centre += alpha * (ideal.centre - st.centre);
-            st.distance += alpha * (ideal.distance - st.distance);
+            follow(st.centre, st.last.subject, ideal.subject);
+            follow(st.distance, st.last.distance, ideal.distance);
           }
+          st.last = ideal;
           st.distance = std::max(st.distance, required(pts, st.centre, b, lens));
-          view.camera = camera_of(st, b);
+          view.camera = camera_of(st, b, lens);
         }
         if (views == 2) {
           // Every living unit in the view of its group (the unframed ones
@@ -498,7 +517,7 @@ class Director {
     ViewState v;
     v.centre = (w.min + w.max) / 2;
     v.distance = std::max(lens_[0].min_distance, (w.max - w.min).norm());
-    return camera_of(v, b);
+    return camera_of(v, b, lens_[0]);
   }
 
   const CameraStyle& style_;
@@ -544,11 +563,7 @@ Camera overview_camera(const Playback& playback, InsetMode mode, double fov_degr
     const Fit f = fit(all, b, lens);
     if (f.distance >= best_distance) continue;
     best_distance = f.distance;
-    best.fov_y_degrees = fov_degrees;
-    best.target = f.centre;
-    best.eye = f.centre + f.distance * b.d;
-    best.near_plane = std::max(1.0, 0.02 * f.distance);
-    best.far_plane = 60 * f.distance + 20000;
+    best = camera_for(f.subject, f.distance, b, lens, fov_degrees);
   }
   return best;
 }

@@ -54,6 +54,11 @@ constexpr double kPanelHeight = 2 * kPad + kTitleRow + kTimeRow + kTimeBar + kAf
                                 2 * kSideRow + kAfterSides + 2 * (kBarLabelRow + kBar) +
                                 kBetweenBars;
 constexpr double kFooterRow = 1.75;
+// The event timeline under the panel: its strip and, inside, its track
+// (the strip's padding is kTimelinePad of the track's height each side).
+constexpr double kTimelineGap = 0.35;
+constexpr double kTimeline = 0.95;
+constexpr double kTimelinePad = 0.3;
 constexpr double kPillHeight = 1.15;
 constexpr double kBannerBand = 3.0;
 constexpr double kBannerText = 1.8;
@@ -219,6 +224,7 @@ struct PanelContent {
   bool controllers = false;  // a controller line under each side's row
   bool legend = false;       // a unit-type row under each side's row (and its controller)
   double controller_em = 0;  // the widest controller line's width in HUD font sizes
+  bool timeline = false;     // the event timeline under the panel
 };
 
 // The rows under each side's row, and the panel's height, in font sizes.
@@ -232,7 +238,7 @@ double panel_height(const PanelContent& content) {
 // The HUD's base text size in pixels for a frame of w x h and the panel's rows.
 double hud_font_px(double w, double h, const HudStyle& style, const PanelContent& content) {
   const double under_row = under_side_rows(content);
-  const double panel_em = panel_height(content);
+  const double panel_em = panel_height(content) + (content.timeline ? kTimelineGap + kTimeline : 0);
   double fs = std::max(kHudFont * std::min(w, h), kMinHudPx) * sane_scale(style.font_scale);
   // Shrinking beats spilling when a large font_scale or an odd aspect ratio
   // would not leave room for the panel, the footer and their margins.
@@ -247,7 +253,7 @@ double hud_font_px(double w, double h, const HudStyle& style, const PanelContent
 PanelContent panel_content(cairo_t* cr, int width, int height, const HudState& state,
                            const HudStyle& style) {
   PanelContent c{!state.side_controllers[0].empty() || !state.side_controllers[1].empty(),
-                 has_type_legend(state), 0};
+                 has_type_legend(state), 0, state.timeline && state.game_length > 0};
   if (!c.controllers || width <= 0 || height <= 0) return c;
   const double fs = hud_font_px(width, height, style, c);
   for (const std::string& text : state.side_controllers) {
@@ -314,10 +320,41 @@ PanelRows panel_rows(int width, int height, const HudStyle& style, PanelContent 
   y += kBarLabelRow * fs;
   l.survival_bar = {x, y, cw, kBar * fs};
   l.footer = {m, h - m - kFooterRow * fs, w - 2 * m, kFooterRow * fs};
-  l.banner = {
-      0, banner_top(h, kBannerBand * fs, l.panel.y + l.panel.h + 0.5 * fs, l.footer.y - 0.5 * fs),
-      w, kBannerBand * fs};
+  double below_panel = l.panel.y + l.panel.h;
+  if (content.timeline) {
+    const double track = kTimeline * fs / (1 + 2 * kTimelinePad), pad = kTimelinePad * track;
+    l.timeline = {l.panel.x + pad, below_panel + kTimelineGap * fs + pad, l.panel.w - 2 * pad,
+                  track};
+    below_panel = l.timeline.y + l.timeline.h + pad;
+  }
+  l.banner = {0, banner_top(h, kBannerBand * fs, below_panel + 0.5 * fs, l.footer.y - 0.5 * fs), w,
+              kBannerBand * fs};
   return rows;
+}
+
+// The event timeline: on a strip of panel, the track `r` the skirmish's
+// length, a mark across it at each death in the dead unit's side colour,
+// and the playhead, a bright bar at the current time with the time played
+// shaded before it.
+void draw_timeline(cairo_t* cr, const HudRect& r, const HudState& state, const HudStyle& style) {
+  const double pad = kTimelinePad * r.h;
+  draw_panel(cr, r.x - pad, r.y - pad, r.w + 2 * pad, r.h + 2 * pad, 0.5 * r.h, style);
+  const double len = sane_seconds(state.game_length);
+  const double now = len > 0 ? clamp01(sane_seconds(state.game_time) / len) : 0;
+  set_rgb(cr, style.text, 0.12);
+  cairo_rectangle(cr, r.x, r.y, r.w * now, r.h);
+  cairo_fill(cr);
+  cairo_set_line_width(cr, std::max(1.5, 0.16 * r.h));
+  for (const HudEvent& e : state.deaths) {
+    const double x = r.x + r.w * clamp01(e.fraction);
+    set_rgb(cr, style.side_colours[e.side & 1]);
+    cairo_move_to(cr, x, r.y);
+    cairo_line_to(cr, x, r.y + r.h);
+    cairo_stroke(cr);
+  }
+  set_rgb(cr, style.text);
+  cairo_rectangle(cr, r.x + r.w * now - 0.12 * r.h, r.y - 0.5 * pad, 0.24 * r.h, r.h + pad);
+  cairo_fill(cr);
 }
 
 void draw_side_row(cairo_t* cr, const PanelRows& rows, int side, const HudState& state,
@@ -614,6 +651,7 @@ void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const H
   draw_bar_block(cr, rows, rows.survival_label_y, l.survival_bar, "survival", state.survival,
                  style.survival_colour, style);
 
+  if (l.timeline.w > 0) draw_timeline(cr, l.timeline, state, style);
   draw_footer(cr, l, state, style);
   if (!state.outcome.empty()) {
     draw_banner(cr, width, l.banner.y, l.banner.h, kBannerText * fs, state.outcome,

@@ -41,6 +41,12 @@ struct HudUnitType {
   int alive = 0, units = 0;
 };
 
+// A death on the event timeline: where in the skirmish, and whose.
+struct HudEvent {
+  double fraction = 0;  // of game_length, 0..1
+  int side = 0;
+};
+
 struct HudState {
   double game_time = 0;    // seconds
   double game_length = 0;  // seconds of the whole skirmish; 0: unknown, not shown
@@ -64,6 +70,11 @@ struct HudState {
   std::string scenario;    // e.g. "vulture-cloud, seed 42"
   std::string scenario_name;  // "vulture-cloud": the title when `scenario` would be cut
   std::string outcome;        // shown when not empty (the end of a skirmish): "opponent wins"
+  // The event timeline under the panel (when `timeline`): the skirmish's
+  // length with a mark at each death in its side's colour and the playhead
+  // at game_time / game_length.
+  bool timeline = false;
+  std::vector<HudEvent> deaths;
 };
 
 struct HudRect {
@@ -82,6 +93,8 @@ struct HudLayout {
   std::array<HudRect, 2> legend;      // each side's unit-type row (zero size: no legend)
   HudRect damage_bar;    // track of "damage done"; the fill spans x .. x + w * damage_done
   HudRect survival_bar;  // track of "survival"
+  HudRect timeline;      // the event timeline's track, under the panel: a death at fraction f of
+                         // the skirmish is marked at x + w f (zero size: no timeline)
   HudRect footer;        // the row the behaviour pill and member line may use
   HudRect banner;        // the band of the outcome banner
 };

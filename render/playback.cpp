@@ -175,6 +175,10 @@ HudState Playback::hud_at(double t) const {
     const int s = slot[side][meta.units[i].type];
     if (s >= 0) h.types[side][s].units += 1, h.types[side][s].alive += alive ? 1 : 0;
   }
+  h.timeline = style_.timeline;
+  if (duration() > 0)
+    for (const replay::Death& d : replay_.deaths)
+      h.deaths.push_back({d.tick * meta.dt / duration(), meta.units[d.unit].side & 1});
   const auto& total = replay_.summary.total_hp;
   h.damage_done = total[1] > 0 ? damage_by_tick_[now][0] / total[1] : 0;
   h.survival = total[0] > 0 ? 1 - damage_by_tick_[now][1] / total[0] : 1;

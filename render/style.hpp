@@ -52,7 +52,7 @@ struct DirectorStyle {
   double event_gain = 0.95;      // the same after a death or the first shot since the shot began
   // Framing and motion.
   double fill = 0.8;               // the framed units span at most this of each axis
-  double top_clearance = 0.4;      // of a view's height kept clear at the top (HUD, inset)
+  double top_clearance = 0.44;     // of a view's height kept clear at the top (HUD, inset)
   double bottom_clearance = 0.08;  // and at the bottom (the HUD's footer)
   double min_view_height = 500;    // world units: never closer than this is tall
   double pan_seconds = 0.6;        // video seconds: exponential smoothing of a pan

@@ -807,3 +807,58 @@ TEST(HudSides, ALongControllerWidensThePanelToFitWhole) {
 
 }  // namespace
 }  // namespace micro3d::render
+
+namespace micro3d::render {
+namespace {
+
+// The column of the timeline's middle row closest to `colour`, and how close.
+std::pair<int, int> closest_column(Canvas& c, const HudRect& track, const Rgb& colour) {
+  const int y = static_cast<int>(track.y + track.h / 2);
+  int best = -1, best_error = 1 << 30;
+  for (int x = static_cast<int>(track.x) - 2; x < static_cast<int>(track.x + track.w) + 2; ++x) {
+    const Px p = c.at(x, y);
+    const int e = std::abs(p.r - static_cast<int>(std::lround(colour.r * 255))) +
+                  std::abs(p.g - static_cast<int>(std::lround(colour.g * 255))) +
+                  std::abs(p.b - static_cast<int>(std::lround(colour.b * 255)));
+    if (e < best_error) best_error = e, best = x;
+  }
+  return {best, best_error};
+}
+
+// Issue 25: a death puts a mark in its side's colour at its fraction of the
+// skirmish, and the playhead is at the current time.
+TEST(HudTimeline, ADeathIsMarkedAtItsFractionInItsSideColour) {
+  const HudStyle style;
+  for (const auto& [w, h] : {std::pair{1280, 720}, std::pair{640, 360}}) {
+    for (const double f : {0.2, 0.65}) {
+      HudState s = sample_state();
+      s.timeline = true;
+      s.game_time = 6;  // the playhead at 0.1 of 60 s
+      s.deaths = {{f, 1}, {0.9, 0}};
+      const HudLayout l = hud_layout(w, h, style, s);
+      ASSERT_GT(l.timeline.w, 0);
+      EXPECT_GT(l.timeline.y, l.panel.y + l.panel.h) << "under the panel";
+      EXPECT_LT(l.timeline.y + l.timeline.h, l.banner.y);
+      Canvas c(w, h);
+      c.sky();
+      draw_hud(c.cr(), w, h, s, style);
+      const auto [opponent_x, opponent_error] =
+          closest_column(c, l.timeline, style.side_colours[1]);
+      EXPECT_LT(opponent_error, 30) << "an opponent-coloured mark";
+      EXPECT_NEAR(opponent_x, l.timeline.x + f * l.timeline.w, 1.5) << w << "x" << h;
+      const auto [player_x, player_error] = closest_column(c, l.timeline, style.side_colours[0]);
+      EXPECT_LT(player_error, 30) << "a player-coloured mark";
+      EXPECT_NEAR(player_x, l.timeline.x + 0.9 * l.timeline.w, 1.5);
+      const auto [head_x, head_error] = closest_column(c, l.timeline, style.text);
+      EXPECT_LT(head_error, 30) << "the playhead";
+      EXPECT_NEAR(head_x, l.timeline.x + 0.1 * l.timeline.w, 2);
+    }
+  }
+  // Without it the HUD is as before.
+  HudState s = sample_state();
+  EXPECT_EQ(hud_layout(1280, 720, style, s).timeline.w, 0);
+  EXPECT_EQ(hud_layout(1280, 720, style, s).panel.h, hud_layout(1280, 720, style).panel.h);
+}
+
+}  // namespace
+}  // namespace micro3d::render

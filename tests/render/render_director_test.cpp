@@ -202,22 +202,55 @@ TEST(Director, WithinAShotTheCameraMovesSmoothly) {
   }
 }
 
+// A vulture circling (radius 800, 120 units/s) chased by a zealot 0.3 rad
+// behind it: everything changes smoothly, nothing enters or leaves.
+replay::Replay circling(double seconds) {
+  replay::Replay r = kiting_apart(0, 100);
+  r.meta.units = {{0, 0}, {1, 1}};
+  r.frames.clear();
+  r.shots.clear();
+  r.deaths.clear();
+  const int frames = static_cast<int>(std::lround(seconds / r.meta.dt)) + 1;
+  for (int t = 0; t < frames; ++t) {
+    replay::Frame f;
+    f.resize(2);
+    f.tick = t;
+    for (int i = 0; i < 2; ++i) {
+      const double a = 0.15 * t * r.meta.dt - 0.3 * i;
+      f.px[i] = 5000 + 800 * std::cos(a), f.py[i] = 5000 + 800 * std::sin(a);
+      f.pz[i] = 500 - 50 * i;
+      f.hx[i] = -std::sin(a), f.hy[i] = std::cos(a);
+      f.hp[i] = r.meta.types[i].max_hp;
+      f.alive[i] = 1;
+    }
+    r.frames.push_back(f);
+  }
+  r.summary.ticks = frames - 1;
+  r.summary.alive = {1, 1};
+  r.summary.total_hp = {80, 160};
+  return r;
+}
+
 TEST(Director, SmoothingIsTheSameAtAnyFrameRate) {
   RenderStyle s = director_style();
   s.camera.director.min_shot_seconds = s.camera.director.max_shot_seconds = 100;  // one shot
+  s.camera.director.min_view_height = 100;  // framed by the units, not the floor
   s.fps = 30;
-  const auto at30 = make_clip(kiting_apart(20, 100), s);
+  const auto at30 = make_clip(circling(20), s);
   s.fps = 60;
-  const auto at60 = make_clip(kiting_apart(20, 100), s);
+  const auto at60 = make_clip(circling(20), s);
   ASSERT_EQ(at30->camera->shots().size(), 1u);
-  // The same game time, 2 s after the start and later: within 2% of the view.
-  for (int j = 60; j < at30->frames - 1; j += 30) {
+  // The same game time, 1 s after the start and later: within 1% of the view.
+  double moved = 0;
+  for (int j = 30; j < at30->frames - 1; j += 15) {
     const Camera& a = at30->camera->at(j);
     const Camera& b = at60->camera->at(2 * j);
     const double distance = (a.eye - a.target).norm();
-    EXPECT_LT((a.target - b.target).norm(), 0.02 * distance) << "frame " << j;
-    EXPECT_NEAR((b.eye - b.target).norm(), distance, 0.02 * distance) << "frame " << j;
+    EXPECT_LT((a.target - b.target).norm(), 0.01 * distance) << "frame " << j;
+    EXPECT_NEAR((b.eye - b.target).norm(), distance, 0.01 * distance) << "frame " << j;
+    moved = std::max(moved, (a.target - at30->camera->at(30).target).norm());
   }
+  EXPECT_GT(moved, 500) << "the camera follows the circling units";
 }
 
 TEST(Director, TheSameReplayGivesTheSameLogTwice) {
