@@ -11,6 +11,49 @@ void set_colour(cairo_t* cr, const Rgb& c, double alpha) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
 }
 
+// Each living player unit's weapon reach, a faint ring on the level of the
+// unit (a circle in 3D, so it foreshortens like the ground), and its cooldown,
+// an arc round the unit that fills clockwise from the top as the weapon
+// recharges (a whole circle: ready to fire).
+template <typename At>
+void draw_rings(cairo_t* cr, const SceneFrame& frame, At at, double scale,
+                const RenderStyle& style) {
+  constexpr int kSegments = 64;
+  const Rgb& colour = style.hud.side_colours[0];
+  for (const UnitDraw& u : frame.units) {
+    if (!u.alive || u.side != 0 || u.reach <= 0) continue;
+    const Projected centre = at(u.position);
+    if (centre.depth <= 0) continue;
+    bool drawn = false;
+    for (int k = 0; k <= kSegments; ++k) {
+      const double a = 2 * std::numbers::pi * k / kSegments;
+      const Projected q = at(u.position + u.reach * Eigen::Vector3d(std::cos(a), std::sin(a), 0));
+      if (q.depth <= 0) {
+        drawn = false;
+        continue;
+      }
+      drawn ? cairo_line_to(cr, q.x, q.y) : cairo_move_to(cr, q.x, q.y);
+      drawn = true;
+    }
+    set_colour(cr, colour, style.ring_alpha);
+    cairo_set_line_width(cr, 1.5 * scale);
+    cairo_stroke(cr);
+    const double r = 16 * scale, ready = 1 - u.cooldown;
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, centre.x, centre.y, r, 0, 2 * std::numbers::pi);
+    cairo_set_source_rgba(cr, 0, 0, 0, 0.35);
+    cairo_set_line_width(cr, 3 * scale);
+    cairo_stroke(cr);
+    if (ready > 0) {
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, centre.x, centre.y, r, -std::numbers::pi / 2,
+                -std::numbers::pi / 2 + 2 * std::numbers::pi * ready);
+      cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+      cairo_stroke(cr);
+    }
+  }
+}
+
 }  // namespace
 
 void draw_overlay(cairo_t* cr, const Viewport& vp, const SceneFrame& frame, const Camera& camera,
@@ -22,6 +65,8 @@ void draw_overlay(cairo_t* cr, const Viewport& vp, const SceneFrame& frame, cons
   const Eigen::Matrix4d m = view_projection(camera, double(vp.width) / vp.height);
   const double scale = std::min(vp.width, vp.height) / 720.0;  // marks sized for 720p
   auto at = [&](const Eigen::Vector3d& p) { return project(m, vp.width, vp.height, p); };
+
+  if (style.rings) draw_rings(cr, frame, at, scale, style);
 
   for (const UnitDraw& u : frame.units) {
     const Projected p = at(u.position);

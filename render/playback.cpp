@@ -107,6 +107,10 @@ void Playback::scene_at(double t, SceneFrame& out) const {
     u.hp_fraction = max_hp > 0 ? std::clamp(hp / max_hp, 0.0, 1.0) : 0;
     u.since_death = -1;
     u.alive = alive_at(i, k, a, &u.since_death);
+    u.reach = replay_.meta.types[u.type].weapon_range;
+    // The tick's own value, not interpolated: a shot resets it from near 0
+    // to 1 within one tick, which interpolation would draw as a backward sweep.
+    u.cooldown = std::clamp(a < 1 ? f0.cooldown[i] : f1.cooldown[i], 0.0, 1.0);
 
     // The trail: recorded positions of the last trail_seconds, then now.
     TrailDraw& trail = out.trails[i];

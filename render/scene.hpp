@@ -22,6 +22,8 @@ struct UnitDraw {
   double hp_fraction = 1;
   bool alive = true;
   double since_death = -1;  // game seconds since it died (dead units only)
+  double reach = 0;         // its weapon's range (world units)
+  double cooldown = 0;      // remaining fraction of its weapon's cooldown, 0 (ready) .. 1
 };
 
 struct TrailDraw {

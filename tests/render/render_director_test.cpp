@@ -3,7 +3,10 @@
 // and on the three training maps played by the kiting vultures.
 #include <gtest/gtest.h>
 
+#include <cairo.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -63,6 +66,8 @@ replay::Replay kiting_apart(double seconds, double speed) {
     put(4, 5050, 5000 - 60 - y + 170, 460, -1);
     put(5, 4950, 5000 + 60 + y - 150, 450, 1);
     put(6, 5050, 5000 + 60 + y - 170, 460, 1);
+    // Vultures 0 and 1 fire every 11 ticks from tick 11 (a cooldown of 1.1 s).
+    f.cooldown[0] = f.cooldown[1] = t >= 11 ? 1 - ((t - 11) % 11) / 11.0 : 0;
     if (t >= 100) f.alive[2] = 0, f.hp[2] = 0;
     if (t >= 250) f.alive[3] = 0, f.hp[3] = 0;
     r.frames.push_back(f);
@@ -344,6 +349,128 @@ PlayerView player_view(const Clip& clip, const RenderStyle& s) {
   std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
   v.median_length = lengths[lengths.size() / 2];
   return v;
+}
+
+// A PNG as micro3d-render wrote it, and its pixel (x, y) as r, g, b.
+struct Png {
+  cairo_surface_t* surface;
+  explicit Png(const std::string& path)
+      : surface(cairo_image_surface_create_from_png(path.c_str())) {}
+  ~Png() { cairo_surface_destroy(surface); }
+  bool ok() const { return cairo_surface_status(surface) == CAIRO_STATUS_SUCCESS; }
+  int width() const { return cairo_image_surface_get_width(surface); }
+  int height() const { return cairo_image_surface_get_height(surface); }
+  std::array<int, 3> at(int x, int y) const {
+    const unsigned char* p =
+        cairo_image_surface_get_data(surface) + y * cairo_image_surface_get_stride(surface) + 4 * x;
+    return {p[2], p[1], p[0]};
+  }
+};
+
+// The largest channel difference of two images around (x, y).
+int difference_near(const Png& a, const Png& b, double x, double y) {
+  int most = 0;
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int px = static_cast<int>(std::lround(x)) + dx,
+                py = static_cast<int>(std::lround(y)) + dy;
+      if (px < 0 || py < 0 || px >= a.width() || py >= a.height()) continue;
+      const auto p = a.at(px, py), q = b.at(px, py);
+      for (int c = 0; c < 3; ++c) most = std::max(most, std::abs(p[c] - q[c]));
+    }
+  return most;
+}
+
+// --rings at the moment vulture 0 fires (tick 55, at 1x): its reach ring is
+// drawn round where the camera log puts it, its cooldown arc is empty, and
+// half a cooldown later half full.
+TEST(Rings, AShotDrawsTheRingWhereTheCameraLogSaysTheUnitIs) {
+  const std::string replay = test::temp_path("rings.m3r");
+  replay::save_replay(replay, kiting_apart(12, 100));
+  auto still = [&](const std::string& name, double t, bool rings) {
+    const std::string png = test::temp_path(name + ".png"), csv = test::temp_path(name + ".csv");
+    const test::CommandResult r =
+        test::run_program(MICRO3D_RENDER_BINARY,
+                          "video " + replay + " --speed 1 --frame " + std::to_string(t) + " -o " +
+                              png + " --camera-log " + csv + (rings ? " --rings" : ""));
+    EXPECT_EQ(r.code, 0) << r.err;
+    return std::pair{png, csv};
+  };
+  const auto [ringed, log] = still("rings-on", 5.5, true);
+  const auto [plain, plain_log] = still("rings-off", 5.5, false);
+  const auto [later, later_log] = still("rings-later", 6.05, true);
+  const Png a(ringed), b(plain), c(later);
+  ASSERT_TRUE(a.ok() && b.ok() && c.ok());
+  // Vulture 0's row: where it is, its view and that view's camera.
+  std::ifstream in(log);
+  std::string line;
+  std::getline(in, line);
+  CameraLogRow row;
+  bool found = false, split = false;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    ASSERT_EQ(f.size(), 17u) << line;
+    split = split || f[4] == "1";
+    if (f[5] != "0") continue;
+    found = true;
+    row.view = std::stoi(f[4]);
+    row.x = std::stod(f[7]), row.y = std::stod(f[8]);
+    row.eye = {std::stod(f[11]), std::stod(f[12]), std::stod(f[13])};
+    row.target = {std::stod(f[14]), std::stod(f[15]), std::stod(f[16])};
+  }
+  ASSERT_TRUE(found);
+  const RenderStyle s = load_style(kStyle);
+  View view;
+  if (split) view.x0 = 0.5 * row.view, view.x1 = 0.5 * (row.view + 1);
+  const Viewport vp = view_viewport({0, 0, a.width(), a.height()}, view);
+  Camera camera;
+  camera.eye = row.eye, camera.target = row.target, camera.fov_y_degrees = s.camera.fov_degrees;
+  const Eigen::Matrix4d m = view_projection(camera, double(vp.width) / vp.height);
+  // The unit where the log says: its centre projects there.
+  const Eigen::Vector3d unit(5000, 5000 - 60 - 100 * 5.5, 500);
+  const Projected centre = project(m, vp.width, vp.height, unit);
+  EXPECT_NEAR(vp.x + centre.x, row.x, 0.5);
+  EXPECT_NEAR(vp.y + centre.y, row.y, 0.5);
+  // Its reach (160) as a ring round it: the ringed still differs from the
+  // plain one on the ring, and not halfway between ring and unit.
+  const HudRect panel = hud_layout(a.width(), a.height(), s.hud).panel;
+  int on_ring = 0, changed = 0;
+  for (int k = 0; k < 32; ++k) {
+    const double angle = 2 * M_PI * k / 32;
+    const Eigen::Vector3d dir(std::cos(angle), std::sin(angle), 0);
+    const Projected p = project(m, vp.width, vp.height, unit + 160 * dir);
+    const double x = vp.x + p.x, y = vp.y + p.y;
+    if (x < vp.x + 2 || x > vp.x + vp.width - 3 || y < 2 || y > vp.height - 3) continue;
+    if (x < panel.x + panel.w + 4 && y < panel.y + panel.h + 40) continue;  // under the HUD
+    ++on_ring;
+    changed += difference_near(a, b, x, y) >= 12;
+  }
+  EXPECT_GE(on_ring, 16) << "most of the ring is in the picture";
+  EXPECT_GE(changed, on_ring * 9 / 10) << changed << " of " << on_ring;
+  // The cooldown arc (radius 16 px at 720p) round the unit: empty right
+  // after the shot, half full (0.45 of a turn clockwise from the top) 0.55 s later.
+  const double r = 16 * std::min(vp.width, vp.height) / 720.0;
+  auto white = [&](const Png& p, double degrees_from_top) {
+    const double a = (degrees_from_top - 90) * M_PI / 180;
+    const auto px = p.at(static_cast<int>(std::lround(row.x + r * std::cos(a))),
+                         static_cast<int>(std::lround(row.y + r * std::sin(a))));
+    return px[0] > 200 && px[1] > 200 && px[2] > 200;
+  };
+  EXPECT_FALSE(white(a, 90)) << "just fired: the arc is empty";
+  EXPECT_FALSE(white(a, 270));
+  // The unit has moved on by then; find it again in the later still's log.
+  std::ifstream in2(later_log);
+  std::getline(in2, line);
+  while (std::getline(in2, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    if (f[5] == "0") row.x = std::stod(f[7]), row.y = std::stod(f[8]);
+  }
+  EXPECT_TRUE(white(c, 90)) << "half recharged: the arc reaches past the right";
+  EXPECT_FALSE(white(c, 270)) << "but not round to the left";
 }
 
 // Issue 25's check: the three training maps with the kiting vultures (seed
