@@ -58,6 +58,7 @@ struct Clip {
   RenderStyle style;
   std::string replay_path, raw_path;
   std::unique_ptr<render::Clip> clip;
+  double camera_seconds = 0;  // load_clip: reading the replay and the whole clip's cameras
 };
 
 std::unique_ptr<GlContext>& gl() {
@@ -65,13 +66,18 @@ std::unique_ptr<GlContext>& gl() {
   return context;
 }
 
+// Clips 0 and 1 play with the shipped style (the director camera, its
+// inset and the event timeline); 2 and 3 are the same replays as the
+// renderer drew them before issue 25 (the auto camera, no inset, no
+// timeline), for the director's cost in the same run.
 Clip& clip(int which) {
   static std::map<int, Clip> clips;
   auto it = clips.find(which);
   if (it != clips.end()) return it->second;
   Clip& c = clips[which];
   const SimConfig config = load_sim_config(MICRO3D_CONFIG_DIR);
-  const bool kiting = which == 0;
+  const bool before = which >= 2;
+  const bool kiting = which % 2 == 0;
   const SkirmishSetup setup =
       kiting ? setup_from_config(config, "vulture-cloud", 2, 0,
                                  {params_source(config.dir + "/controllers/kiting.yaml"),
@@ -79,14 +85,22 @@ Clip& clip(int which) {
              : setup_from_config(config, "clump-vs-clump", 4, 0,
                                  {baseline_source(config), baseline_source(config)});
   const PreparedSkirmish p = prepare(setup, "bench");
-  c.replay_path = scratch(kiting ? "kiting.m3r" : "clump.m3r");
+  c.replay_path =
+      scratch(std::string(kiting ? "kiting" : "clump") + (before ? "-before" : "") + ".m3r");
   {
     ReplayRecorder recorder(c.replay_path, metadata_of(setup));
     run_skirmish(p.model, p.scenario, p.seed, &recorder);
   }
   c.style = load_style(MICRO3D_CONFIG_DIR "/render.yaml");
   if (!kiting) c.style.speed = 1;
+  if (before) {
+    c.style.camera.mode = CameraMode::kAuto;
+    c.style.inset = InsetMode::kNone;
+    c.style.timeline = false;
+  }
+  const double t0 = now();
   c.clip = load_clip(c.replay_path, c.style);
+  c.camera_seconds = now() - t0;
   return c;
 }
 
@@ -115,6 +129,7 @@ void BM_RenderOnly(benchmark::State& state) {
   }
   state.counters["frames"] = c.clip->total();
   state.counters["fps"] = c.clip->total() / seconds;
+  state.counters["load_s"] = c.camera_seconds;
 }
 
 void BM_EncodeOnly(benchmark::State& state) {
@@ -165,11 +180,14 @@ void BM_EndToEnd(benchmark::State& state) {
   std::filesystem::remove(out);
 }
 
-// Clip 0: kiting on vulture-cloud (2296 frames); clip 1: clump-vs-clump (802).
+// Clip 0: kiting on vulture-cloud (2296 frames); clip 1: clump-vs-clump (802);
+// 2 and 3 the same as drawn before issue 25 (render only).
 BENCHMARK(BM_RenderOnly)
     ->ArgName("clip")
     ->Arg(0)
     ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
     ->Iterations(1)
     ->UseManualTime()
     ->Unit(benchmark::kSecond);
@@ -195,7 +213,8 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   // The frames on disk (several gigabytes) and the replays.
-  for (const char* name : {"kiting.bgra", "clump.bgra", "kiting.m3r", "clump.m3r"})
+  for (const char* name : {"kiting.bgra", "clump.bgra", "kiting.m3r", "clump.m3r",
+                           "kiting-before.m3r", "clump-before.m3r"})
     std::filesystem::remove(scratch(name));
   return 0;
 }

@@ -16,8 +16,11 @@
 //    are framed (if none does, every living unit is).
 // 2. Framing. A view's camera looks from elevation_degrees at a candidate
 //    azimuth and sits as close as it can with every framed unit projected
-//    inside `fill` of each axis of its own viewport (the exact perspective
-//    test per unit, so a wide tile is used for its width).
+//    inside its window: the viewport less the clearances kept for the HUD
+//    panel and the inset (top) and the footer (bottom), shrunk to `fill`
+//    (the exact perspective test per unit, so a wide tile is used for its
+//    width). It aims above its subject point so that the point shows at the
+//    window's middle: the test stays linear in the distance.
 // 3. Shots. A shot is a view direction and a layout: one view, or a split
 //    screen of two views side by side when the player side's units are in
 //    two groups far apart (the longest edge of their minimum spanning tree
@@ -28,9 +31,10 @@
 //    shot starts closer to it than that) and at most max_shot_seconds, and
 //    in between changes when another candidate costs reframe_gain times less
 //    (event_gain after a death or the first shot of the skirmish).
-// 4. Motion. Within a shot the centre, distance and direction follow their
+// 4. Motion. Within a shot the subject, distance and direction follow their
 //    ideal by exponential smoothing with a time constant of pan_seconds of
-//    video (the same motion at any fps); the distance then grows at once to
+//    video, solved exactly per frame for an ideal moving linearly between
+//    frames (the same motion at any fps); the distance then grows at once to
 //    whatever keeps every framed unit inside, so smoothing never loses one.
 //    A new shot cuts (jumps) instead of panning when its target is
 //    cut_distance view heights away, turns cut_degrees or more, or changes
