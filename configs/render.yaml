@@ -11,6 +11,9 @@ video:
   samples: 1          # multisample anti-aliasing; 1: none (lines and unit edges are
                       # antialiased by their shaders; 4 doubles the cost of a frame)
   hold_seconds: 1.5   # the last frame held this long at the end, with the outcome
+  slowmo: 1           # --slowmo F: game time F times slower round each death and the first
+                      # shot (1: off; a comparison keeps its tiles in step and takes none)
+  slowmo_seconds: 1.5 # game seconds before and after each of them
 colours:              # [r, g, b] in 0..1
   player: [0.25, 0.65, 1.0]
   opponent: [1.0, 0.45, 0.25]
@@ -39,6 +42,11 @@ scene:
   timeline: true      # the event timeline under the HUD: deaths and the playhead
   rings: false        # --rings: each player unit's weapon reach and cooldown
   ring_alpha: 0.35
+paths:                # micro3d-render paths: trajectories, top and side views, time as colour
+  width: 1200
+  height: 900
+  line_width: 1.8     # a player unit's line; an opponent's is 0.6 of it
+  side_fraction: 0.3  # of the panels' height, the side view's
 camera:
   mode: director      # director, auto, orbit, top, side, iso, follow
   elevation_degrees: 35

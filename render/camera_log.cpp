@@ -14,8 +14,7 @@ std::vector<CameraLogRow> camera_log_rows(int clip_index, int frame, const Clip&
                                           const RenderStyle& style) {
   std::vector<CameraLogRow> rows;
   if (clip_frame < 0 || clip_frame >= clip.frames) return rows;
-  const double t =
-      frame_game_time(clip_frame, clip.frames, style.fps, style.speed, clip.playback->duration());
+  const double t = clip.times[clip_frame];
   SceneFrame scene;
   clip.playback->scene_at(t, scene);
   const Framing& framing = clip.camera->framing(clip_frame);

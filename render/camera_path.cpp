@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "render/director.hpp"
 #include "render/render_error.hpp"
@@ -79,10 +80,11 @@ Camera frame_camera(const CameraStyle& style, const Sphere& framed, const Sphere
 
 }  // namespace
 
-CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int fps, double speed,
-                       int frames, double aspect) {
+CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int fps,
+                       const std::vector<double>& times, double aspect) {
+  const int frames = static_cast<int>(times.size());
   if (style.mode == CameraMode::kDirector) {
-    Direction d = direct(style, playback, fps, speed, frames, aspect);
+    Direction d = direct(style, playback, fps, times, aspect);
     framings_ = std::move(d.framings);
     shots_ = std::move(d.shots);
     return;
@@ -100,7 +102,7 @@ CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int f
   Sphere smooth;
   framings_.reserve(frames);
   for (int j = 0; j < frames; ++j) {
-    const double t = j * speed / fps;
+    const double t = times[j];
     Sphere target;
     if (follow) {
       target.centre = playback.position_at(style.follow_unit, t);
@@ -127,9 +129,39 @@ CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int f
   }
 }
 
-double frame_game_time(int frame, int frames, int fps, double speed, double duration) {
-  if (frame >= frames - 1) return duration;
-  return frame * speed / fps;
+std::vector<double> uniform_times(int frames, int fps, double speed) {
+  std::vector<double> t(std::max(frames, 0));
+  for (int j = 0; j < frames; ++j) t[j] = j * speed / fps;
+  return t;
+}
+
+std::vector<double> frame_times(const Playback& playback, int fps, double speed,
+                                const SlowMotion& slowmo) {
+  const double duration = playback.duration();
+  std::vector<double> times;
+  if (slowmo.factor <= 1) {
+    const int frames = static_cast<int>(std::floor(duration / speed * fps + 1e-9)) + 1;
+    times = uniform_times(frames, fps, speed);
+    times.back() = duration;
+    return times;
+  }
+  // The slowed spans of game time, in order (they may overlap).
+  const replay::Replay& r = playback.replay();
+  std::vector<double> events;
+  for (const replay::Death& d : r.deaths) events.push_back(d.tick * r.meta.dt);
+  if (!r.shots.empty()) events.push_back(r.shots.front().tick * r.meta.dt);
+  std::sort(events.begin(), events.end());
+  auto slowed = [&](double t) {
+    const auto it = std::lower_bound(events.begin(), events.end(), t - slowmo.seconds);
+    return it != events.end() && *it <= t + slowmo.seconds;
+  };
+  // Frame by frame; sums of steps, so the same replay always gives the same times.
+  for (double t = 0; t < duration - 1e-9;) {
+    times.push_back(t);
+    t += (slowed(t) ? speed / slowmo.factor : speed) / fps;
+  }
+  times.push_back(duration);
+  return times;
 }
 
 const Framing& CameraPath::framing(int frame) const {

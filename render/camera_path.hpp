@@ -36,17 +36,29 @@ struct ShotSpan {
   double azimuth_degrees = 0;
 };
 
-// The game time video frame `frame` of `frames` shows: frame * speed / fps,
-// and the skirmish's very end (its outcome) on the last frame, even when the
-// end falls between two video frames.
-double frame_game_time(int frame, int frames, int fps, double speed, double duration);
+// The game time each video frame of a clip shows. Frame j shows j * speed
+// / fps, except with slow motion (factor > 1): within slowmo_seconds of game
+// time before and after each death and the skirmish's first shot, game time
+// passes `factor` times slower. The last frame shows the skirmish's very
+// end (its outcome), even when the end falls between two video frames.
+struct SlowMotion {
+  double factor = 1;  // 1: none
+  double seconds = 1.5;
+};
+std::vector<double> frame_times(const Playback& playback, int fps, double speed,
+                                const SlowMotion& slowmo = {});
+// Frame j at j * speed / fps for `frames` frames (the tests' constructed clips).
+std::vector<double> uniform_times(int frames, int fps, double speed);
 
 class CameraPath {
  public:
-  // Frame j shows game time j * speed / fps; `frames` of them, seen in a tile
-  // of width/height `aspect` (the director frames to it).
+  // Frame j shows game time times[j], seen in a tile of width/height
+  // `aspect` (the director frames to it).
+  CameraPath(const CameraStyle& style, const Playback& playback, int fps,
+             const std::vector<double>& times, double aspect = 16.0 / 9.0);
   CameraPath(const CameraStyle& style, const Playback& playback, int fps, double speed, int frames,
-             double aspect = 16.0 / 9.0);
+             double aspect = 16.0 / 9.0)
+      : CameraPath(style, playback, fps, uniform_times(frames, fps, speed), aspect) {}
   // The first view's camera.
   const Camera& at(int frame) const;
   const Framing& framing(int frame) const;

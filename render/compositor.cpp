@@ -79,14 +79,15 @@ std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style,
   auto clip = std::make_unique<Clip>();
   clip->replay = std::move(replay);
   clip->playback = std::make_unique<Playback>(clip->replay, style);
-  clip->frames =
-      static_cast<int>(std::floor(clip->playback->duration() / style.speed * style.fps + 1e-9)) + 1;
+  clip->times =
+      frame_times(*clip->playback, style.fps, style.speed, {style.slowmo, style.slowmo_seconds});
+  clip->frames = static_cast<int>(clip->times.size());
   clip->hold = static_cast<int>(std::lround(style.hold_seconds * style.fps));
   CameraStyle camera = style.camera;
   if (!style.show_hud && !shows_inset(style))
     camera.director.top_clearance = camera.director.bottom_clearance = 0;  // nothing to keep clear
-  clip->camera = std::make_unique<CameraPath>(camera, *clip->playback, style.fps, style.speed,
-                                              clip->frames, aspect);
+  clip->camera =
+      std::make_unique<CameraPath>(camera, *clip->playback, style.fps, clip->times, aspect);
   if (shows_inset(style))
     clip->inset = overview_camera(*clip->playback, style.inset, style.camera.fov_degrees, aspect);
   return clip;
@@ -136,7 +137,7 @@ Compositor::Compositor(const GlContext& gl, const RenderStyle& style, const Clip
 // The last frame shows the skirmish's very end (its outcome), even when the
 // end falls between two video frames.
 double Compositor::game_time(const Clip& clip, int frame) const {
-  return frame_game_time(frame, clip.frames, style_.fps, style_.speed, clip.playback->duration());
+  return clip.times[std::clamp(frame, 0, clip.frames - 1)];
 }
 
 void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
@@ -170,6 +171,11 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
                        framing);
     if (t.label == Label::kNone || !style_.show_hud) continue;
     HudState hud = t.clip->playback->hud_at(game_time(*t.clip, f));
+    // Slow motion shows: the game time this frame advances, against the usual.
+    if (f + 1 < t.clip->frames) {
+      const double step = (t.clip->times[f + 1] - t.clip->times[f]) * style_.fps / style_.speed;
+      if (step < 0.999) hud.relative_speed = std::round(step * 1000) / 1000;
+    }
     if (t.frame < last) hud.outcome.clear();
     cairo_save(fc.cr);
     cairo_rectangle(fc.cr, t.viewport.x, t.viewport.y, t.viewport.width, t.viewport.height);

@@ -23,6 +23,7 @@ struct Clip {
   std::unique_ptr<Playback> playback;
   std::unique_ptr<CameraPath> camera;
   std::optional<Camera> inset;  // the overview's fixed camera; none: no inset
+  std::vector<double> times;    // the game time each video frame shows (frame_times)
   int frames = 0;               // video frames from game time 0 to the end
   int hold = 0;                 // frames the end is held after that (style.hold_seconds)
   int total() const { return frames + hold; }

@@ -257,9 +257,14 @@ double wrap(double angle) {
 
 class Director {
  public:
-  Director(const CameraStyle& style, const Playback& playback, int fps, double speed, int frames,
-           double aspect)
-      : style_(style), d_(style.director), playback_(playback), fps_(fps), frames_(frames) {
+  Director(const CameraStyle& style, const Playback& playback, int fps,
+           const std::vector<double>& times, double aspect)
+      : style_(style),
+        d_(style.director),
+        playback_(playback),
+        fps_(fps),
+        frames_(static_cast<int>(times.size())),
+        times_(times) {
     elevation_ = style.elevation_degrees * kDegrees;
     lens_[0] = lens_of(d_, style.fov_degrees, aspect);
     lens_[1] = lens_of(d_, style.fov_degrees, aspect / 2);
@@ -268,12 +273,8 @@ class Director {
         candidates_.push_back(
             {views, style.azimuth_degrees * kDegrees + 2 * std::numbers::pi * k / d_.azimuths});
     const Scorer scorer(d_, playback);
-    times_.resize(frames);
-    units_.resize(frames);
-    for (int j = 0; j < frames; ++j) {
-      times_[j] = frame_game_time(j, frames, fps, speed, playback.duration());
-      units_[j] = split_units(scorer.framed(times_[j]));
-    }
+    units_.resize(frames_);
+    for (int j = 0; j < frames_; ++j) units_[j] = split_units(scorer.framed(times_[j]));
     find_events();
     cost_prefix();
   }
@@ -573,9 +574,9 @@ std::vector<ScoredUnit> framed_units(const DirectorStyle& style, const Playback&
   return Scorer(style, playback).framed(t);
 }
 
-Direction direct(const CameraStyle& style, const Playback& playback, int fps, double speed,
-                 int frames, double aspect) {
-  return Director(style, playback, fps, speed, frames, aspect).run();
+Direction direct(const CameraStyle& style, const Playback& playback, int fps,
+                 const std::vector<double>& times, double aspect) {
+  return Director(style, playback, fps, times, aspect).run();
 }
 
 }  // namespace micro3d::render

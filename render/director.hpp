@@ -54,10 +54,10 @@ struct Direction {
   std::vector<ShotSpan> shots;
 };
 
-// The director's cameras for `frames` video frames of `playback` in a tile
-// of width/height `aspect`.
-Direction direct(const CameraStyle& style, const Playback& playback, int fps, double speed,
-                 int frames, double aspect);
+// The director's cameras for the video frames showing game times `times`
+// of `playback`, in a tile of width/height `aspect`.
+Direction direct(const CameraStyle& style, const Playback& playback, int fps,
+                 const std::vector<double>& times, double aspect);
 
 // The overview inset's fixed camera: everything the skirmish covers, seen
 // from above (or the side) as closely as it fits a viewport of `aspect`.

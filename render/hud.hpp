@@ -75,6 +75,9 @@ struct HudState {
   // at game_time / game_length.
   bool timeline = false;
   std::vector<HudEvent> deaths;
+  // The playback's speed relative to the video's own when not 1 (slow
+  // motion, 0.25 for --slowmo 4): shown in the time row.
+  double relative_speed = 1;
 };
 
 struct HudRect {

@@ -1,5 +1,6 @@
 #include "render/jobs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -47,10 +48,22 @@ std::unique_ptr<GlContext> open_gl(const OutputOptions& o) {
   return gl;
 }
 
+// The frame showing game time T: the nearest, so a still is the video's
+// frame at T (with slow motion too).
 int still_frame(double game_time, const RenderStyle& style, int frames) {
   if (!std::isfinite(game_time)) throw BadInput("--frame: not a time");
-  const int f = static_cast<int>(std::lround(game_time / style.speed * style.fps));
-  return std::clamp(f, 0, frames - 1);
+  if (style.slowmo <= 1) {
+    const int f = static_cast<int>(std::lround(game_time / style.speed * style.fps));
+    return std::clamp(f, 0, frames - 1);
+  }
+  return -1;  // the clip's own times decide (nearest_frame)
+}
+
+int nearest_frame(const Clip& clip, double game_time) {
+  const auto it = std::lower_bound(clip.times.begin(), clip.times.end(), game_time);
+  if (it == clip.times.end()) return clip.frames - 1;
+  const int k = static_cast<int>(it - clip.times.begin());
+  return k > 0 && game_time - clip.times[k - 1] < *it - game_time ? k - 1 : k;
 }
 
 // Renders frames [0, count) of `tiles_at(j)` into the sink, and logs each
@@ -145,7 +158,8 @@ void render_clips(const std::vector<std::string>& paths, const RenderStyle& styl
     return t;
   };
   if (o.frame_time >= 0) {
-    const int f = still_frame(o.frame_time, style, frames);
+    int f = still_frame(o.frame_time, style, frames);
+    if (f < 0) f = nearest_frame(*clips.front(), o.frame_time);
     play(compositor, *sink, log, style, 1, o, "still", [&](int) { return at(f); });
     return;
   }
@@ -161,6 +175,10 @@ void run_video(const std::string& path, const RenderStyle& style, const OutputOp
 void run_compare(const std::vector<std::string>& paths, const RenderStyle& style,
                  const OutputOptions& o) {
   if (paths.size() < 2 || paths.size() > 9) throw BadInput("compare takes 2 to 9 replays");
+  if (style.slowmo > 1)
+    throw BadInput(
+        "--slowmo: a comparison keeps its tiles in step in game time; slow motion is "
+        "for video and reel");
   render_clips(paths, style, o, "compare");
 }
 

@@ -12,6 +12,7 @@
 #include "base/text_formats.hpp"
 #include "render/heap_tuning.hpp"
 #include "render/jobs.hpp"
+#include "render/paths.hpp"
 #include "render/render_error.hpp"
 #include "render/style.hpp"
 #include "render/video_format.hpp"
@@ -24,7 +25,7 @@ struct Common {
   std::string style_file = MICRO3D_RENDER_STYLE;
   std::string size, camera, preset, inset;
   int fps = 0, crf = -1, follow = -1;
-  double speed = 0;
+  double speed = 0, slowmo = 0;
   bool im_targets = false, no_hud = false, rings = false;
   OutputOptions out;
 };
@@ -56,6 +57,10 @@ void add_common(CLI::App& cmd, Common& c, bool still) {
                  "Overview inset: " + micro3d::name_list(kInsetModeNames) +
                      " (default top with the director camera, none with the others)")
       ->check(CLI::IsMember(micro3d::names_of(kInsetModeNames)));
+  cmd.add_option("--slowmo", c.slowmo,
+                 "Slow motion round deaths and first contact: game time this many times slower "
+                 "(default 1: none)")
+      ->check(CLI::Range(1.0, 100.0));
   cmd.add_flag("--rings", c.rings, "Each player unit's weapon reach and cooldown");
   cmd.add_option("--camera-log", c.out.camera_log,
                  "Write what every frame shows of each living unit as CSV (docs/RENDER.md)");
@@ -82,6 +87,7 @@ RenderStyle resolve(const Common& c) {
   }
   if (c.fps > 0) s.fps = c.fps;
   if (c.speed > 0) s.speed = c.speed;
+  if (c.slowmo > 0) s.slowmo = c.slowmo;
   if (c.crf >= 0) s.crf = c.crf;
   if (!c.preset.empty()) s.preset = c.preset;
   // --camera was checked against the names already.
@@ -137,6 +143,13 @@ int main(int argc, char** argv) {
   reel->add_option("INDEX", index, "index.json of micro3d record, or its folder")->required();
   add_common(*reel, reel_opt, false);
 
+  std::string paths_replay, paths_out, paths_style = MICRO3D_RENDER_STYLE;
+  CLI::App* paths = app.add_subcommand(
+      "paths", "Every unit's trajectory as a figure: top and side views, time as colour, deaths");
+  paths->add_option("REPLAY", paths_replay, "Replay file (.m3r)")->required();
+  paths->add_option("-o,--out", paths_out, "Output figure: .svg or .png")->required();
+  paths->add_option("--style", paths_style, "Style file")->capture_default_str();
+
   if (argc > 1 && argv[1][0] != '-' &&
       app.get_subcommands([&](CLI::App* sub) { return sub->check_name(argv[1]); }).empty()) {
     std::fprintf(stderr, "micro3d-render: unknown command '%s' (see --help)\n", argv[1]);
@@ -147,6 +160,7 @@ int main(int argc, char** argv) {
     if (video->parsed()) run_video(replay, resolve(video_opt), video_opt.out);
     if (compare->parsed()) run_compare(replays, resolve(compare_opt), compare_opt.out);
     if (reel->parsed()) run_reel(index, resolve(reel_opt), reel_opt.out);
+    if (paths->parsed()) run_paths(paths_replay, load_style(paths_style), paths_out);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -54,6 +54,8 @@ void read_video(MapReader v, RenderStyle& s) {
   if (v.has("preset")) s.preset = v.choice("preset", x264_presets());
   optional_integer(v, "samples", s.samples, 1, 16);
   optional_number(v, "hold_seconds", s.hold_seconds, 0, 60);
+  optional_number(v, "slowmo", s.slowmo, 1, 100);
+  optional_number(v, "slowmo_seconds", s.slowmo_seconds, 0, 600);
   v.finish();
 }
 
@@ -130,6 +132,14 @@ void read_director(MapReader d, DirectorStyle& s) {
   d.finish();
 }
 
+void read_paths(MapReader p, RenderStyle& s) {
+  optional_integer(p, "width", s.paths_width, 400, 8000);
+  optional_integer(p, "height", s.paths_height, 400, 8000);
+  optional_number(p, "line_width", s.paths_line_width, 0.1, 20);
+  optional_number(p, "side_fraction", s.paths_side_fraction, 0.1, 0.6);
+  p.finish();
+}
+
 void read_camera(MapReader c, CameraStyle& camera) {
   if (c.has("mode")) camera.mode = enum_choice(c, "mode", kCameraModeNames);
   optional_number(c, "elevation_degrees", camera.elevation_degrees, -89, 89.9);
@@ -173,6 +183,7 @@ RenderStyle load_style(const std::string& path) {
   if (top.has("unit_types")) read_unit_types(top.map("unit_types"), s);
   if (top.has("scene")) read_scene(top.map("scene"), s);
   if (top.has("camera")) read_camera(top.map("camera"), s.camera);
+  if (top.has("paths")) read_paths(top.map("paths"), s);
   top.finish();
   if (s.width % 2 || s.height % 2)
     throw BadInput(path + ": video.width and video.height must be even (H.264 with yuv420p)");

@@ -94,8 +94,10 @@ struct RenderStyle {
   double speed = 4;  // game seconds per video second
   int crf = 20;
   std::string preset = "veryfast";
-  int samples = 1;            // MSAA; 1: none, the shaders antialias (scene_renderer.hpp)
-  double hold_seconds = 1.5;  // video seconds the last frame is held, with the outcome
+  int samples = 1;              // MSAA; 1: none, the shaders antialias (scene_renderer.hpp)
+  double hold_seconds = 1.5;    // video seconds the last frame is held, with the outcome
+  double slowmo = 1;            // game time this many times slower round deaths, first contact
+  double slowmo_seconds = 1.5;  // game seconds before and after each of them
   // The sides' colours are hud.side_colours, the one place the scene, its
   // overlay, the HUD and the cards all take them from.
   std::vector<UnitTypeStyle> types;  // unlisted types: dart for the first, diamond after
@@ -115,6 +117,10 @@ struct RenderStyle {
   bool timeline = true;               // the event timeline under the HUD
   bool rings = false;                 // weapon reach rings and cooldown arcs of player units
   double ring_alpha = 0.35;
+  // micro3d-render paths (render/paths.hpp).
+  int paths_width = 1200, paths_height = 900;
+  double paths_line_width = 1.8;
+  double paths_side_fraction = 0.3;  // of the panels' height, the side view's
   CameraStyle camera;
   HudStyle hud;
 };

@@ -67,3 +67,11 @@ target_compile_definitions(render_director_test PRIVATE
   MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>" MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
 add_dependencies(render_director_test micro3d-render micro3d)
 gtest_discover_tests(render_director_test DISCOVERY_TIMEOUT 60)
+# micro3d-render paths (issue 25): trajectories as a figure.
+add_executable(render_paths_test render_paths_test.cpp)
+target_link_libraries(render_paths_test PRIVATE micro3d_render micro3d_test_support
+                      GTest::gtest_main)
+target_compile_definitions(render_paths_test PRIVATE
+  MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>" MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
+add_dependencies(render_paths_test micro3d-render)
+gtest_discover_tests(render_paths_test DISCOVERY_TIMEOUT 60)
