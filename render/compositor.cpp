@@ -31,9 +31,6 @@ struct FrameCairo {
   }
 };
 
-// Units in the overview are small marks, not the main view's legible minimum.
-constexpr double kInsetUnitPixels = 4;
-
 // The line between the two views of a split screen.
 void draw_divider(cairo_t* cr, const Viewport& right) {
   cairo_save(cr);
@@ -140,8 +137,32 @@ double Compositor::game_time(const Clip& clip, int frame) const {
   return clip.times[std::clamp(frame, 0, clip.frames - 1)];
 }
 
+// Each view of a split screen draws the units framed in it (and their
+// trails and marks): the two groups are far apart, and drawing every unit
+// in both halves cost llvmpipe a twelfth of a frame for units it clips.
+// Tracers go to both.
+static void split_scene(const SceneFrame& all, const Framing& framing,
+                        std::array<SceneFrame, 2>& out) {
+  for (int v = 0; v < 2; ++v) {
+    SceneFrame& f = out[v];
+    f.units.clear();
+    f.tracers = all.tracers;
+    f.im_targets = all.im_targets;
+    f.trails.resize(all.trails.size());
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < all.units.size(); ++i) {
+      if (framing.unit_view[i] != v) continue;
+      f.units.push_back(all.units[i]);
+      f.trails[n].side = all.trails[i].side;
+      f.trails[n].points.assign(all.trails[i].points.begin(), all.trails[i].points.end());
+      ++n;
+    }
+    f.trails.resize(n);
+  }
+}
+
 void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
-  if (frames_.size() < tiles.size()) frames_.resize(tiles.size());
+  if (frames_.size() < tiles.size()) frames_.resize(tiles.size()), split_.resize(tiles.size());
   scene_.clear(tiles.size() > 1);
   for (std::size_t k = 0; k < tiles.size(); ++k) {
     const Tile& t = tiles[k];
@@ -149,11 +170,10 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
     const int f = std::min(t.frame, t.clip->frames - 1);
     t.clip->playback->scene_at(game_time(*t.clip, f), frames_[k]);
     const Framing& framing = t.clip->camera->framing(f);
+    if (framing.view_count > 1) split_scene(frames_[k], framing, split_[k]);
     for (int v = 0; v < framing.view_count; ++v)
-      scene_.draw(frames_[k], framing.views[v].camera, view_viewport(t.viewport, framing.views[v]),
-                  style_.min_unit_pixels);
-    if (t.clip->inset)
-      scene_.draw(frames_[k], *t.clip->inset, inset_viewport(t.viewport, style_), kInsetUnitPixels);
+      scene_.draw(framing.view_count > 1 ? split_[k][v] : frames_[k], framing.views[v].camera,
+                  view_viewport(t.viewport, framing.views[v]), style_.min_unit_pixels);
   }
   scene_.read(out);
   FrameCairo fc(out);
@@ -163,12 +183,13 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
     const int f = std::min(t.frame, last);
     const Framing& framing = t.clip->camera->framing(f);
     for (int v = 0; v < framing.view_count; ++v)
-      draw_overlay(fc.cr, view_viewport(t.viewport, framing.views[v]), frames_[k],
-                   framing.views[v].camera, style_);
+      draw_overlay(fc.cr, view_viewport(t.viewport, framing.views[v]),
+                   framing.view_count > 1 ? split_[k][v] : frames_[k], framing.views[v].camera,
+                   style_);
     if (framing.view_count > 1) draw_divider(fc.cr, view_viewport(t.viewport, framing.views[1]));
     if (t.clip->inset)
-      draw_inset_frame(fc.cr, t.viewport, inset_viewport(t.viewport, style_), *t.clip->inset,
-                       framing);
+      draw_inset(fc.cr, t.viewport, inset_viewport(t.viewport, style_), *t.clip->inset, framing,
+                 frames_[k], style_, inset_ground(*t.clip, inset_viewport(t.viewport, style_)));
     if (t.label == Label::kNone || !style_.show_hud) continue;
     HudState hud = t.clip->playback->hud_at(game_time(*t.clip, f));
     // Slow motion shows: the game time this frame advances, against the usual.
@@ -195,6 +216,18 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
     draw_card(fc.cr, v.width, v.height, spare_title_, spare_lines_, style_.hud);
     cairo_restore(fc.cr);
   }
+}
+
+cairo_surface_t* Compositor::inset_ground(const Clip& clip, const Viewport& inset) {
+  for (const InsetGround& g : inset_grounds_)
+    if (g.clip == &clip && g.width == inset.width && g.height == inset.height)
+      return g.surface.get();
+  InsetGround g;
+  g.clip = &clip, g.width = inset.width, g.height = inset.height;
+  g.surface.reset(
+      make_inset_ground(inset.width, inset.height, *clip.inset, clip.playback->world(), style_));
+  inset_grounds_.push_back(std::move(g));
+  return inset_grounds_.back().surface.get();
 }
 
 void Compositor::card(const std::string& title, const std::vector<std::string>& lines, Image& out) {

@@ -1,6 +1,9 @@
 #pragma once
 // Composes output frames: one or more replays' scenes in tiles (GL, then the
 // 2D overlay and HUD with cairo on the same pixels), or a full-frame card.
+#include <cairo.h>
+
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -77,7 +80,17 @@ class Compositor {
 
   RenderStyle style_;
   SceneRenderer scene_;
-  std::vector<SceneFrame> frames_;  // one per tile, reused
+  std::vector<SceneFrame> frames_;                // one per tile, reused
+  std::vector<std::array<SceneFrame, 2>> split_;  // per tile, each view's units when split
+  // Each clip's inset ground (render/overview.hpp), made at its first frame.
+  struct InsetGround {
+    const Clip* clip = nullptr;
+    int width = 0, height = 0;
+    std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> surface{nullptr,
+                                                                         cairo_surface_destroy};
+  };
+  std::vector<InsetGround> inset_grounds_;
+  cairo_surface_t* inset_ground(const Clip& clip, const Viewport& inset);
   std::vector<Viewport> spare_cells_;
   std::string spare_title_;
   std::vector<std::string> spare_lines_;

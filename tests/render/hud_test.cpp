@@ -860,5 +860,29 @@ TEST(HudTimeline, ADeathIsMarkedAtItsFractionInItsSideColour) {
   EXPECT_EQ(hud_layout(1280, 720, style, s).panel.h, hud_layout(1280, 720, style).panel.h);
 }
 
+// Slow motion is said in the time row, and nowhere else changes.
+TEST(HudTimeline, SlowMotionIsShownInTheTimeRowOnly) {
+  const HudStyle style;
+  const int w = 1280, h = 720;
+  HudState s = sample_state();
+  Canvas plain(w, h), slow(w, h);
+  plain.sky(), slow.sky();
+  draw_hud(plain.cr(), w, h, s, style);
+  s.relative_speed = 0.25;
+  draw_hud(slow.cr(), w, h, s, style);
+  const HudLayout l = hud_layout(w, h, style, s);
+  // The time row: the text line just above the progress line.
+  const int row_top = static_cast<int>(l.time_bar.y - 1.3 * l.font_px);
+  const int row_bottom = static_cast<int>(l.time_bar.y);
+  int inside = 0, outside = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (same(plain.at(x, y), slow.at(x, y))) continue;
+      (y >= row_top && y < row_bottom ? inside : outside) += 1;
+    }
+  EXPECT_GT(inside, 50) << "the words are drawn";
+  EXPECT_EQ(outside, 0);
+}
+
 }  // namespace
 }  // namespace micro3d::render

@@ -351,6 +351,71 @@ PlayerView player_view(const Clip& clip, const RenderStyle& s) {
   return v;
 }
 
+// --slowmo 4 on kiting_apart: the first shot at 1.1 s and the deaths at 10
+// and 25 s slow game time fourfold within 1.5 s of each; elsewhere frames
+// step as usual; without it the times are the plain ones.
+TEST(SlowMotion, GameTimeSlowsRoundDeathsAndFirstContact) {
+  RenderStyle s = director_style();
+  s.speed = 4;
+  const auto plain = make_clip(kiting_apart(40, 100), s);
+  const double step = s.speed / s.fps;
+  ASSERT_EQ(plain->frames, 301);  // 40 s at 4x, 30 fps
+  for (int j = 0; j + 1 < plain->frames; ++j) EXPECT_NEAR(plain->times[j], j * step, 1e-9);
+  EXPECT_DOUBLE_EQ(plain->times.back(), 40);
+  s.slowmo = 4;
+  const auto slow = make_clip(kiting_apart(40, 100), s);
+  auto in_window = [](double t) {
+    // Within 1.5 s either way, as frame_times tests it (at a span's very
+    // edge a rounding decides, the same way here and there).
+    for (double e : {1.1, 10.0, 25.0})
+      if (e >= t - 1.5 && e <= t + 1.5) return true;
+    return false;
+  };
+  int slowed = 0;
+  for (int j = 0; j + 2 < slow->frames; ++j) {
+    const double dt = slow->times[j + 1] - slow->times[j];
+    EXPECT_NEAR(dt, in_window(slow->times[j]) ? step / 4 : step, 1e-9) << "t " << slow->times[j];
+    slowed += in_window(slow->times[j]);
+  }
+  // 2.6 + 3 + 3 game seconds slowed: four times their frames.
+  EXPECT_NEAR(slowed, 8.6 / (step / 4), 3);
+  EXPECT_NEAR(slow->frames, plain->frames + 8.6 / step * 3, 4);
+  EXPECT_DOUBLE_EQ(slow->times.back(), 40);
+  // The director holds its shots in video seconds, slow motion or not.
+  const int min_frames = static_cast<int>(std::lround(s.camera.director.min_shot_seconds * s.fps));
+  for (const ShotSpan& shot : slow->camera->shots())
+    EXPECT_GE(shot.last - shot.first + 1, min_frames);
+}
+
+TEST(SlowMotion, TheProgramSlowsAVideoAndRefusesAComparison) {
+  const std::string replay = test::temp_path("slowmo.m3r");
+  replay::save_replay(replay, kiting_apart(12, 100));
+  const std::string csv = test::temp_path("slowmo.csv");
+  const test::CommandResult r = test::run_program(
+      MICRO3D_RENDER_BINARY, "video " + replay + " --slowmo 4 --size 320x180 --quiet -o " +
+                                 test::temp_path("slowmo.mp4") + " --camera-log " + csv);
+  ASSERT_EQ(r.code, 0) << r.err;
+  // The log's frames: 12 s at 4x is 91 frames plain; the 2.6 s after the
+  // start and the 3 s round the death at 10 s take four times as many.
+  std::ifstream in(csv);
+  std::string line;
+  int last_frame = -1;
+  std::getline(in, line);
+  while (std::getline(in, line)) last_frame = std::stoi(line.substr(line.find(',') + 1));
+  EXPECT_NEAR(last_frame + 1, 91 + (2.6 + 3) / (4.0 / 30) * 3, 4);
+  const test::CommandResult c = test::run_program(
+      MICRO3D_RENDER_BINARY, "compare " + replay + " " + replay + " --slowmo 2 --quiet -o " +
+                                 test::temp_path("slowmo-compare.mp4"));
+  EXPECT_EQ(c.code, 2);
+  EXPECT_EQ(test::lines(c.err), 1) << c.err;
+  EXPECT_NE(c.err.find("--slowmo"), std::string::npos) << c.err;
+  const test::CommandResult low =
+      test::run_program(MICRO3D_RENDER_BINARY, "video " + replay + " --slowmo 0.5 --quiet -o " +
+                                                   test::temp_path("slowmo-low.mp4"));
+  EXPECT_EQ(low.code, 2);
+  EXPECT_EQ(test::lines(low.err), 1) << low.err;
+}
+
 // A PNG as micro3d-render wrote it, and its pixel (x, y) as r, g, b.
 struct Png {
   cairo_surface_t* surface;
