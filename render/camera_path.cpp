@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
+#include "render/director.hpp"
 #include "render/render_error.hpp"
 
 namespace micro3d::render {
@@ -59,6 +61,7 @@ Camera frame_camera(const CameraStyle& style, const Sphere& framed, const Sphere
   const double elevation = style.elevation_degrees * kDegrees;
   const double azimuth = style.azimuth_degrees * kDegrees;
   switch (style.mode) {
+    case CameraMode::kDirector:  // render/director.cpp
     case CameraMode::kAuto:
     case CameraMode::kFollow:
       return look(framed, elevation, azimuth, style);
@@ -77,8 +80,15 @@ Camera frame_camera(const CameraStyle& style, const Sphere& framed, const Sphere
 
 }  // namespace
 
-CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int fps, double speed,
-                       int frames) {
+CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int fps,
+                       const std::vector<double>& times, double aspect) {
+  const int frames = static_cast<int>(times.size());
+  if (style.mode == CameraMode::kDirector) {
+    Direction d = direct(style, playback, fps, times, aspect);
+    framings_ = std::move(d.framings);
+    shots_ = std::move(d.shots);
+    return;
+  }
   const bool follow = style.mode == CameraMode::kFollow;
   const int units = static_cast<int>(playback.replay().meta.units.size());
   if (follow && (style.follow_unit < 0 || style.follow_unit >= units))
@@ -90,9 +100,9 @@ CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int f
   const double keep = std::exp(-1.0 / (fps * std::max(style.smoothing_seconds, 1e-3)));
   std::vector<Eigen::Vector3d> points;
   Sphere smooth;
-  cameras_.reserve(frames);
+  framings_.reserve(frames);
   for (int j = 0; j < frames; ++j) {
-    const double t = j * speed / fps;
+    const double t = times[j];
     Sphere target;
     if (follow) {
       target.centre = playback.position_at(style.follow_unit, t);
@@ -113,12 +123,53 @@ CameraPath::CameraPath(const CameraStyle& style, const Playback& playback, int f
     if (!follow)
       framed.radius =
           std::max(smooth.radius, (target.centre - smooth.centre).norm() + target.radius);
-    cameras_.push_back(frame_camera(style, framed, whole, static_cast<double>(j) / fps));
+    Framing f;
+    f.views[0].camera = frame_camera(style, framed, whole, static_cast<double>(j) / fps);
+    framings_.push_back(std::move(f));
   }
 }
 
+std::vector<double> uniform_times(int frames, int fps, double speed) {
+  std::vector<double> t(std::max(frames, 0));
+  for (int j = 0; j < frames; ++j) t[j] = j * speed / fps;
+  return t;
+}
+
+std::vector<double> frame_times(const Playback& playback, int fps, double speed,
+                                const SlowMotion& slowmo) {
+  const double duration = playback.duration();
+  std::vector<double> times;
+  if (slowmo.factor <= 1) {
+    const int frames = static_cast<int>(std::floor(duration / speed * fps + 1e-9)) + 1;
+    times = uniform_times(frames, fps, speed);
+    times.back() = duration;
+    return times;
+  }
+  // The slowed spans of game time, in order (they may overlap).
+  const replay::Replay& r = playback.replay();
+  std::vector<double> events;
+  for (const replay::Death& d : r.deaths) events.push_back(d.tick * r.meta.dt);
+  if (!r.shots.empty()) events.push_back(r.shots.front().tick * r.meta.dt);
+  std::sort(events.begin(), events.end());
+  auto slowed = [&](double t) {
+    const auto it = std::lower_bound(events.begin(), events.end(), t - slowmo.seconds);
+    return it != events.end() && *it <= t + slowmo.seconds;
+  };
+  // Frame by frame; sums of steps, so the same replay always gives the same times.
+  for (double t = 0; t < duration - 1e-9;) {
+    times.push_back(t);
+    t += (slowed(t) ? speed / slowmo.factor : speed) / fps;
+  }
+  times.push_back(duration);
+  return times;
+}
+
+const Framing& CameraPath::framing(int frame) const {
+  return framings_[std::clamp<int>(frame, 0, static_cast<int>(framings_.size()) - 1)];
+}
+
 const Camera& CameraPath::at(int frame) const {
-  return cameras_[std::clamp<int>(frame, 0, static_cast<int>(cameras_.size()) - 1)];
+  return framing(frame).views[0].camera;
 }
 
 }  // namespace micro3d::render

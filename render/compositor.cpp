@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "render/director.hpp"
 #include "render/hud.hpp"
 #include "render/overlay.hpp"
+#include "render/overview.hpp"
 #include "render/render_error.hpp"
 #include "replays/replay_error.hpp"
 #include "replays/replay_reader.hpp"
@@ -29,22 +31,62 @@ struct FrameCairo {
   }
 };
 
+// The line between the two views of a split screen.
+void draw_divider(cairo_t* cr, const Viewport& right) {
+  cairo_save(cr);
+  cairo_set_source_rgba(cr, 0.02, 0.03, 0.05, 0.9);
+  cairo_rectangle(cr, right.x - 1.5, right.y, 3, right.height);
+  cairo_fill(cr);
+  cairo_restore(cr);
+}
+
 }  // namespace
 
-std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style) {
-  auto clip = std::make_unique<Clip>();
-  clip->path = path;
+bool shows_inset(const RenderStyle& style) {
+  if (style.inset == InsetMode::kNone) return false;
+  return style.inset_forced || style.camera.mode == CameraMode::kDirector;
+}
+
+Viewport view_viewport(const Viewport& tile, const View& view) {
+  const int x0 = static_cast<int>(std::lround(view.x0 * tile.width));
+  const int x1 = static_cast<int>(std::lround(view.x1 * tile.width));
+  return {tile.x + x0, tile.y, x1 - x0, tile.height};
+}
+
+Viewport inset_viewport(const Viewport& tile, const RenderStyle& style) {
+  const int w = std::max(16, static_cast<int>(std::lround(style.inset_fraction * tile.width)));
+  const int h = std::max(16, static_cast<int>(std::lround(double(w) * tile.height / tile.width)));
+  const int margin = std::max(2, static_cast<int>(std::lround(0.015 * tile.height)));
+  return {tile.x + tile.width - w - margin, tile.y + margin, w, h};
+}
+
+std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style, double aspect) {
+  replay::Replay replay;
   try {
-    clip->replay = replay::load_replay(path);
+    replay = replay::load_replay(path);
   } catch (const replay::ReplayError& e) {
     throw BadInput(e.what());
   }
+  auto clip = make_clip(std::move(replay), style, aspect);
+  clip->path = path;
+  return clip;
+}
+
+std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style, double aspect) {
+  auto clip = std::make_unique<Clip>();
+  clip->replay = std::move(replay);
   clip->playback = std::make_unique<Playback>(clip->replay, style);
-  clip->frames =
-      static_cast<int>(std::floor(clip->playback->duration() / style.speed * style.fps + 1e-9)) + 1;
+  clip->times =
+      frame_times(*clip->playback, style.fps, style.speed, {style.slowmo, style.slowmo_seconds});
+  clip->frames = static_cast<int>(clip->times.size());
   clip->hold = static_cast<int>(std::lround(style.hold_seconds * style.fps));
-  clip->camera = std::make_unique<CameraPath>(style.camera, *clip->playback, style.fps, style.speed,
-                                              clip->frames);
+  CameraStyle camera = style.camera;
+  if (!style.show_hud && !shows_inset(style))
+    camera.director.top_clearance = camera.director.bottom_clearance = 0;  // nothing to keep clear
+  clip->camera =
+      std::make_unique<CameraPath>(camera, *clip->playback, style.fps, clip->times, aspect);
+  if (shows_inset(style))
+    clip->inset = overview_camera(*clip->playback, style.inset, style.camera.fov_degrees, aspect);
   return clip;
 }
 
@@ -92,19 +134,46 @@ Compositor::Compositor(const GlContext& gl, const RenderStyle& style, const Clip
 // The last frame shows the skirmish's very end (its outcome), even when the
 // end falls between two video frames.
 double Compositor::game_time(const Clip& clip, int frame) const {
-  if (frame >= clip.frames - 1) return clip.playback->duration();
-  return frame * style_.speed / style_.fps;
+  return clip.times[std::clamp(frame, 0, clip.frames - 1)];
+}
+
+// Each view of a split screen draws the units framed in it (and their
+// trails and marks): the two groups are far apart, and drawing every unit
+// in both halves cost llvmpipe a twelfth of a frame for units it clips.
+// Tracers go to both.
+static void split_scene(const SceneFrame& all, const Framing& framing,
+                        std::array<SceneFrame, 2>& out) {
+  for (int v = 0; v < 2; ++v) {
+    SceneFrame& f = out[v];
+    f.units.clear();
+    f.tracers = all.tracers;
+    f.im_targets = all.im_targets;
+    f.trails.resize(all.trails.size());
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < all.units.size(); ++i) {
+      if (framing.unit_view[i] != v) continue;
+      f.units.push_back(all.units[i]);
+      f.trails[n].side = all.trails[i].side;
+      f.trails[n].points.assign(all.trails[i].points.begin(), all.trails[i].points.end());
+      ++n;
+    }
+    f.trails.resize(n);
+  }
 }
 
 void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
-  if (frames_.size() < tiles.size()) frames_.resize(tiles.size());
+  if (frames_.size() < tiles.size()) frames_.resize(tiles.size()), split_.resize(tiles.size());
   scene_.clear(tiles.size() > 1);
   for (std::size_t k = 0; k < tiles.size(); ++k) {
     const Tile& t = tiles[k];
     // A clip that ended holds its last frame.
     const int f = std::min(t.frame, t.clip->frames - 1);
     t.clip->playback->scene_at(game_time(*t.clip, f), frames_[k]);
-    scene_.draw(frames_[k], t.clip->camera->at(f), t.viewport);
+    const Framing& framing = t.clip->camera->framing(f);
+    if (framing.view_count > 1) split_scene(frames_[k], framing, split_[k]);
+    for (int v = 0; v < framing.view_count; ++v)
+      scene_.draw(framing.view_count > 1 ? split_[k][v] : frames_[k], framing.views[v].camera,
+                  view_viewport(t.viewport, framing.views[v]), style_.min_unit_pixels);
   }
   scene_.read(out);
   FrameCairo fc(out);
@@ -112,9 +181,22 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
     const Tile& t = tiles[k];
     const int last = t.clip->frames - 1;
     const int f = std::min(t.frame, last);
-    draw_overlay(fc.cr, t.viewport, frames_[k], t.clip->camera->at(f), style_);
+    const Framing& framing = t.clip->camera->framing(f);
+    for (int v = 0; v < framing.view_count; ++v)
+      draw_overlay(fc.cr, view_viewport(t.viewport, framing.views[v]),
+                   framing.view_count > 1 ? split_[k][v] : frames_[k], framing.views[v].camera,
+                   style_);
+    if (framing.view_count > 1) draw_divider(fc.cr, view_viewport(t.viewport, framing.views[1]));
+    if (t.clip->inset)
+      draw_inset(fc.cr, t.viewport, inset_viewport(t.viewport, style_), *t.clip->inset, framing,
+                 frames_[k], style_, inset_ground(*t.clip, inset_viewport(t.viewport, style_)));
     if (t.label == Label::kNone || !style_.show_hud) continue;
     HudState hud = t.clip->playback->hud_at(game_time(*t.clip, f));
+    // Slow motion shows: the game time this frame advances, against the usual.
+    if (f + 1 < t.clip->frames) {
+      const double step = (t.clip->times[f + 1] - t.clip->times[f]) * style_.fps / style_.speed;
+      if (step < 0.999) hud.relative_speed = std::round(step * 1000) / 1000;
+    }
     if (t.frame < last) hud.outcome.clear();
     cairo_save(fc.cr);
     cairo_rectangle(fc.cr, t.viewport.x, t.viewport.y, t.viewport.width, t.viewport.height);
@@ -134,6 +216,18 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
     draw_card(fc.cr, v.width, v.height, spare_title_, spare_lines_, style_.hud);
     cairo_restore(fc.cr);
   }
+}
+
+cairo_surface_t* Compositor::inset_ground(const Clip& clip, const Viewport& inset) {
+  for (const InsetGround& g : inset_grounds_)
+    if (g.clip == &clip && g.width == inset.width && g.height == inset.height)
+      return g.surface.get();
+  InsetGround g;
+  g.clip = &clip, g.width = inset.width, g.height = inset.height;
+  g.surface.reset(
+      make_inset_ground(inset.width, inset.height, *clip.inset, clip.playback->world(), style_));
+  inset_grounds_.push_back(std::move(g));
+  return inset_grounds_.back().surface.get();
 }
 
 void Compositor::card(const std::string& title, const std::vector<std::string>& lines, Image& out) {

@@ -1,7 +1,11 @@
 #pragma once
 // Composes output frames: one or more replays' scenes in tiles (GL, then the
 // 2D overlay and HUD with cairo on the same pixels), or a full-frame card.
+#include <cairo.h>
+
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,13 +25,29 @@ struct Clip {
   replay::Replay replay;
   std::unique_ptr<Playback> playback;
   std::unique_ptr<CameraPath> camera;
-  int frames = 0;  // video frames from game time 0 to the end
-  int hold = 0;    // frames the end is held after that (style.hold_seconds)
+  std::optional<Camera> inset;  // the overview's fixed camera; none: no inset
+  std::vector<double> times;    // the game time each video frame shows (frame_times)
+  int frames = 0;               // video frames from game time 0 to the end
+  int hold = 0;                 // frames the end is held after that (style.hold_seconds)
   int total() const { return frames + hold; }
 };
 
-// Reads and checks a replay (BadInput naming the file and byte offset).
-std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style);
+// Reads and checks a replay (BadInput naming the file and byte offset), for
+// tiles of width/height `aspect` (the director frames to it).
+std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style,
+                                double aspect = 16.0 / 9.0);
+// The same for a replay in memory (the tests').
+std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style,
+                                double aspect = 16.0 / 9.0);
+
+// Whether a style shows the overview inset: with the director unless
+// scene.inset is none, with another camera only when --inset asked.
+bool shows_inset(const RenderStyle& style);
+
+// The part of a tile one view of a framing fills.
+Viewport view_viewport(const Viewport& tile, const View& view);
+// The overview inset's place in a tile: its top-right corner.
+Viewport inset_viewport(const Viewport& tile, const RenderStyle& style);
 
 enum class Label { kHud, kTile, kNone };
 
@@ -60,7 +80,17 @@ class Compositor {
 
   RenderStyle style_;
   SceneRenderer scene_;
-  std::vector<SceneFrame> frames_;  // one per tile, reused
+  std::vector<SceneFrame> frames_;                // one per tile, reused
+  std::vector<std::array<SceneFrame, 2>> split_;  // per tile, each view's units when split
+  // Each clip's inset ground (render/overview.hpp), made at its first frame.
+  struct InsetGround {
+    const Clip* clip = nullptr;
+    int width = 0, height = 0;
+    std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> surface{nullptr,
+                                                                         cairo_surface_destroy};
+  };
+  std::vector<InsetGround> inset_grounds_;
+  cairo_surface_t* inset_ground(const Clip& clip, const Viewport& inset);
   std::vector<Viewport> spare_cells_;
   std::string spare_title_;
   std::vector<std::string> spare_lines_;

@@ -66,6 +66,13 @@ bool Playback::alive_at(int i, int k, double a, double* since_death) const {
   return false;
 }
 
+bool Playback::alive(int unit, double t) const {
+  int k;
+  double a;
+  locate(t, k, a);
+  return alive_at(unit, k, a, nullptr);
+}
+
 void Playback::living_positions(double t, std::vector<Eigen::Vector3d>& out) const {
   out.clear();
   int k;
@@ -100,6 +107,10 @@ void Playback::scene_at(double t, SceneFrame& out) const {
     u.hp_fraction = max_hp > 0 ? std::clamp(hp / max_hp, 0.0, 1.0) : 0;
     u.since_death = -1;
     u.alive = alive_at(i, k, a, &u.since_death);
+    u.reach = replay_.meta.types[u.type].weapon_range;
+    // The tick's own value, not interpolated: a shot resets it from near 0
+    // to 1 within one tick, which interpolation would draw as a backward sweep.
+    u.cooldown = std::clamp(a < 1 ? f0.cooldown[i] : f1.cooldown[i], 0.0, 1.0);
 
     // The trail: recorded positions of the last trail_seconds, then now.
     TrailDraw& trail = out.trails[i];
@@ -168,6 +179,10 @@ HudState Playback::hud_at(double t) const {
     const int s = slot[side][meta.units[i].type];
     if (s >= 0) h.types[side][s].units += 1, h.types[side][s].alive += alive ? 1 : 0;
   }
+  h.timeline = style_.timeline;
+  if (duration() > 0)
+    for (const replay::Death& d : replay_.deaths)
+      h.deaths.push_back({d.tick * meta.dt / duration(), meta.units[d.unit].side & 1});
   const auto& total = replay_.summary.total_hp;
   h.damage_done = total[1] > 0 ? damage_by_tick_[now][0] / total[1] : 0;
   h.survival = total[0] > 0 ? 1 - damage_by_tick_[now][1] / total[0] : 1;
