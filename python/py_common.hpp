@@ -24,7 +24,7 @@ namespace micro3d::python {
 namespace py = pybind11;
 
 // micro3d.Config: a configs/ directory (or a profile such as
-// configs/fidelity) loaded once by load_sim_config and shared by everything
+// configs/paper-words) loaded once by load_sim_config and shared by everything
 // made from it.
 struct Config {
   std::shared_ptr<const SimConfig> sim;

@@ -83,7 +83,7 @@ void add_config(py::module_& m) {
              return Config{load_config(optional_path(dir, "dir"))};
            }),
            py::arg("dir") = py::none(),
-           "dir: a configs/ directory or a profile (e.g. configs/fidelity); default "
+           "dir: a configs/ directory or a profile (e.g. configs/paper-words); default "
            "$MICRO3D_CONFIG_DIR, else the source tree's configs/. A broken file raises "
            "micro3d.InputError naming its file, line and key.")
       .def_property_readonly(

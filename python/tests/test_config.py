@@ -17,9 +17,9 @@ def test_default_config_is_the_source_trees():
 
 
 def test_profile_dir_and_path_like():
-    fidelity = micro3d.Config(CONFIGS / "fidelity")
-    assert fidelity.dir == str(CONFIGS / "fidelity")
-    assert fidelity.scenarios == micro3d.Config(str(CONFIGS / "fidelity")).scenarios
+    profile = micro3d.Config(CONFIGS / "paper-words")
+    assert profile.dir == str(CONFIGS / "paper-words")
+    assert profile.scenarios == micro3d.Config(str(CONFIGS / "paper-words")).scenarios
 
 
 def test_composition_lists_types_in_block_order():

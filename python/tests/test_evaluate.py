@@ -44,10 +44,10 @@ def test_random_scenarios_seed_and_opponent_equal_the_command_line(cli, tmp_path
 
 def test_profile_config_equals_the_command_line(cli, tmp_path):
     x = random_chromosomes(3, seed=2)
-    fidelity = CONFIGS / "fidelity"
-    expected = cli_csv(cli, tmp_path, x, "--scenarios", "training", "--config-dir", fidelity)
-    assert np.array_equal(micro3d.evaluate(x, config=micro3d.Config(fidelity)), expected)
-    assert np.array_equal(micro3d.evaluate(x, config=fidelity), expected)
+    profile = CONFIGS / "paper-words"
+    expected = cli_csv(cli, tmp_path, x, "--scenarios", "training", "--config-dir", profile)
+    assert np.array_equal(micro3d.evaluate(x, config=micro3d.Config(profile)), expected)
+    assert np.array_equal(micro3d.evaluate(x, config=profile), expected)
 
 
 def location_free(message, location):
