@@ -1,4 +1,4 @@
-# The Python module (issue 27): `import micro3d` with build/python on
+# The Python module (issue 20): `import micro3d` with build/python on
 # PYTHONPATH. It calls the command line's own code paths (the loaders, the
 # evaluation problem, the recorder, the replay reader), never copies of them,
 # so Python gets the same bits as `micro3d evaluate` and `micro3d simulate`.
