@@ -82,6 +82,7 @@ camera:
     max_shot_seconds: 10
     azimuths: 8
     split_penalty: 2
+    split: true         # false: one view always (a comparison's tiles never split)
     reframe_gain: 0.75
     event_gain: 0.95
     # Framing: the framed units span at most `fill` of each axis of a view's

@@ -268,7 +268,8 @@ class Director {
     elevation_ = style.elevation_degrees * kDegrees;
     lens_[0] = lens_of(d_, style.fov_degrees, aspect);
     lens_[1] = lens_of(d_, style.fov_degrees, aspect / 2);
-    for (int views = 1; views <= 2; ++views)
+    // A comparison's tiles are small and side by side already: no split.
+    for (int views = 1; views <= (d_.split ? 2 : 1); ++views)
       for (int k = 0; k < d_.azimuths; ++k)
         candidates_.push_back(
             {views, style.azimuth_degrees * kDegrees + 2 * std::numbers::pi * k / d_.azimuths});

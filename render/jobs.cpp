@@ -128,8 +128,11 @@ Card comparison_legend(const std::vector<const replay::Metadata*>& metas) {
 
 // One replay full frame with its HUD, or several in a grid with tile labels;
 // all synchronised in game time and lasting as long as the longest.
-void render_clips(const std::vector<std::string>& paths, const RenderStyle& style,
+void render_clips(const std::vector<std::string>& paths, const RenderStyle& job_style,
                   const OutputOptions& o, const std::string& what) {
+  // Tiles side by side already: a split screen in each would read as more tiles.
+  RenderStyle style = job_style;
+  if (paths.size() > 1) style.camera.director.split = false;
   const std::vector<Viewport> tiles =
       grid_viewports(static_cast<int>(paths.size()), style.width, style.height);
   std::vector<std::unique_ptr<Clip>> clips;

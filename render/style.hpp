@@ -48,6 +48,7 @@ struct DirectorStyle {
   double max_shot_seconds = 10;  // video seconds; then a different shot
   int azimuths = 8;              // candidate view directions, evenly around from azimuth_degrees
   double split_penalty = 2;      // a split screen must frame this many times tighter
+  bool split = true;             // false: one view always (a comparison's tiles)
   double reframe_gain = 0.75;    // after the minimum, change when a shot is this much better
   double event_gain = 0.95;      // the same after a death or the first shot since the shot began
   // Framing and motion.

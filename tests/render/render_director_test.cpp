@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -300,6 +301,34 @@ TEST(Director, TheProgramWritesTheSameBytesTwice) {
   const int rows = static_cast<int>(std::count(log[0].begin(), log[0].end(), '\n')) - 1;
   EXPECT_EQ(rows, 75 * 7 + 16 * 6);
   EXPECT_NE(log[0].find(",player,"), std::string::npos);
+}
+
+// A comparison's tiles are side by side already: the director never splits
+// one, where the same replay alone is a split screen.
+TEST(Director, AComparisonsTilesAreNeverSplit) {
+  const std::string replay = test::temp_path("director-compare.m3r");
+  replay::save_replay(replay, kiting_apart(30, 100));
+  auto views = [&](const std::string& job) {
+    const std::string csv = test::temp_path("director-compare.csv");
+    const test::CommandResult r =
+        test::run_program(MICRO3D_RENDER_BINARY, job + " --frame 29 --quiet -o " +
+                                                     test::temp_path("director-compare.png") +
+                                                     " --camera-log " + csv);
+    EXPECT_EQ(r.code, 0) << r.err;
+    std::ifstream in(csv);
+    std::string line;
+    std::getline(in, line);
+    std::set<std::string> seen;
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+      seen.insert(f[4]);
+    }
+    return seen;
+  };
+  EXPECT_EQ(views("video " + replay), (std::set<std::string>{"0", "1"}));
+  EXPECT_EQ(views("compare " + replay + " " + replay), (std::set<std::string>{"0"}));
 }
 
 TEST(Director, BadCameraLogPathsAreBadInput) {
