@@ -640,7 +640,7 @@ void draw_hud(cairo_t* cr, int width, int height, const HudState& state, const H
   const double speed = state.relative_speed;
   if (std::isfinite(speed) && speed > 0 && std::fabs(speed - 1) > 1e-6) {
     const std::size_t used = std::strlen(buf);
-    std::snprintf(buf + used, sizeof buf - used, "   slow motion %gx", speed);
+    std::snprintf(buf + used, sizeof buf - used, "   slow %gx", speed);
   }
   fit_text(cr, style.font, buf, std::strlen(buf), false, 0.82 * fs, cw, 0.8, line);
   set_rgb(cr, style.text, 0.75);
