@@ -81,8 +81,22 @@ std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style,
   clip->frames = static_cast<int>(clip->times.size());
   clip->hold = static_cast<int>(std::lround(style.hold_seconds * style.fps));
   CameraStyle camera = style.camera;
-  if (!style.show_hud && !shows_inset(style))
+  if (!style.show_hud && !shows_inset(style)) {
     camera.director.top_clearance = camera.director.bottom_clearance = 0;  // nothing to keep clear
+  } else if (style.show_hud) {
+    // top_clearance is for the HUD of one type a side; a mixed side's legend
+    // rows make the panel taller, by this share of a frame (measured at 720p:
+    // the HUD scales with the frame).
+    const HudState state = clip->playback->hud_at(0);
+    HudState one_type = state;
+    for (auto& types : one_type.types)
+      if (types.size() > 1) types.resize(1);
+    const double taller = (hud_layout(1280, 720, style.hud, state).panel.h -
+                           hud_layout(1280, 720, style.hud, one_type).panel.h) /
+                          720;
+    camera.director.top_clearance =
+        std::min(0.6, camera.director.top_clearance + std::max(0.0, taller));
+  }
   clip->camera =
       std::make_unique<CameraPath>(camera, *clip->playback, style.fps, clip->times, aspect);
   if (shows_inset(style))
