@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 import micro3d
-from conftest import KITING, as_strings, random_chromosomes
+from conftest import CONFIGS, KITING, as_strings, random_chromosomes
 
 KEYS = ["positions", "velocities", "headings", "speed", "hp", "cooldown", "alive", "im_target",
         "im_cell"]
@@ -77,14 +77,20 @@ def test_actions_steer_the_player_and_only_the_player():
 
 
 def test_a_direction_is_followed():
-    s = micro3d.Skirmish("clump-vs-clump", 7)
-    n = s.player_units
-    up = np.tile([0.0, 0.0, 1.0], (n, 1))
-    start = s.observe()["positions"][:n, 2]
-    for _ in range(30):
-        obs = s.step(up)
-    assert (obs["positions"][:n, 2] > start).all()
-    assert (obs["headings"][:n, 2] > 0.9).all()
+    # The paper-words profile's 3D heading turns up; the default's heading
+    # stays horizontal while the altitude climbs toward the field's aim.
+    for config, vertical_heading in ((CONFIGS / "paper-words", True), (CONFIGS, False)):
+        s = micro3d.Skirmish("clump-vs-clump", 7, config=config)
+        n = s.player_units
+        up = np.tile([0.0, 0.0, 1.0], (n, 1))
+        start = s.observe()["positions"][:n, 2]
+        for _ in range(30):
+            obs = s.step(up)
+        assert (obs["positions"][:n, 2] > start).all()
+        if vertical_heading:
+            assert (obs["headings"][:n, 2] > 0.9).all()
+        else:
+            assert (obs["headings"][:n, 2] == 0).all()
 
 
 def test_reset_places_the_units_again():
