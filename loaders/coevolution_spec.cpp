@@ -58,10 +58,11 @@ CoevolutionSpec load_coevolution(const std::string& path) {
   {
     MapReader o = root.map("opponents");
     c.sample = o.integer("sample", 0, 1000000);
-    c.sampling = *value_named(kSamplingNames, o.choice("sampling", names_of(kSamplingNames)));
+    c.sampling = *value_named(kOpponentSamplingNames,
+                              o.choice("sampling", names_of(kOpponentSamplingNames)));
     c.hall_of_fame = o.integer("hall_of_fame", 0, 1000000);
     c.hall_of_fame_choice = *value_named(
-        kHallOfFameChoiceNames, o.choice("hall_of_fame_choice", names_of(kHallOfFameChoiceNames)));
+        kHallOfFameDrawNames, o.choice("hall_of_fame_choice", names_of(kHallOfFameDrawNames)));
     if (c.sample + c.hall_of_fame < 1)
       o.fail("sample", "sample + hall_of_fame must be at least 1 (each side needs an opponent)");
     const int smaller = std::min(c.sides[0].population, c.sides[1].population);

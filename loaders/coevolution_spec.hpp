@@ -9,10 +9,27 @@
 #include <string>
 #include <vector>
 
+#include "base/enum_names.hpp"
 #include "loaders/experiment_spec.hpp"
-#include "nsga2/opponent_choices.hpp"
 
 namespace micro3d {
+
+// The file's words for how opponents are drawn. The engine has its own
+// (nsga2/opponent_choices.hpp); micro/coevolution_setup maps these onto
+// them, so the reader of a configuration needs nothing from the engine.
+enum class OpponentSampling {
+  kShared,  // opponents that beat many, and different, members
+  kRandom,  // uniform, without replacement
+};
+inline constexpr EnumNames<OpponentSampling, 2> kOpponentSamplingNames{
+    {{OpponentSampling::kShared, "shared"}, {OpponentSampling::kRandom, "random"}}};
+
+enum class HallOfFameDraw {
+  kUniform,  // uniform among all earlier champions
+  kLatest,   // the most recent champions
+};
+inline constexpr EnumNames<HallOfFameDraw, 2> kHallOfFameDrawNames{
+    {{HallOfFameDraw::kUniform, "uniform"}, {HallOfFameDraw::kLatest, "latest"}}};
 
 struct CoevolutionSideSpec {
   int population = 0;
@@ -30,9 +47,9 @@ struct CoevolutionSpec {
   int tick_limit = 0;                // 0: world.yaml's
   int generations = 0;
   int sample = 0;  // opponents from the other population
-  Sampling sampling = Sampling::kShared;
+  OpponentSampling sampling = OpponentSampling::kShared;
   int hall_of_fame = 0;  // opponents from the other side's hall of fame
-  HallOfFameChoice hall_of_fame_choice = HallOfFameChoice::kUniform;
+  HallOfFameDraw hall_of_fame_choice = HallOfFameDraw::kUniform;
   std::array<CoevolutionSideSpec, 2> sides;  // player, opponent
 };
 

@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <stdexcept>
+
 #include "base/input_error.hpp"
 #include "base/text_formats.hpp"
 #include "micro/experiment_setup.hpp"
@@ -29,6 +31,31 @@ MicroGameSpec make_game_spec(const SimConfig& sim, const CoevolutionSpec& c, std
   return g;
 }
 
+namespace {
+
+// The file's words (loaders) onto the engine's choices (nsga2).
+Sampling engine_sampling(OpponentSampling s) {
+  switch (s) {
+    case OpponentSampling::kShared:
+      return Sampling::kShared;
+    case OpponentSampling::kRandom:
+      return Sampling::kRandom;
+  }
+  throw std::logic_error("unknown opponent sampling");
+}
+
+HallOfFameChoice engine_hall_of_fame_choice(HallOfFameDraw d) {
+  switch (d) {
+    case HallOfFameDraw::kUniform:
+      return HallOfFameChoice::kUniform;
+    case HallOfFameDraw::kLatest:
+      return HallOfFameChoice::kLatest;
+  }
+  throw std::logic_error("unknown hall-of-fame draw");
+}
+
+}  // namespace
+
 CoevolutionSettings coevolution_settings(const CoevolutionSpec& c) {
   CoevolutionSettings s;
   for (int k = 0; k < kGameSides; ++k) {
@@ -38,9 +65,9 @@ CoevolutionSettings coevolution_settings(const CoevolutionSpec& c) {
     s.ga[k].cache = false;
   }
   s.sample = c.sample;
-  s.sampling = c.sampling;
+  s.sampling = engine_sampling(c.sampling);
   s.hall_of_fame = c.hall_of_fame;
-  s.hall_of_fame_choice = c.hall_of_fame_choice;
+  s.hall_of_fame_choice = engine_hall_of_fame_choice(c.hall_of_fame_choice);
   return s;
 }
 
@@ -66,10 +93,11 @@ std::string coevolution_config_yaml(const SimConfig& sim, const CoevolutionSpec&
   out << YAML::EndMap;
   out << YAML::Key << "opponents" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "sample" << YAML::Value << c.sample;
-  out << YAML::Key << "sampling" << YAML::Value << std::string(name_of(kSamplingNames, c.sampling));
+  out << YAML::Key << "sampling" << YAML::Value
+      << std::string(name_of(kOpponentSamplingNames, c.sampling));
   out << YAML::Key << "hall_of_fame" << YAML::Value << c.hall_of_fame;
   out << YAML::Key << "hall_of_fame_choice" << YAML::Value
-      << std::string(name_of(kHallOfFameChoiceNames, c.hall_of_fame_choice));
+      << std::string(name_of(kHallOfFameDrawNames, c.hall_of_fame_choice));
   out << YAML::EndMap;
   out << YAML::Key << "populations" << YAML::Value << YAML::BeginMap;
   for (int side = 0; side < kSideCount; ++side) {

@@ -27,6 +27,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "base/enum_names.hpp"
 #include "base/rng.hpp"
 #include "nsga2/nsga2.hpp"
 #include "nsga2/opponent_selection.hpp"

@@ -1,9 +1,8 @@
 #pragma once
-// The co-evolution file's choices of how opponents are drawn
-// (loaders/coevolution_spec.hpp reads them; nsga2/opponent_selection.hpp
-// draws by them): the types live here, below both, so the loader needs
-// nothing from evolve/.
-#include "base/enum_names.hpp"
+// How a co-evolution draws each member's opponents
+// (nsga2/opponent_selection.hpp draws by them). The configuration file has
+// its own words for them (loaders/coevolution_spec.hpp), mapped onto these by
+// micro/coevolution_setup: the engine knows no file.
 
 namespace micro3d {
 
@@ -11,14 +10,10 @@ enum class Sampling {
   kShared,  // Rosin and Belew 1997: opponents that beat many, and different, members
   kRandom,  // uniform, without replacement
 };
-inline constexpr EnumNames<Sampling, 2> kSamplingNames{
-    {{Sampling::kShared, "shared"}, {Sampling::kRandom, "random"}}};
 
 enum class HallOfFameChoice {
   kUniform,  // Rosin and Belew 1997: uniform among all earlier champions
   kLatest,   // the most recent champions
 };
-inline constexpr EnumNames<HallOfFameChoice, 2> kHallOfFameChoiceNames{
-    {{HallOfFameChoice::kUniform, "uniform"}, {HallOfFameChoice::kLatest, "latest"}}};
 
 }  // namespace micro3d
