@@ -68,9 +68,18 @@ void register_sweep_command(CLI::App& parent) {
   cmd->add_flag("--quiet", o->quiet, "No progress on stderr");
   cmd->add_flag("--verbose", o->verbose,
                 "Also the progress of each cell's experiment (its runs' generations)");
+  auto pipeline = std::make_shared<std::string>();
+  cmd->add_option("--experiment", *pipeline,
+                  "What each cell runs, instead of the design's own: paper (the whole "
+                  "experiment, eight claims) or random-chromosomes (the scale's random "
+                  "chromosomes alone, claims C4 and C5, seconds a cell)")
+      ->check(CLI::IsMember(names_of(kSweepPipelineNames)));
+  cmd->add_option("--scale", o->scale,
+                  "The cells' scale (of their experiments/paper.yaml) instead of the design's");
   add_config_dir_option(*cmd, o->config_dir);
-  cmd->callback([o, cells] {
+  cmd->callback([o, cells, pipeline] {
     if (!cells->empty()) o->cells = parse_cells(*cells);
+    if (!pipeline->empty()) o->pipeline = value_named(kSweepPipelineNames, *pipeline);
     run_sweep(*o);
   });
 }

@@ -18,14 +18,19 @@ namespace fs = std::filesystem;
 
 // Each genome scored (their means over the scenarios), then mean and
 // standard deviation over the genomes.
-report::ObjectiveStats evaluate_stats(const PaperContext& c, const ExperimentSpec& e,
+report::ObjectiveStats evaluate_stats(const SimConfig& sim, const ExperimentSpec& e,
+                                      std::uint64_t statistics_seed, int threads,
                                       int random_scenarios, const std::vector<Genome>& genomes) {
   const std::unique_ptr<MicroProblem> problem = make_micro_problem(
-      c.sim,
-      evaluation_problem_spec(c.sim, e, random_scenarios, c.settings.statistics_seed, c.threads));
+      sim, evaluation_problem_spec(sim, e, random_scenarios, statistics_seed, threads));
   std::vector<double> out(2 * genomes.size());
   problem->evaluate(genomes, 0, out);
   return report::summarise_objectives(out);
+}
+
+report::ObjectiveStats evaluate_stats(const PaperContext& c, const ExperimentSpec& e,
+                                      int random_scenarios, const std::vector<Genome>& genomes) {
+  return evaluate_stats(c.sim, e, c.settings.statistics_seed, c.threads, random_scenarios, genomes);
 }
 
 std::vector<Genome> genomes_of(const std::vector<Individual>& set) {
@@ -37,20 +42,30 @@ std::vector<Genome> genomes_of(const std::vector<Individual>& set) {
 void write_statistics(const PaperContext& c, const fs::path& runs_experiment) {
   c.say("evaluating random chromosomes, P0 and P_last");
   const ExperimentSpec e = load_experiment(runs_experiment.string());
-  const std::vector<Genome> random = random_genomes(
-      c.scale.random_chromosomes, experiment_genome_bits(c.sim, e), c.settings.statistics_seed);
+  const RandomChromosomeStats random =
+      random_chromosome_stats(c.sim, e, c.settings, c.scale, c.threads);
   const std::vector<Genome> p0 = genomes_of(read_front(c.out / "fronts" / "P0.csv"));
   const std::vector<Genome> plast = genomes_of(read_front(c.out / "fronts" / "Plast.csv"));
   const int n = c.scale.random_scenarios;
   const nlohmann::json json = {
-      {"random_training", report::objective_stats_json(evaluate_stats(c, e, 0, random))},
-      {"random_random", report::objective_stats_json(evaluate_stats(c, e, n, random))},
+      {"random_training", report::objective_stats_json(random.training)},
+      {"random_random", report::objective_stats_json(random.random)},
       {"R0", report::objective_stats_json(evaluate_stats(c, e, n, p0))},
       {"Rlast", report::objective_stats_json(evaluate_stats(c, e, n, plast))}};
   write_file_atomically((c.out / "stats" / "evaluations.json").string(), json.dump(2) + "\n");
 }
 
 }  // namespace
+
+RandomChromosomeStats random_chromosome_stats(const SimConfig& sim, const ExperimentSpec& e,
+                                              const PaperSettings& settings,
+                                              const PaperScale& scale, int threads) {
+  const std::vector<Genome> random = random_genomes(
+      scale.random_chromosomes, experiment_genome_bits(sim, e), settings.statistics_seed);
+  return {
+      evaluate_stats(sim, e, settings.statistics_seed, threads, 0, random),
+      evaluate_stats(sim, e, settings.statistics_seed, threads, scale.random_scenarios, random)};
+}
 
 Stage statistics_stage(const PaperContext& c, const fs::path& runs_experiment) {
   const fs::path fronts = c.out / "fronts";

@@ -7,9 +7,20 @@
 
 #include "experiment/paper_context.hpp"
 #include "experiment/stage.hpp"
+#include "report/objective_stats.hpp"
 
 namespace micro3d {
 
 Stage statistics_stage(const PaperContext& c, const std::filesystem::path& runs_experiment);
+
+// The scale's random chromosomes (seeded by the statistics seed) against the
+// experiment's opponent: on its training maps, and on the scale's random
+// scenarios. The stage's first half, and a `random-chromosomes` sweep cell.
+struct RandomChromosomeStats {
+  report::ObjectiveStats training, random;
+};
+RandomChromosomeStats random_chromosome_stats(const SimConfig& sim, const ExperimentSpec& e,
+                                              const PaperSettings& settings,
+                                              const PaperScale& scale, int threads);
 
 }  // namespace micro3d

@@ -209,7 +209,7 @@ SweepDesign parse_sweep_design(const std::string& name, const std::string& text)
   {
     MapReader s = root.map("sweep");
     d.description = s.has("description") ? s.string("description") : "";
-    d.experiment = s.choice("experiment", {"paper"});
+    d.pipeline = s.choice("experiment", kSweepPipelineNames);
     d.scale = s.string("scale");
     s.finish();
   }

@@ -9,6 +9,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "base/enum_names.hpp"
+
 namespace micro3d {
 
 // One edit of a configuration file: the node at `path` (mapping keys and
@@ -33,11 +35,20 @@ struct SweepFactor {
 
 enum class DesignKind { kFull, kFractional };
 
+// What each cell runs. `paper`: the whole `experiment paper` at the scale,
+// scored on the eight claims. `random-chromosomes`: only the scale's random
+// chromosomes, on the training and the random scenarios (its statistics
+// stage's first half), scored on the two claims they decide (C4, C5): a
+// screen of the readings in seconds a cell, since neither evolves anything.
+enum class SweepPipeline { kPaper, kRandomChromosomes };
+inline constexpr EnumNames<SweepPipeline, 2> kSweepPipelineNames{
+    {{SweepPipeline::kPaper, "paper"}, {SweepPipeline::kRandomChromosomes, "random-chromosomes"}}};
+
 struct SweepDesign {
   std::string file, text;  // where it was read from, and its bytes (the sweep's identity)
   std::string description;
-  std::string experiment;  // the pipeline each cell runs: "paper"
-  std::string scale;       // a scale of the cells' experiments/paper.yaml
+  SweepPipeline pipeline = SweepPipeline::kPaper;  // `experiment:` in the file
+  std::string scale;                               // a scale of the cells' experiments/paper.yaml
   std::vector<SweepFactor> factors;
   DesignKind kind = DesignKind::kFull;
   // Fractional: the base factors (a full factorial in them gives the cells)

@@ -1,5 +1,6 @@
 #include "experiment/sweep_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -15,11 +16,13 @@
 #include "base/input_error.hpp"
 #include "base/yaml_reader.hpp"
 #include "experiment/paper_experiment.hpp"
+#include "experiment/paper_statistics_stage.hpp"
 #include "experiment/sweep_config.hpp"
 #include "experiment/sweep_design.hpp"
 #include "experiment/sweep_tables.hpp"
 #include "loaders/experiment_spec.hpp"
 #include "loaders/sim_config.hpp"
+#include "nsga2/parallel.hpp"
 #include "report/paper_claims.hpp"
 
 namespace micro3d {
@@ -42,10 +45,13 @@ void settle_sweep_identity(const SweepOptions& o, const SweepDesign& design,
                            const ConfigFiles& base, const std::string& base_dir) {
   const fs::path file = fs::path(o.out) / "sweep.json";
   if (!fs::exists(file)) {
-    const nlohmann::json j = {{"design_file", design.file},
-                              {"design", design.text},
-                              {"config_dir", base_dir},
-                              {"config", files_json(base)}};
+    const nlohmann::json j = {
+        {"design_file", design.file},
+        {"design", design.text},
+        {"experiment", std::string(name_of(kSweepPipelineNames, design.pipeline))},
+        {"scale", design.scale},
+        {"config_dir", base_dir},
+        {"config", files_json(base)}};
     fs::create_directories(o.out);
     write_file_atomically(file.string(), j.dump(1) + "\n");
     return;
@@ -60,6 +66,17 @@ void settle_sweep_identity(const SweepOptions& o, const SweepDesign& design,
       throw InputError(file.string() + ": this sweep was made from a design (" +
                        j.at("design_file").get<std::string>() + ") other than " + design.file +
                        " as it is now; use another --out, or the design it was made from");
+    // Sweeps made before `experiment` was recorded ran their design's own.
+    const std::string ran =
+        j.value("experiment", std::string(name_of(kSweepPipelineNames, SweepPipeline::kPaper)));
+    if (ran != name_of(kSweepPipelineNames, design.pipeline))
+      throw InputError(file.string() + ": this sweep's cells run experiment " + ran + ", not " +
+                       std::string(name_of(kSweepPipelineNames, design.pipeline)) +
+                       "; use another --out");
+    const std::string scale = j.value("scale", design.scale);
+    if (scale != design.scale)
+      throw InputError(file.string() + ": this sweep's cells run at scale " + scale + ", not " +
+                       design.scale + "; use another --out");
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file.string() + ": " + e.what());
   }
@@ -79,8 +96,38 @@ std::string levels_text(const SweepDesign& d, int cell) {
   return s.empty() ? "every factor at its first level" : s;
 }
 
-// One cell: its configuration (written once, then checked), its experiment
-// (resumed by the experiment itself), its claims.
+// A `paper` cell: the whole experiment (resumed by the experiment itself),
+// whose report stage scores the claims (report/paper_claims).
+report::PaperClaims paper_cell_claims(const SweepOptions& o, const SweepDesign& d,
+                                      const fs::path& dir, const fs::path& config) {
+  PaperExperimentOptions e;
+  e.out = (dir / "run").string();
+  e.scale = d.scale;
+  e.config_dir = config.string();
+  e.threads = o.threads;
+  e.quiet = o.quiet || !o.verbose;
+  e.no_videos = true;
+  run_paper_experiment(e);
+  const std::string experiment_claims = (fs::path(e.out) / "claims.json").string();
+  return report::paper_claims_from_json(nlohmann::json::parse(read_text_file(experiment_claims)),
+                                        experiment_claims);
+}
+
+// A `random-chromosomes` cell: the scale's random chromosomes alone, as the
+// experiment's statistics stage scores them; C4 and C5.
+report::PaperClaims random_cell_claims(const SweepOptions& o, const SweepDesign& d,
+                                       const fs::path& config) {
+  const SimConfig sim = load_sim_config(config.string());
+  const PaperSettings settings = load_paper_settings((config / "experiments/paper.yaml").string());
+  const PaperScale& scale = find_paper_scale(settings, d.scale);
+  const ExperimentSpec e = load_experiment(scale.experiment_file);
+  const RandomChromosomeStats s = random_chromosome_stats(
+      sim, e, settings, scale, o.threads > 0 ? o.threads : default_thread_count());
+  return report::score_random_chromosome_claims(s.training, s.random);
+}
+
+// One cell: its configuration (written once, then checked), then what its
+// pipeline measures.
 void run_cell(const SweepOptions& o, const SweepDesign& d, int cell, const ConfigFiles& base) {
   const fs::path dir = fs::path(o.out) / "cells" / cell_name(cell);
   const fs::path claims_file = dir / "claims.json";
@@ -104,25 +151,18 @@ void run_cell(const SweepOptions& o, const SweepDesign& d, int cell, const Confi
                            std::to_string(d.cells.size()) + " (" + levels_text(d, cell) + ")";
   say(o, head + ": running");
   const auto start = std::chrono::steady_clock::now();
-  PaperExperimentOptions e;
-  e.out = (dir / "run").string();
-  e.scale = d.scale;
-  e.config_dir = config.string();
-  e.threads = o.threads;
-  e.quiet = o.quiet || !o.verbose;
-  e.no_videos = true;
-  run_paper_experiment(e);
-  // The experiment's report stage scores the claims (report/paper_claims).
-  const std::string experiment_claims = (fs::path(e.out) / "claims.json").string();
-  const report::PaperClaims claims = report::paper_claims_from_json(
-      nlohmann::json::parse(read_text_file(experiment_claims)), experiment_claims);
+  const report::PaperClaims claims = d.pipeline == SweepPipeline::kPaper
+                                         ? paper_cell_claims(o, d, dir, config)
+                                         : random_cell_claims(o, d, config);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   nlohmann::json j = report::paper_claims_json(claims);
   j["seconds"] = seconds;
   write_file_atomically(claims_file.string(), j.dump(1) + "\n");
   char buf[96];
-  std::snprintf(buf, sizeof buf, ": %d of 8 claims met (%.0f s)", claims.met_count(), seconds);
+  const long measured = std::count(claims.measured.begin(), claims.measured.end(), true);
+  std::snprintf(buf, sizeof buf, ": %d of %ld claims met (%.0f s)", claims.met_count(), measured,
+                seconds);
   say(o, head + buf);
 }
 
@@ -171,7 +211,9 @@ void check_cells(const SweepOptions& o, const SweepDesign& d, const ConfigFiles&
 }  // namespace
 
 void run_sweep(const SweepOptions& o) {
-  const SweepDesign design = load_sweep_design(o.design);
+  SweepDesign design = load_sweep_design(o.design);
+  if (o.pipeline) design.pipeline = *o.pipeline;
+  if (!o.scale.empty()) design.scale = o.scale;
   const std::string base_dir = resolve_config_dir(o.config_dir);
   const ConfigFiles base = read_config_files(base_dir);
   for (const int c : o.cells)
@@ -184,7 +226,8 @@ void run_sweep(const SweepOptions& o) {
              (design.kind == DesignKind::kFractional
                   ? ", resolution " + std::to_string(design.resolution)
                   : std::string(", full factorial")) +
-             ", scale " + design.scale);
+             ", scale " + design.scale + ", experiment " +
+             std::string(name_of(kSweepPipelineNames, design.pipeline)));
   if (!o.summarise_only) {
     std::vector<int> cells = o.cells;
     if (cells.empty())

@@ -7,8 +7,11 @@
 // every cell is done). DIR/sweep.json records what the sweep was made from
 // (the design's text and the base configuration's files): another design or
 // a changed base configuration under the same DIR is refused. docs/SWEEP.md.
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "experiment/sweep_design.hpp"
 
 namespace micro3d {
 
@@ -18,6 +21,11 @@ struct SweepOptions {
   std::string config_dir;       // the base configuration (empty: resolve_config_dir's)
   std::vector<int> cells;       // 0-based cells to run (empty: all); e.g. one Slurm array task each
   bool summarise_only = false;  // run no cell; only rewrite the tables and figure
+  // What each cell runs, instead of the design's `experiment:` (e.g. the
+  // fidelity design's cells on random chromosomes alone). Part of the
+  // sweep's identity: a directory holds one.
+  std::optional<SweepPipeline> pipeline;
+  std::string scale;  // the cells' scale instead of the design's (empty: the design's); identity too
   int threads = 0;
   bool quiet = false;    // no progress at all
   bool verbose = false;  // the cells' experiments' own progress too

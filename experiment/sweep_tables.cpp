@@ -1,11 +1,13 @@
 #include "experiment/sweep_tables.hpp"
 
+#include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
 #include "base/atomic_file.hpp"
 #include "base/csv_table.hpp"
+#include "base/input_error.hpp"
 #include "base/text_formats.hpp"
 #include "report/effects_figure.hpp"
 #include "report/factorial_effects.hpp"
@@ -28,16 +30,33 @@ std::string join(const std::vector<std::string>& parts, const char* sep) {
 
 }  // namespace
 
-std::vector<std::string> sweep_response_names() {
+std::array<bool, report::kClaimCount> pipeline_claims(SweepPipeline pipeline) {
+  std::array<bool, report::kClaimCount> measured{};
+  switch (pipeline) {
+    case SweepPipeline::kPaper:
+      measured.fill(true);
+      break;
+    case SweepPipeline::kRandomChromosomes:
+      measured[3] = measured[4] = true;
+      break;
+  }
+  return measured;
+}
+
+std::vector<std::string> sweep_response_names(SweepPipeline pipeline) {
+  const auto measured = pipeline_claims(pipeline);
   std::vector<std::string> names = {"claims_met"};
-  for (int k = 0; k < report::kClaimCount; ++k) names.push_back(report::claim_name(k));
-  for (const std::string& f : report::claim_figure_names()) names.push_back(f);
+  for (int k = 0; k < report::kClaimCount; ++k)
+    if (measured[k]) names.push_back(report::claim_name(k));
+  for (const std::string& f : report::claim_figure_names())
+    if (measured[report::figure_claim(f)]) names.push_back(f);
   return names;
 }
 
 std::vector<double> sweep_responses(const report::PaperClaims& claims) {
   std::vector<double> r = {static_cast<double>(claims.met_count())};
-  for (int k = 0; k < report::kClaimCount; ++k) r.push_back(claims.met[k] ? 1 : 0);
+  for (int k = 0; k < report::kClaimCount; ++k)
+    if (claims.measured[k]) r.push_back(claims.met[k] ? 1 : 0);
   for (const report::ClaimFigure& f : claims.figures) r.push_back(f.value);
   return r;
 }
@@ -47,11 +66,15 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
   SweepSummary summary;
   std::vector<std::string> columns = {"cell"};
   for (const SweepFactor& f : design.factors) columns.push_back(f.name);
-  const std::vector<std::string> responses = sweep_response_names();
+  const std::vector<std::string> responses = sweep_response_names(design.pipeline);
   columns.insert(columns.end(), responses.begin(), responses.end());
   std::string csv = csv_header(columns) + "\n";
   for (std::size_t c = 0; c < cells.size(); ++c) {
     if (!cells[c]) continue;
+    if (cells[c]->measured != pipeline_claims(design.pipeline))
+      throw InputError(cell_name(static_cast<int>(c)) +
+                       "/claims.json: scores other claims than the design's experiment (" +
+                       std::string(name_of(kSweepPipelineNames, design.pipeline)) + ") does");
     ++summary.finished;
     std::vector<std::string> row = {cell_name(static_cast<int>(c))};
     for (std::size_t f = 0; f < design.factors.size(); ++f)
@@ -113,7 +136,9 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
               std::to_string(done.size()) + " of " + std::to_string(cells.size()) +
               " cells (second level minus first)";
   fig.columns = {"claims met"};
-  for (int k = 0; k < report::kClaimCount; ++k) fig.columns.push_back(report::claim_name(k));
+  const auto measured = pipeline_claims(design.pipeline);
+  for (int k = 0; k < report::kClaimCount; ++k)
+    if (measured[k]) fig.columns.push_back(report::claim_name(k));
   for (const report::EffectRow& r : rows) {
     std::vector<std::string> line = {r.term, r.interaction ? "interaction" : "main",
                                      join(r.aliases, " ")};

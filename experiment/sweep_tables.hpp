@@ -24,8 +24,9 @@ struct SweepSummary {
 SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& design,
                                 const std::vector<std::optional<report::PaperClaims>>& cells);
 
-// The responses of a cell, in the order of sweep_response_names().
+// The responses of a cell, in the order of sweep_response_names(): the
+// claims met, then each claim the pipeline measures, then their figures.
 std::vector<double> sweep_responses(const report::PaperClaims& claims);
-std::vector<std::string> sweep_response_names();
+std::vector<std::string> sweep_response_names(SweepPipeline pipeline);
 
 }  // namespace micro3d

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <stdexcept>
 
 #include "base/input_error.hpp"
 #include "report/front_files.hpp"
@@ -52,7 +53,23 @@ std::vector<Point> final_front(const fs::path& run) {
   return nondominated(front_of_generation(run.string(), last_generation(run.string())));
 }
 
+bool flee_met(const ObjectiveStats& training) {
+  return training.mean[0] <= kFleeDamage && training.mean[1] >= kFleeSurvival;
+}
+
+bool centre_met(const ObjectiveStats& random) {
+  return random.mean[1] > 1 - random.mean[0];
+}
+
 }  // namespace
+
+int figure_claim(const std::string& figure) {
+  // Every name is "cN_...", N of 1 to 8.
+  if (figure.size() < 3 || figure[0] != 'c' || figure[2] != '_' || figure[1] < '1' ||
+      figure[1] > '8')
+    throw std::logic_error("not a claim's figure: " + figure);
+  return figure[1] - '1';
+}
 
 int PaperClaims::met_count() const {
   return static_cast<int>(std::count(met.begin(), met.end(), true));
@@ -106,13 +123,14 @@ PaperClaims score_paper_claims(const std::string& dir, int zealots, int vultures
   const double zealot_best = most_damage(zealot_front).first;
 
   PaperClaims c;
+  c.measured.fill(true);
   c.met[0] = static_cast<int>(first_front.size()) >= kTradeOffPoints &&
              first_best.second <= kFirstRunSurvival;
   c.met[1] = c2 >= kTopDamage;
   c.met[2] =
       plast_best.first >= kBottomRightDamage && static_cast<int>(plast.size()) >= kTradeOffPoints;
-  c.met[3] = training.mean[0] <= kFleeDamage && training.mean[1] >= kFleeSurvival;
-  c.met[4] = random.mean[1] > 1 - random.mean[0];
+  c.met[3] = flee_met(training);
+  c.met[4] = centre_met(random);
   c.met[5] = rlast.mean[0] > kMajority && rlast.mean[1] > kMajority;
   c.met[6] = more_zealots >= kMoreZealots && more_vultures >= kMoreVultures;
   c.met[7] = zealot_best >= kSignificantDamage && zealot_best < 1.0;
@@ -135,10 +153,27 @@ PaperClaims score_paper_claims(const std::string& dir, int zealots, int vultures
   return c;
 }
 
+PaperClaims score_random_chromosome_claims(const ObjectiveStats& training,
+                                           const ObjectiveStats& random) {
+  PaperClaims c;
+  c.measured[3] = c.measured[4] = true;
+  c.met[3] = flee_met(training);
+  c.met[4] = centre_met(random);
+  c.figures = {{"c4_damage", training.mean[0]},
+               {"c4_survival", training.mean[1]},
+               {"c5_damage", random.mean[0]},
+               {"c5_survival", random.mean[1]}};
+  return c;
+}
+
+// "met" holds the measured claims only, "figures" their figures only.
 nlohmann::json paper_claims_json(const PaperClaims& claims) {
   nlohmann::json j;
   j["met_count"] = claims.met_count();
-  for (int k = 0; k < kClaimCount; ++k) j["met"][claim_name(k)] = claims.met[k];
+  j["met"] = nlohmann::json::object();
+  for (int k = 0; k < kClaimCount; ++k)
+    if (claims.measured[k]) j["met"][claim_name(k)] = claims.met[k];
+  j["figures"] = nlohmann::json::object();
   for (const ClaimFigure& f : claims.figures) j["figures"][f.name] = f.value;
   return j;
 }
@@ -146,9 +181,14 @@ nlohmann::json paper_claims_json(const PaperClaims& claims) {
 PaperClaims paper_claims_from_json(const nlohmann::json& json, const std::string& name) {
   PaperClaims c;
   try {
-    for (int k = 0; k < kClaimCount; ++k) c.met[k] = json.at("met").at(claim_name(k)).get<bool>();
+    const nlohmann::json& met = json.at("met");
+    for (int k = 0; k < kClaimCount; ++k) {
+      c.measured[k] = met.contains(claim_name(k));
+      if (c.measured[k]) c.met[k] = met.at(claim_name(k)).get<bool>();
+    }
     for (const std::string& f : kFigureNames)
-      c.figures.push_back({f, json.at("figures").at(f).get<double>()});
+      if (c.measured[figure_claim(f)])
+        c.figures.push_back({f, json.at("figures").at(f).get<double>()});
   } catch (const nlohmann::json::exception& e) {
     throw InputError(name + ": " + e.what());
   }

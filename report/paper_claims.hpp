@@ -32,13 +32,18 @@ struct ClaimFigure {
 };
 
 struct PaperClaims {
+  // The claims scored (every one for an experiment directory; C4 and C5 for
+  // random chromosomes alone). `met` is false for one not measured.
+  std::array<bool, kClaimCount> measured{};
   std::array<bool, kClaimCount> met{};
-  std::vector<ClaimFigure> figures;  // in a fixed order (claim_figure_names)
+  std::vector<ClaimFigure> figures;  // the measured claims' ones, in claim_figure_names' order
   int met_count() const;
 };
 
-// The names of PaperClaims::figures, in order.
+// The names of every claim's figures, in order, and the claim (0-based) a
+// figure belongs to.
 const std::vector<std::string>& claim_figure_names();
+int figure_claim(const std::string& figure);
 // "C1".."C8" and a line saying what each asks.
 std::string claim_name(int claim);
 std::string claim_target(int claim);
@@ -48,6 +53,13 @@ std::string claim_target(int claim);
 // side in the random scenario, which turn R_last - R0 into units' worth of
 // hit points. InputError when a file is missing or malformed.
 PaperClaims score_paper_claims(const std::string& dir, int zealots, int vultures);
+
+// C4 and C5 alone, from the random chromosomes' statistics on the training
+// maps and on the random scenarios (a `random-chromosomes` sweep cell), by
+// the same tests as score_paper_claims.
+struct ObjectiveStats;
+PaperClaims score_random_chromosome_claims(const ObjectiveStats& training,
+                                           const ObjectiveStats& random);
 
 nlohmann::json paper_claims_json(const PaperClaims& claims);
 PaperClaims paper_claims_from_json(const nlohmann::json& json, const std::string& name);

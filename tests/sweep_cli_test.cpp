@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "tests/cli_runner.hpp"
 #include "tests/test_files.hpp"
 
@@ -78,6 +80,48 @@ TEST(SweepCli, RunsEveryCellScoresTheClaimsAndResumesWithoutRedoingOne) {
   const std::string other = write_design("other.yaml", std::string(kDesign) + "# edited\n");
   expect_bad_input("sweep --quiet --design " + other + " --out " + out, "sweep.json");
   fs::remove_all(out);
+}
+
+// The same two readings, scored on random chromosomes alone.
+TEST(SweepCli, ARandomChromosomeSweepScoresC4AndC5AsEvaluateDoes) {
+  std::string text = kDesign;
+  text.replace(text.find("experiment: paper"), 17, "experiment: random-chromosomes");
+  const std::string design = write_design("design-random.yaml", text);
+  const std::string out = temp_path("sweep-random");
+  const CommandResult r = run("sweep --quiet --design " + design + " --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path d(out);
+  const std::string csv = slurp(d / "sweep.csv");
+  EXPECT_EQ(rows(csv), 4);
+  EXPECT_EQ(csv.rfind("cell,targeting,zealots,claims_met,C4,C5,c4_damage,", 0), 0u) << csv;
+  EXPECT_TRUE(fs::exists(d / "effects.csv"));
+  EXPECT_FALSE(fs::exists(d / "cells/cell-02/run"));  // nothing evolved
+  // Cell 2 (closest-ever targeting): the quick scale's 40 random chromosomes
+  // of the statistics seed, exactly as `micro3d evaluate` scores them.
+  const std::string config = (d / "cells/cell-02/config").string();
+  const CommandResult e =
+      run("evaluate --random 40 --seed 2026 --scenarios training --json --config-dir " + config +
+          " --experiment " + config + "/experiments/quick.yaml");
+  ASSERT_EQ(e.code, 0) << e.err;
+  const nlohmann::json stats = nlohmann::json::parse(e.out);
+  const nlohmann::json claims = nlohmann::json::parse(slurp(d / "cells/cell-02/claims.json"));
+  EXPECT_EQ(claims.at("figures").at("c4_damage").get<double>(),
+            stats.at("damage_done").at("mean").get<double>());
+  EXPECT_EQ(claims.at("figures").at("c4_survival").get<double>(),
+            stats.at("survival").at("mean").get<double>());
+  EXPECT_FALSE(claims.at("met").contains("C1"));
+  // The paper design's cells on random chromosomes, by the option, give the
+  // same cells; the option is part of the sweep's identity.
+  const std::string paper_design = write_design("design-paper.yaml", kDesign);
+  const std::string out2 = temp_path("sweep-random-option");
+  const CommandResult o = run("sweep --quiet --experiment random-chromosomes --design " +
+                              paper_design + " --out " + out2);
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(slurp(fs::path(out2) / "cells/cell-02/claims.json").substr(0, 200),
+            slurp(d / "cells/cell-02/claims.json").substr(0, 200));
+  expect_bad_input("sweep --quiet --design " + paper_design + " --out " + out2, "sweep.json");
+  fs::remove_all(out);
+  fs::remove_all(out2);
 }
 
 TEST(SweepCli, CellsRunOneByOneAndTheTablesWaitForTheLast) {

@@ -13,6 +13,7 @@
 #include "experiment/sweep_design.hpp"
 #include "experiment/sweep_tables.hpp"
 #include "report/factorial_effects.hpp"
+#include "report/objective_stats.hpp"
 #include "report/paper_claims.hpp"
 #include "tests/cli_runner.hpp"
 
@@ -215,6 +216,7 @@ TEST(FactorialEffects, AliasedTermsAreOneRowNamingTheOthers) {
 
 report::PaperClaims claims_with(double figure) {
   report::PaperClaims c;
+  c.measured.fill(true);
   for (const std::string& name : report::claim_figure_names()) c.figures.push_back({name, 0});
   c.figures[2].value = figure;  // c2_top_damage
   c.met[1] = figure >= 0.85;
@@ -245,7 +247,7 @@ TEST(SweepTables, EffectsWaitForABalancedSetOfCellsAndNameWhatIsFixed) {
   const std::string half = read_file_text(dir / "effects.csv");
   EXPECT_NE(half.find("\na,main,-b:d,"), std::string::npos) << half;
   EXPECT_NE(half.find("\nc,fixed,low,"), std::string::npos) << half;
-  const std::vector<std::string> names = sweep_response_names();
+  const std::vector<std::string> names = sweep_response_names(SweepPipeline::kPaper);
   const std::size_t column = std::find(names.begin(), names.end(), "c2_top_damage") - names.begin();
   std::vector<std::string> a_row = split_csv_line(half.substr(
       half.find("\na,") + 1, half.find('\n', half.find("\na,") + 1) - half.find("\na,") - 1));
@@ -328,4 +330,70 @@ TEST(PaperClaims, EachClaimIsMetOnlyWhenItsTargetIs) {
 }
 
 }  // namespace
+TEST(PaperClaims, RandomChromosomesAloneScoreC4AndC5ByTheSameTests) {
+  auto stats = [](double d, double s) {
+    report::ObjectiveStats o;
+    o.count = 10;
+    o.mean[0] = d;
+    o.mean[1] = s;
+    return o;
+  };
+  // Fleeing on the training maps, near the centre on random scenarios.
+  report::PaperClaims c =
+      report::score_random_chromosome_claims(stats(0.15, 0.8), stats(0.4, 0.61));
+  EXPECT_EQ(c.met_count(), 2);
+  EXPECT_EQ(std::count(c.measured.begin(), c.measured.end(), true), 2);
+  EXPECT_TRUE(c.measured[3] && c.measured[4]);
+  ASSERT_EQ(c.figures.size(), 4u);
+  EXPECT_EQ(c.figures[0].name, "c4_damage");
+  EXPECT_EQ(c.figures[3].value, 0.61);
+  // Just past each threshold: not met.
+  c = report::score_random_chromosome_claims(stats(0.151, 0.8), stats(0.4, 0.6));
+  EXPECT_FALSE(c.met[3]);
+  EXPECT_FALSE(c.met[4]);
+  c = report::score_random_chromosome_claims(stats(0.1, 0.79), stats(0.4, 0.7));
+  EXPECT_FALSE(c.met[3]);
+  EXPECT_TRUE(c.met[4]);
+  // claims.json holds the measured claims only, and reads back as such.
+  const nlohmann::json j = report::paper_claims_json(c);
+  EXPECT_FALSE(j.at("met").contains("C1"));
+  EXPECT_EQ(j.at("figures").size(), 4u);
+  const report::PaperClaims back = report::paper_claims_from_json(j, "claims.json");
+  EXPECT_EQ(back.measured, c.measured);
+  EXPECT_EQ(back.met, c.met);
+  EXPECT_EQ(back.figures.size(), 4u);
+  EXPECT_EQ(report::figure_claim("c7_vultures"), 6);
+}
+
+TEST(SweepTables, ARandomChromosomeSweepHasTheColumnsOfC4AndC5Only) {
+  const SweepDesign d =
+      parse_sweep_design("d.yaml",
+                         "sweep: {experiment: random-chromosomes, scale: quick}\n"
+                         "factors:\n  a: {levels: {low: , high: {world.yaml: {x: 1}}}}\n"
+                         "design: {kind: full}\n");
+  EXPECT_EQ(d.pipeline, SweepPipeline::kRandomChromosomes);
+  EXPECT_EQ(sweep_response_names(d.pipeline),
+            (std::vector<std::string>{"claims_met", "C4", "C5", "c4_damage", "c4_survival",
+                                      "c5_damage", "c5_survival"}));
+  const fs::path dir = test::temp_path("random-tables");
+  fs::create_directories(dir);
+  report::ObjectiveStats flee, centre;
+  flee.mean[0] = 0.1;
+  flee.mean[1] = 0.9;
+  centre.mean[0] = 0.4;
+  centre.mean[1] = 0.7;
+  std::vector<std::optional<report::PaperClaims>> cells(2);
+  cells[0] = report::score_random_chromosome_claims(flee, centre);
+  cells[1] = report::score_random_chromosome_claims(centre, flee);
+  write_sweep_tables(dir.string(), d, cells);
+  const std::string csv = read_file_text(dir / "sweep.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "cell,a,claims_met,C4,C5,c4_damage,c4_survival,c5_damage,c5_survival");
+  EXPECT_NE(csv.find("\ncell-01,low,2,1,1,0.1,0.9,0.4,0.7"), std::string::npos) << csv;
+  // A cell scored on other claims than the design's pipeline is refused.
+  cells[1] = claims_with(0.9);
+  EXPECT_THROW(write_sweep_tables(dir.string(), d, cells), InputError);
+  fs::remove_all(dir);
+}
+
 }  // namespace micro3d

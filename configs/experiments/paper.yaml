@@ -31,6 +31,17 @@ paper:
       random_chromosomes: 300
       random_scenarios: 50
       plot_every: 5
+    random-screen:            # random chromosomes alone, for a sweep of the readings on C4 and C5
+      # (`micro3d sweep --experiment random-chromosomes --scale random-screen`,
+      # docs/SWEEP.md): 200 random chromosomes on the training maps and on
+      # 20 random scenarios, about a minute a cell on two cores. Nothing is
+      # evolved at this scale; its seeds and plots are unused.
+      experiment: paper-vultures.yaml
+      chain: baseline
+      seeds: 1
+      random_chromosomes: 200
+      random_scenarios: 20
+      plot_every: 5
     quick:                    # the same pipeline in minutes (the demo, the tests)
       experiment: quick.yaml
       chain: baseline
