@@ -1,16 +1,18 @@
 // micro3d.Skirmish: the simulator one tick at a time, the player side's
-// desired directions given from Python.
+// desired directions and speeds given from Python.
 //
 // Design note: the skirmish is the simulator's own (sim/skirmish), set up as
 // `micro3d simulate` sets it up (skirmish_controllers, setup_from_config,
 // prepare, place_units). An action replaces, for one tick, the desired
-// direction the potential fields gave each player unit, through
+// direction the potential fields gave each player unit and, with a fourth
+// column, the desired speed the movement law would derive from it, through
 // sim::SteeringOverride, after the fields and before weapons and movement;
 // everything else (the opponent's controller, weapons, the movement law) is
 // the simulator's. Stepping without actions is Skirmish::step() itself, so
 // a skirmish stepped to its end is the skirmish `simulate` runs, and
-// stepping with the directions the fields chose (field_directions) changes
-// nothing, bit for bit: what the tests check.
+// stepping with the directions the fields chose (field_directions), and
+// the law's speeds for them (field_speeds), changes nothing, bit for bit:
+// what the tests check.
 #include <pybind11/stl.h>
 
 #include <cmath>
@@ -25,24 +27,32 @@
 namespace micro3d::python {
 namespace {
 
-// The player's units' directions for one tick: the fields' choice is kept
-// (field_directions) and, when actions are given, replaced by them.
+// The player's units' directions (and speeds) for one tick: the fields'
+// choice and the law's speed for it are kept (field_directions,
+// field_speeds) and, when actions are given, replaced by them.
 class PlayerSteering : public SteeringOverride {
  public:
   void steer(const SkirmishState& state, std::span<double> fx, std::span<double> fy,
-             std::span<double> fz) override {
+             std::span<double> fz, std::span<double> desired_speed) override {
     const int begin = state.side_begin[kPlayer], end = state.side_end[kPlayer];
     fields.resize(3 * (end - begin));
+    speeds.resize(end - begin);
     for (int i = begin; i < end; ++i) {
       const int k = i - begin;
       fields[3 * k] = fx[i], fields[3 * k + 1] = fy[i], fields[3 * k + 2] = fz[i];
+      speeds[k] = skirmish->law_desired_speed(i, fx[i], fy[i], fz[i]);
       if (!actions) continue;
-      fx[i] = actions[3 * k], fy[i] = actions[3 * k + 1], fz[i] = actions[3 * k + 2];
+      const double* a = actions + columns * k;
+      fx[i] = a[0], fy[i] = a[1], fz[i] = a[2];
+      if (columns == 4) desired_speed[i] = a[3];
     }
   }
 
-  const double* actions = nullptr;  // [player units, 3], or null: the fields' own
+  const Skirmish* skirmish = nullptr;
+  const double* actions = nullptr;  // [player units, columns], or null: the fields' own
+  int columns = 3;                  // 3: directions; 4: directions and desired speeds
   std::vector<double> fields;       // [player units, 3], the last tick's
+  std::vector<double> speeds;       // [player units], the law's for `fields`
 };
 
 class PySkirmish {
@@ -107,14 +117,18 @@ class PySkirmish {
     steering_.actions = nullptr;
     if (!actions.is_none()) {
       given = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(actions);
-      if (!given || given.ndim() != 2 || given.shape(0) != players || given.shape(1) != 3)
+      if (!given || given.ndim() != 2 || given.shape(0) != players ||
+          (given.shape(1) != 3 && given.shape(1) != 4))
         throw InputError("actions: expected an array of shape (" + std::to_string(players) +
-                         ", 3), one desired direction per player unit");
+                         ", 3) or (" + std::to_string(players) +
+                         ", 4), one desired direction (and desired speed) per player unit");
+      const int columns = static_cast<int>(given.shape(1));
       const double* a = given.data();
       for (py::ssize_t k = 0; k < given.size(); ++k)
         if (!std::isfinite(a[k]))
-          throw InputError("actions: row " + std::to_string(k / 3) + " is not finite");
+          throw InputError("actions: row " + std::to_string(k / columns) + " is not finite");
       steering_.actions = a;
+      steering_.columns = columns;
     }
     skirmish_->step(&steering_);
     steering_.actions = nullptr;
@@ -135,6 +149,10 @@ class PySkirmish {
     if (steering_.fields.empty()) return py::none();
     return to_numpy(std::vector<double>(steering_.fields), {player_units(), 3});
   }
+  py::object field_speeds() const {
+    if (steering_.speeds.empty()) return py::none();
+    return to_numpy(std::vector<double>(steering_.speeds), {player_units()});
+  }
   py::object outcome() const {
     return make_outcome(skirmish_->outcome(), prepared_->model.world.dt, nullptr, nullptr);
   }
@@ -152,7 +170,9 @@ class PySkirmish {
     seed_ = seed;
     const std::vector<UnitPlacement> units = place_units(prepared_->scenario, seed);
     skirmish_ = std::make_unique<Skirmish>(prepared_->model, units);
+    steering_.skirmish = skirmish_.get();
     steering_.fields.clear();
+    steering_.speeds.clear();
   }
 
   std::shared_ptr<const SimConfig> sim_;
@@ -168,7 +188,7 @@ class PySkirmish {
 void add_skirmish(py::module_& m) {
   py::class_<PySkirmish>(m, "Skirmish",
                          "The simulator one tick at a time; the player side's desired directions "
-                         "may be given each tick, the opponent keeps its controller.")
+                         "and speeds may be given each tick, the opponent keeps its controller.")
       .def(py::init<const std::string&, std::uint64_t, const py::handle&, const py::handle&,
                     const py::handle&, const py::handle&, const py::handle&>(),
            py::arg("scenario"), py::arg("seed") = 1, py::kw_only(), py::arg("config") = py::none(),
@@ -183,13 +203,18 @@ void add_skirmish(py::module_& m) {
            "(seconds until the weapon is ready; <= 0 ready), alive ([units]), im_target [2, 3] "
            "and im_cell [2] (each side's influence-map target). Units: player first.")
       .def("step", &PySkirmish::step, py::arg("actions") = py::none(),
-           "One tick. actions: None (the player's controller), or [player units, 3] desired "
-           "directions replacing the potential fields' for this tick; the movement law turns "
-           "toward a direction and sets the speed from the angle, a zero vector stops. Returns "
-           "observe(); a finished skirmish does not change.")
+           "One tick. actions: None (the player's controller), [player units, 3] desired "
+           "directions replacing the potential fields' for this tick (the movement law turns "
+           "toward a direction and sets the speed from the angle; a zero vector stops), or "
+           "[player units, 4]: directions and desired speeds (units/s, clamped to [0, "
+           "max_speed]) replacing the law's. Returns observe(); a finished skirmish does not "
+           "change.")
       .def_property_readonly("field_directions", &PySkirmish::field_directions,
                              "[player units, 3]: the directions the potential fields chose in "
                              "the last step (before actions replaced them); None before one")
+      .def_property_readonly("field_speeds", &PySkirmish::field_speeds,
+                             "[player units]: the desired speeds the movement law derived from "
+                             "field_directions in the last step; None before one")
       .def_property_readonly("done", &PySkirmish::done, "A side is wiped out or the limit reached")
       .def_property_readonly("terminated", &PySkirmish::terminated, "A side is wiped out")
       .def_property_readonly("truncated", &PySkirmish::truncated,

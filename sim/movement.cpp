@@ -31,9 +31,17 @@ void rotate_toward(double& hx, double& hy, double& hz, double ux, double uy, dou
   hx *= hinv, hy *= hinv, hz *= hinv;
 }
 
+// A given desired speed in the law's place (kLawSpeed, NaN: the law's own),
+// clamped to [0, max_speed]; the lanes select the same way.
+double chosen_speed(double law, double given, double max_speed) {
+  return given == given ? std::clamp(given, 0.0, max_speed) : law;
+}
+
 // The paper's laws; steer_and_move_all does exactly this arithmetic on lanes.
+// kGiven: `given` may hold a desired speed (else it is not read).
+template <bool kGiven>
 void steer_paper(SkirmishState& s, int i, const MotionLimits& lim, double fx, double fy, double fz,
-                 const WorldSpec& world) {
+                 const WorldSpec& world, double given) {
   double hx = s.hx[i], hy = s.hy[i], hz = s.hz[i];
   double desired_speed = 0;
   const double fn2 = fx * fx + fy * fy + fz * fz;
@@ -49,6 +57,7 @@ void steer_paper(SkirmishState& s, int i, const MotionLimits& lim, double fx, do
       rotate_toward(hx, hy, hz, ux, uy, uz, cos_theta, lim.cos_turn, lim.sin_turn);
     }
   }
+  if constexpr (kGiven) desired_speed = chosen_speed(desired_speed, given, lim.max_speed);
   const double speed =
       s.speed[i] + std::clamp(desired_speed - s.speed[i], -lim.speed_step, lim.speed_step);
   const double dt = world.dt;
@@ -64,8 +73,9 @@ void steer_paper(SkirmishState& s, int i, const MotionLimits& lim, double fx, do
 }
 
 // Any combination of the laws in world.motion, one unit at a time.
+template <bool kGiven>
 void steer_general(SkirmishState& s, int i, const MotionLimits& lim, double fx, double fy,
-                   double fz, const WorldSpec& world) {
+                   double fz, const WorldSpec& world, double given) {
   const MotionRules& rules = world.motion;
   const bool planar = rules.vertical_law == MotionRules::VerticalLaw::kAltitudeTarget;
   double hx = s.hx[i], hy = s.hy[i], hz = s.hz[i];
@@ -102,12 +112,16 @@ void steer_general(SkirmishState& s, int i, const MotionLimits& lim, double fx, 
   }
   double speed;
   if (rules.speed_law == MotionRules::SpeedLaw::kTopSpeed) {
-    // FastEcslent: step toward top / regain, then multiply by regain, clamped.
-    const double aim = lim.max_speed / rules.speed_regain;
+    // FastEcslent: step toward top / regain, then multiply by regain, clamped
+    // (a given desired speed is the top here).
+    double top = lim.max_speed;
+    if constexpr (kGiven) top = chosen_speed(top, given, lim.max_speed);
+    const double aim = top / rules.speed_regain;
     const double stepped =
         s.speed[i] + std::clamp(aim - s.speed[i], -lim.speed_step, lim.speed_step);
-    speed = std::clamp(rules.speed_regain * stepped, 0.0, lim.max_speed);
+    speed = std::clamp(rules.speed_regain * stepped, 0.0, top);
   } else {
+    if constexpr (kGiven) desired_speed = chosen_speed(desired_speed, given, lim.max_speed);
     speed = s.speed[i] + std::clamp(desired_speed - s.speed[i], -lim.speed_step, lim.speed_step);
   }
   const double dt = world.dt;
@@ -135,14 +149,46 @@ void steer_general(SkirmishState& s, int i, const MotionLimits& lim, double fx, 
   s.speed[i] = speed;
 }
 
+// One unit by whichever laws world.motion names.
+template <bool kGiven>
+void steer_one(SkirmishState& s, int i, const MotionLimits& lim, double fx, double fy, double fz,
+               const WorldSpec& world, double given) {
+  if (world.motion.is_paper_default())
+    steer_paper<kGiven>(s, i, lim, fx, fy, fz, world, given);
+  else
+    steer_general<kGiven>(s, i, lim, fx, fy, fz, world, given);
+}
+
 }  // namespace
 
+double law_desired_speed(const SkirmishState& s, int i, double max_speed, double fx, double fy,
+                         double fz, const WorldSpec& world) {
+  // steer_paper's and steer_general's expressions, operation for operation.
+  const MotionRules& rules = world.motion;
+  const bool paper = rules.is_paper_default();
+  if (!paper && rules.speed_law == MotionRules::SpeedLaw::kTopSpeed) return max_speed;
+  double hx = s.hx[i], hy = s.hy[i], hz = s.hz[i];
+  const double fn2 = fx * fx + fy * fy + fz * fz;
+  if (!(fn2 > 0 && std::isfinite(fn2))) return 0;
+  const double inv = 1.0 / std::sqrt(fn2);
+  if (paper) {
+    const double ux = fx * inv, uy = fy * inv, uz = fz * inv;
+    return max_speed * (1.0 + std::clamp(hx * ux + hy * uy + hz * uz, -1.0, 1.0)) * 0.5;
+  }
+  if (rules.vertical_law == MotionRules::VerticalLaw::kAltitudeTarget && hz != 0) {
+    const double n = std::sqrt(hx * hx + hy * hy);
+    hx = n > 0 ? hx / n : 1.0, hy = n > 0 ? hy / n : 0.0, hz = 0;
+  }
+  return max_speed * (1.0 + std::clamp(hx * fx * inv + hy * fy * inv + hz * fz * inv, -1.0, 1.0)) *
+         0.5;
+}
+
 void steer_and_move(SkirmishState& s, int i, const MotionLimits& lim, double fx, double fy,
-                    double fz, const WorldSpec& world) {
-  if (world.motion.is_paper_default())
-    steer_paper(s, i, lim, fx, fy, fz, world);
+                    double fz, const WorldSpec& world, double desired_speed) {
+  if (desired_speed == desired_speed)
+    steer_one<true>(s, i, lim, fx, fy, fz, world, desired_speed);
   else
-    steer_general(s, i, lim, fx, fy, fz, world);
+    steer_one<false>(s, i, lim, fx, fy, fz, world, desired_speed);
 }
 
 void MotionTable::assign(const std::vector<MotionLimits>& limits) {
@@ -172,12 +218,21 @@ MotionLimits MotionTable::at(int i) const {
 
 namespace {
 
+// chosen_speed on V's lanes, for units i, i + 1, ...
+template <typename V>
+V chosen_speed_lanes(V law, const double* given_all, const MotionTable& lim, int i) {
+  const V given = lanes::load_as<V>(given_all + i);
+  return given == given ? lanes::clamp(given, V{}, lanes::load_as<V>(&lim.max_speed[i])) : law;
+}
+
 // steer_paper on V's lanes (Lanes or Wide) for units i, i + 1, ...: each
 // branch is computed for every lane, then selected, with the scalar code's
 // operations lane by lane, so the same bits at either width.
-template <typename V>
+// kGiven: given_all holds a desired speed per unit (NaN: the law's).
+template <typename V, bool kGiven>
 void steer_paper_lanes(SkirmishState& s, const MotionTable& lim, const double* fx_all,
-                       const double* fy_all, const double* fz_all, const WorldSpec& world, int i) {
+                       const double* fy_all, const double* fz_all, const double* given_all,
+                       const WorldSpec& world, int i) {
   using lanes::clamp;
   using lanes::load_as;
   using lanes::splat_as;
@@ -197,7 +252,8 @@ void steer_paper_lanes(SkirmishState& s, const MotionTable& lim, const double* f
   const V inv = one / lanes::sqrt(fn2);
   const V ux = fx * inv, uy = fy * inv, uz = fz * inv;
   const V cos_theta = clamp(hx0 * ux + hy0 * uy + hz0 * uz, -one, one);
-  const V desired = steering ? load_as<V>(&lim.max_speed[i]) * (one + cos_theta) * 0.5 : zero;
+  V desired = steering ? load_as<V>(&lim.max_speed[i]) * (one + cos_theta) * 0.5 : zero;
+  if constexpr (kGiven) desired = chosen_speed_lanes(desired, given_all, lim, i);
   V px = ux - cos_theta * hx0, py = uy - cos_theta * hy0, pz = uz - cos_theta * hz0;
   V pn2 = px * px + py * py + pz * pz;
   const auto reversed = pn2 < tiny;
@@ -252,10 +308,10 @@ bool has_altitude_lanes(const MotionRules& rules) {
 // steer_general does, on those lanes only: a comparison of cosines in its
 // place would hold only as far as acos is monotonic and its rounding agrees
 // with cos's at the threshold, which the C library does not promise.
-template <typename V>
+template <typename V, bool kGiven>
 void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double* fx_all,
-                          const double* fy_all, const double* fz_all, const WorldSpec& world,
-                          double lift, int i) {
+                          const double* fy_all, const double* fz_all, const double* given_all,
+                          const WorldSpec& world, double lift, int i) {
   using lanes::clamp;
   using lanes::load_as;
   using lanes::splat_as;
@@ -281,11 +337,12 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   const V fn2 = fx * fx + fy * fy + fz * fz;
   const auto steering = (fn2 > zero) & (fn2 < inf);
   const V inv = one / lanes::sqrt(fn2);
-  const V desired =
-      steering
-          ? load_as<V>(&lim.max_speed[i]) *
-                (one + clamp(hx1 * fx * inv + hy1 * fy * inv + hz1 * fz * inv, -one, one)) * 0.5
-          : zero;
+  V desired = steering
+                  ? load_as<V>(&lim.max_speed[i]) *
+                        (one + clamp(hx1 * fx * inv + hy1 * fy * inv + hz1 * fz * inv, -one, one)) *
+                        0.5
+                  : zero;
+  if constexpr (kGiven) desired = chosen_speed_lanes(desired, given_all, lim, i);
   // The heading follows the field's horizontal part (uz: steer_general's 0.0
   // through the same operations).
   const V uz0 = zero;
@@ -347,8 +404,9 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
 // The altitude law's lane groups; returns the first unit left for the
 // scalar tail. Out of line, so that steer_and_move_all's paper loops compile
 // as they did before it (with this inlined, BM_SteerAll/default ran 6% slower).
+template <bool kGiven>
 [[gnu::noinline]] int steer_altitude_all(SkirmishState& s, const MotionTable& lim, const double* fx,
-                                         const double* fy, const double* fz,
+                                         const double* fy, const double* fz, const double* given,
                                          const WorldSpec& world) {
   const int n = s.unit_count;
   // steer_general's gain x living, one product per tick (the same bits).
@@ -356,28 +414,61 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   const double lift = world.motion.altitude_gain * living;
   int i = 0;
   for (; i + lanes::kWideWidth <= n; i += lanes::kWideWidth)
-    steer_altitude_lanes<lanes::Wide>(s, lim, fx, fy, fz, world, lift, i);
+    steer_altitude_lanes<lanes::Wide, kGiven>(s, lim, fx, fy, fz, given, world, lift, i);
   for (; i + lanes::kWidth <= n; i += lanes::kWidth)
-    steer_altitude_lanes<lanes::Lanes>(s, lim, fx, fy, fz, world, lift, i);
+    steer_altitude_lanes<lanes::Lanes, kGiven>(s, lim, fx, fy, fz, given, world, lift, i);
   return i;
+}
+
+// steer_and_move_all's loops with given desired speeds. Out of line and
+// apart from steer_and_move_all's own, which stay as they were compiled
+// before desired speeds existed: with one template for both inlined there,
+// BM_SteerAll/paper_words ran 15% slower.
+[[gnu::noinline]] void move_all_given(SkirmishState& s, const MotionTable& lim, const double* fx,
+                                      const double* fy, const double* fz, const double* given,
+                                      const WorldSpec& world) {
+  const int n = s.unit_count;
+  const int lane_end = world.motion.is_paper_default() ? n : 0;
+  int i = 0;
+  for (; i + lanes::kWideWidth <= lane_end; i += lanes::kWideWidth)
+    steer_paper_lanes<lanes::Wide, true>(s, lim, fx, fy, fz, given, world, i);
+  for (; i + lanes::kWidth <= lane_end; i += lanes::kWidth)
+    steer_paper_lanes<lanes::Lanes, true>(s, lim, fx, fy, fz, given, world, i);
+  if (has_altitude_lanes(world.motion))
+    i = steer_altitude_all<true>(s, lim, fx, fy, fz, given, world);
+  for (; i < n; ++i) {
+    if (!s.alive[i]) {
+      s.vx[i] = s.vy[i] = s.vz[i] = s.speed[i] = 0;
+      continue;
+    }
+    steer_one<true>(s, i, lim.at(i), fx[i], fy[i], fz[i], world, given[i]);
+  }
 }
 
 }  // namespace
 
 void steer_and_move_all(SkirmishState& s, const MotionTable& lim, const std::vector<double>& fx_all,
                         const std::vector<double>& fy_all, const std::vector<double>& fz_all,
-                        const WorldSpec& world) {
+                        const WorldSpec& world, const double* desired_speed) {
+  if (desired_speed) {
+    move_all_given(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), desired_speed, world);
+    return;
+  }
   const int n = s.unit_count;
   // Two combinations of the laws have a lane version; the others, and the
-  // units past the last whole group of four, go unit by unit.
+  // units past the last whole group of four, go unit by unit (move_all_given
+  // does the same with given speeds).
   const int lane_end = world.motion.is_paper_default() ? n : 0;
   int i = 0;
   for (; i + lanes::kWideWidth <= lane_end; i += lanes::kWideWidth)
-    steer_paper_lanes<lanes::Wide>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), world, i);
+    steer_paper_lanes<lanes::Wide, false>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(),
+                                          nullptr, world, i);
   for (; i + lanes::kWidth <= lane_end; i += lanes::kWidth)
-    steer_paper_lanes<lanes::Lanes>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), world, i);
+    steer_paper_lanes<lanes::Lanes, false>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(),
+                                           nullptr, world, i);
   if (has_altitude_lanes(world.motion))
-    i = steer_altitude_all(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), world);
+    i = steer_altitude_all<false>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), nullptr,
+                                  world);
   for (; i < n; ++i) {
     if (!s.alive[i]) {
       s.vx[i] = s.vy[i] = s.vz[i] = s.speed[i] = 0;

@@ -10,6 +10,7 @@
 //   at the climb rate. The altitude law with the paper's speed and rate turn
 //   (configs/, the default) runs on lanes too; the other combinations through
 //   the scalar steer_and_move.
+#include <limits>
 #include <vector>
 
 #include "sim/skirmish_state.hpp"
@@ -26,10 +27,27 @@ struct MotionLimits {
   double turn_fraction = 0;  // turn_rate * dt: the Slerp law's share of the remaining angle
 };
 
+// What a given desired speed means: NaN is none (the law's own); any other
+// value replaces the law's desired speed for that tick, clamped to
+// [0, max_speed]. Under the desired-speed law the speed steps toward it at
+// the acceleration; under top-speed it takes the top speed's place (the
+// regain's aim and the cap), so a unit drops to it at once (that law has no
+// braking but its cap) and regains up to it.
+inline constexpr double kLawSpeed = std::numeric_limits<double>::quiet_NaN();
+
+// The desired speed (units/s) the movement law derives for unit i from the
+// desired direction (fx, fy, fz) and its heading now: max_speed (1 + cos
+// theta) / 2 under desired-speed (0 for a zero or non-finite vector),
+// max_speed under top-speed; the very value steer_and_move aims at, so that
+// giving it back as a desired speed changes no bit.
+double law_desired_speed(const SkirmishState& s, int i, double max_speed, double fx, double fy,
+                         double fz, const WorldSpec& world);
+
 // Moves unit i one tick of `dt` seconds along the desired direction
 // (fx, fy, fz); a zero vector keeps the heading and asks for speed 0.
+// `desired_speed` (kLawSpeed: none) replaces the law's, as above.
 void steer_and_move(SkirmishState& s, int i, const MotionLimits& limits, double fx, double fy,
-                    double fz, const WorldSpec& world);
+                    double fz, const WorldSpec& world, double desired_speed = kLawSpeed);
 
 // Every unit's limits, as structure of arrays, and what the lanes derive
 // from them once: the rate law's turn angle atan2(sin_turn, cos_turn) (the
@@ -44,9 +62,11 @@ struct MotionTable {
 // Moves every living unit along (fx[i], fy[i], fz[i]), four or eight at a
 // time where the laws have a lane version, with exactly the arithmetic of
 // steer_and_move (so the same bits); dead units stay where they are with
-// zero velocity and speed.
+// zero velocity and speed. `desired_speed` (null: the law's for every unit)
+// holds one desired speed per unit, NaN for the law's own. Null costs one
+// test: the lanes that read it are compiled apart.
 void steer_and_move_all(SkirmishState& s, const MotionTable& limits, const std::vector<double>& fx,
                         const std::vector<double>& fy, const std::vector<double>& fz,
-                        const WorldSpec& world);
+                        const WorldSpec& world, const double* desired_speed = nullptr);
 
 }  // namespace micro3d

@@ -88,6 +88,7 @@ Skirmish::Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> un
   motion_table_.assign(motion_);
   sources_.reserve(n);
   for (auto* v : {&fx_, &fy_, &fz_, &nearest_d2_}) v->assign(n, 0.0);
+  desired_speed_.assign(n, kLawSpeed);
   nearest_.assign(n, -1);
   s.shots.reserve(n);
   s.deaths.reserve(n);
@@ -276,8 +277,13 @@ void Skirmish::coast_near_target(const ControlGroup& g) {
   }
 }
 
-void Skirmish::move_units() {
-  steer_and_move_all(state_, motion_table_, fx_, fy_, fz_, model_.world);
+void Skirmish::move_units(const double* desired_speed) {
+  steer_and_move_all(state_, motion_table_, fx_, fy_, fz_, model_.world, desired_speed);
+}
+
+double Skirmish::law_desired_speed(int i, double fx, double fy, double fz) const {
+  return micro3d::law_desired_speed(state_, i, motion_table_.max_speed[i], fx, fy, fz,
+                                    model_.world);
 }
 
 void Skirmish::step(SteeringOverride* steering) {
@@ -289,7 +295,10 @@ void Skirmish::step(SteeringOverride* steering) {
   if (s.tick % model_.world.im_rebuild_interval == 0 && rebuild_now) update_influence_targets();
   gather_blocks();
   compute_fields();
-  if (steering) steering->steer(s, fx_, fy_, fz_);
+  if (steering) {
+    std::fill(desired_speed_.begin(), desired_speed_.end(), kLawSpeed);
+    steering->steer(s, fx_, fy_, fz_, desired_speed_);
+  }
   if (model_.world.weapons.targeting == WeaponRules::Targeting::kClosestEver) {
     // FastEcslent's DistanceMgr lowers each unit's record and never raises it.
     for (int i = 0; i < s.unit_count; ++i) {
@@ -300,7 +309,7 @@ void Skirmish::step(SteeringOverride* steering) {
   } else {
     fire_weapons(s, weapons_, nearest_, nearest_d2_, model_.world.dt, model_.world.weapons);
   }
-  move_units();
+  move_units(steering ? desired_speed_.data() : nullptr);
   s.tick += 1;
 }
 

@@ -42,21 +42,24 @@ class SkirmishObserver {
   virtual void on_end(const SkirmishModel&, const SkirmishState&, const Outcome&) {}
 };
 
-// Overrides units' desired directions for one tick (Skirmish::step's
-// argument), for controllers that live outside the simulator (the Python
-// module's step API, python/). steer() is called after the potential fields
-// have set every unit's desired direction for this tick and before the
-// weapons fire and the units move; fx, fy, fz hold those directions (one
-// entry per unit, indexed as the state's arrays) and it may overwrite any of
-// them. Movement reads a direction as the fields' own: its heading is the
-// direction, the desired speed follows from the angle to the current
-// heading (sim/movement.hpp), and a zero vector keeps the heading and asks
-// for speed 0. Without an override, step() costs one null test more.
+// Overrides units' desired directions and speeds for one tick
+// (Skirmish::step's argument), for controllers that live outside the
+// simulator (the Python module's step API, python/). steer() is called after
+// the potential fields have set every unit's desired direction for this tick
+// and before the weapons fire and the units move; fx, fy, fz hold those
+// directions (one entry per unit, indexed as the state's arrays) and it may
+// overwrite any of them. Movement reads a direction as the fields' own: its
+// heading is the direction, the desired speed follows from the angle to the
+// current heading (sim/movement.hpp), and a zero vector keeps the heading
+// and asks for speed 0. desired_speed comes filled with kLawSpeed (NaN: the
+// law's own); a value written there replaces the law's desired speed for
+// that unit and tick, clamped to [0, max_speed] (sim/movement.hpp,
+// kLawSpeed). Without an override, step() costs one null test more.
 class SteeringOverride {
  public:
   virtual ~SteeringOverride() = default;
   virtual void steer(const SkirmishState& state, std::span<double> fx, std::span<double> fy,
-                     std::span<double> fz) = 0;
+                     std::span<double> fz, std::span<double> desired_speed) = 0;
 };
 
 class Skirmish {
@@ -65,8 +68,13 @@ class Skirmish {
   // unknown unit type or side, or units not ordered side 0 then side 1.
   Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> units);
 
-  // One tick; `steering` (may be null) overrides desired directions in it.
+  // One tick; `steering` (may be null) overrides desired directions and
+  // speeds in it.
   void step(SteeringOverride* steering = nullptr);
+  // The desired speed the movement law derives for unit i from direction
+  // (fx, fy, fz) in the state as it is (law_desired_speed, sim/movement.hpp):
+  // what a SteeringOverride gives back to change nothing.
+  double law_desired_speed(int i, double fx, double fy, double fz) const;
   bool finished() const;
   // Steps until finished, telling `observer` (may be null) about each tick.
   Outcome run(SkirmishObserver* observer = nullptr);
@@ -81,7 +89,7 @@ class Skirmish {
   // world.motion.arrival coast: group g's units near its target keep their
   // heading and altitude (fx_, fy_, fz_ replaced).
   void coast_near_target(const ControlGroup& g);
-  void move_units();
+  void move_units(const double* desired_speed);
   int side_group_count(int side) const;
   const ControllerParams* enemy_params(int side) const;
   void merge_nearest(const FieldBlock& own, const FieldBlock& other);
@@ -102,6 +110,7 @@ class Skirmish {
 
   std::vector<InfluenceSource> sources_;
   std::vector<double> fx_, fy_, fz_;
+  std::vector<double> desired_speed_;  // a SteeringOverride's, kLawSpeed: none
   std::vector<int> nearest_;
   std::vector<double> nearest_d2_;
 };

@@ -44,7 +44,9 @@ struct OneUnit {
     s.px[0] = p.x(), s.py[0] = p.y(), s.pz[0] = p.z();
     s.hx[0] = heading.x(), s.hy[0] = heading.y(), s.hz[0] = heading.z();
   }
-  void step(Eigen::Vector3d f) { steer_and_move(s, 0, limits, f.x(), f.y(), f.z(), world); }
+  void step(Eigen::Vector3d f, double desired_speed = kLawSpeed) {
+    steer_and_move(s, 0, limits, f.x(), f.y(), f.z(), world, desired_speed);
+  }
   Eigen::Vector3d heading() const { return {s.hx[0], s.hy[0], s.hz[0]}; }
   Eigen::Vector3d position() const { return {s.px[0], s.py[0], s.pz[0]}; }
   Eigen::Vector3d velocity() const { return {s.vx[0], s.vy[0], s.vz[0]}; }
@@ -146,6 +148,60 @@ TEST(Movement, ZeroFieldKeepsHeadingAndStops) {
   for (int t = 0; t < 10; ++t) u.step({0, 0, 0});
   EXPECT_EQ(u.heading(), h);
   EXPECT_EQ(u.s.speed[0], 0.0);
+}
+
+// A given desired speed (a steering override's) replaces the law's: 0 stops
+// the unit at its acceleration while it still turns, half the top speed is
+// reached and held, and values past either end are clamped.
+TEST(Movement, AGivenDesiredSpeedReplacesTheLaws) {
+  OneUnit u("FVulture", {5000, 5000, 500}, {1, 0, 0});
+  u.s.speed[0] = 64;
+  for (int t = 1; t <= 9; ++t) {
+    u.step({1, 0, 0}, 0.0);  // the law alone would keep 64 along the heading
+    EXPECT_NEAR(u.s.speed[0], 64 - 6.4 * t, 1e-9);
+  }
+  u.step({1, 0, 0}, 0.0), u.step({1, 0, 0}, 0.0);
+  EXPECT_EQ(u.s.speed[0], 0.0);
+  const Eigen::Vector3d p = u.position();
+  u.step({0, 1, 0}, 0.0);
+  EXPECT_GT(u.heading().y(), 0.1);  // turning on the spot
+  EXPECT_EQ(u.position(), p);
+  for (int t = 0; t < 20; ++t) u.step({0, 1, 0}, 32.0);
+  EXPECT_NEAR(u.s.speed[0], 32.0, 1e-12);
+  for (int t = 0; t < 20; ++t) u.step({0, 1, 0}, 1e9);
+  EXPECT_EQ(u.s.speed[0], 64.0);
+  for (int t = 0; t < 20; ++t) u.step({0, 1, 0}, -5.0);
+  EXPECT_EQ(u.s.speed[0], 0.0);
+  // A zero direction with a speed keeps the heading and goes at that speed.
+  const Eigen::Vector3d h = u.heading();
+  for (int t = 0; t < 20; ++t) u.step({0, 0, 0}, 16.0);
+  EXPECT_EQ(u.heading(), h);
+  EXPECT_NEAR(u.s.speed[0], 16.0, 1e-12);
+}
+
+// Under FastEcslent's top-speed law a given speed is the top: the cap the
+// speed drops to at once (the law brakes by its cap alone) and the aim it
+// regains toward; the top speed itself is the law's own, bit for bit.
+TEST(Movement, AGivenDesiredSpeedIsTheTopUnderTheTopSpeedLaw) {
+  OneUnit u("FVulture", {5000, 5000, 500}, {1, 0, 0});
+  u.world.motion.speed_law = MotionRules::SpeedLaw::kTopSpeed;
+  u.world.motion.speed_regain = 3;
+  u.s.speed[0] = 64;
+  u.step({1, 0, 0}, 32.0);
+  EXPECT_EQ(u.s.speed[0], 32.0);
+  u.step({1, 0, 0}, 32.0);
+  EXPECT_EQ(u.s.speed[0], 32.0);
+  u.step({1, 0, 0}, 0.0);
+  EXPECT_EQ(u.s.speed[0], 0.0);
+  u.step({1, 0, 0}, 32.0);  // 3 x 6.4, then 3 x (19.2 - 6.4) capped at 32
+  EXPECT_NEAR(u.s.speed[0], 19.2, 1e-12);
+  u.step({1, 0, 0}, 32.0);
+  EXPECT_EQ(u.s.speed[0], 32.0);
+  OneUnit a = u, b = u;
+  for (int t = 0; t < 5; ++t) a.step({1, 1, 0}), b.step({1, 1, 0}, 64.0);
+  EXPECT_EQ(a.s.speed[0], 64.0);
+  EXPECT_EQ(a.position(), b.position());
+  EXPECT_EQ(a.s.speed[0], b.s.speed[0]);
 }
 
 // The four-lane version used by skirmishes must give the scalar's bits,
@@ -393,6 +449,87 @@ TEST(Movement, AltitudeLaneVersionMatchesTheScalarBitForBit) {
   for (int k = 0; k < static_cast<int>(Turn::kCount); ++k)
     EXPECT_GE(turns[k], 20) << "turn case " << k;
   EXPECT_EQ(compared, 10L * n * kRounds * kTicks);
+}
+
+// Given desired speeds on every law with a lane version and the scalar one
+// (the paper's words, the shipped default, FastEcslent's): the law's own
+// speed given back (law_desired_speed, or NaN) changes no bit, and any
+// given speeds give the lanes the scalar's bits.
+TEST(Movement, GivenDesiredSpeedsKeepTheBits) {
+  static const SimConfig fastecslent = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/fastecslent");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const int n = 23;  // lane groups and a scalar tail
+  long compared = 0, given_back = 0;
+  for (const SimConfig* c : {&test::paper_config(), &test::default_config(), &fastecslent}) {
+    Rng rng(77);
+    for (int round = 0; round < 40; ++round) {
+      std::vector<MotionLimits> limits(n);
+      SkirmishState s;
+      s.unit_count = n;
+      for (auto* v : {&s.px, &s.py, &s.pz, &s.vx, &s.vy, &s.vz, &s.hx, &s.hy, &s.hz, &s.speed})
+        v->assign(n, 0.0);
+      s.alive.assign(n, 1);
+      s.alive_count = {5, 18};
+      for (int i = 0; i < n; ++i) {
+        const UnitType& t = c->units[i % 2];
+        const double turn = t.turn_rate * c->world.dt;
+        limits[i] = {t.max_speed,    t.acceleration * c->world.dt,
+                     std::cos(turn), std::sin(turn),
+                     t.climb_rate,   turn};
+        Eigen::Vector3d h(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        if (rng.below(4) == 0) h.z() = 0;
+        h.normalize();
+        s.hx[i] = h.x(), s.hy[i] = h.y(), s.hz[i] = h.z();
+        s.px[i] = rng.uniform(0, 10000), s.py[i] = rng.uniform(0, 10000);
+        s.pz[i] = rng.uniform(0, 1000);
+        s.speed[i] = rng.uniform(0, t.max_speed);
+        if (rng.below(6) == 0) s.alive[i] = 0;
+      }
+      MotionTable table;
+      table.assign(limits);
+      SkirmishState plain = s, law = s, lanes = s, scalar = s;
+      std::vector<double> fx(n), fy(n), fz(n), own(n), any(n);
+      for (int tick = 0; tick < 10; ++tick) {
+        for (int i = 0; i < n; ++i) {
+          fx[i] = rng.uniform(-5, 5), fy[i] = rng.uniform(-5, 5), fz[i] = rng.uniform(-5, 5);
+          const int kind = static_cast<int>(rng.below(5));
+          if (kind == 0) fx[i] = fy[i] = fz[i] = 0;  // no field
+          if (kind == 1) fx[i] = 3 * law.hx[i], fy[i] = 3 * law.hy[i], fz[i] = 3 * law.hz[i];
+          own[i] = rng.below(5) == 0 ? nan
+                                     : law_desired_speed(law, i, limits[i].max_speed, fx[i],
+                                                         fy[i], fz[i], c->world);
+          any[i] = rng.below(4) == 0 ? nan : rng.uniform(-10, 80);  // some past either end
+        }
+        steer_and_move_all(plain, table, fx, fy, fz, c->world);
+        steer_and_move_all(law, table, fx, fy, fz, c->world, own.data());
+        steer_and_move_all(lanes, table, fx, fy, fz, c->world, any.data());
+        for (int i = 0; i < n; ++i) {
+          if (!scalar.alive[i]) {
+            scalar.vx[i] = scalar.vy[i] = scalar.vz[i] = scalar.speed[i] = 0;
+            continue;
+          }
+          steer_and_move(scalar, i, limits[i], fx[i], fy[i], fz[i], c->world, any[i]);
+          given_back += own[i] == own[i];
+        }
+        for (auto member :
+             {&SkirmishState::px, &SkirmishState::py, &SkirmishState::pz, &SkirmishState::vx,
+              &SkirmishState::vy, &SkirmishState::vz, &SkirmishState::hx, &SkirmishState::hy,
+              &SkirmishState::hz, &SkirmishState::speed}) {
+          for (int i = 0; i < n; ++i) {
+            ASSERT_EQ(bits((law.*member)[i]), bits((plain.*member)[i]))
+                << c->dir << " unit " << i << " round " << round << " tick " << tick;
+            ASSERT_EQ(bits((lanes.*member)[i]), bits((scalar.*member)[i]))
+                << c->dir << " unit " << i << " round " << round << " tick " << tick;
+            ++compared;
+          }
+        }
+      }
+      // The given speeds did steer: the runs with them parted from the law's.
+      EXPECT_NE(lanes.speed, plain.speed);
+    }
+  }
+  EXPECT_EQ(compared, 3L * 40 * 10 * 10 * n);
+  EXPECT_GT(given_back, 3L * 40 * 10 * n / 2);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <span>
 
 #include "base/rng.hpp"
 #include "sim/chromosome.hpp"
@@ -78,6 +79,65 @@ struct Ledger : SkirmishObserver {
   }
   void on_end(const SkirmishModel&, const SkirmishState&, const Outcome&) override { ++ends; }
 };
+
+// Gives back, for every unit, the desired speed the law derives from the
+// fields' own direction: a step with it must be a plain step.
+class LawsOwnSpeeds : public SteeringOverride {
+ public:
+  const Skirmish* skirmish = nullptr;
+  void steer(const SkirmishState& state, std::span<double> fx, std::span<double> fy,
+             std::span<double> fz, std::span<double> desired_speed) override {
+    for (int i = 0; i < state.unit_count; ++i)
+      desired_speed[i] = skirmish->law_desired_speed(i, fx[i], fy[i], fz[i]);
+  }
+};
+
+// Asks the player's units for speed 0, whatever the fields say.
+class HoldThePlayer : public SteeringOverride {
+ public:
+  void steer(const SkirmishState& state, std::span<double>, std::span<double>, std::span<double>,
+             std::span<double> desired_speed) override {
+    for (int i = state.side_begin[kPlayer]; i < state.side_end[kPlayer]; ++i) desired_speed[i] = 0;
+  }
+};
+
+TEST(Skirmish, ASteeringOverrideSetsDesiredSpeeds) {
+  static const SimConfig fastecslent = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/fastecslent");
+  for (const SimConfig* c : {&test::paper_config(), &test::default_config(), &fastecslent}) {
+    SkirmishModel model;
+    model.world = c->world;
+    model.types = c->units;
+    model.controllers = {random_controller(4), c->baseline};
+    const auto units = place_units(find_scenario(*c, "clump-vs-clump"), 3);
+    Skirmish plain(model, units), given(model, units), held(model, units);
+    LawsOwnSpeeds own;
+    own.skirmish = &given;
+    HoldThePlayer hold;
+    while (!plain.finished()) {
+      plain.step();
+      given.step(&own);
+      if (!held.finished()) held.step(&hold);
+    }
+    EXPECT_TRUE(given.finished());
+    const SkirmishState &a = plain.state(), &b = given.state(), &h = held.state();
+    for (auto member :
+         {&SkirmishState::px, &SkirmishState::py, &SkirmishState::pz, &SkirmishState::vx,
+          &SkirmishState::speed, &SkirmishState::hp, &SkirmishState::cooldown})
+      EXPECT_TRUE(same_bits(a.*member, b.*member)) << c->dir;
+    EXPECT_EQ(plain.outcome().damage_done, given.outcome().damage_done) << c->dir;
+    // Held, the player's units never left their ground positions; the
+    // opponent's came to them.
+    ASSERT_GT(h.tick, 10) << c->dir;
+    for (int i = h.side_begin[kPlayer]; i < h.side_end[kPlayer]; ++i) {
+      EXPECT_EQ(h.px[i], units[i].position.x()) << c->dir << " unit " << i;
+      EXPECT_EQ(h.py[i], units[i].position.y()) << c->dir << " unit " << i;
+    }
+    int moved = 0;
+    for (int i = h.side_begin[kOpponent]; i < h.side_end[kOpponent]; ++i)
+      moved += h.px[i] != units[i].position.x();
+    EXPECT_GT(moved, 0) << c->dir;
+  }
+}
 
 TEST(Skirmish, ObserverSeesEveryTickAndEveryShot) {
   const SimConfig& c = test::paper_config();

@@ -11,6 +11,12 @@ operators: two-point crossover 0.9, bit-flip mutation 0.05 per bit.
     PYTHONPATH=build/python /usr/bin/python3 examples/python/evolve_deap.py \
         --population 16 --generations 4 --seed 1
 
+The paper's budget, the 3750 evaluations of `micro3d evolve` with
+configs/experiments/paper-vultures.yaml (population 50, generations 0 to
+74): --population 50 --generations 74. DEAP's crowded tournament takes a
+multiple of 4; for other (even) sizes it is run on the population with
+randomly chosen repeats appended to the next multiple of 4, and cut back.
+
 This is DEAP's NSGA-II, not micro3d's (nsga2/): the same operators but
 DEAP's tournament and random streams, so its fronts are not `micro3d
 evolve`'s bit for bit.
@@ -28,15 +34,16 @@ import micro3d
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--population", type=int, default=16,
-                        help="a multiple of 4 (DEAP's crowded tournament); default 16")
+                        help="an even number, at least 4 (the paper's: 50); default 16")
     parser.add_argument("--generations", type=int, default=4,
                         help="generations after the random one; default 4")
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--threads", type=int, default=None, help="default: every core")
     parser.add_argument("--config", default=None, help="a configs/ directory or profile")
     args = parser.parse_args()
-    if args.population < 4 or args.population % 4:
-        parser.error("--population must be a multiple of 4")
+    if args.population < 4 or args.population % 2:
+        parser.error("--population must be an even number, at least 4")
+    started = time.perf_counter()
 
     random.seed(args.seed)
     config = micro3d.Config(args.config)
@@ -67,11 +74,17 @@ def main():
         for ind, v in zip(todo, values):
             ind.fitness.values = (float(v[0]), float(v[1]))
 
+    def select_parents(population):
+        # selTournamentDCD takes a multiple of 4: repeats appended, then cut.
+        pad = -len(population) % 4
+        padded = population + random.sample(population, pad)
+        return tools.selTournamentDCD(padded, len(padded))[:len(population)]
+
     population = toolbox.population(n=args.population)
     score(population)
     population = tools.selNSGA2(population, len(population))  # assigns crowding distances
     for generation in range(1, args.generations + 1):
-        parents = tools.selTournamentDCD(population, len(population))
+        parents = select_parents(population)
         offspring = [toolbox.clone(ind) for ind in parents]
         for a, b in zip(offspring[::2], offspring[1::2]):
             if random.random() <= 0.9:
@@ -87,8 +100,10 @@ def main():
               f"{best[:, 0].max():.4f}, best survival {best[:, 1].max():.4f}")
 
     front = tools.sortNondominated(population, len(population), first_front_only=True)[0]
+    total = time.perf_counter() - started
     print(f"{evaluations} evaluations in {seconds:.1f} s of micro3d.evaluate "
-          f"({evaluations / max(seconds, 1e-9):.1f} chromosomes/s)")
+          f"({evaluations / max(seconds, 1e-9):.1f} chromosomes/s); {total:.1f} s in all, "
+          f"{total - seconds:.2f} s of it DEAP and the script")
     print("final front (damage done, survival, chromosome):")
     for ind in sorted(front, key=lambda i: i.fitness.values):
         print(f"  {ind.fitness.values[0]:.4f} {ind.fitness.values[1]:.4f} "

@@ -34,6 +34,17 @@ def test_stepping_to_the_end_is_simulate(scenario, seed, kwargs):
     assert s.terminated != s.truncated
 
 
+PROFILES = [CONFIGS, CONFIGS / "paper-words", CONFIGS / "fastecslent"]
+
+
+def unit_limits(s, config):
+    """Each player unit's max_speed and acceleration x dt."""
+    types = micro3d.Config(config).unit_types
+    kinds = s.unit_type[:s.player_units]
+    return (np.array([types[k]["max_speed"] for k in kinds]),
+            np.array([types[k]["acceleration"] * s.dt for k in kinds]))
+
+
 @pytest.mark.parametrize("scenario,seed,kwargs", [
     ("vulture-cloud", 3, {"params": KITING}),
     ("random", 12, {"chromosome": as_strings(random_chromosomes(1, seed=9))[0]}),
@@ -54,6 +65,77 @@ def test_the_fields_own_directions_as_actions_change_nothing(scenario, seed, kwa
     assert driven.done
     assert driven.outcome().damage_done == micro3d.simulate(scenario, seed=seed,
                                                             **kwargs).damage_done
+
+
+@pytest.mark.parametrize("config", PROFILES, ids=["default", "paper-words", "fastecslent"])
+@pytest.mark.parametrize("scenario,seed,kwargs", [
+    ("vulture-cloud", 3, {"params": KITING}),
+    ("random", 12, {"chromosome": as_strings(random_chromosomes(1, seed=9))[0]}),
+])
+def test_the_fields_own_directions_and_the_laws_speeds_change_nothing(config, scenario, seed,
+                                                                       kwargs):
+    ref = micro3d.Skirmish(scenario, seed, config=config, **kwargs)
+    driven = micro3d.Skirmish(scenario, seed, config=config, **kwargs)
+    assert ref.field_speeds is None
+    max_speed, _ = unit_limits(ref, config)
+    while not ref.done:
+        expected = ref.step()
+        speeds = ref.field_speeds
+        assert speeds.shape == (ref.player_units,)
+        assert ((speeds >= 0) & (speeds <= max_speed)).all()
+        got = driven.step(np.column_stack([ref.field_directions, speeds]))
+        assert_same_state(got, expected)
+        assert np.array_equal(driven.field_speeds, speeds)
+    assert driven.done and driven.outcome().damage_done == ref.outcome().damage_done
+
+
+def hold_course(s, speed):
+    """Actions: every player unit along its heading at `speed` (one per unit)."""
+    n = s.player_units
+    return np.column_stack([s.observe()["headings"][:n], np.broadcast_to(speed, (n,))])
+
+
+@pytest.mark.parametrize("config", PROFILES[:2], ids=["default", "paper-words"])
+def test_a_speed_of_zero_stops_a_unit_at_its_acceleration(config):
+    s = micro3d.Skirmish("clump-vs-clump", 7, config=config)
+    n = s.player_units
+    max_speed, step = unit_limits(s, config)
+    for _ in range(12):  # up to top speed along the heading
+        s.step(hold_course(s, max_speed))
+    speed = s.observe()["speed"][:n]
+    assert np.allclose(speed, max_speed)
+    ticks = int(np.ceil((max_speed / step).max())) + 1
+    for _ in range(ticks):
+        before = speed
+        speed = s.step(hold_course(s, 0.0))["speed"][:n]
+        # down by the acceleration each tick (the law alone would keep the top speed)
+        assert np.allclose(speed, np.maximum(before - step, 0), atol=1e-9)
+    assert (speed == 0).all()
+    still = s.observe()["positions"][:n, :2]
+    s.step(hold_course(s, 0.0))
+    assert np.array_equal(s.observe()["positions"][:n, :2], still)
+
+
+@pytest.mark.parametrize("config", PROFILES, ids=["default", "paper-words", "fastecslent"])
+def test_half_the_top_speed_is_held(config):
+    s = micro3d.Skirmish("clump-vs-clump", 7, config=config)
+    n = s.player_units
+    max_speed, _ = unit_limits(s, config)
+    speeds = []
+    for _ in range(40):
+        # the fields' directions of the last tick (straight on at first)
+        directions = s.field_directions
+        if directions is None:
+            directions = s.observe()["headings"][:n]
+        speeds.append(s.step(np.column_stack([directions, max_speed / 2]))["speed"][:n])
+    speeds = np.array(speeds[15:])
+    # At half the top speed (a shot stops its shooter under on_fire: stop,
+    # for the few ticks its acceleration takes to get back)
+    assert (np.isclose(speeds, max_speed / 2, atol=1e-9).mean(axis=0) > 0.8).all()
+    assert (speeds <= max_speed / 2 + 1e-9).all()
+    # values past either end are clamped to [0, max_speed]
+    fast = s.step(np.column_stack([s.observe()["headings"][:n], np.full(n, 1e6)]))["speed"][:n]
+    assert (fast <= max_speed).all() and (fast > max_speed / 2).all()
 
 
 def test_actions_steer_the_player_and_only_the_player():
@@ -120,12 +202,22 @@ def test_observation_shapes_and_units():
 def test_bad_actions_are_refused():
     s = micro3d.Skirmish("clump-vs-clump", 7)
     n = s.player_units
-    with pytest.raises(micro3d.InputError, match=rf"^actions: expected an array of shape \({n}, 3\)"):
-        s.step(np.zeros((n + 1, 3)))
+    shape = rf"^actions: expected an array of shape \({n}, 3\) or \({n}, 4\), one desired "
+    for wrong in (np.zeros((n + 1, 3)), np.zeros((n, 5)), np.zeros((n, 2)), np.zeros(n),
+                  np.zeros((n, 4, 1))):
+        with pytest.raises(micro3d.InputError, match=shape):
+            s.step(wrong)
     bad = np.zeros((n, 3))
     bad[1, 2] = np.nan
     with pytest.raises(micro3d.InputError, match="^actions: row 1 is not finite$"):
         s.step(bad)
+    for value in (np.nan, np.inf, -np.inf):
+        bad = np.zeros((n, 4))
+        bad[2, 3] = value
+        with pytest.raises(micro3d.InputError, match="^actions: row 2 is not finite$"):
+            s.step(bad)
+    with pytest.raises(micro3d.InputError, match="^actions: expected an array"):
+        s.step([["a", "b", "c", "d"]] * n)
     assert s.observe()["tick"] == 0  # a refused step takes no tick
     with pytest.raises(micro3d.InputError):
         micro3d.Skirmish("nope", 1)
