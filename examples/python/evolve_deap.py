@@ -85,7 +85,10 @@ def main():
     population = tools.selNSGA2(population, len(population))  # assigns crowding distances
     for generation in range(1, args.generations + 1):
         parents = select_parents(population)
-        offspring = [toolbox.clone(ind) for ind in parents]
+        # Fresh individuals (a list copy, fitness unset) rather than
+        # toolbox.clone's deepcopy: every offspring is scored anew anyway,
+        # and deepcopy was DEAP's largest cost after evaluation.
+        offspring = [creator.Individual(ind) for ind in parents]
         for a, b in zip(offspring[::2], offspring[1::2]):
             if random.random() <= 0.9:
                 toolbox.mate(a, b)

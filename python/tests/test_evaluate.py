@@ -42,6 +42,36 @@ def test_random_scenarios_seed_and_opponent_equal_the_command_line(cli, tmp_path
     assert not np.array_equal(got, micro3d.evaluate(x, scenarios="random:3", seed=8, threads=2))
 
 
+@pytest.mark.parametrize("scenarios,seed", [("training", 5), ("random:2", 9)])
+def test_random_chromosomes_equal_the_command_lines_random(cli, tmp_path, scenarios, seed):
+    out = tmp_path / "values.csv"
+    cli.ok("evaluate", "--random", 12, "--seed", seed, "--scenarios", scenarios, "--threads", 2,
+           "--csv", out)
+    with open(out) as f:
+        rows = list(csv.DictReader(f))
+    expected = np.array([[float(r["damage_done"]), float(r["survival"])] for r in rows])
+    got = micro3d.evaluate(random=12, seed=seed, scenarios=scenarios, threads=2)
+    assert got.shape == (12, 2) and np.array_equal(got, expected)
+    x = micro3d.random_chromosomes(12, seed=seed)
+    assert x.shape == (12, 226) and x.dtype == np.uint8
+    assert as_strings(x) == [r["chromosome"] for r in rows]
+    assert np.array_equal(micro3d.evaluate(x, seed=seed, scenarios=scenarios), expected)
+    assert not np.array_equal(micro3d.random_chromosomes(12, seed=seed + 1), x)
+
+
+def test_random_needs_a_count_and_no_chromosomes():
+    with pytest.raises(micro3d.InputError, match="^give one of chromosomes or random=N$"):
+        micro3d.evaluate()
+    with pytest.raises(micro3d.InputError, match="^give one of chromosomes or random=N$"):
+        micro3d.evaluate(random_chromosomes(2), random=2)
+    for bad in (0, -3, 10000001):
+        with pytest.raises(micro3d.InputError,
+                           match=rf"^random: {bad} is not a count from 1 to 10000000$"):
+            micro3d.evaluate(random=bad)
+        with pytest.raises(micro3d.InputError, match=rf"^random: {bad} is not a count"):
+            micro3d.random_chromosomes(bad)
+
+
 def test_profile_config_equals_the_command_line(cli, tmp_path):
     x = random_chromosomes(3, seed=2)
     profile = CONFIGS / "paper-words"
