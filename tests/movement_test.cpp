@@ -496,8 +496,8 @@ TEST(Movement, GivenDesiredSpeedsKeepTheBits) {
           if (kind == 0) fx[i] = fy[i] = fz[i] = 0;  // no field
           if (kind == 1) fx[i] = 3 * law.hx[i], fy[i] = 3 * law.hy[i], fz[i] = 3 * law.hz[i];
           own[i] = rng.below(5) == 0 ? nan
-                                     : law_desired_speed(law, i, limits[i].max_speed, fx[i],
-                                                         fy[i], fz[i], c->world);
+                                     : law_desired_speed(law, i, limits[i].max_speed, fx[i], fy[i],
+                                                         fz[i], c->world);
           any[i] = rng.below(4) == 0 ? nan : rng.uniform(-10, 80);  // some past either end
         }
         steer_and_move_all(plain, table, fx, fy, fz, c->world);
