@@ -38,10 +38,14 @@ double chosen_speed(double law, double given, double max_speed) {
 }
 
 // The paper's laws; steer_and_move_all does exactly this arithmetic on lanes.
-// kGiven: `given` may hold a desired speed (else it is not read).
+// kGiven: `given` may hold a desired speed (else it is not read). Inlined
+// into each caller, so that steer_and_move without a speed is compiled as it
+// was before desired speeds existed (out of line, the call cost the
+// altitude law's scalar tail 2% of BM_SteerAll/default).
 template <bool kGiven>
-void steer_paper(SkirmishState& s, int i, const MotionLimits& lim, double fx, double fy, double fz,
-                 const WorldSpec& world, double given) {
+[[gnu::always_inline]] inline void steer_paper(SkirmishState& s, int i, const MotionLimits& lim,
+                                               double fx, double fy, double fz,
+                                               const WorldSpec& world, double given) {
   double hx = s.hx[i], hy = s.hy[i], hz = s.hz[i];
   double desired_speed = 0;
   const double fn2 = fx * fx + fy * fy + fz * fz;
@@ -74,8 +78,9 @@ void steer_paper(SkirmishState& s, int i, const MotionLimits& lim, double fx, do
 
 // Any combination of the laws in world.motion, one unit at a time.
 template <bool kGiven>
-void steer_general(SkirmishState& s, int i, const MotionLimits& lim, double fx, double fy,
-                   double fz, const WorldSpec& world, double given) {
+[[gnu::always_inline]] inline void steer_general(SkirmishState& s, int i, const MotionLimits& lim,
+                                                 double fx, double fy, double fz,
+                                                 const WorldSpec& world, double given) {
   const MotionRules& rules = world.motion;
   const bool planar = rules.vertical_law == MotionRules::VerticalLaw::kAltitudeTarget;
   double hx = s.hx[i], hy = s.hy[i], hz = s.hz[i];
@@ -184,11 +189,13 @@ double law_desired_speed(const SkirmishState& s, int i, double max_speed, double
 }
 
 void steer_and_move(SkirmishState& s, int i, const MotionLimits& lim, double fx, double fy,
+                    double fz, const WorldSpec& world) {
+  steer_one<false>(s, i, lim, fx, fy, fz, world, kLawSpeed);
+}
+
+void steer_and_move(SkirmishState& s, int i, const MotionLimits& lim, double fx, double fy,
                     double fz, const WorldSpec& world, double desired_speed) {
-  if (desired_speed == desired_speed)
-    steer_one<true>(s, i, lim, fx, fy, fz, world, desired_speed);
-  else
-    steer_one<false>(s, i, lim, fx, fy, fz, world, desired_speed);
+  steer_one<true>(s, i, lim, fx, fy, fz, world, desired_speed);
 }
 
 void MotionTable::assign(const std::vector<MotionLimits>& limits) {

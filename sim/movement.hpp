@@ -45,9 +45,12 @@ double law_desired_speed(const SkirmishState& s, int i, double max_speed, double
 
 // Moves unit i one tick of `dt` seconds along the desired direction
 // (fx, fy, fz); a zero vector keeps the heading and asks for speed 0.
-// `desired_speed` (kLawSpeed: none) replaces the law's, as above.
+// `desired_speed` (kLawSpeed: none) replaces the law's, as above; the
+// overload without it is the law's alone, compiled apart.
 void steer_and_move(SkirmishState& s, int i, const MotionLimits& limits, double fx, double fy,
-                    double fz, const WorldSpec& world, double desired_speed = kLawSpeed);
+                    double fz, const WorldSpec& world);
+void steer_and_move(SkirmishState& s, int i, const MotionLimits& limits, double fx, double fy,
+                    double fz, const WorldSpec& world, double desired_speed);
 
 // Every unit's limits, as structure of arrays, and what the lanes derive
 // from them once: the rate law's turn angle atan2(sin_turn, cos_turn) (the
