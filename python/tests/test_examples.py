@@ -27,6 +27,13 @@ def test_deap_nsga2_evolves_vultures():
     assert front and all(len(line.split()[2]) == 226 for line in front)
 
 
+def test_deap_runs_a_population_that_is_not_a_multiple_of_four():
+    pytest.importorskip("deap")
+    out = run("evolve_deap.py", "--population", 6, "--generations", 1, "--seed", 2,
+              "--threads", 2)
+    assert "12 evaluations" in out  # the paper's 50 is such a size
+
+
 def test_plot_of_a_replay(tmp_path):
     pytest.importorskip("matplotlib")
     out = tmp_path / "replay.png"
