@@ -76,25 +76,25 @@ camera:
     # minimum a shot changes when another frames the interest-weighted units
     # reframe_gain times as close (event_gain after a death or the first
     # shot fired since it began). Candidates: `azimuths` directions evenly
-    # around from azimuth_degrees, one view or a split screen (two views side
-    # by side), which must be split_penalty times closer to be chosen.
+    # around from azimuth_degrees, one view or a split screen (up to
+    # max_views side by side, one per group of the player's units), each
+    # view past the first needing split_penalty times closer framing.
     min_shot_seconds: 3
     max_shot_seconds: 10
     azimuths: 8
     split_penalty: 2
-    split: true         # false: one view always (a comparison's tiles never split)
+    max_views: 3        # a split screen's views at most; 1: never split (nor a comparison's tiles)
     reframe_gain: 0.75
     event_gain: 0.95
-    # Framing: the framed units span at most `fill` of each axis of a view's
-    # window (the view less top_clearance of its height at the top, where the
-    # HUD panel and the inset are, and bottom_clearance at the bottom, the
-    # HUD's footer; none without HUD and inset), never less than
-    # min_view_height world units tall; pans are smoothed
+    # Framing: the framed units span at most `fill` of a view's window, seen
+    # from its middle (the view less bottom_clearance of its height at the
+    # bottom, the HUD's footer, and less the corners the HUD's panel and the
+    # inset cover, taken from their layout; none without HUD and inset),
+    # never less than min_view_height world units tall; pans are smoothed
     # exponentially over pan_seconds of video (the same at any fps); the next
     # shot cuts instead when its target is cut_distance view heights away or
     # it looks cut_degrees or more another way.
     fill: 0.8
-    top_clearance: 0.44
     bottom_clearance: 0.08
     min_view_height: 500
     pan_seconds: 0.6

@@ -15,14 +15,14 @@
 namespace micro3d::render {
 
 // One view of a frame: its camera and the horizontal span of the tile it
-// fills (the director's split screen has two side by side).
+// fills (the director's split screen has two or three side by side).
 struct View {
   Camera camera;
   double x0 = 0, x1 = 1;  // fractions of the tile's width
 };
 
 struct Framing {
-  std::array<View, 2> views;
+  std::array<View, kMaxViews> views;
   int view_count = 1;
   int shot = 0;  // the director's shot number, from 1; 0 for the other cameras
   // Per unit, the view it is framed in when split; empty: every unit in view 0.

@@ -60,19 +60,45 @@ Viewport inset_viewport(const Viewport& tile, const RenderStyle& style) {
   return {tile.x + tile.width - w - margin, tile.y + margin, w, h};
 }
 
-std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style, double aspect) {
+std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style, double aspect,
+                                int tile_height) {
   replay::Replay replay;
   try {
     replay = replay::load_replay(path);
   } catch (const replay::ReplayError& e) {
     throw BadInput(e.what());
   }
-  auto clip = make_clip(std::move(replay), style, aspect);
+  auto clip = make_clip(std::move(replay), style, aspect, tile_height);
   clip->path = path;
   return clip;
 }
 
-std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style, double aspect) {
+// What the HUD and the inset cover of a tile of width/height `aspect`,
+// `height` pixels tall, extended to the tile's edges: the panel with the
+// event timeline under it, or for a comparison's tile (whose compact label
+// may take the tile's width, and is never taller) the full width down to
+// the same height; and the inset in its corner.
+static std::vector<CoverRect> covered_parts(const RenderStyle& style, const HudState& state,
+                                            double aspect, int height, bool tile) {
+  const int width = std::max(16, static_cast<int>(std::lround(height * aspect)));
+  std::vector<CoverRect> out;
+  if (style.show_hud) {
+    const HudLayout l = hud_layout(width, height, style.hud, state);
+    double right = l.panel.x + l.panel.w, bottom = l.panel.y + l.panel.h;
+    if (l.timeline.w > 0)
+      right = std::max(right, l.timeline.x + l.timeline.w),
+      bottom = std::max(bottom, l.timeline.y + l.timeline.h);
+    out.push_back({0, 0, tile ? 1.0 : right / width, bottom / height});
+  }
+  if (shows_inset(style)) {
+    const Viewport inset = inset_viewport({0, 0, width, height}, style);
+    out.push_back({double(inset.x) / width, 0, 1, double(inset.y + inset.height) / height});
+  }
+  return out;
+}
+
+std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style, double aspect,
+                                int tile_height) {
   auto clip = std::make_unique<Clip>();
   clip->replay = std::move(replay);
   clip->playback = std::make_unique<Playback>(clip->replay, style);
@@ -81,22 +107,11 @@ std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style,
   clip->frames = static_cast<int>(clip->times.size());
   clip->hold = static_cast<int>(std::lround(style.hold_seconds * style.fps));
   CameraStyle camera = style.camera;
-  if (!style.show_hud && !shows_inset(style)) {
-    camera.director.top_clearance = camera.director.bottom_clearance = 0;  // nothing to keep clear
-  } else if (style.show_hud) {
-    // top_clearance is for the HUD of one type a side; a mixed side's legend
-    // rows make the panel taller, by this share of a frame (measured at 720p:
-    // the HUD scales with the frame).
-    const HudState state = clip->playback->hud_at(0);
-    HudState one_type = state;
-    for (auto& types : one_type.types)
-      if (types.size() > 1) types.resize(1);
-    const double taller = (hud_layout(1280, 720, style.hud, state).panel.h -
-                           hud_layout(1280, 720, style.hud, one_type).panel.h) /
-                          720;
-    camera.director.top_clearance =
-        std::min(0.6, camera.director.top_clearance + std::max(0.0, taller));
-  }
+  if (!style.show_hud) camera.director.bottom_clearance = 0;  // no footer
+  // The panel's size is the clip's (a mixed side's legend rows make it taller).
+  camera.director.covered =
+      covered_parts(style, clip->playback->hud_at(0), aspect,
+                    tile_height > 0 ? tile_height : std::max(16, style.height), tile_height > 0);
   clip->camera =
       std::make_unique<CameraPath>(camera, *clip->playback, style.fps, clip->times, aspect);
   if (shows_inset(style))
@@ -152,12 +167,12 @@ double Compositor::game_time(const Clip& clip, int frame) const {
 }
 
 // Each view of a split screen draws the units framed in it (and their
-// trails and marks): the two groups are far apart, and drawing every unit
-// in both halves cost llvmpipe a twelfth of a frame for units it clips.
-// Tracers go to both.
+// trails and marks): the groups are far apart, and drawing every unit in
+// both halves cost llvmpipe a twelfth of a frame for units it clips.
+// Tracers go to every view.
 static void split_scene(const SceneFrame& all, const Framing& framing,
-                        std::array<SceneFrame, 2>& out) {
-  for (int v = 0; v < 2; ++v) {
+                        std::array<SceneFrame, kMaxViews>& out) {
+  for (int v = 0; v < framing.view_count; ++v) {
     SceneFrame& f = out[v];
     f.units.clear();
     f.tracers = all.tracers;
@@ -200,7 +215,8 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
       draw_overlay(fc.cr, view_viewport(t.viewport, framing.views[v]),
                    framing.view_count > 1 ? split_[k][v] : frames_[k], framing.views[v].camera,
                    style_);
-    if (framing.view_count > 1) draw_divider(fc.cr, view_viewport(t.viewport, framing.views[1]));
+    for (int v = 1; v < framing.view_count; ++v)
+      draw_divider(fc.cr, view_viewport(t.viewport, framing.views[v]));
     if (t.clip->inset)
       draw_inset(fc.cr, t.viewport, inset_viewport(t.viewport, style_), *t.clip->inset, framing,
                  frames_[k], style_, inset_ground(*t.clip, inset_viewport(t.viewport, style_)));

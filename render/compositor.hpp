@@ -33,12 +33,14 @@ struct Clip {
 };
 
 // Reads and checks a replay (BadInput naming the file and byte offset), for
-// tiles of width/height `aspect` (the director frames to it).
+// tiles of width/height `aspect` (the director frames to it, clear of the
+// HUD and the inset): the whole frame of the style's height, or with
+// `tile_height` a comparison's tile that tall, with its compact label.
 std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& style,
-                                double aspect = 16.0 / 9.0);
+                                double aspect = 16.0 / 9.0, int tile_height = 0);
 // The same for a replay in memory (the tests').
 std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style,
-                                double aspect = 16.0 / 9.0);
+                                double aspect = 16.0 / 9.0, int tile_height = 0);
 
 // Whether a style shows the overview inset: with the director unless
 // scene.inset is none, with another camera only when --inset asked.
@@ -80,8 +82,8 @@ class Compositor {
 
   RenderStyle style_;
   SceneRenderer scene_;
-  std::vector<SceneFrame> frames_;                // one per tile, reused
-  std::vector<std::array<SceneFrame, 2>> split_;  // per tile, each view's units when split
+  std::vector<SceneFrame> frames_;                        // one per tile, reused
+  std::vector<std::array<SceneFrame, kMaxViews>> split_;  // per tile, each view's units when split
   // Each clip's inset ground (render/overview.hpp), made at its first frame.
   struct InsetGround {
     const Clip* clip = nullptr;

@@ -2,7 +2,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
@@ -108,27 +110,77 @@ Basis basis(double elevation, double azimuth) {
   return b;
 }
 
-// What fits a viewport. A view is placed by its subject point g and its
+// What fits a view. A view is placed by its subject point g and its
 // distance D: the camera looks along -d from g + D d, turned up or down so
-// that g shows at the height of the window's middle (the viewport less the
-// clearances kept for the HUD and the inset): it aims at g - middle D u. A
-// point p, with q = p - g and a = q.d, is then inside when
-//   |q.r| <= kx (D - a)   and   |q.u + middle a| <= half (D - a),
-// lengths in tan units (offset / depth), the window shrunk to `fill`.
-struct Lens {
-  double kx = 1, half = 1, middle = 0, min_distance = 1;
+// that g shows at the window's middle, a height `middle` (lengths on screen
+// in tan units: offset / depth, y up from the view's centre): it aims at
+// g - middle D u. A point p, with q = p - g and a = q.d, then shows at
+//   (0, middle) + (q.r, q.u + middle a) / (D - a):
+// on a ray from the window's middle, further out the closer the camera.
+// The window is the view (its footer band off) less the rectangles the HUD's
+// panel and the inset cover, and every ray from the middle leaves it once:
+// the point is inside while 1 / (D - a) is at most `fill` of where its ray
+// leaves (the window shrunk to `fill` round its middle, the covered corners
+// grown the same way), whatever else the camera frames.
+struct Box {
+  double x0, y0, x1, y1;  // tan units, y up
 };
 
-Lens lens_of(const DirectorStyle& d, double fov_degrees, double aspect) {
+struct Lens {
+  double half_width = 1, top = 1, bottom = -1;  // the view's edges less the footer
+  double middle = 0;
+  double fill = 0.8;
+  double min_distance = 1;
+  std::vector<Box> covered;
+};
+
+// The lens of the view spanning x0..x1 of a tile of width/height `aspect`
+// (y from the top), with the tile's covered parts.
+Lens lens_of(const DirectorStyle& d, double fov_degrees, double aspect, double x0 = 0,
+             double x1 = 1) {
   const double t = std::tan(fov_degrees * kDegrees / 2);
-  // The window in normalised device coordinates (y up).
-  const double top = 1 - 2 * d.top_clearance, bottom = -1 + 2 * d.bottom_clearance;
   Lens l;
-  l.kx = d.fill * aspect * t;
-  l.half = d.fill * (top - bottom) / 2 * t;
-  l.middle = (top + bottom) / 2 * t;
+  l.half_width = aspect * (x1 - x0) * t;
+  l.bottom = (-1 + 2 * d.bottom_clearance) * t;
+  l.top = t;
+  l.fill = d.fill;
   l.min_distance = d.min_view_height / 2 / t;
+  // The middle: halfway up the free height at the view's centre line.
+  double free_top = t;
+  for (const CoverRect& c : d.covered) {
+    if (c.x1 <= x0 || c.x0 >= x1) continue;
+    auto x = [&](double f) { return ((f - x0) / (x1 - x0) * 2 - 1) * l.half_width; };
+    const Box b{x(std::max(c.x0, x0)), (1 - 2 * c.y1) * t, x(std::min(c.x1, x1)),
+                (1 - 2 * c.y0) * t};
+    if (b.x0 <= 0 && b.x1 >= 0 && b.y0 > l.bottom) free_top = std::min(free_top, b.y0);
+    l.covered.push_back(b);
+  }
+  l.middle = (free_top + l.bottom) / 2;
   return l;
+}
+
+// How far along its ray (screen offset from the window's middle per unit of
+// `v`) a point leaves the window.
+double ray_exit(const Eigen::Vector2d& v, const Lens& lens) {
+  double s = kInfinity;
+  if (v.x() != 0) s = lens.half_width / std::fabs(v.x());
+  if (v.y() > 0) s = std::min(s, (lens.top - lens.middle) / v.y());
+  if (v.y() < 0) s = std::min(s, (lens.bottom - lens.middle) / v.y());
+  for (const Box& b : lens.covered) {
+    // The ray (0, middle) + s v against the box, slab by slab.
+    double in = -kInfinity, out = kInfinity;
+    const double lo[2] = {b.x0, b.y0 - lens.middle}, hi[2] = {b.x1, b.y1 - lens.middle};
+    for (int k = 0; k < 2; ++k) {
+      if (v[k] == 0) {
+        if (lo[k] > 0 || hi[k] < 0) in = kInfinity;
+        continue;
+      }
+      const double a = lo[k] / v[k], c = hi[k] / v[k];
+      in = std::max(in, std::min(a, c)), out = std::min(out, std::max(a, c));
+    }
+    if (in <= out && in > 0) s = std::min(s, in);  // (in <= 0: the middle is covered; no box)
+  }
+  return s;
 }
 
 // The least distance at which every point is inside the view of subject g.
@@ -138,8 +190,9 @@ double required(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3
   for (const Eigen::Vector3d& p : points) {
     const Eigen::Vector3d q = p - g;
     const double a = q.dot(b.d);
-    distance = std::max({distance, std::fabs(q.dot(b.r)) / lens.kx + a,
-                         std::fabs(q.dot(b.u) + lens.middle * a) / lens.half + a});
+    const Eigen::Vector2d v(q.dot(b.r), q.dot(b.u) + lens.middle * a);
+    const double s = ray_exit(v, lens);
+    distance = std::max(distance, std::isfinite(s) ? a + 1 / (lens.fill * s) : a);
   }
   return distance;
 }
@@ -182,25 +235,33 @@ Camera camera_for(const Eigen::Vector3d& g, double distance, const Basis& b, con
   return c;
 }
 
-// A frame's framed units and, when the player side's living units are two
-// or more, their split into two groups: the longest edge of the minimum
-// spanning tree (Prim's) cuts it; every other framed unit joins the group of
-// its nearest living player unit.
+// A frame's framed units and their splits into 2 to kMaxViews groups: with
+// k groups, the k - 1 longest edges of the player side's living units'
+// minimum spanning tree (Prim's) cut it; every other framed unit joins the
+// group of its nearest living player unit.
 struct FrameUnits {
   std::vector<ScoredUnit> units;
-  std::vector<std::uint8_t> group;  // per unit of `units`, 0 or 1
-  bool splittable = false;
+  // groups[k - 1]: per unit of `units`, its group (0 .. k-1) of a split into
+  // k; empty when fewer than k player units live (groups[0]: all in 0).
+  std::array<std::vector<std::uint8_t>, kMaxViews> groups;
+  bool splits(int k) const { return !groups[k - 1].empty(); }
+  // The groups of the split into `views`, or of the largest there is (the
+  // further views' groups are then empty: a unit died within a shot).
+  const std::vector<std::uint8_t>& split(int views) const {
+    while (views > 1 && !splits(views)) --views;
+    return groups[views - 1];
+  }
 };
 
-FrameUnits split_units(std::vector<ScoredUnit> units) {
+FrameUnits split_units(std::vector<ScoredUnit> units, int max_views) {
   FrameUnits f;
   f.units = std::move(units);
-  f.group.assign(f.units.size(), 0);
+  f.groups[0].assign(f.units.size(), 0);
   std::vector<int> players;
   for (int k = 0; k < static_cast<int>(f.units.size()); ++k)
     if (f.units[k].side == 0 && f.units[k].living) players.push_back(k);
   const int n = static_cast<int>(players.size());
-  if (n < 2) return f;
+  if (n < 2 || max_views < 2) return f;
   auto dist = [&](int a, int b) {
     return (f.units[players[a]].position - f.units[players[b]].position).norm();
   };
@@ -208,40 +269,56 @@ FrameUnits split_units(std::vector<ScoredUnit> units) {
   std::vector<int> parent(n, -1);
   std::vector<bool> in(n, false);
   best[0] = 0;
-  int cut = -1;  // the tree's longest edge: (cut, parent[cut])
+  std::vector<int> edges;  // tree edges (v, parent[v]) by v, longest first below
   for (int step = 0; step < n; ++step) {
     int v = -1;
     for (int k = 0; k < n; ++k)
       if (!in[k] && (v < 0 || best[k] < best[v])) v = k;
     in[v] = true;
-    if (parent[v] >= 0 && (cut < 0 || best[v] > best[cut])) cut = v;
+    if (parent[v] >= 0) edges.push_back(v);
     for (int k = 0; k < n; ++k)
       if (!in[k] && dist(v, k) < best[k]) best[k] = dist(v, k), parent[k] = v;
   }
-  // The cut side: cut and its descendants in the tree.
-  std::vector<std::uint8_t> side(n, 0);
-  for (int k = 0; k < n; ++k) {
-    int a = k;
-    while (a >= 0 && a != cut) a = parent[a];
-    side[k] = a == cut ? 1 : 0;
-  }
-  for (int k = 0; k < static_cast<int>(f.units.size()); ++k) {
-    int nearest = 0;
+  // Longest first; equal lengths in the order Prim's added them.
+  std::stable_sort(edges.begin(), edges.end(), [&](int a, int b) { return best[a] > best[b]; });
+  // Nearest living player unit of every framed unit.
+  std::vector<int> nearest(f.units.size(), 0);
+  for (std::size_t k = 0; k < f.units.size(); ++k) {
     double d = kInfinity;
     for (int p = 0; p < n; ++p) {
       const double e = (f.units[players[p]].position - f.units[k].position).squaredNorm();
-      if (e < d) d = e, nearest = p;
+      if (e < d) d = e, nearest[k] = p;
     }
-    f.group[k] = side[nearest];
   }
-  f.splittable = true;
+  for (int k = 2; k <= std::min(max_views, n); ++k) {
+    // Cutting the k - 1 longest edges leaves k trees; a player unit's group
+    // is its tree's, numbered by the tree's first unit.
+    std::vector<bool> cut(n, false);
+    for (int e = 0; e < k - 1; ++e) cut[edges[e]] = true;
+    std::vector<int> root(n);
+    for (int v = 0; v < n; ++v) {
+      int a = v;
+      while (!cut[a] && parent[a] >= 0) a = parent[a];
+      root[v] = a;
+    }
+    std::vector<int> label(n, -1);
+    int labels = 0;
+    for (int v = 0; v < n; ++v)
+      if (label[root[v]] < 0) label[root[v]] = labels++;
+    std::vector<std::uint8_t>& g = f.groups[k - 1];
+    g.resize(f.units.size());
+    for (std::size_t u = 0; u < f.units.size(); ++u)
+      g[u] = static_cast<std::uint8_t>(label[root[nearest[u]]]);
+  }
   return f;
 }
 
-std::vector<Eigen::Vector3d> positions(const FrameUnits& f, int group) {
+// The positions of group `group` of the split into `views` (-1: every unit).
+std::vector<Eigen::Vector3d> positions(const FrameUnits& f, int views, int group) {
   std::vector<Eigen::Vector3d> out;
+  const std::vector<std::uint8_t>& g = f.split(views);
   for (std::size_t k = 0; k < f.units.size(); ++k)
-    if (group < 0 || f.group[k] == group) out.push_back(f.units[k].position);
+    if (group < 0 || g[k] == group) out.push_back(f.units[k].position);
   return out;
 }
 
@@ -266,16 +343,19 @@ class Director {
         frames_(static_cast<int>(times.size())),
         times_(times) {
     elevation_ = style.elevation_degrees * kDegrees;
-    lens_[0] = lens_of(d_, style.fov_degrees, aspect);
-    lens_[1] = lens_of(d_, style.fov_degrees, aspect / 2);
+    for (int views = 1; views <= kMaxViews; ++views)
+      for (int v = 0; v < views; ++v)
+        lens_[views - 1][v] = lens_of(d_, style.fov_degrees, aspect, static_cast<double>(v) / views,
+                                      static_cast<double>(v + 1) / views);
     // A comparison's tiles are small and side by side already: no split.
-    for (int views = 1; views <= (d_.split ? 2 : 1); ++views)
+    for (int views = 1; views <= d_.max_views; ++views)
       for (int k = 0; k < d_.azimuths; ++k)
         candidates_.push_back(
             {views, style.azimuth_degrees * kDegrees + 2 * std::numbers::pi * k / d_.azimuths});
     const Scorer scorer(d_, playback);
     units_.resize(frames_);
-    for (int j = 0; j < frames_; ++j) units_[j] = split_units(scorer.framed(times_[j]));
+    for (int j = 0; j < frames_; ++j)
+      units_[j] = split_units(scorer.framed(times_[j]), d_.max_views);
     find_events();
     cost_prefix();
   }
@@ -303,20 +383,26 @@ class Director {
   }
 
   // Candidate c's cost at frame j: the framed units' interest-weighted
-  // camera distance (a split's times split_penalty; infinite when a group
-  // would be empty).
+  // camera distance (a split's times split_penalty per view past the first;
+  // infinite when there are fewer player units than views).
   double cost(const Candidate& c, int j) const {
     const FrameUnits& f = units_[j];
     if (f.units.empty()) return 0;
     const Basis b = basis(elevation_, c.azimuth);
-    if (c.views == 1) return fit(positions(f, -1), b, lens_[0]).distance;
-    if (!f.splittable) return kInfinity;
-    std::array<double, 2> distance{};
-    for (int g = 0; g < 2; ++g) distance[g] = fit(positions(f, g), b, lens_[1]).distance;
+    if (c.views == 1) return fit(positions(f, 1, -1), b, lens_[0][0]).distance;
+    if (!f.splits(c.views)) return kInfinity;
+    // Each group in the view it would start in, left to right on screen.
+    const Order order = view_order(j, c.views, b, true, {});
+    std::array<double, kMaxViews> distance{};
+    for (int v = 0; v < c.views; ++v)
+      distance[order[v]] = fit(positions(f, c.views, order[v]), b, lens_[c.views - 1][v]).distance;
+    const std::vector<std::uint8_t>& group = f.groups[c.views - 1];
     double weighted = 0, total = 0;
     for (std::size_t k = 0; k < f.units.size(); ++k)
-      weighted += f.units[k].interest * distance[f.group[k]], total += f.units[k].interest;
-    return d_.split_penalty * (total > 0 ? weighted / total : std::max(distance[0], distance[1]));
+      weighted += f.units[k].interest * distance[group[k]], total += f.units[k].interest;
+    const double mean =
+        total > 0 ? weighted / total : *std::max_element(distance.begin(), distance.end());
+    return std::pow(d_.split_penalty, c.views - 1) * mean;
   }
 
   void cost_prefix() {
@@ -394,27 +480,40 @@ class Director {
     return camera_for(v.centre, v.distance, b, lens, style_.fov_degrees);
   }
 
-  // The groups of frame j in view order: at a shot's first frame the one
-  // further left on screen first; after, each view keeps the group sharing
-  // most units with its last frame's (a group's index may swap as units move).
-  std::array<int, 2> view_order(int j, const Basis& b, bool first,
-                                const std::vector<std::uint8_t>& last_view) const {
+  // The groups of frame j's split into `views` in view order (order[v]: the
+  // group view v shows): at a shot's first frame left to right on screen
+  // (by their units' mean); after, the order in which most units stay in the
+  // view they were in at the last frame (a group's index may change as units
+  // move), the first such order counting from the unchanged one.
+  using Order = std::array<int, kMaxViews>;
+  Order view_order(int j, int views, const Basis& b, bool first,
+                   const std::vector<std::uint8_t>& last_view) const {
     const FrameUnits& f = units_[j];
+    const std::vector<std::uint8_t>& group = f.split(views);
+    Order order{};
+    for (int v = 0; v < kMaxViews; ++v) order[v] = v;
+    if (views == 1) return order;
     if (first) {
-      std::array<double, 2> x{0, 0};
-      std::array<int, 2> n{0, 0};
+      std::array<double, kMaxViews> x{};
+      std::array<int, kMaxViews> n{};
       for (std::size_t k = 0; k < f.units.size(); ++k)
-        x[f.group[k]] += f.units[k].position.dot(b.r), n[f.group[k]] += 1;
-      const bool swap = n[0] > 0 && n[1] > 0 && x[1] / n[1] < x[0] / n[0];
-      return swap ? std::array<int, 2>{1, 0} : std::array<int, 2>{0, 1};
+        x[group[k]] += f.units[k].position.dot(b.r), n[group[k]] += 1;
+      for (int g = 0; g < views; ++g) x[g] = n[g] > 0 ? x[g] / n[g] : 0;
+      std::stable_sort(order.begin(), order.begin() + views,
+                       [&](int a, int c) { return x[a] < x[c]; });
+      return order;
     }
-    int same = 0, crossed = 0;
-    for (std::size_t k = 0; k < f.units.size(); ++k) {
-      const int was = last_view[f.units[k].unit];
-      if (was == 255) continue;
-      (was == f.group[k] ? same : crossed) += 1;
-    }
-    return crossed > same ? std::array<int, 2>{1, 0} : std::array<int, 2>{0, 1};
+    Order best = order, trial = order;
+    int most = -1;
+    do {
+      int same = 0;
+      for (std::size_t k = 0; k < f.units.size(); ++k) {
+        const int was = last_view[f.units[k].unit];
+        if (was != 255 && trial[was] == group[k]) ++same;
+      }
+      if (same > most) most = same, best = trial;
+    } while (std::next_permutation(trial.begin(), trial.begin() + views));
+    return best;
   }
 
   void film(std::vector<Framing>& out) {
@@ -430,7 +529,7 @@ class Director {
     };
     const int n = static_cast<int>(playback_.replay().meta.units.size());
     out.resize(frames_);
-    std::array<ViewState, 2> state;
+    std::array<ViewState, kMaxViews> state;
     double azimuth = 0;
     std::vector<std::uint8_t> last_view(n, 255);
     Framing previous;
@@ -448,11 +547,11 @@ class Director {
           bool cut = s == 0 || views != shots_[s - 1].views ||
                      std::fabs(wrap(c.azimuth - azimuth)) > d_.cut_degrees * kDegrees;
           const Basis nb = basis(elevation_, c.azimuth);
-          const std::array<int, 2> order = view_order(j, nb, true, last_view);
+          const Order order = view_order(j, views, nb, true, last_view);
           for (int v = 0; v < views && !cut; ++v) {
-            const auto pts = positions(f, views == 1 ? -1 : order[v]);
+            const auto pts = positions(f, views, order[v]);
             if (pts.empty() || !state[v].set) continue;
-            const Fit ideal = fit(pts, nb, lens_[views - 1]);
+            const Fit ideal = fit(pts, nb, lens_[views - 1][v]);
             const double height =
                 2 * state[v].distance * std::tan(style_.fov_degrees * kDegrees / 2);
             cut = (ideal.subject - state[v].centre).norm() > d_.cut_distance * height;
@@ -465,21 +564,19 @@ class Director {
         }
         azimuth += (j == 0 ? 1.0 : alpha) * wrap(c.azimuth - azimuth);
         const Basis b = basis(elevation_, azimuth);
-        const std::array<int, 2> order = views == 1
-                                             ? std::array<int, 2>{-1, -1}
-                                             : view_order(j, b, first && !state[0].set, last_view);
+        const Order order = view_order(j, views, b, first && !state[0].set, last_view);
         for (int v = 0; v < views; ++v) {
           View& view = fr.views[v];
-          view.x0 = views == 1 ? 0.0 : 0.5 * v;
-          view.x1 = views == 1 ? 1.0 : 0.5 * (v + 1);
-          const auto pts = positions(f, order[v]);
+          view.x0 = static_cast<double>(v) / views;
+          view.x1 = static_cast<double>(v + 1) / views;
+          const auto pts = positions(f, views, order[v]);
           if (pts.empty()) {
             // Nothing to frame here (its units died): hold the last camera.
             view.camera =
                 j > 0 && previous.view_count > v ? previous.views[v].camera : fallback_camera(b);
             continue;
           }
-          const Lens& lens = lens_[views - 1];
+          const Lens& lens = lens_[views - 1][v];
           const Fit ideal = fit(pts, b, lens);
           ViewState& st = state[v];
           if (!st.set) {
@@ -492,16 +589,19 @@ class Director {
           st.distance = std::max(st.distance, required(pts, st.centre, b, lens));
           view.camera = camera_of(st, b, lens);
         }
-        if (views == 2) {
+        if (views > 1) {
           // Every living unit in the view of its group (the unframed ones
           // with their nearest framed unit's).
+          std::array<std::uint8_t, kMaxViews> view_of{};
+          for (int v = 0; v < views; ++v) view_of[order[v]] = static_cast<std::uint8_t>(v);
+          const std::vector<std::uint8_t>& group = f.split(views);
           fr.unit_view.assign(n, 0);
           for (int i = 0; i < n; ++i) {
             const Eigen::Vector3d p = playback_.position_at(i, times_[j]);
             double d = kInfinity;
             for (std::size_t k = 0; k < f.units.size(); ++k) {
               const double e = (f.units[k].position - p).squaredNorm();
-              if (e < d) d = e, fr.unit_view[i] = order[1] == f.group[k] ? 1 : 0;
+              if (e < d) d = e, fr.unit_view[i] = view_of[group[k]];
             }
           }
           last_view = fr.unit_view;
@@ -518,8 +618,8 @@ class Director {
     const WorldBox w = playback_.world();
     ViewState v;
     v.centre = (w.min + w.max) / 2;
-    v.distance = std::max(lens_[0].min_distance, (w.max - w.min).norm());
-    return camera_of(v, b, lens_[0]);
+    v.distance = std::max(lens_[0][0].min_distance, (w.max - w.min).norm());
+    return camera_of(v, b, lens_[0][0]);
   }
 
   const CameraStyle& style_;
@@ -527,7 +627,8 @@ class Director {
   const Playback& playback_;
   int fps_, frames_;
   double elevation_ = 0;
-  std::array<Lens, 2> lens_;  // one view, a half of a split
+  // Per view count, each view's lens (left to right).
+  std::array<std::array<Lens, kMaxViews>, kMaxViews> lens_;
   std::vector<Candidate> candidates_;
   std::vector<double> times_;
   std::vector<FrameUnits> units_;
@@ -551,7 +652,7 @@ Camera overview_camera(const Playback& playback, InsetMode mode, double fov_degr
   if (all.empty()) all.push_back((playback.world().min + playback.world().max) / 2);
   DirectorStyle whole;
   whole.fill = 0.9;
-  whole.top_clearance = whole.bottom_clearance = 0;
+  whole.bottom_clearance = 0;
   whole.min_view_height = 200;
   const Lens lens = lens_of(whole, fov_degrees, aspect);
   // Nearly straight down (85 degrees keeps the screen's up the camera's own,

@@ -16,17 +16,22 @@
 //    are framed (if none does, every living unit is).
 // 2. Framing. A view's camera looks from elevation_degrees at a candidate
 //    azimuth and sits as close as it can with every framed unit projected
-//    inside its window: the viewport less the clearances kept for the HUD
-//    panel and the inset (top) and the footer (bottom), shrunk to `fill`
-//    (the exact perspective test per unit, so a wide tile is used for its
-//    width). It aims above its subject point so that the point shows at the
-//    window's middle: the test stays linear in the distance.
+//    inside its window: the viewport less the footer band at the bottom and
+//    less the corners the HUD's panel and the inset cover (their rectangles,
+//    from their layout), each unit within `fill` of where its ray from the
+//    window's middle leaves the window (the exact perspective test per
+//    unit, so a wide tile is used for its width and the top between the
+//    panel and the inset is used too). It aims above its subject point so
+//    that the point shows at the window's middle: a unit then moves out
+//    along a fixed ray as the camera closes in, and the test stays a bound
+//    on the distance.
 // 3. Shots. A shot is a view direction and a layout: one view, or a split
-//    screen of two views side by side when the player side's units are in
-//    two groups far apart (the longest edge of their minimum spanning tree
-//    splits them; each other framed unit goes with its nearest). Each
-//    candidate's cost is the interest-weighted camera distance over the next
-//    min_shot_seconds (a split's times split_penalty); the cheapest is shot.
+//    screen of k (up to max_views) views side by side when the player
+//    side's units are in k groups far apart (the k - 1 longest edges of
+//    their minimum spanning tree split them; each other framed unit goes
+//    with its nearest). Each candidate's cost is the interest-weighted camera
+//    distance over the next min_shot_seconds (a split's times split_penalty
+//    per view past the first); the cheapest is shot.
 //    A shot lasts at least min_shot_seconds (except at the clip's end: no
 //    shot starts closer to it than that) and at most max_shot_seconds, and
 //    in between changes when another candidate costs reframe_gain times less

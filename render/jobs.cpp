@@ -132,13 +132,14 @@ void render_clips(const std::vector<std::string>& paths, const RenderStyle& job_
                   const OutputOptions& o, const std::string& what) {
   // Tiles side by side already: a split screen in each would read as more tiles.
   RenderStyle style = job_style;
-  if (paths.size() > 1) style.camera.director.split = false;
+  if (paths.size() > 1) style.camera.director.max_views = 1;
   const std::vector<Viewport> tiles =
       grid_viewports(static_cast<int>(paths.size()), style.width, style.height);
   std::vector<std::unique_ptr<Clip>> clips;
   int frames = 0;
   for (std::size_t k = 0; k < paths.size(); ++k) {
-    clips.push_back(load_clip(paths[k], style, double(tiles[k].width) / tiles[k].height));
+    clips.push_back(load_clip(paths[k], style, double(tiles[k].width) / tiles[k].height,
+                              paths.size() > 1 ? tiles[k].height : 0));
     frames = std::max(frames, clips.back()->total());
   }
   auto sink = open_sink(o, style);

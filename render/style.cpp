@@ -118,11 +118,10 @@ void read_director(MapReader d, DirectorStyle& s) {
   optional_number(d, "max_shot_seconds", s.max_shot_seconds, 0.1, 600);
   optional_integer(d, "azimuths", s.azimuths, 1, 72);
   optional_number(d, "split_penalty", s.split_penalty, 1, 1e6);
-  optional_flag(d, "split", s.split);
+  optional_integer(d, "max_views", s.max_views, 1, kMaxViews);
   optional_number(d, "reframe_gain", s.reframe_gain, 0.01, 1);
   optional_number(d, "event_gain", s.event_gain, 0.01, 1);
   optional_number(d, "fill", s.fill, 0.1, 1);
-  optional_number(d, "top_clearance", s.top_clearance, 0, 0.45);
   optional_number(d, "bottom_clearance", s.bottom_clearance, 0, 0.45);
   optional_number(d, "min_view_height", s.min_view_height, 1, 1e6);
   optional_number(d, "pan_seconds", s.pan_seconds, 0.001, 60);

@@ -30,6 +30,15 @@ enum class InsetMode { kNone, kTop, kSide };
 inline constexpr EnumNames<InsetMode, 3> kInsetModeNames{
     {{InsetMode::kNone, "none"}, {InsetMode::kTop, "top"}, {InsetMode::kSide, "side"}}};
 
+// The most views side by side of the director's split screen.
+inline constexpr int kMaxViews = 3;
+
+// A part of a tile the HUD's panel or the inset covers, as fractions of the
+// tile's width and height from its top-left corner.
+struct CoverRect {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
 // The director's scoring and shot rules (camera.director in
 // configs/render.yaml; docs/RENDER.md, "The director", says what each does).
 struct DirectorStyle {
@@ -47,18 +56,20 @@ struct DirectorStyle {
   double min_shot_seconds = 3;   // video seconds; never shorter except at the clip's end
   double max_shot_seconds = 10;  // video seconds; then a different shot
   int azimuths = 8;              // candidate view directions, evenly around from azimuth_degrees
-  double split_penalty = 2;      // a split screen must frame this many times tighter
-  bool split = true;             // false: one view always (a comparison's tiles)
+  double split_penalty = 2;      // each further view must frame this many times tighter
+  int max_views = 3;             // views of a split screen at most; 1: never split (a comparison)
   double reframe_gain = 0.75;    // after the minimum, change when a shot is this much better
   double event_gain = 0.95;      // the same after a death or the first shot since the shot began
   // Framing and motion.
   double fill = 0.8;               // the framed units span at most this of each axis
-  double top_clearance = 0.44;     // of a view's height kept clear at the top (HUD, inset)
-  double bottom_clearance = 0.08;  // and at the bottom (the HUD's footer)
-  double min_view_height = 500;    // world units: never closer than this is tall
-  double pan_seconds = 0.6;        // video seconds: exponential smoothing of a pan
-  double cut_distance = 1;         // cut when the next target is this many view heights away
-  double cut_degrees = 60;         // or its view direction turns more than this
+  double bottom_clearance = 0.08;  // of a view's height kept clear at the bottom (the footer)
+  // What the HUD's panel and the inset cover, kept clear too: set per clip
+  // from the layout they are drawn with (make_clip), not a style key.
+  std::vector<CoverRect> covered;
+  double min_view_height = 500;  // world units: never closer than this is tall
+  double pan_seconds = 0.6;      // video seconds: exponential smoothing of a pan
+  double cut_distance = 1;       // cut when the next target is this many view heights away
+  double cut_degrees = 60;       // or its view direction turns more than this
 };
 
 // libx264's presets, fastest first (video.preset, --preset).

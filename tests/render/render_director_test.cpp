@@ -85,6 +85,40 @@ replay::Replay kiting_apart(double seconds, double speed) {
   return r;
 }
 
+// Three FVultures flying apart from (5000, 5000, 500) at `speed` units/s
+// along three directions 120 degrees apart, each chased by one FZealot 150
+// behind, `seconds` long at 10 Hz, no shots: the default model's zealot-cloud
+// in small, where all three kiting vultures live.
+replay::Replay three_ways(double seconds, double speed) {
+  replay::Replay r = kiting_apart(0, 0);
+  r.meta.scenario = "three-ways";
+  r.meta.units = {{0, 0}, {0, 0}, {0, 0}, {1, 1}, {1, 1}, {1, 1}};
+  r.frames.clear(), r.shots.clear(), r.deaths.clear();
+  const int frames = static_cast<int>(std::lround(seconds / r.meta.dt)) + 1;
+  for (int t = 0; t < frames; ++t) {
+    replay::Frame f;
+    f.resize(6);
+    f.tick = t;
+    const double s = 60 + speed * t * r.meta.dt;
+    for (int k = 0; k < 3; ++k) {
+      const double a = 2 * M_PI * k / 3;
+      const double c = std::cos(a), sn = std::sin(a);
+      for (const int i : {k, k + 3}) {
+        const double d = i < 3 ? s : s - 150;
+        f.px[i] = 5000 + d * c, f.py[i] = 5000 + d * sn, f.pz[i] = 500 + 10 * i;
+        f.hx[i] = c, f.hy[i] = sn, f.vx[i] = speed * c, f.vy[i] = speed * sn;
+        f.hp[i] = r.meta.types[r.meta.units[i].type].max_hp;
+        f.alive[i] = 1;
+      }
+    }
+    r.frames.push_back(f);
+  }
+  r.summary.ticks = frames - 1;
+  r.summary.alive = {3, 3};
+  r.summary.total_hp = {240, 480};
+  return r;
+}
+
 RenderStyle director_style() {
   RenderStyle s = load_style(kStyle);
   s.camera.mode = CameraMode::kDirector;
@@ -173,6 +207,51 @@ TEST(Director, SplitsTheScreenWhenThePlayerGroupsAreFarApart) {
     if (r.side == 0) {
       EXPECT_GT(r.length_px, 2 * s.min_unit_pixels) << "unit " << r.unit;
     }
+}
+
+TEST(Director, SplitsTheScreenInThreeWhenThreeGroupsAreFarApart) {
+  const RenderStyle s = director_style();
+  ASSERT_EQ(s.camera.director.max_views, 3);
+  const auto clip = make_clip(three_ways(40, 100), s);
+  EXPECT_EQ(clip->camera->framing(0).view_count, 1) << "together at first";
+  // 40 s in, the vultures are 7 km apart: three views, thirds of the frame
+  // left to right, each with one vulture and its chaser.
+  const int last = clip->frames - 1;
+  const Framing& f = clip->camera->framing(last);
+  ASSERT_EQ(f.view_count, 3);
+  ASSERT_EQ(f.unit_view.size(), 6u);
+  EXPECT_EQ(std::set<int>(f.unit_view.begin(), f.unit_view.begin() + 3).size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(f.unit_view[k + 3], f.unit_view[k]) << "zealot " << k + 3;
+    EXPECT_DOUBLE_EQ(f.views[k].x0, k / 3.0);
+    EXPECT_DOUBLE_EQ(f.views[k].x1, (k + 1) / 3.0);
+    const Camera& c = f.views[k].camera;
+    EXPECT_LT((c.eye - c.target).norm(), 3000) << "view " << k;
+  }
+  // Each unit inside its own view. With at most two views the same
+  // skirmish puts two vultures kilometres apart in one half: every vulture
+  // is drawn at least as long with three, and all of them together more
+  // than twice as long (the lengths as seen: a vulture flying towards the
+  // camera is foreshortened in both).
+  RenderStyle two = s;
+  two.camera.director.max_views = 2;
+  const auto halves = make_clip(three_ways(40, 100), two);
+  EXPECT_LE(halves->camera->framing(last).view_count, 2);
+  std::array<double, 3> three_long{}, two_long{};
+  for (const CameraLogRow& r : camera_log_rows(0, last, *clip, last, {0, 0, s.width, s.height}, s))
+    if (r.side == 0) {
+      EXPECT_TRUE(r.inside) << "unit " << r.unit;
+      three_long[r.unit] = r.length_px;
+    }
+  for (const CameraLogRow& r :
+       camera_log_rows(0, last, *halves, last, {0, 0, s.width, s.height}, two))
+    if (r.side == 0) two_long[r.unit] = r.length_px;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GT(three_long[k], 0) << "vulture " << k << " is logged";
+    EXPECT_GE(three_long[k], two_long[k]) << "vulture " << k;
+  }
+  EXPECT_GT(three_long[0] + three_long[1] + three_long[2],
+            2 * (two_long[0] + two_long[1] + two_long[2]));
 }
 
 TEST(Director, FramesTheFightTighterThanTheAutoCamera) {
@@ -500,13 +579,14 @@ TEST(Rings, AShotDrawsTheRingWhereTheCameraLogSaysTheUnitIs) {
   std::string line;
   std::getline(in, line);
   CameraLogRow row;
-  bool found = false, split = false;
+  bool found = false;
+  int views = 1;  // of a split screen: every view frames some unit
   while (std::getline(in, line)) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
     ASSERT_EQ(f.size(), 17u) << line;
-    split = split || f[4] == "1";
+    views = std::max(views, std::stoi(f[4]) + 1);
     if (f[5] != "0") continue;
     found = true;
     row.view = std::stoi(f[4]);
@@ -517,7 +597,7 @@ TEST(Rings, AShotDrawsTheRingWhereTheCameraLogSaysTheUnitIs) {
   ASSERT_TRUE(found);
   const RenderStyle s = load_style(kStyle);
   View view;
-  if (split) view.x0 = 0.5 * row.view, view.x1 = 0.5 * (row.view + 1);
+  view.x0 = double(row.view) / views, view.x1 = double(row.view + 1) / views;
   const Viewport vp = view_viewport({0, 0, a.width(), a.height()}, view);
   Camera camera;
   camera.eye = row.eye, camera.target = row.target, camera.fov_y_degrees = s.camera.fov_degrees;
@@ -568,35 +648,39 @@ TEST(Rings, AShotDrawsTheRingWhereTheCameraLogSaysTheUnitIs) {
 }
 
 // Issue 18's check: the three training maps with the kiting vultures (seed
-// 2, 900 ticks), recorded by micro3d, at the shipped style. The director
-// keeps every living player unit inside at least 95% of the frames and draws
-// them at least twice as long (median) as the auto camera. The numbers are
-// docs/RENDER.md's table. The clips are the paper-words profile's, the
-// model the director was built and measured on; under the shipped model
-// since issue 16 (altitudes on a plane) the director keeps every unit inside
-// but draws them only 1.2 to 2.4 times as long on these clips, which
-// RENDER.md records and issue 18 leaves open.
+// 2, 900 ticks), recorded by micro3d, at the shipped style, under both
+// profiles: the shipped default (configs/: FastEcslent's vertical physics,
+// where all three vultures live and kite three ways, which the three-view
+// split is for) and configs/paper-words (the 3D heading, the model the
+// director was first built on). The director keeps every living player unit
+// inside at least 95% of the frames and draws them at least twice as long
+// (median) as the auto camera. The numbers are docs/RENDER.md's tables.
 TEST(DirectorOnTheKitingMaps, KeepsThePlayerUnitsInsideAndTwiceAsLarge) {
-  for (const std::string map : {"clump-vs-clump", "zealot-cloud", "vulture-cloud"}) {
-    const std::string path = test::temp_path("kiting-" + map + ".m3r");
-    const test::CommandResult r =
-        test::run("simulate --scenario " + map + " --seed 2 --ticks 900 --params " +
-                  MICRO3D_CONFIG_DIR "/controllers/kiting.yaml --config-dir " MICRO3D_CONFIG_DIR
-                                     "/paper-words --record " +
-                  path);
-    ASSERT_EQ(r.code, 0) << r.err;
-    RenderStyle s = load_style(kStyle);
-    ASSERT_EQ(s.camera.mode, CameraMode::kDirector) << "the shipped default";
-    const PlayerView director = player_view(*load_clip(path, s), s);
-    s.camera.mode = CameraMode::kAuto;
-    const PlayerView autocam = player_view(*load_clip(path, s), s);
-    std::printf("| %s | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.1f px | %.1f px | %.2f |\n",
-                map.c_str(), 100 * director.all_inside, 100 * autocam.all_inside,
-                100 * director.all_clear, 100 * autocam.all_clear, director.median_length,
-                autocam.median_length, director.median_length / autocam.median_length);
-    EXPECT_GE(director.all_inside, 0.95) << map;
-    EXPECT_GE(director.all_clear, 0.95) << map << ": clear of the HUD and the inset";
-    EXPECT_GE(director.median_length, 2 * autocam.median_length) << map;
+  for (const std::string profile : {"", "/paper-words"}) {
+    std::printf("profile configs%s\n", profile.c_str());
+    for (const std::string map : {"clump-vs-clump", "zealot-cloud", "vulture-cloud"}) {
+      const std::string path =
+          test::temp_path("kiting-" + map + (profile.empty() ? "" : "-paper-words") + ".m3r");
+      const test::CommandResult r =
+          test::run("simulate --scenario " + map +
+                    " --seed 2 --ticks 900 --params " MICRO3D_CONFIG_DIR
+                    "/controllers/kiting.yaml --config-dir " MICRO3D_CONFIG_DIR +
+                    profile + " --record " + path);
+      ASSERT_EQ(r.code, 0) << r.err;
+      RenderStyle s = load_style(kStyle);
+      ASSERT_EQ(s.camera.mode, CameraMode::kDirector) << "the shipped default";
+      const PlayerView director = player_view(*load_clip(path, s), s);
+      s.camera.mode = CameraMode::kAuto;
+      const PlayerView autocam = player_view(*load_clip(path, s), s);
+      std::printf("| %s | %.1f%% | %.1f%% | %.1f%% | %.1f%% | %.1f px | %.1f px | %.2f |\n",
+                  map.c_str(), 100 * director.all_inside, 100 * autocam.all_inside,
+                  100 * director.all_clear, 100 * autocam.all_clear, director.median_length,
+                  autocam.median_length, director.median_length / autocam.median_length);
+      const std::string what = "configs" + profile + " " + map;
+      EXPECT_GE(director.all_inside, 0.95) << what;
+      EXPECT_GE(director.all_clear, 0.95) << what << ": clear of the HUD and the inset";
+      EXPECT_GE(director.median_length, 2 * autocam.median_length) << what;
+    }
   }
 }
 
