@@ -18,6 +18,7 @@ namespace micro3d::render {
   X(PFNGLBLENDFUNCSEPARATEPROC, BlendFuncSeparate)                           \
   X(PFNGLDEPTHMASKPROC, DepthMask)                                           \
   X(PFNGLDEPTHFUNCPROC, DepthFunc)                                           \
+  X(PFNGLCULLFACEPROC, CullFace)                                             \
   X(PFNGLLINEWIDTHPROC, LineWidth)                                           \
   X(PFNGLCLEARCOLORPROC, ClearColor)                                         \
   X(PFNGLCLEARPROC, Clear)                                                   \

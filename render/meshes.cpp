@@ -8,7 +8,10 @@ namespace {
 
 using V = Eigen::Vector3f;
 
-// Flat-shaded triangles with outward normals, whatever the winding given.
+// Flat-shaded triangles with outward normals, whatever the winding given,
+// wound counter-clockwise seen from outside (so that back faces can be
+// culled: the lit pass and the shadows draw only the faces turned to the
+// camera).
 std::vector<MeshVertex> faces(const std::vector<std::array<V, 3>>& triangles) {
   V centre = V::Zero();
   for (const auto& t : triangles) centre += (t[0] + t[1] + t[2]) / 3.0f;
@@ -16,8 +19,9 @@ std::vector<MeshVertex> faces(const std::vector<std::array<V, 3>>& triangles) {
   std::vector<MeshVertex> out;
   for (const auto& t : triangles) {
     V n = (t[1] - t[0]).cross(t[2] - t[0]).normalized();
-    if (n.dot((t[0] + t[1] + t[2]) / 3.0f - centre) < 0) n = -n;
-    for (const V& p : t) out.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}});
+    std::array<V, 3> wound = t;
+    if (n.dot((t[0] + t[1] + t[2]) / 3.0f - centre) < 0) n = -n, std::swap(wound[1], wound[2]);
+    for (const V& p : wound) out.push_back({{p.x(), p.y(), p.z()}, {n.x(), n.y(), n.z()}});
   }
   return out;
 }

@@ -281,11 +281,15 @@ void SceneRenderer::build_meshes() {
     gl_.BindVertexArray(m.edge_vao.get());
     gl_.BindBuffer(GL_ARRAY_BUFFER, m.edge_vbo.get());
     gl_.BufferData(GL_ARRAY_BUFFER, edges.size() * sizeof(float), edges.data(), GL_STATIC_DRAW);
-    const int edge_sizes[] = {3, 3, 2};
+    // Locations 0 to 2 and then 7, 8 (the faces' normals): 3 to 6 are the
+    // instance's.
+    const int edge_sizes[] = {3, 3, 2, 3, 3};
+    const int edge_locations[] = {0, 1, 2, 7, 8};
     offset = 0;
-    for (int a = 0; a < 3; ++a) {
-      gl_.EnableVertexAttribArray(a);
-      gl_.VertexAttribPointer(a, edge_sizes[a], GL_FLOAT, GL_FALSE, kMeshEdgeFloats * sizeof(float),
+    for (int a = 0; a < 5; ++a) {
+      gl_.EnableVertexAttribArray(edge_locations[a]);
+      gl_.VertexAttribPointer(edge_locations[a], edge_sizes[a], GL_FLOAT, GL_FALSE,
+                              kMeshEdgeFloats * sizeof(float),
                               reinterpret_cast<void*>(offset * sizeof(float)));
       offset += edge_sizes[a];
     }
@@ -445,17 +449,28 @@ void SceneRenderer::draw_units(const SceneFrame& frame, const Camera& camera, co
   const unsigned program = mesh_program_.get();
   gl_.UseProgram(program);
   set_matrix(gl_, program, "u_view_projection", view_proj);
-  gl_.Uniform4f(gl_.GetUniformLocation(program, "u_shadow_colour"), 0.02f, 0.03f, 0.03f, 0.45f);
+  // One layer of a closed mesh's flattened faces (the back faces are
+  // culled; each point of a unit's shadow was under two layers of 0.45
+  // before, 1 - 0.55^2 = 0.6975 in all, the same colour).
+  gl_.Uniform4f(gl_.GetUniformLocation(program, "u_shadow_colour"), 0.02f, 0.03f, 0.03f, 0.6975f);
   // Passes: 0 shadows, 1 the silhouettes' fringe (only without multisampling,
-  // which blends the edges itself), 2 the lit meshes over it.
+  // which blends the edges itself), 2 the lit meshes over it. The shadows
+  // and the meshes draw only the faces turned to the camera (wound
+  // counter-clockwise from outside, render/meshes.cpp): a back face is
+  // hidden by the front, or would darken a shadow twice.
+  gl_.CullFace(GL_BACK);
   for (int pass = 0; pass < 3; ++pass) {
     if (pass == 1 && style_.samples > 1) continue;
     const unsigned p = pass == 1 ? edge_program_.get() : program;
     gl_.UseProgram(p);
     if (pass == 1) {
+      gl_.Disable(GL_CULL_FACE);  // a quad's winding follows its edge's direction on screen
       set_line_uniforms(gl_, p, view_proj, vp);
       gl_.Uniform1f(gl_.GetUniformLocation(p, "u_shade"), kFringeShade);
+      gl_.Uniform3f(gl_.GetUniformLocation(p, "u_eye"), camera.eye.x(), camera.eye.y(),
+                    camera.eye.z());
     } else {
+      gl_.Enable(GL_CULL_FACE);
       gl_.Uniform1f(gl_.GetUniformLocation(p, "u_shadow"), pass == 0 ? 1.0f : 0.0f);
     }
     gl_.DepthMask(pass == 2 ? GL_TRUE : GL_FALSE);
@@ -470,6 +485,7 @@ void SceneRenderer::draw_units(const SceneFrame& frame, const Camera& camera, co
                               static_cast<int>(inst.size() / kInstanceFloats));
     }
   }
+  gl_.Disable(GL_CULL_FACE);
 }
 
 void SceneRenderer::read(Image& out) {

@@ -65,13 +65,25 @@ layout(location = 3) in vec3 i_position;
 layout(location = 4) in vec3 i_heading;
 layout(location = 5) in vec4 i_colour;
 layout(location = 6) in float i_size;
+layout(location = 7) in vec3 a_normal_a;
+layout(location = 8) in vec3 a_normal_b;
 uniform float u_shade;  // the fringe's brightness against the side colour
+uniform vec3 u_eye;
 out vec4 v_colour;
 void main() {
   InstanceFrame f = instance_frame(i_heading);
   v_colour = vec4(min(i_colour.rgb * u_shade, vec3(1.0)), i_colour.a);
-  gl_Position = wide_line_vertex(in_frame(f, i_position, a_from * i_size),
-                                 in_frame(f, i_position, a_to * i_size), a_corner);
+  vec3 from = in_frame(f, i_position, a_from * i_size), to = in_frame(f, i_position, a_to * i_size);
+  // On the silhouette only: one face towards the eye, the other away.
+  vec3 eye = u_eye - 0.5 * (from + to);
+  float a = dot(in_frame(f, vec3(0.0), a_normal_a), eye);
+  float b = dot(in_frame(f, vec3(0.0), a_normal_b), eye);
+  if (a * b > 0.0 && a_normal_a != a_normal_b) {
+    gl_Position = vec4(2.0, 2.0, 2.0, 1.0);  // off screen: no pixels
+    v_across = 0.0;
+    return;
+  }
+  gl_Position = wide_line_vertex(from, to, a_corner);
 }
 )";
 
@@ -102,24 +114,32 @@ void push_wide_line(std::vector<float>& out, const Eigen::Vector3d& a, const Eig
 
 std::vector<float> mesh_edge_vertices(const std::vector<MeshVertex>& triangles) {
   using P = std::array<float, 3>;
-  std::vector<std::array<P, 2>> edges;
-  auto same = [](const P& p, const P& q) { return p == q; };
+  struct Edge {
+    P from, to, normal_a, normal_b;
+  };
+  std::vector<Edge> edges;
   for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+    const float* n = triangles[t].normal;
+    const P normal{n[0], n[1], n[2]};
     for (int k = 0; k < 3; ++k) {
       const float* u = triangles[t + k].position;
       const float* v = triangles[t + (k + 1) % 3].position;
       const P p{u[0], u[1], u[2]}, q{v[0], v[1], v[2]};
       bool seen = false;
-      for (const auto& e : edges)
-        seen = seen || (same(e[0], p) && same(e[1], q)) || (same(e[0], q) && same(e[1], p));
-      if (!seen) edges.push_back({p, q});
+      for (Edge& e : edges)
+        if ((e.from == p && e.to == q) || (e.from == q && e.to == p)) {
+          e.normal_b = normal;  // the edge's second face
+          seen = true;
+        }
+      if (!seen) edges.push_back({p, q, normal, normal});
     }
   }
   std::vector<float> out;
-  for (const auto& e : edges)
+  for (const Edge& e : edges)
     for (const auto& corner : kCorners)
-      out.insert(out.end(),
-                 {e[0][0], e[0][1], e[0][2], e[1][0], e[1][1], e[1][2], corner[0], corner[1]});
+      out.insert(out.end(), {e.from[0], e.from[1], e.from[2], e.to[0], e.to[1], e.to[2], corner[0],
+                             corner[1], e.normal_a[0], e.normal_a[1], e.normal_a[2], e.normal_b[0],
+                             e.normal_b[1], e.normal_b[2]});
   return out;
 }
 

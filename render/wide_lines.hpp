@@ -8,10 +8,13 @@
 // samples cost what four do), while these quads cost only the few pixels
 // they cover. docs/PERFORMANCE.md has the measurements.
 //
-// The same expansion draws each unit's mesh edges, instanced, just before
-// the solid meshes: the solid covers the inner half and every inner edge,
-// leaving a soft fringe around the silhouette where multisampling would
-// have blended the mesh into what lies behind.
+// The same expansion draws each unit's silhouette edges, instanced, just
+// before the solid meshes: the solid covers the inner half, leaving a soft
+// fringe around the silhouette where multisampling would have blended the
+// mesh into what lies behind. An edge between two faces both turned to the
+// camera, or both away, is inside the silhouette (the solid covers it) and
+// is collapsed off screen in the vertex shader: llvmpipe then spends no
+// pixels on it.
 #include <string>
 #include <vector>
 
@@ -40,8 +43,10 @@ void push_wide_line(std::vector<float>& out, const Eigen::Vector3d& a, const Eig
                     const Rgb& c, double alpha_a, double alpha_b);
 
 // A mesh's distinct edges as six vertices each of kMeshEdgeFloats floats:
-// from (3), to (3) in the mesh's own frame, corner (2).
-inline constexpr int kMeshEdgeFloats = 8;
+// from (3), to (3) in the mesh's own frame, corner (2), and the outward
+// normals of the edge's two faces (3 and 3; the same twice for an edge of
+// one face, which is then always drawn).
+inline constexpr int kMeshEdgeFloats = 14;
 std::vector<float> mesh_edge_vertices(const std::vector<MeshVertex>& triangles);
 
 }  // namespace micro3d::render
