@@ -11,6 +11,7 @@
 #include "base/rng.hpp"
 #include "recorder/replay_recorder.hpp"
 #include "replays/member_replay.hpp"
+#include "replays/member_role.hpp"
 #include "replays/replay_error.hpp"
 #include "replays/replay_reader.hpp"
 #include "sim/chromosome.hpp"
@@ -53,18 +54,9 @@ bool is_replay_of(const fs::path& path, const ChosenMember& m, const ScenarioCho
 // "evolved member 83 (knee)", "evolved member 12 (most damage, knee)": short
 // enough for a HUD line; a member chosen by its id has no role to tell.
 std::string member_label(const ChosenMember& m) {
-  std::string label = "evolved member " + std::to_string(m.member->id);
-  if (m.role.empty() || m.role == "member") return label;
-  std::string role;
-  for (std::size_t start = 0; start <= m.role.size();) {
-    const std::size_t plus = std::min(m.role.find('+', start), m.role.size());
-    std::string part = m.role.substr(start, plus - start);
-    if (part == "most-damage-done") part = "most damage";
-    if (part == "most-survival") part = "most survival";
-    role += (role.empty() ? "" : ", ") + part;
-    start = plus + 1;
-  }
-  return label + " (" + role + ")";
+  const std::string label = "evolved member " + std::to_string(m.member->id);
+  const std::string words = replay::role_words(m.role);
+  return words.empty() ? label : label + " (" + words + ")";
 }
 
 // Both sides' controllers: the member on the evolving side, the experiment's

@@ -222,7 +222,7 @@ Card caption_of(const Clip& clip, const replay::IndexedReplay& entry) {
   lines.push_back(skirmish);
   lines.push_back(behaviour);
   if (!m.has_member) return {fs::path(entry.file).filename().string(), lines};
-  return {"member " + std::to_string(m.member) + " (" + m.role + ")", lines};
+  return {member_title(meta.member), lines};
 }
 
 }  // namespace

@@ -4,7 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "replays/member_role.hpp"
+
 namespace micro3d::render {
+
+std::string member_title(const replay::MemberInfo& member) {
+  const std::string words = replay::role_words(member.role);
+  return "member " + std::to_string(member.id) + (words.empty() ? "" : " (" + words + ")");
+}
 
 Playback::Playback(const replay::Replay& replay, const RenderStyle& style)
     : replay_(replay), style_(style), behaviour_(replay::analyse_behaviour(replay)) {
@@ -192,10 +199,10 @@ HudState Playback::hud_at(double t) const {
   h.scenario = line;
   h.scenario_name = meta.scenario;
   if (meta.member.present) {
-    std::snprintf(line, sizeof line, "member %llu (%s)  damage done %.3f  survival %.3f",
-                  static_cast<unsigned long long>(meta.member.id), meta.member.role.c_str(),
-                  meta.member.damage_done, meta.member.survival);
-    h.member = line;
+    h.member = member_title(meta.member);
+    std::snprintf(line, sizeof line, "  damage done %.3f  survival %.3f", meta.member.damage_done,
+                  meta.member.survival);
+    h.member += line;
   } else {
     h.member = replay::side_description(meta, 0);
   }

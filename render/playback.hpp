@@ -3,6 +3,7 @@
 // interpolated between ticks (ticks are 10 Hz, video is 30 fps or more),
 // trails of the last seconds, tracers of recent shots, deaths, and the HUD's
 // running totals.
+#include <string>
 #include <vector>
 
 #include "render/hud.hpp"
@@ -12,6 +13,10 @@
 #include "replays/replay.hpp"
 
 namespace micro3d::render {
+
+// "member 83 (most survival, knee)": a front member as the HUD and the reel's
+// captions name it, its role in words (replays/member_role.hpp).
+std::string member_title(const replay::MemberInfo& member);
 
 class Playback {
  public:

@@ -5,6 +5,7 @@ add_library(micro3d_replays STATIC
   byte_io.cpp
   frame_codec.cpp
   member_replay.cpp
+  member_role.cpp
   quantisation.cpp
   replay.cpp
   replay_format.cpp

@@ -75,3 +75,9 @@ target_compile_definitions(render_paths_test PRIVATE
   MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>" MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
 add_dependencies(render_paths_test micro3d-render)
 gtest_discover_tests(render_paths_test DISCOVERY_TIMEOUT 60)
+# What Playback gives the HUD: the member's role in words.
+add_executable(playback_hud_test playback_hud_test.cpp)
+target_link_libraries(playback_hud_test PRIVATE micro3d_render micro3d_two_unit_replay
+                      GTest::gtest_main)
+target_compile_definitions(playback_hud_test PRIVATE MICRO3D_TEST_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
+gtest_discover_tests(playback_hud_test DISCOVERY_TIMEOUT 60)
