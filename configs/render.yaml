@@ -42,6 +42,7 @@ scene:
   timeline: true      # the event timeline under the HUD: deaths and the playhead
   rings: false        # --rings: each player unit's weapon reach and cooldown
   ring_alpha: 0.35
+  ghost_alpha: 0.4    # compare --overlay: the second member's units, this opaque (0.05..1)
 paths:                # micro3d-render paths: trajectories, top and side views, time as colour
   width: 1200
   height: 900

@@ -22,7 +22,7 @@ target_link_libraries(micro3d_render_hud PUBLIC PkgConfig::CAIRO)
 # The 3D scene (OpenGL 3.3 core through OSMesa or EGL), playback, cameras,
 # the style file (base's strict YAML reader) and the jobs; and the executable.
 add_library(micro3d_render STATIC camera.cpp camera_log.cpp camera_path.cpp compositor.cpp director.cpp
-  gl_context.cpp heap_tuning.cpp jobs.cpp
+  ghost_overlay.cpp gl_context.cpp heap_tuning.cpp jobs.cpp
   meshes.cpp overlay.cpp overview.cpp paths.cpp playback.cpp progress.cpp scene_renderer.cpp style.cpp wide_lines.cpp)
 target_include_directories(micro3d_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_render PUBLIC micro3d_replays micro3d_render_hud micro3d_render_output

@@ -72,14 +72,15 @@ std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& styl
   return clip;
 }
 
-std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style, double aspect) {
-  auto clip = std::make_unique<Clip>();
-  clip->replay = std::move(replay);
-  clip->playback = std::make_unique<Playback>(clip->replay, style);
-  clip->times =
-      frame_times(*clip->playback, style.fps, style.speed, {style.slowmo, style.slowmo_seconds});
-  clip->frames = static_cast<int>(clip->times.size());
-  clip->hold = static_cast<int>(std::lround(style.hold_seconds * style.fps));
+namespace {
+
+// The clip's playback (with `ghosts`), frame times and cameras.
+void prepare_clip(Clip& clip, const RenderStyle& style, double aspect, GhostUnits ghosts) {
+  clip.playback = std::make_unique<Playback>(clip.replay, style, std::move(ghosts));
+  clip.times =
+      frame_times(*clip.playback, style.fps, style.speed, {style.slowmo, style.slowmo_seconds});
+  clip.frames = static_cast<int>(clip.times.size());
+  clip.hold = static_cast<int>(std::lround(style.hold_seconds * style.fps));
   CameraStyle camera = style.camera;
   if (!style.show_hud && !shows_inset(style)) {
     camera.director.top_clearance = camera.director.bottom_clearance = 0;  // nothing to keep clear
@@ -87,7 +88,7 @@ std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style,
     // top_clearance is for the HUD of one type a side; a mixed side's legend
     // rows make the panel taller, by this share of a frame (measured at 720p:
     // the HUD scales with the frame).
-    const HudState state = clip->playback->hud_at(0);
+    const HudState state = clip.playback->hud_at(0);
     HudState one_type = state;
     for (auto& types : one_type.types)
       if (types.size() > 1) types.resize(1);
@@ -97,10 +98,28 @@ std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style,
     camera.director.top_clearance =
         std::min(0.6, camera.director.top_clearance + std::max(0.0, taller));
   }
-  clip->camera =
-      std::make_unique<CameraPath>(camera, *clip->playback, style.fps, clip->times, aspect);
+  clip.camera = std::make_unique<CameraPath>(camera, *clip.playback, style.fps, clip.times, aspect);
   if (shows_inset(style))
-    clip->inset = overview_camera(*clip->playback, style.inset, style.camera.fov_degrees, aspect);
+    clip.inset = overview_camera(*clip.playback, style.inset, style.camera.fov_degrees, aspect);
+}
+
+}  // namespace
+
+std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style, double aspect) {
+  auto clip = std::make_unique<Clip>();
+  clip->replay = std::move(replay);
+  prepare_clip(*clip, style, aspect, {});
+  return clip;
+}
+
+std::unique_ptr<Clip> make_ghost_clip(GhostOverlay overlay, const RenderStyle& style,
+                                      double aspect) {
+  auto clip = std::make_unique<Clip>();
+  clip->replay = std::move(overlay.merged);
+  clip->host = std::make_unique<replay::Replay>(std::move(overlay.host));
+  prepare_clip(*clip, style, aspect,
+               {clip->host.get(), overlay.ghost_first, overlay.ghost_count, style.ghost_alpha,
+                std::move(overlay.ghost_title)});
   return clip;
 }
 
@@ -168,6 +187,7 @@ static void split_scene(const SceneFrame& all, const Framing& framing,
       if (framing.unit_view[i] != v) continue;
       f.units.push_back(all.units[i]);
       f.trails[n].side = all.trails[i].side;
+      f.trails[n].alpha = all.trails[i].alpha;
       f.trails[n].points.assign(all.trails[i].points.begin(), all.trails[i].points.end());
       ++n;
     }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/camera_path.hpp"
+#include "render/ghost_overlay.hpp"
 #include "render/gl_context.hpp"
 #include "render/image.hpp"
 #include "render/playback.hpp"
@@ -23,6 +24,7 @@ namespace micro3d::render {
 struct Clip {
   std::string path;
   replay::Replay replay;
+  std::unique_ptr<replay::Replay> host;  // a ghost comparison's first replay as read
   std::unique_ptr<Playback> playback;
   std::unique_ptr<CameraPath> camera;
   std::optional<Camera> inset;  // the overview's fixed camera; none: no inset
@@ -39,6 +41,11 @@ std::unique_ptr<Clip> load_clip(const std::string& path, const RenderStyle& styl
 // The same for a replay in memory (the tests').
 std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style,
                                 double aspect = 16.0 / 9.0);
+
+// A ghost comparison's one clip (render/ghost_overlay.hpp): the merged
+// replay, its second replay's units translucent.
+std::unique_ptr<Clip> make_ghost_clip(GhostOverlay overlay, const RenderStyle& style,
+                                      double aspect = 16.0 / 9.0);
 
 // Whether a style shows the overview inset: with the director unless
 // scene.inset is none, with another camera only when --inset asked.

@@ -15,7 +15,9 @@
 #include "render/video_format.hpp"
 #include "replays/behaviour.hpp"
 #include "replays/member_replay.hpp"
+#include "replays/replay_error.hpp"
 #include "replays/replay_index.hpp"
+#include "replays/replay_reader.hpp"
 
 namespace micro3d::render {
 namespace {
@@ -126,21 +128,13 @@ Card comparison_legend(const std::vector<const replay::Metadata*>& metas) {
   return card;
 }
 
-// One replay full frame with its HUD, or several in a grid with tile labels;
-// all synchronised in game time and lasting as long as the longest.
-void render_clips(const std::vector<std::string>& paths, const RenderStyle& job_style,
-                  const OutputOptions& o, const std::string& what) {
-  // Tiles side by side already: a split screen in each would read as more tiles.
-  RenderStyle style = job_style;
-  if (paths.size() > 1) style.camera.director.split = false;
-  const std::vector<Viewport> tiles =
-      grid_viewports(static_cast<int>(paths.size()), style.width, style.height);
-  std::vector<std::unique_ptr<Clip>> clips;
+// One clip full frame with its HUD, or several in a grid (`tiles`) with
+// tile labels; all synchronised in game time and lasting as long as the
+// longest.
+void play_clips(const std::vector<std::unique_ptr<Clip>>& clips, const std::vector<Viewport>& tiles,
+                const RenderStyle& style, const OutputOptions& o, const std::string& what) {
   int frames = 0;
-  for (std::size_t k = 0; k < paths.size(); ++k) {
-    clips.push_back(load_clip(paths[k], style, double(tiles[k].width) / tiles[k].height));
-    frames = std::max(frames, clips.back()->total());
-  }
+  for (const auto& clip : clips) frames = std::max(frames, clip->total());
   auto sink = open_sink(o, style);
   CameraLog log(o.camera_log);
   auto gl = open_gl(o);
@@ -169,6 +163,28 @@ void render_clips(const std::vector<std::string>& paths, const RenderStyle& job_
   play(compositor, *sink, log, style, frames, o, what, at);
 }
 
+// Replays from files, each framed for its tile of the grid.
+void render_clips(const std::vector<std::string>& paths, const RenderStyle& job_style,
+                  const OutputOptions& o, const std::string& what) {
+  // Tiles side by side already: a split screen in each would read as more tiles.
+  RenderStyle style = job_style;
+  if (paths.size() > 1) style.camera.director.split = false;
+  const std::vector<Viewport> tiles =
+      grid_viewports(static_cast<int>(paths.size()), style.width, style.height);
+  std::vector<std::unique_ptr<Clip>> clips;
+  for (std::size_t k = 0; k < paths.size(); ++k)
+    clips.push_back(load_clip(paths[k], style, double(tiles[k].width) / tiles[k].height));
+  play_clips(clips, tiles, style, o, what);
+}
+
+replay::Replay read_replay(const std::string& path) {
+  try {
+    return replay::load_replay(path);
+  } catch (const replay::ReplayError& e) {
+    throw BadInput(e.what());
+  }
+}
+
 }  // namespace
 
 void run_video(const std::string& path, const RenderStyle& style, const OutputOptions& o) {
@@ -183,6 +199,15 @@ void run_compare(const std::vector<std::string>& paths, const RenderStyle& style
         "--slowmo: a comparison keeps its tiles in step in game time; slow motion is "
         "for video and reel");
   render_clips(paths, style, o, "compare");
+}
+
+void run_overlay(const std::string& first, const std::string& second, const RenderStyle& style,
+                 const OutputOptions& o) {
+  GhostOverlay overlay = ghost_overlay(read_replay(first), first, read_replay(second), second);
+  std::vector<std::unique_ptr<Clip>> clips;
+  clips.push_back(make_ghost_clip(std::move(overlay), style));
+  clips.back()->path = first;
+  play_clips(clips, {{0, 0, style.width, style.height}}, style, o, "overlay");
 }
 
 namespace {

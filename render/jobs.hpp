@@ -24,6 +24,10 @@ struct OutputOptions {
 void run_video(const std::string& replay, const RenderStyle& style, const OutputOptions& out);
 void run_compare(const std::vector<std::string>& replays, const RenderStyle& style,
                  const OutputOptions& out);
+// A ghost comparison (render/ghost_overlay.hpp): `second`'s member side
+// translucent over `first`, one scene, full frame.
+void run_overlay(const std::string& first, const std::string& second, const RenderStyle& style,
+                 const OutputOptions& o);
 // `index`: an index.json (replays/replay_index.hpp) as `micro3d record` and
 // `micro3d experiment paper` write it, or the folder holding it; each
 // caption from the replay itself.

@@ -135,8 +135,14 @@ int main(int argc, char** argv) {
   video->add_option("REPLAY", replay, "Replay file (.m3r)")->required();
   add_common(*video, video_opt, true);
   CLI::App* compare =
-      app.add_subcommand("compare", "2 to 9 replays side by side, synchronised in game time");
+      app.add_subcommand("compare",
+                         "2 to 9 replays side by side, synchronised in game time; or, with "
+                         "--overlay, two in one scene");
   compare->add_option("REPLAYS", replays, "Replay files")->required()->expected(2, 9);
+  bool overlay = false;
+  compare->add_flag("--overlay", overlay,
+                    "Two replays of one scenario and seed in one scene: the second's member side "
+                    "translucent over the first (its opponents and shots are the first's)");
   add_common(*compare, compare_opt, true);
   CLI::App* reel =
       app.add_subcommand("reel", "A title card, each replay with a caption card, a closing card");
@@ -158,7 +164,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
     if (video->parsed()) run_video(replay, resolve(video_opt), video_opt.out);
-    if (compare->parsed()) run_compare(replays, resolve(compare_opt), compare_opt.out);
+    if (compare->parsed() && overlay) {
+      if (replays.size() != 2)
+        throw BadInput("compare --overlay takes two replays, the solid one first");
+      run_overlay(replays[0], replays[1], resolve(compare_opt), compare_opt.out);
+    } else if (compare->parsed()) {
+      run_compare(replays, resolve(compare_opt), compare_opt.out);
+    }
     if (reel->parsed()) run_reel(index, resolve(reel_opt), reel_opt.out);
     if (paths->parsed()) run_paths(paths_replay, load_style(paths_style), paths_out);
   } catch (const CLI::CallForHelp& e) {

@@ -35,20 +35,20 @@ void draw_rings(cairo_t* cr, const SceneFrame& frame, At at, double scale,
       drawn ? cairo_line_to(cr, q.x, q.y) : cairo_move_to(cr, q.x, q.y);
       drawn = true;
     }
-    set_colour(cr, colour, style.ring_alpha);
+    set_colour(cr, colour, style.ring_alpha * u.alpha);
     cairo_set_line_width(cr, 1.5 * scale);
     cairo_stroke(cr);
     const double r = 16 * scale, ready = 1 - u.cooldown;
     cairo_new_sub_path(cr);
     cairo_arc(cr, centre.x, centre.y, r, 0, 2 * std::numbers::pi);
-    cairo_set_source_rgba(cr, 0, 0, 0, 0.35);
+    cairo_set_source_rgba(cr, 0, 0, 0, 0.35 * u.alpha);
     cairo_set_line_width(cr, 3 * scale);
     cairo_stroke(cr);
     if (ready > 0) {
       cairo_new_sub_path(cr);
       cairo_arc(cr, centre.x, centre.y, r, -std::numbers::pi / 2,
                 -std::numbers::pi / 2 + 2 * std::numbers::pi * ready);
-      cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+      cairo_set_source_rgba(cr, 1, 1, 1, 0.85 * u.alpha);
       cairo_stroke(cr);
     }
   }
@@ -74,11 +74,12 @@ void draw_overlay(cairo_t* cr, const Viewport& vp, const SceneFrame& frame, cons
     if (u.alive && u.hp_fraction < 1) {
       // hp bar above a damaged unit (full ones would only clutter a clump).
       const double w = 26 * scale, h = 4 * scale, y = p.y - 22 * scale;
-      cairo_set_source_rgba(cr, 0, 0, 0, 0.55);
+      cairo_set_source_rgba(cr, 0, 0, 0, 0.55 * u.alpha);
       cairo_rectangle(cr, p.x - w / 2 - 1, y - 1, w + 2, h + 2);
       cairo_fill(cr);
       const double f = u.hp_fraction;
-      cairo_set_source_rgba(cr, std::min(1.0, 2 * (1 - f)), std::min(1.0, 2 * f), 0.2, 0.95);
+      cairo_set_source_rgba(cr, std::min(1.0, 2 * (1 - f)), std::min(1.0, 2 * f), 0.2,
+                            0.95 * u.alpha);
       cairo_rectangle(cr, p.x - w / 2, y, w * f, h);
       cairo_fill(cr);
     } else if (u.since_death >= 0 && u.since_death < style.death_flash_seconds) {

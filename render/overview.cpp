@@ -93,14 +93,14 @@ void draw_inset(cairo_t* cr, const Viewport& tile, const Viewport& inset, const 
       k == 0 ? cairo_move_to(cr, p.x(), p.y()) : cairo_line_to(cr, p.x(), p.y());
     }
     const Rgb& c = sides[t.side & 1];
-    cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.55);
+    cairo_set_source_rgba(cr, c.r, c.g, c.b, 0.55 * t.alpha);
     cairo_stroke(cr);
   }
   for (const UnitDraw& u : frame.units) {
     if (!u.alive) continue;
     const Eigen::Vector2d p = at(u.position);
     const Rgb& c = sides[u.side & 1];
-    cairo_set_source_rgb(cr, c.r, c.g, c.b);
+    cairo_set_source_rgba(cr, c.r, c.g, c.b, u.alpha);
     cairo_arc(cr, p.x(), p.y(), u.side == 0 ? 2.5 : 1.8, 0, 2 * std::numbers::pi);
     cairo_fill(cr);
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "replays/member_role.hpp"
 
@@ -13,8 +14,11 @@ std::string member_title(const replay::MemberInfo& member) {
   return "member " + std::to_string(member.id) + (words.empty() ? "" : " (" + words + ")");
 }
 
-Playback::Playback(const replay::Replay& replay, const RenderStyle& style)
-    : replay_(replay), style_(style), behaviour_(replay::analyse_behaviour(replay)) {
+Playback::Playback(const replay::Replay& replay, const RenderStyle& style, GhostUnits ghosts)
+    : replay_(replay),
+      style_(style),
+      behaviour_(replay::analyse_behaviour(ghosts.host ? *ghosts.host : replay)),
+      ghosts_(std::move(ghosts)) {
   std::vector<std::string> type_names;
   for (const auto& t : replay.meta.types) type_names.push_back(t.name);
   looks_ = unit_type_looks(style, type_names);
@@ -118,10 +122,12 @@ void Playback::scene_at(double t, SceneFrame& out) const {
     // The tick's own value, not interpolated: a shot resets it from near 0
     // to 1 within one tick, which interpolation would draw as a backward sweep.
     u.cooldown = std::clamp(a < 1 ? f0.cooldown[i] : f1.cooldown[i], 0.0, 1.0);
+    u.alpha = ghosts_.has(i) ? ghosts_.alpha : 1;
 
     // The trail: recorded positions of the last trail_seconds, then now.
     TrailDraw& trail = out.trails[i];
     trail.side = u.side;
+    trail.alpha = u.alpha;
     trail.points.clear();
     if (u.alive) {
       const int span = static_cast<int>(std::ceil(style_.trail_seconds / dt));
@@ -159,7 +165,8 @@ HudState Playback::hud_at(double t) const {
   int k;
   double a;
   locate(t, k, a);
-  const auto& meta = replay_.meta;
+  // With ghosts the HUD tells the host's skirmish: its sides and units.
+  const auto& meta = ghosts_.host ? ghosts_.host->meta : replay_.meta;
   const int now = a > 0.5 ? std::min<int>(k + 1, replay_.frames.size() - 1) : k;
   HudState h;
   h.game_time = std::clamp(t, 0.0, duration());
@@ -180,7 +187,7 @@ HudState Playback::hud_at(double t) const {
   }
   for (int i = 0; i < static_cast<int>(meta.units.size()); ++i) {
     const int side = meta.units[i].side & 1;
-    const bool alive = alive_at(i, k, a, nullptr);
+    const bool alive = alive_at(i, k, a, nullptr);  // the host's units come first
     h.units[side] += 1;
     h.alive[side] += alive ? 1 : 0;
     const int s = slot[side][meta.units[i].type];
@@ -189,7 +196,8 @@ HudState Playback::hud_at(double t) const {
   h.timeline = style_.timeline;
   if (duration() > 0)
     for (const replay::Death& d : replay_.deaths)
-      h.deaths.push_back({d.tick * meta.dt / duration(), meta.units[d.unit].side & 1});
+      if (!ghosts_.has(d.unit))
+        h.deaths.push_back({d.tick * meta.dt / duration(), meta.units[d.unit].side & 1});
   const auto& total = replay_.summary.total_hp;
   h.damage_done = total[1] > 0 ? damage_by_tick_[now][0] / total[1] : 0;
   h.survival = total[0] > 0 ? 1 - damage_by_tick_[now][1] / total[0] : 1;
@@ -206,6 +214,7 @@ HudState Playback::hud_at(double t) const {
   } else {
     h.member = replay::side_description(meta, 0);
   }
+  if (ghosts_.host) h.member += "   translucent: " + ghosts_.title;
   // The side a front member's chromosome drives (the opponent in a zealot
   // run); without a member, the player.
   const int evolving = meta.member.present ? meta.member.side : 0;

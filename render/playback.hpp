@@ -18,9 +18,20 @@ namespace micro3d::render {
 // captions name it, its role in words (replays/member_role.hpp).
 std::string member_title(const replay::MemberInfo& member);
 
+// The second replay's units in a ghost comparison (ghost_overlay.hpp):
+// drawn at `alpha` and left out of the HUD, which tells the first replay
+// (`host`: its sides, counts and behaviour) and names them by `title`.
+struct GhostUnits {
+  const replay::Replay* host = nullptr;  // none: no ghosts
+  int first = 0, count = 0;              // their units in the replay played
+  double alpha = 1;
+  std::string title;
+  bool has(int unit) const { return host && unit >= first && unit < first + count; }
+};
+
 class Playback {
  public:
-  Playback(const replay::Replay& replay, const RenderStyle& style);
+  Playback(const replay::Replay& replay, const RenderStyle& style, GhostUnits ghosts = {});
 
   double duration() const;  // game seconds from the first to the last tick
   const replay::Replay& replay() const { return replay_; }
@@ -45,7 +56,8 @@ class Playback {
 
   const replay::Replay& replay_;
   RenderStyle style_;
-  replay::Behaviour behaviour_;
+  replay::Behaviour behaviour_;  // the host's, with ghosts
+  GhostUnits ghosts_;
   std::vector<UnitTypeLook> looks_;                    // per unit type of the replay
   std::vector<int> death_tick_;                        // per unit; -1: survived
   std::vector<std::array<double, 2>> damage_by_tick_;  // cumulative damage dealt by side

@@ -24,10 +24,12 @@ struct UnitDraw {
   double since_death = -1;  // game seconds since it died (dead units only)
   double reach = 0;         // its weapon's range (world units)
   double cooldown = 0;      // remaining fraction of its weapon's cooldown, 0 (ready) .. 1
+  double alpha = 1;         // opacity: below 1 for a ghost comparison's second replay
 };
 
 struct TrailDraw {
   int side = 0;
+  double alpha = 1;                     // its unit's
   std::vector<Eigen::Vector3d> points;  // oldest first, ending at the unit
 };
 

@@ -47,7 +47,7 @@ uniform vec4 u_shadow_colour;
 out vec4 o_colour;
 void main() {
   if (u_shadow > 0.5) {
-    o_colour = u_shadow_colour;
+    o_colour = vec4(u_shadow_colour.rgb, u_shadow_colour.a * v_colour.a);  // a ghost's is faint
     return;
   }
   vec3 n = normalize(v_normal);
@@ -350,7 +350,8 @@ void SceneRenderer::upload_instances(const SceneFrame& frame, const Camera& came
         {static_cast<float>(u.position.x()), static_cast<float>(u.position.y()),
          static_cast<float>(u.position.z()), static_cast<float>(u.heading.x()),
          static_cast<float>(u.heading.y()), static_cast<float>(u.heading.z()),
-         static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b), 1.0f,
+         static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b),
+         static_cast<float>(u.alpha),
          static_cast<float>(drawn_unit_size(camera, viewport_height, u.size, min_unit_pixels))});
   }
 }
@@ -416,13 +417,13 @@ void SceneRenderer::draw_lines(const SceneFrame& frame, const Viewport& vp,
   for (const UnitDraw& u : frame.units) {
     if (!u.alive) continue;
     push_wide_line(dynamic_lines_, u.position, {u.position.x(), u.position.y(), 0},
-                   sides[u.side & 1], 0.45, 0.1);
+                   sides[u.side & 1], 0.45 * u.alpha, 0.1 * u.alpha);
   }
   for (const TrailDraw& t : frame.trails) {
     const std::size_t n = t.points.size();
     for (std::size_t k = 1; k < n; ++k)
       push_wide_line(dynamic_lines_, t.points[k - 1], t.points[k], sides[t.side & 1],
-                     0.7 * double(k - 1) / (n - 1), 0.7 * double(k) / (n - 1));
+                     0.7 * t.alpha * double(k - 1) / (n - 1), 0.7 * t.alpha * double(k) / (n - 1));
   }
   const Rgb hot{1.0, 1.0, 0.8};
   for (const TracerDraw& tr : frame.tracers) {

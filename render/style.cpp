@@ -99,6 +99,7 @@ void read_scene(MapReader sc, RenderStyle& s) {
   optional_flag(sc, "timeline", s.timeline);
   optional_flag(sc, "rings", s.rings);
   optional_number(sc, "ring_alpha", s.ring_alpha, 0, 1);
+  optional_number(sc, "ghost_alpha", s.ghost_alpha, 0.05, 1);
   optional_number(sc, "hud_font_scale", s.hud.font_scale, 0.1, 10);
   if (sc.has("hud_font")) s.hud.font = sc.string("hud_font");
   sc.finish();

@@ -118,6 +118,7 @@ struct RenderStyle {
   bool timeline = true;               // the event timeline under the HUD
   bool rings = false;                 // weapon reach rings and cooldown arcs of player units
   double ring_alpha = 0.35;
+  double ghost_alpha = 0.4;  // compare --overlay: the second replay's units (ghost_overlay.hpp)
   // micro3d-render paths (render/paths.hpp).
   int paths_width = 1200, paths_height = 900;
   double paths_line_width = 1.8;

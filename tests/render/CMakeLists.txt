@@ -81,3 +81,11 @@ target_link_libraries(playback_hud_test PRIVATE micro3d_render micro3d_two_unit_
                       GTest::gtest_main)
 target_compile_definitions(playback_hud_test PRIVATE MICRO3D_TEST_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
 gtest_discover_tests(playback_hud_test DISCOVERY_TIMEOUT 60)
+# compare --overlay: the ghost comparison (issue 25).
+add_executable(ghost_overlay_test ghost_overlay_test.cpp)
+target_link_libraries(ghost_overlay_test PRIVATE micro3d_render micro3d_two_unit_replay
+                      micro3d_test_support GTest::gtest_main)
+target_compile_definitions(ghost_overlay_test PRIVATE
+  MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>")
+add_dependencies(ghost_overlay_test micro3d-render)
+gtest_discover_tests(ghost_overlay_test DISCOVERY_TIMEOUT 60)
