@@ -15,6 +15,7 @@
 #include "experiment/video_renderer.hpp"
 #include "replays/behaviour.hpp"
 #include "replays/member_replay.hpp"
+#include "replays/member_role.hpp"
 #include "replays/replay_index.hpp"
 #include "replays/replay_reader.hpp"
 #include "report/experiment_figures.hpp"
@@ -207,10 +208,15 @@ GalleryMember member_of(const Context& c, const std::string& key, const std::vec
     if (std::find(roles.begin(), roles.end(), r.meta.member.role) == roles.end())
       roles.push_back(r.meta.member.role);
   }
+  // "member 69, most survival / knee": each role in words (a member chosen by its id has none).
   m.title = "member " + std::to_string(info.id);
-  for (std::size_t k = 0; k < heads.size(); ++k) {
-    m.title += k ? " / " : ", ";
-    m.title += heads[k];
+  bool first_role = true;
+  for (const std::string& head : heads) {
+    const std::string words = replay::role_words(head);
+    if (words.empty()) continue;
+    m.title += first_role ? ", " : " / ";
+    m.title += words;
+    first_role = false;
   }
   m.side_index = first.side;
   m.side =
@@ -222,10 +228,10 @@ GalleryMember member_of(const Context& c, const std::string& key, const std::vec
   m.chromosome = chromosome_of(first.meta.sides[first.side]);
   for (const Recorded& r : rs) {
     const int other = 1 - r.side;
-    m.skirmishes.push_back({r.scenario_label, roles.size() > 1 ? r.meta.member.role : "",
-                            replay::side_description(r.meta, other), r.behaviour,
-                            r.opponent_behaviour, r.result.damage_done, r.result.survival, r.ticks,
-                            page_src("replays/" + r.file)});
+    m.skirmishes.push_back(
+        {r.scenario_label, roles.size() > 1 ? replay::role_words(r.meta.member.role) : "",
+         replay::side_description(r.meta, other), r.behaviour, r.opponent_behaviour,
+         r.result.damage_done, r.result.survival, r.ticks, page_src("replays/" + r.file)});
   }
   // Its own videos first, then the comparisons it is in; only those rendered.
   std::vector<const VideoSpec*> own;
@@ -236,7 +242,8 @@ GalleryMember member_of(const Context& c, const std::string& key, const std::vec
         return std::find(v.replays.begin(), v.replays.end(), r.file) != v.replays.end();
       });
       if (!shows || !fs::exists(c.o.dir / v.file)) continue;
-      m.videos.push_back({page_src(v.file), v.caption});
+      const bool figure = !v.figure.empty() && fs::exists(c.o.dir / v.figure);
+      m.videos.push_back({page_src(v.file), v.caption, figure ? page_src(v.figure) : ""});
       if (pass == 0) own.push_back(&v);
     }
   m.commands = commands_of(c, rs, own);

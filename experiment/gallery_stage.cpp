@@ -38,7 +38,7 @@ Stage page_stage(const GalleryStageOptions& o) {
 }
 
 // One micro3d-render video per arms-race replay, at the experiment's speed
-// rule and size.
+// rule and size, and its path figure.
 std::vector<Stage> clip_stages(const GalleryStageOptions& o) {
   std::vector<Stage> stages;
   const fs::path index = o.dir / "replays" / "arms-race" / "index.json";
@@ -60,6 +60,13 @@ std::vector<Stage> clip_stages(const GalleryStageOptions& o) {
       if (o.say) o.say("video " + clip.string() + ": " + took);
     };
     stages.push_back(std::move(s));
+    const fs::path figure = o.dir / arms_race_figure(file);
+    Stage f{"figure " + arms_race_figure(file), {replay}, {figure}, {}};
+    f.work = [o, replay, figure] {
+      run_program(paths_command(o.render, replay.string(), figure.string()));
+      if (o.say) o.say("figure " + figure.string());
+    };
+    stages.push_back(std::move(f));
   }
   return stages;
 }

@@ -27,7 +27,12 @@ std::vector<VideoSpec> paper_videos(const std::map<std::string, std::vector<Repl
   std::vector<VideoSpec> out;
   for (const char* g : {"vultures", "zealots"})
     for (const VideoChoice& v : member_videos(g, group(groups, g)))
-      out.push_back({"videos/" + v.video, {v.replay}, "its video: " + v.what, VideoSpec::kMember});
+      out.push_back({"videos/" + v.video,
+                     {v.replay},
+                     "its video: " + v.what,
+                     VideoSpec::kMember,
+                     false,
+                     "videos/" + v.figure});
   const CompareChoice compare = compare_choice(group(groups, "vultures"));
   if (compare.replays.size() >= 2)
     out.push_back({"videos/compare-plast.mp4", compare.replays,
@@ -47,7 +52,8 @@ std::vector<VideoSpec> coevolution_videos(
                    {r.file},
                    "its arms-race skirmish: " + r.role + ", " + r.scenario_label,
                    VideoSpec::kMember,
-                   true});
+                   true,
+                   arms_race_figure(r.file)});
   }
   out.push_back({"videos/compare-final.mp4", files_of(group(groups, "final")),
                  "the final champion against each opponent", VideoSpec::kComparison});
@@ -63,6 +69,10 @@ std::vector<VideoSpec> coevolution_videos(
 
 std::string arms_race_clip(const std::string& replay_file) {
   return "videos/arms-race/" + fs::path(replay_file).stem().string() + ".mp4";
+}
+
+std::string arms_race_figure(const std::string& replay_file) {
+  return "videos/arms-race/" + fs::path(replay_file).stem().string() + "-paths.svg";
 }
 
 ExperimentKind experiment_kind(const fs::path& dir) {

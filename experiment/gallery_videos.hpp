@@ -29,11 +29,14 @@ struct VideoSpec {
   std::string caption;
   Kind kind = kMember;
   bool gallery_renders = false;  // a clip the gallery stage renders itself
+  std::string figure = "";  // a member video's path figure, relative to DIR: "videos/...-paths.svg"
 };
 
 // The clip of an arms-race replay ("arms-race/gen-003_....m3r", relative
 // to DIR/replays), relative to DIR: "videos/arms-race/gen-003_....mp4".
 std::string arms_race_clip(const std::string& replay_file);
+// Its path figure: "videos/arms-race/gen-003_....-paths.svg".
+std::string arms_race_figure(const std::string& replay_file);
 
 // Every video the experiment renders, whether or not it exists (yet), in
 // the order the page lists them. `groups`: each replay group's facts

@@ -55,6 +55,18 @@ Stage render_stage(const PaperContext& c, double speed, const std::string& job,
   return s;
 }
 
+// A stage drawing the path figure of `replay` (relative to DIR/replays)
+// into DIR/videos/FIGURE, which the gallery shows beside the member's video.
+Stage figure_stage(const PaperContext& c, const std::string& replay, const std::string& figure) {
+  const fs::path input = c.out / "replays" / replay, output = c.out / "videos" / figure;
+  Stage s{"figure videos/" + figure, {input}, {output}, {}};
+  s.work = [&c, input, output] {
+    run_program(paths_command(c.o.render, input.string(), output.string()));
+    c.say("figure " + output.string() + " (the paths of " + input.filename().string() + ")");
+  };
+  return s;
+}
+
 // The reel shows what the member videos show, one after another (every
 // replay of index.json would make a reel several times as long): it writes
 // replays/reel.json, then renders it.
@@ -90,6 +102,7 @@ std::vector<Stage> video_stages(const PaperContext& c) {
     for (const VideoChoice& v : member_videos(replay_groups()[g], groups[g])) {
       shown.push_back(v.replay);
       stages.push_back(render_stage(c, speed, "video", {v.replay}, v.video, v.what));
+      stages.push_back(figure_stage(c, v.replay, v.figure));
     }
   // P_last's members side by side, on the scenario where they do the most together.
   const CompareChoice compare = compare_choice(groups.front());

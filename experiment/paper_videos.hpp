@@ -1,8 +1,10 @@
 #pragma once
 // The videos of the front members' replays, rendered by micro3d-render into
-// DIR/videos/: one per member (experiment/video_choice.hpp), P_last's
-// members side by side (compare-plast.mp4), and a reel of the member videos'
-// replays (reel.mp4, of DIR/replays/reel.json). Each video is a stage.
+// DIR/videos/: one per member (experiment/video_choice.hpp) with its path
+// figure beside it (micro3d-render paths, an SVG the gallery shows next to
+// the video), P_last's members side by side (compare-plast.mp4), and a reel
+// of the member videos' replays (reel.mp4, of DIR/replays/reel.json). Each
+// video and each figure is a stage.
 #include <vector>
 
 #include "experiment/paper_context.hpp"

@@ -2,7 +2,20 @@
 
 #include <algorithm>
 
+#include "replays/member_role.hpp"
+
 namespace micro3d {
+namespace {
+
+// "member 69, most survival, vulture-cloud": its role in words
+// (replays/member_role.hpp), none for a member chosen by its id.
+std::string what(const ReplayFacts& r) {
+  const std::string words = replay::role_words(r.role);
+  return "member " + std::to_string(r.member) + ", " + (words.empty() ? "" : words + ", ") +
+         r.scenario_label;
+}
+
+}  // namespace
 
 std::vector<VideoChoice> member_videos(const std::string& group,
                                        const std::vector<ReplayFacts>& replays) {
@@ -15,8 +28,8 @@ std::vector<VideoChoice> member_videos(const std::string& group,
       ++end;
     }
     const ReplayFacts& r = replays[best];
-    out.push_back({r.file, group + "-" + r.role + "-" + r.scenario_label + ".mp4",
-                   "member " + std::to_string(r.member) + ", " + r.role + ", " + r.scenario_label});
+    const std::string stem = group + "-" + r.role + "-" + r.scenario_label;
+    out.push_back({r.file, stem + ".mp4", stem + "-paths.svg", what(r)});
     k = end;
   }
   return out;

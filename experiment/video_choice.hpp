@@ -22,7 +22,9 @@ struct ReplayFacts {
 struct VideoChoice {
   std::string replay;  // as ReplayFacts::file
   std::string video;   // file name in DIR/videos: GROUP-ROLE-SCENARIO.mp4
-  std::string what;    // "member 69, knee, vulture-cloud"
+  std::string
+      figure;  // its path figure (micro3d-render paths), beside it: GROUP-ROLE-SCENARIO-paths.svg
+  std::string what;  // "member 69, most survival, vulture-cloud"
 };
 
 // For each member (a run of consecutive replays of one member and role) its

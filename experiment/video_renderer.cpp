@@ -101,6 +101,11 @@ std::vector<std::string> render_command(const std::string& renderer, const Rende
   return args;
 }
 
+std::vector<std::string> paths_command(const std::string& renderer, const std::string& replay,
+                                       const std::string& output) {
+  return {renderer, "paths", replay, "-o", output};
+}
+
 void run_program(const std::vector<std::string>& args) {
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));

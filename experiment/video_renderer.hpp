@@ -30,6 +30,11 @@ struct RenderJob {
 std::vector<std::string> render_command(const std::string& renderer, const RenderJob& job,
                                         double speed, const std::string& size);
 
+// The path figure of one replay: RENDERER paths REPLAY -o OUTPUT (.svg or
+// .png; docs/RENDER.md, "Trajectories").
+std::vector<std::string> paths_command(const std::string& renderer, const std::string& replay,
+                                       const std::string& output);
+
 // Runs args[0] with args (no shell), waits for it and throws
 // std::runtime_error unless it exits with status 0. Its messages go to our
 // stderr.

@@ -97,6 +97,9 @@ code.chromosome { display: block; margin-top: 6px; padding: 8px 10px; background
 pre { margin: 0; padding: 8px 10px; background: #0d1117; color: #e6edf3; border-radius: 5px;
   overflow-x: auto; white-space: pre-wrap; overflow-wrap: anywhere; }
 .videos-list { font-size: 0.88rem; }
+.paths { margin: 0.6rem 0; }
+.paths img { display: block; width: 100%; height: auto; background: #fff; border: 1px solid #d0d7de; }
+.paths figcaption { font-size: 0.8rem; color: #57606a; }
 .overview { display: grid; grid-template-columns: repeat(auto-fill, minmax(420px, 1fr)); gap: 18px; }
 .overview video { display: block; width: 100%; aspect-ratio: 16 / 9; background: #0d1117;
   border-radius: 6px; }

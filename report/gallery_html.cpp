@@ -119,6 +119,20 @@ std::string skirmish_table(const GalleryMember& m) {
   return out + "</tbody></table>";
 }
 
+// Each own video's path figure, under the player: where every unit went in
+// the skirmish the video shows, all at once.
+std::string path_figures(const GalleryMember& m) {
+  std::string out;
+  for (const GalleryVideo& v : m.videos) {
+    if (v.figure.empty()) continue;
+    out += "<figure class=\"paths\"><a href=\"" + e(v.figure) + "\"><img src=\"" + e(v.figure) +
+           "\" loading=\"lazy\" alt=\"Every unit's path, top and side views: " + e(v.caption) +
+           "\"></a><figcaption>Every unit's path in the skirmish of its video: top and side "
+           "views, pale to deep with time, a cross where a unit died</figcaption></figure>\n";
+  }
+  return out;
+}
+
 std::string member_details(const GalleryMember& m) {
   std::string out = "<section class=\"member-details\" id=\"" + e(m.key) + "\" data-member=\"" +
                     e(m.key) + "\" aria-labelledby=\"" + e(m.key) + "-title\">\n";
@@ -129,6 +143,7 @@ std::string member_details(const GalleryMember& m) {
       "</dd><dt>survival</dt><dd>" + three(m.survival) +
       " <span class=\"objectives\">(over its run's training scenarios)</span></dd><dt>id</dt><dd>" +
       std::to_string(m.id) + "</dd><dt>from</dt><dd><code>" + e(m.run) + "</code></dd></dl>\n";
+  out += path_figures(m);
   out += skirmish_table(m) + "\n";
   if (!m.chromosome.empty())
     out += "<details><summary>Chromosome (" + std::to_string(m.chromosome.size()) +

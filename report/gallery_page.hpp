@@ -17,6 +17,9 @@ namespace micro3d::report {
 struct GalleryVideo {
   std::string src;      // "../videos/vultures-knee-vulture-cloud.mp4"
   std::string caption;  // "member 69 (knee) on vulture-cloud"
+  // A member video's path figure (micro3d-render paths), shown beside it:
+  // "../videos/vultures-knee-vulture-cloud-paths.svg"; empty: none drawn.
+  std::string figure = "";
 };
 
 // One skirmish of a member: one replay.

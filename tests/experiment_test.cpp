@@ -116,7 +116,8 @@ TEST(VideoChoice, EachMemberOnItsLiveliestScenarioFirstOfEquals) {
   ASSERT_EQ(v.size(), 3u);
   EXPECT_EQ(v[0].replay, "g/most-survival_b.m3r");
   EXPECT_EQ(v[0].video, "vultures-most-survival-b.mp4");
-  EXPECT_EQ(v[0].what, "member 7, most-survival, b");
+  EXPECT_EQ(v[0].what, "member 7, most survival, b");
+  EXPECT_EQ(v[0].figure, "vultures-most-survival-b-paths.svg");  // beside its video
   EXPECT_EQ(v[1].replay, "g/knee_a.m3r");
   EXPECT_EQ(v[2].replay, "g/most-damage-done_a.m3r");
   // A member is a run of consecutive replays of one id and role.

@@ -44,7 +44,7 @@ GalleryPage hostile_page() {
   m.chromosome = "0101";
   m.skirmishes.push_back(
       {kHostile, kHostile, kHostile, kHostile, kHostile, 0.1, 0.9, 10, kHostile});
-  m.videos.push_back({"../videos/a.mp4", "caption " + kHostile});
+  m.videos.push_back({"../videos/a.mp4", "caption " + kHostile, "../videos/" + kHostile + ".svg"});
   m.commands.push_back({kHostile, "rm " + kHostile});
   page.members.push_back(m);
   GalleryFigure f;
@@ -239,6 +239,32 @@ TEST_F(Galleries, EachExperimentWritesItsGalleryLast) {
   EXPECT_NE(slurp(page(1)).find("experiment coevolution --scale quick --out "), std::string::npos);
   // The co-evolution's arms-race champions each have a clip of their own.
   EXPECT_FALSE(fs::is_empty(dirs_[1] / "videos" / "arms-race"));
+}
+
+// Each member's own video has its path figure beside it (micro3d-render
+// paths, drawn by the experiment's video stage or, for the arms race, the
+// gallery's): an SVG the page shows, present where the page says.
+TEST_F(Galleries, EachMemberVideoHasItsPathFigureBesideIt) {
+  for (int k = 0; k < 2; ++k) {
+    const std::string html = slurp(page(k));
+    const std::regex figure(R"re(<figure class="paths"><a href="([^"]+)"><img src="([^"]+)")re");
+    std::size_t figures = 0;
+    for (std::sregex_iterator it(html.begin(), html.end(), figure), end; it != end; ++it) {
+      ++figures;
+      const std::string src = (*it)[2];
+      EXPECT_EQ((*it)[1], src);
+      EXPECT_TRUE(src.starts_with("../videos/") && src.ends_with("-paths.svg")) << src;
+      const fs::path file = page(k).parent_path() / src;
+      ASSERT_TRUE(fs::is_regular_file(file)) << file;
+      EXPECT_NE(slurp(file).find("<svg"), std::string::npos) << file;
+    }
+    // One per member video: "its video: ..." (paper) or "its arms-race
+    // skirmish: ..." (co-evolution) in the members' video lists.
+    const std::size_t own =
+        count(html, "\">its video: ") + count(html, "\">its arms-race skirmish: ");
+    EXPECT_GE(own, 2u) << page(k);
+    EXPECT_EQ(figures, own) << page(k);
+  }
 }
 
 TEST_F(Galleries, TheCommandWritesTheSameBytesAndTheStageIsThenDone) {
