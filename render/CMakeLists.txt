@@ -5,14 +5,15 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(LIBAVFILTER REQUIRED IMPORTED_TARGET libavfilter)
 
 # Frame sinks: MP4, WebM, WebP, GIF (libavcodec; GIF's palette by hand), PNG
 # (cairo), raw; the encoding thread.
-add_library(micro3d_render_output STATIC gif_palette.cpp gif_sink.cpp libav_encoder.cpp
+add_library(micro3d_render_output STATIC gif_filter_sink.cpp gif_palette.cpp gif_sink.cpp libav_encoder.cpp
   png_sinks.cpp raw_sink.cpp threaded_sink.cpp video_format.cpp video_sinks.cpp)
 target_include_directories(micro3d_render_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_render_output PUBLIC micro3d_base PkgConfig::CAIRO Threads::Threads
-                      PRIVATE PkgConfig::LIBAV)
+                      PRIVATE PkgConfig::LIBAV PkgConfig::LIBAVFILTER)
 
 # The 2D layer (cairo): HUD, tile labels, cards, and the text fitting they share.
 add_library(micro3d_render_hud STATIC hud.cpp text_fit.cpp)
