@@ -21,8 +21,8 @@ target_link_libraries(zdt_comparison PRIVATE micro3d_nsga2)
 # end on two clips at presets medium and veryfast, in one interleaved run.
 micro3d_benchmark(render_speed_benchmark micro3d_render micro3d_recorder benchmark::benchmark)
 
-# GIF's palette by hand beside libavfilter's palettegen/paletteuse (issue 18):
-# size, PSNR against the source frames, time.
+# GIF by libavfilter's palettegen/paletteuse with each dither (issue 18): size,
+# PSNR against the source frames, time.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GIF_BENCH_LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 micro3d_benchmark(gif_benchmark micro3d_render micro3d_recorder PkgConfig::GIF_BENCH_LIBAV

@@ -1,14 +1,14 @@
-// GIF's palette and dither, issue 18: micro3d's hand-written median cut and
-// Floyd-Steinberg (render/gif_palette.cpp) beside libavfilter's palettegen
-// and paletteuse (render/gif_filter_sink.cpp), on the same frames of two
-// real skirmishes at the GIF defaults (480x270, 15 fps, the shipped style;
+// GIF through libavfilter's palettegen and paletteuse (render/gif_sink.cpp),
+// issue 18, with each of paletteuse's dithers, on the same frames of real
+// skirmishes at the GIF defaults (480x270, 15 fps, the shipped style;
 // kiting.yaml against the baseline, seed 2, 900 ticks: clump-vs-clump and
 // zealot-cloud with the director, clump-vs-clump with the fixed iso camera,
-// where most pixels stay as they were from frame to frame). Each benchmark writes the clip's GIF
-// with one sink (no encoding thread: the time is the sink's own), then decodes the file with
-// libavformat and reports its size (`bytes`) and PSNR over every frame's
-// RGB against the frames that went in (`psnr_db`). The first benchmark of
-// each clip is the reference for the time ratio (docs/PERFORMANCE.md).
+// where most pixels stay as they were from frame to frame). Each benchmark
+// writes the clip's GIF with the sink alone (no encoding thread: the time is
+// the sink's own), then decodes the file with libavformat and reports its
+// size (`bytes`) and PSNR over every frame's RGB against the frames that
+// went in (`psnr_db`). Commit 6619cd8 ran the same beside micro3d's former
+// hand-written median cut (docs/PERFORMANCE.md, "GIF").
 // Run: build/benchmarks/gif_benchmark
 #include <benchmark/benchmark.h>
 
@@ -34,7 +34,6 @@ extern "C" {
 #include "recorder/skirmish_inputs.hpp"
 #include "render/compositor.hpp"
 #include "render/frame_sink.hpp"
-#include "render/gif_filter_sink.hpp"
 #include "render/gl_context.hpp"
 #include "render/style.hpp"
 #include "render/video_format.hpp"
@@ -147,12 +146,11 @@ double gif_psnr(const std::string& path, const std::vector<Image>& frames) {
   return mse > 0 ? 10 * std::log10(255.0 * 255.0 / mse) : 99;
 }
 
-using MakeSink =
-    std::function<std::unique_ptr<FrameSink>(const std::string&, const VideoSettings&)>;
+using MakeSink = std::function<std::unique_ptr<FrameSink>(const std::string&, VideoSettings)>;
 
 void write_gif(benchmark::State& state, const std::string& scenario, const MakeSink& make) {
   const Clip& clip = clip_of(scenario);
-  const VideoSettings settings{clip.style.width, clip.style.height, clip.style.fps, 20, ""};
+  const VideoSettings settings{clip.style.width, clip.style.height, clip.style.fps, 20, "", ""};
   const std::string path = bench::scratch_path("gif_bench", scenario + ".gif");
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -168,28 +166,21 @@ void write_gif(benchmark::State& state, const std::string& scenario, const MakeS
   std::filesystem::remove(path);
 }
 
-MakeSink hand() {
-  return make_gif_sink;
-}
-MakeSink filters(const std::string& paletteuse, const std::string& palettegen = "") {
-  return [paletteuse, palettegen](const std::string& path, const VideoSettings& s) {
-    GifFilterOptions o;
-    o.paletteuse = paletteuse;
-    if (!palettegen.empty()) o.palettegen = palettegen;
-    return make_gif_filter_sink(path, s, o);
+MakeSink dither(const std::string& name) {
+  return [name](const std::string& path, VideoSettings s) {
+    s.gif_dither = name;
+    return make_gif_sink(path, s);
   };
 }
 
 void register_all() {
   for (const std::string scenario : {"clump-vs-clump", "zealot-cloud", "clump-vs-clump-iso"}) {
     const std::vector<std::pair<std::string, MakeSink>> methods = {
-        {"hand", hand()},
-        {"ffmpeg_sierra2_4a", filters("dither=sierra2_4a")},  // paletteuse's default
-        {"ffmpeg_floyd_steinberg", filters("dither=floyd_steinberg")},
-        {"ffmpeg_bayer5", filters("dither=bayer:bayer_scale=5")},
-        {"ffmpeg_none", filters("dither=none")},
-        {"ffmpeg_none_192", filters("dither=none", "max_colors=192")},  // the hand's size
-        {"hand_again", hand()}};
+        {"none", dither("none")},  // the default (configs/render.yaml)
+        {"bayer", dither("bayer")},
+        {"floyd_steinberg", dither("floyd_steinberg")},
+        {"sierra2_4a", dither("sierra2_4a")},  // paletteuse's own default
+        {"none_again", dither("none")}};
     for (const auto& [name, make] : methods)
       benchmark::RegisterBenchmark(
           ("BM_Gif/" + scenario + "/" + name).c_str(),

@@ -10,6 +10,9 @@ video:
                       # for 0.55 dB more PSNR, twice the encoding time (docs/PERFORMANCE.md)
   samples: 1          # multisample anti-aliasing; 1: none (lines and unit edges are
                       # antialiased by their shaders; 4 doubles the cost of a frame)
+  gif_dither: none    # .gif: libavfilter paletteuse's dither (none, bayer, heckbert, floyd_steinberg,
+                      # sierra2, sierra2_4a); none: the highest PSNR and the smallest of them
+                      # here, and a still background stays still (docs/PERFORMANCE.md, "GIF")
   hold_seconds: 1.5   # the last frame held this long at the end, with the outcome
   slowmo: 1           # --slowmo F: game time F times slower round each death and the first
                       # shot (1: off; a comparison keeps its tiles in step and takes none)

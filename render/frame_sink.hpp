@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "render/image.hpp"
 
@@ -25,6 +26,7 @@ struct VideoSettings {
   int fps = 30;
   int crf = 20;                     // libx264 constant rate factor, 0..51 (MP4 only)
   std::string preset = "veryfast";  // libx264 preset (MP4 only)
+  std::string gif_dither = "none";  // paletteuse's dither, one of gif_dithers() (GIF only)
 };
 
 // The video format `path`'s extension names (render/video_format.hpp): .mp4
@@ -38,11 +40,14 @@ std::unique_ptr<FrameSink> make_video_sink(const std::string& path, const VideoS
 // Throws BadInput if `path` cannot be created, RenderFailure if the codec fails.
 // Whatever `path`'s name.
 std::unique_ptr<FrameSink> make_mp4_sink(const std::string& path, const VideoSettings& settings);
-// GIF: one palette of 255 colours for the whole clip (median cut over every
-// frame's colours) and a transparent entry for pixels unchanged since the
-// last frame; each frame dithered (Floyd-Steinberg). The frames wait in a
-// temporary file until finish(), when the palette is known.
+// GIF by libavfilter's palettegen and paletteuse: one palette of 255
+// colours for the whole clip and a transparent entry for pixels unchanged
+// since the last frame; each frame mapped onto it with settings.gif_dither.
+// The frames wait in a temporary file until finish(), when the palette is
+// known.
 std::unique_ptr<FrameSink> make_gif_sink(const std::string& path, const VideoSettings& settings);
+// The dithers paletteuse knows, FFmpeg's names.
+const std::vector<std::string>& gif_dithers();
 // DIR/frame-00000.png, ...; DIR is created if missing (files appear as written;
 // the folder is complete when finish() returns).
 std::unique_ptr<FrameSink> make_png_frames_sink(const std::string& dir);

@@ -95,10 +95,11 @@ struct RenderStyle {
   double speed = 4;  // game seconds per video second
   int crf = 20;
   std::string preset = "veryfast";
-  int samples = 1;              // MSAA; 1: none, the shaders antialias (scene_renderer.hpp)
-  double hold_seconds = 1.5;    // video seconds the last frame is held, with the outcome
-  double slowmo = 1;            // game time this many times slower round deaths, first contact
-  double slowmo_seconds = 1.5;  // game seconds before and after each of them
+  std::string gif_dither = "none";  // .gif: paletteuse's dither (frame_sink.hpp, gif_dithers)
+  int samples = 1;                  // MSAA; 1: none, the shaders antialias (scene_renderer.hpp)
+  double hold_seconds = 1.5;        // video seconds the last frame is held, with the outcome
+  double slowmo = 1;                // game time this many times slower round deaths, first contact
+  double slowmo_seconds = 1.5;      // game seconds before and after each of them
   // The sides' colours are hud.side_colours, the one place the scene, its
   // overlay, the HUD and the cards all take them from.
   std::vector<UnitTypeStyle> types;  // unlisted types: dart for the first, diamond after

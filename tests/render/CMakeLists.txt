@@ -41,9 +41,6 @@ add_executable(web_formats_test web_formats_test.cpp)
 target_link_libraries(web_formats_test PRIVATE micro3d_render_output micro3d_video_probe
                       micro3d_sink_test_frames GTest::gtest_main)
 gtest_discover_tests(web_formats_test DISCOVERY_TIMEOUT 60)
-add_executable(gif_palette_test gif_palette_test.cpp)
-target_link_libraries(gif_palette_test PRIVATE micro3d_render_output GTest::gtest_main)
-gtest_discover_tests(gif_palette_test DISCOVERY_TIMEOUT 60)
 # micro3d-render's formats end to end, and played in headless Chromium.
 add_executable(render_web_formats_test render_web_formats_test.cpp)
 target_link_libraries(render_web_formats_test PRIVATE micro3d_render micro3d_video_probe

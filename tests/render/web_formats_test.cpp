@@ -161,9 +161,10 @@ TEST_F(WebFormatsTest, GifHasOnePaletteForTheClipAndDecodesBack) {
     ASSERT_TRUE(decode_frame_rgb(out, index, w, h, rgb)) << "frame " << index;
     ASSERT_EQ(w, 240);
     ASSERT_EQ(h, 160);
-    // 255 colours for gradients in all three channels, a hard case: FFmpeg's
-    // palettegen + paletteuse make 24.7 dB of these 20 frames on average
-    // (21.7 at worst), this sink 24.8 (21.9).
+    // 255 colours for gradients in all three channels, a hard case: the
+    // sink (palettegen, paletteuse without dither) makes 28.4 dB of these 20
+    // frames on average (27.4 at worst); paletteuse's default dither made
+    // 24.7 (21.7), micro3d's former hand-written median cut 24.8 (21.9).
     EXPECT_GT(psnr_rgb(rgb, to_rgb(synthetic_frame(w, h, index))), 24.0) << "frame " << index;
   }
 }
