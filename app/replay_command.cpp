@@ -70,6 +70,7 @@ nlohmann::json behaviour_json(const replay::SideBehaviour& b) {
           {"contact_share", b.contact_share},
           {"outranging_share", b.outranging_share},
           {"shots_moving_away", b.shots_moving_away},
+          {"shots_moving_across", b.shots_moving_across},
           {"nearest_over_own_range", b.nearest_over_own_range},
           {"nearest_over_enemy_range", b.nearest_over_enemy_range},
           {"retreat_share", b.retreat_share},

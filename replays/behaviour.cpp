@@ -32,6 +32,13 @@ constexpr int kMinContactTicks = 20;  // unit-ticks; 2 s of one unit at dt = 0.1
 constexpr double kKiteAwayShare = 0.5;
 constexpr double kKiteOutrangingShare = 0.5;
 
+// Standing off: a side that fights and, in contact, can hit without being
+// hit nine times in ten, yet fires most shots without backing off (not
+// kiting): it holds a firing position out of the enemy's reach, which needs
+// no retreat when the enemy's reach is far shorter than its own. What the
+// evolved members labelled none did (docs/BEHAVIOUR.md, "Standing off").
+constexpr double kStandoffOutrangingShare = 0.9;
+
 // Englobing: a hemisphere shell of attackers has a balance of 0.5 (its mean
 // direction has length 1/2), so above it the victim is more than half
 // enclosed. The 3D term rules out a pincer or a ring in one plane, which
@@ -97,7 +104,7 @@ struct SideSums {
   double possible_shots = 0;
   double own_sum = 0, enemy_sum = 0;
   int own_n = 0, enemy_n = 0;
-  int away_shots = 0, geometry_shots = 0;
+  int away_shots = 0, across_shots = 0, geometry_shots = 0;
   int surround_n = 0;
   double surround_sum = 0, surround_3d_sum = 0;
   int spread_n = 0;
@@ -107,6 +114,18 @@ struct SideSums {
 bool moving_away(double vx, double vy, double vz, double ax, double ay, double az, double dist,
                  double threshold) {
   return dist > 0 && (vx * ax + vy * ay + vz * az) / dist > threshold;
+}
+
+// Across the line from the point to the unit: the velocity's part
+// perpendicular to it is faster than its part along it (either way) and than
+// `threshold`, the moving-away speed: a unit circling its target, or
+// sweeping past it, rather than closing or backing off.
+bool moving_across(double vx, double vy, double vz, double ax, double ay, double az, double dist,
+                   double threshold) {
+  if (dist <= 0) return false;
+  const double along = (vx * ax + vy * ay + vz * az) / dist;
+  const double across2 = std::max(0.0, vx * vx + vy * vy + vz * vz - along * along);
+  return across2 > along * along && across2 > threshold * threshold;
 }
 
 // Per-frame scratch, sized once for the replay's units.
@@ -298,6 +317,9 @@ class BehaviourPass {
       if (moving_away(before->vx[a], before->vy[a], before->vz[a], ax, ay, az, d,
                       unit_[a].away_speed))
         ++sums_[side].away_shots;
+      if (moving_across(before->vx[a], before->vy[a], before->vz[a], ax, ay, az, d,
+                        unit_[a].away_speed))
+        ++sums_[side].across_shots;
     }
   }
 
@@ -313,6 +335,7 @@ class BehaviourPass {
     b.contact_share = ratio(s.contact, s.unit_ticks);
     b.outranging_share = ratio(s.outranging, s.contact);
     b.shots_moving_away = ratio(s.away_shots, s.geometry_shots);
+    b.shots_moving_across = ratio(s.across_shots, s.geometry_shots);
     b.nearest_over_own_range = ratio(s.own_sum, s.own_n);
     b.nearest_over_enemy_range = ratio(s.enemy_sum, s.enemy_n);
     b.retreat_share = ratio(s.retreat, s.unit_ticks);
@@ -331,6 +354,9 @@ class BehaviourPass {
     if (b.surround_samples >= kMinSurroundSamples && b.surround >= kEnglobeSurround &&
         b.surround_3d >= kEnglobe3d)
       b.labels.push_back("englobing");
+    if (fights && b.shots >= kMinShots && s.contact >= kMinContactTicks &&
+        b.shots_moving_away < kKiteAwayShare && b.outranging_share >= kStandoffOutrangingShare)
+      b.labels.push_back("standoff");
     if (!fights && b.unit_ticks >= kMinUnitTicks && b.retreat_share >= kFleeRetreatShare)
       b.labels.push_back("fleeing");
     if (s.spread_n >= kMinSpreadFrames && b.spread_ratio >= kDisperseRatio)

@@ -25,7 +25,10 @@ struct SideBehaviour {
   double contact_share = 0;
   // of the contact unit-ticks: an enemy inside own range and no enemy with the unit in its range
   double outranging_share = 0;
-  double shots_moving_away = 0;         // shots fired while moving away from the target
+  double shots_moving_away = 0;  // shots fired while moving away from the target
+  // shots fired while moving across the line to the target: more speed
+  // across it than along it, and not slower than the moving-away threshold
+  double shots_moving_across = 0;
   double nearest_over_own_range = 0;    // mean distance to the nearest enemy / own weapon range
   double nearest_over_enemy_range = 0;  // ... / that enemy's weapon range
   // unit-ticks moving away from the nearest enemy with no enemy inside own range

@@ -104,8 +104,8 @@ class ReplayBuilder {
 
 void expect_finite(const SideBehaviour& b) {
   for (double v : {b.fire_rate, b.contact_share, b.outranging_share, b.shots_moving_away,
-                   b.nearest_over_own_range, b.nearest_over_enemy_range, b.retreat_share,
-                   b.surround, b.surround_3d, b.spread_start, b.spread_ratio})
+                   b.shots_moving_across, b.nearest_over_own_range, b.nearest_over_enemy_range,
+                   b.retreat_share, b.surround, b.surround_3d, b.spread_start, b.spread_ratio})
     EXPECT_TRUE(std::isfinite(v));
 }
 
@@ -205,7 +205,49 @@ TEST(Behaviour, OutrangingFromAStandstillIsNotKiting) {
   const SideBehaviour v = analyse_behaviour(b.build(201)).sides[0];
   EXPECT_NEAR(v.outranging_share, 1, kTol);
   EXPECT_NEAR(v.shots_moving_away, 0, kTol);
-  EXPECT_EQ(v.label, "none");
+  EXPECT_NEAR(v.shots_moving_across, 0, kTol);
+  // Fighting from out of reach without backing off: standing off.
+  EXPECT_EQ(v.labels, Labels{"standoff"});
+}
+
+// Three vultures circling their zealots at 240 (inside the vulture's 256,
+// outside the zealot's 224), 40 units/s round, firing whenever ready: every
+// shot is fired moving across the line to the target, none backing off.
+ReplayBuilder circling_duels(double radius, int shot_every) {
+  ReplayBuilder b;
+  for (int k = 0; k < 3; ++k)
+    b.add(kVulture, 0, [=](int t) {
+      const double w = 40 / radius, a = w * t * kDt;
+      return UnitState{{radius * std::cos(a), 2000.0 * k + radius * std::sin(a), 500},
+                       {-40 * std::sin(a), 40 * std::cos(a), 0},
+                       true};
+    });
+  for (int k = 0; k < 3; ++k) b.add(kZealot, 1, linear({0, 2000.0 * k, 500}));
+  for (int k = 0; k < 3; ++k) b.shoot(k, 3 + k, 1, shot_every, 200);
+  return b;
+}
+
+TEST(Behaviour, CirclingOutOfReachIsStandingOffNotKiting) {
+  const SideBehaviour v = analyse_behaviour(circling_duels(240, 11).build(201)).sides[0];
+  EXPECT_NEAR(v.shots_moving_away, 0, kTol);
+  EXPECT_NEAR(v.shots_moving_across, 1, kTol);
+  EXPECT_NEAR(v.outranging_share, 1, kTol);
+  EXPECT_EQ(v.labels, Labels{"standoff"});
+}
+
+TEST(Behaviour, StandingOffNeedsToBeOutOfReachAndToFight) {
+  // Circling at 200: inside the zealots' 224, every shot traded.
+  const SideBehaviour near = analyse_behaviour(circling_duels(200, 11).build(201)).sides[0];
+  EXPECT_NEAR(near.outranging_share, 0, kTol);
+  EXPECT_EQ(near.label, "none");
+  // Out of reach, but two shots a vulture: too few to call it a tactic.
+  const SideBehaviour few = analyse_behaviour(circling_duels(240, 100).build(201)).sides[0];
+  EXPECT_EQ(few.shots, 6);
+  EXPECT_NEAR(few.outranging_share, 1, kTol);
+  EXPECT_EQ(few.label, "none");
+  // Kiting (out of reach, backing off as it fires) is kiting alone.
+  const SideBehaviour kite = analyse_behaviour(kiting_duels().build(201)).sides[0];
+  EXPECT_EQ(kite.labels, Labels{"kiting"});
 }
 
 TEST(Behaviour, DeadUnitsAreIgnored) {
