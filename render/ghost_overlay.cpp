@@ -63,6 +63,8 @@ void copy_unit(const replay::Frame& src, int from, replay::Frame& dst, int to) {
 GhostOverlay ghost_overlay(replay::Replay first, const std::string& first_name,
                            const replay::Replay& second, const std::string& second_name) {
   check_same_setup(first.meta, first_name, second.meta, second_name);
+  if (first.frames.empty() || second.frames.empty())
+    refuse(first_name, second_name, "a replay has no frames");
   const int side = member_side(first.meta);
   GhostOverlay out;
   out.ghost_title = second.meta.member.present ? member_title(second.meta.member)
@@ -89,6 +91,7 @@ GhostOverlay ghost_overlay(replay::Replay first, const std::string& first_name,
   // As long as the longer: a skirmish that ended holds its last state.
   const std::size_t host_frames = m.frames.size();
   const std::size_t frames = std::max(host_frames, second.frames.size());
+  m.frames.reserve(frames);  // the copies below are of its own last frame
   for (std::size_t t = host_frames; t < frames; ++t) {
     m.frames.push_back(m.frames[host_frames - 1]);
     m.frames.back().tick = static_cast<int>(t);

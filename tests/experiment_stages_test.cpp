@@ -169,15 +169,22 @@ TEST_F(QuickExperiment, VideosShowEachMembersLiveliestReplay) {
     const double action = m.result.damage_done + (1 - m.result.survival);
     if (!best.count(key) || action > best[key].first) best[key] = {action, e.scenario_label};
   }
-  for (const auto& [key, chosen] : best)
+  // Each member video with its path figure beside it (micro3d-render paths).
+  for (const auto& [key, chosen] : best) {
     EXPECT_TRUE(fs::exists(d() / "videos" / (key + "-" + chosen.second + ".mp4"))) << key;
-  int videos = 0;
+    EXPECT_TRUE(fs::exists(d() / "videos" / (key + "-" + chosen.second + "-paths.svg"))) << key;
+  }
+  int videos = 0, figures = 0;
   for (const auto& f : fs::directory_iterator(d() / "videos")) {
-    EXPECT_EQ(f.path().extension(), ".mp4") << f.path();  // no temporary left behind
+    const std::string name = f.path().filename().string();
+    const bool figure = name.ends_with("-paths.svg");
+    // No temporary left behind: videos and their figures only.
+    EXPECT_TRUE(figure || f.path().extension() == ".mp4") << f.path();
     EXPECT_GT(f.file_size(), 1000u) << f.path();
-    ++videos;
+    ++(figure ? figures : videos);
   }
   EXPECT_EQ(videos, static_cast<int>(members()) + 2);  // the members, compare-plast, reel
+  EXPECT_EQ(figures, static_cast<int>(members()));
   EXPECT_TRUE(fs::exists(d() / "videos" / "compare-plast.mp4"));
   EXPECT_EQ(replay::read_replay_index((d() / "replays" / "reel.json").string()).replays.size(),
             members());
