@@ -5,14 +5,15 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(LIBAV REQUIRED IMPORTED_TARGET libavcodec libavformat libavutil libswscale)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(LIBAVFILTER REQUIRED IMPORTED_TARGET libavfilter)
 
-# Frame sinks: MP4, WebM, WebP, GIF (libavcodec; GIF's palette by hand), PNG
-# (cairo), raw; the encoding thread.
-add_library(micro3d_render_output STATIC gif_palette.cpp gif_sink.cpp libav_encoder.cpp
+# Frame sinks: MP4, WebM, WebP, GIF (libavcodec; GIF's palette by libavfilter's
+# palettegen and paletteuse), PNG (cairo), raw; the encoding thread.
+add_library(micro3d_render_output STATIC gif_sink.cpp libav_encoder.cpp
   png_sinks.cpp raw_sink.cpp threaded_sink.cpp video_format.cpp video_sinks.cpp)
 target_include_directories(micro3d_render_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_render_output PUBLIC micro3d_base PkgConfig::CAIRO Threads::Threads
-                      PRIVATE PkgConfig::LIBAV)
+                      PRIVATE PkgConfig::LIBAV PkgConfig::LIBAVFILTER)
 
 # The 2D layer (cairo): HUD, tile labels, cards, and the text fitting they share.
 add_library(micro3d_render_hud STATIC hud.cpp text_fit.cpp)
@@ -22,7 +23,7 @@ target_link_libraries(micro3d_render_hud PUBLIC PkgConfig::CAIRO)
 # The 3D scene (OpenGL 3.3 core through OSMesa or EGL), playback, cameras,
 # the style file (base's strict YAML reader) and the jobs; and the executable.
 add_library(micro3d_render STATIC camera.cpp camera_log.cpp camera_path.cpp compositor.cpp director.cpp
-  gl_context.cpp heap_tuning.cpp jobs.cpp
+  ghost_overlay.cpp gl_context.cpp heap_tuning.cpp jobs.cpp
   meshes.cpp overlay.cpp overview.cpp paths.cpp playback.cpp progress.cpp scene_renderer.cpp style.cpp wide_lines.cpp)
 target_include_directories(micro3d_render PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_render PUBLIC micro3d_replays micro3d_render_hud micro3d_render_output

@@ -97,25 +97,45 @@ static std::vector<CoverRect> covered_parts(const RenderStyle& style, const HudS
   return out;
 }
 
-std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style, double aspect,
-                                int tile_height) {
-  auto clip = std::make_unique<Clip>();
-  clip->replay = std::move(replay);
-  clip->playback = std::make_unique<Playback>(clip->replay, style);
-  clip->times =
-      frame_times(*clip->playback, style.fps, style.speed, {style.slowmo, style.slowmo_seconds});
-  clip->frames = static_cast<int>(clip->times.size());
-  clip->hold = static_cast<int>(std::lround(style.hold_seconds * style.fps));
+namespace {
+
+// The clip's playback (with `ghosts`), frame times and cameras.
+void prepare_clip(Clip& clip, const RenderStyle& style, double aspect, int tile_height,
+                  GhostUnits ghosts) {
+  clip.playback = std::make_unique<Playback>(clip.replay, style, std::move(ghosts));
+  clip.times =
+      frame_times(*clip.playback, style.fps, style.speed, {style.slowmo, style.slowmo_seconds});
+  clip.frames = static_cast<int>(clip.times.size());
+  clip.hold = static_cast<int>(std::lround(style.hold_seconds * style.fps));
   CameraStyle camera = style.camera;
   if (!style.show_hud) camera.director.bottom_clearance = 0;  // no footer
   // The panel's size is the clip's (a mixed side's legend rows make it taller).
   camera.director.covered =
-      covered_parts(style, clip->playback->hud_at(0), aspect,
+      covered_parts(style, clip.playback->hud_at(0), aspect,
                     tile_height > 0 ? tile_height : std::max(16, style.height), tile_height > 0);
-  clip->camera =
-      std::make_unique<CameraPath>(camera, *clip->playback, style.fps, clip->times, aspect);
+  clip.camera = std::make_unique<CameraPath>(camera, *clip.playback, style.fps, clip.times, aspect);
   if (shows_inset(style))
-    clip->inset = overview_camera(*clip->playback, style.inset, style.camera.fov_degrees, aspect);
+    clip.inset = overview_camera(*clip.playback, style.inset, style.camera.fov_degrees, aspect);
+}
+
+}  // namespace
+
+std::unique_ptr<Clip> make_clip(replay::Replay replay, const RenderStyle& style, double aspect,
+                                int tile_height) {
+  auto clip = std::make_unique<Clip>();
+  clip->replay = std::move(replay);
+  prepare_clip(*clip, style, aspect, tile_height, {});
+  return clip;
+}
+
+std::unique_ptr<Clip> make_ghost_clip(GhostOverlay overlay, const RenderStyle& style,
+                                      double aspect) {
+  auto clip = std::make_unique<Clip>();
+  clip->replay = std::move(overlay.merged);
+  clip->host = std::make_unique<replay::Replay>(std::move(overlay.host));
+  prepare_clip(*clip, style, aspect, 0,
+               {clip->host.get(), overlay.ghost_first, overlay.ghost_count, style.ghost_alpha,
+                std::move(overlay.ghost_title)});
   return clip;
 }
 
@@ -183,6 +203,7 @@ static void split_scene(const SceneFrame& all, const Framing& framing,
       if (framing.unit_view[i] != v) continue;
       f.units.push_back(all.units[i]);
       f.trails[n].side = all.trails[i].side;
+      f.trails[n].alpha = all.trails[i].alpha;
       f.trails[n].points.assign(all.trails[i].points.begin(), all.trails[i].points.end());
       ++n;
     }

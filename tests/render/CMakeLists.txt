@@ -41,9 +41,6 @@ add_executable(web_formats_test web_formats_test.cpp)
 target_link_libraries(web_formats_test PRIVATE micro3d_render_output micro3d_video_probe
                       micro3d_sink_test_frames GTest::gtest_main)
 gtest_discover_tests(web_formats_test DISCOVERY_TIMEOUT 60)
-add_executable(gif_palette_test gif_palette_test.cpp)
-target_link_libraries(gif_palette_test PRIVATE micro3d_render_output GTest::gtest_main)
-gtest_discover_tests(gif_palette_test DISCOVERY_TIMEOUT 60)
 # micro3d-render's formats end to end, and played in headless Chromium.
 add_executable(render_web_formats_test render_web_formats_test.cpp)
 target_link_libraries(render_web_formats_test PRIVATE micro3d_render micro3d_video_probe
@@ -75,3 +72,17 @@ target_compile_definitions(render_paths_test PRIVATE
   MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>" MICRO3D_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
 add_dependencies(render_paths_test micro3d-render)
 gtest_discover_tests(render_paths_test DISCOVERY_TIMEOUT 60)
+# What Playback gives the HUD: the member's role in words.
+add_executable(playback_hud_test playback_hud_test.cpp)
+target_link_libraries(playback_hud_test PRIVATE micro3d_render micro3d_two_unit_replay
+                      GTest::gtest_main)
+target_compile_definitions(playback_hud_test PRIVATE MICRO3D_TEST_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
+gtest_discover_tests(playback_hud_test DISCOVERY_TIMEOUT 60)
+# compare --overlay: the ghost comparison (issue 25).
+add_executable(ghost_overlay_test ghost_overlay_test.cpp)
+target_link_libraries(ghost_overlay_test PRIVATE micro3d_render micro3d_two_unit_replay
+                      micro3d_test_support GTest::gtest_main)
+target_compile_definitions(ghost_overlay_test PRIVATE
+  MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>")
+add_dependencies(ghost_overlay_test micro3d-render)
+gtest_discover_tests(ghost_overlay_test DISCOVERY_TIMEOUT 60)
