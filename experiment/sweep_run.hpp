@@ -25,7 +25,8 @@ struct SweepOptions {
   // fidelity design's cells on random chromosomes alone). Part of the
   // sweep's identity: a directory holds one.
   std::optional<SweepPipeline> pipeline;
-  std::string scale;  // the cells' scale instead of the design's (empty: the design's); identity too
+  std::string
+      scale;  // the cells' scale instead of the design's (empty: the design's); identity too
   int threads = 0;
   bool quiet = false;    // no progress at all
   bool verbose = false;  // the cells' experiments' own progress too
