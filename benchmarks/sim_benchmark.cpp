@@ -127,6 +127,32 @@ void BM_FieldsOnlyTick(benchmark::State& state) {
 }
 BENCHMARK(BM_FieldsOnlyTick);
 
+// The friend pair loop alone on one block of n units (a zealot clump of the
+// random scenario's size) under a random chromosome's friend law: nanoseconds
+// per pair, the figure the sqrt and division per pair bound from below.
+void BM_FriendPairs(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  Rng rng(derive_seed(5, 7));
+  auto uniform = [&] { return static_cast<double>(rng.next() >> 11) * 0x1.0p-53; };
+  FieldBlock block;
+  block.reserve(n);
+  for (int k = 0; k < n; ++k)
+    block.push(k, 5000 + 1000 * uniform(), 5000 + 1000 * uniform(), 500 + 400 * uniform(),
+               uniform(), uniform());
+  const ControllerParams own = random_chromosome(11);
+  block.seal(own);
+  const PairLaw law{own.fields[kFriendDistanceAttract], own.fields[kFriendDistanceRepel]};
+  std::uint64_t pairs = 0;
+  for (auto _ : state) {
+    accumulate_friend_pairs(block, law);
+    benchmark::DoNotOptimize(block.fx.data());
+    pairs += static_cast<std::uint64_t>(n) * (n - 1) / 2;
+  }
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(pairs), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FriendPairs)->Arg(30)->Arg(100)->Arg(300);
+
 // Movement alone: 33 units (a vulture, then zealots, alternately) steered by
 // fields that swing by up to 90 degrees a tick, so that some units snap to
 // the field and others turn at the limit, as in a skirmish's melee; the
