@@ -1,6 +1,7 @@
 // NSGA-II's own work per generation (sorting, crowding, selection, variation;
-// the problem is nearly free) at large populations, and evaluations per
-// second of the paper's problem on all cores.
+// the problem is nearly free) at large populations, evaluations per second
+// of the paper's problem on all cores, and skirmishes per second against the
+// population size (issue 19).
 // Run: build/benchmarks/nsga2_benchmark
 #include <benchmark/benchmark.h>
 
@@ -42,7 +43,7 @@ void BM_Nsga2GenerationOwnWork(benchmark::State& state) {
       benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_Nsga2GenerationOwnWork)
-    ->ArgsProduct({{50, 1000, 10000}, {0, 1}})
+    ->ArgsProduct({{50, 100, 1000, 10000}, {0, 1}})
     ->ArgNames({"population", "cache"})
     ->Unit(benchmark::kMillisecond);
 
@@ -68,6 +69,39 @@ void BM_PaperEvaluations(benchmark::State& state) {
 BENCHMARK(BM_PaperEvaluations)
     ->Arg(1)
     ->Arg(default_thread_count())
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Issue 19: skirmishes per second against the population, on one thread and
+// two. Each evaluate() call starts its threads and ends when its last
+// skirmish does, so a small population pays the start-up and the tail (one
+// long skirmish left on one thread). The genomes are drawn once, from one
+// stream, so population P's genomes are the first P of the largest; every
+// iteration plays the same 3 P skirmishes (the paper's three training
+// scenarios against the baseline zealots, 3000-tick limit, generation 0's
+// placements).
+void BM_EvaluateByPopulation(benchmark::State& state) {
+  const int population = static_cast<int>(state.range(0));
+  const SimConfig sim = load_sim_config(MICRO3D_CONFIG_DIR);
+  const ExperimentSpec e = load_experiment(MICRO3D_CONFIG_DIR "/experiments/paper-vultures.yaml");
+  MicroProblem problem(make_problem_spec(sim, e, 1, static_cast<int>(state.range(1))));
+  Rng rng(5);
+  std::vector<Genome> genomes(population, Genome(problem.genome_bits()));
+  for (auto& g : genomes)
+    for (auto& bit : g) bit = static_cast<std::uint8_t>(rng.next() >> 63);
+  std::vector<double> out(2 * genomes.size());
+  std::uint64_t skirmishes = 0;
+  for (auto _ : state) {
+    problem.evaluate(genomes, 0, out);
+    benchmark::DoNotOptimize(out.data());
+    skirmishes += genomes.size() * problem.spec().scenarios.size();
+  }
+  state.counters["skirmishes_per_s"] =
+      benchmark::Counter(static_cast<double>(skirmishes), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_EvaluateByPopulation)
+    ->ArgsProduct({{10, 50, 200, 1000}, {1, 2}})
+    ->ArgNames({"population", "threads"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -103,6 +103,63 @@ BENCHMARK_CAPTURE(BM_PaperWordsRandomChromosomes, zealot_cloud, "zealot-cloud")
 BENCHMARK_CAPTURE(BM_PaperWordsRandomChromosomes, vulture_cloud, "vulture-cloud")
     ->Unit(benchmark::kMillisecond);
 
+// Issue 19, the cost as the work grows: training scenario 1 (clump-vs-clump,
+// as shipped in configs/scenarios.yaml) with its two counts multiplied (3 v 30,
+// 10 v 100, 30 v 300), centres and radii unchanged, so the first contact is
+// at the same place and time and only the crowd grows. Random chromosomes
+// against the baseline, whole skirmishes (up to the shipped 3000-tick limit),
+// the same seeds 1..range(1) at every size. A tick with n living units visits
+// n (n - 1) / 2 unordered pairs (friends of each side and enemies, each pair
+// once for both directions); the pair counter sums that over the ticks.
+void BM_SkirmishScaling(benchmark::State& state) {
+  const SimConfig& c = config();
+  const int vultures = static_cast<int>(state.range(0));
+  const auto seeds = static_cast<std::uint64_t>(state.range(1));
+  ScenarioSpec scenario = find_scenario(c, "clump-vs-clump");
+  for (GroupSpec& g : scenario.groups) g.count = g.side == kPlayer ? vultures : 10 * vultures;
+  SkirmishModel model;
+  model.world = c.world;
+  model.types = c.units;
+  model.controllers[kOpponent] = c.baseline;
+  std::uint64_t unit_ticks = 0, pairs = 0, ticks = 0, skirmishes = 0;
+  for (auto _ : state) {
+    for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+      model.controllers[kPlayer] = random_chromosome(seed);
+      const std::vector<UnitPlacement> units = place_units(scenario, seed);
+      Skirmish skirmish(model, units);
+      while (!skirmish.finished()) {
+        const SkirmishState& s = skirmish.state();
+        const auto n = static_cast<std::uint64_t>(s.alive_count[0] + s.alive_count[1]);
+        unit_ticks += n;
+        pairs += n * (n - 1) / 2;
+        ++ticks;
+        skirmish.step();
+      }
+      benchmark::DoNotOptimize(skirmish.outcome());
+      ++skirmishes;
+    }
+  }
+  const auto rate = [](std::uint64_t v) {
+    return benchmark::Counter(static_cast<double>(v), benchmark::Counter::kIsRate);
+  };
+  state.counters["unit_ticks_per_s"] = rate(unit_ticks);
+  state.counters["pairs_per_s"] = rate(pairs);
+  // Seconds per pair (printed with an SI prefix: "2.5n" is 2.5 ns).
+  state.counters["s_per_pair"] = benchmark::Counter(
+      static_cast<double>(pairs), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["skirmishes_per_s"] = rate(skirmishes);
+  // Per skirmish and per tick (not rates): what the work was.
+  state.counters["ticks_per_skirmish"] =
+      static_cast<double>(ticks) / static_cast<double>(skirmishes);
+  state.counters["living_per_tick"] = static_cast<double>(unit_ticks) / static_cast<double>(ticks);
+}
+BENCHMARK(BM_SkirmishScaling)
+    ->Args({3, 16})
+    ->Args({10, 16})
+    ->Args({30, 16})
+    ->ArgNames({"vultures", "seeds"})
+    ->Unit(benchmark::kMillisecond);
+
 // The pair loop alone: one tick's potential fields with every unit alive and
 // no movement, isolating the kernel from skirmish length.
 void BM_FieldsOnlyTick(benchmark::State& state) {
