@@ -5,6 +5,10 @@
 // Run: build/benchmarks/nsga2_benchmark
 #include <benchmark/benchmark.h>
 
+#include <time.h>
+
+#include <algorithm>
+
 #include "micro/experiment_setup.hpp"
 #include "micro/micro_problem.hpp"
 #include "nsga2/nsga2.hpp"
@@ -80,24 +84,74 @@ BENCHMARK(BM_PaperEvaluations)
 // iteration plays the same 3 P skirmishes (the paper's three training
 // scenarios against the baseline zealots, 3000-tick limit, generation 0's
 // placements).
+//
+// On a machine whose cores are shared, wall-clock time cannot show what two
+// threads gain, so two counters do not depend on the load:
+// - skirmishes_per_cpu_s: skirmishes per second of the whole process's CPU
+//   time (every thread), which falls if threading costs work;
+// - tail_efficiency (threads > 1): each skirmish is timed alone beforehand
+//   (its thread's CPU time) and parallel_for's schedule is replayed on those
+//   times (the next task goes to the first thread free, in task order); the
+//   total work over threads x the replayed finish time, 1 when no thread
+//   waits for the last skirmish.
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The finish time of parallel_for's schedule of `tasks` (durations, in task
+// order) on `threads` threads, over the total work divided by `threads`.
+double tail_efficiency(const std::vector<double>& tasks, int threads) {
+  std::vector<double> free_at(threads, 0.0);
+  double total = 0;
+  for (const double t : tasks) {
+    *std::min_element(free_at.begin(), free_at.end()) += t;
+    total += t;
+  }
+  return total / (threads * *std::max_element(free_at.begin(), free_at.end()));
+}
+
 void BM_EvaluateByPopulation(benchmark::State& state) {
   const int population = static_cast<int>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
   const SimConfig sim = load_sim_config(MICRO3D_CONFIG_DIR);
   const ExperimentSpec e = load_experiment(MICRO3D_CONFIG_DIR "/experiments/paper-vultures.yaml");
-  MicroProblem problem(make_problem_spec(sim, e, 1, static_cast<int>(state.range(1))));
+  MicroProblem problem(make_problem_spec(sim, e, 1, threads));
   Rng rng(5);
   std::vector<Genome> genomes(population, Genome(problem.genome_bits()));
   for (auto& g : genomes)
     for (auto& bit : g) bit = static_cast<std::uint8_t>(rng.next() >> 63);
+  const std::size_t scenarios = problem.spec().scenarios.size();
+  if (threads > 1) {
+    const std::vector<std::vector<UnitPlacement>> placed = problem.placements(0);
+    std::vector<double> durations;
+    for (std::size_t t = 0; t < genomes.size() * scenarios; ++t) {
+      const double start = thread_cpu_seconds();
+      benchmark::DoNotOptimize(problem.play(genomes[t / scenarios], placed[t % scenarios]));
+      durations.push_back(thread_cpu_seconds() - start);
+    }
+    state.counters["tail_efficiency"] = tail_efficiency(durations, threads);
+  }
   std::vector<double> out(2 * genomes.size());
   std::uint64_t skirmishes = 0;
+  double cpu = 0;
   for (auto _ : state) {
+    const double start = process_cpu_seconds();
     problem.evaluate(genomes, 0, out);
+    cpu += process_cpu_seconds() - start;
     benchmark::DoNotOptimize(out.data());
-    skirmishes += genomes.size() * problem.spec().scenarios.size();
+    skirmishes += genomes.size() * scenarios;
   }
   state.counters["skirmishes_per_s"] =
       benchmark::Counter(static_cast<double>(skirmishes), benchmark::Counter::kIsRate);
+  state.counters["skirmishes_per_cpu_s"] = static_cast<double>(skirmishes) / cpu;
 }
 BENCHMARK(BM_EvaluateByPopulation)
     ->ArgsProduct({{10, 50, 200, 1000}, {1, 2}})
