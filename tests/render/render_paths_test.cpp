@@ -102,6 +102,33 @@ TEST(Paths, TheDeathIsMarkedWhereTheUnitDiedInBothViews) {
   EXPECT_LE(fig.top.x + fig.top.w, fig.width);
 }
 
+// A long title (a run's label can be) is set smaller, and shortened with
+// "..." past the smallest size, but never cut at the figure's edge.
+class PathsTitle : public ::testing::TestWithParam<int> {};
+
+TEST_P(PathsTitle, IsNeverCutAtTheEdge) {
+  const RenderStyle s = load_style(kStyle);
+  replay::Replay r = flight();
+  r.meta.sides[0].label = std::string(GetParam(), 'W');
+  const PathsFigure fig = paths_figure(r, s);
+  const Png png(draw_paths(r, s, false));
+  ASSERT_EQ(cairo_surface_status(png.surface), CAIRO_STATUS_SUCCESS);
+  // The title band: ink somewhere along the second line, none in the right
+  // margin (a cut title runs to the figure's last column).
+  const Rgb background = png.at({2, 2});
+  bool ink = false, ink_in_margin = false;
+  for (int y = 50; y < 95; ++y) {
+    for (int x = 0; x < fig.width; ++x) {
+      const bool dark = distance(png.at(Eigen::Vector2d(x + 0.5, y + 0.5)), background) > 0.5;
+      ink = ink || dark;
+      ink_in_margin = ink_in_margin || (dark && x >= fig.width - 50);
+    }
+  }
+  EXPECT_TRUE(ink);
+  EXPECT_FALSE(ink_in_margin);
+}
+INSTANTIATE_TEST_SUITE_P(Lengths, PathsTitle, ::testing::Values(60, 120, 400));
+
 TEST(Paths, TimeIsColourAlongEachLine) {
   const RenderStyle s = load_style(kStyle);
   const replay::Replay r = flight();
