@@ -30,9 +30,11 @@ add_library(micro3d_experiment STATIC
   recording_member.cpp
   recording_run.cpp
   stage.cpp
+  stage_counting.cpp
   stage_evolution.cpp
   stage_experiment.cpp
   stage_fronts.cpp
+  stage_log.cpp
   sweep_config.cpp
   sweep_design.cpp
   sweep_run.cpp

@@ -15,19 +15,13 @@
 #include "experiment/coevolution_videos.hpp"
 #include "experiment/experiment_identity.hpp"
 #include "experiment/gallery_stage.hpp"
+#include "experiment/stage_log.hpp"
 #include "nsga2/parallel.hpp"
 
 namespace micro3d {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Runs the stages not done; returns how many were.
-int run_stages(const std::vector<Stage>& stages) {
-  int done = 0;
-  for (const Stage& s : stages) done += !run_stage(s);
-  return done;
-}
 
 }  // namespace
 
@@ -57,15 +51,17 @@ void run_coevolution_experiment(const CoevolutionExperimentOptions& o) {
   for (const char* sub : {"runs", "experiments", "figures", "replays"})
     fs::create_directories(c.out / sub);
   c.say(scale.name + " scale into " + c.out.string());
-  const int kept = run_stages(coevolution_run_stages(c));
+  StageLog log(c.out, start);
+  const int kept = log.run_all(coevolution_run_stages(c));
   if (kept > 0) c.say(std::to_string(kept) + " runs and files of stage 1 already done");
-  run_stages(progress_stages(c));
-  run_stage(robustness_stage(c));
-  run_stages(coevolution_replay_stages(c));
-  if (!o.no_videos) run_stages(coevolution_video_stages(c));
-  run_stage(coevolution_report_stage(c, start));
-  run_stages(gallery_stages({c.out, o.render, o.video_size, o.no_videos,
-                             [&c](const std::string& line) { c.say(line); }}));
+  log.run_all(progress_stages(c));
+  log.run(robustness_stage(c));
+  log.run_all(coevolution_replay_stages(c));
+  if (!o.no_videos) log.run_all(coevolution_video_stages(c));
+  log.run(coevolution_report_stage(c, start));
+  log.run_all(gallery_stages({c.out, o.render, o.video_size, o.no_videos,
+                              [&c](const std::string& line) { c.say(line); }}));
+  log.say_table([&c](const std::string& line) { c.say(line); });
 }
 
 }  // namespace micro3d

@@ -1,6 +1,7 @@
 #include "experiment/coevolution_progress.hpp"
 
 #include "base/atomic_file.hpp"
+#include "experiment/stage_counting.hpp"
 #include "nsga2/coevolution_measures.hpp"
 #include "report/coevolution_figures.hpp"
 #include "rundir/measures_csv.hpp"
@@ -19,14 +20,14 @@ std::vector<Champion> every_nth(const std::vector<Champion>& all, int every) {
   return kept;
 }
 
-void write_measures(const CoevolutionContext& c, const fs::path& run) {
+void write_measures(const CoevolutionContext& c, const fs::path& run, StageWork& work) {
   c.say("progress measures of " + run.filename().string());
   CoevolutionResult r = read_coevolution_result(c, run);
   const std::vector<Champion> side0 = every_nth(r.stored.champions[0], c.scale.measures_every);
   const std::vector<Champion> side1 = every_nth(r.stored.champions[1], c.scale.measures_every);
   const std::vector<std::string> names = r.game->objective_names();
-  const std::vector<ChampionGame> games =
-      champion_games(*r.game, side0, side1, r.stored.generation);
+  CountedGame game(*r.game, Work::kMeasureSkirmishes, work);
+  const std::vector<ChampionGame> games = champion_games(game, side0, side1, r.stored.generation);
   write_file_atomically((run / "ciao.csv").string(), ciao_csv(games, names));
   write_file_atomically((run / "master_tournament.csv").string(),
                         master_tournament_csv(master_tournament(games), names));
@@ -61,15 +62,18 @@ std::vector<fs::path> measured_runs(const CoevolutionContext& c) {
 std::vector<Stage> progress_stages(const CoevolutionContext& c) {
   std::vector<Stage> stages;
   for (const fs::path& run : measured_runs(c))
-    stages.push_back({"measures " + run.filename().string(),
+    stages.push_back({StageKind::kMeasures,
+                      "measures " + run.filename().string(),
                       {c.settings.file, run / "checkpoint.json", run / "champions.csv"},
                       {run / "ciao.csv", run / "master_tournament.csv"},
-                      [&c, run] { write_measures(c, run); }});
+                      [&c, run](StageWork& work) { write_measures(c, run, work); }});
   for (const fs::path& run : measured_runs(c)) {
     const std::string name = run.filename().string();
-    Stage s{"figures " + name, {run / "ciao.csv", run / "master_tournament.csv"}, {}, [&c, run] {
-              write_figures(c, run);
-            }};
+    Stage s{StageKind::kFigures,
+            "figures " + name,
+            {run / "ciao.csv", run / "master_tournament.csv"},
+            {},
+            [&c, run](StageWork&) { write_figures(c, run); }};
     for (const char* kind : {"ciao-", "master-"})
       for (const char* ext : {".svg", ".png"})
         s.outputs.push_back(c.out / "figures" / (kind + name + ext));

@@ -261,9 +261,11 @@ std::vector<RobustnessSummary> summarise_robustness(const std::vector<Robustness
 
 Stage coevolution_report_stage(const CoevolutionContext& c,
                                std::chrono::steady_clock::time_point start) {
-  Stage s{"report", {c.out / "robustness.csv"}, {c.out / "report.md"}, [&c, start] {
-            write_report(c, start);
-          }};
+  Stage s{StageKind::kReport,
+          "report",
+          {c.out / "robustness.csv"},
+          {c.out / "report.md"},
+          [&c, start](StageWork&) { write_report(c, start); }};
   for (const fs::path& run : measured_runs(c)) {
     s.inputs.push_back(run / "master_tournament.csv");
     s.inputs.push_back(c.out / "figures" / ("ciao-" + run.filename().string() + ".png"));

@@ -6,6 +6,7 @@
 #include "base/csv_table.hpp"
 #include "base/input_error.hpp"
 #include "base/text_formats.hpp"
+#include "experiment/stage_counting.hpp"
 #include "experiment/stage_fronts.hpp"
 #include "micro/evaluation_backend.hpp"
 #include "micro/experiment_setup.hpp"
@@ -55,7 +56,7 @@ ExperimentSpec match_experiment(const CoevolutionSpec& co, int side, const Playe
 }
 
 RobustnessRow score(const CoevolutionContext& c, const CoevolutionSpec& co, std::uint64_t run_seed,
-                    const Match& m, int random_scenarios) {
+                    const Match& m, int random_scenarios, StageWork& work) {
   const ExperimentSpec e = match_experiment(co, m.side, *m.opponent);
   const std::uint64_t seed = random_scenarios > 0 ? c.settings.statistics_seed : run_seed;
   const std::unique_ptr<MicroProblem> scored = make_micro_problem(
@@ -63,7 +64,7 @@ RobustnessRow score(const CoevolutionContext& c, const CoevolutionSpec& co, std:
   MicroProblem& problem = *scored;
   std::vector<double> out(2);
   const std::vector<Genome> genomes{m.evaluated->genome};
-  problem.evaluate(genomes, 0, out);
+  evaluate_counted(problem, genomes, 0, out, Work::kRobustnessSkirmishes, work);
   RobustnessRow r;
   r.group = m.group;
   r.evaluated = m.evaluated->name;
@@ -91,7 +92,7 @@ Player one_sided(const fs::path& run, const std::string& what) {
           ControllerOrigin::kOneSided, m.genome};
 }
 
-void write_robustness(const CoevolutionContext& c) {
+void write_robustness(const CoevolutionContext& c, StageWork& work) {
   c.say("robustness table");
   const Player baseline_v{"baseline FVultures", ControllerOrigin::kBaseline, {}};
   const Player baseline_z{"baseline FZealots", ControllerOrigin::kBaseline, {}};
@@ -102,8 +103,8 @@ void write_robustness(const CoevolutionContext& c) {
   std::vector<RobustnessRow> rows;
   const int n = c.scale.random_scenarios;
   auto both = [&](const CoevolutionSpec& co, std::uint64_t seed, const Match& m) {
-    rows.push_back(score(c, co, seed, m, 0));
-    rows.push_back(score(c, co, seed, m, n));
+    rows.push_back(score(c, co, seed, m, 0, work));
+    rows.push_back(score(c, co, seed, m, n, work));
   };
   const std::string vz = "vultures-zealots";
   // The one-sided references against their training opponents and each other.
@@ -141,7 +142,7 @@ void write_robustness(const CoevolutionContext& c) {
                                                {mx, &co_p, 0, &co_o, true},
                                                {mx, &co_o, 1, &baseline_mix, false},
                                                {mx, &co_o, 1, &one_mix, false}})
-    rows.push_back(score(c, m.spec, m.seed, match, 0));
+    rows.push_back(score(c, m.spec, m.seed, match, 0, work));
   write_file_atomically((c.out / "robustness.csv").string(), robustness_csv(rows));
 }
 
@@ -202,8 +203,11 @@ std::vector<RobustnessRow> read_robustness_csv(const std::string& path) {
 }
 
 Stage robustness_stage(const CoevolutionContext& c) {
-  Stage s{
-      "robustness", {c.settings.file}, {c.out / "robustness.csv"}, [&c] { write_robustness(c); }};
+  Stage s{StageKind::kRobustness,
+          "robustness",
+          {c.settings.file},
+          {c.out / "robustness.csv"},
+          [&c](StageWork& work) { write_robustness(c, work); }};
   for (int seed = 1; seed <= c.scale.seeds; ++seed)
     s.inputs.push_back(c.coevolution_run(seed) / "checkpoint.json");
   s.inputs.push_back(c.mixed_run() / "checkpoint.json");

@@ -2,6 +2,7 @@
 
 #include "base/atomic_file.hpp"
 #include "base/input_error.hpp"
+#include "experiment/stage_counting.hpp"
 #include "experiment/stage_evolution.hpp"
 #include "experiment/stage_experiment.hpp"
 #include "experiment/stage_fronts.hpp"
@@ -21,7 +22,7 @@ namespace fs = std::filesystem;
 // As `micro3d coevolve --config FILE --out DIR --seed SEED`, continuing from
 // the checkpoint when there is one.
 void coevolve_run(const CoevolutionContext& c, const CoevolutionSpec& spec, std::uint64_t seed,
-                  const fs::path& dir) {
+                  const fs::path& dir, StageWork& work) {
   c.say("co-evolution " + dir.filename().string());
   const MicroGameSpec game_spec = make_game_spec(c.sim, spec, seed, c.threads);
   const std::unique_ptr<MicroGame> game = make_micro_game(c.sim, game_spec);
@@ -35,7 +36,8 @@ void coevolve_run(const CoevolutionContext& c, const CoevolutionSpec& spec, std:
   s.seed = seed;
   s.progress = !c.o.quiet;
   fs::create_directories(dir);
-  if (run_coevolution(*game, s) == RunResult::kInterrupted)
+  CountedGame counted(*game, Work::kCoevolutionSkirmishes, work);
+  if (run_coevolution(counted, s) == RunResult::kInterrupted)
     throw RunInterrupted(dir.string() + ": interrupted; run the same command again to continue");
 }
 
@@ -45,11 +47,12 @@ void coevolve_run(const CoevolutionContext& c, const CoevolutionSpec& spec, std:
 Stage coevolution_stage(const CoevolutionContext& c, const CoevolutionSpec& spec, int seed,
                         const fs::path& dir) {
   const int last = spec.generations - 1;
-  return {"co-evolution " + dir.filename().string(),
+  return {StageKind::kCoevolution,
+          "co-evolution " + dir.filename().string(),
           {spec.file, dir / "player" / generation_file_name(last),
            dir / "opponent" / generation_file_name(last)},
           {dir / "champions.csv", dir / "checkpoint.json"},
-          [&c, &spec, seed, dir] { coevolve_run(c, spec, seed, dir); }};
+          [&c, &spec, seed, dir](StageWork& work) { coevolve_run(c, spec, seed, dir, work); }};
 }
 
 Stage evolution_run_stage(const CoevolutionContext& c, const fs::path& experiment_file,
@@ -62,7 +65,11 @@ Stage evolution_run_stage(const CoevolutionContext& c, const fs::path& experimen
 // limit and GA settings (the paper's chain, its second step).
 Stage zealots_experiment_stage(const CoevolutionContext& c) {
   const fs::path front = c.vulture_run() / "front.csv";
-  return {"experiments/zealots.yaml", {front}, {c.zealots_experiment()}, [&c, front] {
+  return {StageKind::kFiles,
+          "experiments/zealots.yaml",
+          {front},
+          {c.zealots_experiment()},
+          [&c, front](StageWork&) {
             const std::string name = "runs/vultures-seed-01/front.csv";
             const Individual m = front_member(read_front(front), name, "most-damage-done");
             write_file_atomically(

@@ -101,7 +101,7 @@ std::string title(const CoevolutionContext& c, const std::string& what) {
   return "micro3d co-evolution: " + what + " (" + c.scale.name + " scale, seed 1)";
 }
 
-void record_arms_race(const CoevolutionContext& c) {
+void record_arms_race(const CoevolutionContext& c, StageWork& work) {
   const CoevolutionResult r = read_coevolution_result(c, c.coevolution_run(1));
   const int k = reel_scenario_index(c, r.spec);
   const fs::path dir = c.out / "replays" / "arms-race";
@@ -116,6 +116,7 @@ void record_arms_race(const CoevolutionContext& c) {
     record_champion(c, r, p, "generation " + std::to_string(g) + " champion vs id " + id_text(o),
                     chromosome_source(bits_to_string(o.member.genome), champion_label(o)), k,
                     dir / name);
+    ++work[Work::kReplaySkirmishes];
     index.replays.push_back({name, 0, r.spec.scenarios[k]});
   }
   replay::write_replay_index((dir / "index.json").string(), index);
@@ -128,7 +129,8 @@ struct Versus {
   ControllerSource opponent;
 };
 void record_versus(const CoevolutionContext& c, const CoevolutionResult& r, int k,
-                   const fs::path& dir, const std::string& what, const std::vector<Versus>& all) {
+                   const fs::path& dir, const std::string& what, const std::vector<Versus>& all,
+                   StageWork& work) {
   fs::create_directories(dir);
   const Champion& p = r.final_champion(0);
   replay::ReplayIndex index;
@@ -136,6 +138,7 @@ void record_versus(const CoevolutionContext& c, const CoevolutionResult& r, int 
   for (const Versus& v : all) {
     const std::string name = v.file + "_id" + id_text(p) + "_" + r.spec.scenarios[k] + ".m3r";
     record_champion(c, r, p, v.role, v.opponent, k, dir / name);
+    ++work[Work::kReplaySkirmishes];
     index.replays.push_back({name, 0, r.spec.scenarios[k]});
   }
   replay::write_replay_index((dir / "index.json").string(), index);
@@ -146,7 +149,7 @@ Individual most_damage_member(const fs::path& run) {
                       "runs/" + run.filename().string() + "/front.csv", "most-damage-done");
 }
 
-void record_final(const CoevolutionContext& c) {
+void record_final(const CoevolutionContext& c, StageWork& work) {
   const CoevolutionResult r = read_coevolution_result(c, c.coevolution_run(1));
   const Champion& o = r.final_champion(1);
   const Individual one_z = most_damage_member(c.zealot_run());
@@ -159,14 +162,15 @@ void record_final(const CoevolutionContext& c) {
         chromosome_source(bits_to_string(one_z.genome),
                           "one-sided " + member_label(one_z, c.zealot_run() / "front.csv"))},
        {"vs-coevolved-zealots", "final champion vs co-evolved FZealot champion id " + id_text(o),
-        chromosome_source(bits_to_string(o.member.genome), champion_label(o))}});
+        chromosome_source(bits_to_string(o.member.genome), champion_label(o))}},
+      work);
 }
 
 // The mixed run's final player champion against the baseline mix, the
 // one-sided mixed member (driving the opponent's side, of the same
 // composition) and the final opponent champion, on the mixed run's first
 // training scenario.
-void record_mixed_final(const CoevolutionContext& c) {
+void record_mixed_final(const CoevolutionContext& c, StageWork& work) {
   const CoevolutionResult r = read_coevolution_result(c, c.mixed_run());
   const Champion& o = r.final_champion(1);
   const Individual one = most_damage_member(c.mixed_reference_run());
@@ -178,7 +182,8 @@ void record_mixed_final(const CoevolutionContext& c) {
         chromosome_source(bits_to_string(one.genome),
                           "one-sided " + member_label(one, c.mixed_reference_run() / "front.csv"))},
        {"vs-coevolved-mix", "final mixed champion vs co-evolved mix champion id " + id_text(o),
-        chromosome_source(bits_to_string(o.member.genome), champion_label(o))}});
+        chromosome_source(bits_to_string(o.member.genome), champion_label(o))}},
+      work);
 }
 
 std::vector<std::string> indexed_files(const fs::path& dir) {
@@ -188,13 +193,14 @@ std::vector<std::string> indexed_files(const fs::path& dir) {
   return files;
 }
 
-void render(const CoevolutionContext& c, const RenderJob& job, double speed) {
+void render(const CoevolutionContext& c, const RenderJob& job, double speed, StageWork& work) {
   const auto start = std::chrono::steady_clock::now();
   run_program(render_command(c.o.render, job, speed, c.o.video_size));
   char took[32];
   std::snprintf(took, sizeof took, "%.1f s",
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   c.say("video " + job.output + ": " + took);
+  ++work[Work::kClips];
 }
 
 double speed_of(const std::string& replay_file) {
@@ -217,19 +223,22 @@ std::vector<Stage> coevolution_replay_stages(const CoevolutionContext& c) {
                                      run / "champions.csv"};
   std::vector<fs::path> final_inputs = inputs;
   final_inputs.push_back(c.zealot_run() / "front.csv");
-  return {{"replays arms-race",
+  return {{StageKind::kReplays,
+           "replays arms-race",
            inputs,
            {c.out / "replays" / "arms-race" / "index.json"},
-           [&c] { record_arms_race(c); }},
-          {"replays final",
+           [&c](StageWork& work) { record_arms_race(c, work); }},
+          {StageKind::kReplays,
+           "replays final",
            final_inputs,
            {c.out / "replays" / "final" / "index.json"},
-           [&c] { record_final(c); }},
-          {"replays mixed-final",
+           [&c](StageWork& work) { record_final(c, work); }},
+          {StageKind::kReplays,
+           "replays mixed-final",
            {c.mixed_run() / "checkpoint.json", c.mixed_run() / "champions.csv",
             c.mixed_reference_run() / "front.csv", c.settings.file},
            {c.out / "replays" / "mixed-final" / "index.json"},
-           [&c] { record_mixed_final(c); }}};
+           [&c](StageWork& work) { record_mixed_final(c, work); }}};
 }
 
 std::vector<Stage> coevolution_video_stages(const CoevolutionContext& c) {
@@ -246,15 +255,23 @@ std::vector<Stage> coevolution_video_stages(const CoevolutionContext& c) {
   const RenderJob compare_mixed{"compare", mixed_files,
                                 (c.out / "videos" / "compare-mixed.mp4").string()};
   const double mixed_speed = speed_of(mixed_files.front());
-  Stage reel_stage{"video arms-race.mp4", {arms / "index.json"}, {reel.output}, {}};
+  Stage reel_stage{
+      StageKind::kVideo, "video arms-race.mp4", {arms / "index.json"}, {reel.output}, {}};
   for (const std::string& f : indexed_files(arms)) reel_stage.inputs.push_back(f);
-  reel_stage.work = [&c, reel, speed] { render(c, reel, speed); };
-  Stage compare_stage{"video compare-final.mp4", {fin / "index.json"}, {compare.output}, {}};
+  reel_stage.work = [&c, reel, speed](StageWork& work) { render(c, reel, speed, work); };
+  Stage compare_stage{
+      StageKind::kVideo, "video compare-final.mp4", {fin / "index.json"}, {compare.output}, {}};
   for (const std::string& f : final_files) compare_stage.inputs.push_back(f);
-  compare_stage.work = [&c, compare, speed] { render(c, compare, speed); };
-  Stage mixed_stage{"video compare-mixed.mp4", {mixed / "index.json"}, {compare_mixed.output}, {}};
+  compare_stage.work = [&c, compare, speed](StageWork& work) { render(c, compare, speed, work); };
+  Stage mixed_stage{StageKind::kVideo,
+                    "video compare-mixed.mp4",
+                    {mixed / "index.json"},
+                    {compare_mixed.output},
+                    {}};
   for (const std::string& f : mixed_files) mixed_stage.inputs.push_back(f);
-  mixed_stage.work = [&c, compare_mixed, mixed_speed] { render(c, compare_mixed, mixed_speed); };
+  mixed_stage.work = [&c, compare_mixed, mixed_speed](StageWork& work) {
+    render(c, compare_mixed, mixed_speed, work);
+  };
   return {reel_stage, compare_stage, mixed_stage};
 }
 

@@ -29,8 +29,8 @@ std::string render_style() {
 
 Stage page_stage(const GalleryStageOptions& o) {
   const fs::path out = o.dir / "gallery" / "index.html";
-  Stage s{"gallery", gallery_sources(o.dir), {out}, {}};
-  s.work = [o, out] {
+  Stage s{StageKind::kGallery, "gallery", gallery_sources(o.dir), {out}, {}};
+  s.work = [o, out](StageWork&) {
     write_gallery(o.dir);
     if (o.say) o.say("gallery: " + out.string());
   };
@@ -47,8 +47,8 @@ std::vector<Stage> clip_stages(const GalleryStageOptions& o) {
   for (const auto& r : replay::read_replay_index(index.string()).replays) {
     const std::string file = "arms-race/" + r.file;
     const fs::path replay = o.dir / "replays" / file, clip = o.dir / arms_race_clip(file);
-    Stage s{"video " + arms_race_clip(file), {replay}, {clip}, {}};
-    s.work = [o, replay, clip] {
+    Stage s{StageKind::kVideo, "video " + arms_race_clip(file), {replay}, {clip}, {}};
+    s.work = [o, replay, clip](StageWork& work) {
       const replay::Metadata meta = replay::ReplayReader(replay.string()).metadata();
       const auto start = std::chrono::steady_clock::now();
       run_program(render_command(o.render, {"video", {replay.string()}, clip.string()},
@@ -58,12 +58,14 @@ std::vector<Stage> clip_stages(const GalleryStageOptions& o) {
           took, sizeof took, "%.1f s",
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       if (o.say) o.say("video " + clip.string() + ": " + took);
+      ++work[Work::kClips];
     };
     stages.push_back(std::move(s));
     const fs::path figure = o.dir / arms_race_figure(file);
-    Stage f{"figure " + arms_race_figure(file), {replay}, {figure}, {}};
-    f.work = [o, replay, figure] {
+    Stage f{StageKind::kPathFigure, "figure " + arms_race_figure(file), {replay}, {figure}, {}};
+    f.work = [o, replay, figure](StageWork& work) {
       run_program(paths_command(o.render, replay.string(), figure.string()));
+      ++work[Work::kPathFigures];
       if (o.say) o.say("figure " + figure.string());
     };
     stages.push_back(std::move(f));

@@ -18,19 +18,13 @@
 #include "experiment/paper_report_stage.hpp"
 #include "experiment/paper_statistics_stage.hpp"
 #include "experiment/paper_videos.hpp"
+#include "experiment/stage_log.hpp"
 #include "nsga2/parallel.hpp"
 
 namespace micro3d {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Runs the stages not done; returns how many were.
-int run_stages(const std::vector<Stage>& stages) {
-  int done = 0;
-  for (const Stage& s : stages) done += !run_stage(s);
-  return done;
-}
 
 }  // namespace
 
@@ -56,19 +50,21 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
     fs::create_directories(c.out / sub);
   c.say(std::string("chain ") + chain_name(chain));
 
+  StageLog log(c.out, start);
   const ChainPlan plan = plan_chain(c);
-  run_stages(plan.stages);
-  run_stages({statistics_stage(c, plan.runs_experiment), figures_stage(c, plan.first, plan.zealots),
-              replays_stage(c, plan.zealots)});
+  log.run_all(plan.stages);
+  log.run_all({statistics_stage(c, plan.runs_experiment),
+               figures_stage(c, plan.first, plan.zealots), replays_stage(c, plan.zealots)});
   if (!o.no_videos) {
-    const int kept = run_stages(video_stages(c));
+    const int kept = log.run_all(video_stages(c));
     if (kept > 0)
       c.say("videos: " + std::to_string(kept) + " already rendered in " +
             (c.out / "videos").string());
   }
-  run_stage(report_stage(c, plan, start));
-  run_stages(gallery_stages({c.out, o.render, o.video_size, o.no_videos,
-                             [&c](const std::string& line) { c.say(line); }}));
+  log.run(report_stage(c, plan, start));
+  log.run_all(gallery_stages({c.out, o.render, o.video_size, o.no_videos,
+                              [&c](const std::string& line) { c.say(line); }}));
+  log.say_table([&c](const std::string& line) { c.say(line); });
 }
 
 }  // namespace micro3d

@@ -42,10 +42,11 @@ void write_figures(const PaperContext& c, const fs::path& first_run, const fs::p
 
 Stage figures_stage(const PaperContext& c, const fs::path& first_run, const fs::path& zealot_run) {
   const std::string last = generation_file_name(c.vultures.generations - 1);
-  Stage s{"figures",
+  Stage s{StageKind::kFigures,
+          "figures",
           {first_run / last, zealot_run / last, c.out / "stats" / "evaluations.json"},
           {},
-          [&c, first_run, zealot_run] { write_figures(c, first_run, zealot_run); }};
+          [&c, first_run, zealot_run](StageWork&) { write_figures(c, first_run, zealot_run); }};
   for (const char* f : {"U0.csv", "Ulast.csv", "P0.csv", "Plast.csv"})
     s.inputs.push_back(c.out / "fronts" / f);
   for (const std::string& name : figure_names())

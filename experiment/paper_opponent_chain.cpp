@@ -31,7 +31,7 @@ struct StageExperiment {
 // DIR/experiments/FILE from the front its opponent comes from.
 Stage stage_experiment_stage(const PaperContext& c, const StageExperiment& e) {
   const fs::path path = c.out / "experiments" / e.file;
-  return {"experiments/" + e.file, {e.front}, {path}, [&c, e, path] {
+  return {StageKind::kFiles, "experiments/" + e.file, {e.front}, {path}, [&c, e, path](StageWork&) {
             const Individual opponent = e.pick(read_front(e.front));
             write_file_atomically(
                 path.string(),

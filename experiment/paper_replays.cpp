@@ -14,19 +14,20 @@ namespace fs = std::filesystem;
 // DIR/replays/GROUP, keeping the replays already there.
 void record_group(const PaperContext& c, const std::string& group, const RecordableRun& run,
                   const std::vector<Individual>& front, const std::vector<std::string>& members,
-                  const std::string& origin) {
+                  const std::string& origin, StageWork& work) {
   MemberRecording r =
       recording_of(run, front, members, "training", origin, (c.out / "replays" / group).string());
   r.keep_existing = true;
   r.progress = [&c, &group](const std::string& line) { c.say("replay " + group + " " + line); };
   const RecordingResult result = record_members(r);
+  work[Work::kReplaySkirmishes] += result.recorded;
   const int total = static_cast<int>(result.index.replays.size());
   if (result.recorded < total)
     c.say("replays/" + group + ": " + std::to_string(total - result.recorded) + " of " +
           std::to_string(total) + " replays already recorded");
 }
 
-void record_replays(const PaperContext& c, const fs::path& zealot_run) {
+void record_replays(const PaperContext& c, const fs::path& zealot_run, StageWork& work) {
   const fs::path seed1 = c.out / "runs" / "vultures-seed-01";
   const RecordableRun vultures = load_recordable_run(seed1.string(), c.sim.dir);
   const fs::path plast_file = c.out / "fronts" / "Plast.csv";
@@ -37,10 +38,10 @@ void record_replays(const PaperContext& c, const fs::path& zealot_run) {
     c.say(
         "note: the runs did not share placements; P_last's members from runs other than "
         "seed 1 are replayed on seed 1's placements, not on the ones they were scored on");
-  record_group(c, "vultures", vultures, plast, {"extremes", "knee"}, plast_file.string());
+  record_group(c, "vultures", vultures, plast, {"extremes", "knee"}, plast_file.string(), work);
   // The zealot run's extremes, as `micro3d record --run DIR --members extremes`.
   const RecordableRun zealots = load_recordable_run(zealot_run.string(), c.sim.dir);
-  record_group(c, "zealots", zealots, zealots.front, {"extremes"}, zealot_run.string());
+  record_group(c, "zealots", zealots, zealots.front, {"extremes"}, zealot_run.string(), work);
   replay::write_replay_index((c.out / "replays" / "index.json").string(), combined_index(c, {}));
 }
 
@@ -73,12 +74,13 @@ replay::ReplayIndex combined_index(const PaperContext& c, const std::vector<std:
 Stage replays_stage(const PaperContext& c, const fs::path& zealot_run) {
   const fs::path seed1 = c.out / "runs" / "vultures-seed-01";
   const fs::path replays = c.out / "replays";
-  return {"replays",
+  return {StageKind::kReplays,
+          "replays",
           {seed1 / "run.yaml", seed1 / "checkpoint.json", c.out / "fronts" / "Plast.csv",
            zealot_run / "run.yaml", zealot_run / "checkpoint.json", zealot_run / "front.csv"},
           {replays / "vultures" / "index.json", replays / "zealots" / "index.json",
            replays / "index.json"},
-          [&c, zealot_run] { record_replays(c, zealot_run); }};
+          [&c, zealot_run](StageWork& work) { record_replays(c, zealot_run, work); }};
 }
 
 }  // namespace micro3d

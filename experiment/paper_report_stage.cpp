@@ -98,10 +98,11 @@ void write_report(const PaperContext& c, const ChainPlan& plan,
 
 Stage report_stage(const PaperContext& c, const ChainPlan& plan,
                    std::chrono::steady_clock::time_point start) {
-  Stage s{"report",
+  Stage s{StageKind::kReport,
+          "report",
           {c.out / "fronts" / "Plast.csv", c.out / "stats" / "evaluations.json"},
           {c.out / "report.md", c.out / "claims.json"},
-          [&c, &plan, start] { write_report(c, plan, start); }};
+          [&c, &plan, start](StageWork&) { write_report(c, plan, start); }};
   for (const auto& v : videos_of(c.out)) s.inputs.push_back(c.out / "videos" / v);
   return s;
 }

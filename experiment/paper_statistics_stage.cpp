@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "base/atomic_file.hpp"
+#include "experiment/stage_counting.hpp"
 #include "experiment/stage_fronts.hpp"
 #include "micro/evaluation_backend.hpp"
 #include "micro/experiment_setup.hpp"
@@ -20,17 +21,20 @@ namespace fs = std::filesystem;
 // standard deviation over the genomes.
 report::ObjectiveStats evaluate_stats(const SimConfig& sim, const ExperimentSpec& e,
                                       std::uint64_t statistics_seed, int threads,
-                                      int random_scenarios, const std::vector<Genome>& genomes) {
+                                      int random_scenarios, const std::vector<Genome>& genomes,
+                                      Work kind, StageWork& work) {
   const std::unique_ptr<MicroProblem> problem = make_micro_problem(
       sim, evaluation_problem_spec(sim, e, random_scenarios, statistics_seed, threads));
   std::vector<double> out(2 * genomes.size());
-  problem->evaluate(genomes, 0, out);
+  evaluate_counted(*problem, genomes, 0, out, kind, work);
   return report::summarise_objectives(out);
 }
 
 report::ObjectiveStats evaluate_stats(const PaperContext& c, const ExperimentSpec& e,
-                                      int random_scenarios, const std::vector<Genome>& genomes) {
-  return evaluate_stats(c.sim, e, c.settings.statistics_seed, c.threads, random_scenarios, genomes);
+                                      int random_scenarios, const std::vector<Genome>& genomes,
+                                      StageWork& work) {
+  return evaluate_stats(c.sim, e, c.settings.statistics_seed, c.threads, random_scenarios, genomes,
+                        Work::kFrontSkirmishes, work);
 }
 
 std::vector<Genome> genomes_of(const std::vector<Individual>& set) {
@@ -39,19 +43,19 @@ std::vector<Genome> genomes_of(const std::vector<Individual>& set) {
   return g;
 }
 
-void write_statistics(const PaperContext& c, const fs::path& runs_experiment) {
+void write_statistics(const PaperContext& c, const fs::path& runs_experiment, StageWork& work) {
   c.say("evaluating random chromosomes, P0 and P_last");
   const ExperimentSpec e = load_experiment(runs_experiment.string());
   const RandomChromosomeStats random =
-      random_chromosome_stats(c.sim, e, c.settings, c.scale, c.threads);
+      random_chromosome_stats(c.sim, e, c.settings, c.scale, c.threads, work);
   const std::vector<Genome> p0 = genomes_of(read_front(c.out / "fronts" / "P0.csv"));
   const std::vector<Genome> plast = genomes_of(read_front(c.out / "fronts" / "Plast.csv"));
   const int n = c.scale.random_scenarios;
   const nlohmann::json json = {
       {"random_training", report::objective_stats_json(random.training)},
       {"random_random", report::objective_stats_json(random.random)},
-      {"R0", report::objective_stats_json(evaluate_stats(c, e, n, p0))},
-      {"Rlast", report::objective_stats_json(evaluate_stats(c, e, n, plast))}};
+      {"R0", report::objective_stats_json(evaluate_stats(c, e, n, p0, work))},
+      {"Rlast", report::objective_stats_json(evaluate_stats(c, e, n, plast, work))}};
   write_file_atomically((c.out / "stats" / "evaluations.json").string(), json.dump(2) + "\n");
 }
 
@@ -59,20 +63,23 @@ void write_statistics(const PaperContext& c, const fs::path& runs_experiment) {
 
 RandomChromosomeStats random_chromosome_stats(const SimConfig& sim, const ExperimentSpec& e,
                                               const PaperSettings& settings,
-                                              const PaperScale& scale, int threads) {
+                                              const PaperScale& scale, int threads,
+                                              StageWork& work) {
   const std::vector<Genome> random = random_genomes(
       scale.random_chromosomes, experiment_genome_bits(sim, e), settings.statistics_seed);
-  return {
-      evaluate_stats(sim, e, settings.statistics_seed, threads, 0, random),
-      evaluate_stats(sim, e, settings.statistics_seed, threads, scale.random_scenarios, random)};
+  return {evaluate_stats(sim, e, settings.statistics_seed, threads, 0, random,
+                         Work::kRandomChromosomeSkirmishes, work),
+          evaluate_stats(sim, e, settings.statistics_seed, threads, scale.random_scenarios, random,
+                         Work::kRandomChromosomeSkirmishes, work)};
 }
 
 Stage statistics_stage(const PaperContext& c, const fs::path& runs_experiment) {
   const fs::path fronts = c.out / "fronts";
-  return {"statistics",
+  return {StageKind::kStatistics,
+          "statistics",
           {fronts / "P0.csv", fronts / "Plast.csv"},
           {c.out / "stats" / "evaluations.json"},
-          [&c, runs_experiment] { write_statistics(c, runs_experiment); }};
+          [&c, runs_experiment](StageWork& work) { write_statistics(c, runs_experiment, work); }};
 }
 
 }  // namespace micro3d

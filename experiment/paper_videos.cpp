@@ -45,13 +45,16 @@ Stage render_stage(const PaperContext& c, double speed, const std::string& job,
                    const std::vector<std::string>& replays, const std::string& video,
                    const std::string& what) {
   const fs::path output = c.out / "videos" / video;
-  Stage s{"video " + video, {}, {output}, {}};
+  Stage s{StageKind::kVideo, "video " + video, {}, {output}, {}};
   RenderJob r{job, {}, output.string()};
   for (const auto& file : replays) {
     s.inputs.push_back(c.out / "replays" / file);
     r.inputs.push_back(s.inputs.back().string());
   }
-  s.work = [&c, speed, r, what] { render(c, speed, r, what); };
+  s.work = [&c, speed, r, what](StageWork& work) {
+    render(c, speed, r, what);
+    ++work[Work::kClips];
+  };
   return s;
 }
 
@@ -59,9 +62,10 @@ Stage render_stage(const PaperContext& c, double speed, const std::string& job,
 // into DIR/videos/FIGURE, which the gallery shows beside the member's video.
 Stage figure_stage(const PaperContext& c, const std::string& replay, const std::string& figure) {
   const fs::path input = c.out / "replays" / replay, output = c.out / "videos" / figure;
-  Stage s{"figure videos/" + figure, {input}, {output}, {}};
-  s.work = [&c, input, output] {
+  Stage s{StageKind::kPathFigure, "figure videos/" + figure, {input}, {output}, {}};
+  s.work = [&c, input, output](StageWork& work) {
     run_program(paths_command(c.o.render, input.string(), output.string()));
+    ++work[Work::kPathFigures];
     c.say("figure " + output.string() + " (the paths of " + input.filename().string() + ")");
   };
   return s;
@@ -72,12 +76,13 @@ Stage figure_stage(const PaperContext& c, const std::string& replay, const std::
 // replays/reel.json, then renders it.
 Stage reel_stage(const PaperContext& c, double speed, const std::vector<std::string>& shown) {
   const fs::path index = c.out / "replays" / "reel.json", output = c.out / "videos" / "reel.mp4";
-  Stage s{"video reel.mp4", {}, {index, output}, {}};
+  Stage s{StageKind::kVideo, "video reel.mp4", {}, {index, output}, {}};
   for (const auto& file : shown) s.inputs.push_back(c.out / "replays" / file);
   const RenderJob r{"reel", {index.string()}, output.string()};
-  s.work = [&c, speed, shown, r] {
+  s.work = [&c, speed, shown, r](StageWork& work) {
     replay::write_replay_index(r.inputs.front(), combined_index(c, shown));
     render(c, speed, r, std::to_string(shown.size()) + " replays of replays/reel.json");
+    ++work[Work::kClips];
   };
   return s;
 }

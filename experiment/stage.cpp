@@ -32,9 +32,16 @@ bool is_done(const Stage& stage) {
   return !newest_input || !oldest_output || *oldest_output >= *newest_input;
 }
 
+StageWork& StageWork::operator+=(const StageWork& other) {
+  for (int k = 0; k < kWorkCount; ++k) counts[k] += other.counts[k];
+  evaluation_seconds += other.evaluation_seconds;
+  return *this;
+}
+
 bool run_stage(const Stage& stage) {
   if (is_done(stage)) return false;
-  stage.work();
+  StageWork ignored;
+  stage.work(ignored);
   return true;
 }
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "base/input_error.hpp"
+#include "experiment/stage_counting.hpp"
 #include "micro/evaluation_backend.hpp"
 #include "micro/experiment_setup.hpp"
 #include "micro/run_yaml.hpp"
@@ -16,7 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 
 void evolve_run(const SimConfig& sim, int threads, bool quiet, const std::string& experiment_file,
-                std::uint64_t seed, const fs::path& dir) {
+                std::uint64_t seed, const fs::path& dir, StageWork& work) {
   if (!quiet) std::fprintf(stderr, "experiment: run %s\n", dir.filename().string().c_str());
   const ExperimentSpec e = load_experiment(experiment_file);
   const MicroProblemSpec spec = make_problem_spec(sim, e, seed, threads);
@@ -41,7 +42,8 @@ void evolve_run(const SimConfig& sim, int threads, bool quiet, const std::string
   s.ga = {e.population, e.crossover_probability, e.mutation_probability};
   s.seed = seed;
   s.progress = !quiet;
-  if (run_evolution(*problem, s) == RunResult::kInterrupted)
+  CountedProblem counted(*problem, Work::kEvolutionSkirmishes, work);
+  if (run_evolution(counted, s) == RunResult::kInterrupted)
     throw RunInterrupted(dir.string() + ": interrupted; run the same command again to continue");
 }
 
@@ -60,11 +62,12 @@ Stage evolution_stage(const SimConfig& sim, int threads, bool quiet,
   // the checkpoint. With the last population as an input, a front and
   // checkpoint older than it (a run killed between the two files) leave the
   // run not done, and it continues from its checkpoint.
-  return {"run " + dir.filename().string(),
+  return {StageKind::kEvolution,
+          "run " + dir.filename().string(),
           {experiment_file, dir / generation_file_name(generations - 1)},
           {dir / "front.csv", dir / "checkpoint.json"},
-          [&sim, threads, quiet, experiment_file, seed, dir] {
-            evolve_run(sim, threads, quiet, experiment_file.string(), seed, dir);
+          [&sim, threads, quiet, experiment_file, seed, dir](StageWork& work) {
+            evolve_run(sim, threads, quiet, experiment_file.string(), seed, dir, work);
           }};
 }
 

@@ -44,13 +44,13 @@ int seed_of(const Unions& u, const Individual& m) {
 }
 
 Stage fronts_stage(const fs::path& out, const std::vector<fs::path>& runs, int last) {
-  Stage s{"fronts", {}, {}, {}};
+  Stage s{StageKind::kFiles, "fronts", {}, {}, {}};
   for (const fs::path& run : runs)
     for (int g : {0, last}) s.inputs.push_back(run / generation_file_name(g));
   const fs::path fronts = out / "fronts";
   for (const char* f : {"U0.csv", "Ulast.csv", "P0.csv", "Plast.csv"})
     s.outputs.push_back(fronts / f);
-  s.work = [runs, last, fronts] {
+  s.work = [runs, last, fronts](StageWork&) {
     const Unions u = read_unions(runs, last);
     write_file_atomically((fronts / "U0.csv").string(), population_csv(u.u0, kObjectives));
     write_file_atomically((fronts / "Ulast.csv").string(), population_csv(u.ulast, kObjectives));

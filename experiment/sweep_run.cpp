@@ -121,8 +121,9 @@ report::PaperClaims random_cell_claims(const SweepOptions& o, const SweepDesign&
   const PaperSettings settings = load_paper_settings((config / "experiments/paper.yaml").string());
   const PaperScale& scale = find_paper_scale(settings, d.scale);
   const ExperimentSpec e = load_experiment(scale.experiment_file);
+  StageWork uncounted;  // a cell keeps no timing record
   const RandomChromosomeStats s = random_chromosome_stats(
-      sim, e, settings, scale, o.threads > 0 ? o.threads : default_thread_count());
+      sim, e, settings, scale, o.threads > 0 ? o.threads : default_thread_count(), uncounted);
   return report::score_random_chromosome_claims(s.training, s.random);
 }
 

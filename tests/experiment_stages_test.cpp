@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/csv_table.hpp"
+#include "experiment/stage_log.hpp"
 #include "loaders/experiment_spec.hpp"
 #include "nsga2/pareto.hpp"
 #include "replays/member_replay.hpp"
@@ -253,11 +255,93 @@ TEST_F(QuickExperiment, ReportTableHoldsTheRunsNumbers) {
             format("%+.1f zealots destroyed, %+.1f vultures surviving", zealots, vultures));
 }
 
+// Files under `dir` whose name ends with `ending`.
+std::size_t files_ending(const fs::path& dir, const std::string& ending) {
+  std::size_t n = 0;
+  for (const auto& f : fs::recursive_directory_iterator(dir)) {
+    const std::string name = f.path().filename().string();
+    n += f.is_regular_file() && name.size() >= ending.size() &&
+         name.compare(name.size() - ending.size(), ending.size(), ending) == 0;
+  }
+  return n;
+}
+
+const StageRecord& stage_named(const StageInvocation& inv, const std::string& name) {
+  for (const StageRecord& r : inv.stages)
+    if (r.name == name) return r;
+  throw std::runtime_error("no stage " + name + " in stats/stages.json");
+}
+
+StageWork work_of(const StageInvocation& inv) {
+  StageWork w;
+  for (const StageRecord& r : inv.stages) w += r.work;
+  return w;
+}
+
+// stats/stages.json: every stage, each having run, with the work the
+// directory shows it did.
+TEST_F(QuickExperiment, StageRecordCountsWhatTheRunDid) {
+  const auto log = read_stage_log(d() / "stats" / "stages.json");
+  ASSERT_EQ(log.size(), 1u);
+  const StageInvocation& inv = log[0];
+  for (const char* name :
+       {"run vultures-seed-01", "run vultures-seed-02", "fronts", "experiments/zealots.yaml",
+        "run zealots-seed-01", "statistics", "figures", "replays", "video compare-plast.mp4",
+        "video reel.mp4", "report", "gallery"})
+    EXPECT_NO_THROW(stage_named(inv, name)) << name;
+  double seconds = 0;
+  for (const StageRecord& r : inv.stages) {
+    EXPECT_EQ(r.status, StageStatus::kRan) << r.name;
+    EXPECT_GE(r.seconds, r.work.evaluation_seconds) << r.name;
+    seconds += r.seconds;
+  }
+  EXPECT_GE(inv.seconds, seconds);
+  // A stage for each video and path figure in videos/, each counting itself.
+  const StageWork all = work_of(inv);
+  EXPECT_EQ(all[Work::kClips], static_cast<std::int64_t>(files_ending(d() / "videos", ".mp4")));
+  EXPECT_EQ(all[Work::kPathFigures],
+            static_cast<std::int64_t>(files_ending(d() / "videos", ".png")));
+  EXPECT_GT(all[Work::kClips], 0);
+  // The replays: a skirmish for each file.
+  EXPECT_EQ(stage_named(inv, "replays").work[Work::kReplaySkirmishes],
+            static_cast<std::int64_t>(files_ending(d() / "replays", ".m3r")));
+  // The statistics: 40 random chromosomes on the 3 training scenarios and
+  // 6 random ones; P0 and P_last on the 6.
+  const StageWork& stats = stage_named(inv, "statistics").work;
+  EXPECT_EQ(stats[Work::kRandomChromosomeSkirmishes], 40 * (3 + 6));
+  EXPECT_EQ(stats[Work::kFrontSkirmishes],
+            static_cast<std::int64_t>(
+                6 * (front_file(d() / "fronts" / "P0.csv").size() + plast().size())));
+  EXPECT_GT(stats.evaluation_seconds, 0);
+  // Evolution: the first generation's 16 genomes at least, at most every
+  // genome NSGA-II scored (its cache plays a repeated genome once).
+  for (const char* run : {"vultures-seed-01", "vultures-seed-02", "zealots-seed-01"}) {
+    const StageWork& w = stage_named(inv, std::string("run ") + run).work;
+    // generations.csv's last line: "generation,evaluations,...", cumulative.
+    std::istringstream lines(slurp(d() / "runs" / run / "generations.csv"));
+    std::string line, last;
+    while (std::getline(lines, line))
+      if (!line.empty()) last = line;
+    const std::int64_t scored = std::stoll(split_csv_line(last).at(1));
+    EXPECT_GE(w[Work::kEvolutionSkirmishes], 16 * 3) << run;
+    EXPECT_LE(w[Work::kEvolutionSkirmishes], 3 * scored) << run;
+    EXPECT_GT(w.evaluation_seconds, 0) << run;
+  }
+  EXPECT_EQ(all[Work::kEvolutionSkirmishes],
+            stage_named(inv, "run vultures-seed-01").work[Work::kEvolutionSkirmishes] +
+                stage_named(inv, "run vultures-seed-02").work[Work::kEvolutionSkirmishes] +
+                stage_named(inv, "run zealots-seed-01").work[Work::kEvolutionSkirmishes]);
+  // The table at the end of the run (--quiet here) is the one for this invocation.
+  EXPECT_NE(stage_table(inv).find("evolution       3    0"), std::string::npos) << stage_table(inv);
+}
+
 std::map<std::string, std::pair<fs::file_time_type, std::string>> snapshot(const fs::path& d) {
   std::map<std::string, std::pair<fs::file_time_type, std::string>> files;
   for (const auto& f : fs::recursive_directory_iterator(d))
     if (f.is_regular_file())
       files[fs::relative(f.path(), d).string()] = {f.last_write_time(), slurp(f.path())};
+  // Every invocation appends to the timing record (checked on its own).
+  files.erase("stats/stages.json");
   return files;
 }
 
@@ -293,6 +377,28 @@ TEST_F(QuickExperiment, ResumingRedoesOnlyWhatIsMissing) {
     } else {
       EXPECT_EQ(now.first, was.first) << file;
     }
+  }
+  // The timing record: the first invocation as it was, the second skipping
+  // every stage, the third running what it redid.
+  const auto log = read_stage_log(d() / "stats" / "stages.json");
+  ASSERT_EQ(log.size(), 3u);
+  ASSERT_EQ(log[1].stages.size(), log[0].stages.size());
+  for (std::size_t k = 0; k < log[1].stages.size(); ++k) {
+    EXPECT_EQ(log[1].stages[k].name, log[0].stages[k].name);
+    EXPECT_EQ(log[1].stages[k].status, StageStatus::kDone) << log[1].stages[k].name;
+    EXPECT_EQ(log[1].stages[k].seconds, 0);
+    EXPECT_EQ(log[1].stages[k].work.counts, StageWork{}.counts);
+  }
+  for (const StageRecord& r : log[2].stages) {
+    const bool redone =
+        r.name == "statistics" || r.name == "figures" || r.name == "report" || r.name == "gallery";
+    EXPECT_EQ(r.status, redone ? StageStatus::kRan : StageStatus::kDone) << r.name;
+  }
+  for (const StageTotal& t : stage_totals(log)) {
+    const bool redone =
+        t.name == "statistics" || t.name == "figures" || t.name == "report" || t.name == "gallery";
+    EXPECT_EQ(t.ran, redone ? 2 : 1) << t.name;
+    if (t.name == "statistics") EXPECT_EQ(t.work[Work::kRandomChromosomeSkirmishes], 2 * 360);
   }
 }
 

@@ -1,6 +1,7 @@
 // The experiment library in-process: the one rule that decides a stage is
 // done, which replay gets a video, finding micro3d-render and its command
-// line, and the generated experiment files read back by the loader.
+// line, the generated experiment files read back by the loader, and the
+// timing record of the stages.
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -14,11 +15,13 @@
 #include "base/input_error.hpp"
 #include "experiment/stage.hpp"
 #include "experiment/stage_experiment.hpp"
+#include "experiment/stage_log.hpp"
 #include "experiment/video_choice.hpp"
 #include "experiment/video_renderer.hpp"
 #include "loaders/experiment_spec.hpp"
 #include "sim/chromosome.hpp"
 #include "tests/cli_runner.hpp"
+#include "tests/test_files.hpp"
 
 namespace micro3d {
 namespace {
@@ -49,7 +52,11 @@ void touch(const fs::path& p, fs::file_time_type t) {
 TEST(Stage, DoneWhenEveryOutputExistsAndNoneIsOlderThanAnInput) {
   TempDir dir("stage");
   const auto t = fs::file_time_type::clock::now() - 1h;
-  const Stage s{"s", {dir / "in1", dir / "in2"}, {dir / "out1", dir / "out2"}, [] {}};
+  const Stage s{StageKind::kFiles,
+                "s",
+                {dir / "in1", dir / "in2"},
+                {dir / "out1", dir / "out2"},
+                [](StageWork&) {}};
   touch(dir / "in1", t);
   touch(dir / "in2", t + 1s);
   EXPECT_FALSE(is_done(s));  // no outputs
@@ -62,7 +69,7 @@ TEST(Stage, DoneWhenEveryOutputExistsAndNoneIsOlderThanAnInput) {
   touch(dir / "out2", t + 3s);
   fs::remove(dir / "in2");
   EXPECT_FALSE(is_done(s));  // a missing input
-  EXPECT_TRUE(is_done(Stage{"none", {}, {dir / "out1"}, [] {}}));
+  EXPECT_TRUE(is_done(Stage{StageKind::kFiles, "none", {}, {dir / "out1"}, [](StageWork&) {}}));
 }
 
 // An evolution run declares its last population as an input of its front and
@@ -71,10 +78,11 @@ TEST(Stage, DoneWhenEveryOutputExistsAndNoneIsOlderThanAnInput) {
 TEST(Stage, ACheckpointOlderThanTheLastPopulationIsNotDone) {
   TempDir dir("run");
   const auto t = fs::file_time_type::clock::now() - 1h;
-  const Stage run{"run",
+  const Stage run{StageKind::kEvolution,
+                  "run",
                   {dir / "e.yaml", dir / "gen-007.csv"},
                   {dir / "front.csv", dir / "checkpoint.json"},
-                  [] {}};
+                  [](StageWork&) {}};
   touch(dir / "e.yaml", t);
   touch(dir / "checkpoint.json", t + 1s);  // generation 6's
   touch(dir / "gen-007.csv", t + 2s);
@@ -87,13 +95,96 @@ TEST(Stage, ACheckpointOlderThanTheLastPopulationIsNotDone) {
 TEST(Stage, RunsItsWorkOnlyWhenNotDone) {
   TempDir dir("work");
   int runs = 0;
-  const Stage s{"s", {}, {dir / "out"}, [&] {
+  const Stage s{StageKind::kFiles, "s", {}, {dir / "out"}, [&](StageWork&) {
                   ++runs;
                   std::ofstream(dir / "out") << "done";
                 }};
   EXPECT_TRUE(run_stage(s));
   EXPECT_FALSE(run_stage(s));
   EXPECT_EQ(runs, 1);
+}
+
+// --- the timing record ---------------------------------------------------
+
+// A stage that writes `out` and counts `n` replay skirmishes.
+Stage counting_stage(const std::string& name, const fs::path& out, int n) {
+  return {StageKind::kReplays, name, {}, {out}, [out, n](StageWork& work) {
+            work[Work::kReplaySkirmishes] += n;
+            work.evaluation_seconds += 0.25;
+            std::ofstream(out) << "done";
+          }};
+}
+
+TEST(StageLog, RecordsEachStagesWorkAndAResumedInvocationAppends) {
+  TempDir dir("log");
+  const auto start = std::chrono::steady_clock::now();
+  {
+    StageLog log(dir.path(), start);
+    EXPECT_TRUE(log.run(counting_stage("a", dir / "a", 3)));
+    EXPECT_TRUE(log.run(counting_stage("b", dir / "b", 4)));
+  }
+  const auto first = read_stage_log(dir / "stats" / "stages.json");
+  ASSERT_EQ(first.size(), 1u);
+  ASSERT_EQ(first[0].stages.size(), 2u);
+  EXPECT_EQ(first[0].stages[0].name, "a");
+  EXPECT_EQ(first[0].stages[0].kind, StageKind::kReplays);
+  EXPECT_EQ(first[0].stages[0].status, StageStatus::kRan);
+  EXPECT_EQ(first[0].stages[1].work[Work::kReplaySkirmishes], 4);
+  EXPECT_DOUBLE_EQ(first[0].stages[1].work.evaluation_seconds, 0.25);
+
+  // Resumed with b's output gone: a is skipped (done, no work), b runs again.
+  fs::remove(dir / "b");
+  {
+    StageLog log(dir.path(), start);
+    EXPECT_FALSE(log.run(counting_stage("a", dir / "a", 3)));
+    EXPECT_TRUE(log.run(counting_stage("b", dir / "b", 4)));
+    EXPECT_NE(stage_table(log.invocation()).find("replays         1    1"), std::string::npos)
+        << stage_table(log.invocation());
+  }
+  const auto both = read_stage_log(dir / "stats" / "stages.json");
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].stages[0].status, StageStatus::kRan);  // the first one kept as it was
+  EXPECT_EQ(both[1].stages[0].status, StageStatus::kDone);
+  EXPECT_EQ(both[1].stages[0].seconds, 0);
+  EXPECT_EQ(both[1].stages[0].work[Work::kReplaySkirmishes], 0);
+  const auto totals = stage_totals(both);
+  ASSERT_EQ(totals.size(), 2u);
+  EXPECT_EQ(totals[0].ran, 1);
+  EXPECT_EQ(totals[0].work[Work::kReplaySkirmishes], 3);
+  EXPECT_EQ(totals[1].ran, 2);
+  EXPECT_EQ(totals[1].work[Work::kReplaySkirmishes], 8);
+  // The file reads back to what was written.
+  EXPECT_EQ(stage_log_json(both), test::slurp(dir / "stats" / "stages.json"));
+}
+
+TEST(StageLog, AStageThatThrowsIsRecordedAsStopped) {
+  TempDir dir("log");
+  StageLog log(dir.path(), std::chrono::steady_clock::now());
+  const Stage failing{StageKind::kEvolution, "run", {}, {dir / "never"}, [](StageWork& work) {
+                        work[Work::kEvolutionSkirmishes] = 7;
+                        throw std::runtime_error("interrupted");
+                      }};
+  EXPECT_THROW(log.run(failing), std::runtime_error);
+  const auto read = read_stage_log(dir / "stats" / "stages.json");
+  ASSERT_EQ(read.size(), 1u);
+  EXPECT_EQ(read[0].stages.at(0).status, StageStatus::kStopped);
+  EXPECT_EQ(read[0].stages.at(0).work[Work::kEvolutionSkirmishes], 7);
+}
+
+TEST(StageLog, ABrokenFileIsNamed) {
+  TempDir dir("log");
+  fs::create_directories(dir / "stats");
+  std::ofstream(dir / "stats" / "stages.json")
+      << R"({"invocations":[{"seconds":1,"stages":[{"name":"a","kind":"dance","status":"ran",)"
+         R"("seconds":1,"evaluation_seconds":0,"work":{}}]}]})";
+  try {
+    StageLog log(dir.path(), std::chrono::steady_clock::now());
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("stages.json: \"kind\": 'dance' is none of evolution"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // --- which replay gets a video -------------------------------------------
