@@ -172,6 +172,11 @@ StageLog::StageLog(const fs::path& dir, std::chrono::steady_clock::time_point st
 void StageLog::record(StageRecord r) {
   now_.stages.push_back(std::move(r));
   now_.seconds = seconds_since(start_);
+  // Until a stage runs, the invocation leaves no trace: a finished
+  // directory run again stays exactly as it was.
+  if (std::all_of(now_.stages.begin(), now_.stages.end(),
+                  [](const StageRecord& x) { return x.status == StageStatus::kDone; }))
+    return;
   std::vector<StageInvocation> all = before_;
   all.push_back(now_);
   fs::create_directories(file_.parent_path());

@@ -4,8 +4,9 @@
 // stage's wall seconds and what its work did (experiment/stage.hpp), or that
 // it was skipped as done; and per stage, the sums over the invocations that
 // ran it. Both experiments keep one; a resumed run appends its invocation.
-// The file is rewritten atomically after every stage, so a killed invocation
-// loses only the stage it was in.
+// The file is rewritten atomically after every stage from the first that
+// runs, so a killed invocation loses only the stage it was in, and one that
+// finds every stage done writes nothing.
 #include <chrono>
 #include <filesystem>
 #include <functional>

@@ -48,8 +48,9 @@ target_link_libraries(experiment_cli_test PRIVATE micro3d_experiment_checks)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EXPERIMENT_TEST_CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_executable(experiment_stages_test experiment_stages_test.cpp)
-target_link_libraries(experiment_stages_test PRIVATE micro3d_experiment_checks micro3d_nsga2
-  micro3d_loaders nlohmann_json::nlohmann_json PkgConfig::EXPERIMENT_TEST_CAIRO GTest::gtest_main)
+target_link_libraries(experiment_stages_test PRIVATE micro3d_experiment_checks micro3d_experiment
+  micro3d_nsga2 micro3d_loaders nlohmann_json::nlohmann_json PkgConfig::EXPERIMENT_TEST_CAIRO
+  GTest::gtest_main)
 add_dependencies(experiment_stages_test micro3d micro3d-render)
 add_test(NAME experiment_stages COMMAND experiment_stages_test)
 # The experiment library in-process: the stage rule, the choice of videos,

@@ -300,7 +300,7 @@ TEST_F(QuickExperiment, StageRecordCountsWhatTheRunDid) {
   const StageWork all = work_of(inv);
   EXPECT_EQ(all[Work::kClips], static_cast<std::int64_t>(files_ending(d() / "videos", ".mp4")));
   EXPECT_EQ(all[Work::kPathFigures],
-            static_cast<std::int64_t>(files_ending(d() / "videos", ".png")));
+            static_cast<std::int64_t>(files_ending(d() / "videos", "-paths.svg")));
   EXPECT_GT(all[Work::kClips], 0);
   // The replays: a skirmish for each file.
   EXPECT_EQ(stage_named(inv, "replays").work[Work::kReplaySkirmishes],
@@ -340,8 +340,6 @@ std::map<std::string, std::pair<fs::file_time_type, std::string>> snapshot(const
   for (const auto& f : fs::recursive_directory_iterator(d))
     if (f.is_regular_file())
       files[fs::relative(f.path(), d).string()] = {f.last_write_time(), slurp(f.path())};
-  // Every invocation appends to the timing record (checked on its own).
-  files.erase("stats/stages.json");
   return files;
 }
 
@@ -363,7 +361,9 @@ TEST_F(QuickExperiment, ResumingRedoesOnlyWhatIsMissing) {
   for (const auto& [file, was] : before) {
     const auto& now = after.at(file);
     // The report's time line and stats/time.json count this invocation too.
-    const bool timed = file == "report.md" || file == "stats/time.json";
+    // stats/stages.json records the invocation that redid them.
+    const bool timed =
+        file == "report.md" || file == "stats/time.json" || file == "stats/stages.json";
     if (!timed) {
       EXPECT_EQ(now.second, was.second) << file;
     }
@@ -378,27 +378,30 @@ TEST_F(QuickExperiment, ResumingRedoesOnlyWhatIsMissing) {
       EXPECT_EQ(now.first, was.first) << file;
     }
   }
-  // The timing record: the first invocation as it was, the second skipping
-  // every stage, the third running what it redid.
+  // The timing record: the first invocation as it was (the second, which
+  // ran nothing, left no trace), then the one that redid the statistics:
+  // every stage, the done ones with no time and no work.
   const auto log = read_stage_log(d() / "stats" / "stages.json");
-  ASSERT_EQ(log.size(), 3u);
+  ASSERT_EQ(log.size(), 2u);
   ASSERT_EQ(log[1].stages.size(), log[0].stages.size());
   for (std::size_t k = 0; k < log[1].stages.size(); ++k) {
-    EXPECT_EQ(log[1].stages[k].name, log[0].stages[k].name);
-    EXPECT_EQ(log[1].stages[k].status, StageStatus::kDone) << log[1].stages[k].name;
-    EXPECT_EQ(log[1].stages[k].seconds, 0);
-    EXPECT_EQ(log[1].stages[k].work.counts, StageWork{}.counts);
-  }
-  for (const StageRecord& r : log[2].stages) {
+    const StageRecord& r = log[1].stages[k];
+    EXPECT_EQ(r.name, log[0].stages[k].name);
     const bool redone =
         r.name == "statistics" || r.name == "figures" || r.name == "report" || r.name == "gallery";
     EXPECT_EQ(r.status, redone ? StageStatus::kRan : StageStatus::kDone) << r.name;
+    if (!redone) {
+      EXPECT_EQ(r.seconds, 0) << r.name;
+      EXPECT_EQ(r.work.counts, StageWork{}.counts) << r.name;
+    }
   }
   for (const StageTotal& t : stage_totals(log)) {
     const bool redone =
         t.name == "statistics" || t.name == "figures" || t.name == "report" || t.name == "gallery";
     EXPECT_EQ(t.ran, redone ? 2 : 1) << t.name;
-    if (t.name == "statistics") EXPECT_EQ(t.work[Work::kRandomChromosomeSkirmishes], 2 * 360);
+    if (t.name == "statistics") {
+      EXPECT_EQ(t.work[Work::kRandomChromosomeSkirmishes], 2 * 360);
+    }
   }
 }
 

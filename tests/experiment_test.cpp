@@ -141,6 +141,14 @@ TEST(StageLog, RecordsEachStagesWorkAndAResumedInvocationAppends) {
     EXPECT_NE(stage_table(log.invocation()).find("replays         1    1"), std::string::npos)
         << stage_table(log.invocation());
   }
+  // Run again with everything done: nothing is written.
+  const std::string before = test::slurp(dir / "stats" / "stages.json");
+  {
+    StageLog log(dir.path(), start);
+    EXPECT_FALSE(log.run(counting_stage("a", dir / "a", 3)));
+    EXPECT_FALSE(log.run(counting_stage("b", dir / "b", 4)));
+  }
+  EXPECT_EQ(test::slurp(dir / "stats" / "stages.json"), before);
   const auto both = read_stage_log(dir / "stats" / "stages.json");
   ASSERT_EQ(both.size(), 2u);
   EXPECT_EQ(both[0].stages[0].status, StageStatus::kRan);  // the first one kept as it was
