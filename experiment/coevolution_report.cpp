@@ -60,8 +60,8 @@ void what_ran(const CoevolutionContext& c, double invocation, std::string& md) {
         "done); " +
         c.scale.mixed_reference + " (the mixed player against the baseline mix, tick limit " +
         tick_text(c.mixed_reference.tick_limit) + ")\n";
-  md +=
-      "- this invocation: " + seconds_text(invocation) + " (stages already done were skipped)\n\n";
+  md += "- this invocation: " + seconds_text(invocation) +
+        " (stages already done were skipped); stage by stage in `stats/stages.json`\n\n";
   md += "| run | what | wall time |\n|---|---|---|\n";
   for (int seed = 1; seed <= c.scale.seeds; ++seed)
     md += "| runs/" + c.coevolution_run(seed).filename().string() +

@@ -83,8 +83,8 @@ std::string paper_report_markdown(const PaperReport& r) {
         " generations; the zealot run, seed 1\n";
   md += format("- time: %.0f s (%.1f min) over the finished invocations, ", r.total_seconds,
                r.total_seconds / 60) +
-        format("%.0f s in this one (%.0f%% of it)\n\n", r.seconds,
-               r.total_seconds > 0 ? 100 * r.seconds / r.total_seconds : 100);
+        format("%.0f s in this one (%.0f%% of it); stage by stage in `stats/stages.json`\n\n",
+               r.seconds, r.total_seconds > 0 ? 100 * r.seconds / r.total_seconds : 100);
   md +=
       "Numbers are (damage done, survival), each a mean over scenarios in [0, 1]; "
       "statistics are mean +- sample standard deviation.\n\n";
