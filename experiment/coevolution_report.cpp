@@ -60,8 +60,8 @@ void what_ran(const CoevolutionContext& c, double invocation, std::string& md) {
         "done); " +
         c.scale.mixed_reference + " (the mixed player against the baseline mix, tick limit " +
         tick_text(c.mixed_reference.tick_limit) + ")\n";
-  md +=
-      "- this invocation: " + seconds_text(invocation) + " (stages already done were skipped)\n\n";
+  md += "- this invocation: " + seconds_text(invocation) +
+        " (stages already done were skipped); stage by stage in `stats/stages.json`\n\n";
   md += "| run | what | wall time |\n|---|---|---|\n";
   for (int seed = 1; seed <= c.scale.seeds; ++seed)
     md += "| runs/" + c.coevolution_run(seed).filename().string() +
@@ -261,9 +261,11 @@ std::vector<RobustnessSummary> summarise_robustness(const std::vector<Robustness
 
 Stage coevolution_report_stage(const CoevolutionContext& c,
                                std::chrono::steady_clock::time_point start) {
-  Stage s{"report", {c.out / "robustness.csv"}, {c.out / "report.md"}, [&c, start] {
-            write_report(c, start);
-          }};
+  Stage s{StageKind::kReport,
+          "report",
+          {c.out / "robustness.csv"},
+          {c.out / "report.md"},
+          [&c, start](StageWork&) { write_report(c, start); }};
   for (const fs::path& run : measured_runs(c)) {
     s.inputs.push_back(run / "master_tournament.csv");
     s.inputs.push_back(c.out / "figures" / ("ciao-" + run.filename().string() + ".png"));
