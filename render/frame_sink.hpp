@@ -27,6 +27,10 @@ struct VideoSettings {
   int crf = 20;                     // libx264 constant rate factor, 0..51 (MP4 only)
   std::string preset = "veryfast";  // libx264 preset (MP4 only)
   std::string gif_dither = "none";  // paletteuse's dither, one of gif_dithers() (GIF only)
+  // The encoder's threads (MP4, WebM): a fixed count, because libx264's
+  // bitstream, and the settings it writes into it, depend on the count, and
+  // its automatic one follows the machine's cores.
+  int encoder_threads = 4;
 };
 
 // The video format `path`'s extension names (render/video_format.hpp): .mp4

@@ -33,8 +33,8 @@ std::unique_ptr<FrameSink> open_sink(const OutputOptions& o, const RenderStyle& 
   std::unique_ptr<FrameSink> sink;
   if (!o.out.empty()) {
     if (o.frame_time >= 0) return make_png_still_sink(o.out);
-    sink = make_video_sink(
-        o.out, {style.width, style.height, style.fps, style.crf, style.preset, style.gif_dither});
+    sink = make_video_sink(o.out, {style.width, style.height, style.fps, style.crf, style.preset,
+                                   style.gif_dither, style.encoder_threads});
   } else if (!o.png_frames.empty()) {
     sink = make_png_frames_sink(o.png_frames);
   } else {

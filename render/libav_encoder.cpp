@@ -35,6 +35,7 @@ LibavEncoder::LibavEncoder(const std::string& path, int width, int height, int f
   c.sample_aspect_ratio = AVRational{1, 1};
   c.pix_fmt = spec.pix_fmt;
   if (spec.bit_rate >= 0) c.bit_rate = spec.bit_rate;
+  c.thread_count = spec.threads;
   if (spec.bt709_tags) {
     c.color_primaries = AVCOL_PRI_BT709;
     c.color_trc = AVCOL_TRC_BT709;

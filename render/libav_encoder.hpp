@@ -32,6 +32,7 @@ struct EncoderSpec {
   // muxer (avformat_write_header), in order.
   std::vector<std::pair<std::string, std::string>> codec_options, muxer_options;
   std::int64_t bit_rate = -1;  // AVCodecContext::bit_rate when >= 0 (0: VP9's constant quality)
+  int threads = 1;             // AVCodecContext::thread_count: fixed, so the bytes are too
 };
 
 class LibavEncoder {

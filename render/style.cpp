@@ -54,6 +54,7 @@ void read_video(MapReader v, RenderStyle& s) {
   optional_integer(v, "crf", s.crf, 0, 51);
   if (v.has("preset")) s.preset = v.choice("preset", x264_presets());
   if (v.has("gif_dither")) s.gif_dither = v.choice("gif_dither", gif_dithers());
+  optional_integer(v, "encoder_threads", s.encoder_threads, 1, 64);
   optional_integer(v, "samples", s.samples, 1, 16);
   optional_number(v, "hold_seconds", s.hold_seconds, 0, 60);
   optional_number(v, "slowmo", s.slowmo, 1, 100);

@@ -85,7 +85,9 @@ EncoderSpec spec_of(VideoFormat format, const VideoSettings& s) {
               AV_PIX_FMT_YUV420P,
               true,
               {{"preset", s.preset}, {"crf", std::to_string(s.crf)}},
-              {{"movflags", "+faststart"}}};
+              {{"movflags", "+faststart"}},
+              -1,
+              s.encoder_threads};
     case VideoFormat::kWebm:
       return {"webm",
               "libvpx-vp9",
@@ -97,7 +99,8 @@ EncoderSpec spec_of(VideoFormat format, const VideoSettings& s) {
                {"cpu-used", std::string(kVp9Speed)},
                {"row-mt", "1"}},
               {},
-              0};
+              0,
+              s.encoder_threads};
     case VideoFormat::kWebp:
       // Each frame lossy. The muxer's loop count (1 by default: play once)
       // goes into the animation's header: 0 loops for ever, as GIFs do.

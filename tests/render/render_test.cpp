@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "render/compositor.hpp"
 #include "render/gl_context.hpp"
@@ -146,6 +147,29 @@ TEST(Render, VideoHasTheCodecSizeFramesAndDurationPromised) {
   EXPECT_NEAR(v.duration, (73 + 36) / 24.0, 1e-3);
   fs::remove(path);
   fs::remove(out);
+}
+
+std::string slurp_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// The encoder's thread count is the style's, not the machine's: the same
+// video, byte for byte, on one core (taskset) and on all of them. libx264's
+// automatic count follows the cores, and its bytes follow the count.
+TEST(Render, AVideosBytesDoNotDependOnTheCoresItRanOn) {
+  const std::string path = write_tiny("cores.m3r", 4);
+  const std::string one = temp_path("cores-one.mp4"), all = temp_path("cores-all.mp4");
+  const std::string args = " video " + path + " --size 320x240 --fps 24 --quiet -o ";
+  const CommandResult a =
+      test::run_program("taskset", std::string("-c 0 ") + MICRO3D_RENDER_BINARY + args + one);
+  ASSERT_EQ(a.code, 0) << a.err;
+  const CommandResult b = render(args + all);
+  ASSERT_EQ(b.code, 0) << b.err;
+  const std::string x = slurp_bytes(one), y = slurp_bytes(all);
+  EXPECT_GT(x.size(), 1000u);
+  EXPECT_TRUE(x == y) << "sizes " << x.size() << " and " << y.size();
+  for (const std::string& f : {path, one, all}) fs::remove(f);
 }
 
 TEST(Render, AStillMatchesTheVideoFrameAtItsTime) {
