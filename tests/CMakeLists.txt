@@ -122,6 +122,10 @@ endif()
 # The layout is part of the suite: an include against the flow, or of an
 # outside library a folder may not use, fails it (scripts/check-layout).
 add_test(NAME layout.include_rules COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.sh)
+# scripts/check-bits, the rule a speed-up lands by (README), must tell a
+# binary from one whose outputs differ.
+add_test(NAME scripts.check_bits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_bits_test.sh
+                                         $<TARGET_FILE:micro3d>)
 
 # The base layer: the standard library only.
 add_executable(base_test base_test.cpp)
