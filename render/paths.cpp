@@ -1,5 +1,7 @@
 #include "render/paths.hpp"
 
+#include "render/text_fit.hpp"
+
 #include <cairo-svg.h>
 #include <cairo.h>
 
@@ -45,36 +47,26 @@ void set(cairo_t* cr, const Rgb& c, double alpha = 1) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha);
 }
 
-// Draws s at (x, y), `align` of its width left of x. A text wider than
-// max_width (when given) is set smaller, down to kSmallestText pixels, and
-// past that shortened with "...", so a long title is never cut at the
-// figure's edge. Advances do not shrink exactly with the size (hinting),
-// hence the loops.
-constexpr double kSmallestText = 9;
-
-void text(cairo_t* cr, const RenderStyle& style, std::string s, double x, double y, double size,
-          bool bold, double align = 0, double max_width = kInfinity) {
+void text(cairo_t* cr, const RenderStyle& style, const std::string& s, double x, double y,
+          double size, bool bold, double align = 0) {
   cairo_select_font_face(cr, style.hud.font.empty() ? "sans-serif" : style.hud.font.c_str(),
                          CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
   cairo_text_extents_t e;
-  auto measure = [&] {
-    cairo_set_font_size(cr, size);
-    cairo_text_extents(cr, s.c_str(), &e);
-  };
-  measure();
-  while (e.x_advance > max_width && size > kSmallestText) {
-    size = std::max(kSmallestText, size * 0.97 * max_width / e.x_advance);
-    measure();
-  }
-  const std::string full = s;
-  for (std::size_t keep = full.size(); e.x_advance > max_width && keep > 0;) {
-    keep = std::min(keep - 1, static_cast<std::size_t>(keep * max_width / e.x_advance));
-    s = full.substr(0, keep) + "...";
-    measure();
-  }
+  cairo_text_extents(cr, s.c_str(), &e);
   cairo_move_to(cr, x - align * e.x_advance, y);
   cairo_show_text(cr, s.c_str());
+}
+
+// A title line fitted to the figure's width (render/text_fit.hpp): set
+// smaller, down to 9 px, then shortened with an ellipsis, never cut at the
+// edge.
+void title_line(cairo_t* cr, const RenderStyle& style, const std::string& s, double y, double size,
+                bool bold, double width) {
+  TextLine line;
+  fit_text(cr, style.hud.font, s, bold, size, width, 9 / size, line);
+  show_text(cr, style.hud.font, line, kMargin, y);
 }
 
 std::string number(double v) {
@@ -117,11 +109,12 @@ void draw(cairo_t* cr, const replay::Replay& r, const RenderStyle& style, const 
   // chromosomes and roles, and run long).
   const double line_width = fig.width - 2 * kMargin;
   set(cr, {0.1, 0.1, 0.12});
-  text(cr, style, r.meta.scenario + ", seed " + std::to_string(r.meta.seed), kMargin,
-       kMargin * 0.5 + 14, 16, true, 0, line_width);
-  text(cr, style,
-       replay::side_description(r.meta, 0) + " against " + replay::side_description(r.meta, 1),
-       kMargin, kMargin * 0.5 + 34, 13, false, 0, line_width);
+  title_line(cr, style, r.meta.scenario + ", seed " + std::to_string(r.meta.seed),
+             kMargin * 0.5 + 14, 16, true, line_width);
+  title_line(
+      cr, style,
+      replay::side_description(r.meta, 0) + " against " + replay::side_description(r.meta, 1),
+      kMargin * 0.5 + 34, 13, false, line_width);
   const std::string across = fig.across_is_y ? "y" : "x", up = fig.across_is_y ? "x" : "y";
   axes(cr, style, fig.top, fig.a0, fig.a0 + fig.top.w / fig.scale, fig.b0,
        fig.b0 + fig.top.h / fig.scale, across, "top view (" + up + " up)");
