@@ -36,34 +36,51 @@ const SimConfig& paper_words_config() {
 // the same work and runs can be compared. The opponent is the baseline.
 constexpr std::uint64_t kBatch = 16;
 
+// What a batch of whole skirmishes did: living units and the unordered
+// pairs among them, summed over the ticks (early deaths do not inflate the
+// rates), ticks and skirmishes.
+struct SkirmishTally {
+  std::uint64_t unit_ticks = 0, pairs = 0, ticks = 0, skirmishes = 0;
+};
+
+// Plays seeds 1..seeds of `scenario` (placements and the player from the
+// seed) against the baseline, adding to `tally`.
 template <typename MakePlayer>
-void run_skirmishes(benchmark::State& state, const SimConfig& c, const char* scenario_name,
-                    MakePlayer make_player) {
-  const ScenarioSpec& scenario = find_scenario(c, scenario_name);
+void play_batch(const SimConfig& c, const ScenarioSpec& scenario, std::uint64_t seeds,
+                MakePlayer make_player, SkirmishTally& tally) {
   SkirmishModel model;
   model.world = c.world;
   model.types = c.units;
   model.controllers[kOpponent] = c.baseline;
-  std::uint64_t unit_ticks = 0, skirmishes = 0;
-  for (auto _ : state) {
-    for (std::uint64_t seed = 1; seed <= kBatch; ++seed) {
-      model.controllers[kPlayer] = make_player(seed);
-      const std::vector<UnitPlacement> units = place_units(scenario, seed);
-      Skirmish skirmish(model, units);
-      while (!skirmish.finished()) {
-        // Living units are counted per tick, so early deaths do not inflate the rate.
-        const SkirmishState& s = skirmish.state();
-        unit_ticks += static_cast<std::uint64_t>(s.alive_count[0] + s.alive_count[1]);
-        skirmish.step();
-      }
-      benchmark::DoNotOptimize(skirmish.outcome());
-      ++skirmishes;
+  for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
+    model.controllers[kPlayer] = make_player(seed);
+    const std::vector<UnitPlacement> units = place_units(scenario, seed);
+    Skirmish skirmish(model, units);
+    while (!skirmish.finished()) {
+      const SkirmishState& s = skirmish.state();
+      const auto n = static_cast<std::uint64_t>(s.alive_count[0] + s.alive_count[1]);
+      tally.unit_ticks += n;
+      tally.pairs += n * (n - 1) / 2;
+      ++tally.ticks;
+      skirmish.step();
     }
+    benchmark::DoNotOptimize(skirmish.outcome());
+    ++tally.skirmishes;
   }
-  state.counters["unit_ticks_per_s"] =
-      benchmark::Counter(static_cast<double>(unit_ticks), benchmark::Counter::kIsRate);
-  state.counters["skirmishes_per_s"] =
-      benchmark::Counter(static_cast<double>(skirmishes), benchmark::Counter::kIsRate);
+}
+
+benchmark::Counter rate(std::uint64_t v) {
+  return benchmark::Counter(static_cast<double>(v), benchmark::Counter::kIsRate);
+}
+
+template <typename MakePlayer>
+void run_skirmishes(benchmark::State& state, const SimConfig& c, const char* scenario_name,
+                    MakePlayer make_player) {
+  const ScenarioSpec& scenario = find_scenario(c, scenario_name);
+  SkirmishTally tally;
+  for (auto _ : state) play_batch(c, scenario, kBatch, make_player, tally);
+  state.counters["unit_ticks_per_s"] = rate(tally.unit_ticks);
+  state.counters["skirmishes_per_s"] = rate(tally.skirmishes);
 }
 
 ControllerParams random_chromosome(std::uint64_t seed) {
@@ -117,41 +134,19 @@ void BM_SkirmishScaling(benchmark::State& state) {
   const auto seeds = static_cast<std::uint64_t>(state.range(1));
   ScenarioSpec scenario = find_scenario(c, "clump-vs-clump");
   for (GroupSpec& g : scenario.groups) g.count = g.side == kPlayer ? vultures : 10 * vultures;
-  SkirmishModel model;
-  model.world = c.world;
-  model.types = c.units;
-  model.controllers[kOpponent] = c.baseline;
-  std::uint64_t unit_ticks = 0, pairs = 0, ticks = 0, skirmishes = 0;
-  for (auto _ : state) {
-    for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
-      model.controllers[kPlayer] = random_chromosome(seed);
-      const std::vector<UnitPlacement> units = place_units(scenario, seed);
-      Skirmish skirmish(model, units);
-      while (!skirmish.finished()) {
-        const SkirmishState& s = skirmish.state();
-        const auto n = static_cast<std::uint64_t>(s.alive_count[0] + s.alive_count[1]);
-        unit_ticks += n;
-        pairs += n * (n - 1) / 2;
-        ++ticks;
-        skirmish.step();
-      }
-      benchmark::DoNotOptimize(skirmish.outcome());
-      ++skirmishes;
-    }
-  }
-  const auto rate = [](std::uint64_t v) {
-    return benchmark::Counter(static_cast<double>(v), benchmark::Counter::kIsRate);
-  };
-  state.counters["unit_ticks_per_s"] = rate(unit_ticks);
-  state.counters["pairs_per_s"] = rate(pairs);
+  SkirmishTally t;
+  for (auto _ : state) play_batch(c, scenario, seeds, random_chromosome, t);
+  state.counters["unit_ticks_per_s"] = rate(t.unit_ticks);
+  state.counters["pairs_per_s"] = rate(t.pairs);
   // Seconds per pair (printed with an SI prefix: "2.5n" is 2.5 ns).
   state.counters["s_per_pair"] = benchmark::Counter(
-      static_cast<double>(pairs), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["skirmishes_per_s"] = rate(skirmishes);
+      static_cast<double>(t.pairs), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["skirmishes_per_s"] = rate(t.skirmishes);
   // Per skirmish and per tick (not rates): what the work was.
   state.counters["ticks_per_skirmish"] =
-      static_cast<double>(ticks) / static_cast<double>(skirmishes);
-  state.counters["living_per_tick"] = static_cast<double>(unit_ticks) / static_cast<double>(ticks);
+      static_cast<double>(t.ticks) / static_cast<double>(t.skirmishes);
+  state.counters["living_per_tick"] =
+      static_cast<double>(t.unit_ticks) / static_cast<double>(t.ticks);
 }
 BENCHMARK(BM_SkirmishScaling)
     ->Args({3, 16})
