@@ -13,7 +13,7 @@ video:
   gif_dither: none    # .gif: libavfilter paletteuse's dither (none, bayer, heckbert, floyd_steinberg,
                       # sierra2, sierra2_4a); none: the highest PSNR and the smallest of them
                       # here, and a still background stays still (docs/PERFORMANCE.md, "GIF")
-  encoder_threads: 4  # .mp4, .webm: the encoder's threads, fixed: libx264's bytes depend on the
+  encoder_threads: 1  # .mp4, .webm: the encoder's threads, fixed: libx264's bytes depend on the
                       # count, and its automatic one on the machine's cores
   hold_seconds: 1.5   # the last frame held this long at the end, with the outcome
   slowmo: 1           # --slowmo F: game time F times slower round each death and the first

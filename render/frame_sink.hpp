@@ -30,7 +30,7 @@ struct VideoSettings {
   // The encoder's threads (MP4, WebM): a fixed count, because libx264's
   // bitstream, and the settings it writes into it, depend on the count, and
   // its automatic one follows the machine's cores.
-  int encoder_threads = 4;
+  int encoder_threads = 1;
 };
 
 // The video format `path`'s extension names (render/video_format.hpp): .mp4

@@ -107,7 +107,7 @@ struct RenderStyle {
   int crf = 20;
   std::string preset = "veryfast";
   std::string gif_dither = "none";  // .gif: paletteuse's dither (frame_sink.hpp, gif_dithers)
-  int encoder_threads = 4;          // .mp4, .webm: the encoder's threads (frame_sink.hpp)
+  int encoder_threads = 1;          // .mp4, .webm: the encoder's threads (frame_sink.hpp)
   int samples = 1;                  // MSAA; 1: none, the shaders antialias (scene_renderer.hpp)
   double hold_seconds = 1.5;        // video seconds the last frame is held, with the outcome
   double slowmo = 1;                // game time this many times slower round deaths, first contact
