@@ -88,21 +88,23 @@ camera:
     min_shot_seconds: 3
     max_shot_seconds: 10
     azimuths: 8
-    split_penalty: 2
+    split_penalty: 1.2  # docs/RENDER.md, "The experiment's front members": at 2, far-apart vultures shared one view
     max_views: 3        # a split screen's views at most; 1: never split (nor a comparison's tiles)
     reframe_gain: 0.75
     event_gain: 0.95
-    # Framing: the framed units span at most `fill` of a view's window, seen
-    # from its middle (the view less bottom_clearance of its height at the
-    # bottom, the HUD's footer, and less the corners the HUD's panel and the
-    # inset cover, taken from their layout; none without HUD and inset),
-    # never less than min_view_height world units tall; pans are smoothed
+    # Framing: the framed units' centres span at most `fill` of a view's
+    # window, seen from its middle (the view less bottom_clearance of its
+    # height at the bottom, the HUD's footer, and less the corners the HUD's
+    # panel and the inset cover, taken from their layout; none without HUD
+    # and inset), and each unit, nose to tail, lies inside the window; a
+    # view is never less than min_view_height world units tall (250: a
+    # 60-unit vulture at most about 150 px long at 720p); pans are smoothed
     # exponentially over pan_seconds of video (the same at any fps); the next
     # shot cuts instead when its target is cut_distance view heights away or
     # it looks cut_degrees or more another way.
     fill: 0.8
     bottom_clearance: 0.08
-    min_view_height: 500
+    min_view_height: 250
     pan_seconds: 0.6
     cut_distance: 1
     cut_degrees: 60

@@ -37,6 +37,7 @@ class Scorer {
       ScoredUnit u;
       u.unit = i;
       u.side = meta.units[i].side & 1;
+      u.radius = playback_.looks()[meta.units[i].type].size / 2;
       if (playback_.alive(i, t)) {
         u.position = playback_.position_at(i, t);
       } else {
@@ -183,17 +184,40 @@ double ray_exit(const Eigen::Vector2d& v, const Lens& lens) {
   return s;
 }
 
-// The least distance at which every point is inside the view of subject g.
-double required(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& g,
-                const Basis& b, const Lens& lens) {
+// What a view frames: a unit's centre (x, y, z) and half its drawn length
+// (w; 0 for a point), so that the whole unit, not its centre, is kept in.
+using Extent = Eigen::Vector4d;
+
+// The points that stand for a unit seen along basis b, each with the share
+// of the window it may reach: its centre within `fill` (the composition's
+// margin), and the whole unit within the window itself, so that none is cut
+// by the window's edge. The unit lies in the cube of half-side `radius`
+// (half its drawn length) round its centre, and the face of that cube
+// nearest the camera bounds its picture (a point further away shows nearer
+// the window's middle): its four corners stand for the unit.
+template <typename F>
+void for_each_point(const Extent& e, const Basis& b, double fill, F&& f) {
+  const Eigen::Vector3d p = e.head<3>();
+  f(p, fill);
+  const double r = e.w();
+  if (r <= 0) return;
+  const Eigen::Vector3d near = p + r * b.d;
+  for (const double x : {-r, r})
+    for (const double y : {-r, r}) f(Eigen::Vector3d(near + x * b.r + y * b.u), 1.0);
+}
+
+// The least distance at which every unit is inside the view of subject g.
+double required(const std::vector<Extent>& units, const Eigen::Vector3d& g, const Basis& b,
+                const Lens& lens) {
   double distance = lens.min_distance;
-  for (const Eigen::Vector3d& p : points) {
-    const Eigen::Vector3d q = p - g;
-    const double a = q.dot(b.d);
-    const Eigen::Vector2d v(q.dot(b.r), q.dot(b.u) + lens.middle * a);
-    const double s = ray_exit(v, lens);
-    distance = std::max(distance, std::isfinite(s) ? a + 1 / (lens.fill * s) : a);
-  }
+  for (const Extent& e : units)
+    for_each_point(e, b, lens.fill, [&](const Eigen::Vector3d& p, double fill) {
+      const Eigen::Vector3d q = p - g;
+      const double a = q.dot(b.d);
+      const Eigen::Vector2d v(q.dot(b.r), q.dot(b.u) + lens.middle * a);
+      const double s = ray_exit(v, lens);
+      distance = std::max(distance, std::isfinite(s) ? a + 1 / (fill * s) : a);
+    });
   return distance;
 }
 
@@ -202,24 +226,26 @@ struct Fit {
   double distance = 0;
 };
 
-// The ideal view of `points`: the subject in the middle of their extent
+// The ideal view of `units`: the subject in the middle of their extent
 // across the screen, along the view and (depth-corrected) up the window,
 // as close as they allow.
-Fit fit(const std::vector<Eigen::Vector3d>& points, const Basis& b, const Lens& lens) {
+Fit fit(const std::vector<Extent>& units, const Basis& b, const Lens& lens) {
   double lo_r = kInfinity, hi_r = -kInfinity, lo_d = kInfinity, hi_d = -kInfinity;
-  for (const Eigen::Vector3d& p : points) {
+  for (const Extent& e : units) {
+    const Eigen::Vector3d p = e.head<3>();
     lo_r = std::min(lo_r, p.dot(b.r)), hi_r = std::max(hi_r, p.dot(b.r));
     lo_d = std::min(lo_d, p.dot(b.d)), hi_d = std::max(hi_d, p.dot(b.d));
   }
   const double gd = (lo_d + hi_d) / 2;
   double lo_u = kInfinity, hi_u = -kInfinity;
-  for (const Eigen::Vector3d& p : points) {
+  for (const Extent& e : units) {
+    const Eigen::Vector3d p = e.head<3>();
     const double w = p.dot(b.u) + lens.middle * (p.dot(b.d) - gd);
     lo_u = std::min(lo_u, w), hi_u = std::max(hi_u, w);
   }
   Fit f;
   f.subject = (lo_r + hi_r) / 2 * b.r + (lo_u + hi_u) / 2 * b.u + gd * b.d;
-  f.distance = required(points, f.subject, b, lens);
+  f.distance = required(units, f.subject, b, lens);
   return f;
 }
 
@@ -313,12 +339,15 @@ FrameUnits split_units(std::vector<ScoredUnit> units, int max_views) {
   return f;
 }
 
-// The positions of group `group` of the split into `views` (-1: every unit).
-std::vector<Eigen::Vector3d> positions(const FrameUnits& f, int views, int group) {
-  std::vector<Eigen::Vector3d> out;
+// The units of group `group` of the split into `views` (-1: every unit).
+std::vector<Extent> positions(const FrameUnits& f, int views, int group) {
+  std::vector<Extent> out;
   const std::vector<std::uint8_t>& g = f.split(views);
   for (std::size_t k = 0; k < f.units.size(); ++k)
-    if (group < 0 || g[k] == group) out.push_back(f.units[k].position);
+    if (group < 0 || g[k] == group) {
+      const ScoredUnit& u = f.units[k];
+      out.emplace_back(u.position.x(), u.position.y(), u.position.z(), u.radius);
+    }
   return out;
 }
 
@@ -650,6 +679,9 @@ Camera overview_camera(const Playback& playback, InsetMode mode, double fov_degr
     all.insert(all.end(), points.begin(), points.end());
   }
   if (all.empty()) all.push_back((playback.world().min + playback.world().max) / 2);
+  std::vector<Extent> extents;
+  extents.reserve(all.size());
+  for (const Eigen::Vector3d& p : all) extents.emplace_back(p.x(), p.y(), p.z(), 0.0);
   DirectorStyle whole;
   whole.fill = 0.9;
   whole.bottom_clearance = 0;
@@ -663,7 +695,7 @@ Camera overview_camera(const Playback& playback, InsetMode mode, double fov_degr
   double best_distance = kInfinity;
   for (const double azimuth : {-90 * kDegrees, 0.0}) {
     const Basis b = basis(elevation, azimuth);
-    const Fit f = fit(all, b, lens);
+    const Fit f = fit(extents, b, lens);
     if (f.distance >= best_distance) continue;
     best_distance = f.distance;
     best = camera_for(f.subject, f.distance, b, lens, fov_degrees);

@@ -44,6 +44,12 @@ std::unique_ptr<FrameSink> open_sink(const OutputOptions& o, const RenderStyle& 
   return make_threaded_sink(std::move(sink));
 }
 
+// --camera-log and no other output: the log alone, nothing rendered.
+bool log_only(const OutputOptions& o) {
+  return !o.camera_log.empty() && o.out.empty() && o.png_frames.empty() && o.raw.empty() &&
+         o.frame_time < 0;
+}
+
 std::unique_ptr<GlContext> open_gl(const OutputOptions& o) {
   auto gl = create_gl_context(o.gl);
   if (o.verbose)
@@ -136,6 +142,21 @@ void play_clips(const std::vector<std::unique_ptr<Clip>>& clips, const std::vect
                 const RenderStyle& style, const OutputOptions& o, const std::string& what) {
   int frames = 0;
   for (const auto& clip : clips) frames = std::max(frames, clip->total());
+  if (log_only(o)) {
+    // The cameras are decided before the first frame and the log needs no
+    // pixels: write it without OpenGL (an audit of a clip's shots in
+    // seconds, not the minutes of rendering it).
+    CameraLog log(o.camera_log);
+    Progress progress("camera log", frames, !o.quiet);
+    for (int j = 0; j < frames; ++j) {
+      for (std::size_t k = 0; k < clips.size(); ++k)
+        log.add(static_cast<int>(k), j, *clips[k], j, tiles[k], style);
+      progress.update(j + 1);
+    }
+    log.finish();
+    progress.finish();
+    return;
+  }
   auto sink = open_sink(o, style);
   CameraLog log(o.camera_log);
   auto gl = open_gl(o);

@@ -63,7 +63,8 @@ void add_common(CLI::App& cmd, Common& c, bool still) {
       ->check(CLI::Range(1.0, 100.0));
   cmd.add_flag("--rings", c.rings, "Each player unit's weapon reach and cooldown");
   cmd.add_option("--camera-log", c.out.camera_log,
-                 "Write what every frame shows of each living unit as CSV (docs/RENDER.md)");
+                 "Write what every frame shows of each living unit as CSV (docs/RENDER.md); "
+                 "with no other output, the log alone, nothing rendered");
   cmd.add_flag("--im-targets", c.im_targets, "Mark each side's influence-map target");
   cmd.add_flag("--no-hud", c.no_hud, "No HUD");
   cmd.add_option("--gl", c.out.gl,

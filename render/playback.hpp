@@ -35,6 +35,8 @@ class Playback {
 
   double duration() const;  // game seconds from the first to the last tick
   const replay::Replay& replay() const { return replay_; }
+  // How each of the replay's unit types is drawn (its mesh and size).
+  const std::vector<UnitTypeLook>& looks() const { return looks_; }
   WorldBox world() const;
 
   // The scene at game time `t` (clamped to [0, duration()]); `out` is reused.

@@ -382,6 +382,30 @@ TEST(Director, TheProgramWritesTheSameBytesTwice) {
   EXPECT_NE(log[0].find(",player,"), std::string::npos);
 }
 
+// --camera-log with no other output writes the log alone, without OpenGL:
+// the same bytes as the log of the rendered video, for one clip and for a
+// comparison's tiles; and nothing else is written.
+TEST(Director, TheLogAloneIsTheRenderedVideosLog) {
+  const std::string replay = test::temp_path("director-log-only.m3r");
+  replay::save_replay(replay, kiting_apart(12, 100));
+  for (const std::string& job : {"video " + replay, "compare " + replay + " " + replay}) {
+    const std::string alone = test::temp_path("director-log-alone.csv");
+    const std::string rendered = test::temp_path("director-log-rendered.csv");
+    const std::string out = test::temp_path("director-log-rendered.mp4");
+    const test::CommandResult a = test::run_program(
+        MICRO3D_RENDER_BINARY, job + " --size 320x180 --quiet --camera-log " + alone);
+    ASSERT_EQ(a.code, 0) << a.err;
+    const test::CommandResult b =
+        test::run_program(MICRO3D_RENDER_BINARY,
+                          job + " --size 320x180 --quiet -o " + out + " --camera-log " + rendered);
+    ASSERT_EQ(b.code, 0) << b.err;
+    const std::string log = slurp(alone);
+    EXPECT_GT(std::count(log.begin(), log.end(), '\n'), 90) << job;
+    EXPECT_EQ(log, slurp(rendered)) << job;
+    EXPECT_EQ(a.out, "") << job;
+  }
+}
+
 // A comparison's tiles are side by side already: the director never splits
 // one, where the same replay alone is a split screen.
 TEST(Director, AComparisonsTilesAreNeverSplit) {
@@ -609,15 +633,21 @@ TEST(Rings, AShotDrawsTheRingWhereTheCameraLogSaysTheUnitIs) {
   EXPECT_NEAR(vp.y + centre.y, row.y, 0.5);
   // Its reach (160) as a ring round it: the ringed still differs from the
   // plain one on the ring, and not halfway between ring and unit.
-  const HudRect panel = hud_layout(a.width(), a.height(), s.hud).panel;
+  const HudLayout layout = hud_layout(a.width(), a.height(), s.hud);
+  const HudRect panel = layout.panel, footer = layout.footer;
+  const Viewport inset = inset_viewport({0, 0, a.width(), a.height()}, s);
   int on_ring = 0, changed = 0;
-  for (int k = 0; k < 32; ++k) {
-    const double angle = 2 * M_PI * k / 32;
+  // 64 points round it: parts of the ring pass under the HUD, the inset or
+  // out of the unit's view, depending on how the director frames it.
+  for (int k = 0; k < 64; ++k) {
+    const double angle = 2 * M_PI * k / 64;
     const Eigen::Vector3d dir(std::cos(angle), std::sin(angle), 0);
     const Projected p = project(m, vp.width, vp.height, unit + 160 * dir);
     const double x = vp.x + p.x, y = vp.y + p.y;
     if (x < vp.x + 2 || x > vp.x + vp.width - 3 || y < 2 || y > vp.height - 3) continue;
     if (x < panel.x + panel.w + 4 && y < panel.y + panel.h + 40) continue;  // under the HUD
+    if (y > footer.y - 4) continue;  // the footer's row: behaviour pill and member line
+    if (x > inset.x - 4 && y < inset.y + inset.height + 4) continue;  // under the inset
     ++on_ring;
     changed += difference_near(a, b, x, y) >= 12;
   }
@@ -628,9 +658,16 @@ TEST(Rings, AShotDrawsTheRingWhereTheCameraLogSaysTheUnitIs) {
   const double r = 16 * std::min(vp.width, vp.height) / 720.0;
   auto white = [&](const Png& p, double degrees_from_top) {
     const double a = (degrees_from_top - 90) * M_PI / 180;
-    const auto px = p.at(static_cast<int>(std::lround(row.x + r * std::cos(a))),
-                         static_cast<int>(std::lround(row.y + r * std::sin(a))));
-    return px[0] > 200 && px[1] > 200 && px[2] > 200;
+    // The arc is a thin antialiased line: white at some pixel of the 3 x 3
+    // round the point on it.
+    const int cx = static_cast<int>(std::lround(row.x + r * std::cos(a)));
+    const int cy = static_cast<int>(std::lround(row.y + r * std::sin(a)));
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const auto px = p.at(cx + dx, cy + dy);
+        if (px[0] > 200 && px[1] > 200 && px[2] > 200) return true;
+      }
+    return false;
   };
   EXPECT_FALSE(white(a, 90)) << "just fired: the arc is empty";
   EXPECT_FALSE(white(a, 270));
