@@ -334,12 +334,19 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   const V hx0 = load_as<V>(&s.hx[i]), hy0 = load_as<V>(&s.hy[i]), hz0 = load_as<V>(&s.hz[i]);
   // A heading in the horizontal plane, whatever the start (hz == 0, even
   // -0, is kept as it is, as steer_general keeps it).
+  // A heading is tilted only before a unit's first move (after it, hz is
+  // 0), so the square root and two divisions run only when some lane is.
   const auto tilted = hz0 != zero;
-  const V hn = lanes::sqrt(hx0 * hx0 + hy0 * hy0);
-  const auto has_hn = hn > zero;
-  const V hx1 = tilted ? (has_hn ? hx0 / hn : one) : hx0;
-  const V hy1 = tilted ? (has_hn ? hy0 / hn : zero) : hy0;
-  const V hz1 = tilted ? zero : hz0;
+  V hx1 = hx0, hy1 = hy0, hz1 = hz0;
+  bool any_tilted = false;
+  for (int k = 0; k < kWidth; ++k) any_tilted = any_tilted || tilted[k];
+  if (any_tilted) {
+    const V hn = lanes::sqrt(hx0 * hx0 + hy0 * hy0);
+    const auto has_hn = hn > zero;
+    hx1 = tilted ? (has_hn ? hx0 / hn : one) : hx0;
+    hy1 = tilted ? (has_hn ? hy0 / hn : zero) : hy0;
+    hz1 = tilted ? zero : hz0;
+  }
   // The desired speed from the angle to the whole field.
   const V fn2 = fx * fx + fy * fy + fz * fz;
   const auto steering = (fn2 > zero) & (fn2 < inf);
