@@ -340,7 +340,7 @@ FrameUnits split_units(std::vector<ScoredUnit> units, int max_views) {
 }
 
 // The units of group `group` of the split into `views` (-1: every unit).
-std::vector<Extent> positions(const FrameUnits& f, int views, int group) {
+std::vector<Extent> extents(const FrameUnits& f, int views, int group) {
   std::vector<Extent> out;
   const std::vector<std::uint8_t>& g = f.split(views);
   for (std::size_t k = 0; k < f.units.size(); ++k)
@@ -418,13 +418,13 @@ class Director {
     const FrameUnits& f = units_[j];
     if (f.units.empty()) return 0;
     const Basis b = basis(elevation_, c.azimuth);
-    if (c.views == 1) return fit(positions(f, 1, -1), b, lens_[0][0]).distance;
+    if (c.views == 1) return fit(extents(f, 1, -1), b, lens_[0][0]).distance;
     if (!f.splits(c.views)) return kInfinity;
     // Each group in the view it would start in, left to right on screen.
     const Order order = view_order(j, c.views, b, true, {});
     std::array<double, kMaxViews> distance{};
     for (int v = 0; v < c.views; ++v)
-      distance[order[v]] = fit(positions(f, c.views, order[v]), b, lens_[c.views - 1][v]).distance;
+      distance[order[v]] = fit(extents(f, c.views, order[v]), b, lens_[c.views - 1][v]).distance;
     const std::vector<std::uint8_t>& group = f.groups[c.views - 1];
     double weighted = 0, total = 0;
     for (std::size_t k = 0; k < f.units.size(); ++k)
@@ -578,7 +578,7 @@ class Director {
           const Basis nb = basis(elevation_, c.azimuth);
           const Order order = view_order(j, views, nb, true, last_view);
           for (int v = 0; v < views && !cut; ++v) {
-            const auto pts = positions(f, views, order[v]);
+            const auto pts = extents(f, views, order[v]);
             if (pts.empty() || !state[v].set) continue;
             const Fit ideal = fit(pts, nb, lens_[views - 1][v]);
             const double height =
@@ -598,7 +598,7 @@ class Director {
           View& view = fr.views[v];
           view.x0 = static_cast<double>(v) / views;
           view.x1 = static_cast<double>(v + 1) / views;
-          const auto pts = positions(f, views, order[v]);
+          const auto pts = extents(f, views, order[v]);
           if (pts.empty()) {
             // Nothing to frame here (its units died): hold the last camera.
             view.camera =

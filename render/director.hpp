@@ -22,10 +22,11 @@
 //    window's middle leaves the window (the exact perspective test per
 //    unit, so a wide tile is used for its width and the top between the
 //    panel and the inset is used too). A unit is framed whole, nose and
-//    tail: its centre and the four points half its drawn length from it
-//    across and up the screen and the one that far towards the camera. It aims above its subject
-//    point so that the point shows at the window's middle: a unit then moves out along a fixed ray
-//    as the camera closes in, and the test stays a bound on the distance.
+//    tail: the corners of the near face of the cube of half its drawn
+//    length round it stay inside the window itself. It aims above its
+//    subject point so that the point shows at the window's middle: a unit
+//    then moves out along a fixed ray as the camera closes in, and the test
+//    stays a bound on the distance.
 // 3. Shots. A shot is a view direction and a layout: one view, or a split
 //    screen of k (up to max_views) views side by side when the player
 //    side's units are in k groups far apart (the k - 1 longest edges of

@@ -75,8 +75,14 @@ int nearest_frame(const Clip& clip, double game_time) {
   return k > 0 && game_time - clip.times[k - 1] < *it - game_time ? k - 1 : k;
 }
 
+// Logs the cameras of output frame j's tiles (tile k is clip k).
+void log_tiles(CameraLog& log, const std::vector<Tile>& tiles, int j, const RenderStyle& style) {
+  for (std::size_t k = 0; k < tiles.size(); ++k)
+    log.add(static_cast<int>(k), j, *tiles[k].clip, tiles[k].frame, tiles[k].viewport, style);
+}
+
 // Renders frames [0, count) of `tiles_at(j)` into the sink, and logs each
-// tile's cameras (tile k is clip k).
+// tile's cameras.
 template <typename TilesAt>
 void play(Compositor& compositor, FrameSink& sink, CameraLog& log, const RenderStyle& style,
           int count, const OutputOptions& o, const std::string& what, TilesAt tiles_at) {
@@ -85,8 +91,7 @@ void play(Compositor& compositor, FrameSink& sink, CameraLog& log, const RenderS
   for (int j = 0; j < count; ++j) {
     const std::vector<Tile> tiles = tiles_at(j);
     compositor.render(tiles, image);
-    for (std::size_t k = 0; k < tiles.size(); ++k)
-      log.add(static_cast<int>(k), j, *tiles[k].clip, tiles[k].frame, tiles[k].viewport, style);
+    log_tiles(log, tiles, j, style);
     sink.consume(image);
     progress.update(j + 1);
   }
@@ -142,6 +147,13 @@ void play_clips(const std::vector<std::unique_ptr<Clip>>& clips, const std::vect
                 const RenderStyle& style, const OutputOptions& o, const std::string& what) {
   int frames = 0;
   for (const auto& clip : clips) frames = std::max(frames, clip->total());
+  const Label label = clips.size() == 1 ? Label::kHud : Label::kTile;
+  auto at = [&](int j) {
+    std::vector<Tile> t;
+    for (std::size_t k = 0; k < clips.size(); ++k)
+      t.push_back({clips[k].get(), j, tiles[k], label});
+    return t;
+  };
   if (log_only(o)) {
     // The cameras are decided before the first frame and the log needs no
     // pixels: write it without OpenGL (an audit of a clip's shots in
@@ -149,8 +161,7 @@ void play_clips(const std::vector<std::unique_ptr<Clip>>& clips, const std::vect
     CameraLog log(o.camera_log);
     Progress progress("camera log", frames, !o.quiet);
     for (int j = 0; j < frames; ++j) {
-      for (std::size_t k = 0; k < clips.size(); ++k)
-        log.add(static_cast<int>(k), j, *clips[k], j, tiles[k], style);
+      log_tiles(log, at(j), j, style);
       progress.update(j + 1);
     }
     log.finish();
@@ -161,7 +172,6 @@ void play_clips(const std::vector<std::unique_ptr<Clip>>& clips, const std::vect
   CameraLog log(o.camera_log);
   auto gl = open_gl(o);
   Compositor compositor(*gl, style, *clips.front());
-  const Label label = clips.size() == 1 ? Label::kHud : Label::kTile;
   if (clips.size() > 1 && style.show_hud) {
     std::vector<const replay::Metadata*> metas;
     for (const auto& clip : clips) metas.push_back(&clip->replay.meta);
@@ -170,12 +180,6 @@ void play_clips(const std::vector<std::unique_ptr<Clip>>& clips, const std::vect
         spare_viewports(static_cast<int>(clips.size()), style.width, style.height), legend.title,
         legend.lines);
   }
-  auto at = [&](int j) {
-    std::vector<Tile> t;
-    for (std::size_t k = 0; k < clips.size(); ++k)
-      t.push_back({clips[k].get(), j, tiles[k], label});
-    return t;
-  };
   if (o.frame_time >= 0) {
     int f = still_frame(o.frame_time, style, frames);
     if (f < 0) f = nearest_frame(*clips.front(), o.frame_time);

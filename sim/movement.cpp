@@ -333,9 +333,9 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   const V fx = load_as<V>(fx_all + i), fy = load_as<V>(fy_all + i), fz = load_as<V>(fz_all + i);
   const V hx0 = load_as<V>(&s.hx[i]), hy0 = load_as<V>(&s.hy[i]), hz0 = load_as<V>(&s.hz[i]);
   // A heading in the horizontal plane, whatever the start (hz == 0, even
-  // -0, is kept as it is, as steer_general keeps it).
-  // A heading is tilted only before a unit's first move (after it, hz is
-  // 0), so the square root and two divisions run only when some lane is.
+  // -0, is kept as it is, as steer_general keeps it). A heading is tilted
+  // only before a unit's first move (hz is 0 after it), so the square root
+  // and two divisions run only when some lane is.
   const auto tilted = hz0 != zero;
   V hx1 = hx0, hy1 = hy0, hz1 = hz0;
   bool any_tilted = false;
