@@ -72,7 +72,7 @@ camera:
     player_weight: 10
     opponent_weight: 1
     combat_multiplier: 10   # StarCraft observers weight units in combat x10
-    reach_factor: 1.5
+    reach_factor: 1.0       # within weapon reach, as the issue says; 1.5 framed the whole approaching front (docs/RENDER.md)
     shot_weight: 5
     hit_weight: 5
     death_weight: 20

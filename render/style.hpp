@@ -46,7 +46,7 @@ struct DirectorStyle {
   double player_weight = 10;      // a player-side unit, always framed
   double opponent_weight = 1;     // an opponent unit
   double combat_multiplier = 10;  // either, within weapon reach of an enemy
-  double reach_factor = 1.5;      // "within reach": this times the larger weapon range
+  double reach_factor = 1.0;      // "within reach": this times the larger weapon range
   double shot_weight = 5;         // per shot it fired in the last event_seconds
   double hit_weight = 5;          // per hit it took in the last event_seconds
   double death_weight = 20;       // a unit that died in the last event_seconds
