@@ -221,9 +221,11 @@ void Compositor::render(const std::vector<Tile>& tiles, Image& out) {
     t.clip->playback->scene_at(game_time(*t.clip, f), frames_[k]);
     const Framing& framing = t.clip->camera->framing(f);
     if (framing.view_count > 1) split_scene(frames_[k], framing, split_[k]);
+    const Viewport inset = inset_viewport(t.viewport, style_);
     for (int v = 0; v < framing.view_count; ++v)
       scene_.draw(framing.view_count > 1 ? split_[k][v] : frames_[k], framing.views[v].camera,
-                  view_viewport(t.viewport, framing.views[v]), style_.min_unit_pixels);
+                  view_viewport(t.viewport, framing.views[v]), style_.min_unit_pixels,
+                  t.clip->inset ? &inset : nullptr);
   }
   scene_.read(out);
   FrameCairo fc(out);

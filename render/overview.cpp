@@ -18,7 +18,9 @@ cairo_surface_t* make_inset_ground(int width, int height, const Camera& overview
     const Projected q = project(m, width, height, p);
     return Eigen::Vector2d(q.x, q.y);
   };
-  cairo_set_source_rgba(cr, style.ground.r, style.ground.g, style.ground.b, 0.93);
+  // Opaque: the 3D scene's sky and ground pass skips what the inset covers
+  // (SceneRenderer::draw), so nothing beneath may show through.
+  cairo_set_source_rgba(cr, style.ground.r, style.ground.g, style.ground.b, 1.0);
   cairo_paint(cr);
   // The grid lines of the ground near what the overview sees (from the
   // side, the ground and the world's ceiling instead).

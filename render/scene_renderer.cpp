@@ -360,17 +360,20 @@ void SceneRenderer::upload_instances(const SceneFrame& frame, const Camera& came
   }
 }
 
+// GL's origin is bottom-left; viewports are given top-left.
+void SceneRenderer::scissor(const Viewport& r) {
+  gl_.Scissor(r.x, height_ - r.y - r.height, r.width, r.height);
+}
+
 void SceneRenderer::draw(const SceneFrame& frame, const Camera& camera, const Viewport& vp,
-                         double min_unit_pixels) {
+                         double min_unit_pixels, const Viewport* opaque) {
   gl_.BindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_.get());
-  // GL's origin is bottom-left; viewports are given top-left.
-  const int gl_y = height_ - vp.y - vp.height;
-  gl_.Viewport(vp.x, gl_y, vp.width, vp.height);
+  gl_.Viewport(vp.x, height_ - vp.y - vp.height, vp.width, vp.height);
   gl_.Enable(GL_SCISSOR_TEST);
-  gl_.Scissor(vp.x, gl_y, vp.width, vp.height);
   const Eigen::Matrix4d view_proj = view_projection(camera, double(vp.width) / vp.height);
 
-  draw_ground_and_sky(camera, view_proj);
+  draw_ground_and_sky(camera, view_proj, vp, opaque);
+  scissor(vp);
   gl_.Enable(GL_BLEND);
   // Colour blends; the destination keeps the cleared alpha of 1 (opaque frames).
   gl_.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
@@ -382,8 +385,12 @@ void SceneRenderer::draw(const SceneFrame& frame, const Camera& camera, const Vi
   gl_.BindVertexArray(0);
 }
 
-// The one full-viewport pass (kSkyFragment), unblended and without depth.
-void SceneRenderer::draw_ground_and_sky(const Camera& camera, const Eigen::Matrix4d& view_proj) {
+// The one full-viewport pass (kSkyFragment), unblended and without depth,
+// over the viewport less the `opaque` rectangle (up to four bands round it).
+// What else is drawn under that rectangle (lines, units) the 2D layer covers
+// whatever the pixels beneath.
+void SceneRenderer::draw_ground_and_sky(const Camera& camera, const Eigen::Matrix4d& view_proj,
+                                        const Viewport& vp, const Viewport* opaque) {
   const unsigned program = sky_program_.get();
   gl_.Disable(GL_DEPTH_TEST);
   gl_.Disable(GL_BLEND);
@@ -402,7 +409,25 @@ void SceneRenderer::draw_ground_and_sky(const Camera& camera, const Eigen::Matri
                 world_.max.x(), world_.max.y());
   gl_.Uniform1f(gl_.GetUniformLocation(program, "u_grid_step"), style_.grid_step);
   gl_.BindVertexArray(sky_vao_.get());
-  gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  const int x0 = vp.x, y0 = vp.y, x1 = vp.x + vp.width, y1 = vp.y + vp.height;
+  const int cx0 = opaque ? std::clamp(opaque->x, x0, x1) : x0;
+  const int cx1 = opaque ? std::clamp(opaque->x + opaque->width, x0, x1) : x0;
+  const int cy0 = opaque ? std::clamp(opaque->y, y0, y1) : y0;
+  const int cy1 = opaque ? std::clamp(opaque->y + opaque->height, y0, y1) : y0;
+  if (cx0 >= cx1 || cy0 >= cy1) {  // nothing of the viewport covered
+    scissor(vp);
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+    return;
+  }
+  const Viewport bands[4] = {{x0, y0, x1 - x0, cy0 - y0},
+                             {x0, cy1, x1 - x0, y1 - cy1},
+                             {x0, cy0, cx0 - x0, cy1 - cy0},
+                             {cx1, cy0, x1 - cx1, cy1 - cy0}};
+  for (const Viewport& b : bands) {
+    if (b.width <= 0 || b.height <= 0) continue;
+    scissor(b);
+    gl_.DrawArrays(GL_TRIANGLES, 0, 3);
+  }
 }
 
 // The world's bounds, then drop lines from each unit to the ground, fading

@@ -41,8 +41,11 @@ class SceneRenderer {
   // of a viewport, so only the gaps between tiles need it).
   void clear(bool colour);
   // Units are drawn at least `min_unit_pixels` long (drawn_unit_size).
+  // `opaque`, when given, is a rectangle an opaque 2D layer will cover (the
+  // overview inset): the sky and ground pass, three fifths of a frame's
+  // cost on llvmpipe, skips it.
   void draw(const SceneFrame& frame, const Camera& camera, const Viewport& viewport,
-            double min_unit_pixels);
+            double min_unit_pixels, const Viewport* opaque = nullptr);
   // Resolves the samples (if multisampled) and reads the whole image back.
   void read(Image& out);
 
@@ -58,7 +61,9 @@ class SceneRenderer {
   void build_programs();
   void build_meshes();
   void build_lines();
-  void draw_ground_and_sky(const Camera& camera, const Eigen::Matrix4d& view_proj);
+  void draw_ground_and_sky(const Camera& camera, const Eigen::Matrix4d& view_proj,
+                           const Viewport& viewport, const Viewport* opaque);
+  void scissor(const Viewport& r);
   void draw_lines(const SceneFrame& frame, const Viewport& viewport,
                   const Eigen::Matrix4d& view_proj);
   bool probe_pack_invert();

@@ -86,3 +86,8 @@ target_compile_definitions(ghost_overlay_test PRIVATE
   MICRO3D_RENDER_BINARY="$<TARGET_FILE:micro3d-render>")
 add_dependencies(ghost_overlay_test micro3d-render)
 gtest_discover_tests(ghost_overlay_test DISCOVERY_TIMEOUT 60)
+
+add_executable(scene_opaque_test scene_opaque_test.cpp)
+target_link_libraries(scene_opaque_test PRIVATE micro3d_render GTest::gtest_main)
+target_compile_definitions(scene_opaque_test PRIVATE MICRO3D_TEST_CONFIG_DIR="${MICRO3D_CONFIG_DIR}")
+gtest_discover_tests(scene_opaque_test DISCOVERY_TIMEOUT 60)

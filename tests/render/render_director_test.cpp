@@ -578,6 +578,43 @@ int difference_near(const Png& a, const Png& b, double x, double y) {
   return most;
 }
 
+// A still at time T is the video's frame at T, pixel for pixel, under the
+// shipped style (the director, the inset, the timeline): the video's frame
+// is drawn over the framebuffer the one before it left, the still over a
+// new one, so nothing of an earlier frame may show (the sky and ground pass
+// skips the opaque inset: scene_opaque_test.cpp).
+TEST(Director, AStillIsTheVideosFrameExactly) {
+  const std::string replay = test::temp_path("director-still.m3r");
+  replay::save_replay(replay, kiting_apart(12, 100));
+  const std::string frames = test::temp_path("director-still-frames");
+  const std::string still = test::temp_path("director-still.png");
+  const std::string common = " --size 320x180 --quiet";
+  ASSERT_EQ(test::run_program(MICRO3D_RENDER_BINARY,
+                              "video " + replay + " --png-frames " + frames + common)
+                .code,
+            0);
+  // Frame 45 at 4x and 30 fps: game time 6 s, after the first deaths.
+  ASSERT_EQ(test::run_program(MICRO3D_RENDER_BINARY,
+                              "video " + replay + " --frame 6 -o " + still + common)
+                .code,
+            0);
+  const Png a(frames + "/frame-00045.png"), b(still);
+  ASSERT_TRUE(a.ok() && b.ok());
+  ASSERT_EQ(a.width(), b.width());
+  ASSERT_EQ(a.height(), b.height());
+  int differing = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) differing += a.at(x, y) != b.at(x, y);
+  EXPECT_EQ(differing, 0);
+  // And it is not any frame: the one before differs.
+  const Png before(frames + "/frame-00044.png");
+  ASSERT_TRUE(before.ok());
+  int moved = 0;
+  for (int y = 0; y < a.height(); ++y)
+    for (int x = 0; x < a.width(); ++x) moved += a.at(x, y) != before.at(x, y);
+  EXPECT_GT(moved, 100);
+}
+
 // --rings at the moment vulture 0 fires (tick 55, at 1x): its reach ring is
 // drawn round where the camera log puts it, its cooldown arc is empty, and
 // half a cooldown later half full.
