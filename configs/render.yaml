@@ -89,6 +89,9 @@ camera:
     max_shot_seconds: 10
     azimuths: 8
     split_penalty: 1.2  # docs/RENDER.md, "The experiment's front members": at 2, far-apart vultures shared one view
+    foreshortening_floor: 0.3  # a direction's cost is divided by how much of the player units'
+                        # length it shows (mean sine of heading to line of sight, at least this);
+                        # 1: distance alone (then, at the floor, vultures were often seen nose on)
     max_views: 3        # a split screen's views at most; 1: never split (nor a comparison's tiles)
     reframe_gain: 0.75
     event_gain: 0.95

@@ -40,6 +40,7 @@ class Scorer {
       u.radius = playback_.looks()[meta.units[i].type].size / 2;
       if (playback_.alive(i, t)) {
         u.position = playback_.position_at(i, t);
+        u.heading = playback_.heading_at(i, t);
       } else {
         const double died = playback_.death_tick(i) * dt;
         if (t - died >= style_.event_seconds) continue;
@@ -411,14 +412,32 @@ class Director {
     }
   }
 
+  // How much of the player units' length direction b shows: the mean over
+  // them of the sine of the angle between heading and line of sight (1 seen
+  // broadside, 0 nose on), at least foreshortening_floor. When the floor
+  // (min_view_height) holds every direction at the same distance, this is
+  // what tells them apart: vultures seen from the side, not end on.
+  double seen(const FrameUnits& f, const Basis& b) const {
+    double sum = 0;
+    int n = 0;
+    for (const ScoredUnit& u : f.units)
+      if (u.living && u.side == 0) {
+        const double along = u.heading.dot(b.d);
+        sum += std::sqrt(std::max(0.0, 1 - along * along)), ++n;
+      }
+    return std::max(d_.foreshortening_floor, n > 0 ? sum / n : 1.0);
+  }
+
   // Candidate c's cost at frame j: the framed units' interest-weighted
   // camera distance (a split's times split_penalty per view past the first;
-  // infinite when there are fewer player units than views).
+  // infinite when there are fewer player units than views), over how much
+  // of the player units' length the direction shows (seen): about the
+  // inverse of how long they are drawn.
   double cost(const Candidate& c, int j) const {
     const FrameUnits& f = units_[j];
     if (f.units.empty()) return 0;
     const Basis b = basis(elevation_, c.azimuth);
-    if (c.views == 1) return fit(extents(f, 1, -1), b, lens_[0][0]).distance;
+    if (c.views == 1) return fit(extents(f, 1, -1), b, lens_[0][0]).distance / seen(f, b);
     if (!f.splits(c.views)) return kInfinity;
     // Each group in the view it would start in, left to right on screen.
     const Order order = view_order(j, c.views, b, true, {});
@@ -431,7 +450,7 @@ class Director {
       weighted += f.units[k].interest * distance[group[k]], total += f.units[k].interest;
     const double mean =
         total > 0 ? weighted / total : *std::max_element(distance.begin(), distance.end());
-    return std::pow(d_.split_penalty, c.views - 1) * mean;
+    return std::pow(d_.split_penalty, c.views - 1) * mean / seen(f, b);
   }
 
   void cost_prefix() {

@@ -33,7 +33,11 @@
 //    their minimum spanning tree split them; each other framed unit goes
 //    with its nearest). Each candidate's cost is the interest-weighted camera
 //    distance over the next min_shot_seconds (a split's times split_penalty
-//    per view past the first); the cheapest is shot.
+//    per view past the first), over how much of the player units' length
+//    the direction shows (mean sine of heading to line of sight, at least
+//    foreshortening_floor): about the inverse of their drawn length, so at
+//    the distance floor, where every direction ties, units are seen from
+//    the side, not nose on. The cheapest is shot.
 //    A shot lasts at least min_shot_seconds (except at the clip's end: no
 //    shot starts closer to it than that) and at most max_shot_seconds, and
 //    in between changes when another candidate costs reframe_gain times less
@@ -76,6 +80,7 @@ struct ScoredUnit {
   int side = 0;
   bool living = true;  // false: died in the last event_seconds, at its last position
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d heading = Eigen::Vector3d::UnitX();  // a unit vector
   double radius = 0;  // half its drawn length (world units): the whole unit is framed
   double interest = 0;
 };

@@ -60,6 +60,22 @@ Eigen::Vector3d Playback::position(int i, int k, double a) const {
           f0.pz[i] + a * (f1.pz[i] - f0.pz[i])};
 }
 
+Eigen::Vector3d Playback::heading(int i, int k, double a) const {
+  const auto& f0 = replay_.frames[k];
+  const auto& f1 = replay_.frames[std::min<std::size_t>(k + 1, replay_.frames.size() - 1)];
+  const Eigen::Vector3d h(f0.hx[i] + a * (f1.hx[i] - f0.hx[i]),
+                          f0.hy[i] + a * (f1.hy[i] - f0.hy[i]),
+                          f0.hz[i] + a * (f1.hz[i] - f0.hz[i]));
+  return h.norm() > 1e-6 ? Eigen::Vector3d(h.normalized()) : Eigen::Vector3d::UnitX();
+}
+
+Eigen::Vector3d Playback::heading_at(int unit, double t) const {
+  int k;
+  double a;
+  locate(t, k, a);
+  return heading(unit, k, a);
+}
+
 Eigen::Vector3d Playback::position_at(int unit, double t) const {
   int k;
   double a;
@@ -110,9 +126,7 @@ void Playback::scene_at(double t, SceneFrame& out) const {
     u.mesh = looks_[u.type].mesh;
     u.size = looks_[u.type].size;
     u.position = position(i, k, a);
-    Eigen::Vector3d h(f0.hx[i] + a * (f1.hx[i] - f0.hx[i]), f0.hy[i] + a * (f1.hy[i] - f0.hy[i]),
-                      f0.hz[i] + a * (f1.hz[i] - f0.hz[i]));
-    u.heading = h.norm() > 1e-6 ? Eigen::Vector3d(h.normalized()) : Eigen::Vector3d::UnitX();
+    u.heading = heading(i, k, a);
     const double max_hp = replay_.meta.types[u.type].max_hp;
     const double hp = f0.hp[i] + a * (f1.hp[i] - f0.hp[i]);
     u.hp_fraction = max_hp > 0 ? std::clamp(hp / max_hp, 0.0, 1.0) : 0;

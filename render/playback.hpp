@@ -45,6 +45,8 @@ class Playback {
   // Positions of the units alive at `t` (for camera framing).
   void living_positions(double t, std::vector<Eigen::Vector3d>& out) const;
   Eigen::Vector3d position_at(int unit, double t) const;
+  // Its heading at `t`, a unit vector (+x when the replay's is zero).
+  Eigen::Vector3d heading_at(int unit, double t) const;
   // Whether `unit` is alive at `t` (shown until game time d dt when it dies
   // in tick d), and that tick (-1: it survived).
   bool alive(int unit, double t) const;
@@ -54,6 +56,7 @@ class Playback {
   // (frame index k, fraction a) of game time t: state = frames[k] + a (frames[k+1] - frames[k]).
   void locate(double t, int& k, double& a) const;
   Eigen::Vector3d position(int unit, int k, double a) const;
+  Eigen::Vector3d heading(int unit, int k, double a) const;
   bool alive_at(int unit, int k, double a, double* since_death) const;
 
   const replay::Replay& replay_;

@@ -122,6 +122,7 @@ void read_director(MapReader d, DirectorStyle& s) {
   optional_number(d, "max_shot_seconds", s.max_shot_seconds, 0.1, 600);
   optional_integer(d, "azimuths", s.azimuths, 1, 72);
   optional_number(d, "split_penalty", s.split_penalty, 1, 1e6);
+  optional_number(d, "foreshortening_floor", s.foreshortening_floor, 0.01, 1);
   optional_integer(d, "max_views", s.max_views, 1, kMaxViews);
   optional_number(d, "reframe_gain", s.reframe_gain, 0.01, 1);
   optional_number(d, "event_gain", s.event_gain, 0.01, 1);

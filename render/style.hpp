@@ -56,17 +56,18 @@ struct DirectorStyle {
   double min_shot_seconds = 3;   // video seconds; never shorter except at the clip's end
   double max_shot_seconds = 10;  // video seconds; then a different shot
   int azimuths = 8;              // candidate view directions, evenly around from azimuth_degrees
-  double split_penalty = 2;      // each further view must frame this many times tighter
-  int max_views = 3;             // views of a split screen at most; 1: never split (a comparison)
-  double reframe_gain = 0.75;    // after the minimum, change when a shot is this much better
-  double event_gain = 0.95;      // the same after a death or the first shot since the shot began
+  double split_penalty = 1.2;    // each further view must frame this many times tighter
+  double foreshortening_floor = 0.3;  // a direction: cost / the seen length, at least this
+  int max_views = 3;           // views of a split screen at most; 1: never split (a comparison)
+  double reframe_gain = 0.75;  // after the minimum, change when a shot is this much better
+  double event_gain = 0.95;    // the same after a death or the first shot since the shot began
   // Framing and motion.
   double fill = 0.8;               // the framed units span at most this of each axis
   double bottom_clearance = 0.08;  // of a view's height kept clear at the bottom (the footer)
   // What the HUD's panel and the inset cover, kept clear too: set per clip
   // from the layout they are drawn with (make_clip), not a style key.
   std::vector<CoverRect> covered;
-  double min_view_height = 500;  // world units: never closer than this is tall
+  double min_view_height = 250;  // world units: never closer than this is tall
   double pan_seconds = 0.6;      // video seconds: exponential smoothing of a pan
   double cut_distance = 1;       // cut when the next target is this many view heights away
   double cut_degrees = 60;       // or its view direction turns more than this

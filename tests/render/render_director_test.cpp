@@ -287,6 +287,100 @@ TEST(Director, WithinAShotTheCameraMovesSmoothly) {
   }
 }
 
+// Three FVultures in a tight group (40 apart) flying straight along the
+// auto camera's first azimuth (-60 degrees), away from where it looks from,
+// with one FZealot far off: framed at the floor from every direction alike,
+// so only how much of their length a direction shows tells them apart.
+replay::Replay flying_by(double seconds) {
+  replay::Replay r = kiting_apart(0, 0);
+  r.meta.scenario = "flying-by";
+  r.meta.units = {{0, 0}, {0, 0}, {0, 0}, {1, 1}};
+  r.frames.clear(), r.shots.clear(), r.deaths.clear();
+  const double hx = std::cos(-M_PI / 3), hy = std::sin(-M_PI / 3), speed = 60;
+  const int frames = static_cast<int>(std::lround(seconds / r.meta.dt)) + 1;
+  for (int t = 0; t < frames; ++t) {
+    replay::Frame f;
+    f.resize(4);
+    f.tick = t;
+    const double s = speed * t * r.meta.dt;
+    for (int i = 0; i < 3; ++i) {
+      f.px[i] = 5000 + s * hx + 40 * i, f.py[i] = 5000 + s * hy, f.pz[i] = 500 + 20 * i;
+      f.hx[i] = hx, f.hy[i] = hy, f.vx[i] = speed * hx, f.vy[i] = speed * hy;
+      f.hp[i] = r.meta.types[0].max_hp, f.alive[i] = 1;
+    }
+    f.px[3] = 9000, f.py[3] = 9000, f.pz[3] = 500, f.hx[3] = 1;
+    f.hp[3] = r.meta.types[1].max_hp, f.alive[3] = 1;
+    r.frames.push_back(f);
+  }
+  r.summary.ticks = frames - 1;
+  r.summary.alive = {3, 1};
+  r.summary.total_hp = {240, 160};
+  return r;
+}
+
+// Where every direction frames the group at the floor, the director looks
+// at it from the side: its line of sight within 25 degrees of square to the
+// heading (the candidates are 45 degrees apart), the vultures drawn a third
+// longer or more than when the direction is chosen by distance alone
+// (foreshortening_floor 1), whose first shot keeps the first of the
+// equals: nose on.
+TEST(Director, SeesTheUnitsFromTheSideWhenTheFloorHoldsEveryDirection) {
+  RenderStyle s = director_style();
+  ASSERT_LT(s.camera.director.foreshortening_floor, 1);
+  RenderStyle off = s;
+  off.camera.director.foreshortening_floor = 1;
+  const auto side = make_clip(flying_by(20), s), on = make_clip(flying_by(20), off);
+  auto median_player_length = [&](const Clip& clip) {
+    std::vector<double> lengths;
+    for (const CameraLogRow& r : whole_log(clip, s))
+      if (r.side == 0) lengths.push_back(r.length_px);
+    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+    return lengths[lengths.size() / 2];
+  };
+  EXPECT_GT(median_player_length(*side), 1.33 * median_player_length(*on));
+  const Eigen::Vector2d heading(std::cos(-M_PI / 3), std::sin(-M_PI / 3));
+  for (int j = 0; j < side->frames; j += 10) {
+    const Camera& c = side->camera->framing(j).views[0].camera;
+    const Eigen::Vector2d sight = (c.target - c.eye).head<2>().normalized();
+    EXPECT_LT(std::fabs(sight.dot(heading)), std::sin(25 * M_PI / 180)) << "frame " << j;
+    // Without it, the first shot (10 s; the next must differ) is nose on.
+    if (on->camera->framing(j).shot > 1) continue;
+    const Camera& n = on->camera->framing(j).views[0].camera;
+    EXPECT_GT(std::fabs((n.target - n.eye).head<2>().normalized().dot(heading)), 0.9)
+        << "frame " << j << ": without it, nose on";
+  }
+}
+
+// A partial style file gets, for each key it leaves out, the value
+// configs/render.yaml gives: the code's defaults and the file's agree.
+TEST(Director, TheCodesDefaultsAreTheConfigs) {
+  const DirectorStyle code;
+  const DirectorStyle file = load_style(kStyle).camera.director;
+  EXPECT_EQ(code.player_weight, file.player_weight);
+  EXPECT_EQ(code.opponent_weight, file.opponent_weight);
+  EXPECT_EQ(code.combat_multiplier, file.combat_multiplier);
+  EXPECT_EQ(code.reach_factor, file.reach_factor);
+  EXPECT_EQ(code.shot_weight, file.shot_weight);
+  EXPECT_EQ(code.hit_weight, file.hit_weight);
+  EXPECT_EQ(code.death_weight, file.death_weight);
+  EXPECT_EQ(code.event_seconds, file.event_seconds);
+  EXPECT_EQ(code.frame_threshold, file.frame_threshold);
+  EXPECT_EQ(code.min_shot_seconds, file.min_shot_seconds);
+  EXPECT_EQ(code.max_shot_seconds, file.max_shot_seconds);
+  EXPECT_EQ(code.azimuths, file.azimuths);
+  EXPECT_EQ(code.split_penalty, file.split_penalty);
+  EXPECT_EQ(code.foreshortening_floor, file.foreshortening_floor);
+  EXPECT_EQ(code.max_views, file.max_views);
+  EXPECT_EQ(code.reframe_gain, file.reframe_gain);
+  EXPECT_EQ(code.event_gain, file.event_gain);
+  EXPECT_EQ(code.fill, file.fill);
+  EXPECT_EQ(code.bottom_clearance, file.bottom_clearance);
+  EXPECT_EQ(code.min_view_height, file.min_view_height);
+  EXPECT_EQ(code.pan_seconds, file.pan_seconds);
+  EXPECT_EQ(code.cut_distance, file.cut_distance);
+  EXPECT_EQ(code.cut_degrees, file.cut_degrees);
+}
+
 // A vulture circling (radius 800, 120 units/s) chased by a zealot 0.3 rad
 // behind it: everything changes smoothly, nothing enters or leaves.
 replay::Replay circling(double seconds) {
