@@ -815,6 +815,113 @@ TEST(Rings, AShotDrawsTheRingWhereTheCameraLogSaysTheUnitIs) {
   EXPECT_FALSE(white(c, 270)) << "but not round to the left";
 }
 
+// A unit's row of a camera log: its view, where it is drawn and that
+// view's camera.
+CameraLogRow logged_unit(const std::string& log, int unit, int& views) {
+  std::ifstream in(log);
+  std::string line;
+  std::getline(in, line);
+  CameraLogRow row;
+  row.unit = -1;
+  views = 1;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    if (f.size() != 17u) continue;
+    views = std::max(views, std::stoi(f[4]) + 1);
+    if (std::stoi(f[5]) != unit) continue;
+    row.unit = unit;
+    row.view = std::stoi(f[4]);
+    row.x = std::stod(f[7]), row.y = std::stod(f[8]);
+    row.eye = {std::stod(f[11]), std::stod(f[12]), std::stod(f[13])};
+    row.target = {std::stod(f[14]), std::stod(f[15]), std::stod(f[16])};
+  }
+  return row;
+}
+
+// Vulture 0 fires at zealot 3 in tick 55 (game time 5.5 s, a video frame
+// at 30 fps and 1x): the tracer runs between where the camera log puts the
+// two, as the tick began. Against the same replay without that shot the camera and the units
+// are the same (the log's bytes: both are framed for being in reach anyway),
+// so the stills differ along the segment and nowhere beside it.
+TEST(Tracers, AShotDrawsTheTracerBetweenWhereTheCameraLogSaysTheUnitsAre) {
+  const std::string replay = test::temp_path("tracer.m3r");
+  const std::string unshot = test::temp_path("tracer-unshot.m3r");
+  replay::Replay r = kiting_apart(12, 100);
+  replay::save_replay(replay, r);
+  const auto before = r.shots.size();
+  std::erase_if(r.shots, [](const replay::Shot& s) { return s.tick == 55 && s.shooter == 0; });
+  ASSERT_EQ(r.shots.size(), before - 1);
+  replay::save_replay(unshot, r);
+  auto still = [&](const std::string& name, const std::string& path) {
+    const std::string png = test::temp_path(name + ".png"), csv = test::temp_path(name + ".csv");
+    const test::CommandResult run =
+        test::run_program(MICRO3D_RENDER_BINARY, "video " + path + " --speed 1 --frame 5.5 -o " +
+                                                     png + " --camera-log " + csv);
+    EXPECT_EQ(run.code, 0) << run.err;
+    return std::pair{png, csv};
+  };
+  const auto [traced, log] = still("tracer-on", replay);
+  const auto [plain, plain_log] = still("tracer-off", unshot);
+  EXPECT_EQ(slurp(log), slurp(plain_log)) << "the same camera, the same units";
+  const Png a(traced), b(plain);
+  ASSERT_TRUE(a.ok() && b.ok());
+  int views = 1;
+  const CameraLogRow shooter = logged_unit(log, 0, views);
+  const CameraLogRow target = logged_unit(log, 3, views);
+  ASSERT_EQ(shooter.unit, 0);
+  ASSERT_EQ(target.unit, 3);
+  // In the shooter's view, the target's 3D position (from kiting_apart)
+  // projects where the log says when both share the view.
+  const RenderStyle s = load_style(kStyle);
+  View view;
+  view.x0 = double(shooter.view) / views, view.x1 = double(shooter.view + 1) / views;
+  const Viewport vp = view_viewport({0, 0, a.width(), a.height()}, view);
+  Camera camera;
+  camera.eye = shooter.eye, camera.target = shooter.target;
+  camera.fov_y_degrees = s.camera.fov_degrees;
+  const Eigen::Matrix4d m = view_projection(camera, double(vp.width) / vp.height);
+  auto at = [&](double t) {
+    const double y = 5000 - 60 - 100 * t;
+    return std::pair{project(m, vp.width, vp.height, {5000, y, 500}),
+                     project(m, vp.width, vp.height, {4950, y + 150, 450})};
+  };
+  const auto [now_from, now_to] = at(5.5);
+  EXPECT_NEAR(vp.x + now_from.x, shooter.x, 0.5);
+  EXPECT_NEAR(vp.y + now_from.y, shooter.y, 0.5);
+  if (target.view == shooter.view) {
+    EXPECT_NEAR(vp.x + now_to.x, target.x, 0.5);
+    EXPECT_NEAR(vp.y + now_to.y, target.y, 0.5);
+  }
+  // The tracer joins where the two were as tick 55 began (the replay's
+  // state of tick 54, game time 5.4 s, what the log says at that frame):
+  // the shot is fired from there, and the line stays where it was fired.
+  const auto [from, to] = at(5.4);
+  // Along the middle of the segment (clear of both units' bodies), inside
+  // the view and clear of the HUD, the footer and the inset.
+  const HudLayout layout = hud_layout(a.width(), a.height(), s.hud);
+  const Viewport inset = inset_viewport({0, 0, a.width(), a.height()}, s);
+  int on_line = 0, changed = 0, beside = 0;
+  for (int k = 0; k <= 20; ++k) {
+    const double f = 0.35 + 0.3 * k / 20;
+    const double x = vp.x + from.x + f * (to.x - from.x), yy = vp.y + from.y + f * (to.y - from.y);
+    if (x < vp.x + 2 || x > vp.x + vp.width - 3 || yy < 2 || yy > vp.height - 3) continue;
+    if (x < layout.panel.x + layout.panel.w + 4 && yy < layout.panel.y + layout.panel.h + 40)
+      continue;
+    if (yy > layout.footer.y - 4) continue;
+    if (x > inset.x - 4 && yy < inset.y + inset.height + 4) continue;
+    ++on_line;
+    changed += difference_near(a, b, x, yy) >= 12;
+    // 12 px to the side of the line nothing changed.
+    const double nx = -(to.y - from.y), ny = to.x - from.x, len = std::hypot(nx, ny);
+    beside += difference_near(a, b, x + 12 * nx / len, yy + 12 * ny / len) >= 12;
+  }
+  EXPECT_GE(on_line, 8) << "most of the segment is in the picture";
+  EXPECT_GE(changed, on_line * 9 / 10) << changed << " of " << on_line;
+  EXPECT_LE(beside, on_line / 10) << beside << " of " << on_line;
+}
+
 // Issue 18's check: the three training maps with the kiting vultures (seed
 // 2, 900 ticks), recorded by micro3d, at the shipped style, under both
 // profiles: the shipped default (configs/: FastEcslent's vertical physics,
