@@ -61,7 +61,7 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
       c.say("videos: " + std::to_string(kept) + " already rendered in " +
             (c.out / "videos").string());
   }
-  log.run(report_stage(c, plan, start));
+  log.run(report_stage(c, plan, start, log.earlier_seconds()));
   log.run_all(gallery_stages({c.out, o.render, o.video_size, o.no_videos,
                               [&c](const std::string& line) { c.say(line); }}));
   log.say_table([&c](const std::string& line) { c.say(line); });

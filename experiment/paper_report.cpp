@@ -81,7 +81,7 @@ std::string paper_report_markdown(const PaperReport& r) {
   md += "- runs: seeds 1.." + std::to_string(r.seeds) + ", population " +
         std::to_string(r.population) + ", " + std::to_string(r.generations) +
         " generations; the zealot run, seed 1\n";
-  md += format("- time: %.0f s (%.1f min) over the finished invocations, ", r.total_seconds,
+  md += format("- time: %.0f s (%.1f min) over the invocations that ran a stage, ", r.total_seconds,
                r.total_seconds / 60) +
         format("%.0f s in this one (%.0f%% of it); stage by stage in `stats/stages.json`\n\n",
                r.seconds, r.total_seconds > 0 ? 100 * r.seconds / r.total_seconds : 100);

@@ -3,10 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
 #include "base/atomic_file.hpp"
-#include "base/input_error.hpp"
 #include "experiment/paper_report.hpp"
 #include "experiment/stage_fronts.hpp"
 #include "report/paper_claims.hpp"
@@ -16,22 +13,6 @@ namespace micro3d {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Seconds over every invocation that wrote the report, this one included
-// (a killed invocation's time is lost).
-double total_seconds(const fs::path& out, double seconds) {
-  const fs::path file = out / "stats" / "time.json";
-  double before = 0;
-  if (fs::exists(file)) {
-    try {
-      before = nlohmann::json::parse(read_file(file.string())).at("seconds").get<double>();
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError(file.string() + ": " + e.what());
-    }
-  }
-  write_file_atomically(file.string(), nlohmann::json{{"seconds", before + seconds}}.dump() + "\n");
-  return before + seconds;
-}
 
 // The .mp4 files of DIR/videos, by name.
 std::vector<std::string> videos_of(const fs::path& out) {
@@ -79,13 +60,13 @@ void read_numbers(const PaperContext& c, PaperReport& r) {
 }
 
 void write_report(const PaperContext& c, const ChainPlan& plan,
-                  std::chrono::steady_clock::time_point start) {
+                  std::chrono::steady_clock::time_point start, double earlier_seconds) {
   PaperReport r;
   describe_runs(c, plan, r);
   read_numbers(c, r);
   r.videos = videos_of(c.out);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  r.total_seconds = total_seconds(c.out, r.seconds);
+  r.total_seconds = earlier_seconds + r.seconds;
   r.claims = report::score_paper_claims(c.out.string(), r.random_scenario_zealots,
                                         r.random_scenario_vultures);
   write_file_atomically((c.out / "claims.json").string(),
@@ -97,12 +78,14 @@ void write_report(const PaperContext& c, const ChainPlan& plan,
 }  // namespace
 
 Stage report_stage(const PaperContext& c, const ChainPlan& plan,
-                   std::chrono::steady_clock::time_point start) {
+                   std::chrono::steady_clock::time_point start, double earlier_seconds) {
   Stage s{StageKind::kReport,
           "report",
           {c.out / "fronts" / "Plast.csv", c.out / "stats" / "evaluations.json"},
           {c.out / "report.md", c.out / "claims.json"},
-          [&c, &plan, start](StageWork&) { write_report(c, plan, start); }};
+          [&c, &plan, start, earlier_seconds](StageWork&) {
+            write_report(c, plan, start, earlier_seconds);
+          }};
   for (const auto& v : videos_of(c.out)) s.inputs.push_back(c.out / "videos" / v);
   return s;
 }

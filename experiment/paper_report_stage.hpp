@@ -1,7 +1,6 @@
 #pragma once
 // DIR/report.md (experiment/paper_report.hpp) from the files of the stages
-// before it, and DIR/stats/time.json, the seconds of every invocation that
-// wrote the report.
+// before it.
 #include <chrono>
 
 #include "experiment/paper_context.hpp"
@@ -10,8 +9,9 @@
 
 namespace micro3d {
 
-// `start`: when this invocation began (the report gives its time).
+// `start`: when this invocation began; `earlier_seconds`: the invocations
+// before it (StageLog::earlier_seconds): the report gives both times.
 Stage report_stage(const PaperContext& c, const ChainPlan& plan,
-                   std::chrono::steady_clock::time_point start);
+                   std::chrono::steady_clock::time_point start, double earlier_seconds);
 
 }  // namespace micro3d

@@ -183,6 +183,12 @@ void StageLog::record(StageRecord r) {
   write_file_atomically(file_.string(), stage_log_json(all));
 }
 
+double StageLog::earlier_seconds() const {
+  double sum = 0;
+  for (const StageInvocation& v : before_) sum += v.seconds;
+  return sum;
+}
+
 bool StageLog::run(const Stage& stage) {
   StageRecord r{stage.name, stage.kind, StageStatus::kDone, 0, {}};
   if (is_done(stage)) {

@@ -74,6 +74,9 @@ class StageLog {
   int run_all(const std::vector<Stage>& stages);
 
   const StageInvocation& invocation() const { return now_; }
+  // The wall seconds of the invocations before this one, as the file had
+  // them when this one began.
+  double earlier_seconds() const;
   // The file's name, then stage_table(invocation()), a line at a time.
   void say_table(const std::function<void(const std::string&)>& say) const;
   const std::filesystem::path& file() const { return file_; }

@@ -360,10 +360,9 @@ TEST_F(QuickExperiment, ResumingRedoesOnlyWhatIsMissing) {
   ASSERT_EQ(after.size(), before.size());
   for (const auto& [file, was] : before) {
     const auto& now = after.at(file);
-    // The report's time line and stats/time.json count this invocation too.
+    // The report's time line counts this invocation too, and
     // stats/stages.json records the invocation that redid them.
-    const bool timed =
-        file == "report.md" || file == "stats/time.json" || file == "stats/stages.json";
+    const bool timed = file == "report.md" || file == "stats/stages.json";
     if (!timed) {
       EXPECT_EQ(now.second, was.second) << file;
     }

@@ -145,6 +145,11 @@ TEST(StageLog, RecordsEachStagesWorkAndAResumedInvocationAppends) {
   const std::string before = test::slurp(dir / "stats" / "stages.json");
   {
     StageLog log(dir.path(), start);
+    // The report's total time: the invocations before this one, as recorded.
+    const auto earlier = read_stage_log(dir / "stats" / "stages.json");
+    ASSERT_EQ(earlier.size(), 2u);
+    EXPECT_GT(earlier[1].seconds, 0);
+    EXPECT_DOUBLE_EQ(log.earlier_seconds(), earlier[0].seconds + earlier[1].seconds);
     EXPECT_FALSE(log.run(counting_stage("a", dir / "a", 3)));
     EXPECT_FALSE(log.run(counting_stage("b", dir / "b", 4)));
   }
