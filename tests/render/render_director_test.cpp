@@ -352,7 +352,8 @@ TEST(Director, SeesTheUnitsFromTheSideWhenTheFloorHoldsEveryDirection) {
 }
 
 // A partial style file gets, for each key it leaves out, the value
-// configs/render.yaml gives: the code's defaults and the file's agree.
+// configs/render.yaml gives: the code's defaults and the file's agree (the
+// numbers; the colours and unit types are the file's to give).
 TEST(Director, TheCodesDefaultsAreTheConfigs) {
   const DirectorStyle code;
   const DirectorStyle file = load_style(kStyle).camera.director;
@@ -379,6 +380,40 @@ TEST(Director, TheCodesDefaultsAreTheConfigs) {
   EXPECT_EQ(code.pan_seconds, file.pan_seconds);
   EXPECT_EQ(code.cut_distance, file.cut_distance);
   EXPECT_EQ(code.cut_degrees, file.cut_degrees);
+  // The camera's, the video's and the scene's numbers too.
+  const RenderStyle all_code, all_file = load_style(kStyle);
+  const CameraStyle& cc = all_code.camera;
+  const CameraStyle& cf = all_file.camera;
+  EXPECT_EQ(cc.mode, cf.mode);
+  EXPECT_EQ(cc.elevation_degrees, cf.elevation_degrees);
+  EXPECT_EQ(cc.azimuth_degrees, cf.azimuth_degrees);
+  EXPECT_EQ(cc.fov_degrees, cf.fov_degrees);
+  EXPECT_EQ(cc.margin, cf.margin);
+  EXPECT_EQ(cc.smoothing_seconds, cf.smoothing_seconds);
+  EXPECT_EQ(cc.orbit_degrees_per_second, cf.orbit_degrees_per_second);
+  EXPECT_EQ(cc.min_radius, cf.min_radius);
+  EXPECT_EQ(all_code.width, all_file.width);
+  EXPECT_EQ(all_code.height, all_file.height);
+  EXPECT_EQ(all_code.fps, all_file.fps);
+  EXPECT_EQ(all_code.speed, all_file.speed);
+  EXPECT_EQ(all_code.crf, all_file.crf);
+  EXPECT_EQ(all_code.preset, all_file.preset);
+  EXPECT_EQ(all_code.encoder_threads, all_file.encoder_threads);
+  EXPECT_EQ(all_code.samples, all_file.samples);
+  EXPECT_EQ(all_code.hold_seconds, all_file.hold_seconds);
+  EXPECT_EQ(all_code.slowmo, all_file.slowmo);
+  EXPECT_EQ(all_code.slowmo_seconds, all_file.slowmo_seconds);
+  EXPECT_EQ(all_code.grid_step, all_file.grid_step);
+  EXPECT_EQ(all_code.trail_seconds, all_file.trail_seconds);
+  EXPECT_EQ(all_code.tracer_seconds, all_file.tracer_seconds);
+  EXPECT_EQ(all_code.death_flash_seconds, all_file.death_flash_seconds);
+  EXPECT_EQ(all_code.min_unit_pixels, all_file.min_unit_pixels);
+  EXPECT_EQ(all_code.inset, all_file.inset);
+  EXPECT_EQ(all_code.inset_fraction, all_file.inset_fraction);
+  EXPECT_EQ(all_code.timeline, all_file.timeline);
+  EXPECT_EQ(all_code.rings, all_file.rings);
+  EXPECT_EQ(all_code.ring_alpha, all_file.ring_alpha);
+  EXPECT_EQ(all_code.ghost_alpha, all_file.ghost_alpha);
 }
 
 // A vulture circling (radius 800, 120 units/s) chased by a zealot 0.3 rad
