@@ -108,12 +108,25 @@ void record_arms_race(const CoevolutionContext& c, StageWork& work) {
   fs::create_directories(dir);
   replay::ReplayIndex index;
   index.title = title(c, "the arms race");
-  for (int g : reel_generations(r.stored.generation, c.scale.reel_every)) {
+  // Reel generations whose two champions are the chromosomes of the one
+  // before play the same skirmish (one scenario, one seed): one replay
+  // stands for the run of them, named for its first and labelled with its
+  // span, so the reel neither shows a game twice nor loses the last
+  // generation.
+  auto same_pair = [&](int a, int b) {
+    return r.stored.champions[0][a].member.genome == r.stored.champions[0][b].member.genome &&
+           r.stored.champions[1][a].member.genome == r.stored.champions[1][b].member.genome;
+  };
+  for (const auto& [g, last] :
+       distinct_pairings(reel_generations(r.stored.generation, c.scale.reel_every), same_pair)) {
     const Champion& p = r.stored.champions[0][g];
     const Champion& o = r.stored.champions[1][g];
     const std::string name = "gen-" + three(g) + "_id" + id_text(p) + "_vs_id" + id_text(o) + "_" +
                              r.spec.scenarios[k] + ".m3r";
-    record_champion(c, r, p, "generation " + std::to_string(g) + " champion vs id " + id_text(o),
+    const std::string when = g == last ? "generation " + std::to_string(g) + " champion"
+                                       : "generations " + std::to_string(g) + " to " +
+                                             std::to_string(last) + " champion";
+    record_champion(c, r, p, when + " vs id " + id_text(o),
                     chromosome_source(bits_to_string(o.member.genome), champion_label(o)), k,
                     dir / name);
     ++work[Work::kReplaySkirmishes];
@@ -215,6 +228,18 @@ std::vector<int> reel_generations(int last, int every) {
   for (int k = 0; k <= last; k += every) g.push_back(k);
   if (g.empty() || g.back() != last) g.push_back(last);
   return g;
+}
+
+std::vector<std::pair<int, int>> distinct_pairings(const std::vector<int>& generations,
+                                                   const std::function<bool(int, int)>& same) {
+  std::vector<std::pair<int, int>> runs;
+  for (std::size_t i = 0; i < generations.size();) {
+    std::size_t j = i;
+    while (j + 1 < generations.size() && same(generations[i], generations[j + 1])) ++j;
+    runs.emplace_back(generations[i], generations[j]);
+    i = j + 1;
+  }
+  return runs;
 }
 
 std::vector<Stage> coevolution_replay_stages(const CoevolutionContext& c) {

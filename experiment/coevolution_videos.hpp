@@ -19,6 +19,8 @@
 // saying whom it plays, the champion's id and objectives as scored in its
 // generation, its place in that generation's front); both sides are
 // chromosomes but the baseline, and each index.json names the member's side.
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "experiment/coevolution_context.hpp"
@@ -28,6 +30,13 @@ namespace micro3d {
 
 // The reel's generations: 0, every, 2 every, ... and `last`.
 std::vector<int> reel_generations(int last, int every);
+
+// The runs of consecutive `generations` (reel_generations) whose champions
+// play the same skirmish (`same(a, b)`: the same two chromosomes), as
+// (first, last) generation pairs in order: the arms race records one replay
+// a run.
+std::vector<std::pair<int, int>> distinct_pairings(const std::vector<int>& generations,
+                                                   const std::function<bool(int, int)>& same);
 
 std::vector<Stage> coevolution_replay_stages(const CoevolutionContext& c);
 // The videos' stages (the replays' stages must have run).

@@ -13,6 +13,7 @@
 #include <fstream>
 
 #include "base/input_error.hpp"
+#include "experiment/coevolution_videos.hpp"
 #include "experiment/stage.hpp"
 #include "experiment/stage_experiment.hpp"
 #include "experiment/stage_log.hpp"
@@ -205,6 +206,25 @@ TEST(StageLog, ABrokenFileIsNamed) {
 ReplayFacts facts(std::uint64_t member, const std::string& role, const std::string& label,
                   double action) {
   return {"g/" + role + "_" + label + ".m3r", role, label, member, action};
+}
+
+// The arms race records one replay per run of reel generations whose
+// champions are the same two chromosomes (they would play the same game):
+// named for the run's first generation, spanning to its last, so the last
+// generation is never lost and no game is shown twice.
+TEST(ArmsRace, ConsecutiveGenerationsWithTheSameChampionsShareOneReplay) {
+  // Champion pairs by generation: 0 a, 1 b, 2 c, 3 c (the full-scale run's
+  // generations 2 and 3), 4 b.
+  const std::vector<char> pair{'a', 'b', 'c', 'c', 'b'};
+  auto same = [&](int x, int y) { return pair[x] == pair[y]; };
+  using Runs = std::vector<std::pair<int, int>>;
+  EXPECT_EQ(distinct_pairings({0, 1, 2, 3, 4}, same), (Runs{{0, 0}, {1, 1}, {2, 3}, {4, 4}}));
+  // Only neighbours merge: b at 1 and at 4 are two moments of the race.
+  EXPECT_EQ(distinct_pairings({0, 2, 3}, same), (Runs{{0, 0}, {2, 3}}));
+  EXPECT_EQ(distinct_pairings({2, 3}, same), (Runs{{2, 3}}));
+  EXPECT_EQ(distinct_pairings({0}, same), (Runs{{0, 0}}));
+  EXPECT_EQ(distinct_pairings({}, same), Runs{});
+  EXPECT_EQ(reel_generations(4, 2), (std::vector<int>{0, 2, 4}));
 }
 
 TEST(VideoChoice, EachMemberOnItsLiveliestScenarioFirstOfEquals) {
