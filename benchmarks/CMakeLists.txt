@@ -9,6 +9,8 @@ function(micro3d_benchmark name)
 endfunction()
 
 micro3d_benchmark(sim_benchmark micro3d_loaders micro3d_sim benchmark::benchmark)
+# Issue 19's next layout, measured first: skirmishes in the lanes, one kernel.
+micro3d_benchmark(lanes_prototype_benchmark micro3d_sim benchmark::benchmark)
 micro3d_benchmark(nsga2_benchmark micro3d_micro benchmark::benchmark)
 micro3d_benchmark(replay_benchmark micro3d_recorder benchmark::benchmark)
 micro3d_benchmark(render_benchmark micro3d_render micro3d_recorder benchmark::benchmark)
