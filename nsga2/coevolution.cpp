@@ -191,7 +191,7 @@ void Coevolution::play_generation(std::array<std::vector<Individual>, kGameSides
   }
   g.distinct_games = static_cast<int>(distinct_genomes.size());
 
-  // Outcomes: remembered from the previous generation, or played now.
+  // Outcomes: remembered from an earlier generation, or played now.
   const std::uint64_t epoch = game_.epoch(generation_);
   if (!settings_.reuse_games || epoch != remembered_epoch_) remembered_.clear();
   std::vector<GameResult> outcome(distinct_genomes.size());
@@ -218,10 +218,11 @@ void Coevolution::play_generation(std::array<std::vector<Individual>, kGameSides
   }
   g.simulated = static_cast<int>(todo.size());
   simulated_ += todo.size();
-  remembered_.clear();
   remembered_epoch_ = epoch;
-  if (settings_.reuse_games)
+  if (settings_.reuse_games) {
+    if (remembered_.size() + todo.size() > settings_.remembered_games) remembered_.clear();
     for (int d = 0; d < g.distinct_games; ++d) remembered_.emplace(keys[d], outcome[d]);
+  }
   for (std::size_t r = 0; r < g.games.size(); ++r) g.games[r].result = outcome[row_game[r]];
 
   // Objectives: means over the member's games; beat records: against each

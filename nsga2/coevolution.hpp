@@ -11,8 +11,9 @@
 // offspring) plays every scenario against every opponent; its objectives are
 // the means over those games. A game is played once for both sides: the
 // games of a generation are deduplicated by (side 0's genome, side 1's
-// genome, scenario), and with `reuse_games` a game played in the previous
-// generation is not played again. Generation 0 samples uniformly.
+// genome, scenario), and with `reuse_games` a game played in an earlier
+// generation (of the same epoch: the same placements) is not played again.
+// Generation 0 samples uniformly.
 //
 // Generation g >= 1, in this order: choose side 0's opponents then side 1's
 // (one generator, derive_seed(seed, 3)), breed each side's offspring (each
@@ -21,6 +22,7 @@
 // nsga2/knee.hpp) and add it to its hall of fame. The seed decides
 // everything; the thread count of the game never does.
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -41,9 +43,13 @@ struct CoevolutionSettings {
   Sampling sampling = Sampling::kShared;
   int hall_of_fame = 3;  // opponents from the other side's hall of fame
   HallOfFameChoice hall_of_fame_choice = HallOfFameChoice::kUniform;
-  // Remember the previous generation's outcomes (games are deterministic);
-  // changes how many games are simulated, never a result.
+  // Remember earlier generations' outcomes (games are deterministic);
+  // changes how many games are simulated, never a result. Past
+  // `remembered_games` outcomes the memory starts afresh from the current
+  // generation's (about half a kilobyte each: two genomes' bits and a
+  // scenario), bounding it in long runs.
   bool reuse_games = true;
+  std::size_t remembered_games = 400000;
 };
 
 // A side's champion of a generation; the hall of fame holds each
@@ -138,7 +144,7 @@ class Coevolution {
   std::array<std::vector<Champion>, kGameSides> champions_, hall_of_fame_;
   std::array<std::vector<BeatRecord>, kGameSides> beats_;
   GenerationGames last_games_;
-  // The previous generation's outcomes by game key, and their epoch.
+  // Earlier generations' outcomes by game key, and their epoch.
   std::unordered_map<std::string, GameResult> remembered_;
   std::uint64_t remembered_epoch_ = 0;
   std::uint64_t simulated_ = 0;

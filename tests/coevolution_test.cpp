@@ -299,27 +299,33 @@ TEST(Coevolution, EachDistinctGameIsPlayedOnceAndServesBothSides) {
   }
 }
 
-TEST(Coevolution, RemembersThePreviousGenerationsGames) {
-  CountingGame fresh, reusing;
+TEST(Coevolution, RemembersEarlierGenerationsGames) {
+  CountingGame fresh, reusing, forgetful;
   CoevolutionSettings settings = tiny(6, 2, 2);
   settings.reuse_games = false;
   Coevolution a(fresh, settings, 9);
   settings.reuse_games = true;
   Coevolution b(reusing, settings, 9);
-  a.initialize(), b.initialize();
-  for (int g = 1; g < 8; ++g) a.advance(), b.advance();
-  EXPECT_LT(reusing.keys.size(), fresh.keys.size());
-  EXPECT_EQ(
-      std::set<std::string>(reusing.keys.begin(), reusing.keys.end()).size() <= reusing.keys.size(),
-      true);
+  // A memory of 40 games starts afresh every generation or two.
+  settings.remembered_games = 40;
+  Coevolution c(forgetful, settings, 9);
+  a.initialize(), b.initialize(), c.initialize();
+  for (int g = 1; g < 8; ++g) a.advance(), b.advance(), c.advance();
+  EXPECT_LT(reusing.keys.size(), forgetful.keys.size());
+  EXPECT_LT(forgetful.keys.size(), fresh.keys.size());
+  // With the whole memory no game is played twice in the run.
+  EXPECT_EQ(std::set<std::string>(reusing.keys.begin(), reusing.keys.end()).size(),
+            reusing.keys.size());
+  EXPECT_LT(std::set<std::string>(fresh.keys.begin(), fresh.keys.end()).size(), fresh.keys.size());
   // Never a different result.
-  for (int s = 0; s < 2; ++s) {
-    EXPECT_EQ(a.snapshot().sides[s].population.size(), b.snapshot().sides[s].population.size());
-    for (std::size_t i = 0; i < a.side(s).population().size(); ++i) {
-      EXPECT_EQ(a.side(s).population()[i].genome, b.side(s).population()[i].genome);
-      EXPECT_EQ(a.side(s).population()[i].objectives, b.side(s).population()[i].objectives);
+  for (const Coevolution* other : {&b, &c})
+    for (int s = 0; s < 2; ++s) {
+      ASSERT_EQ(a.side(s).population().size(), other->side(s).population().size());
+      for (std::size_t i = 0; i < a.side(s).population().size(); ++i) {
+        EXPECT_EQ(a.side(s).population()[i].genome, other->side(s).population()[i].genome);
+        EXPECT_EQ(a.side(s).population()[i].objectives, other->side(s).population()[i].objectives);
+      }
     }
-  }
 }
 
 TEST(Coevolution, ObjectivesAreMeansOverTheOpponentsAndScenarios) {
