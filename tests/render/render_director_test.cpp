@@ -134,6 +134,15 @@ std::vector<CameraLogRow> whole_log(const Clip& clip, const RenderStyle& s) {
   return rows;
 }
 
+// The median drawn length of the player units over the whole clip.
+double median_player_length(const Clip& clip, const RenderStyle& s) {
+  std::vector<double> lengths;
+  for (const CameraLogRow& r : whole_log(clip, s))
+    if (r.side == 0) lengths.push_back(r.length_px);
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  return lengths[lengths.size() / 2];
+}
+
 TEST(Director, NoShotIsShorterThanItsMinimumOrLongerThanItsMaximum) {
   // Short holds make many shots; the default ones too.
   for (const auto& [min_s, max_s] : {std::pair{3.0, 10.0}, {1.0, 2.0}, {0.5, 0.7}}) {
@@ -259,14 +268,7 @@ TEST(Director, FramesTheFightTighterThanTheAutoCamera) {
   const auto director = make_clip(kiting_apart(40, 100), s);
   s.camera.mode = CameraMode::kAuto;
   const auto autocam = make_clip(kiting_apart(40, 100), s);
-  auto median_player_length = [&](const Clip& clip) {
-    std::vector<double> lengths;
-    for (const CameraLogRow& r : whole_log(clip, s))
-      if (r.side == 0) lengths.push_back(r.length_px);
-    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-    return lengths[lengths.size() / 2];
-  };
-  EXPECT_GT(median_player_length(*director), 2 * median_player_length(*autocam));
+  EXPECT_GT(median_player_length(*director, s), 2 * median_player_length(*autocam, s));
 }
 
 TEST(Director, WithinAShotTheCameraMovesSmoothly) {
@@ -330,14 +332,7 @@ TEST(Director, SeesTheUnitsFromTheSideWhenTheFloorHoldsEveryDirection) {
   RenderStyle off = s;
   off.camera.director.foreshortening_floor = 1;
   const auto side = make_clip(flying_by(20), s), on = make_clip(flying_by(20), off);
-  auto median_player_length = [&](const Clip& clip) {
-    std::vector<double> lengths;
-    for (const CameraLogRow& r : whole_log(clip, s))
-      if (r.side == 0) lengths.push_back(r.length_px);
-    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-    return lengths[lengths.size() / 2];
-  };
-  EXPECT_GT(median_player_length(*side), 1.33 * median_player_length(*on));
+  EXPECT_GT(median_player_length(*side, s), 1.33 * median_player_length(*on, s));
   const Eigen::Vector2d heading(std::cos(-M_PI / 3), std::sin(-M_PI / 3));
   for (int j = 0; j < side->frames; j += 10) {
     const Camera& c = side->camera->framing(j).views[0].camera;
@@ -744,6 +739,36 @@ TEST(Director, AStillIsTheVideosFrameExactly) {
   EXPECT_GT(moved, 100);
 }
 
+// A unit's row of a camera log: its view, where it is drawn and that
+// view's camera (unit -1: not in the log); `views`, the most views a row
+// names; `malformed`, the rows without the log's 17 columns.
+CameraLogRow logged_unit(const std::string& log, int unit, int& views, int* malformed = nullptr) {
+  std::ifstream in(log);
+  std::string line;
+  std::getline(in, line);
+  CameraLogRow row;
+  row.unit = -1;
+  views = 1;
+  if (malformed) *malformed = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+    if (f.size() != 17u) {
+      if (malformed) ++*malformed;
+      continue;
+    }
+    views = std::max(views, std::stoi(f[4]) + 1);
+    if (std::stoi(f[5]) != unit) continue;
+    row.unit = unit;
+    row.view = std::stoi(f[4]);
+    row.x = std::stod(f[7]), row.y = std::stod(f[8]);
+    row.eye = {std::stod(f[11]), std::stod(f[12]), std::stod(f[13])};
+    row.target = {std::stod(f[14]), std::stod(f[15]), std::stod(f[16])};
+  }
+  return row;
+}
+
 // --rings at the moment vulture 0 fires (tick 55, at 1x): its reach ring is
 // drawn round where the camera log puts it, its cooldown arc is empty, and
 // half a cooldown later half full.
@@ -765,26 +790,10 @@ TEST(Rings, AShotDrawsTheRingWhereTheCameraLogSaysTheUnitIs) {
   const Png a(ringed), b(plain), c(later);
   ASSERT_TRUE(a.ok() && b.ok() && c.ok());
   // Vulture 0's row: where it is, its view and that view's camera.
-  std::ifstream in(log);
-  std::string line;
-  std::getline(in, line);
-  CameraLogRow row;
-  bool found = false;
-  int views = 1;  // of a split screen: every view frames some unit
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
-    ASSERT_EQ(f.size(), 17u) << line;
-    views = std::max(views, std::stoi(f[4]) + 1);
-    if (f[5] != "0") continue;
-    found = true;
-    row.view = std::stoi(f[4]);
-    row.x = std::stod(f[7]), row.y = std::stod(f[8]);
-    row.eye = {std::stod(f[11]), std::stod(f[12]), std::stod(f[13])};
-    row.target = {std::stod(f[14]), std::stod(f[15]), std::stod(f[16])};
-  }
-  ASSERT_TRUE(found);
+  int views = 1, malformed = 0;  // of a split screen: every view frames some unit
+  CameraLogRow row = logged_unit(log, 0, views, &malformed);
+  ASSERT_EQ(malformed, 0);
+  ASSERT_EQ(row.unit, 0);
   const RenderStyle s = load_style(kStyle);
   View view;
   view.x0 = double(row.view) / views, view.x1 = double(row.view + 1) / views;
@@ -838,41 +847,13 @@ TEST(Rings, AShotDrawsTheRingWhereTheCameraLogSaysTheUnitIs) {
   EXPECT_FALSE(white(a, 90)) << "just fired: the arc is empty";
   EXPECT_FALSE(white(a, 270));
   // The unit has moved on by then; find it again in the later still's log.
-  std::ifstream in2(later_log);
-  std::getline(in2, line);
-  while (std::getline(in2, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
-    if (f[5] == "0") row.x = std::stod(f[7]), row.y = std::stod(f[8]);
+  {
+    int later_views = 1;
+    const CameraLogRow later_row = logged_unit(later_log, 0, later_views);
+    row.x = later_row.x, row.y = later_row.y;
   }
   EXPECT_TRUE(white(c, 90)) << "half recharged: the arc reaches past the right";
   EXPECT_FALSE(white(c, 270)) << "but not round to the left";
-}
-
-// A unit's row of a camera log: its view, where it is drawn and that
-// view's camera.
-CameraLogRow logged_unit(const std::string& log, int unit, int& views) {
-  std::ifstream in(log);
-  std::string line;
-  std::getline(in, line);
-  CameraLogRow row;
-  row.unit = -1;
-  views = 1;
-  while (std::getline(in, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
-    if (f.size() != 17u) continue;
-    views = std::max(views, std::stoi(f[4]) + 1);
-    if (std::stoi(f[5]) != unit) continue;
-    row.unit = unit;
-    row.view = std::stoi(f[4]);
-    row.x = std::stod(f[7]), row.y = std::stod(f[8]);
-    row.eye = {std::stod(f[11]), std::stod(f[12]), std::stod(f[13])};
-    row.target = {std::stod(f[14]), std::stod(f[15]), std::stod(f[16])};
-  }
-  return row;
 }
 
 // Vulture 0 fires at zealot 3 in tick 55 (game time 5.5 s, a video frame
