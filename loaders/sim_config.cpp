@@ -103,6 +103,8 @@ WorldSpec parse_world(const std::string& path, const std::string& text) {
   {
     MapReader fields = root.map("fields");
     w.target_law = fields.choice("target_law", kTargetLawNames);
+    // Optional (absent in files written before it existed: gene).
+    if (fields.has("target_sign")) w.target_sign = fields.choice("target_sign", kTargetSignNames);
     fields.finish();
   }
   w.chromosome_decoder = parse_decoder(root);

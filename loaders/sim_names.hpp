@@ -43,6 +43,8 @@ inline constexpr EnumNames<WeaponRules::CooldownReset, 2> kCooldownResetNames{
      {WeaponRules::CooldownReset::kRestart, "restart"}}};
 inline constexpr EnumNames<TargetLaw, 2> kTargetLawNames{
     {{TargetLaw::kBounded, "bounded"}, {TargetLaw::kFastEcslent, "fastecslent"}}};
+inline constexpr EnumNames<TargetSign, 2> kTargetSignNames{
+    {{TargetSign::kGene, "gene"}, {TargetSign::kAttract, "attract"}}};
 inline constexpr EnumNames<Side, 2> kSideNames{{{kPlayer, "player"}, {kOpponent, "opponent"}}};
 inline constexpr EnumNames<Shape, 4> kShapeNames{{{Shape::kClump, "clump"},
                                                   {Shape::kCloud, "cloud"},

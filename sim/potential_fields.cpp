@@ -382,12 +382,14 @@ void accumulate_friend_pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw
   accumulate_pairs_between<false>(a, b, law_a, law_b, b_felt_by_a, a_felt_by_b);
 }
 
-void add_target_field(FieldBlock& b, const FieldParam& target, TargetLaw law) {
+void add_target_field(FieldBlock& b, const FieldParam& target, TargetLaw law, TargetSign sign) {
   // distance_law(target, d) / d, lane by lane, as the scalar would do it;
   // FastEcslent's law is -c (d + 1)^-e toward the target.
   const bool bounded = law == TargetLaw::kBounded;
   const Power power(bounded ? target.e : -target.e);
-  const Lanes c = splat(bounded ? target.c : -target.c), one = splat(1.0), zero{};
+  const double toward = bounded ? target.c : -target.c;
+  const Lanes c = splat(sign == TargetSign::kAttract ? std::abs(toward) : toward);
+  const Lanes one = splat(1.0), zero{};
   const Lanes base_scale = splat(bounded ? 1e-3 : 1.0);
   for (int k = 0; k < b.count; k += kLanes) {
     const Lanes dx = load(&b.target_x[k]) - load(&b.x[k]);

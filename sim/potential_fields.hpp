@@ -127,6 +127,8 @@ void accumulate_friend_pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw
 // (an entry at its target, or without one, gets T = 0). The law: c x^e
 // toward the target with x = 1 + d / 1000 (kBounded), or FastEcslent's
 // c / x^e with x = d + 1 along the direction from the target to the unit.
-void add_target_field(FieldBlock& block, const FieldParam& target, TargetLaw law);
+// Under TargetSign::kAttract the field points toward the target with |c|.
+void add_target_field(FieldBlock& block, const FieldParam& target, TargetLaw law,
+                      TargetSign sign = TargetSign::kGene);
 
 }  // namespace micro3d

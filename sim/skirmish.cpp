@@ -249,9 +249,11 @@ void Skirmish::compute_fields() {
     // target; the nearest-enemy target is the paper's baseline's ("move
     // towards ... the closest enemy unit"), which the engine does not have,
     // and keeps the bounded attraction under either law (docs/MODEL.md).
-    const TargetLaw law =
-        c.target == TargetRule::kNearestEnemy ? TargetLaw::kBounded : model_.world.target_law;
-    add_target_field(own, c.fields[kTarget], law);
+    // The same for the sign: the baseline's pull is attractive by its file.
+    const bool nearest_enemy = c.target == TargetRule::kNearestEnemy;
+    const TargetLaw law = nearest_enemy ? TargetLaw::kBounded : model_.world.target_law;
+    const TargetSign sign = nearest_enemy ? TargetSign::kGene : model_.world.target_sign;
+    add_target_field(own, c.fields[kTarget], law, sign);
     for (int k = 0; k < own.count; ++k) {
       const int i = own.unit[k];
       fx_[i] = own.fx[k], fy_[i] = own.fy[k], fz_[i] = own.fz[k];

@@ -75,6 +75,13 @@ struct MotionRules {
 // micro.cpp: c / x^e with x = d + 1, directed from the target to the unit.
 enum class TargetLaw { kBounded, kFastEcslent };
 
+// The sign of an influence-map target's field: the gene's (a negative c_13
+// repels, as FastEcslent's micro.cpp applies it), or always toward the
+// target with strength |c_13| (the paper's "a single attractive potential
+// field exerted by the target location", "exerts a purely attractive
+// potential field").
+enum class TargetSign { kGene, kAttract };
+
 // Whose parameters build the map a side's target comes from: its own over
 // its enemies (the paper's words), or, as FastEcslent's InfluenceMap does,
 // each unit adds to its own side's map with its own parameters and a side
@@ -112,6 +119,7 @@ struct WorldSpec {
   Eigen::Vector3d im_initial_target = Eigen::Vector3d::Zero();  // after-interval only
   TieBreak im_tie_break = TieBreak::kCentroid;
   TargetLaw target_law = TargetLaw::kBounded;
+  TargetSign target_sign = TargetSign::kGene;
   ChromosomeDecoder chromosome_decoder = ChromosomeDecoder::kPaper;
 
   WeaponRules weapons;

@@ -175,6 +175,20 @@ TEST(Config, WorldMechanicsChoices) {
                   "motion: missing key 'turn_law'");
 }
 
+// The target field's sign is optional (files before it read as the gene's)
+// and, when given, one of its two names.
+TEST(Config, TargetSignIsOptionalAndNamed) {
+  EXPECT_EQ(parse_world("w.yaml", kGoodWorld).target_sign, TargetSign::kGene);
+  std::string attract = kGoodWorld;
+  const std::string law = "target_law: bounded\n";
+  attract.insert(attract.find(law) + law.size(), "  target_sign: attract\n");
+  EXPECT_EQ(parse_world("w.yaml", attract).target_sign, TargetSign::kAttract);
+  std::string bad = attract;
+  bad.replace(bad.find("attract"), 7, "repel");
+  expect_contains(error_of([&] { parse_world("w.yaml", bad); }), "target_sign");
+  EXPECT_EQ(test::default_config().world.target_sign, TargetSign::kGene);
+}
+
 // configs/fastecslent/ loads and differs from configs/ exactly in the
 // mechanics it names (docs/MODEL.md, "Profiles").
 TEST(Config, FastEcslentProfileLoads) {

@@ -234,6 +234,39 @@ TEST(InfluenceMapTarget, PullsTheSideTowardItsLowestCell) {
   EXPECT_LT((Eigen::Vector3d(st.px[0], st.py[0], st.pz[0]) - st.im_target[kPlayer]).norm(), 150.0);
 }
 
+// The c_13 that repels a unit from its influence-map target under the gene's
+// sign (negative under the bounded law, positive under FastEcslent's c /
+// (d + 1)^e away from the target) pulls it in under the paper's "purely
+// attractive" field.
+TEST(InfluenceMapTarget, TheAttractiveSignPullsWhereTheGenesSignPushes) {
+  for (const TargetLaw law : {TargetLaw::kBounded, TargetLaw::kFastEcslent}) {
+    for (const TargetSign sign : {TargetSign::kGene, TargetSign::kAttract}) {
+      ControllerParams im = test::zero_controller(TargetRule::kInfluenceMap);
+      im.fields[kTarget] = {law == TargetLaw::kBounded ? -1000.0 : 1000.0, 0};
+      im.im = {4, 1.0, 0.0, 0.0, 1.0};
+      SkirmishModel model = test::paper_model(im, test::zero_controller());
+      model.world.target_law = law;
+      model.world.target_sign = sign;
+      model.types.push_back(test::dummy_type(1e9));
+      const int dummy = static_cast<int>(model.types.size()) - 1;
+      Skirmish s(model, std::vector<UnitPlacement>{place(kPlayer, 0, 3000, 5050, 550),
+                                                   place(kOpponent, dummy, 5050, 5050, 550)});
+      auto to_target = [&] {
+        const SkirmishState& st = s.state();
+        return (Eigen::Vector3d(st.px[0], st.py[0], st.pz[0]) - st.im_target[kPlayer]).norm();
+      };
+      s.step();
+      const double start = to_target();
+      for (int t = 0; t < 300; ++t) s.step();
+      if (sign == TargetSign::kGene) {
+        EXPECT_GT(to_target(), start + 500) << static_cast<int>(law);
+      } else {
+        EXPECT_LT(to_target(), 150) << static_cast<int>(law);
+      }
+    }
+  }
+}
+
 // The model lets kiting exist: a hand-written controller keeps vultures near
 // the edge of their range and deals far more damage than it takes.
 TEST(Kiting, HandWrittenKitersDealClearlyMoreDamageThanTheyTake) {

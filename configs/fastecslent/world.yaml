@@ -36,5 +36,10 @@ motion:
   arrival_radius: 141.42135623730951  # squared distance <= 2 turningRadius^2, turningRadius 100 (ent.h)
 fields:
   target_law: fastecslent   # micro.cpp: c / (d + 1)^e along pos - target
+  # gene (the sign of c_13 decides: a negative one repels, as micro.cpp
+  # applies it) | attract (always toward the target, strength |c_13|: the
+  # paper's "a single attractive potential field exerted by the target
+  # location"). Influence-map targets only, like target_law.
+  target_sign: gene
 chromosome:
   decoder: fastecslent      # gameMgr.cpp extractParametersFromChromosome

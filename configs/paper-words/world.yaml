@@ -71,6 +71,11 @@ fields:
   # (FastEcslent's only kind); a nearest-enemy target (the paper's baseline)
   # is always bounded, attracting.
   target_law: bounded
+  # gene (the sign of c_13 decides: a negative one repels, as micro.cpp
+  # applies it) | attract (always toward the target, strength |c_13|: the
+  # paper's "a single attractive potential field exerted by the target
+  # location"). Influence-map targets only, like target_law.
+  target_sign: gene
 # How a chromosome's 226 bits are read (docs/MODEL.md, "Chromosome"):
 # paper (most significant bit first, top code at the top of each range,
 # integer exponents, influence-map bits 4+4+3+3+4) | fastecslent (gameMgr.cpp's
