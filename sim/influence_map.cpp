@@ -1,6 +1,7 @@
 #include "sim/influence_map.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -325,6 +326,26 @@ std::int64_t InfluenceMap::chunk_lowest(std::size_t chunk) const {
   return m;
 }
 
+std::uint64_t InfluenceMap::chunk_holding(std::size_t chunk, std::int64_t value) const {
+  // Bit k: word k of the chunk is covered and holds `value`.
+  static_assert(kChunk == 64, "one bit a word of a chunk");
+  const std::size_t i = chunk * kChunk;
+  std::uint64_t bits = 0;
+  if (packed_) {
+    for (int k = 0; k < kChunk; k += kWordsPerStep) {
+      const Words w = *reinterpret_cast<const Words*>(&value_[i + k]);
+      const Words v = w - (((w + kHalfCountUnit) >> kCountShift) << kCountShift);
+      const Words hit = (w >= kHalfCountUnit) & (v == value);
+      for (int l = 0; l < kWordsPerStep; ++l)
+        bits |= static_cast<std::uint64_t>(hit[l] != 0) << (k + l);
+    }
+    return bits;
+  }
+  for (int k = 0; k < kChunk; ++k)
+    bits |= static_cast<std::uint64_t>(count_[i + k] > 0 && value_[i + k] == value) << k;
+  return bits;
+}
+
 int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
   // Pass 1: the lowest value over covered cells, chunk by chunk over the
   // stored words (the extra slabs and the gaps between boxes are never
@@ -351,8 +372,12 @@ int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
     const std::size_t size = static_cast<std::size_t>(d[0]) * d[1] * d[2];
     for (std::size_t c = b.offset / kChunk; c * kChunk < b.offset + size; ++c) {
       if (chunk_lowest_[c] != lowest) continue;
-      for (std::size_t o = c * kChunk; o < (c + 1) * kChunk && o < b.offset + size; ++o) {
-        if (!covered_at(o) || value_at(o) != lowest) continue;
+      // The chunk's cells that hold the lowest value, as bits: the rim of a
+      // source's cube is one value, so most chunks that hold the lowest
+      // hold it in few of their words.
+      for (std::uint64_t bits = chunk_holding(c, lowest); bits != 0; bits &= bits - 1) {
+        const std::size_t o = c * kChunk + static_cast<std::size_t>(std::countr_zero(bits));
+        if (o >= b.offset + size) break;
         const std::size_t local = o - b.offset;
         const int ix = b.lo[0] + static_cast<int>(local % d[0]);
         const int iy = b.lo[1] + static_cast<int>(local / d[0] % d[1]);

@@ -113,6 +113,7 @@ class InfluenceMap {
   static constexpr int kChunk = 64;  // words per step of lowest_cell's scan
   static constexpr std::int64_t kNone = INT64_MAX;
   std::int64_t chunk_lowest(std::size_t chunk) const;
+  std::uint64_t chunk_holding(std::size_t chunk, std::int64_t value) const;
   mutable std::vector<std::int64_t> chunk_lowest_;  // lowest_cell scratch
   mutable std::vector<int> box_of_;                 // lowest_cell_in_source_order scratch
 };
