@@ -25,29 +25,19 @@
 
 #include "base/rng.hpp"
 #include "sim/controller.hpp"
+#include "sim/lanes.hpp"
 #include "sim/potential_fields.hpp"
 
 namespace micro3d {
 namespace {
 
-constexpr int kSkirmishes = 8;  // one AVX-512 register of doubles
-using V = double __attribute__((vector_size(kSkirmishes * sizeof(double))));
-
-inline V load(const double* p) {
-  V v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-inline void store(double* p, V v) {
-  std::memcpy(p, &v, sizeof v);
-}
-inline V splat(double x) {
-  return V{x, x, x, x, x, x, x, x};
-}
-inline V vsqrt(V v) {
-  for (int k = 0; k < kSkirmishes; ++k) v[k] = std::sqrt(v[k]);
-  return v;
-}
+// One skirmish per lane of the simulator's wide vector (one AVX-512
+// register of doubles).
+constexpr int kSkirmishes = lanes::kWideWidth;
+using V = lanes::Wide;
+using lanes::load_wide;
+using lanes::splat_wide;
+using lanes::store_wide;
 
 // kSkirmishes blocks side by side: entry j of lane s at [j * kSkirmishes + s].
 struct LaneBlocks {
@@ -75,19 +65,20 @@ LaneBlocks interleave(const std::vector<FieldBlock>& blocks) {
 // same products as the simulator's LanePower for e = -7 (b, b^2, b^4).
 void friend_triangle(LaneBlocks& l, double repel_c) {
   const int n = l.n;
-  const V c = splat(repel_c), one = splat(1.0), zero{};
+  const V c = splat_wide(repel_c), one = splat_wide(1.0), zero{};
   std::fill(l.fx.begin(), l.fx.end(), 0.0);
   std::fill(l.fy.begin(), l.fy.end(), 0.0);
   std::fill(l.fz.begin(), l.fz.end(), 0.0);
   for (int i = 0; i < n; ++i) {
-    const V px = load(&l.x[i * kSkirmishes]), py = load(&l.y[i * kSkirmishes]),
-            pz = load(&l.z[i * kSkirmishes]), terms_i = load(&l.terms[i * kSkirmishes]);
+    const V px = load_wide(&l.x[i * kSkirmishes]), py = load_wide(&l.y[i * kSkirmishes]),
+            pz = load_wide(&l.z[i * kSkirmishes]), terms_i = load_wide(&l.terms[i * kSkirmishes]);
     V sx[4] = {}, sy[4] = {}, sz[4] = {};
     for (int j = i + 1; j < n; ++j) {
       const int k = j * kSkirmishes;
-      const V dx = load(&l.x[k]) - px, dy = load(&l.y[k]) - py, dz = load(&l.z[k]) - pz;
+      const V dx = load_wide(&l.x[k]) - px, dy = load_wide(&l.y[k]) - py,
+              dz = load_wide(&l.z[k]) - pz;
       const V d2 = dx * dx + dy * dy + dz * dz;
-      const V d = vsqrt(d2);
+      const V d = lanes::sqrt(d2);
       const V x = 1.0 + d * 1e-3;
       const V q = 1.0 / (d * x);
       const auto apart = d2 > zero;
@@ -99,19 +90,19 @@ void friend_triangle(LaneBlocks& l, double repel_c) {
       r *= b4;
       V law = zero;
       law -= c * r;
-      const V m = load(&l.mask[k]) * inv_d;
-      const V on_i = (law + load(&l.terms[k])) * m;
+      const V m = load_wide(&l.mask[k]) * inv_d;
+      const V on_i = (law + load_wide(&l.terms[k])) * m;
       const V on_j = (law + terms_i) * m;
       const int s = (j - i - 1) & 3;
       sx[s] += on_i * dx, sy[s] += on_i * dy, sz[s] += on_i * dz;
-      store(&l.fx[k], load(&l.fx[k]) - on_j * dx);
-      store(&l.fy[k], load(&l.fy[k]) - on_j * dy);
-      store(&l.fz[k], load(&l.fz[k]) - on_j * dz);
+      store_wide(&l.fx[k], load_wide(&l.fx[k]) - on_j * dx);
+      store_wide(&l.fy[k], load_wide(&l.fy[k]) - on_j * dy);
+      store_wide(&l.fz[k], load_wide(&l.fz[k]) - on_j * dz);
     }
     const int k = i * kSkirmishes;
-    store(&l.fx[k], load(&l.fx[k]) + ((sx[0] + sx[1]) + (sx[2] + sx[3])));
-    store(&l.fy[k], load(&l.fy[k]) + ((sy[0] + sy[1]) + (sy[2] + sy[3])));
-    store(&l.fz[k], load(&l.fz[k]) + ((sz[0] + sz[1]) + (sz[2] + sz[3])));
+    store_wide(&l.fx[k], load_wide(&l.fx[k]) + ((sx[0] + sx[1]) + (sx[2] + sx[3])));
+    store_wide(&l.fy[k], load_wide(&l.fy[k]) + ((sy[0] + sy[1]) + (sy[2] + sy[3])));
+    store_wide(&l.fz[k], load_wide(&l.fz[k]) + ((sz[0] + sz[1]) + (sz[2] + sz[3])));
   }
 }
 
@@ -120,7 +111,7 @@ void friend_triangle(LaneBlocks& l, double repel_c) {
 // cloud is, 1000 across.
 std::vector<FieldBlock> clumps(int n, bool ragged, const ControllerParams& own) {
   Rng rng(derive_seed(7, 11));
-  auto uniform = [&] { return static_cast<double>(rng.next() >> 11) * 0x1.0p-53; };
+  auto uniform = [&] { return rng.uniform(); };
   std::vector<FieldBlock> blocks(kSkirmishes);
   for (int s = 0; s < kSkirmishes; ++s) {
     const int count = ragged ? n - s : n;

@@ -106,8 +106,13 @@ long InfluenceMap::stored_index(const Cell& c) const {
   return -1;
 }
 
-std::int64_t InfluenceMap::unpack_value(std::int64_t word) {
+template <typename W>
+W InfluenceMap::unpack(W word) {
   return word - (((word + kHalfCountUnit) >> kCountShift) << kCountShift);
+}
+
+std::int64_t InfluenceMap::unpack_value(std::int64_t word) {
+  return unpack(word);
 }
 
 std::int64_t InfluenceMap::value_at(std::size_t i) const {
@@ -312,7 +317,7 @@ std::int64_t InfluenceMap::chunk_lowest(std::size_t chunk) const {
     Words lowest = none;
     for (int k = 0; k < kChunk; k += kWordsPerStep) {
       const Words w = *reinterpret_cast<const Words*>(&value_[i + k]);
-      const Words v = w - (((w + kHalfCountUnit) >> kCountShift) << kCountShift);
+      const Words v = unpack(w);
       const Words x = w >= kHalfCountUnit ? v : none;
       lowest = x < lowest ? x : lowest;
     }
@@ -334,7 +339,7 @@ std::uint64_t InfluenceMap::chunk_holding(std::size_t chunk, std::int64_t value)
   if (packed_) {
     for (int k = 0; k < kChunk; k += kWordsPerStep) {
       const Words w = *reinterpret_cast<const Words*>(&value_[i + k]);
-      const Words v = w - (((w + kHalfCountUnit) >> kCountShift) << kCountShift);
+      const Words v = unpack(w);
       const Words hit = (w >= kHalfCountUnit) & (v == value);
       for (int l = 0; l < kWordsPerStep; ++l)
         bits |= static_cast<std::uint64_t>(hit[l] != 0) << (k + l);

@@ -79,7 +79,9 @@ class InfluenceMap {
   void fill_by_cells(const Box& box, int r);
   void fill_by_prefix_sums(const Box& box, int r);
   static std::int64_t unpack_value(std::int64_t word);  // the value part of a packed word
-  std::int64_t value_at(std::size_t i) const;           // decoded value of a stored cell
+  template <typename W>
+  static W unpack(W word);                     // the same, word by word of an integer vector
+  std::int64_t value_at(std::size_t i) const;  // decoded value of a stored cell
   bool covered_at(std::size_t i) const;
   // Index of the stored cell in `box`, or -1 outside it.
   long stored_index(const std::array<int, 3>& cell) const;
