@@ -96,7 +96,52 @@ Skirmish::Skirmish(const SkirmishModel& model, std::span<const UnitPlacement> un
 
 bool Skirmish::finished() const {
   const SkirmishState& s = state_;
-  return s.tick >= model_.world.tick_limit || s.alive_count[0] == 0 || s.alive_count[1] == 0;
+  return settled_ || s.tick >= model_.world.tick_limit || s.alive_count[0] == 0 ||
+         s.alive_count[1] == 0;
+}
+
+// The bound rests on sim/movement.hpp's laws: a unit's speed never exceeds
+// the larger of its speed now and its max_speed (every law steps toward a
+// desired speed of at most max_speed, or clamps to it), its horizontal step
+// is at most speed x dt (the heading has unit length; under the 3D heading law
+// the climb only takes from it), and the world box only shortens a step that
+// starts inside it. So in k ticks two units' horizontal distance shrinks by at
+// most k (b_i + b_j), b the bound of a tick's step, and the distance is at
+// least the horizontal one. A shot needs its target within range at the start
+// of a tick (fire_weapons reads distances before movement), or, under
+// closest-ever targeting, a record within range.
+bool Skirmish::out_of_reach_until_limit() const {
+  const SkirmishState& s = state_;
+  const WorldSpec& w = model_.world;
+  const bool closest_ever = w.weapons.targeting == WeaponRules::Targeting::kClosestEver;
+  std::array<double, kSideCount> step{0.0, 0.0};
+  double reach = 0;
+  for (int i = 0; i < s.unit_count; ++i) {
+    if (!s.alive[i]) continue;
+    // Outside the box a clamp could move a unit any distance in one tick.
+    if (s.px[i] < w.min.x() || s.px[i] > w.max.x() || s.py[i] < w.min.y() || s.py[i] > w.max.y())
+      return false;
+    const int t = s.record_target[i];
+    if (closest_ever && t >= 0 && s.alive[t] && s.record_d2[i] <= weapons_[i].range2) return false;
+    // The relative margin covers a heading's length off 1 by rounding.
+    const double v = std::max(s.speed[i], motion_table_.max_speed[i]) * (1 + 1e-9);
+    step[s.side[i]] = std::max(step[s.side[i]], v * w.dt);
+    reach = std::max(reach, std::sqrt(weapons_[i].range2));
+  }
+  const double ticks_left = w.tick_limit - s.tick;
+  // One unit of distance beyond the bound absorbs the rounding of the
+  // distances the weapons compare.
+  reach += ticks_left * (step[0] + step[1]) + 1.0;
+  const double reach2 = reach * reach;
+  for (int i = s.side_begin[0]; i < s.side_end[0]; ++i) {
+    if (!s.alive[i]) continue;
+    for (int j = s.side_begin[1]; j < s.side_end[1]; ++j) {
+      if (!s.alive[j]) continue;
+      const double dx = s.px[i] - s.px[j], dy = s.py[i] - s.py[j];
+      if (dx * dx + dy * dy <= reach2) return false;
+    }
+  }
+  return true;
 }
 
 int Skirmish::side_group_count(int side) const {
@@ -318,7 +363,7 @@ void Skirmish::step(SteeringOverride* steering) {
 Outcome Skirmish::outcome() const {
   const SkirmishState& s = state_;
   Outcome o;
-  o.ticks = s.tick;
+  o.ticks = settled_ ? model_.world.tick_limit : s.tick;
   for (int side = 0; side < kSideCount; ++side) {
     o.units[side] = s.side_end[side] - s.side_begin[side];
     o.alive[side] = s.alive_count[side];
@@ -343,9 +388,16 @@ SideObjectives objectives_of(const Outcome& o, int side) {
 
 Outcome Skirmish::run(SkirmishObserver* observer) {
   if (observer) observer->on_start(model_, state_);
+  // How often run() asks out_of_reach_until_limit (a pass over the enemy
+  // pairs): at most this many ticks are run that could have been skipped.
+  constexpr int kReachCheckInterval = 8;
   while (!finished()) {
     step();
-    if (observer) observer->on_tick(model_, state_);
+    if (observer) {
+      observer->on_tick(model_, state_);
+    } else if (state_.tick % kReachCheckInterval == 0 && !finished()) {
+      settled_ = out_of_reach_until_limit();
+    }
   }
   const Outcome o = outcome();
   if (observer) observer->on_end(model_, state_, o);

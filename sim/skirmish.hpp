@@ -77,7 +77,16 @@ class Skirmish {
   double law_desired_speed(int i, double fx, double fy, double fz) const;
   bool finished() const;
   // Steps until finished, telling `observer` (may be null) about each tick.
+  // Without an observer it stops early once no weapon can fire again before
+  // the tick limit (out_of_reach_until_limit): the remaining ticks could not
+  // change a hit point, so the outcome is theirs (ticks at the limit), bit
+  // for bit; state() then stays at the tick where it stopped.
   Outcome run(SkirmishObserver* observer = nullptr);
+  // Whether every pair of enemies is too far apart to come within weapon
+  // range before the tick limit, at the fastest either could close, and no
+  // weapon holds a target in range (closest-ever records): from here on no
+  // shot can be fired.
+  bool out_of_reach_until_limit() const;
 
   const SkirmishState& state() const { return state_; }
   Outcome outcome() const;
@@ -96,6 +105,7 @@ class Skirmish {
 
   const SkirmishModel& model_;
   SkirmishState state_;
+  bool settled_ = false;  // run() stopped early: nothing can change before the limit
   InfluenceMap influence_map_;
 
   // Per-unit constants, copied out of the unit types once.

@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <span>
+#include <string>
 
 #include "base/rng.hpp"
 #include "sim/chromosome.hpp"
@@ -61,6 +62,82 @@ TEST(Skirmish, EndsAtTheTickLimitOrWhenASideIsGone) {
   EXPECT_LT(fight.ticks, c.world.tick_limit);
   EXPECT_TRUE(fight.alive[kPlayer] == 0 || fight.alive[kOpponent] == 0);
   EXPECT_EQ(fight.winner, fight.alive[kPlayer] == 0 ? kOpponent : kPlayer);
+}
+
+// Steps to the end without run(), so without its early stop.
+Outcome step_to_the_end(Skirmish& s) {
+  while (!s.finished()) s.step();
+  return s.outcome();
+}
+
+void expect_same_outcome(const Outcome& a, const Outcome& b, const std::string& what) {
+  EXPECT_EQ(a.ticks, b.ticks) << what;
+  EXPECT_EQ(a.alive, b.alive) << what;
+  EXPECT_EQ(a.winner, b.winner) << what;
+  for (int side = 0; side < kSideCount; ++side)
+    EXPECT_EQ(std::memcmp(&a.damage_dealt[side], &b.damage_dealt[side], sizeof(double)), 0)
+        << what << " side " << side;
+  EXPECT_EQ(std::memcmp(&a.damage_done, &b.damage_done, sizeof(double)), 0) << what;
+  EXPECT_EQ(std::memcmp(&a.survival, &b.survival, sizeof(double)), 0) << what;
+}
+
+TEST(Skirmish, RunStopsOnceNoShotCanComeAndGivesTheFullRunsOutcome) {
+  static const SimConfig fastecslent = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/fastecslent");
+  for (const SimConfig* c : {&test::paper_config(), &test::default_config(), &fastecslent}) {
+    int stopped_early = 0, checked = 0;
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+      SkirmishModel model;
+      model.world = c->world;
+      model.types = c->units;
+      model.controllers = {random_controller(100 + seed), c->baseline};
+      for (const char* name : {"random", "clump-vs-clump", "zealot-cloud"}) {
+        const auto units = place_units(find_scenario(*c, name), seed);
+        Skirmish quick(model, units), full(model, units);
+        const Outcome a = quick.run();
+        const Outcome b = step_to_the_end(full);
+        expect_same_outcome(a, b, c->dir + " " + name + " seed " + std::to_string(seed));
+        ++checked;
+        if (quick.state().tick < b.ticks) {
+          ++stopped_early;
+          // Where it stopped, no weapon fired again in the full run.
+          EXPECT_TRUE(quick.out_of_reach_until_limit());
+          EXPECT_EQ(b.ticks, c->world.tick_limit);
+        }
+      }
+    }
+    // The cases must include stops, or the equality above says nothing.
+    EXPECT_GT(stopped_early, 0) << c->dir << ": none of " << checked << " stopped early";
+  }
+}
+
+TEST(Skirmish, OutOfReachIsTheClosingBoundOfTheTicksLeft) {
+  const SimConfig& c = test::paper_config();
+  const int vt = find_unit_type(c.units, "FVulture"), zt = find_unit_type(c.units, "FZealot");
+  const UnitType &vulture = c.units[vt], &zealot = c.units[zt];
+  SkirmishModel model = test::paper_model(test::zero_controller(), test::zero_controller());
+  // One vulture and one zealot, still, d apart: they could close by
+  // (max_speed sum) x dt a tick, so reach + ticks left x that.
+  const double per_tick = (vulture.max_speed + zealot.max_speed) * model.world.dt;
+  for (const int ticks_left : {10, 100}) {
+    model.world.tick_limit = ticks_left;
+    const double bound = vulture.weapon_range + ticks_left * per_tick + 1.0;
+    const std::vector<UnitPlacement> near = {place(0, vt, 0, 0, 100),
+                                             place(1, zt, bound - 0.5, 0, 100)};
+    const std::vector<UnitPlacement> far = {place(0, vt, 0, 0, 100),
+                                            place(1, zt, bound + 0.5, 0, 100)};
+    EXPECT_FALSE(Skirmish(model, near).out_of_reach_until_limit()) << ticks_left;
+    EXPECT_TRUE(Skirmish(model, far).out_of_reach_until_limit()) << ticks_left;
+    // The height between them does not count: only the horizontal distance.
+    const std::vector<UnitPlacement> above = {place(0, vt, 0, 0, 0),
+                                              place(1, zt, bound - 0.5, 0, 1000)};
+    EXPECT_FALSE(Skirmish(model, above).out_of_reach_until_limit()) << ticks_left;
+    // run() still reports the whole run: ticks at the limit, nothing dealt.
+    Skirmish s(model, far);
+    const Outcome o = s.run();
+    EXPECT_EQ(o.ticks, ticks_left);
+    EXPECT_EQ(o.damage_dealt[0], 0.0);
+    EXPECT_LT(s.state().tick, ticks_left);
+  }
 }
 
 struct Ledger : SkirmishObserver {
