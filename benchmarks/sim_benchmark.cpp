@@ -120,6 +120,43 @@ BENCHMARK_CAPTURE(BM_PaperWordsRandomChromosomes, zealot_cloud, "zealot-cloud")
 BENCHMARK_CAPTURE(BM_PaperWordsRandomChromosomes, vulture_cloud, "vulture-cloud")
     ->Unit(benchmark::kMillisecond);
 
+// The statistics stage's skirmishes (random chromosomes on the 'random'
+// scenario, seeds 1..64) played whole, by Skirmish::run (which stops once no
+// shot can come before the tick limit) or stepped to the limit as
+// play_batch does: the same outcomes, so the ratio of the two is the work
+// the early stop saves. ticks_stepped_per_skirmish is what was really run.
+void BM_StatisticsSkirmishes(benchmark::State& state, bool early_stop) {
+  const SimConfig& c = config();
+  const ScenarioSpec& scenario = find_scenario(c, "random");
+  SkirmishModel model;
+  model.world = c.world;
+  model.types = c.units;
+  model.controllers[kOpponent] = c.baseline;
+  constexpr std::uint64_t kSeeds = 64;
+  std::uint64_t skirmishes = 0, ticks = 0;
+  for (auto _ : state) {
+    for (std::uint64_t seed = 1; seed <= kSeeds; ++seed) {
+      model.controllers[kPlayer] = random_chromosome(seed);
+      const std::vector<UnitPlacement> units = place_units(scenario, seed);
+      Skirmish skirmish(model, units);
+      if (early_stop) {
+        benchmark::DoNotOptimize(skirmish.run());
+      } else {
+        while (!skirmish.finished()) skirmish.step();
+        benchmark::DoNotOptimize(skirmish.outcome());
+      }
+      ticks += static_cast<std::uint64_t>(skirmish.state().tick);
+      ++skirmishes;
+    }
+  }
+  state.counters["skirmishes_per_s"] = rate(skirmishes);
+  state.counters["ticks_stepped_per_skirmish"] =
+      static_cast<double>(ticks) / static_cast<double>(skirmishes);
+}
+BENCHMARK_CAPTURE(BM_StatisticsSkirmishes, run, true)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_CAPTURE(BM_StatisticsSkirmishes, stepped, false)->Unit(benchmark::kMillisecond);
+
 // Issue 19, the cost as the work grows: training scenario 1 (clump-vs-clump,
 // as shipped in configs/scenarios.yaml) with its two counts multiplied (3 v 30,
 // 10 v 100, 30 v 300), centres and radii unchanged, so the first contact is
