@@ -119,7 +119,9 @@ bool Skirmish::out_of_reach_until_limit() const {
   for (int i = 0; i < s.unit_count; ++i) {
     if (!s.alive[i]) continue;
     // Outside the box a clamp could move a unit any distance in one tick.
-    if (s.px[i] < w.min.x() || s.px[i] > w.max.x() || s.py[i] < w.min.y() || s.py[i] > w.max.y())
+    // Written so that a NaN coordinate also answers no.
+    if (!(s.px[i] >= w.min.x() && s.px[i] <= w.max.x() && s.py[i] >= w.min.y() &&
+          s.py[i] <= w.max.y()))
       return false;
     const int t = s.record_target[i];
     if (closest_ever && t >= 0 && s.alive[t] && s.record_d2[i] <= weapons_[i].range2) return false;
@@ -138,7 +140,7 @@ bool Skirmish::out_of_reach_until_limit() const {
     for (int j = s.side_begin[1]; j < s.side_end[1]; ++j) {
       if (!s.alive[j]) continue;
       const double dx = s.px[i] - s.px[j], dy = s.py[i] - s.py[j];
-      if (dx * dx + dy * dy <= reach2) return false;
+      if (!(dx * dx + dy * dy > reach2)) return false;
     }
   }
   return true;

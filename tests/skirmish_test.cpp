@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 #include <span>
 #include <string>
 
@@ -131,6 +132,11 @@ TEST(Skirmish, OutOfReachIsTheClosingBoundOfTheTicksLeft) {
     const std::vector<UnitPlacement> above = {place(0, vt, 0, 0, 0),
                                               place(1, zt, bound - 0.5, 0, 1000)};
     EXPECT_FALSE(Skirmish(model, above).out_of_reach_until_limit()) << ticks_left;
+    // A position the bound cannot reason about never lets it stop.
+    const std::vector<UnitPlacement> lost = {
+        place(0, vt, std::numeric_limits<double>::quiet_NaN(), 0, 100),
+        place(1, zt, bound + 0.5, 0, 100)};
+    EXPECT_FALSE(Skirmish(model, lost).out_of_reach_until_limit()) << ticks_left;
     // run() still reports the whole run: ticks at the limit, nothing dealt.
     Skirmish s(model, far);
     const Outcome o = s.run();
