@@ -43,15 +43,22 @@ struct SkirmishTally {
   std::uint64_t unit_ticks = 0, pairs = 0, ticks = 0, skirmishes = 0;
 };
 
+// c's world and unit types, the baseline as the opponent; the player is set
+// by the caller.
+SkirmishModel against_baseline(const SimConfig& c) {
+  SkirmishModel model;
+  model.world = c.world;
+  model.types = c.units;
+  model.controllers[kOpponent] = c.baseline;
+  return model;
+}
+
 // Plays seeds 1..seeds of `scenario` (placements and the player from the
 // seed) against the baseline, adding to `tally`.
 template <typename MakePlayer>
 void play_batch(const SimConfig& c, const ScenarioSpec& scenario, std::uint64_t seeds,
                 MakePlayer make_player, SkirmishTally& tally) {
-  SkirmishModel model;
-  model.world = c.world;
-  model.types = c.units;
-  model.controllers[kOpponent] = c.baseline;
+  SkirmishModel model = against_baseline(c);
   for (std::uint64_t seed = 1; seed <= seeds; ++seed) {
     model.controllers[kPlayer] = make_player(seed);
     const std::vector<UnitPlacement> units = place_units(scenario, seed);
@@ -128,10 +135,7 @@ BENCHMARK_CAPTURE(BM_PaperWordsRandomChromosomes, vulture_cloud, "vulture-cloud"
 void BM_StatisticsSkirmishes(benchmark::State& state, bool early_stop) {
   const SimConfig& c = config();
   const ScenarioSpec& scenario = find_scenario(c, "random");
-  SkirmishModel model;
-  model.world = c.world;
-  model.types = c.units;
-  model.controllers[kOpponent] = c.baseline;
+  SkirmishModel model = against_baseline(c);
   constexpr std::uint64_t kSeeds = 64;
   std::uint64_t skirmishes = 0, ticks = 0;
   for (auto _ : state) {
@@ -154,7 +158,6 @@ void BM_StatisticsSkirmishes(benchmark::State& state, bool early_stop) {
       static_cast<double>(ticks) / static_cast<double>(skirmishes);
 }
 BENCHMARK_CAPTURE(BM_StatisticsSkirmishes, run, true)->Unit(benchmark::kMillisecond);
-
 BENCHMARK_CAPTURE(BM_StatisticsSkirmishes, stepped, false)->Unit(benchmark::kMillisecond);
 
 // Issue 19, the cost as the work grows: training scenario 1 (clump-vs-clump,
@@ -196,12 +199,9 @@ BENCHMARK(BM_SkirmishScaling)
 // no movement, isolating the kernel from skirmish length.
 void BM_FieldsOnlyTick(benchmark::State& state) {
   const SimConfig& c = config();
-  SkirmishModel model;
-  model.world = c.world;
+  SkirmishModel model = against_baseline(c);
   model.world.tick_limit = 1 << 30;
-  model.types = c.units;
   model.controllers[kPlayer] = random_chromosome(7);
-  model.controllers[kOpponent] = c.baseline;
   // Zero weapon damage keeps all 33 units alive for the whole measurement.
   for (auto& t : model.types) t.damage_per_hit = 0;
   const std::vector<UnitPlacement> units = place_units(find_scenario(c, "random"), 3);
