@@ -78,7 +78,13 @@ nlohmann::json behaviour_json(const replay::SideBehaviour& b) {
           {"surround", b.surround},
           {"surround_3d", b.surround_3d},
           {"spread_start", b.spread_start},
-          {"spread_ratio", b.spread_ratio}};
+          {"spread_ratio", b.spread_ratio},
+          {"spread", b.spread},
+          {"altitude_spread", b.altitude_spread},
+          {"turn_samples", b.turn_samples},
+          {"turn_rate", b.turn_rate},
+          {"tight_turn_share", b.tight_turn_share},
+          {"climb_reversals_per_minute", b.climb_reversals}};
 }
 
 void print_info_json(const std::string& file, std::uint64_t bytes, const Replay& r,
@@ -161,6 +167,11 @@ void print_behaviour_text(const replay::SideBehaviour& b, int indent) {
       "(3D %.2f, %d samples), spread x%.2f\n",
       indent, "", b.nearest_over_own_range, b.nearest_over_enemy_range, b.retreat_share, b.surround,
       b.surround_3d, b.surround_samples, b.spread_ratio);
+  std::printf(
+      "%*sturning %.3f rad/s, tight turns %.2f (%d samples), climb reversals %.1f a minute, "
+      "spread %.0f (altitude %.0f)\n",
+      indent, "", b.turn_rate, b.tight_turn_share, b.turn_samples, b.climb_reversals, b.spread,
+      b.altitude_spread);
 }
 
 void print_info_text(const std::string& file, std::uint64_t bytes, const Replay& r,

@@ -54,6 +54,11 @@ constexpr double kEnglobe3d = 0.25;
 constexpr int kMinUnitTicks = 50;
 constexpr double kFleeRetreatShare = 0.5;
 
+// Turning: a unit counts as moving when its horizontal speed is at least this
+// fraction of its top speed in both frames; below it a heading is rounding
+// noise (replays quantise velocity) and a unit at rest has none.
+constexpr double kMovingSpeedFraction = 0.1;
+
 // Dispersing: on average half as spread again as at the start.
 constexpr int kMinSpreadFrames = 50;
 constexpr double kDisperseRatio = 1.5;
@@ -89,6 +94,7 @@ struct UnitConstants {
   int side = -1;  // -1: a unit the metrics ignore (bad side or type)
   double range = 0, range2 = 0;
   double away_speed = 0;      // the radial speed above which it is moving away
+  double moving_speed = 0;    // the horizontal speed above which its heading counts
   double shots_per_tick = 0;  // its weapon's top rate
 };
 
@@ -108,7 +114,11 @@ struct SideSums {
   int surround_n = 0;
   double surround_sum = 0, surround_3d_sum = 0;
   int spread_n = 0;
-  double spread_sum = 0;
+  double spread_sum = 0, altitude_spread_sum = 0;
+  int motion_n = 0, climb_reversals = 0;
+  double motion_seconds = 0;
+  int turn_n = 0, tight_turns = 0;
+  double turn_rate_sum = 0;
 };
 
 bool moving_away(double vx, double vy, double vz, double ax, double ay, double az, double dist,
@@ -175,13 +185,19 @@ class BehaviourPass {
   }
 
   Behaviour run() {
+    const Frame* previous = nullptr;
     for (std::size_t fi = 0; fi < replay_.frames.size(); ++fi) {
       const Frame& f = replay_.frames[fi];
-      if (!complete(f, n_)) continue;
+      if (!complete(f, n_)) {
+        previous = nullptr;
+        continue;
+      }
       scratch_.reset();
       find_pairs(f);
       tally_units(f);
+      if (previous) tally_motion(*previous, f);
       tally_spread(f, fi == 0);
+      previous = &f;
     }
     tally_shots();
     for (int side = 0; side < kSides; ++side) finish_side(side);
@@ -202,6 +218,7 @@ class BehaviourPass {
       c.range = std::max(0.0, t.weapon_range);
       c.range2 = c.range * c.range;
       c.away_speed = kAwaySpeedFraction * std::max(0.0, t.max_speed);
+      c.moving_speed = kMovingSpeedFraction * std::max(0.0, t.max_speed);
       c.shots_per_tick = meta.dt > 0 && t.weapon_cooldown > 0 ? meta.dt / t.weapon_cooldown : 0;
       members_[u.side].push_back(static_cast<int>(i));
       ++out_.sides[u.side].units;
@@ -270,7 +287,33 @@ class BehaviourPass {
     }
   }
 
-  // Each side's RMS distance from its centroid.
+  // Each unit's turn and climb from the frame before to this one: the change
+  // of its horizontal heading (the angle between its two horizontal
+  // velocities, so no wrap-around) and whether its vertical velocity changed
+  // sign. A turn of angle a in time t at speed v is a circle of radius v t / a.
+  void tally_motion(const Frame& before, const Frame& f) {
+    const double dt = (f.tick - before.tick) * replay_.meta.dt;
+    if (!(dt > 0)) return;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const int side = unit_[i].side;
+      if (side < 0 || !f.alive[i] || !before.alive[i] || scratch_.nearest[i] < 0) continue;
+      SideSums& s = sums_[side];
+      ++s.motion_n;
+      s.motion_seconds += dt;
+      if (before.vz[i] * f.vz[i] < 0) ++s.climb_reversals;
+      const double ax = before.vx[i], ay = before.vy[i], bx = f.vx[i], by = f.vy[i];
+      const double moving = unit_[i].moving_speed;
+      const double speed = std::hypot(bx, by);
+      if (std::hypot(ax, ay) < moving || speed < moving || !(speed > 0)) continue;
+      const double rate = std::abs(std::atan2(ax * by - ay * bx, ax * bx + ay * by)) / dt;
+      ++s.turn_n;
+      s.turn_rate_sum += rate;
+      if (speed < rate * unit_[i].range) ++s.tight_turns;  // radius speed / rate below range
+    }
+  }
+
+  // Each side's RMS distance from its centroid, and of its altitudes from
+  // their mean.
   void tally_spread(const Frame& f, bool first_frame) {
     for (int side = 0; side < kSides; ++side) {
       int alive = 0;
@@ -279,16 +322,18 @@ class BehaviourPass {
         if (f.alive[i]) ++alive, cx += f.px[i], cy += f.py[i], cz += f.pz[i];
       if (alive < 2) continue;
       cx /= alive, cy /= alive, cz /= alive;
-      double sq = 0;
+      double sq = 0, sq_z = 0;
       for (int i : members_[side]) {
         if (!f.alive[i]) continue;
         const double dx = f.px[i] - cx, dy = f.py[i] - cy, dz = f.pz[i] - cz;
         sq += dx * dx + dy * dy + dz * dz;
+        sq_z += dz * dz;
       }
       const double spread = std::sqrt(sq / alive);
       if (first_frame) out_.sides[side].spread_start = spread;
       ++sums_[side].spread_n;
       sums_[side].spread_sum += spread;
+      sums_[side].altitude_spread_sum += std::sqrt(sq_z / alive);
     }
   }
 
@@ -342,7 +387,13 @@ class BehaviourPass {
     b.surround_samples = s.surround_n;
     b.surround = ratio(s.surround_sum, s.surround_n);
     b.surround_3d = ratio(s.surround_3d_sum, s.surround_n);
-    b.spread_ratio = ratio(ratio(s.spread_sum, s.spread_n), b.spread_start);
+    b.spread = ratio(s.spread_sum, s.spread_n);
+    b.spread_ratio = ratio(b.spread, b.spread_start);
+    b.altitude_spread = ratio(s.altitude_spread_sum, s.spread_n);
+    b.turn_samples = s.turn_n;
+    b.turn_rate = ratio(s.turn_rate_sum, s.turn_n);
+    b.tight_turn_share = ratio(s.tight_turns, s.turn_n);
+    b.climb_reversals = ratio(60.0 * s.climb_reversals, s.motion_seconds);
     label(b, s);
   }
 

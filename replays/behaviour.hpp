@@ -39,6 +39,16 @@ struct SideBehaviour {
                             // 0 all in one plane with the victim, 1 as even as a sphere
   double spread_start = 0;  // RMS distance of the units from their centroid in frame 0
   double spread_ratio = 0;  // mean spread over frames with >= 2 living units / spread_start
+  double spread = 0;        // that mean spread itself (RMS distance from the centroid)
+  // mean over the same frames of the RMS altitude about the side's mean
+  double altitude_spread = 0;
+  // Turning and climbing, over unit-ticks alive in two consecutive frames
+  // (with a living enemy in the second): the paper's "tight circling on a
+  // plane" and units that "change altitude more frequently".
+  int turn_samples = 0;         // of those, moving horizontally in both at >= a tenth of top speed
+  double turn_rate = 0;         // mean |change of horizontal heading| per second (rad/s)
+  double tight_turn_share = 0;  // turn samples on a circle of radius below the unit's weapon range
+  double climb_reversals = 0;   // vertical velocity changing sign, per unit-minute
   std::vector<std::string> labels;  // every label whose thresholds are met, in priority order
   std::string label;                // the first of `labels`, or "none"
 };

@@ -105,7 +105,8 @@ class ReplayBuilder {
 void expect_finite(const SideBehaviour& b) {
   for (double v : {b.fire_rate, b.contact_share, b.outranging_share, b.shots_moving_away,
                    b.shots_moving_across, b.nearest_over_own_range, b.nearest_over_enemy_range,
-                   b.retreat_share, b.surround, b.surround_3d, b.spread_start, b.spread_ratio})
+                   b.retreat_share, b.surround, b.surround_3d, b.spread_start, b.spread_ratio,
+                   b.spread, b.altitude_spread, b.turn_rate, b.tight_turn_share, b.climb_reversals})
     EXPECT_TRUE(std::isfinite(v));
 }
 
@@ -455,6 +456,73 @@ TEST(Behaviour, SpreadCountsOnlyFramesWithTwoLivingUnits) {
   const SideBehaviour z = analyse_behaviour(b.build(100)).sides[1];
   EXPECT_NEAR(z.spread_start, 50, kTol);
   EXPECT_NEAR(z.spread_ratio, 1, kTol);  // a lone unit's spread of 0 is no spread
+}
+
+// A horizontal circle of `radius` around `centre` at `speed`, anticlockwise
+// from angle 0, at the centre's altitude.
+Motion circle(Vec3 centre, double radius, double speed) {
+  return [=](int tick) {
+    const double w = speed / radius, a = w * tick * kDt;
+    return UnitState{centre + Vec3{radius * std::cos(a), radius * std::sin(a), 0},
+                     Vec3{-speed * std::sin(a), speed * std::cos(a), 0}};
+  };
+}
+
+TEST(Behaviour, TurningRateAndTightTurnsOfCirclingUnits) {
+  // Zealots at top speed (40) on circles of radius 100 (inside their 224
+  // range: tight) and 400 (not); a vulture flies straight; one zealot crawls
+  // on a circle of radius 10 at 2, below a tenth of its top speed: no heading.
+  ReplayBuilder b;
+  b.add(kVulture, 0, linear({20000, 0, 500}, {64, 0, 0}));
+  b.add(kZealot, 1, circle({0, 0, 500}, 100, 40));
+  b.add(kZealot, 1, circle({0, 3000, 500}, 400, 40));
+  b.add(kZealot, 1, circle({0, 6000, 500}, 10, 2));
+  const Behaviour result = analyse_behaviour(b.build(101));
+  const SideBehaviour& v = result.sides[0];
+  EXPECT_EQ(v.turn_samples, 100);
+  EXPECT_NEAR(v.turn_rate, 0, kTol);
+  EXPECT_NEAR(v.tight_turn_share, 0, kTol);
+  const SideBehaviour& z = result.sides[1];
+  EXPECT_EQ(z.turn_samples, 200);  // the crawler's 100 pairs of frames do not count
+  EXPECT_NEAR(z.turn_rate, (40.0 / 100 + 40.0 / 400) / 2, 1e-9);
+  EXPECT_NEAR(z.tight_turn_share, 0.5, kTol);
+  // Turning either way is the same turn.
+  ReplayBuilder mirrored;
+  mirrored.add(kVulture, 0, linear({20000, 0, 500}, {64, 0, 0}));
+  mirrored.add(kZealot, 1, [](int tick) {
+    UnitState s = circle({0, 0, 500}, 100, 40)(tick);
+    s.p.y = -s.p.y, s.v.y = -s.v.y;
+    return s;
+  });
+  const SideBehaviour m = analyse_behaviour(mirrored.build(101)).sides[1];
+  EXPECT_NEAR(m.turn_rate, 0.4, 1e-9);
+  EXPECT_NEAR(m.tight_turn_share, 1, kTol);
+}
+
+TEST(Behaviour, ClimbReversalsAndAltitudeSpread) {
+  // A vulture climbing and diving at 2 per second, changing every second
+  // (ten ticks), and one climbing steadily; zealots 200 apart in altitude
+  // that never climb. 200 frames: 199 pairs of frames of 0.1 s.
+  auto zigzag = [](int tick) {
+    const double vz = (tick / 10) % 2 == 0 ? 2.0 : -2.0;
+    return UnitState{Vec3{0, 0, 500}, Vec3{30, 0, vz}};
+  };
+  ReplayBuilder b;
+  b.add(kVulture, 0, zigzag);
+  b.add(kVulture, 0, linear({0, 100, 500}, {30, 0, 2}));
+  b.add(kZealot, 1, linear({3000, 0, 400}));
+  b.add(kZealot, 1, linear({3000, 0, 600}));
+  const Behaviour result = analyse_behaviour(b.build(200));
+  // The zigzag reverses at ticks 10, 20, ..., 190: 19 times in 19.9 s of two units.
+  EXPECT_NEAR(result.sides[0].climb_reversals, 60.0 * 19 / (2 * 19.9), 1e-9);
+  EXPECT_NEAR(result.sides[1].climb_reversals, 0, kTol);
+  EXPECT_NEAR(result.sides[1].altitude_spread, 100, 1e-9);
+  EXPECT_NEAR(result.sides[1].spread, 100, 1e-9);
+  // A reversal needs a living enemy in the later frame, as every metric does.
+  ReplayBuilder alone;
+  alone.add(kVulture, 0, zigzag);
+  alone.add(kZealot, 1, dies_at(1, linear({3000, 0, 400})));
+  EXPECT_NEAR(analyse_behaviour(alone.build(200)).sides[0].climb_reversals, 0, kTol);
 }
 
 TEST(Behaviour, HeadOnBrawlIsLabelledNone) {
