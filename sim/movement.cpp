@@ -198,10 +198,33 @@ void steer_and_move(SkirmishState& s, int i, const MotionLimits& lim, double fx,
   steer_one<true>(s, i, lim, fx, fy, fz, world, desired_speed);
 }
 
+namespace {
+
+// A cosine c_lo below cos_turn such that std::acos(c) > angle for every
+// c <= c_lo, so the lanes' test `angle >= acos(cos_theta)` is false there
+// without calling acos. The argument needs no monotonicity of the library's
+// acos at the last bit, only its documented error of at most one ulp (glibc's
+// acos is the IBM correctly rounded one; its manual lists no error) and the
+// true acos's decrease: for c <= c_lo, acos(c) >= acos(c_lo) exactly, and the
+// check below keeps std::acos(c_lo) kAcosMargin above the angle, a million
+// ulps of any angle up to pi, so two roundings cannot close the gap.
+// kAcosWindow makes the window of cosines that still call acos about 1e-9
+// wide: fields that close to the turn limit are one in 10^9 of random ones.
+constexpr double kAcosWindow = 1e-9;
+constexpr double kAcosMargin = 1e-12;
+
+double certified_acos_floor(double cos_turn, double angle) {
+  const double lo = cos_turn - kAcosWindow;
+  if (!(lo > -1.0) || !std::isfinite(angle)) return -std::numeric_limits<double>::infinity();
+  return std::acos(lo) >= angle + kAcosMargin ? lo : -std::numeric_limits<double>::infinity();
+}
+
+}  // namespace
+
 void MotionTable::assign(const std::vector<MotionLimits>& limits) {
   const std::size_t n = limits.size();
   for (auto* v : {&max_speed, &speed_step, &cos_turn, &sin_turn, &climb_rate, &turn_fraction,
-                  &rate_angle, &cos_rate_angle, &sin_rate_angle})
+                  &rate_angle, &cos_rate_angle, &sin_rate_angle, &acos_floor})
     v->resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     max_speed[i] = limits[i].max_speed;
@@ -216,6 +239,7 @@ void MotionTable::assign(const std::vector<MotionLimits>& limits) {
     rate_angle[i] = angle;
     cos_rate_angle[i] = std::cos(angle);
     sin_rate_angle[i] = std::sin(angle);
+    acos_floor[i] = certified_acos_floor(limits[i].cos_turn, angle);
   }
 }
 
@@ -312,9 +336,11 @@ bool has_altitude_lanes(const MotionRules& rules) {
 // angle is atan2(sin_turn, cos_turn), a per-unit constant whose cosine and
 // sine MotionTable holds; what is left per tick is its test `angle >= theta`
 // when the field is farther than cos_turn. That test calls std::acos, as
-// steer_general does, on those lanes only: a comparison of cosines in its
-// place would hold only as far as acos is monotonic and its rounding agrees
-// with cos's at the threshold, which the C library does not promise.
+// steer_general does, on those lanes only, and among them only within about
+// 1e-9 of cos_turn (MotionTable::acos_floor): a plain comparison of cosines
+// would hold only as far as acos is monotonic and its rounding agrees with
+// cos's at the threshold, which the C library does not promise; outside the
+// window the answer follows from acos's error bound alone.
 template <typename V, bool kGiven>
 void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double* fx_all,
                           const double* fy_all, const double* fz_all, const double* given_all,
@@ -368,9 +394,13 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   const V angle = load_as<V>(&lim.rate_angle[i]);
   // steer_general: angle = theta when aligned (so angle >= theta), else the
   // rate angle, compared with theta = acos(cos_theta).
+  // Below acos_floor the comparison is certainly false (MotionTable), so
+  // only fields within about 1e-9 of the limit's cosine call acos.
   auto snap = cos_theta >= load_as<V>(&lim.cos_turn[i]);
+  const auto near_limit = cos_theta > load_as<V>(&lim.acos_floor[i]);
   for (int k = 0; k < kWidth; ++k) {
-    if (turning[k] && !snap[k]) snap[k] = angle[k] >= std::acos(cos_theta[k]) ? -1 : 0;
+    if (turning[k] && !snap[k] && near_limit[k])
+      snap[k] = angle[k] >= std::acos(cos_theta[k]) ? -1 : 0;
   }
   const auto rotating = angle > zero;
   // rotate_toward by the rate angle, as in steer_paper_lanes.

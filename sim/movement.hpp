@@ -54,10 +54,12 @@ void steer_and_move(SkirmishState& s, int i, const MotionLimits& limits, double 
 
 // Every unit's limits, as structure of arrays, and what the lanes derive
 // from them once: the rate law's turn angle atan2(sin_turn, cos_turn) (the
-// angle steer_and_move turns by under altitude-target) and its cosine and sine.
+// angle steer_and_move turns by under altitude-target), its cosine and sine,
+// and acos_floor: a cosine at or below which std::acos is certainly above
+// that angle (-infinity when no such cosine was certified).
 struct MotionTable {
   std::vector<double> max_speed, speed_step, cos_turn, sin_turn, climb_rate, turn_fraction;
-  std::vector<double> rate_angle, cos_rate_angle, sin_rate_angle;
+  std::vector<double> rate_angle, cos_rate_angle, sin_rate_angle, acos_floor;
   void assign(const std::vector<MotionLimits>& limits);
   MotionLimits at(int i) const;
 };

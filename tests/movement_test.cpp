@@ -455,6 +455,42 @@ TEST(Movement, AltitudeLaneVersionMatchesTheScalarBitForBit) {
 // (the paper's words, the shipped default, FastEcslent's): the law's own
 // speed given back (law_desired_speed, or NaN) changes no bit, and any
 // given speeds give the lanes the scalar's bits.
+// The lanes skip acos below MotionTable::acos_floor because the comparison
+// is certainly false there; this samples that claim for many turn limits,
+// densely just below the floor and at random down to -1, and checks that
+// the window left above the floor is narrow.
+TEST(Movement, BelowTheAcosFloorTheRateAngleIsNeverReached) {
+  Rng rng(20261224);
+  std::vector<MotionLimits> limits;
+  for (double degrees : {0.001, 1.0, 5.5, 18.0, 45.0, 90.0, 135.0, 179.0, 179.999}) {
+    const double turn = degrees * std::numbers::pi / 180;
+    limits.push_back({64, 6.4, std::cos(turn), std::sin(turn), 2.0});
+  }
+  for (int k = 0; k < 40; ++k) {
+    const double turn = rng.uniform(0, std::numbers::pi);
+    limits.push_back({40, 4.0, std::cos(turn), std::sin(turn), 2.0});
+  }
+  MotionTable table;
+  table.assign(limits);
+  int certified = 0;
+  for (std::size_t i = 0; i < limits.size(); ++i) {
+    const double floor = table.acos_floor[i], angle = table.rate_angle[i];
+    if (floor == -std::numeric_limits<double>::infinity()) continue;
+    ++certified;
+    EXPECT_LT(floor, table.cos_turn[i]);
+    EXPECT_GT(floor, table.cos_turn[i] - 2e-9) << "the window is about 1e-9 wide";
+    double c = floor;
+    for (int step = 0; step < 2000; ++step, c = std::nextafter(c, -2.0))
+      ASSERT_FALSE(angle >= std::acos(c)) << i << " at " << c;
+    for (int sample = 0; sample < 20000; ++sample) {
+      const double r = rng.uniform(-1, floor);
+      ASSERT_FALSE(angle >= std::acos(r)) << i << " at " << r;
+    }
+  }
+  // Only a turn limit within the window of a half turn goes uncertified.
+  EXPECT_GE(certified, static_cast<int>(limits.size()) - 1);
+}
+
 TEST(Movement, GivenDesiredSpeedsKeepTheBits) {
   static const SimConfig fastecslent = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/fastecslent");
   const double nan = std::numeric_limits<double>::quiet_NaN();
