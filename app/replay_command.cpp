@@ -1,17 +1,22 @@
 #include "app/replay_command.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "app/cli_support.hpp"
 #include "app/output_file.hpp"
+#include "base/input_error.hpp"
 #include "recorder/replay_verify.hpp"
 #include "replays/behaviour.hpp"
+#include "replays/behaviour_summary.hpp"
 #include "replays/replay_reader.hpp"
 #include "rundir/run_files.hpp"
 
@@ -22,6 +27,7 @@ using replay::Replay;
 
 struct ReplayOptions {
   std::string file;
+  std::vector<std::string> paths;  // summary: directories of replays or replay files
   bool json = false;
   bool csv = false;
   std::string out;
@@ -287,6 +293,57 @@ void run_export(const ReplayOptions& opt) {
   out.commit();
 }
 
+// A directory's replays (its *.m3r, in name order), or the file itself.
+std::vector<std::string> replay_files(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw InputError(path + ": no such file or directory");
+  if (!fs::is_directory(path, ec)) return {path};
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(path))
+    if (e.is_regular_file() && e.path().extension() == ".m3r") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError(path + ": no .m3r replays in the directory");
+  return files;
+}
+
+nlohmann::json summary_json(const replay::SideSummary& s) {
+  return {{"name", s.name},
+          {"composition", s.composition},
+          {"replays", s.replays},
+          {"labels", s.labels},
+          {"median_turn_rate", s.turn_rate},
+          {"median_tight_turn_share", s.tight_turn_share},
+          {"median_climb_reversals_per_minute", s.climb_reversals},
+          {"median_spread", s.spread},
+          {"median_altitude_spread", s.altitude_spread}};
+}
+
+// Every path's summary, read in full before anything is printed, so bad
+// input prints one line and nothing else.
+void run_summary(const ReplayOptions& opt) {
+  std::vector<std::array<replay::SideSummary, replay::kSides>> all;
+  for (const std::string& p : opt.paths)
+    all.push_back(replay::summarise_replay_files(replay_files(p)));
+  if (opt.json) {
+    nlohmann::json j = nlohmann::json::array();
+    for (std::size_t k = 0; k < all.size(); ++k)
+      j.push_back(
+          {{"path", opt.paths[k]}, {"sides", {summary_json(all[k][0]), summary_json(all[k][1])}}});
+    std::printf("%s\n", j.dump().c_str());
+    return;
+  }
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    std::printf("%s: %d replays\n", opt.paths[k].c_str(), all[k][0].replays);
+    for (const replay::SideSummary& s : all[k])
+      std::printf(
+          "  %-9s %s: %s; medians: turning %.3f rad/s, tight turns %.2f, climb reversals %.1f "
+          "a minute, spread %.0f (altitude %.0f)\n",
+          s.name.c_str(), s.composition.c_str(), replay::label_counts(s).c_str(), s.turn_rate,
+          s.tight_turn_share, s.climb_reversals, s.spread, s.altitude_spread);
+  }
+}
+
 }  // namespace
 
 void register_replay_command(CLI::App& parent) {
@@ -299,6 +356,17 @@ void register_replay_command(CLI::App& parent) {
   info->add_option("FILE", info_opt->file, "Replay file")->required();
   info->add_flag("--json", info_opt->json, "Print one JSON object");
   info->callback([info_opt] { run_info(*info_opt); });
+
+  auto summary_opt = std::make_shared<ReplayOptions>();
+  CLI::App* summary = cmd->add_subcommand(
+      "summary",
+      "Each side's behaviour over sets of replays: the labels' counts and the medians of the "
+      "turn rate, tight-turn share, climb reversals a minute, spread and altitude spread "
+      "(docs/BEHAVIOUR.md), one block per directory or file");
+  summary->add_option("PATH", summary_opt->paths, "Directories of .m3r replays, or replay files")
+      ->required();
+  summary->add_flag("--json", summary_opt->json, "Print one JSON array, an object per PATH");
+  summary->callback([summary_opt] { run_summary(*summary_opt); });
 
   auto verify_opt = std::make_shared<ReplayOptions>();
   CLI::App* verify = cmd->add_subcommand(

@@ -67,6 +67,31 @@ std::string checking_section(const PaperReport& r) {
   return md;
 }
 
+// The paper's words on behaviour beside this run's replays' (the medians
+// of docs/BEHAVIOUR.md's metrics over each folder's replays).
+std::string behaviour_section(const PaperReport& r) {
+  if (r.behaviour.empty()) return "";
+  std::string md = "## Behaviour in the replays\n\n";
+  md +=
+      "The paper: evolved fvultures learn \"kiting (or kiting-like) behavior\"; \"the opponent "
+      "fzealots tend to favor tight circling on a plane, sticking close together while the "
+      "fvultures are more dispersed, tend to change altitude more frequently\". Measured on this "
+      "run's replays (docs/BEHAVIOUR.md; `micro3d replay summary` prints the same), medians "
+      "over each folder's replays; tight turns: the share of moving unit-ticks on a circle "
+      "inside the unit's own weapon range.\n\n";
+  md +=
+      "| replays | side | labels | turning (rad/s) | tight turns | climb reversals a minute | "
+      "spread | altitude spread |\n|---|---|---|---|---|---|---|---|\n";
+  for (const PaperBehaviour& b : r.behaviour)
+    for (const replay::SideSummary& s : b.sides)
+      md += "| `" + b.folder + "` (" + std::to_string(s.replays) + ") | " + s.composition + " | " +
+            replay::label_counts(s) + " | " +
+            format("%.2f | %.2f", s.turn_rate, s.tight_turn_share) + " | " +
+            format("%.1f | %.0f", s.climb_reversals, s.spread) + " | " +
+            format("%.0f", s.altitude_spread, 0) + " |\n";
+  return md + "\n";
+}
+
 }  // namespace
 
 std::string paper_report_markdown(const PaperReport& r) {
@@ -110,6 +135,7 @@ std::string paper_report_markdown(const PaperReport& r) {
         format("%+.1f zealots destroyed, %+.1f vultures surviving", zealots, vultures) +
         " | about +3 zealots, +1 vulture |\n\n";
   md += claims_section(r);
+  md += behaviour_section(r);
   md += stages_section(r);
   md += checking_section(r);
   md += "## Figures\n\n";

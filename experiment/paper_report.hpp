@@ -2,10 +2,12 @@
 // DIR/report.md of `micro3d experiment paper`: what ran (the opponent chain,
 // each stage and its opponent), the figures, the videos, this run's numbers
 // beside the paper's, and the `micro3d evaluate` commands that recompute them.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "replays/behaviour_summary.hpp"
 #include "report/objective_stats.hpp"
 #include "report/paper_claims.hpp"
 
@@ -17,6 +19,12 @@ struct PaperStage {
   std::string runs;        // "runs/zealots-seed-01"
   std::string experiment;  // its experiment file
   std::string opponent;    // "the baseline FZealots", "member 57 of runs/... (...)"
+};
+
+// One folder of the experiment's replays, summarised side by side.
+struct PaperBehaviour {
+  std::string folder;  // "replays/vultures"
+  std::array<replay::SideSummary, replay::kSides> sides;
 };
 
 struct PaperReport {
@@ -35,7 +43,8 @@ struct PaperReport {
   report::ObjectiveStats random_training, random_random, r0, rlast;
   int random_scenario_zealots = 0, random_scenario_vultures = 0;  // units per side
   std::vector<std::string> videos;                                // file names in DIR/videos
-  report::PaperClaims claims;  // the paper's eight claims (report/paper_claims.hpp)
+  report::PaperClaims claims;             // the paper's eight claims (report/paper_claims.hpp)
+  std::vector<PaperBehaviour> behaviour;  // the replay folders that hold replays
 };
 
 std::string paper_report_markdown(const PaperReport& r);

@@ -6,6 +6,8 @@
 #include "base/atomic_file.hpp"
 #include "experiment/paper_report.hpp"
 #include "experiment/stage_fronts.hpp"
+#include "replays/behaviour_summary.hpp"
+#include "replays/replay_index.hpp"
 #include "report/paper_claims.hpp"
 #include "rundir/run_files.hpp"
 
@@ -59,12 +61,30 @@ void read_numbers(const PaperContext& c, PaperReport& r) {
   r.rlast = report::read_objective_stats(stats, "Rlast");
 }
 
+// The replays the experiment recorded (each folder's index.json), each
+// folder's sides summarised (docs/BEHAVIOUR.md, "Summaries").
+std::vector<PaperBehaviour> read_behaviour(const PaperContext& c) {
+  std::vector<PaperBehaviour> out;
+  for (const char* group : {"vultures", "zealots"}) {
+    const fs::path folder = c.out / "replays" / group;
+    if (!fs::exists(folder / "index.json")) continue;
+    std::vector<std::string> files;
+    for (const replay::IndexedReplay& x :
+         replay::read_replay_index((folder / "index.json").string()).replays)
+      files.push_back((folder / x.file).string());
+    if (files.empty()) continue;
+    out.push_back({std::string("replays/") + group, replay::summarise_replay_files(files)});
+  }
+  return out;
+}
+
 void write_report(const PaperContext& c, const ChainPlan& plan,
                   std::chrono::steady_clock::time_point start, double earlier_seconds) {
   PaperReport r;
   describe_runs(c, plan, r);
   read_numbers(c, r);
   r.videos = videos_of(c.out);
+  r.behaviour = read_behaviour(c);
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   r.total_seconds = earlier_seconds + r.seconds;
   r.claims = report::score_paper_claims(c.out.string(), r.random_scenario_zealots,

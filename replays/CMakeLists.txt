@@ -2,6 +2,7 @@
 # no evolve), so that the renderer can read replays and nothing else.
 add_library(micro3d_replays STATIC
   behaviour.cpp
+  behaviour_summary.cpp
   byte_io.cpp
   frame_codec.cpp
   member_replay.cpp

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "replays/behaviour.hpp"
+#include "replays/behaviour_summary.hpp"
 
 namespace micro3d::replay {
 namespace {
@@ -523,6 +524,30 @@ TEST(Behaviour, ClimbReversalsAndAltitudeSpread) {
   alone.add(kVulture, 0, zigzag);
   alone.add(kZealot, 1, dies_at(1, linear({3000, 0, 400})));
   EXPECT_NEAR(analyse_behaviour(alone.build(200)).sides[0].climb_reversals, 0, kTol);
+}
+
+TEST(Behaviour, SummariesCountLabelsAndTakeMedians) {
+  std::vector<Behaviour> four(4);
+  const double turns[] = {0.3, 0.1, 0.4, 0.2};
+  const char* labels[] = {"kiting", "none", "kiting", "standoff"};
+  for (int k = 0; k < 4; ++k) {
+    four[k].sides[0].turn_rate = turns[k];
+    four[k].sides[0].label = labels[k];
+    four[k].sides[1].climb_reversals = 10.0 * k;
+    four[k].sides[1].label = "none";
+  }
+  const auto s = summarise_behaviour(four);
+  EXPECT_EQ(s[0].replays, 4);
+  EXPECT_NEAR(s[0].turn_rate, 0.25, kTol);  // an even count: the mean of the middle two
+  EXPECT_NEAR(s[1].climb_reversals, 15, kTol);
+  EXPECT_EQ(s[0].labels.at("kiting"), 2);
+  EXPECT_EQ(label_counts(s[0]), "kiting 2, none 1, standoff 1");
+  EXPECT_EQ(label_counts(s[1]), "none 4");
+  four.pop_back();
+  EXPECT_NEAR(summarise_behaviour(four)[0].turn_rate, 0.3, kTol);  // odd: the middle one
+  const auto none = summarise_behaviour({});
+  EXPECT_EQ(none[0].replays, 0);
+  EXPECT_EQ(label_counts(none[0]), "none");
 }
 
 TEST(Behaviour, HeadOnBrawlIsLabelledNone) {

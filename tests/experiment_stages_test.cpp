@@ -20,6 +20,7 @@
 #include "experiment/stage_log.hpp"
 #include "loaders/experiment_spec.hpp"
 #include "nsga2/pareto.hpp"
+#include "replays/behaviour_summary.hpp"
 #include "replays/member_replay.hpp"
 #include "replays/replay_index.hpp"
 #include "rundir/run_directory.hpp"
@@ -253,6 +254,28 @@ TEST_F(QuickExperiment, ReportTableHoldsTheRunsNumbers) {
       units[0];
   EXPECT_EQ(t.at("R7 - R0, in units' worth of hit points"),
             format("%+.1f zealots destroyed, %+.1f vultures surviving", zealots, vultures));
+}
+
+// report.md's behaviour rows are `replay summary`'s medians of the same
+// replays, folder by folder.
+TEST_F(QuickExperiment, ReportBehaviourIsTheReplaysSummary) {
+  const std::string report = slurp(d() / "report.md");
+  ASSERT_NE(report.find("## Behaviour in the replays"), std::string::npos) << report;
+  for (const char* group : {"vultures", "zealots"}) {
+    const fs::path folder = d() / "replays" / group;
+    std::vector<std::string> files;
+    for (const auto& x : replay::read_replay_index((folder / "index.json").string()).replays)
+      files.push_back((folder / x.file).string());
+    ASSERT_FALSE(files.empty()) << group;
+    const auto sides = replay::summarise_replay_files(files);
+    for (const auto& side : sides) {
+      const std::string row = "| `replays/" + std::string(group) + "` (" +
+                              std::to_string(files.size()) + ") | " + side.composition + " | " +
+                              replay::label_counts(side) + " | " +
+                              format("%.2f | %.2f", side.turn_rate, side.tight_turn_share) + " | ";
+      EXPECT_NE(report.find(row), std::string::npos) << row << "\n" << report;
+    }
+  }
 }
 
 // Files under `dir` whose name ends with `ending`.

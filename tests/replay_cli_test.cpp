@@ -200,6 +200,41 @@ TEST(ReplayCli, ARecordedMixedSkirmishIsLabelledTypeByType) {
   fs::remove(path);
 }
 
+TEST(ReplayCli, SummaryMediansEachSidesBehaviourOverADirectory) {
+  const fs::path dir = temp_path("summary-dir");
+  fs::create_directories(dir);
+  // Two skirmishes of different lengths, and a file that is not a replay.
+  fs::rename(record_one("s1.m3r", 300), dir / "a.m3r");
+  fs::rename(record_one("s2.m3r", 600), dir / "b.m3r");
+  std::ofstream(dir / "notes.txt") << "not a replay\n";
+  const CommandResult text = run("replay summary " + dir.string());
+  ASSERT_EQ(text.code, 0) << text.err;
+  for (const char* part : {": 2 replays", "3 FVulture", "30 FZealot", "turning", "climb reversals"})
+    EXPECT_NE(text.out.find(part), std::string::npos) << part << "\n" << text.out;
+  const CommandResult json =
+      run("replay summary --json " + dir.string() + " " + (dir / "a.m3r").string());
+  ASSERT_EQ(json.code, 0) << json.err;
+  const auto j = nlohmann::json::parse(json.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["sides"][0]["replays"], 2);
+  EXPECT_EQ(j[1]["sides"][0]["replays"], 1);
+  EXPECT_EQ(j[0]["sides"][1]["composition"], "30 FZealot");
+  // One replay's medians are its own metrics.
+  const auto info =
+      nlohmann::json::parse(run("replay info --json " + (dir / "a.m3r").string()).out);
+  for (const char* f : {"turn_rate", "tight_turn_share", "climb_reversals_per_minute", "spread"})
+    EXPECT_EQ(j[1]["sides"][0][std::string("median_") + f], info["sides"][0]["behaviour"][f]) << f;
+  int labelled = 0;
+  for (const auto& [label, n] : j[0]["sides"][0]["labels"].items()) labelled += n.get<int>();
+  EXPECT_EQ(labelled, 2);
+  expect_bad_input("replay summary /no/such/dir", "/no/such/dir: no such file or directory");
+  const fs::path empty = temp_path("summary-empty");
+  fs::create_directories(empty);
+  expect_bad_input("replay summary " + empty.string(), "no .m3r replays");
+  fs::remove_all(dir);
+  fs::remove_all(empty);
+}
+
 TEST(ReplayCli, VerifyExitCodes) {
   const std::string path = record_one("verify.m3r", 200);
   const CommandResult ok = run("replay verify " + path);
