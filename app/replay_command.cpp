@@ -308,15 +308,13 @@ std::vector<std::string> replay_files(const std::string& path) {
 }
 
 nlohmann::json summary_json(const replay::SideSummary& s) {
-  return {{"name", s.name},
-          {"composition", s.composition},
-          {"replays", s.replays},
-          {"labels", s.labels},
-          {"median_turn_rate", s.turn_rate},
-          {"median_tight_turn_share", s.tight_turn_share},
-          {"median_climb_reversals_per_minute", s.climb_reversals},
-          {"median_spread", s.spread},
-          {"median_altitude_spread", s.altitude_spread}};
+  nlohmann::json j = {{"name", s.name},
+                      {"composition", s.composition},
+                      {"replays", s.replays},
+                      {"labels", s.labels}};
+  for (const replay::SummaryMetric& m : replay::kSummaryMetrics)
+    j[std::string("median_") + m.name] = s.*m.median;
+  return j;
 }
 
 // Every path's summary, read in full before anything is printed, so bad

@@ -115,7 +115,7 @@ struct SideSums {
   double surround_sum = 0, surround_3d_sum = 0;
   int spread_n = 0;
   double spread_sum = 0, altitude_spread_sum = 0;
-  int motion_n = 0, climb_reversals = 0;
+  int climb_reversals = 0;
   double motion_seconds = 0;
   int turn_n = 0, tight_turns = 0;
   double turn_rate_sum = 0;
@@ -298,7 +298,6 @@ class BehaviourPass {
       const int side = unit_[i].side;
       if (side < 0 || !f.alive[i] || !before.alive[i] || scratch_.nearest[i] < 0) continue;
       SideSums& s = sums_[side];
-      ++s.motion_n;
       s.motion_seconds += dt;
       if (before.vz[i] * f.vz[i] < 0) ++s.climb_reversals;
       const double ax = before.vx[i], ay = before.vy[i], bx = f.vx[i], by = f.vy[i];

@@ -21,19 +21,12 @@ std::array<SideSummary, kSides> summarise_behaviour(const std::vector<Behaviour>
   for (int side = 0; side < kSides; ++side) {
     SideSummary& s = out[side];
     s.replays = static_cast<int>(behaviours.size());
-    std::vector<double> turn, tight, climb, spread, altitude;
-    for (const Behaviour& b : behaviours) {
-      const SideBehaviour& x = b.sides[side];
-      ++s.labels[x.label];
-      turn.push_back(x.turn_rate), tight.push_back(x.tight_turn_share);
-      climb.push_back(x.climb_reversals), spread.push_back(x.spread);
-      altitude.push_back(x.altitude_spread);
+    for (const Behaviour& b : behaviours) ++s.labels[b.sides[side].label];
+    for (const SummaryMetric& m : kSummaryMetrics) {
+      std::vector<double> values;
+      for (const Behaviour& b : behaviours) values.push_back(b.sides[side].*m.of);
+      s.*m.median = median(std::move(values));
     }
-    s.turn_rate = median(std::move(turn));
-    s.tight_turn_share = median(std::move(tight));
-    s.climb_reversals = median(std::move(climb));
-    s.spread = median(std::move(spread));
-    s.altitude_spread = median(std::move(altitude));
   }
   return out;
 }

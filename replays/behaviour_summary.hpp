@@ -24,6 +24,20 @@ struct SideSummary {
   double altitude_spread = 0;
 };
 
+// The summarised metrics: each SideBehaviour field and the SideSummary
+// field that holds its median, by the name `replay summary --json` gives it.
+struct SummaryMetric {
+  const char* name;
+  double SideBehaviour::*of;
+  double SideSummary::*median;
+};
+inline constexpr SummaryMetric kSummaryMetrics[] = {
+    {"turn_rate", &SideBehaviour::turn_rate, &SideSummary::turn_rate},
+    {"tight_turn_share", &SideBehaviour::tight_turn_share, &SideSummary::tight_turn_share},
+    {"climb_reversals_per_minute", &SideBehaviour::climb_reversals, &SideSummary::climb_reversals},
+    {"spread", &SideBehaviour::spread, &SideSummary::spread},
+    {"altitude_spread", &SideBehaviour::altitude_spread, &SideSummary::altitude_spread}};
+
 // One entry per side (player, opponent); a side with no replays keeps zeros.
 // Medians of an even count are the mean of the two middle values.
 // Names and compositions are left empty.
