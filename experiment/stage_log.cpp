@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <exception>
 
+#include <sys/resource.h>
+
 #include <nlohmann/json.hpp>
 
 #include "base/atomic_file.hpp"
@@ -21,6 +23,20 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// User and system CPU seconds of this process and of the children it has
+// waited for (micro3d-render runs as one): over a stage, its wall seconds
+// times the cores it kept busy.
+double cpu_seconds_now() {
+  double sum = 0;
+  for (const int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    if (::getrusage(who, &u) != 0) continue;
+    for (const timeval& t : {u.ru_utime, u.ru_stime})
+      sum += static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  }
+  return sum;
+}
+
 // Seconds to the millisecond: the file is read by people too.
 double rounded(double seconds) {
   return static_cast<double>(std::llround(seconds * 1000)) / 1000;
@@ -35,21 +51,39 @@ json work_json(const StageWork& w) {
 }
 
 json record_json(const StageRecord& r) {
-  return {{"name", r.name},
-          {"kind", name_of(kStageKindNames, r.kind)},
-          {"status", name_of(kStageStatusNames, r.status)},
-          {"seconds", rounded(r.seconds)},
-          {"evaluation_seconds", rounded(r.work.evaluation_seconds)},
-          {"work", work_json(r.work)}};
+  json j = {{"name", r.name},
+            {"kind", name_of(kStageKindNames, r.kind)},
+            {"status", name_of(kStageStatusNames, r.status)},
+            {"seconds", rounded(r.seconds)}};
+  if (r.cpu_seconds) j["cpu_seconds"] = rounded(*r.cpu_seconds);
+  j["evaluation_seconds"] = rounded(r.work.evaluation_seconds);
+  j["work"] = work_json(r.work);
+  return j;
 }
 
 json total_json(const StageTotal& t) {
-  return {{"name", t.name},
-          {"kind", name_of(kStageKindNames, t.kind)},
-          {"ran", t.ran},
-          {"seconds", rounded(t.seconds)},
-          {"evaluation_seconds", rounded(t.work.evaluation_seconds)},
-          {"work", work_json(t.work)}};
+  json j = {{"name", t.name},
+            {"kind", name_of(kStageKindNames, t.kind)},
+            {"ran", t.ran},
+            {"seconds", rounded(t.seconds)}};
+  if (t.cpu_seconds) j["cpu_seconds"] = rounded(*t.cpu_seconds);
+  j["evaluation_seconds"] = rounded(t.work.evaluation_seconds);
+  j["work"] = work_json(t.work);
+  return j;
+}
+
+// The CPU seconds of a sum: absent when any part's are.
+void add_cpu(std::optional<double>& sum, const std::optional<double>& part) {
+  sum = sum && part ? std::optional<double>(*sum + *part) : std::nullopt;
+}
+
+// "1.87": the cores a span kept busy on average; "-" when unknown or too
+// short to say.
+std::string cores_text(double seconds, const std::optional<double>& cpu) {
+  if (!cpu || seconds < 0.05) return "-";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", *cpu / seconds);
+  return text;
 }
 
 template <typename E, std::size_t N>
@@ -65,6 +99,7 @@ StageRecord record_from(const json& j) {
   r.kind = enum_at(j, "kind", kStageKindNames);
   r.status = enum_at(j, "status", kStageStatusNames);
   r.seconds = j.at("seconds").get<double>();
+  if (j.contains("cpu_seconds")) r.cpu_seconds = j.at("cpu_seconds").get<double>();
   r.work.evaluation_seconds = j.at("evaluation_seconds").get<double>();
   for (const auto& [key, value] : j.at("work").items()) {
     const auto work = value_named(kWorkNames, key);
@@ -91,10 +126,11 @@ std::vector<StageTotal> stage_totals(const std::vector<StageInvocation>& invocat
       auto it = std::find_if(totals.begin(), totals.end(),
                              [&r](const StageTotal& t) { return t.name == r.name; });
       if (it == totals.end())
-        it = totals.insert(totals.end(), StageTotal{r.name, r.kind, 0, 0, {}});
+        it = totals.insert(totals.end(), StageTotal{r.name, r.kind, 0, 0, 0.0, {}});
       if (r.status == StageStatus::kDone) continue;
       ++it->ran;
       it->seconds += r.seconds;
+      add_cpu(it->cpu_seconds, r.cpu_seconds);
       it->work += r.work;
     }
   return totals;
@@ -135,27 +171,30 @@ std::string stage_table(const StageInvocation& invocation) {
     StageKind kind;
     int ran = 0, done = 0;
     double seconds = 0;
+    std::optional<double> cpu = 0.0;
     StageWork work;
   };
   std::vector<Row> rows;
-  Row total{StageKind::kFiles, 0, 0, 0, {}};
+  Row total{StageKind::kFiles, 0, 0, 0, 0.0, {}};
   for (const StageRecord& r : invocation.stages) {
     auto it =
         std::find_if(rows.begin(), rows.end(), [&r](const Row& x) { return x.kind == r.kind; });
-    if (it == rows.end()) it = rows.insert(rows.end(), Row{r.kind, 0, 0, 0, {}});
+    if (it == rows.end()) it = rows.insert(rows.end(), Row{r.kind, 0, 0, 0, 0.0, {}});
     for (Row* row : {&*it, &total}) {
       (r.status == StageStatus::kDone ? row->done : row->ran) += 1;
       row->seconds += r.seconds;
+      if (r.status != StageStatus::kDone) add_cpu(row->cpu, r.cpu_seconds);
       row->work += r.work;
     }
   }
   char line[160];
-  std::snprintf(line, sizeof line, "%-12s %4s %4s %9s %9s  %s\n", "stages", "ran", "done",
-                "seconds", "playing", "work");
+  std::snprintf(line, sizeof line, "%-12s %4s %4s %9s %9s %5s  %s\n", "stages", "ran", "done",
+                "seconds", "playing", "cores", "work");
   std::string table = line;
   auto add = [&](const std::string& name, const Row& row) {
-    std::snprintf(line, sizeof line, "%-12s %4d %4d %9.1f %9.1f  ", name.c_str(), row.ran, row.done,
-                  row.seconds, row.work.evaluation_seconds);
+    std::snprintf(line, sizeof line, "%-12s %4d %4d %9.1f %9.1f %5s  ", name.c_str(), row.ran,
+                  row.done, row.seconds, row.work.evaluation_seconds,
+                  cores_text(row.seconds, row.cpu).c_str());
     table += line + work_text(row.work) + "\n";
   };
   for (const Row& row : rows) add(std::string(name_of(kStageKindNames, row.kind)), row);
@@ -190,23 +229,26 @@ double StageLog::earlier_seconds() const {
 }
 
 bool StageLog::run(const Stage& stage) {
-  StageRecord r{stage.name, stage.kind, StageStatus::kDone, 0, {}};
+  StageRecord r{stage.name, stage.kind, StageStatus::kDone, 0, std::nullopt, {}};
   if (is_done(stage)) {
     record(std::move(r));
     return false;
   }
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = cpu_seconds_now();
   try {
     stage.work(r.work);
   } catch (...) {
     r.status = StageStatus::kStopped;
     r.seconds = seconds_since(start);
+    r.cpu_seconds = cpu_seconds_now() - cpu_start;
     const std::exception_ptr e = std::current_exception();
     record(std::move(r));
     std::rethrow_exception(e);
   }
   r.status = StageStatus::kRan;
   r.seconds = seconds_since(start);
+  r.cpu_seconds = cpu_seconds_now() - cpu_start;
   record(std::move(r));
   return true;
 }

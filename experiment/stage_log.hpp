@@ -10,6 +10,7 @@
 #include <chrono>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ struct StageRecord {
   StageKind kind = StageKind::kFiles;
   StageStatus status = StageStatus::kDone;
   double seconds = 0;  // wall seconds of its work (0 when done)
+  // CPU seconds of the process and of the programs it waited for (the
+  // renderer) over the same span: seconds x cores in use. Absent in files
+  // of a micro3d older than the key.
+  std::optional<double> cpu_seconds;
   StageWork work;
 };
 
@@ -48,6 +53,7 @@ struct StageTotal {
   StageKind kind = StageKind::kFiles;
   int ran = 0;  // invocations that ran it (ran or stopped)
   double seconds = 0;
+  std::optional<double> cpu_seconds;  // absent when any run of it lacks it
   StageWork work;
 };
 
@@ -57,7 +63,7 @@ std::vector<StageTotal> stage_totals(const std::vector<StageInvocation>& invocat
 std::string stage_log_json(const std::vector<StageInvocation>& invocations);
 std::vector<StageInvocation> read_stage_log(const std::filesystem::path& file);
 
-// "kind  ran done  seconds  in skirmishes  work" rows, one a kind with a
+// "kind  ran done  seconds  playing  cores  work" rows, one a kind with a
 // stage in `invocation`, and a total row: the table printed at the end of a run.
 std::string stage_table(const StageInvocation& invocation);
 

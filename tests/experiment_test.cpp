@@ -7,10 +7,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <time.h>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "base/input_error.hpp"
 #include "experiment/coevolution_videos.hpp"
@@ -183,6 +185,59 @@ TEST(StageLog, AStageThatThrowsIsRecordedAsStopped) {
   ASSERT_EQ(read.size(), 1u);
   EXPECT_EQ(read[0].stages.at(0).status, StageStatus::kStopped);
   EXPECT_EQ(read[0].stages.at(0).work[Work::kEvolutionSkirmishes], 7);
+}
+
+// A stage's CPU seconds count its own threads' work and that of the
+// programs it waits for (the renderer), and not its waiting; a file from a
+// micro3d older than the key reads with them absent, shown as "-".
+TEST(StageLog, CpuSecondsCountTheStagesWorkAndItsChildrenNotItsWaiting) {
+  TempDir dir("log");
+  StageLog log(dir.path(), std::chrono::steady_clock::now());
+  auto thread_cpu = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  const Stage busy{StageKind::kStatistics, "busy", {}, {dir / "busy"}, [&](StageWork&) {
+                     const double from = thread_cpu();
+                     volatile double x = 0;
+                     while (thread_cpu() - from < 0.3) x = x + 1;
+                     std::ofstream(dir / "busy") << "done";
+                   }};
+  const Stage child{StageKind::kVideo, "child", {}, {dir / "child"}, [&](StageWork&) {
+                      ASSERT_EQ(std::system("python3 -c 'import time\nwhile time.process_time() "
+                                            "< 0.3: pass'"),
+                                0);
+                      std::ofstream(dir / "child") << "done";
+                    }};
+  const Stage idle{StageKind::kFiles, "idle", {}, {dir / "idle"}, [&](StageWork&) {
+                     std::this_thread::sleep_for(std::chrono::milliseconds(300));
+                     std::ofstream(dir / "idle") << "done";
+                   }};
+  ASSERT_TRUE(log.run(busy));
+  ASSERT_TRUE(log.run(child));
+  ASSERT_TRUE(log.run(idle));
+  const auto read = read_stage_log(dir / "stats" / "stages.json");
+  ASSERT_EQ(read.size(), 1u);
+  const auto& s = read[0].stages;
+  ASSERT_TRUE(s.at(0).cpu_seconds && s.at(1).cpu_seconds && s.at(2).cpu_seconds);
+  EXPECT_GE(*s[0].cpu_seconds, 0.299);
+  EXPECT_GE(*s[1].cpu_seconds, 0.299);
+  EXPECT_LT(*s[2].cpu_seconds, 0.1);
+  EXPECT_GE(s[2].seconds, 0.299);
+  const std::string table = stage_table(read[0]);
+  EXPECT_NE(table.find("cores"), std::string::npos) << table;
+  EXPECT_NE(table.find("0.0"), std::string::npos) << table;  // the idle stage's cores
+
+  // Without the key (an older file): absent, and the table says "-".
+  fs::create_directories(dir / "old" / "stats");
+  std::ofstream(dir / "old" / "stats" / "stages.json")
+      << R"({"invocations":[{"seconds":1,"stages":[{"name":"a","kind":"files","status":"ran",)"
+         R"("seconds":1,"evaluation_seconds":0,"work":{}}]}]})";
+  const auto old = read_stage_log(dir / "old" / "stats" / "stages.json");
+  EXPECT_FALSE(old.at(0).stages.at(0).cpu_seconds);
+  EXPECT_FALSE(stage_totals(old).at(0).cpu_seconds);
+  EXPECT_NE(stage_table(old[0]).find("    -  "), std::string::npos) << stage_table(old[0]);
 }
 
 TEST(StageLog, ABrokenFileIsNamed) {

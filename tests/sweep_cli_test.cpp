@@ -140,7 +140,26 @@ TEST(SweepCli, CellsRunOneByOneAndTheTablesWaitForTheLast) {
   EXPECT_FALSE(fs::exists(d / "cells/cell-01"));
   expect_bad_input(command + " --cells 5", "--cells");
   expect_bad_input(command + " --cells 2-x", "--cells");
+
+  // A sweep's results travel without its experiments: sweep.json and the
+  // finished cells' claims.json, copied elsewhere (another machine, a
+  // repository), resume there. The finished cell is not run again (its
+  // config/ is rewritten from the design, no run/ appears) and the tables
+  // are the same bytes.
+  const fs::path moved(temp_path("sweep-cells-moved"));
+  fs::remove_all(moved);
+  fs::create_directories(moved / "cells/cell-03");
+  fs::copy_file(d / "sweep.json", moved / "sweep.json");
+  fs::copy_file(d / "cells/cell-03/claims.json", moved / "cells/cell-03/claims.json");
+  const std::string there = "sweep --quiet --design " + design + " --out " + moved.string();
+  const CommandResult resumed = run(there + " --cells 3");
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_FALSE(fs::exists(moved / "cells/cell-03/run"));
+  EXPECT_EQ(slurp(moved / "cells/cell-03/config/world.yaml"),
+            slurp(d / "cells/cell-03/config/world.yaml"));
+  EXPECT_EQ(slurp(moved / "sweep.csv"), slurp(d / "sweep.csv"));
   fs::remove_all(out);
+  fs::remove_all(moved);
 }
 
 TEST(SweepCli, AChangedBaseConfigurationIsRefusedNamingTheFile) {
