@@ -25,6 +25,13 @@ endif()
 if(MICRO3D_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC's flow analysis under the sanitizers' instrumentation reports
+  # libstdc++'s own std::regex state (bits/std_function.h) as maybe
+  # uninitialized in the tests that use <regex>; the Release build, which
+  # keeps the warning, has none. Only the sanitizer build drops it.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -50,7 +50,7 @@ void run_paper_experiment(const PaperExperimentOptions& o) {
     fs::create_directories(c.out / sub);
   c.say(std::string("chain ") + chain_name(chain));
 
-  StageLog log(c.out, start);
+  StageLog log(c.out, start, o.on_stage);
   const ChainPlan plan = plan_chain(c);
   log.run_all(plan.stages);
   log.run_all({statistics_stage(c, plan.runs_experiment),

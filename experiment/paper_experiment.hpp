@@ -5,6 +5,8 @@
 // (configs/experiments/paper.yaml). docs/EXPERIMENT.md.
 #include <string>
 
+#include "experiment/stage_log.hpp"
+
 namespace micro3d {
 
 struct PaperExperimentOptions {
@@ -23,6 +25,8 @@ struct PaperExperimentOptions {
   std::string render;
   bool no_videos = false;
   std::string video_size;
+  // Told of each stage as it ends or is found done (quiet or not).
+  StageLog::Observer on_stage;
 };
 
 void run_paper_experiment(const PaperExperimentOptions& options);

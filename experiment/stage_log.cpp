@@ -203,12 +203,14 @@ std::string stage_table(const StageInvocation& invocation) {
   return table + line;
 }
 
-StageLog::StageLog(const fs::path& dir, std::chrono::steady_clock::time_point start)
-    : file_(dir / "stats" / "stages.json"), start_(start) {
+StageLog::StageLog(const fs::path& dir, std::chrono::steady_clock::time_point start,
+                   Observer observer)
+    : file_(dir / "stats" / "stages.json"), start_(start), observer_(std::move(observer)) {
   if (fs::exists(file_)) before_ = read_stage_log(file_);
 }
 
 void StageLog::record(StageRecord r) {
+  if (observer_) observer_(r);
   now_.stages.push_back(std::move(r));
   now_.seconds = seconds_since(start_);
   // Until a stage runs, the invocation leaves no trace: a finished

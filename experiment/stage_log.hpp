@@ -69,8 +69,13 @@ std::string stage_table(const StageInvocation& invocation);
 
 class StageLog {
  public:
+  // Called with each stage's record as it is made (ran, done or stopped),
+  // e.g. a sweep's progress line for the cell it is running.
+  using Observer = std::function<void(const StageRecord&)>;
+
   // Reads DIR/stats/stages.json if there is one (created at the first stage).
-  StageLog(const std::filesystem::path& dir, std::chrono::steady_clock::time_point start);
+  StageLog(const std::filesystem::path& dir, std::chrono::steady_clock::time_point start,
+           Observer observer = {});
 
   // Runs `stage` unless it is done (experiment/stage.hpp's rule), records it
   // and rewrites the file. True if it ran. A stage whose work throws is
@@ -92,6 +97,7 @@ class StageLog {
 
   std::filesystem::path file_;
   std::chrono::steady_clock::time_point start_;
+  Observer observer_;
   std::vector<StageInvocation> before_;
   StageInvocation now_;
 };

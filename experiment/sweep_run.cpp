@@ -99,7 +99,8 @@ std::string levels_text(const SweepDesign& d, int cell) {
 // A `paper` cell: the whole experiment (resumed by the experiment itself),
 // whose report stage scores the claims (report/paper_claims).
 report::PaperClaims paper_cell_claims(const SweepOptions& o, const SweepDesign& d,
-                                      const fs::path& dir, const fs::path& config) {
+                                      const fs::path& dir, const fs::path& config,
+                                      const std::string& head) {
   PaperExperimentOptions e;
   e.out = (dir / "run").string();
   e.scale = d.scale;
@@ -107,6 +108,16 @@ report::PaperClaims paper_cell_claims(const SweepOptions& o, const SweepDesign& 
   e.threads = o.threads;
   e.quiet = o.quiet || !o.verbose;
   e.no_videos = true;
+  // A cell runs for minutes to hours: without --verbose, a line for each of
+  // its experiment's stages as it ends, so a log shows where the cell is.
+  if (!o.quiet && !o.verbose)
+    e.on_stage = [&o, &head](const StageRecord& r) {
+      if (r.status == StageStatus::kDone) return;
+      char buf[64];
+      std::snprintf(buf, sizeof buf, " (%.1f s%s)", r.seconds,
+                    r.status == StageStatus::kStopped ? ", stopped" : "");
+      say(o, head + ": " + r.name + buf);
+    };
   run_paper_experiment(e);
   const std::string experiment_claims = (fs::path(e.out) / "claims.json").string();
   return report::paper_claims_from_json(nlohmann::json::parse(read_text_file(experiment_claims)),
@@ -148,12 +159,13 @@ void run_cell(const SweepOptions& o, const SweepDesign& d, int cell, const Confi
     fs::rename(tmp, config);
   }
   if (fs::exists(claims_file)) return;
-  const std::string head = "cell " + std::to_string(cell + 1) + "/" +
-                           std::to_string(d.cells.size()) + " (" + levels_text(d, cell) + ")";
+  const std::string name =
+      "cell " + std::to_string(cell + 1) + "/" + std::to_string(d.cells.size());
+  const std::string head = name + " (" + levels_text(d, cell) + ")";
   say(o, head + ": running");
   const auto start = std::chrono::steady_clock::now();
   const report::PaperClaims claims = d.pipeline == SweepPipeline::kPaper
-                                         ? paper_cell_claims(o, d, dir, config)
+                                         ? paper_cell_claims(o, d, dir, config, name)
                                          : random_cell_claims(o, d, config);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

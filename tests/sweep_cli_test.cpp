@@ -128,8 +128,17 @@ TEST(SweepCli, CellsRunOneByOneAndTheTablesWaitForTheLast) {
   const std::string design = write_design("design-cells.yaml", kDesign);
   const std::string out = temp_path("sweep-cells");
   const std::string command = "sweep --quiet --design " + design + " --out " + out;
-  const CommandResult one = run(command + " --cells 3");
+  // Not quiet: the cell's start, a line for each stage of its experiment
+  // as it ends (a long cell shows where it is), and its end.
+  const CommandResult one = run(command.substr(0, command.find(" --quiet")) +
+                                command.substr(command.find(" --quiet") + 8) + " --cells 3");
   ASSERT_EQ(one.code, 0) << one.err;
+  for (const char* line : {"sweep: cell 3/4 (zealots=twenty-five): running\n",
+                           "sweep: cell 3/4: run vultures-seed-01 (",
+                           "sweep: cell 3/4: statistics (", "sweep: cell 3/4: report ("})
+    EXPECT_NE(one.err.find(line), std::string::npos) << line << "\n" << one.err;
+  EXPECT_LT(one.err.find("cell 3/4: run vultures-seed-01"), one.err.find("cell 3/4: statistics"));
+  EXPECT_EQ(one.err.find("experiment:"), std::string::npos) << one.err;  // that is --verbose
   const fs::path d(out);
   EXPECT_TRUE(fs::exists(d / "cells/cell-03/claims.json"));
   EXPECT_FALSE(fs::exists(d / "cells/cell-01/claims.json"));
