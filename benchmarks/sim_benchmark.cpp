@@ -219,7 +219,10 @@ BENCHMARK(BM_FieldsOnlyTick);
 // The friend pair loop alone on one block of n units (a zealot clump of the
 // random scenario's size) under a random chromosome's friend law: nanoseconds
 // per pair, the figure the sqrt and division per pair bound from below.
-void BM_FriendPairs(benchmark::State& state) {
+// fractional: the law's exponents replaced by two of FastEcslent's decoder
+// (-7 + 0.9375 k for k = 8 and 5: 0.5 and -2.3125), a std::pow a lane, as
+// the zealots of the screen's decoder cells have.
+void friend_pairs(benchmark::State& state, bool fractional) {
   const int n = static_cast<int>(state.range(0));
   Rng rng(derive_seed(5, 7));
   auto uniform = [&] { return static_cast<double>(rng.next() >> 11) * 0x1.0p-53; };
@@ -230,7 +233,11 @@ void BM_FriendPairs(benchmark::State& state) {
                uniform(), uniform());
   const ControllerParams own = random_chromosome(11);
   block.seal(own);
-  const PairLaw law{own.fields[kFriendDistanceAttract], own.fields[kFriendDistanceRepel]};
+  PairLaw law{own.fields[kFriendDistanceAttract], own.fields[kFriendDistanceRepel]};
+  if (fractional) {
+    law.attract = {law.attract.c == 0 ? 1.0 : law.attract.c, -7 + 0.9375 * 8};
+    law.repel = {law.repel.c == 0 ? 1.0 : law.repel.c, -7 + 0.9375 * 5};
+  }
   std::uint64_t pairs = 0;
   for (auto _ : state) {
     accumulate_friend_pairs(block, law);
@@ -240,7 +247,14 @@ void BM_FriendPairs(benchmark::State& state) {
   state.counters["pairs_per_s"] =
       benchmark::Counter(static_cast<double>(pairs), benchmark::Counter::kIsRate);
 }
+void BM_FriendPairs(benchmark::State& state) {
+  friend_pairs(state, false);
+}
+void BM_FriendPairsFractional(benchmark::State& state) {
+  friend_pairs(state, true);
+}
 BENCHMARK(BM_FriendPairs)->Arg(30)->Arg(100)->Arg(300);
+BENCHMARK(BM_FriendPairsFractional)->Arg(30)->Arg(300);
 
 // Movement alone: 33 units (a vulture, then zealots, alternately) steered by
 // fields that swing by up to 90 degrees a tick, so that some units snap to

@@ -3,6 +3,8 @@
 #include "sim/lanes.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -63,6 +65,22 @@ struct LanePower {
     if (use8) r *= b4 * b4;
     return r;
   }
+  // The same for bases that repeat (the ratio laws'): fractional powers
+  // through repeated_pow.
+  V of_repeating(V x, V inv_x) const {
+    if (!fractional) return (*this)(x, inv_x);
+    for (int k = 0; k < kWidth; ++k) x[k] = repeated_pow(x[k], exponent);
+    return x;
+  }
+  // The same on a group whose lanes from `used` on are padding. Their value
+  // is masked to a zero force (a finite value times a zero mask), so a
+  // fractional power (a std::pow call a lane) is not computed there: they
+  // hold 1. The integer powers are the ones above.
+  V operator()(V x, V inv_x, int used) const {
+    if (!fractional) return (*this)(x, inv_x);
+    for (int k = 0; k < kWidth; ++k) x[k] = k < used ? std::pow(x[k], exponent) : 1.0;
+    return x;
+  }
 };
 
 using Power = LanePower<Lanes>;
@@ -74,6 +92,7 @@ struct LaneLaw {
   Wide attract_c, repel_c;
   WidePower attract_e, repel_e;
   bool has_attract, has_repel;
+  bool fractional;  // some std::pow: the pair loops then skip padding lanes
 
   explicit LaneLaw(const PairLaw& law)
       : attract_c(lanes::splat_wide(law.attract.c)),
@@ -81,7 +100,8 @@ struct LaneLaw {
         attract_e(law.attract.e),
         repel_e(law.repel.e),
         has_attract(law.attract.c != 0),
-        has_repel(law.repel.c != 0) {}
+        has_repel(law.repel.c != 0),
+        fractional((has_attract && attract_e.fractional) || (has_repel && repel_e.fractional)) {}
 };
 
 // What a pair's two directions share: offsets, 1/d (0 for coincident units)
@@ -114,6 +134,26 @@ inline Wide law_value(const LaneLaw& law, const PairGeometry& g) {
   return v;
 }
 
+// The same on a group of `used` units and padding after them.
+inline Wide law_value(const LaneLaw& law, const PairGeometry& g, int used) {
+  Wide v{};
+  if (law.has_attract) v = law.attract_c * law.attract_e(g.x, g.inv_x, used);
+  if (law.has_repel) v -= law.repel_c * law.repel_e(g.x, g.inv_x, used);
+  return v;
+}
+
+// The law's value on entries j.. of a row that ends at n: an integer law as
+// it always was (the kernels' instantiations without kSkipPadding compile as
+// before); a fractional one skips the padding's std::pow calls.
+template <bool kSkipPadding>
+inline Wide row_law_value(const LaneLaw& law, const PairGeometry& g, int j, int n) {
+  if constexpr (kSkipPadding) {
+    return law_value(law, g, n - j);
+  } else {
+    return law_value(law, g);
+  }
+}
+
 // acc += the eight values of v as two four-lane steps (entries j..j+3, then
 // j+4..j+7 when any of them is a unit): the additions of a four-lane loop.
 inline void add_in_order(Lanes& acc, Wide v, bool second_half) {
@@ -144,6 +184,26 @@ inline void subtract_force(double* __restrict fx, double* __restrict fy, double*
 }
 
 }  // namespace
+
+// The ratio laws' bases 1 + h and 1 + w take few values in a skirmish (hit
+// points fall by whole hits, and a cooldown counts down by dt from the same
+// start each time), so under fractional exponents (FastEcslent's decoder)
+// almost every call is one made before. A remembered value is std::pow's
+// own, so the bits are the same whatever the table holds.
+double repeated_pow(double x, double e) {
+  struct Entry {
+    std::uint64_t x = 0, e = 0;
+    double value = 0;
+    bool set = false;
+  };
+  static constexpr int kSlotBits = 10;
+  thread_local std::array<Entry, std::size_t{1} << kSlotBits> table;
+  const auto xb = std::bit_cast<std::uint64_t>(x), eb = std::bit_cast<std::uint64_t>(e);
+  Entry& slot =
+      table[((xb ^ (eb * 0xC2B2AE3D27D4EB4Full)) * 0x9E3779B97F4A7C15ull) >> (64 - kSlotBits)];
+  if (!(slot.set && slot.x == xb && slot.e == eb)) slot = {xb, eb, std::pow(x, e), true};
+  return slot.value;
+}
 
 double friend_terms(const ControllerParams& p, double h, double w) {
   const auto& f = p.fields;
@@ -216,8 +276,10 @@ struct LaneTerms {
     const Lanes one = splat(1.0), zero{};
     const Lanes xh = one + h, xw = one + w;
     const Lanes ih = inv_h ? one / xh : one, iw = inv_w ? one / xw : one;
-    const Lanes ta = on_a ? ca * pa(xh, ih) : zero, tb = on_b ? cb * pb(xh, ih) : zero;
-    const Lanes tc = on_c ? cc * pc(xw, iw) : zero, td = on_d ? cd * pd(xw, iw) : zero;
+    const Lanes ta = on_a ? ca * pa.of_repeating(xh, ih) : zero;
+    const Lanes tb = on_b ? cb * pb.of_repeating(xh, ih) : zero;
+    const Lanes tc = on_c ? cc * pc.of_repeating(xw, iw) : zero;
+    const Lanes td = on_d ? cd * pd.of_repeating(xw, iw) : zero;
     return ta - tb + tc - td;
   }
 };
@@ -258,7 +320,14 @@ void felt_terms(const FieldBlock& b, const ControllerParams& viewer, Relation re
   }
 }
 
-void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {
+namespace {
+
+// Out of line, each with its own LaneLaw: the instantiation without
+// kSkipPadding then compiles as the loop did before there were two (inlined
+// together, or with the law passed by reference, BM_FriendPairs/30 ran 6 to
+// 20% slower).
+template <bool kSkipPadding>
+[[gnu::noinline]] void friend_triangle(FieldBlock& b, const PairLaw& pair_law) {
   const LaneLaw law(pair_law);
   const int n = b.count;
   const double* __restrict x = b.x.data();
@@ -277,7 +346,7 @@ void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {
     RowForce row;
     for (int j = i + 1; j < n; j += kBlockPadding) {
       const PairGeometry g = pair_geometry(x + j, y + j, z + j, px, py, pz);
-      const Wide law_d = law_value(law, g);
+      const Wide law_d = row_law_value<kSkipPadding>(law, g, j, n);
       const Wide m = lanes::load_wide(mask + j) * g.inv_d;
       const Wide on_i = (law_d + lanes::load_wide(terms + j)) * m;
       const Wide on_j = (law_d + terms_i) * m;
@@ -285,6 +354,16 @@ void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {
       subtract_force(fx + j, fy + j, fz + j, on_j, g);
     }
     row.add_to(fx[i], fy[i], fz[i]);
+  }
+}
+
+}  // namespace
+
+void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {
+  if (LaneLaw(pair_law).fractional) {
+    friend_triangle<true>(b, pair_law);
+  } else {
+    friend_triangle<false>(b, pair_law);
   }
 }
 
@@ -313,10 +392,12 @@ struct RowNearest {
 };
 
 // The pair loop of two blocks; kEnemies also finds nearest enemies.
-template <bool kEnemies>
-void accumulate_pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw& pair_law_a,
-                              const PairLaw& pair_law_b, const std::vector<double>& b_felt_by_a,
-                              const std::vector<double>& a_felt_by_b) {
+// Out of line, each with its own LaneLaws, as friend_triangle.
+template <bool kEnemies, bool kSkipPadding>
+[[gnu::noinline]] void pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw& pair_law_a,
+                                     const PairLaw& pair_law_b,
+                                     const std::vector<double>& b_felt_by_a,
+                                     const std::vector<double>& a_felt_by_b) {
   const LaneLaw law_a(pair_law_a), law_b(pair_law_b);
   const int nb = b.count;
   const double* __restrict bx = b.x.data();
@@ -340,8 +421,9 @@ void accumulate_pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw& pair_
       const PairGeometry g = pair_geometry(bx + j, by + j, bz + j, px, py, pz);
       const Wide mask = lanes::load_wide(b_mask + j);
       const Wide m = mask * g.inv_d;
-      const Wide on_i = (law_value(law_a, g) + lanes::load_wide(b_terms + j)) * m;
-      const Wide on_j = (law_value(law_b, g) + terms_i) * m;
+      const Wide on_i =
+          (row_law_value<kSkipPadding>(law_a, g, j, nb) + lanes::load_wide(b_terms + j)) * m;
+      const Wide on_j = (row_law_value<kSkipPadding>(law_b, g, j, nb) + terms_i) * m;
       const bool second_half = j + kLanes < nb;
       row_force.add(on_i, g, second_half);
       subtract_force(b_fx + j, b_fy + j, b_fz + j, on_j, g);
@@ -360,6 +442,17 @@ void accumulate_pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw& pair_
     }
     row_force.add_to(a.fx[i], a.fy[i], a.fz[i]);
     if constexpr (kEnemies) row.result(a.nearest_d2[i], a.nearest[i]);
+  }
+}
+
+template <bool kEnemies>
+void accumulate_pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw& pair_law_a,
+                              const PairLaw& pair_law_b, const std::vector<double>& b_felt_by_a,
+                              const std::vector<double>& a_felt_by_b) {
+  if (LaneLaw(pair_law_a).fractional || LaneLaw(pair_law_b).fractional) {
+    pairs_between<kEnemies, true>(a, b, pair_law_a, pair_law_b, b_felt_by_a, a_felt_by_b);
+  } else {
+    pairs_between<kEnemies, false>(a, b, pair_law_a, pair_law_b, b_felt_by_a, a_felt_by_b);
   }
 }
 

@@ -55,6 +55,11 @@ inline double distance_law(const FieldParam& f, double distance) {
   return f.c * field_power(x, 1.0 / x, f.e);
 }
 
+// std::pow(x, e), bit for bit, remembered in a small per-thread table: for
+// bases that repeat (the ratio laws' 1 + h and 1 + w), where a fractional
+// exponent would otherwise cost a std::pow per unit per tick.
+double repeated_pow(double x, double e);
+
 // The H and W magnitudes one unit with health fraction h and cooldown
 // fraction w exerts on a viewer whose controller is `p`.
 double friend_terms(const ControllerParams& p, double h, double w);

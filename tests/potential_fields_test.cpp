@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "base/rng.hpp"
 #include "sim/potential_fields.hpp"
@@ -57,10 +58,13 @@ TEST(PairKernels, AgreeWithAReferenceLoop) {
   for (int trial = 0; trial < 40; ++trial) {
     const int na = 1 + static_cast<int>(rng.below(9));
     const int nb = 1 + static_cast<int>(rng.below(35));
-    // Every fourth trial with fractional exponents (the std::pow path).
-    const bool fractional = trial % 4 == 3;
-    const ControllerParams ca = random_controller(rng, fractional),
-                           cb = random_controller(rng, fractional);
+    // Every fourth trial with fractional exponents (the std::pow path, which
+    // skips the padding lanes of a row's last group), and every eighth from
+    // the second with them on a's laws only (b's integer laws then run in
+    // the kernels' padding-skipping instantiation).
+    const bool fractional_b = trial % 4 == 3, fractional_a = fractional_b || trial % 8 == 1;
+    const ControllerParams ca = random_controller(rng, fractional_a),
+                           cb = random_controller(rng, fractional_b);
     std::vector<RefUnit> a(na), b(nb);
     for (auto* side : {&a, &b}) {
       for (auto& u : *side) {
@@ -273,6 +277,31 @@ TEST(TargetLaw, FastEcslentIsInverseRawDistanceAwayFromTheTarget) {
 TEST(FieldTerms, FractionalExponentsUsePow) {
   EXPECT_EQ(distance_law({8000, -0.5}, 1000), 8000 * std::pow(2.0, -0.5));
   EXPECT_EQ(field_power(1.5, 1 / 1.5, 3.0), integer_power(1.5, 1 / 1.5, 3));
+}
+
+// The table remembers std::pow's own values: the same bits on a first call
+// and on a repeat, for bases shared by several exponents (a health base
+// under attract and repel), and after far more keys than it has slots.
+TEST(FieldTerms, RepeatedPowIsStdPowBitForBit) {
+  Rng rng(21);
+  std::vector<double> bases, exponents;
+  for (int k = 0; k < 40; ++k) bases.push_back(1.0 + rng.uniform());
+  for (int k = 0; k < 16; ++k) exponents.push_back(-7 + 0.9375 * k);  // FastEcslent's decoder
+  for (int round = 0; round < 3; ++round) {
+    for (int k = 0; k < 20000; ++k) {
+      const double x = bases[rng.below(bases.size())], e = exponents[rng.below(exponents.size())];
+      ASSERT_EQ(repeated_pow(x, e), std::pow(x, e)) << x << " " << e;
+    }
+    // 5000 keys seen once each, then the repeating ones again.
+    for (int k = 0; k < 5000; ++k) {
+      const double x = 1.0 + rng.uniform(), e = rng.uniform(-7, 8);
+      ASSERT_EQ(repeated_pow(x, e), std::pow(x, e));
+    }
+  }
+  for (const double x : bases) {
+    ASSERT_EQ(repeated_pow(x, 0.5), std::pow(x, 0.5));
+    ASSERT_EQ(repeated_pow(x, -0.5), std::pow(x, -0.5));
+  }
 }
 
 TEST(FieldTerms, DistanceLawUsesOnePlusDOverAThousand) {
