@@ -79,8 +79,8 @@ template <bool kGiven>
 // Any combination of the laws in world.motion, one unit at a time.
 template <bool kGiven>
 [[gnu::always_inline]] inline void steer_general(SkirmishState& s, int i, const MotionLimits& lim,
-                                                 double fx, double fy, double fz,
-                                                 const WorldSpec& world, double given) {
+                                                 const RateTurn& rate, double fx, double fy,
+                                                 double fz, const WorldSpec& world, double given) {
   const MotionRules& rules = world.motion;
   const bool planar = rules.vertical_law == MotionRules::VerticalLaw::kAltitudeTarget;
   double hx = s.hx[i], hy = s.hy[i], hz = s.hz[i];
@@ -103,15 +103,26 @@ template <bool kGiven>
       const double uinv = 1.0 / std::sqrt(un2);
       ux *= uinv, uy *= uinv, uz *= uinv;
       const double cos_theta = std::clamp(hx * ux + hy * uy + hz * uz, -1.0, 1.0);
-      const double theta = std::acos(cos_theta);
-      const double angle =
-          rules.turn_law == MotionRules::TurnLaw::kSlerp
-              ? std::min(1.0, lim.turn_fraction) * theta
-              : (cos_theta >= lim.cos_turn ? theta : std::atan2(lim.sin_turn, lim.cos_turn));
-      if (angle >= theta) {
+      // The turn: by the Slerp law a share of theta = acos(cos_theta); by
+      // the rate law theta itself within the limit (a snap to the field,
+      // which needs no acos), else the limit's angle, unless theta is below
+      // it (then a snap). That comparison calls acos only within the
+      // certified window above acos_floor, and the rotation by the limit's
+      // angle uses its precomputed cosine and sine: the bits of computing
+      // each here, for the lanes do the same.
+      if (rules.turn_law == MotionRules::TurnLaw::kSlerp) {
+        const double theta = std::acos(cos_theta);
+        const double angle = std::min(1.0, lim.turn_fraction) * theta;
+        if (angle >= theta) {
+          hx = ux, hy = uy, hz = uz;
+        } else if (angle > 0) {
+          rotate_toward(hx, hy, hz, ux, uy, uz, cos_theta, std::cos(angle), std::sin(angle));
+        }
+      } else if (cos_theta >= lim.cos_turn ||
+                 (cos_theta > rate.acos_floor && rate.angle >= std::acos(cos_theta))) {
         hx = ux, hy = uy, hz = uz;
-      } else if (angle > 0) {
-        rotate_toward(hx, hy, hz, ux, uy, uz, cos_theta, std::cos(angle), std::sin(angle));
+      } else if (rate.angle > 0) {
+        rotate_toward(hx, hy, hz, ux, uy, uz, cos_theta, rate.cos_angle, rate.sin_angle);
       }
     }
   }
@@ -156,12 +167,12 @@ template <bool kGiven>
 
 // One unit by whichever laws world.motion names.
 template <bool kGiven>
-void steer_one(SkirmishState& s, int i, const MotionLimits& lim, double fx, double fy, double fz,
-               const WorldSpec& world, double given) {
+void steer_one(SkirmishState& s, int i, const MotionLimits& lim, const RateTurn& rate, double fx,
+               double fy, double fz, const WorldSpec& world, double given) {
   if (world.motion.is_paper_default())
     steer_paper<kGiven>(s, i, lim, fx, fy, fz, world, given);
   else
-    steer_general<kGiven>(s, i, lim, fx, fy, fz, world, given);
+    steer_general<kGiven>(s, i, lim, rate, fx, fy, fz, world, given);
 }
 
 }  // namespace
@@ -190,12 +201,12 @@ double law_desired_speed(const SkirmishState& s, int i, double max_speed, double
 
 void steer_and_move(SkirmishState& s, int i, const MotionLimits& lim, double fx, double fy,
                     double fz, const WorldSpec& world) {
-  steer_one<false>(s, i, lim, fx, fy, fz, world, kLawSpeed);
+  steer_one<false>(s, i, lim, rate_turn_of(lim), fx, fy, fz, world, kLawSpeed);
 }
 
 void steer_and_move(SkirmishState& s, int i, const MotionLimits& lim, double fx, double fy,
                     double fz, const WorldSpec& world, double desired_speed) {
-  steer_one<true>(s, i, lim, fx, fy, fz, world, desired_speed);
+  steer_one<true>(s, i, lim, rate_turn_of(lim), fx, fy, fz, world, desired_speed);
 }
 
 namespace {
@@ -221,6 +232,16 @@ double certified_acos_floor(double cos_turn, double angle) {
 
 }  // namespace
 
+RateTurn rate_turn_of(const MotionLimits& limits) {
+  // steer_general's angle and the lanes' bits come from these expressions.
+  RateTurn r;
+  r.angle = std::atan2(limits.sin_turn, limits.cos_turn);
+  r.cos_angle = std::cos(r.angle);
+  r.sin_angle = std::sin(r.angle);
+  r.acos_floor = certified_acos_floor(limits.cos_turn, r.angle);
+  return r;
+}
+
 void MotionTable::assign(const std::vector<MotionLimits>& limits) {
   const std::size_t n = limits.size();
   for (auto* v : {&max_speed, &speed_step, &cos_turn, &sin_turn, &climb_rate, &turn_fraction,
@@ -233,18 +254,20 @@ void MotionTable::assign(const std::vector<MotionLimits>& limits) {
     sin_turn[i] = limits[i].sin_turn;
     climb_rate[i] = limits[i].climb_rate;
     turn_fraction[i] = limits[i].turn_fraction;
-    // steer_general's expressions for the rate law's angle, its cosine and
-    // its sine, so that the lanes use the very same bits.
-    const double angle = std::atan2(limits[i].sin_turn, limits[i].cos_turn);
-    rate_angle[i] = angle;
-    cos_rate_angle[i] = std::cos(angle);
-    sin_rate_angle[i] = std::sin(angle);
-    acos_floor[i] = certified_acos_floor(limits[i].cos_turn, angle);
+    const RateTurn r = rate_turn_of(limits[i]);
+    rate_angle[i] = r.angle;
+    cos_rate_angle[i] = r.cos_angle;
+    sin_rate_angle[i] = r.sin_angle;
+    acos_floor[i] = r.acos_floor;
   }
 }
 
 MotionLimits MotionTable::at(int i) const {
   return {max_speed[i], speed_step[i], cos_turn[i], sin_turn[i], climb_rate[i], turn_fraction[i]};
+}
+
+RateTurn MotionTable::rate_turn(int i) const {
+  return {rate_angle[i], cos_rate_angle[i], sin_rate_angle[i], acos_floor[i]};
 }
 
 namespace {
@@ -485,7 +508,7 @@ template <bool kGiven>
       s.vx[i] = s.vy[i] = s.vz[i] = s.speed[i] = 0;
       continue;
     }
-    steer_one<true>(s, i, lim.at(i), fx[i], fy[i], fz[i], world, given[i]);
+    steer_one<true>(s, i, lim.at(i), lim.rate_turn(i), fx[i], fy[i], fz[i], world, given[i]);
   }
 }
 
@@ -518,7 +541,8 @@ void steer_and_move_all(SkirmishState& s, const MotionTable& lim, const std::vec
       s.vx[i] = s.vy[i] = s.vz[i] = s.speed[i] = 0;
       continue;
     }
-    steer_and_move(s, i, lim.at(i), fx_all[i], fy_all[i], fz_all[i], world);
+    steer_one<false>(s, i, lim.at(i), lim.rate_turn(i), fx_all[i], fy_all[i], fz_all[i], world,
+                     kLawSpeed);
   }
 }
 

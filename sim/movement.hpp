@@ -27,6 +27,17 @@ struct MotionLimits {
   double turn_fraction = 0;  // turn_rate * dt: the Slerp law's share of the remaining angle
 };
 
+// What the rate law derives from a unit's limits once: its turn angle
+// atan2(sin_turn, cos_turn), that angle's cosine and sine, and acos_floor, a
+// cosine at or below which std::acos is certainly above that angle
+// (-infinity when no such cosine was certified): below it a field is
+// certainly beyond the turn limit, without calling acos.
+struct RateTurn {
+  double angle = 0, cos_angle = 1, sin_angle = 0;
+  double acos_floor = -std::numeric_limits<double>::infinity();
+};
+RateTurn rate_turn_of(const MotionLimits& limits);
+
 // What a given desired speed means: NaN is none (the law's own); any other
 // value replaces the law's desired speed for that tick, clamped to
 // [0, max_speed]. Under the desired-speed law the speed steps toward it at
@@ -52,16 +63,14 @@ void steer_and_move(SkirmishState& s, int i, const MotionLimits& limits, double 
 void steer_and_move(SkirmishState& s, int i, const MotionLimits& limits, double fx, double fy,
                     double fz, const WorldSpec& world, double desired_speed);
 
-// Every unit's limits, as structure of arrays, and what the lanes derive
-// from them once: the rate law's turn angle atan2(sin_turn, cos_turn) (the
-// angle steer_and_move turns by under altitude-target), its cosine and sine,
-// and acos_floor: a cosine at or below which std::acos is certainly above
-// that angle (-infinity when no such cosine was certified).
+// Every unit's limits, as structure of arrays, and their RateTurn (the
+// angle steer_and_move turns by under the rate law), derived once.
 struct MotionTable {
   std::vector<double> max_speed, speed_step, cos_turn, sin_turn, climb_rate, turn_fraction;
   std::vector<double> rate_angle, cos_rate_angle, sin_rate_angle, acos_floor;
   void assign(const std::vector<MotionLimits>& limits);
   MotionLimits at(int i) const;
+  RateTurn rate_turn(int i) const;
 };
 
 // Moves every living unit along (fx[i], fy[i], fz[i]), four or eight at a

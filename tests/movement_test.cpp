@@ -491,6 +491,67 @@ TEST(Movement, BelowTheAcosFloorTheRateAngleIsNeverReached) {
   EXPECT_GE(certified, static_cast<int>(limits.size()) - 1);
 }
 
+// The scalar laws (steer_general: here top speed, the rate turn and the
+// altitude law, a combination without lanes) skip acos within the turn
+// limit and below acos_floor, and rotate by the limit's precomputed cosine
+// and sine. Their decision is still the definition's, which calls acos every
+// time (altitude_turn above): a unit snaps to the field (its heading becomes
+// the field's direction, bit for bit) exactly when the definition says so,
+// and otherwise turns by the rate angle. Fields are sampled at the limit to
+// within ulps, in the window above the floor, just below it and anywhere.
+TEST(Movement, ScalarRateTurnDecidesAsTheDefinitionDoes) {
+  const SimConfig& c = test::default_config();
+  WorldSpec world = c.world;
+  world.motion.speed_law = MotionRules::SpeedLaw::kTopSpeed;
+  ASSERT_FALSE(world.motion.is_paper_default());
+  ASSERT_EQ(world.motion.vertical_law, MotionRules::VerticalLaw::kAltitudeTarget);
+  ASSERT_EQ(world.motion.turn_law, MotionRules::TurnLaw::kRate);
+  Rng rng(20261225);
+  std::array<long, static_cast<int>(Turn::kCount)> turns{};
+  for (double degrees : {5.5, 18.0, 45.0, 90.0, 179.0}) {
+    const double turn = degrees * std::numbers::pi / 180;
+    const MotionLimits lim{64, 6.4, std::cos(turn), std::sin(turn), 2.0, turn};
+    const RateTurn rate = rate_turn_of(lim);
+    for (int k = 0; k < 4000; ++k) {
+      const double start = rng.uniform(-std::numbers::pi, std::numbers::pi);
+      const int kind = static_cast<int>(rng.below(4));
+      const double off = kind == 0   ? rng.uniform(-64, 64) * 1e-16
+                         : kind == 1 ? rng.uniform(-3e-9, 3e-9)
+                         : kind == 2
+                             ? rng.uniform(-1e-6, 1e-6)
+                             : rng.uniform(-std::numbers::pi, std::numbers::pi) - rate.angle;
+      const double to = start + rate.angle + off;
+      SkirmishState s;
+      s.unit_count = 1;
+      for (auto* v : {&s.px, &s.py, &s.pz, &s.vx, &s.vy, &s.vz, &s.hx, &s.hy, &s.hz, &s.speed})
+        v->assign(1, 0.0);
+      s.alive.assign(1, 1);
+      s.px[0] = s.py[0] = 5000, s.pz[0] = 500, s.speed[0] = 30;
+      s.hx[0] = std::cos(start), s.hy[0] = std::sin(start);
+      const double fx = 100 * std::cos(to), fy = 100 * std::sin(to), fz = 3;
+      const Turn expected = altitude_turn(s.hx[0], s.hy[0], 0, fx, fy, fz, lim);
+      ++turns[static_cast<int>(expected)];
+      const double before_x = s.hx[0], before_y = s.hy[0];
+      steer_and_move(s, 0, lim, fx, fy, fz, world);
+      const double uinv = 1.0 / std::sqrt(fx * fx + fy * fy);
+      const bool snapped = bits(s.hx[0]) == bits(fx * uinv) && bits(s.hy[0]) == bits(fy * uinv);
+      const bool snap = expected == Turn::kAligned || expected == Turn::kSnapPastCosTurn;
+      if (snap) {
+        ASSERT_TRUE(snapped) << degrees << " " << k;
+      } else {
+        ASSERT_EQ(expected, Turn::kRotate);
+        const double turned =
+            std::acos(std::clamp(s.hx[0] * before_x + s.hy[0] * before_y, -1., 1.));
+        ASSERT_NEAR(turned, rate.angle, 1e-6) << degrees << " " << k;
+      }
+    }
+  }
+  // Every way was taken, the rare snap past cos_turn among them.
+  EXPECT_GT(turns[static_cast<int>(Turn::kAligned)], 0);
+  EXPECT_GT(turns[static_cast<int>(Turn::kSnapPastCosTurn)], 0);
+  EXPECT_GT(turns[static_cast<int>(Turn::kRotate)], 0);
+}
+
 TEST(Movement, GivenDesiredSpeedsKeepTheBits) {
   static const SimConfig fastecslent = load_sim_config(MICRO3D_TEST_CONFIG_DIR "/fastecslent");
   const double nan = std::numeric_limits<double>::quiet_NaN();
