@@ -344,13 +344,13 @@ void steer_paper_lanes(SkirmishState& s, const MotionTable& lim, const double* f
   store(&s.speed[i], alive ? speed : zero);
 }
 
-// The combination steer_altitude_lanes computes: the paper's desired speed
-// and rate turn with FastEcslent's horizontal heading and altitude target
-// (configs/, the default), the altitude clamped to the box or not.
+// The combinations steer_altitude_lanes computes: FastEcslent's horizontal
+// heading and altitude target with either speed law and either turn law
+// (the paper's desired speed and rate turn are configs/, the default; top
+// speed and the Slerp turn complete FastEcslent's profiles), the altitude
+// clamped to the box or not.
 bool has_altitude_lanes(const MotionRules& rules) {
-  return rules.speed_law == MotionRules::SpeedLaw::kDesiredSpeed &&
-         rules.turn_law == MotionRules::TurnLaw::kRate &&
-         rules.vertical_law == MotionRules::VerticalLaw::kAltitudeTarget;
+  return rules.vertical_law == MotionRules::VerticalLaw::kAltitudeTarget;
 }
 
 // steer_general under has_altitude_lanes, on V's lanes for units i, i + 1,
@@ -364,7 +364,10 @@ bool has_altitude_lanes(const MotionRules& rules) {
 // would hold only as far as acos is monotonic and its rounding agrees with
 // cos's at the threshold, which the C library does not promise; outside the
 // window the answer follows from acos's error bound alone.
-template <typename V, bool kGiven>
+// kSlerp: the Slerp turn, a share of theta = acos(cos_theta), with acos, cos
+// and sin called lane by lane where steer_general calls them. kTopSpeed:
+// FastEcslent's speed law (top speed, regained geometrically).
+template <typename V, bool kGiven, bool kSlerp = false, bool kTopSpeed = false>
 void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double* fx_all,
                           const double* fy_all, const double* fz_all, const double* given_all,
                           const WorldSpec& world, double lift, int i) {
@@ -396,16 +399,20 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
     hy1 = tilted ? (has_hn ? hy0 / hn : zero) : hy0;
     hz1 = tilted ? zero : hz0;
   }
-  // The desired speed from the angle to the whole field.
+  // The desired speed from the angle to the whole field (top speed needs
+  // none: steer_general computes it and does not use it).
   const V fn2 = fx * fx + fy * fy + fz * fz;
   const auto steering = (fn2 > zero) & (fn2 < inf);
-  const V inv = one / lanes::sqrt(fn2);
-  V desired = steering
+  V desired{};
+  if constexpr (!kTopSpeed) {
+    const V inv = one / lanes::sqrt(fn2);
+    desired = steering
                   ? load_as<V>(&lim.max_speed[i]) *
                         (one + clamp(hx1 * fx * inv + hy1 * fy * inv + hz1 * fz * inv, -one, one)) *
                         0.5
                   : zero;
-  if constexpr (kGiven) desired = chosen_speed_lanes(desired, given_all, lim, i);
+    if constexpr (kGiven) desired = chosen_speed_lanes(desired, given_all, lim, i);
+  }
   // The heading follows the field's horizontal part (uz: steer_general's 0.0
   // through the same operations).
   const V uz0 = zero;
@@ -414,18 +421,39 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   const V uinv = one / lanes::sqrt(un2);
   const V ux = fx * uinv, uy = fy * uinv, uz = uz0 * uinv;
   const V cos_theta = clamp(hx1 * ux + hy1 * uy + hz1 * uz, -one, one);
-  const V angle = load_as<V>(&lim.rate_angle[i]);
-  // steer_general: angle = theta when aligned (so angle >= theta), else the
-  // rate angle, compared with theta = acos(cos_theta).
-  // Below acos_floor the comparison is certainly false (MotionTable), so
-  // only fields within about 1e-9 of the limit's cosine call acos.
-  auto snap = cos_theta >= load_as<V>(&lim.cos_turn[i]);
-  const auto near_limit = cos_theta > load_as<V>(&lim.acos_floor[i]);
-  for (int k = 0; k < kWidth; ++k) {
-    if (turning[k] && !snap[k] && near_limit[k])
-      snap[k] = angle[k] >= std::acos(cos_theta[k]) ? -1 : 0;
+  V angle, cos_angle, sin_angle;
+  decltype(cos_theta >= cos_theta) snap, rotating;
+  if constexpr (kSlerp) {
+    // steer_general: angle = min(1, turn_fraction) theta; a snap when that
+    // reaches theta, else a rotation by it (cos and sin only there).
+    V theta{};
+    for (int k = 0; k < kWidth; ++k)
+      if (turning[k]) theta[k] = std::acos(cos_theta[k]);
+    const V fraction = load_as<V>(&lim.turn_fraction[i]);
+    angle = (fraction < one ? fraction : one) * theta;
+    snap = angle >= theta;
+    rotating = angle > zero;
+    cos_angle = one, sin_angle = zero;
+    for (int k = 0; k < kWidth; ++k) {
+      if (turning[k] && !snap[k] && rotating[k])
+        cos_angle[k] = std::cos(angle[k]), sin_angle[k] = std::sin(angle[k]);
+    }
+  } else {
+    angle = load_as<V>(&lim.rate_angle[i]);
+    // steer_general: angle = theta when aligned (so angle >= theta), else the
+    // rate angle, compared with theta = acos(cos_theta).
+    // Below acos_floor the comparison is certainly false (MotionTable), so
+    // only fields within about 1e-9 of the limit's cosine call acos.
+    snap = cos_theta >= load_as<V>(&lim.cos_turn[i]);
+    const auto near_limit = cos_theta > load_as<V>(&lim.acos_floor[i]);
+    for (int k = 0; k < kWidth; ++k) {
+      if (turning[k] && !snap[k] && near_limit[k])
+        snap[k] = angle[k] >= std::acos(cos_theta[k]) ? -1 : 0;
+    }
+    rotating = angle > zero;
+    cos_angle = load_as<V>(&lim.cos_rate_angle[i]);
+    sin_angle = load_as<V>(&lim.sin_rate_angle[i]);
   }
-  const auto rotating = angle > zero;
   // rotate_toward by the rate angle, as in steer_paper_lanes.
   V px = ux - cos_theta * hx1, py = uy - cos_theta * hy1, pz = uz - cos_theta * hz1;
   V pn2 = px * px + py * py + pz * pz;
@@ -436,8 +464,6 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   px = vertical ? one : px, py = vertical ? zero : py, pz = vertical ? zero : pz;
   pn2 = vertical ? one : pn2;
   const V pinv = one / lanes::sqrt(pn2);
-  const V cos_angle = load_as<V>(&lim.cos_rate_angle[i]);
-  const V sin_angle = load_as<V>(&lim.sin_rate_angle[i]);
   V tx = cos_angle * hx1 + sin_angle * px * pinv;
   V ty = cos_angle * hy1 + sin_angle * py * pinv;
   V tz = cos_angle * hz1 + sin_angle * pz * pinv;
@@ -447,7 +473,17 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   const V hy = turning ? (snap ? uy : (rotating ? ty : hy1)) : hy1;
   const V hz = turning ? (snap ? uz : (rotating ? tz : hz1)) : hz1;
   const V speed0 = load_as<V>(&s.speed[i]), step = load_as<V>(&lim.speed_step[i]);
-  const V speed = speed0 + clamp(desired - speed0, -step, step);
+  V speed;
+  if constexpr (kTopSpeed) {
+    // steer_general: toward top / regain, then times regain, clamped.
+    V top = load_as<V>(&lim.max_speed[i]);
+    if constexpr (kGiven) top = chosen_speed_lanes(top, given_all, lim, i);
+    const V regain = splat_as<V>(world.motion.speed_regain);
+    const V stepped = speed0 + clamp(top / regain - speed0, -step, step);
+    speed = clamp(regain * stepped, zero, top);
+  } else {
+    speed = speed0 + clamp(desired - speed0, -step, step);
+  }
   // The altitude moves at the climb rate toward its aim.
   const V x0 = load_as<V>(&s.px[i]), y0 = load_as<V>(&s.py[i]), z0 = load_as<V>(&s.pz[i]);
   const V aim = clamp(z0 + splat_as<V>(lift) * fz, splat_as<V>(world.motion.altitude_aim_floor),
@@ -471,20 +507,36 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
 // The altitude law's lane groups; returns the first unit left for the
 // scalar tail. Out of line, so that steer_and_move_all's paper loops compile
 // as they did before it (with this inlined, BM_SteerAll/default ran 6% slower).
-template <bool kGiven>
-[[gnu::noinline]] int steer_altitude_all(SkirmishState& s, const MotionTable& lim, const double* fx,
-                                         const double* fy, const double* fz, const double* given,
-                                         const WorldSpec& world) {
+template <bool kGiven, bool kSlerp = false, bool kTopSpeed = false>
+[[gnu::noinline]] int steer_altitude_groups(SkirmishState& s, const MotionTable& lim,
+                                            const double* fx, const double* fy, const double* fz,
+                                            const double* given, const WorldSpec& world) {
   const int n = s.unit_count;
   // steer_general's gain x living, one product per tick (the same bits).
   const int living = s.alive_count[0] + s.alive_count[1];
   const double lift = world.motion.altitude_gain * living;
   int i = 0;
   for (; i + lanes::kWideWidth <= n; i += lanes::kWideWidth)
-    steer_altitude_lanes<lanes::Wide, kGiven>(s, lim, fx, fy, fz, given, world, lift, i);
+    steer_altitude_lanes<lanes::Wide, kGiven, kSlerp, kTopSpeed>(s, lim, fx, fy, fz, given, world,
+                                                                 lift, i);
   for (; i + lanes::kWidth <= n; i += lanes::kWidth)
-    steer_altitude_lanes<lanes::Lanes, kGiven>(s, lim, fx, fy, fz, given, world, lift, i);
+    steer_altitude_lanes<lanes::Lanes, kGiven, kSlerp, kTopSpeed>(s, lim, fx, fy, fz, given, world,
+                                                                  lift, i);
   return i;
+}
+
+// One instantiation per combination of the speed and turn laws, each out of
+// line (the default's, <kGiven, false, false>, is the loop as it was).
+template <bool kGiven>
+int steer_altitude_all(SkirmishState& s, const MotionTable& lim, const double* fx, const double* fy,
+                       const double* fz, const double* given, const WorldSpec& world) {
+  const bool slerp = world.motion.turn_law == MotionRules::TurnLaw::kSlerp;
+  const bool top = world.motion.speed_law == MotionRules::SpeedLaw::kTopSpeed;
+  if (slerp && top)
+    return steer_altitude_groups<kGiven, true, true>(s, lim, fx, fy, fz, given, world);
+  if (slerp) return steer_altitude_groups<kGiven, true, false>(s, lim, fx, fy, fz, given, world);
+  if (top) return steer_altitude_groups<kGiven, false, true>(s, lim, fx, fy, fz, given, world);
+  return steer_altitude_groups<kGiven>(s, lim, fx, fy, fz, given, world);
 }
 
 // steer_and_move_all's loops with given desired speeds. Out of line and

@@ -7,9 +7,10 @@
 // - FastEcslent's laws, each chosen alone: top speed always (with its
 //   geometric regain after a stop), a Slerp turn (a fraction of the remaining
 //   angle), a horizontal heading with an altitude that climbs toward a target
-//   at the climb rate. The altitude law with the paper's speed and rate turn
-//   (configs/, the default) runs on lanes too; the other combinations through
-//   the scalar steer_and_move.
+//   at the climb rate. The altitude law runs on lanes too, under either
+//   speed law and either turn law (configs/, the default, and FastEcslent's
+//   profiles); the 3D heading with FastEcslent's laws through the scalar
+//   steer_and_move.
 #include <limits>
 #include <vector>
 

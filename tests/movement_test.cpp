@@ -299,11 +299,18 @@ std::uint64_t bits(double v) {
 // few ulps; tilted and vertical headings at the start (flattened), units
 // below the aim's floor and below ground, dead units, no one living (a lift
 // of 0).
-TEST(Movement, AltitudeLaneVersionMatchesTheScalarBitForBit) {
+// The same for FastEcslent's speed and turn laws, alone and together (its
+// profiles' combination), which run on the same lanes.
+struct AltitudeLaws {
+  MotionRules::TurnLaw turn;
+  MotionRules::SpeedLaw speed;
+};
+class AltitudeLanes : public testing::TestWithParam<AltitudeLaws> {};
+
+TEST_P(AltitudeLanes, LaneVersionMatchesTheScalarBitForBit) {
   const SimConfig& c = test::default_config();
   ASSERT_EQ(c.world.motion.vertical_law, MotionRules::VerticalLaw::kAltitudeTarget);
-  ASSERT_EQ(c.world.motion.turn_law, MotionRules::TurnLaw::kRate);
-  ASSERT_EQ(c.world.motion.speed_law, MotionRules::SpeedLaw::kDesiredSpeed);
+  const AltitudeLaws laws = GetParam();
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Rng rng(2027);
@@ -315,6 +322,8 @@ TEST(Movement, AltitudeLaneVersionMatchesTheScalarBitForBit) {
     WorldSpec world = c.world;
     world.motion.altitude_clamp =
         round % 2 ? MotionRules::AltitudeClamp::kBox : MotionRules::AltitudeClamp::kNone;
+    world.motion.turn_law = laws.turn, world.motion.speed_law = laws.speed;
+    world.motion.speed_regain = 3;  // FastEcslent's (configs/fastecslent/)
     std::vector<MotionLimits> limits(n);
     SkirmishState s;
     s.unit_count = n;
@@ -445,11 +454,26 @@ TEST(Movement, AltitudeLaneVersionMatchesTheScalarBitForBit) {
       }
     }
   }
-  // Every way through the heading law was taken, many times.
-  for (int k = 0; k < static_cast<int>(Turn::kCount); ++k)
-    EXPECT_GE(turns[k], 20) << "turn case " << k;
+  // Every way through the rate law was taken, many times (the Slerp law
+  // snaps at a turn share of 1 or more, and rotates otherwise).
+  if (laws.turn == MotionRules::TurnLaw::kRate) {
+    for (int k = 0; k < static_cast<int>(Turn::kCount); ++k)
+      EXPECT_GE(turns[k], 20) << "turn case " << k;
+  }
   EXPECT_EQ(compared, 10L * n * kRounds * kTicks);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Laws, AltitudeLanes,
+    testing::Values(AltitudeLaws{MotionRules::TurnLaw::kRate, MotionRules::SpeedLaw::kDesiredSpeed},
+                    AltitudeLaws{MotionRules::TurnLaw::kSlerp,
+                                 MotionRules::SpeedLaw::kDesiredSpeed},
+                    AltitudeLaws{MotionRules::TurnLaw::kRate, MotionRules::SpeedLaw::kTopSpeed},
+                    AltitudeLaws{MotionRules::TurnLaw::kSlerp, MotionRules::SpeedLaw::kTopSpeed}),
+    [](const testing::TestParamInfo<AltitudeLaws>& info) {
+      return std::string(info.param.turn == MotionRules::TurnLaw::kSlerp ? "Slerp" : "Rate") +
+             (info.param.speed == MotionRules::SpeedLaw::kTopSpeed ? "TopSpeed" : "DesiredSpeed");
+    });
 
 // Given desired speeds on every law with a lane version and the scalar one
 // (the paper's words, the shipped default, FastEcslent's): the law's own
