@@ -344,16 +344,16 @@ void steer_paper_lanes(SkirmishState& s, const MotionTable& lim, const double* f
   store(&s.speed[i], alive ? speed : zero);
 }
 
-// The combinations steer_altitude_lanes computes: FastEcslent's horizontal
-// heading and altitude target with either speed law and either turn law
-// (the paper's desired speed and rate turn are configs/, the default; top
-// speed and the Slerp turn complete FastEcslent's profiles), the altitude
-// clamped to the box or not.
-bool has_altitude_lanes(const MotionRules& rules) {
-  return rules.vertical_law == MotionRules::VerticalLaw::kAltitudeTarget;
+// The combinations steer_general_lanes computes: every one but the paper's
+// own (steer_paper_lanes): either vertical law (FastEcslent's horizontal
+// heading and altitude target, configs/, the default; or the 3D heading),
+// either speed law and either turn law (top speed and the Slerp turn are
+// FastEcslent's profiles'), the altitude clamped to the box or not.
+bool has_general_lanes(const MotionRules& rules) {
+  return !rules.is_paper_default();
 }
 
-// steer_general under has_altitude_lanes, on V's lanes for units i, i + 1,
+// steer_general under has_general_lanes, on V's lanes for units i, i + 1,
 // ...: every branch for every lane, then selected, with steer_general's
 // operations in its order, so the same bits. Under the rate law its turn
 // angle is atan2(sin_turn, cos_turn), a per-unit constant whose cosine and
@@ -366,11 +366,13 @@ bool has_altitude_lanes(const MotionRules& rules) {
 // window the answer follows from acos's error bound alone.
 // kSlerp: the Slerp turn, a share of theta = acos(cos_theta), with acos, cos
 // and sin called lane by lane where steer_general calls them. kTopSpeed:
-// FastEcslent's speed law (top speed, regained geometrically).
-template <typename V, bool kGiven, bool kSlerp = false, bool kTopSpeed = false>
-void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double* fx_all,
-                          const double* fy_all, const double* fz_all, const double* given_all,
-                          const WorldSpec& world, double lift, int i) {
+// FastEcslent's speed law (top speed, regained geometrically). kPlanar: the
+// altitude law (a horizontal heading, the altitude toward its aim), else the
+// 3D heading with the climb bounded.
+template <typename V, bool kGiven, bool kSlerp = false, bool kTopSpeed = false, bool kPlanar = true>
+void steer_general_lanes(SkirmishState& s, const MotionTable& lim, const double* fx_all,
+                         const double* fy_all, const double* fz_all, const double* given_all,
+                         const WorldSpec& world, double lift, int i) {
   using lanes::clamp;
   using lanes::load_as;
   using lanes::splat_as;
@@ -391,7 +393,8 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   const auto tilted = hz0 != zero;
   V hx1 = hx0, hy1 = hy0, hz1 = hz0;
   bool any_tilted = false;
-  for (int k = 0; k < kWidth; ++k) any_tilted = any_tilted || tilted[k];
+  if constexpr (kPlanar)
+    for (int k = 0; k < kWidth; ++k) any_tilted = any_tilted || tilted[k];
   if (any_tilted) {
     const V hn = lanes::sqrt(hx0 * hx0 + hy0 * hy0);
     const auto has_hn = hn > zero;
@@ -413,9 +416,10 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
                   : zero;
     if constexpr (kGiven) desired = chosen_speed_lanes(desired, given_all, lim, i);
   }
-  // The heading follows the field's horizontal part (uz: steer_general's 0.0
-  // through the same operations).
-  const V uz0 = zero;
+  // The heading follows the field's horizontal part under the altitude law
+  // (uz: steer_general's 0.0 through the same operations), the whole field
+  // under the 3D heading.
+  const V uz0 = kPlanar ? zero : fz;
   const V un2 = fx * fx + fy * fy + uz0 * uz0;
   const auto turning = steering & (un2 > zero);
   const V uinv = one / lanes::sqrt(un2);
@@ -484,12 +488,18 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   } else {
     speed = speed0 + clamp(desired - speed0, -step, step);
   }
-  // The altitude moves at the climb rate toward its aim.
+  // The altitude moves at the climb rate toward its aim, or along the 3D
+  // heading at a bounded climb.
   const V x0 = load_as<V>(&s.px[i]), y0 = load_as<V>(&s.py[i]), z0 = load_as<V>(&s.pz[i]);
-  const V aim = clamp(z0 + splat_as<V>(lift) * fz, splat_as<V>(world.motion.altitude_aim_floor),
-                      splat_as<V>(world.max.z()));
   const V climb = load_as<V>(&lim.climb_rate[i]);
-  V z1 = z0 + clamp(aim - z0, -climb * dt, climb * dt);
+  V z1;
+  if constexpr (kPlanar) {
+    const V aim = clamp(z0 + splat_as<V>(lift) * fz, splat_as<V>(world.motion.altitude_aim_floor),
+                        splat_as<V>(world.max.z()));
+    z1 = z0 + clamp(aim - z0, -climb * dt, climb * dt);
+  } else {
+    z1 = z0 + clamp(speed * hz, -climb, climb) * dt;
+  }
   const V x1 = clamp(x0 + speed * hx * dt, splat_as<V>(world.min.x()), splat_as<V>(world.max.x()));
   const V y1 = clamp(y0 + speed * hy * dt, splat_as<V>(world.min.y()), splat_as<V>(world.max.y()));
   if (world.motion.altitude_clamp == MotionRules::AltitudeClamp::kBox)
@@ -504,39 +514,49 @@ void steer_altitude_lanes(SkirmishState& s, const MotionTable& lim, const double
   store(&s.speed[i], alive ? speed : zero);
 }
 
-// The altitude law's lane groups; returns the first unit left for the
+// The general laws' lane groups; returns the first unit left for the
 // scalar tail. Out of line, so that steer_and_move_all's paper loops compile
 // as they did before it (with this inlined, BM_SteerAll/default ran 6% slower).
-template <bool kGiven, bool kSlerp = false, bool kTopSpeed = false>
-[[gnu::noinline]] int steer_altitude_groups(SkirmishState& s, const MotionTable& lim,
-                                            const double* fx, const double* fy, const double* fz,
-                                            const double* given, const WorldSpec& world) {
+template <bool kGiven, bool kSlerp = false, bool kTopSpeed = false, bool kPlanar = true>
+[[gnu::noinline]] int steer_general_groups(SkirmishState& s, const MotionTable& lim,
+                                           const double* fx, const double* fy, const double* fz,
+                                           const double* given, const WorldSpec& world) {
   const int n = s.unit_count;
   // steer_general's gain x living, one product per tick (the same bits).
   const int living = s.alive_count[0] + s.alive_count[1];
   const double lift = world.motion.altitude_gain * living;
   int i = 0;
   for (; i + lanes::kWideWidth <= n; i += lanes::kWideWidth)
-    steer_altitude_lanes<lanes::Wide, kGiven, kSlerp, kTopSpeed>(s, lim, fx, fy, fz, given, world,
-                                                                 lift, i);
+    steer_general_lanes<lanes::Wide, kGiven, kSlerp, kTopSpeed, kPlanar>(s, lim, fx, fy, fz, given,
+                                                                         world, lift, i);
   for (; i + lanes::kWidth <= n; i += lanes::kWidth)
-    steer_altitude_lanes<lanes::Lanes, kGiven, kSlerp, kTopSpeed>(s, lim, fx, fy, fz, given, world,
-                                                                  lift, i);
+    steer_general_lanes<lanes::Lanes, kGiven, kSlerp, kTopSpeed, kPlanar>(s, lim, fx, fy, fz, given,
+                                                                          world, lift, i);
   return i;
 }
 
-// One instantiation per combination of the speed and turn laws, each out of
-// line (the default's, <kGiven, false, false>, is the loop as it was).
-template <bool kGiven>
-int steer_altitude_all(SkirmishState& s, const MotionTable& lim, const double* fx, const double* fy,
+// One instantiation per combination of the laws, each out of line (the
+// default's, <kGiven, false, false, true>, is the loop as it was).
+template <bool kGiven, bool kPlanar>
+int steer_general_laws(SkirmishState& s, const MotionTable& lim, const double* fx, const double* fy,
                        const double* fz, const double* given, const WorldSpec& world) {
   const bool slerp = world.motion.turn_law == MotionRules::TurnLaw::kSlerp;
   const bool top = world.motion.speed_law == MotionRules::SpeedLaw::kTopSpeed;
   if (slerp && top)
-    return steer_altitude_groups<kGiven, true, true>(s, lim, fx, fy, fz, given, world);
-  if (slerp) return steer_altitude_groups<kGiven, true, false>(s, lim, fx, fy, fz, given, world);
-  if (top) return steer_altitude_groups<kGiven, false, true>(s, lim, fx, fy, fz, given, world);
-  return steer_altitude_groups<kGiven>(s, lim, fx, fy, fz, given, world);
+    return steer_general_groups<kGiven, true, true, kPlanar>(s, lim, fx, fy, fz, given, world);
+  if (slerp)
+    return steer_general_groups<kGiven, true, false, kPlanar>(s, lim, fx, fy, fz, given, world);
+  if (top)
+    return steer_general_groups<kGiven, false, true, kPlanar>(s, lim, fx, fy, fz, given, world);
+  return steer_general_groups<kGiven, false, false, kPlanar>(s, lim, fx, fy, fz, given, world);
+}
+
+template <bool kGiven>
+int steer_general_all(SkirmishState& s, const MotionTable& lim, const double* fx, const double* fy,
+                      const double* fz, const double* given, const WorldSpec& world) {
+  if (world.motion.vertical_law == MotionRules::VerticalLaw::kAltitudeTarget)
+    return steer_general_laws<kGiven, true>(s, lim, fx, fy, fz, given, world);
+  return steer_general_laws<kGiven, false>(s, lim, fx, fy, fz, given, world);
 }
 
 // steer_and_move_all's loops with given desired speeds. Out of line and
@@ -553,8 +573,8 @@ int steer_altitude_all(SkirmishState& s, const MotionTable& lim, const double* f
     steer_paper_lanes<lanes::Wide, true>(s, lim, fx, fy, fz, given, world, i);
   for (; i + lanes::kWidth <= lane_end; i += lanes::kWidth)
     steer_paper_lanes<lanes::Lanes, true>(s, lim, fx, fy, fz, given, world, i);
-  if (has_altitude_lanes(world.motion))
-    i = steer_altitude_all<true>(s, lim, fx, fy, fz, given, world);
+  if (has_general_lanes(world.motion))
+    i = steer_general_all<true>(s, lim, fx, fy, fz, given, world);
   for (; i < n; ++i) {
     if (!s.alive[i]) {
       s.vx[i] = s.vy[i] = s.vz[i] = s.speed[i] = 0;
@@ -585,9 +605,9 @@ void steer_and_move_all(SkirmishState& s, const MotionTable& lim, const std::vec
   for (; i + lanes::kWidth <= lane_end; i += lanes::kWidth)
     steer_paper_lanes<lanes::Lanes, false>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(),
                                            nullptr, world, i);
-  if (has_altitude_lanes(world.motion))
-    i = steer_altitude_all<false>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), nullptr,
-                                  world);
+  if (has_general_lanes(world.motion))
+    i = steer_general_all<false>(s, lim, fx_all.data(), fy_all.data(), fz_all.data(), nullptr,
+                                 world);
   for (; i < n; ++i) {
     if (!s.alive[i]) {
       s.vx[i] = s.vy[i] = s.vz[i] = s.speed[i] = 0;

@@ -7,10 +7,9 @@
 // - FastEcslent's laws, each chosen alone: top speed always (with its
 //   geometric regain after a stop), a Slerp turn (a fraction of the remaining
 //   angle), a horizontal heading with an altitude that climbs toward a target
-//   at the climb rate. The altitude law runs on lanes too, under either
-//   speed law and either turn law (configs/, the default, and FastEcslent's
-//   profiles); the 3D heading with FastEcslent's laws through the scalar
-//   steer_and_move.
+//   at the climb rate. Every combination of these laws runs on lanes too
+//   (steer_general's arithmetic, so the same bits), whichever vertical law:
+//   configs/, the default, FastEcslent's profiles and every fidelity cell.
 #include <limits>
 #include <vector>
 

@@ -300,17 +300,21 @@ std::uint64_t bits(double v) {
 // below the aim's floor and below ground, dead units, no one living (a lift
 // of 0).
 // The same for FastEcslent's speed and turn laws, alone and together (its
-// profiles' combination), which run on the same lanes.
-struct AltitudeLaws {
+// profiles' combination), and for the 3D heading with them (every
+// combination but the paper's own, which steer_paper_lanes has), all of
+// which run on the same lanes.
+struct GeneralLaws {
   MotionRules::TurnLaw turn;
   MotionRules::SpeedLaw speed;
+  MotionRules::VerticalLaw vertical = MotionRules::VerticalLaw::kAltitudeTarget;
 };
-class AltitudeLanes : public testing::TestWithParam<AltitudeLaws> {};
+class GeneralLanes : public testing::TestWithParam<GeneralLaws> {};
 
-TEST_P(AltitudeLanes, LaneVersionMatchesTheScalarBitForBit) {
+TEST_P(GeneralLanes, LaneVersionMatchesTheScalarBitForBit) {
   const SimConfig& c = test::default_config();
   ASSERT_EQ(c.world.motion.vertical_law, MotionRules::VerticalLaw::kAltitudeTarget);
-  const AltitudeLaws laws = GetParam();
+  const GeneralLaws laws = GetParam();
+  const bool planar = laws.vertical == MotionRules::VerticalLaw::kAltitudeTarget;
   const double inf = std::numeric_limits<double>::infinity();
   const double nan = std::numeric_limits<double>::quiet_NaN();
   Rng rng(2027);
@@ -323,6 +327,10 @@ TEST_P(AltitudeLanes, LaneVersionMatchesTheScalarBitForBit) {
     world.motion.altitude_clamp =
         round % 2 ? MotionRules::AltitudeClamp::kBox : MotionRules::AltitudeClamp::kNone;
     world.motion.turn_law = laws.turn, world.motion.speed_law = laws.speed;
+    world.motion.vertical_law = laws.vertical;
+    // The paper's own combination has lanes of its own (steer_paper_lanes).
+    if (world.motion.is_paper_default())
+      world.motion.altitude_clamp = MotionRules::AltitudeClamp::kNone;
     world.motion.speed_regain = 3;  // FastEcslent's (configs/fastecslent/)
     std::vector<MotionLimits> limits(n);
     SkirmishState s;
@@ -456,22 +464,29 @@ TEST_P(AltitudeLanes, LaneVersionMatchesTheScalarBitForBit) {
   }
   // Every way through the rate law was taken, many times (the Slerp law
   // snaps at a turn share of 1 or more, and rotates otherwise).
-  if (laws.turn == MotionRules::TurnLaw::kRate) {
+  if (laws.turn == MotionRules::TurnLaw::kRate && planar) {
     for (int k = 0; k < static_cast<int>(Turn::kCount); ++k)
       EXPECT_GE(turns[k], 20) << "turn case " << k;
   }
   EXPECT_EQ(compared, 10L * n * kRounds * kTicks);
 }
 
+std::vector<GeneralLaws> every_general_combination() {
+  std::vector<GeneralLaws> out;
+  for (auto vertical :
+       {MotionRules::VerticalLaw::kAltitudeTarget, MotionRules::VerticalLaw::kHeading})
+    for (auto turn : {MotionRules::TurnLaw::kRate, MotionRules::TurnLaw::kSlerp})
+      for (auto speed : {MotionRules::SpeedLaw::kDesiredSpeed, MotionRules::SpeedLaw::kTopSpeed})
+        out.push_back({turn, speed, vertical});
+  return out;
+}
+
 INSTANTIATE_TEST_SUITE_P(
-    Laws, AltitudeLanes,
-    testing::Values(AltitudeLaws{MotionRules::TurnLaw::kRate, MotionRules::SpeedLaw::kDesiredSpeed},
-                    AltitudeLaws{MotionRules::TurnLaw::kSlerp,
-                                 MotionRules::SpeedLaw::kDesiredSpeed},
-                    AltitudeLaws{MotionRules::TurnLaw::kRate, MotionRules::SpeedLaw::kTopSpeed},
-                    AltitudeLaws{MotionRules::TurnLaw::kSlerp, MotionRules::SpeedLaw::kTopSpeed}),
-    [](const testing::TestParamInfo<AltitudeLaws>& info) {
-      return std::string(info.param.turn == MotionRules::TurnLaw::kSlerp ? "Slerp" : "Rate") +
+    Laws, GeneralLanes, testing::ValuesIn(every_general_combination()),
+    [](const testing::TestParamInfo<GeneralLaws>& info) {
+      return std::string(info.param.vertical == MotionRules::VerticalLaw::kHeading ? "Heading"
+                                                                                   : "Altitude") +
+             (info.param.turn == MotionRules::TurnLaw::kSlerp ? "Slerp" : "Rate") +
              (info.param.speed == MotionRules::SpeedLaw::kTopSpeed ? "TopSpeed" : "DesiredSpeed");
     });
 
