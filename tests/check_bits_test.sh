@@ -26,7 +26,7 @@ out=$("$root/scripts/check-bits" --before "$micro3d" --after "$work/perturbed" -
 code=$?
 set -e
 [[ $code -eq 1 ]] || { echo "exit $code, not 1, for differing outputs:"; echo "$out"; exit 1; }
-[[ $(grep -c 'DIFFERS' <<<"$out") -eq 13 ]] || { echo "not every job differs:"; echo "$out"; exit 1; }
+[[ $(grep -c 'DIFFERS' <<<"$out") -eq 15 ]] || { echo "not every job differs:"; echo "$out"; exit 1; }
 
 set +e
 "$root/scripts/check-bits" --before "$work/missing" >/dev/null 2>&1
