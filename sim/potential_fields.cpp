@@ -31,6 +31,11 @@ inline Wide broadcast(Wide, double v) {
   return lanes::splat_wide(v);
 }
 
+// An exponent no product of powers gives: std::pow then.
+inline bool fractional_exponent(double e) {
+  return static_cast<double>(static_cast<int>(e)) != e;
+}
+
 // x^e lane by lane, prepared once per law: the same products as
 // integer_power(), skipping the same factors. The exponent's bits are one
 // per law, not per lane, so they are tested as scalars (branches that always
@@ -46,12 +51,16 @@ struct LanePower {
 
   explicit LanePower(double real_e) : exponent(real_e) {
     const int e = static_cast<int>(real_e);
-    fractional = e != real_e;
+    fractional = fractional_exponent(real_e);
     const unsigned k = static_cast<unsigned>(e < 0 ? -e : e);
     negative = e < 0;
     use1 = k & 1u, use2 = k & 2u, use4 = k & 4u, use8 = k & 8u;
   }
 
+  static double std_pow(double x, double e) { return std::pow(x, e); }
+
+  // Its fractional loop is written out, not lane_by_lane's: so the integer
+  // laws' pair loops compile as they were measured (docs/PERFORMANCE.md).
   V operator()(V x, V inv_x) const {
     if (fractional) {
       for (int k = 0; k < kWidth; ++k) x[k] = std::pow(x[k], exponent);
@@ -68,17 +77,20 @@ struct LanePower {
   // The same for bases that repeat (the ratio laws'): fractional powers
   // through repeated_pow.
   V of_repeating(V x, V inv_x) const {
-    if (!fractional) return (*this)(x, inv_x);
-    for (int k = 0; k < kWidth; ++k) x[k] = repeated_pow(x[k], exponent);
-    return x;
+    return fractional ? lane_by_lane(x, kWidth, repeated_pow) : (*this)(x, inv_x);
   }
   // The same on a group whose lanes from `used` on are padding. Their value
   // is masked to a zero force (a finite value times a zero mask), so a
   // fractional power (a std::pow call a lane) is not computed there: they
   // hold 1. The integer powers are the ones above.
   V operator()(V x, V inv_x, int used) const {
-    if (!fractional) return (*this)(x, inv_x);
-    for (int k = 0; k < kWidth; ++k) x[k] = k < used ? std::pow(x[k], exponent) : 1.0;
+    return fractional ? lane_by_lane(x, used, std_pow) : (*this)(x, inv_x);
+  }
+
+ private:
+  // A fractional power by `pow` on lanes below `used`, 1 on the rest.
+  V lane_by_lane(V x, int used, double (*pow)(double, double)) const {
+    for (int k = 0; k < kWidth; ++k) x[k] = k < used ? pow(x[k], exponent) : 1.0;
     return x;
   }
 };
@@ -92,7 +104,13 @@ struct LaneLaw {
   Wide attract_c, repel_c;
   WidePower attract_e, repel_e;
   bool has_attract, has_repel;
-  bool fractional;  // some std::pow: the pair loops then skip padding lanes
+
+  // Whether a law has a std::pow to compute (a coefficient on and a
+  // fractional exponent): the pair loops then skip padding lanes.
+  static bool is_fractional(const PairLaw& law) {
+    return (law.attract.c != 0 && fractional_exponent(law.attract.e)) ||
+           (law.repel.c != 0 && fractional_exponent(law.repel.e));
+  }
 
   explicit LaneLaw(const PairLaw& law)
       : attract_c(lanes::splat_wide(law.attract.c)),
@@ -100,8 +118,7 @@ struct LaneLaw {
         attract_e(law.attract.e),
         repel_e(law.repel.e),
         has_attract(law.attract.c != 0),
-        has_repel(law.repel.c != 0),
-        fractional((has_attract && attract_e.fractional) || (has_repel && repel_e.fractional)) {}
+        has_repel(law.repel.c != 0) {}
 };
 
 // What a pair's two directions share: offsets, 1/d (0 for coincident units)
@@ -360,7 +377,7 @@ template <bool kSkipPadding>
 }  // namespace
 
 void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {
-  if (LaneLaw(pair_law).fractional) {
+  if (LaneLaw::is_fractional(pair_law)) {
     friend_triangle<true>(b, pair_law);
   } else {
     friend_triangle<false>(b, pair_law);
@@ -449,7 +466,7 @@ template <bool kEnemies>
 void accumulate_pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw& pair_law_a,
                               const PairLaw& pair_law_b, const std::vector<double>& b_felt_by_a,
                               const std::vector<double>& a_felt_by_b) {
-  if (LaneLaw(pair_law_a).fractional || LaneLaw(pair_law_b).fractional) {
+  if (LaneLaw::is_fractional(pair_law_a) || LaneLaw::is_fractional(pair_law_b)) {
     pairs_between<kEnemies, true>(a, b, pair_law_a, pair_law_b, b_felt_by_a, a_felt_by_b);
   } else {
     pairs_between<kEnemies, false>(a, b, pair_law_a, pair_law_b, b_felt_by_a, a_felt_by_b);
