@@ -226,8 +226,7 @@ SweepDesign parse_sweep_design(const std::string& name, const std::string& text)
   }
   {
     MapReader m = root.map("design");
-    d.kind = m.choice("kind", {"full", "fractional"}) == "full" ? DesignKind::kFull
-                                                                : DesignKind::kFractional;
+    d.kind = m.choice("kind", kDesignKindNames);
     if (d.kind == DesignKind::kFull)
       parse_full(d, m);
     else

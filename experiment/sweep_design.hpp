@@ -34,6 +34,8 @@ struct SweepFactor {
 };
 
 enum class DesignKind { kFull, kFractional };
+inline constexpr EnumNames<DesignKind, 2> kDesignKindNames{
+    {{DesignKind::kFull, "full"}, {DesignKind::kFractional, "fractional"}}};
 
 // What each cell runs. `paper`: the whole `experiment paper` at the scale,
 // scored on the eight claims. `random-chromosomes`: only the scale's random

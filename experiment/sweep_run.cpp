@@ -251,10 +251,11 @@ void run_sweep(const SweepOptions& o) {
     }
   }
   const SweepSummary summary = write_sweep_tables(o.out, design, read_cells(o, design));
-  say(o,
-      std::to_string(summary.finished) + " of " + std::to_string(design.cells.size()) +
-          " cells finished; " + (fs::path(o.out) / "sweep.csv").string() +
-          (summary.effects ? ", effects.csv, effects.png" : " (effects once every cell is done)"));
+  say(o, std::to_string(summary.finished) + " of " + std::to_string(design.cells.size()) +
+             " cells finished; " + (fs::path(o.out) / "sweep.csv").string() +
+             (summary.effects
+                  ? ", effects.csv, effects.png"
+                  : " (effects once every cell, or a regular part of the design, is done)"));
 }
 
 }  // namespace micro3d

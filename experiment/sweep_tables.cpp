@@ -84,13 +84,14 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
   }
   write_file_atomically((fs::path(dir) / "sweep.csv").string(), csv);
 
-  // Effects need two-level factors and a regular set of finished cells:
-  // all of them, or the first 2^m in standard order (m >= 2: a half, a
-  // quarter, ... of the design, itself a two-level fraction of lower
-  // resolution in the factors that vary there, whose aliases the effects
-  // find from the cells themselves). Any other part estimates nothing (two
-  // cells that differ in eight factors are one contrast, not eight
-  // effects), and no effects file is left from an earlier state.
+  // Effects need two-level factors and finished cells that are a regular
+  // fraction (report::regular_fraction): all of them, or a half, a quarter,
+  // ... of the design (the first 16 cells, or the last 16, of a 32-cell
+  // design in standard order: a fraction of lower resolution in the
+  // factors that vary there, whose aliases the effects find from the cells
+  // themselves). Any other part estimates nothing (two cells that differ in
+  // eight factors are one contrast, not eight effects), and no effects file
+  // is left from an earlier state.
   const fs::path effects_csv = fs::path(dir) / "effects.csv";
   bool two_level = true;
   for (const SweepFactor& f : design.factors) two_level = two_level && f.levels.size() == 2;
@@ -98,19 +99,22 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
   for (std::size_t c = 0; c < cells.size(); ++c)
     if (cells[c]) done.push_back(static_cast<int>(c));
   std::vector<int> varying, fixed;
-  const std::size_t n = done.size();
-  const bool leading_power_of_two =
-      n >= 4 && (n & (n - 1)) == 0 && done.back() == static_cast<int>(n) - 1;
-  bool balanced = two_level && (n == cells.size() || leading_power_of_two);
+  bool balanced = two_level && done.size() >= 4;
+  if (balanced) {
+    std::vector<std::vector<int>> all;
+    for (const int c : done) {
+      std::vector<int> row;
+      for (std::size_t f = 0; f < design.factors.size(); ++f)
+        row.push_back(coded_level(design, c, static_cast<int>(f)));
+      all.push_back(std::move(row));
+    }
+    balanced = report::regular_fraction(all);
+  }
   for (std::size_t f = 0; balanced && f < design.factors.size(); ++f) {
     int sum = 0;
     for (const int c : done) sum += coded_level(design, c, static_cast<int>(f));
-    if (sum == 0)
-      varying.push_back(static_cast<int>(f));
-    else if (std::abs(sum) == static_cast<int>(done.size()))
-      fixed.push_back(static_cast<int>(f));
-    else
-      balanced = false;
+    (std::abs(sum) == static_cast<int>(done.size()) ? fixed : varying)
+        .push_back(static_cast<int>(f));
   }
   if (!balanced || varying.empty()) {
     for (const char* name : {"effects.csv", "effects.png", "effects.svg"})

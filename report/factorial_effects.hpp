@@ -20,9 +20,20 @@ struct EffectRow {
 // `coded[r][f]` is -1 or +1 for run r and factor f; `responses[r][k]` the
 // k-th response of run r. Main effects first (factor order), then one row
 // per distinct interaction column (pair order); a pair whose column equals
-// a main effect's is listed among that row's aliases.
+// a main effect's is listed among that row's aliases. A term whose column is
+// constant over the runs (a factor held at one level, or a pair whose
+// product is fixed in this fraction) estimates nothing and has no row.
 std::vector<EffectRow> factorial_effects(const std::vector<std::string>& factors,
                                          const std::vector<std::vector<int>>& coded,
                                          const std::vector<std::vector<double>>& responses);
+
+// Whether the runs (`coded[r][f]` = -1 or +1, distinct rows) are a regular
+// two-level fraction: a coset of a subgroup of the 2^k level combinations,
+// that is a full factorial or a fractional factorial with its defining
+// relation, or such a fraction's half, quarter, ... cut by fixing some
+// words' signs. Only then is every term's column balanced or constant, so
+// that each effect is the difference of two means over equal halves and
+// aliases are whole columns. At least two runs.
+bool regular_fraction(const std::vector<std::vector<int>>& coded);
 
 }  // namespace micro3d::report

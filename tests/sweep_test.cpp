@@ -214,6 +214,46 @@ TEST(FactorialEffects, AliasedTermsAreOneRowNamingTheOthers) {
   EXPECT_DOUBLE_EQ(rows[1].effects[0], 0);
 }
 
+TEST(FactorialEffects, RegularFractionsAreCosetsOfASubgroup) {
+  // 2^3 full factorial in standard order (a fastest).
+  std::vector<std::vector<int>> full;
+  for (int c : {-1, 1})
+    for (int b : {-1, 1})
+      for (int a : {-1, 1}) full.push_back({a, b, c});
+  EXPECT_TRUE(report::regular_fraction(full));
+  auto rows = [&](std::initializer_list<int> which) {
+    std::vector<std::vector<int>> r;
+    for (const int i : which) r.push_back(full[i]);
+    return r;
+  };
+  EXPECT_TRUE(report::regular_fraction(rows({0, 1, 2, 3})));   // c = -1: the first half
+  EXPECT_TRUE(report::regular_fraction(rows({4, 5, 6, 7})));   // c = +1: the last half
+  EXPECT_TRUE(report::regular_fraction(rows({1, 2, 4, 7})));   // abc = +1, not a prefix
+  EXPECT_TRUE(report::regular_fraction(rows({5, 7})));         // a = +1, c = +1
+  EXPECT_FALSE(report::regular_fraction(rows({0, 1, 2, 4})));  // four cells, no coset
+  EXPECT_FALSE(report::regular_fraction(rows({0, 1, 2})));     // not a power of two
+  EXPECT_FALSE(report::regular_fraction(rows({0, 0})));        // a repeated run
+  EXPECT_FALSE(report::regular_fraction(rows({3})));
+}
+
+TEST(FactorialEffects, AConstantColumnHasNoRow) {
+  // The half c = +1 of a 2^3 with a factor c passed along: c and every
+  // pair's column that is constant estimate nothing.
+  std::vector<std::vector<int>> coded;
+  std::vector<std::vector<double>> y;
+  for (int b : {-1, 1})
+    for (int a : {-1, 1}) {
+      coded.push_back({a, b, 1});
+      y.push_back({static_cast<double>(a + b)});
+    }
+  const auto rows = report::factorial_effects({"a", "b", "c"}, coded, y);
+  ASSERT_EQ(rows.size(), 3u);  // a, b, a:b; no c, a:c is a's column, b:c is b's
+  EXPECT_EQ(rows[0].aliases, std::vector<std::string>{"a:c"});
+  EXPECT_EQ(rows[2].term, "a:b");
+  EXPECT_DOUBLE_EQ(rows[0].effects[0], 2);
+  EXPECT_DOUBLE_EQ(rows[2].effects[0], 0);
+}
+
 report::PaperClaims claims_with(double figure) {
   report::PaperClaims c;
   c.measured.fill(true);
@@ -252,7 +292,16 @@ TEST(SweepTables, EffectsWaitForABalancedSetOfCellsAndNameWhatIsFixed) {
   std::vector<std::string> a_row = split_csv_line(half.substr(
       half.find("\na,") + 1, half.find('\n', half.find("\na,") + 1) - half.find("\na,") - 1));
   EXPECT_NEAR(std::stod(a_row[3 + column]), 0.4, 1e-12);
-  for (int c = 4; c < 8; ++c) fill(c);
+  // The last half alone (c at its second level, d = ab) is regular too.
+  for (int c = 0; c < 4; ++c) cells[c].reset();
+  for (int c = 4; c < 7; ++c) fill(c);
+  EXPECT_FALSE(write_sweep_tables(dir.string(), d, cells).effects);
+  fill(7);
+  ASSERT_TRUE(write_sweep_tables(dir.string(), d, cells).effects);
+  const std::string last = read_file_text(dir / "effects.csv");
+  EXPECT_NE(last.find("\na,main,b:d,"), std::string::npos) << last;
+  EXPECT_NE(last.find("\nc,fixed,high,"), std::string::npos) << last;
+  for (int c = 0; c < 4; ++c) fill(c);
   ASSERT_TRUE(write_sweep_tables(dir.string(), d, cells).effects);
   const std::string whole = read_file_text(dir / "effects.csv");
   EXPECT_EQ(whole.find(",fixed,"), std::string::npos) << whole;
