@@ -76,10 +76,16 @@ void register_sweep_command(CLI::App& parent) {
       ->check(CLI::IsMember(names_of(kSweepPipelineNames)));
   cmd->add_option("--scale", o->scale,
                   "The cells' scale (of their experiments/paper.yaml) instead of the design's");
+  auto plan = std::make_shared<std::string>();
+  cmd->add_option("--plan", *plan,
+                  "The cells of another plan over the design's factors than its own: "
+                  "one-at-a-time (the base configuration, then each other level alone) or full")
+      ->check(CLI::IsMember({"one-at-a-time", "full"}));
   add_config_dir_option(*cmd, o->config_dir);
-  cmd->callback([o, cells, pipeline] {
+  cmd->callback([o, cells, pipeline, plan] {
     if (!cells->empty()) o->cells = parse_cells(*cells);
     if (!pipeline->empty()) o->pipeline = value_named(kSweepPipelineNames, *pipeline);
+    if (!plan->empty()) o->plan = value_named(kDesignKindNames, *plan);
     run_sweep(*o);
   });
 }

@@ -158,12 +158,17 @@ void parse_fractional(SweepDesign& d, MapReader& m) {
   }
 }
 
-void parse_full(SweepDesign& d, MapReader& m) {
+// The full factorial's cells, or "" with `why` set when it is too large.
+bool full_cells(SweepDesign& d, std::string& why) {
   std::size_t runs = 1;
   for (const SweepFactor& f : d.factors) {
     runs *= f.levels.size();
-    if (runs > kMaxCells) m.fail("kind", "the full factorial has more than 4096 cells");
+    if (runs > kMaxCells) {
+      why = "the full factorial has more than 4096 cells";
+      return false;
+    }
   }
+  d.cells.clear();
   for (std::size_t r = 0; r < runs; ++r) {
     std::vector<int> cell;
     std::size_t rest = r;
@@ -173,6 +178,22 @@ void parse_full(SweepDesign& d, MapReader& m) {
     }
     d.cells.push_back(std::move(cell));
   }
+  return true;
+}
+
+void one_at_a_time_cells(SweepDesign& d) {
+  d.cells.assign(1, std::vector<int>(d.factors.size(), 0));
+  for (std::size_t f = 0; f < d.factors.size(); ++f)
+    for (std::size_t l = 1; l < d.factors[f].levels.size(); ++l) {
+      std::vector<int> cell(d.factors.size(), 0);
+      cell[f] = static_cast<int>(l);
+      d.cells.push_back(std::move(cell));
+    }
+}
+
+void parse_full(SweepDesign& d, MapReader& m) {
+  std::string why;
+  if (!full_cells(d, why)) m.fail("kind", why);
 }
 
 }  // namespace
@@ -226,11 +247,18 @@ SweepDesign parse_sweep_design(const std::string& name, const std::string& text)
   }
   {
     MapReader m = root.map("design");
-    d.kind = m.choice("kind", kDesignKindNames);
-    if (d.kind == DesignKind::kFull)
-      parse_full(d, m);
-    else
-      parse_fractional(d, m);
+    d.kind = d.declared = m.choice("kind", kDesignKindNames);
+    switch (d.kind) {
+      case DesignKind::kFull:
+        parse_full(d, m);
+        break;
+      case DesignKind::kFractional:
+        parse_fractional(d, m);
+        break;
+      case DesignKind::kOneAtATime:
+        one_at_a_time_cells(d);
+        break;
+    }
     m.finish();
   }
   root.finish();
@@ -239,6 +267,30 @@ SweepDesign parse_sweep_design(const std::string& name, const std::string& text)
 
 SweepDesign load_sweep_design(const std::string& path) {
   return parse_sweep_design(path, read_text_file(path));
+}
+
+void replan_sweep_design(SweepDesign& design, DesignKind kind) {
+  std::string why;
+  switch (kind) {
+    case DesignKind::kFull:
+      if (!full_cells(design, why)) throw InputError("--plan full: " + why);
+      break;
+    case DesignKind::kOneAtATime:
+      one_at_a_time_cells(design);
+      break;
+    case DesignKind::kFractional:
+      throw InputError("--plan fractional: a fractional design's generators live in its file");
+  }
+  design.kind = kind;
+  design.base.clear();
+  design.generators.assign(design.factors.size(), {});
+  design.resolution = 0;
+}
+
+int changed_factor(const SweepDesign& design, int cell) {
+  for (std::size_t f = 0; f < design.factors.size(); ++f)
+    if (design.cells[cell][f] != 0) return static_cast<int>(f);
+  return -1;
 }
 
 int coded_level(const SweepDesign& design, int cell, int f) {

@@ -2,8 +2,9 @@
 // A sweep's design file (docs/SWEEP.md, configs/sweeps/): factors, each a set
 // of named levels and each level a set of configuration edits (file, key
 // path, value), and a design that says which combinations of levels are the
-// cells: the full factorial, or a two-level fractional factorial built from
-// base factors and named generators, of a stated minimum resolution.
+// cells: the full factorial, a two-level fractional factorial built from
+// base factors and named generators, of a stated minimum resolution, or one
+// factor at a time (the base configuration and each other level alone).
 #include <string>
 #include <vector>
 
@@ -33,9 +34,16 @@ struct SweepFactor {
   std::vector<FactorLevel> levels;  // two-level designs: the first is -1, the second +1
 };
 
-enum class DesignKind { kFull, kFractional };
-inline constexpr EnumNames<DesignKind, 2> kDesignKindNames{
-    {{DesignKind::kFull, "full"}, {DesignKind::kFractional, "fractional"}}};
+// kOneAtATime: cell 1 has every factor at its first level (the base
+// configuration); then one cell per other level of each factor, in factor
+// and level order, with every other factor at its first level. It says what
+// each reading does beside the base alone (no interaction, no averaging
+// over other readings), in 1 + sum (levels - 1) cells.
+enum class DesignKind { kFull, kFractional, kOneAtATime };
+inline constexpr EnumNames<DesignKind, 3> kDesignKindNames{
+    {{DesignKind::kFull, "full"},
+     {DesignKind::kFractional, "fractional"},
+     {DesignKind::kOneAtATime, "one-at-a-time"}}};
 
 // What each cell runs. `paper`: the whole `experiment paper` at the scale,
 // scored on the eight claims. `random-chromosomes`: only the scale's random
@@ -53,6 +61,7 @@ struct SweepDesign {
   std::string scale;                               // a scale of the cells' experiments/paper.yaml
   std::vector<SweepFactor> factors;
   DesignKind kind = DesignKind::kFull;
+  DesignKind declared = DesignKind::kFull;  // the file's own kind (kind: another --plan's)
   // Fractional: the base factors (a full factorial in them gives the cells)
   // and, for every other factor, the product of base factors it follows.
   std::vector<int> base;  // factor indices
@@ -74,6 +83,15 @@ SweepDesign parse_sweep_design(const std::string& name, const std::string& text)
 // factors); 0 when two factors share a column or a factor is constant.
 int design_resolution(int factor_count, const std::vector<int>& base,
                       const std::vector<std::vector<int>>& generators);
+
+// Makes the design's cells those of `kind`, which needs no parameters (full
+// or one-at-a-time): `sweep --plan` runs a design file's factors in another
+// plan than its own. InputError for a full factorial of more than 4096 cells
+// or for kFractional (its generators live in the file).
+void replan_sweep_design(SweepDesign& design, DesignKind kind);
+
+// The factor a one-at-a-time cell changes (-1 for the base cell).
+int changed_factor(const SweepDesign& design, int cell);
 
 // -1 or +1 of factor `f` in `cell` (two-level factors).
 int coded_level(const SweepDesign& design, int cell, int f);

@@ -50,6 +50,7 @@ void settle_sweep_identity(const SweepOptions& o, const SweepDesign& design,
         {"design", design.text},
         {"experiment", std::string(name_of(kSweepPipelineNames, design.pipeline))},
         {"scale", design.scale},
+        {"plan", std::string(name_of(kDesignKindNames, design.kind))},
         {"config_dir", base_dir},
         {"config", files_json(base)}};
     fs::create_directories(o.out);
@@ -73,6 +74,12 @@ void settle_sweep_identity(const SweepOptions& o, const SweepDesign& design,
       throw InputError(file.string() + ": this sweep's cells run experiment " + ran + ", not " +
                        std::string(name_of(kSweepPipelineNames, design.pipeline)) +
                        "; use another --out");
+    // Sweeps made before `plan` was recorded ran their design's own.
+    const std::string plan =
+        j.value("plan", std::string(name_of(kDesignKindNames, design.declared)));
+    if (plan != name_of(kDesignKindNames, design.kind))
+      throw InputError(file.string() + ": this sweep's cells are a " + plan + " plan, not " +
+                       std::string(name_of(kDesignKindNames, design.kind)) + "; use another --out");
     const std::string scale = j.value("scale", design.scale);
     if (scale != design.scale)
       throw InputError(file.string() + ": this sweep's cells run at scale " + scale + ", not " +
@@ -85,6 +92,18 @@ void settle_sweep_identity(const SweepOptions& o, const SweepDesign& design,
     throw InputError(file.string() + ": the base configuration's " + changed +
                      " differs from the one this sweep was made from (" +
                      j.at("config_dir").get<std::string>() + "); use another --out");
+}
+
+std::string plan_text(const SweepDesign& d) {
+  switch (d.kind) {
+    case DesignKind::kFractional:
+      return ", resolution " + std::to_string(d.resolution);
+    case DesignKind::kFull:
+      return ", full factorial";
+    case DesignKind::kOneAtATime:
+      return ", one factor at a time";
+  }
+  return "";
 }
 
 std::string levels_text(const SweepDesign& d, int cell) {
@@ -227,6 +246,7 @@ void run_sweep(const SweepOptions& o) {
   SweepDesign design = load_sweep_design(o.design);
   if (o.pipeline) design.pipeline = *o.pipeline;
   if (!o.scale.empty()) design.scale = o.scale;
+  if (o.plan) replan_sweep_design(design, *o.plan);
   const std::string base_dir = resolve_config_dir(o.config_dir);
   const ConfigFiles base = read_config_files(base_dir);
   for (const int c : o.cells)
@@ -235,11 +255,8 @@ void run_sweep(const SweepOptions& o) {
   check_cells(o, design, base);
   settle_sweep_identity(o, design, base, base_dir);
   say(o, std::to_string(design.cells.size()) + " cells of " +
-             std::to_string(design.factors.size()) + " factors" +
-             (design.kind == DesignKind::kFractional
-                  ? ", resolution " + std::to_string(design.resolution)
-                  : std::string(", full factorial")) +
-             ", scale " + design.scale + ", experiment " +
+             std::to_string(design.factors.size()) + " factors" + plan_text(design) + ", scale " +
+             design.scale + ", experiment " +
              std::string(name_of(kSweepPipelineNames, design.pipeline)));
   if (!o.summarise_only) {
     std::vector<int> cells = o.cells;

@@ -27,6 +27,10 @@ struct SweepOptions {
   std::optional<SweepPipeline> pipeline;
   std::string
       scale;  // the cells' scale instead of the design's (empty: the design's); identity too
+  // The cells of another plan than the design's own (full or one-at-a-time
+  // over its factors: e.g. the fidelity design's readings one at a time
+  // beside the shipped default). Identity too.
+  std::optional<DesignKind> plan;
   int threads = 0;
   bool quiet = false;    // no progress at all
   bool verbose = false;  // the cells' experiments' own progress too

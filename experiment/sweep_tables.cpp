@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 
 #include "base/atomic_file.hpp"
 #include "base/csv_table.hpp"
@@ -61,6 +62,122 @@ std::vector<double> sweep_responses(const report::PaperClaims& claims) {
   return r;
 }
 
+namespace {
+
+// effects.csv's text and its figure.
+struct EffectsTable {
+  std::string csv;
+  report::EffectsFigure figure;
+};
+
+EffectsTable start_table(const SweepDesign& design, const std::string& title) {
+  EffectsTable t;
+  std::vector<std::string> header = {"term", "kind", "aliases"};
+  const std::vector<std::string> responses = sweep_response_names(design.pipeline);
+  header.insert(header.end(), responses.begin(), responses.end());
+  t.csv = csv_header(header) + "\n";
+  t.figure.title = title;
+  t.figure.columns = {"claims met"};
+  const auto measured = pipeline_claims(design.pipeline);
+  for (int k = 0; k < report::kClaimCount; ++k)
+    if (measured[k]) t.figure.columns.push_back(report::claim_name(k));
+  return t;
+}
+
+void add_row(EffectsTable& t, const std::string& term, const std::string& kind,
+             const std::vector<std::string>& aliases, const std::vector<double>& effects) {
+  std::vector<std::string> line = {term, kind, join(aliases, " ")};
+  for (const double e : effects) line.push_back(number(e));
+  t.csv += join(line, ",") + "\n";
+  t.figure.rows.push_back(aliases.empty() ? term : term + " = " + join(aliases, " = "));
+  for (std::size_t k = 0; k < t.figure.columns.size(); ++k) t.figure.values.push_back(effects[k]);
+}
+
+// Effects need two-level factors and finished cells that are a regular
+// fraction (report::regular_fraction): all of them, or a half, a quarter,
+// ... of the design (the first 16 cells, or the last 16, of a 32-cell
+// design in standard order: a fraction of lower resolution in the factors
+// that vary there, whose aliases the effects find from the cells
+// themselves). Any other part estimates nothing (two cells that differ in
+// eight factors are one contrast, not eight effects).
+std::optional<EffectsTable> factorial_table(
+    const SweepDesign& design, const std::vector<std::optional<report::PaperClaims>>& cells) {
+  for (const SweepFactor& f : design.factors)
+    if (f.levels.size() != 2) return std::nullopt;
+  std::vector<int> done;
+  for (std::size_t c = 0; c < cells.size(); ++c)
+    if (cells[c]) done.push_back(static_cast<int>(c));
+  if (done.size() < 4) return std::nullopt;
+  std::vector<std::vector<int>> all;
+  for (const int c : done) {
+    std::vector<int> row;
+    for (std::size_t f = 0; f < design.factors.size(); ++f)
+      row.push_back(coded_level(design, c, static_cast<int>(f)));
+    all.push_back(std::move(row));
+  }
+  if (!report::regular_fraction(all)) return std::nullopt;
+  std::vector<int> varying, fixed;
+  for (std::size_t f = 0; f < design.factors.size(); ++f) {
+    int sum = 0;
+    for (const int c : done) sum += coded_level(design, c, static_cast<int>(f));
+    (std::abs(sum) == static_cast<int>(done.size()) ? fixed : varying)
+        .push_back(static_cast<int>(f));
+  }
+  if (varying.empty()) return std::nullopt;
+  std::vector<std::string> factors;
+  for (const int f : varying) factors.push_back(design.factors[f].name);
+  std::vector<std::vector<int>> coded;
+  std::vector<std::vector<double>> values;
+  for (const int c : done) {
+    std::vector<int> row;
+    for (const int f : varying) row.push_back(coded_level(design, c, f));
+    coded.push_back(row);
+    values.push_back(sweep_responses(*cells[c]));
+  }
+  EffectsTable t = start_table(
+      design, "Effects on the paper's claims: " + fs::path(design.file).filename().string() + ", " +
+                  std::to_string(done.size()) + " of " + std::to_string(cells.size()) +
+                  " cells (second level minus first)");
+  for (const report::EffectRow& r : report::factorial_effects(factors, coded, values))
+    add_row(t, r.term, r.interaction ? "interaction" : "main", r.aliases, r.effects);
+  // A factor held at one level in these cells has no effect to estimate:
+  // its row names the level, with no numbers.
+  const std::size_t width = 3 + sweep_response_names(design.pipeline).size();
+  for (const int f : fixed) {
+    std::vector<std::string> line = {design.factors[f].name, "fixed",
+                                     design.factors[f].levels[design.cells[done[0]][f]].name};
+    line.resize(width);
+    t.csv += join(line, ",") + "\n";
+  }
+  return t;
+}
+
+// One factor at a time: each finished cell's responses minus the base
+// cell's (cell 1), a row per changed level ("speed=top-speed"), once the
+// base and at least one other cell are done.
+std::optional<EffectsTable> one_at_a_time_table(
+    const SweepDesign& design, const std::vector<std::optional<report::PaperClaims>>& cells) {
+  if (cells.empty() || !cells[0]) return std::nullopt;
+  const std::vector<double> base = sweep_responses(*cells[0]);
+  EffectsTable t = start_table(
+      design, "Each reading beside the base: " + fs::path(design.file).filename().string() +
+                  " one factor at a time (the cell minus cell 1)");
+  int rows = 0;
+  for (std::size_t c = 1; c < cells.size(); ++c) {
+    if (!cells[c]) continue;
+    const int f = changed_factor(design, static_cast<int>(c));
+    std::vector<double> diff = sweep_responses(*cells[c]);
+    for (std::size_t k = 0; k < diff.size(); ++k) diff[k] -= base[k];
+    add_row(t, design.factors[f].name + "=" + design.factors[f].levels[design.cells[c][f]].name,
+            "one-at-a-time", {}, diff);
+    ++rows;
+  }
+  if (rows == 0) return std::nullopt;
+  return t;
+}
+
+}  // namespace
+
 SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& design,
                                 const std::vector<std::optional<report::PaperClaims>>& cells) {
   SweepSummary summary;
@@ -84,85 +201,18 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
   }
   write_file_atomically((fs::path(dir) / "sweep.csv").string(), csv);
 
-  // Effects need two-level factors and finished cells that are a regular
-  // fraction (report::regular_fraction): all of them, or a half, a quarter,
-  // ... of the design (the first 16 cells, or the last 16, of a 32-cell
-  // design in standard order: a fraction of lower resolution in the
-  // factors that vary there, whose aliases the effects find from the cells
-  // themselves). Any other part estimates nothing (two cells that differ in
-  // eight factors are one contrast, not eight effects), and no effects file
-  // is left from an earlier state.
-  const fs::path effects_csv = fs::path(dir) / "effects.csv";
-  bool two_level = true;
-  for (const SweepFactor& f : design.factors) two_level = two_level && f.levels.size() == 2;
-  std::vector<int> done;
-  for (std::size_t c = 0; c < cells.size(); ++c)
-    if (cells[c]) done.push_back(static_cast<int>(c));
-  std::vector<int> varying, fixed;
-  bool balanced = two_level && done.size() >= 4;
-  if (balanced) {
-    std::vector<std::vector<int>> all;
-    for (const int c : done) {
-      std::vector<int> row;
-      for (std::size_t f = 0; f < design.factors.size(); ++f)
-        row.push_back(coded_level(design, c, static_cast<int>(f)));
-      all.push_back(std::move(row));
-    }
-    balanced = report::regular_fraction(all);
-  }
-  for (std::size_t f = 0; balanced && f < design.factors.size(); ++f) {
-    int sum = 0;
-    for (const int c : done) sum += coded_level(design, c, static_cast<int>(f));
-    (std::abs(sum) == static_cast<int>(done.size()) ? fixed : varying)
-        .push_back(static_cast<int>(f));
-  }
-  if (!balanced || varying.empty()) {
+  std::optional<EffectsTable> table = design.kind == DesignKind::kOneAtATime
+                                          ? one_at_a_time_table(design, cells)
+                                          : factorial_table(design, cells);
+  if (!table) {
     for (const char* name : {"effects.csv", "effects.png", "effects.svg"})
       fs::remove(fs::path(dir) / name);
     return summary;
   }
-  std::vector<std::string> factors;
-  for (const int f : varying) factors.push_back(design.factors[f].name);
-  std::vector<std::vector<int>> coded;
-  std::vector<std::vector<double>> values;
-  for (const int c : done) {
-    std::vector<int> row;
-    for (const int f : varying) row.push_back(coded_level(design, c, f));
-    coded.push_back(row);
-    values.push_back(sweep_responses(*cells[c]));
-  }
-  const std::vector<report::EffectRow> rows = report::factorial_effects(factors, coded, values);
-  std::vector<std::string> header = {"term", "kind", "aliases"};
-  header.insert(header.end(), responses.begin(), responses.end());
-  std::string out = csv_header(header) + "\n";
-  report::EffectsFigure fig;
-  fig.title = "Effects on the paper's claims: " + fs::path(design.file).filename().string() + ", " +
-              std::to_string(done.size()) + " of " + std::to_string(cells.size()) +
-              " cells (second level minus first)";
-  fig.columns = {"claims met"};
-  const auto measured = pipeline_claims(design.pipeline);
-  for (int k = 0; k < report::kClaimCount; ++k)
-    if (measured[k]) fig.columns.push_back(report::claim_name(k));
-  for (const report::EffectRow& r : rows) {
-    std::vector<std::string> line = {r.term, r.interaction ? "interaction" : "main",
-                                     join(r.aliases, " ")};
-    for (const double e : r.effects) line.push_back(number(e));
-    out += join(line, ",") + "\n";
-    fig.rows.push_back(r.aliases.empty() ? r.term : r.term + " = " + join(r.aliases, " = "));
-    for (std::size_t k = 0; k < fig.columns.size(); ++k) fig.values.push_back(r.effects[k]);
-  }
-  // A factor held at one level in these cells has no effect to estimate:
-  // its row names the level, with no numbers.
-  for (const int f : fixed) {
-    std::vector<std::string> line = {design.factors[f].name, "fixed",
-                                     design.factors[f].levels[design.cells[done[0]][f]].name};
-    line.resize(header.size());
-    out += join(line, ",") + "\n";
-  }
-  write_file_atomically(effects_csv.string(), out);
-  report::write_effects_figure(fig, (fs::path(dir) / "effects.png").string(),
+  write_file_atomically((fs::path(dir) / "effects.csv").string(), table->csv);
+  report::write_effects_figure(table->figure, (fs::path(dir) / "effects.png").string(),
                                report::FigureFormat::kPng);
-  report::write_effects_figure(fig, (fs::path(dir) / "effects.svg").string(),
+  report::write_effects_figure(table->figure, (fs::path(dir) / "effects.svg").string(),
                                report::FigureFormat::kSvg);
   summary.effects = true;
   return summary;

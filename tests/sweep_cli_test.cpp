@@ -124,6 +124,50 @@ TEST(SweepCli, ARandomChromosomeSweepScoresC4AndC5AsEvaluateDoes) {
   fs::remove_all(out2);
 }
 
+// The same two readings one at a time: the base and each reading alone,
+// each cell the full factorial's cell of the same levels, and effects.csv
+// each reading's cell minus the base's.
+TEST(SweepCli, OneAtATimeCellsAreTheFactorialsCellsAndTheirDifferencesFromTheBase) {
+  std::string text = kDesign;
+  text.replace(text.find("experiment: paper"), 17, "experiment: random-chromosomes");
+  const std::string design = write_design("design-oat.yaml", text);
+  const std::string full = temp_path("sweep-oat-full"), oat = temp_path("sweep-oat");
+  ASSERT_EQ(run("sweep --quiet --design " + design + " --out " + full).code, 0);
+  const CommandResult r =
+      run("sweep --quiet --plan one-at-a-time --design " + design + " --out " + oat);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const fs::path d(oat), f(full);
+  EXPECT_EQ(rows(slurp(d / "sweep.csv")), 3);
+  // One-at-a-time cell 2 is targeting alone (the factorial's cell 2), cell 3
+  // the 25 zealots alone (the factorial's cell 3).
+  for (const char* cell : {"cell-01", "cell-02", "cell-03"}) {
+    const nlohmann::json a = nlohmann::json::parse(slurp(d / "cells" / cell / "claims.json"));
+    const nlohmann::json b = nlohmann::json::parse(slurp(f / "cells" / cell / "claims.json"));
+    EXPECT_EQ(a.at("figures"), b.at("figures")) << cell;
+  }
+  const nlohmann::json base = nlohmann::json::parse(slurp(d / "cells/cell-01/claims.json"));
+  const nlohmann::json t25 = nlohmann::json::parse(slurp(d / "cells/cell-03/claims.json"));
+  const std::string effects = slurp(d / "effects.csv");
+  EXPECT_EQ(rows(effects), 2) << effects;
+  const std::size_t at = effects.find("\nzealots=twenty-five,one-at-a-time,,");
+  ASSERT_NE(at, std::string::npos) << effects;
+  // Columns: term, kind, aliases, claims_met, C4, C5, c4_damage, ...
+  const std::string line = effects.substr(at + 1, effects.find('\n', at + 1) - at - 1);
+  std::vector<std::string> cols;
+  for (std::size_t p = 0, q; p <= line.size(); p = q + 1) {
+    q = line.find(',', p);
+    if (q == std::string::npos) q = line.size();
+    cols.push_back(line.substr(p, q - p));
+  }
+  ASSERT_GE(cols.size(), 7u);
+  EXPECT_DOUBLE_EQ(std::stod(cols[6]), t25.at("figures").at("c4_damage").get<double>() -
+                                           base.at("figures").at("c4_damage").get<double>());
+  // The plan is part of the sweep's identity.
+  expect_bad_input("sweep --quiet --design " + design + " --out " + oat, "one-at-a-time");
+  fs::remove_all(full);
+  fs::remove_all(oat);
+}
+
 TEST(SweepCli, CellsRunOneByOneAndTheTablesWaitForTheLast) {
   const std::string design = write_design("design-cells.yaml", kDesign);
   const std::string out = temp_path("sweep-cells");

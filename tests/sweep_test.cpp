@@ -87,6 +87,29 @@ TEST(SweepDesign, FullFactorialEnumeratesEveryCombinationFirstFactorFastest) {
   EXPECT_EQ(d.cells[15], (std::vector<int>{1, 1, 1, 1}));
 }
 
+TEST(SweepDesign, OneAtATimeIsTheBaseThenEachOtherLevelAlone) {
+  const SweepDesign d =
+      parse_sweep_design("d.yaml", design_text("design: {kind: one-at-a-time}\n"));
+  ASSERT_EQ(d.cells.size(), 5u);
+  EXPECT_EQ(d.cells[0], (std::vector<int>{0, 0, 0, 0}));
+  EXPECT_EQ(changed_factor(d, 0), -1);
+  for (int f = 0; f < 4; ++f) {
+    std::vector<int> cell(4, 0);
+    cell[f] = 1;
+    EXPECT_EQ(d.cells[f + 1], cell);
+    EXPECT_EQ(changed_factor(d, f + 1), f);
+  }
+  // The fidelity design's readings one at a time beside the default: the
+  // base, then a cell per factor; its fractional plan is gone.
+  SweepDesign fidelity = load_sweep_design(kFidelity);
+  replan_sweep_design(fidelity, DesignKind::kOneAtATime);
+  ASSERT_EQ(fidelity.cells.size(), 17u);
+  EXPECT_EQ(fidelity.declared, DesignKind::kFractional);
+  EXPECT_EQ(fidelity.cells[0], std::vector<int>(16, 0));
+  EXPECT_EQ(fidelity.factors[changed_factor(fidelity, 5)].name, "targeting");
+  EXPECT_THROW(replan_sweep_design(fidelity, DesignKind::kFull), InputError);  // 65 536 cells
+}
+
 TEST(SweepDesign, FractionalCellsFollowTheirGenerators) {
   const SweepDesign d = parse_sweep_design(
       "d.yaml", design_text("design: {kind: fractional, base: [a, b, c], generators: {d: a*b*c}, "
