@@ -64,6 +64,49 @@ std::vector<double> sweep_responses(const report::PaperClaims& claims) {
 
 namespace {
 
+// sweep.md: the finished cells as a table to read (and to paste into a
+// report): the levels other than the first, the claims met, and each
+// measured claim's figures, "**met**" where its target is.
+std::string sweep_markdown(const SweepDesign& design,
+                           const std::vector<std::optional<report::PaperClaims>>& cells) {
+  const auto measured = pipeline_claims(design.pipeline);
+  int finished = 0;
+  for (const auto& c : cells) finished += c.has_value();
+  std::string md = "# " + fs::path(design.file).filename().string() + ": " +
+                   std::to_string(finished) + " of " + std::to_string(cells.size()) + " cells\n\n" +
+                   std::string(name_of(kDesignKindNames, design.kind)) + " plan, scale " +
+                   design.scale + ", experiment " +
+                   std::string(name_of(kSweepPipelineNames, design.pipeline)) +
+                   "; each claim's figures as docs/SWEEP.md defines them.\n\n";
+  md += "| cell | levels other than the first | met |";
+  std::string rule = "|---|---|---|";
+  for (int k = 0; k < report::kClaimCount; ++k)
+    if (measured[k]) {
+      // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on " " + name.
+      md += ' ';
+      md += report::claim_name(k);
+      md += " |";
+      rule += "---|";
+    }
+  md += "\n" + rule + "\n";
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    if (!cells[c]) continue;
+    std::vector<std::string> levels;
+    for (std::size_t f = 0; f < design.factors.size(); ++f)
+      if (design.cells[c][f] != 0)
+        levels.push_back(design.factors[f].name + "=" +
+                         design.factors[f].levels[design.cells[c][f]].name);
+    md += "| " + std::to_string(c + 1) + " | " + (levels.empty() ? "none" : join(levels, ", ")) +
+          " | " + std::to_string(cells[c]->met_count()) + " |";
+    for (int k = 0; k < report::kClaimCount; ++k)
+      if (measured[k])
+        md += std::string(" ") + (cells[c]->met[k] ? "**met** " : "") +
+              report::claim_figures_text(*cells[c], k) + " |";
+    md += "\n";
+  }
+  return md;
+}
+
 // effects.csv's text and its figure.
 struct EffectsTable {
   std::string csv;
@@ -200,6 +243,7 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
     csv += join(row, ",") + "\n";
   }
   write_file_atomically((fs::path(dir) / "sweep.csv").string(), csv);
+  write_file_atomically((fs::path(dir) / "sweep.md").string(), sweep_markdown(design, cells));
 
   std::optional<EffectsTable> table = design.kind == DesignKind::kOneAtATime
                                           ? one_at_a_time_table(design, cells)

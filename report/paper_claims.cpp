@@ -1,6 +1,8 @@
 #include "report/paper_claims.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -97,6 +99,43 @@ std::string claim_target(int claim) {
       "R_last - R0: >= +2 zealots destroyed and >= +0.5 vultures surviving",
       "zealot run: most damage >= 0.3, and every member's damage < 1.0"};
   return kTargets[claim];
+}
+
+std::string claim_figures_text(const PaperClaims& claims, int claim) {
+  if (!claims.measured[claim]) return "";
+  auto figure = [&](const std::string& name) {
+    for (const ClaimFigure& f : claims.figures)
+      if (f.name == name) return f.value;
+    throw std::logic_error("claims without their figure " + name);
+  };
+  auto fixed = [](const char* pattern, double a, double b = 0) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, pattern, a, b);
+    return std::string(buf);
+  };
+  auto points = [](double n) {
+    const long k = std::lround(n);
+    return std::to_string(k) + (k == 1 ? " pt" : " pts");
+  };
+  switch (claim) {
+    case 0:
+      return points(figure("c1_points")) + fixed(", %.3f", figure("c1_most_damage_survival"));
+    case 1:
+      return fixed("%.3f", figure("c2_top_damage"));
+    case 2:
+      return fixed("%.3f, ", figure("c3_most_damage")) + points(figure("c3_points"));
+    case 3:
+      return fixed("(%.3f, %.3f)", figure("c4_damage"), figure("c4_survival"));
+    case 4:
+      return fixed("(%.3f, %.3f)", figure("c5_damage"), figure("c5_survival"));
+    case 5:
+      return fixed("(%.3f, %.3f)", figure("c6_damage"), figure("c6_survival"));
+    case 6:
+      return fixed("%+.1f, %+.2f", figure("c7_zealots"), figure("c7_vultures"));
+    case 7:
+      return fixed("%.3f", figure("c8_most_damage"));
+  }
+  throw std::logic_error("no claim " + std::to_string(claim));
 }
 
 PaperClaims score_paper_claims(const std::string& dir, int zealots, int vultures) {

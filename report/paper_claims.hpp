@@ -47,6 +47,11 @@ int figure_claim(const std::string& figure);
 // "C1".."C8" and a line saying what each asks.
 std::string claim_name(int claim);
 std::string claim_target(int claim);
+// A claim's figures as a table cell reads them, three decimals: C1 "4 pts,
+// 0.778" (points, the most-damage member's survival), C2 "0.733", C3
+// "1.000, 4 pts", C4 to C6 "(damage, survival)", C7 "+2.3, -0.75" (zealots,
+// vultures), C8 "0.556". Empty when the claim was not measured.
+std::string claim_figures_text(const PaperClaims& claims, int claim);
 
 // Scores the experiment directory `dir` (its runs/, fronts/ and
 // stats/evaluations.json). `zealots` and `vultures` are the units of each

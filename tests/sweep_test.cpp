@@ -291,6 +291,24 @@ std::string read_file_text(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+TEST(PaperClaims, FiguresReadAsATableCellWithTheirUnits) {
+  report::PaperClaims c;
+  c.measured.fill(true);
+  const std::vector<double> values = {4,      0.7777777, 0.7333,  1.0,     1,      0.29508, 0.69022,
+                                      0.2586, 0.5170,    0.40929, 0.25933, 2.3146, -0.75,   0.5556};
+  ASSERT_EQ(values.size(), report::claim_figure_names().size());
+  for (std::size_t k = 0; k < values.size(); ++k)
+    c.figures.push_back({report::claim_figure_names()[k], values[k]});
+  EXPECT_EQ(report::claim_figures_text(c, 0), "4 pts, 0.778");
+  EXPECT_EQ(report::claim_figures_text(c, 1), "0.733");
+  EXPECT_EQ(report::claim_figures_text(c, 2), "1.000, 1 pt");
+  EXPECT_EQ(report::claim_figures_text(c, 3), "(0.295, 0.690)");
+  EXPECT_EQ(report::claim_figures_text(c, 6), "+2.3, -0.75");
+  EXPECT_EQ(report::claim_figures_text(c, 7), "0.556");
+  c.measured[7] = false;
+  EXPECT_EQ(report::claim_figures_text(c, 7), "");
+}
+
 TEST(SweepTables, EffectsWaitForABalancedSetOfCellsAndNameWhatIsFixed) {
   // 2^(4-1), d = abc, in standard order: the first half has c at its first
   // level and is a resolution III fraction of a, b and d (d = -ab there).
@@ -331,6 +349,11 @@ TEST(SweepTables, EffectsWaitForABalancedSetOfCellsAndNameWhatIsFixed) {
   EXPECT_NE(whole.find("\na:b,interaction,c:d,"), std::string::npos) << whole;
   EXPECT_TRUE(fs::exists(dir / "effects.png"));
   EXPECT_EQ(lines_of(read_file_text(dir / "sweep.csv")), 9);
+  // sweep.md: a row per cell, the levels other than the first by name.
+  const std::string md = read_file_text(dir / "sweep.md");
+  EXPECT_NE(md.find("\n| 1 | none | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("\n| 8 | a=high, b=high, c=high, d=high | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find(" 0.700 |"), std::string::npos) << md;
   fs::remove_all(dir);
 }
 
