@@ -1,6 +1,8 @@
 #include "experiment/sweep_tables.hpp"
 
+#include <algorithm>
 #include <array>
+#include <bit>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -136,13 +138,70 @@ void add_row(EffectsTable& t, const std::string& term, const std::string& kind,
   for (std::size_t k = 0; k < t.figure.columns.size(); ++k) t.figure.values.push_back(effects[k]);
 }
 
+bool regular_cells(const SweepDesign& design, const std::vector<int>& cells) {
+  if (cells.size() < 4) return false;
+  std::vector<std::vector<int>> rows;
+  for (const int c : cells) {
+    std::vector<int> row;
+    for (std::size_t f = 0; f < design.factors.size(); ++f)
+      row.push_back(coded_level(design, c, static_cast<int>(f)));
+    rows.push_back(std::move(row));
+  }
+  return report::regular_fraction(rows);
+}
+
+// While a long sweep runs, its finished cells are rarely a regular part,
+// but often hold one half of the design: the cells where a factor, or a
+// product of the design's base factors (all of a full factorial's), is at
+// one sign. The first such half in order (single factors first, then
+// products of two, ...), or none; `part` names it ("stats = engine",
+// "chain*speed = +1").
+std::vector<int> finished_half(const SweepDesign& design,
+                               const std::vector<std::optional<report::PaperClaims>>& cells,
+                               std::string& part) {
+  std::vector<int> base = design.base;
+  if (design.kind != DesignKind::kFractional)
+    for (std::size_t f = 0; f < design.factors.size(); ++f) base.push_back(static_cast<int>(f));
+  const int m = static_cast<int>(base.size());
+  if (m < 3 || m > 16 || cells.size() != std::size_t{1} << m) return {};
+  std::vector<unsigned> words;
+  for (unsigned w = 1; w < (1u << m); ++w) words.push_back(w);
+  std::stable_sort(words.begin(), words.end(),
+                   [](unsigned a, unsigned b) { return std::popcount(a) < std::popcount(b); });
+  for (const unsigned w : words) {
+    for (const int sign : {-1, 1}) {
+      std::vector<int> half;
+      bool finished = true;
+      for (std::size_t c = 0; finished && c < cells.size(); ++c) {
+        int product = 1;
+        for (int b = 0; b < m; ++b)
+          if (w >> b & 1) product *= coded_level(design, static_cast<int>(c), base[b]);
+        if (product != sign) continue;
+        finished = cells[c].has_value();
+        half.push_back(static_cast<int>(c));
+      }
+      if (!finished) continue;
+      std::vector<std::string> names;
+      for (int b = 0; b < m; ++b)
+        if (w >> b & 1) names.push_back(design.factors[base[b]].name);
+      if (names.size() == 1)
+        part = names[0] + " = " + design.factors[base[std::countr_zero(w)]].levels[sign > 0].name;
+      else
+        part = join(names, "*") + (sign > 0 ? " = +1" : " = -1");
+      return half;
+    }
+  }
+  return {};
+}
+
 // Effects need two-level factors and finished cells that are a regular
 // fraction (report::regular_fraction): all of them, or a half, a quarter,
 // ... of the design (the first 16 cells, or the last 16, of a 32-cell
 // design in standard order: a fraction of lower resolution in the factors
 // that vary there, whose aliases the effects find from the cells
-// themselves). Any other part estimates nothing (two cells that differ in
-// eight factors are one contrast, not eight effects).
+// themselves). Otherwise a finished half of the design, if there is one
+// (finished_half). Any other part estimates nothing (two cells that differ
+// in eight factors are one contrast, not eight effects).
 std::optional<EffectsTable> factorial_table(
     const SweepDesign& design, const std::vector<std::optional<report::PaperClaims>>& cells) {
   for (const SweepFactor& f : design.factors)
@@ -150,15 +209,11 @@ std::optional<EffectsTable> factorial_table(
   std::vector<int> done;
   for (std::size_t c = 0; c < cells.size(); ++c)
     if (cells[c]) done.push_back(static_cast<int>(c));
-  if (done.size() < 4) return std::nullopt;
-  std::vector<std::vector<int>> all;
-  for (const int c : done) {
-    std::vector<int> row;
-    for (std::size_t f = 0; f < design.factors.size(); ++f)
-      row.push_back(coded_level(design, c, static_cast<int>(f)));
-    all.push_back(std::move(row));
+  std::string part;  // which half, when the effects are a finished half's
+  if (!regular_cells(design, done)) {
+    done = finished_half(design, cells, part);
+    if (done.empty()) return std::nullopt;
   }
-  if (!report::regular_fraction(all)) return std::nullopt;
   std::vector<int> varying, fixed;
   for (std::size_t f = 0; f < design.factors.size(); ++f) {
     int sum = 0;
@@ -179,8 +234,8 @@ std::optional<EffectsTable> factorial_table(
   }
   EffectsTable t = start_table(
       design, "Effects on the paper's claims: " + fs::path(design.file).filename().string() + ", " +
-                  std::to_string(done.size()) + " of " + std::to_string(cells.size()) +
-                  " cells (second level minus first)");
+                  std::to_string(done.size()) + " of " + std::to_string(cells.size()) + " cells" +
+                  (part.empty() ? "" : " (" + part + ")") + ", second level minus first");
   for (const report::EffectRow& r : report::factorial_effects(factors, coded, values))
     add_row(t, r.term, r.interaction ? "interaction" : "main", r.aliases, r.effects);
   // A factor held at one level in these cells has no effect to estimate:

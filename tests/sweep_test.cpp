@@ -333,6 +333,12 @@ TEST(SweepTables, EffectsWaitForABalancedSetOfCellsAndNameWhatIsFixed) {
   std::vector<std::string> a_row = split_csv_line(half.substr(
       half.find("\na,") + 1, half.find('\n', half.find("\na,") + 1) - half.find("\na,") - 1));
   EXPECT_NEAR(std::stod(a_row[3 + column]), 0.4, 1e-12);
+  // One more cell beyond the half: not regular, so the finished half's
+  // effects stand, named in the figure's title.
+  fill(5);
+  ASSERT_TRUE(write_sweep_tables(dir.string(), d, cells).effects);
+  EXPECT_EQ(read_file_text(dir / "effects.csv"), half);
+  cells[5].reset();
   // The last half alone (c at its second level, d = ab) is regular too.
   for (int c = 0; c < 4; ++c) cells[c].reset();
   for (int c = 4; c < 7; ++c) fill(c);
