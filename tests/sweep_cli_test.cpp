@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "base/csv_table.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/test_files.hpp"
 
@@ -153,12 +154,7 @@ TEST(SweepCli, OneAtATimeCellsAreTheFactorialsCellsAndTheirDifferencesFromTheBas
   ASSERT_NE(at, std::string::npos) << effects;
   // Columns: term, kind, aliases, claims_met, C4, C5, c4_damage, ...
   const std::string line = effects.substr(at + 1, effects.find('\n', at + 1) - at - 1);
-  std::vector<std::string> cols;
-  for (std::size_t p = 0, q; p <= line.size(); p = q + 1) {
-    q = line.find(',', p);
-    if (q == std::string::npos) q = line.size();
-    cols.push_back(line.substr(p, q - p));
-  }
+  const std::vector<std::string> cols = micro3d::split_csv_line(line);
   ASSERT_GE(cols.size(), 7u);
   EXPECT_DOUBLE_EQ(std::stod(cols[6]), t25.at("figures").at("c4_damage").get<double>() -
                                            base.at("figures").at("c4_damage").get<double>());
