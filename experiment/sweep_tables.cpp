@@ -70,10 +70,9 @@ namespace {
 // report): the levels other than the first, the claims met, and each
 // measured claim's figures, "**met**" where its target is.
 std::string sweep_markdown(const SweepDesign& design,
-                           const std::vector<std::optional<report::PaperClaims>>& cells) {
+                           const std::vector<std::optional<report::PaperClaims>>& cells,
+                           int finished) {
   const auto measured = pipeline_claims(design.pipeline);
-  int finished = 0;
-  for (const auto& c : cells) finished += c.has_value();
   std::string md = "# " + fs::path(design.file).filename().string() + ": " +
                    std::to_string(finished) + " of " + std::to_string(cells.size()) + " cells\n\n" +
                    std::string(name_of(kDesignKindNames, design.kind)) + " plan, scale " +
@@ -138,16 +137,23 @@ void add_row(EffectsTable& t, const std::string& term, const std::string& kind,
   for (std::size_t k = 0; k < t.figure.columns.size(); ++k) t.figure.values.push_back(effects[k]);
 }
 
-bool regular_cells(const SweepDesign& design, const std::vector<int>& cells) {
-  if (cells.size() < 4) return false;
+// The cells' coded levels (-1, +1) of the given factors, a row per cell.
+std::vector<std::vector<int>> coded_rows(const SweepDesign& design, const std::vector<int>& cells,
+                                         const std::vector<int>& factors) {
   std::vector<std::vector<int>> rows;
   for (const int c : cells) {
     std::vector<int> row;
-    for (std::size_t f = 0; f < design.factors.size(); ++f)
-      row.push_back(coded_level(design, c, static_cast<int>(f)));
+    for (const int f : factors) row.push_back(coded_level(design, c, f));
     rows.push_back(std::move(row));
   }
-  return report::regular_fraction(rows);
+  return rows;
+}
+
+bool regular_cells(const SweepDesign& design, const std::vector<int>& cells) {
+  if (cells.size() < 4) return false;
+  std::vector<int> all(design.factors.size());
+  for (std::size_t f = 0; f < all.size(); ++f) all[f] = static_cast<int>(f);
+  return report::regular_fraction(coded_rows(design, cells, all));
 }
 
 // While a long sweep runs, its finished cells are rarely a regular part,
@@ -224,14 +230,9 @@ std::optional<EffectsTable> factorial_table(
   if (varying.empty()) return std::nullopt;
   std::vector<std::string> factors;
   for (const int f : varying) factors.push_back(design.factors[f].name);
-  std::vector<std::vector<int>> coded;
+  const std::vector<std::vector<int>> coded = coded_rows(design, done, varying);
   std::vector<std::vector<double>> values;
-  for (const int c : done) {
-    std::vector<int> row;
-    for (const int f : varying) row.push_back(coded_level(design, c, f));
-    coded.push_back(row);
-    values.push_back(sweep_responses(*cells[c]));
-  }
+  for (const int c : done) values.push_back(sweep_responses(*cells[c]));
   EffectsTable t = start_table(
       design, "Effects on the paper's claims: " + fs::path(design.file).filename().string() + ", " +
                   std::to_string(done.size()) + " of " + std::to_string(cells.size()) + " cells" +
@@ -298,7 +299,8 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
     csv += join(row, ",") + "\n";
   }
   write_file_atomically((fs::path(dir) / "sweep.csv").string(), csv);
-  write_file_atomically((fs::path(dir) / "sweep.md").string(), sweep_markdown(design, cells));
+  write_file_atomically((fs::path(dir) / "sweep.md").string(),
+                        sweep_markdown(design, cells, summary.finished));
 
   std::optional<EffectsTable> table = design.kind == DesignKind::kOneAtATime
                                           ? one_at_a_time_table(design, cells)
