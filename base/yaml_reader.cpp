@@ -9,10 +9,14 @@
 
 namespace micro3d {
 
-std::string where(const std::string& file, const YAML::Node& node) {
+std::string place_of(const std::string& file, const YAML::Node& node) {
   const YAML::Mark m = node.Mark();
-  if (m.is_null()) return file + ": ";
-  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
+  if (m.is_null()) return file;
+  return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+std::string where(const std::string& file, const YAML::Node& node) {
+  return place_of(file, node) + ": ";
 }
 
 std::string read_text_file(const std::string& path) {

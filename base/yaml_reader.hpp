@@ -57,7 +57,11 @@ class MapReader {
   mutable std::vector<std::string> used_;
 };
 
-// "FILE:LINE:COL: " for a node (line and column 1-based).
+// "FILE:LINE:COL" of a node (line and column 1-based), or "FILE" when the
+// node has no mark.
+std::string place_of(const std::string& file, const YAML::Node& node);
+
+// place_of(...) + ": ", the start of a message about the node.
 std::string where(const std::string& file, const YAML::Node& node);
 
 }  // namespace micro3d

@@ -37,7 +37,7 @@ std::vector<ConfigEdit> parse_edits(const std::string& file, MapReader edits) {
       edits.fail(config_file, "must name a file inside the configuration directory");
     MapReader keys = edits.map(config_file);
     for (const std::string& key : keys.keys()) {
-      ConfigEdit e{config_file, split_path(key), keys.node(key), where(file, keys.node(key))};
+      ConfigEdit e{config_file, split_path(key), keys.node(key), place_of(file, keys.node(key))};
       for (const std::string& part : e.path)
         if (part.empty()) keys.fail(key, "is not a key path (keys separated by single dots)");
       out.push_back(std::move(e));

@@ -181,6 +181,56 @@ TEST(SweepConfig, EditsSetAddAndRemoveKeysAndNameTheirPlaceWhenWrong) {
             "d.yaml:7:9: scenarios.yaml has no key 'scenarios.s.groups.4'");
   EXPECT_EQ(error(edit("world.yaml", {"world", "nothing"}, "~")),
             "d.yaml:7:9: world.yaml has no key 'world.nothing'");
+
+  // The same message from a design file's own edit: its line and column,
+  // one separator.
+  const SweepDesign d = parse_sweep_design(
+      "d.yaml",
+      "sweep: {experiment: paper, scale: quick}\nfactors:\n"
+      "  a:\n    levels:\n      low:\n      high:\n        world.yaml: {wrold.dt: 0.2}\n"
+      "design: {kind: full}\n");
+  try {
+    cell_config(d, 1, tiny_files());
+    ADD_FAILURE() << "an edit of a missing key was applied";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "d.yaml:7:32: world.yaml has no key 'wrold'");
+  }
+}
+
+// Every shipped design's every cell, under its own plan and one factor at a
+// time, applies to the shipped configuration: each edit's file and the keys
+// above its last exist (a path that names nothing there is refused, so this
+// fails on a design that a rename of a file or section broke; a misspelt
+// last key is added, and the loaders refuse it as an unknown key).
+TEST(SweepConfig, EveryShippedDesignsCellsApplyToTheShippedConfiguration) {
+  const ConfigFiles base = read_config_files(MICRO3D_TEST_CONFIG_DIR);
+  int designs = 0;
+  for (const auto& entry : fs::directory_iterator(MICRO3D_TEST_CONFIG_DIR "/sweeps")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++designs;
+    for (const bool one_at_a_time : {false, true}) {
+      SweepDesign d = load_sweep_design(entry.path().string());
+      if (one_at_a_time) replan_sweep_design(d, DesignKind::kOneAtATime);
+      for (std::size_t c = 0; c < d.cells.size(); ++c) {
+        SCOPED_TRACE(entry.path().filename().string() + " cell " + std::to_string(c + 1));
+        EXPECT_NO_THROW(cell_config(d, static_cast<int>(c), base));
+      }
+    }
+  }
+  EXPECT_GE(designs, 3);
+  // The replicates' cells are other draws and nothing else.
+  const SweepDesign r = load_sweep_design(MICRO3D_TEST_CONFIG_DIR "/sweeps/replicates.yaml");
+  ASSERT_EQ(r.cells.size(), 4u);
+  EXPECT_TRUE(first_difference(cell_config(r, 0, base), base).empty());
+  const ConfigFiles second = cell_config(r, 1, base);
+  EXPECT_EQ(YAML::Load(second.at("experiments/paper.yaml"))["paper"]["statistics_seed"].as<int>(),
+            2027);
+  EXPECT_EQ(YAML::Load(second.at("experiments/paper-vultures.yaml"))["experiment"]["placement_seed"]
+                .as<int>(),
+            2);
+  int changed = 0;
+  for (const auto& [path, text] : second) changed += text != base.at(path);
+  EXPECT_EQ(changed, 3);  // paper.yaml and the two experiments' maps
 }
 
 TEST(SweepConfig, TwoFactorsSettingOneKeyAreRefused) {
