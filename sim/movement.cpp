@@ -279,6 +279,29 @@ V chosen_speed_lanes(V law, const double* given_all, const MotionTable& lim, int
   return given == given ? lanes::clamp(given, V{}, lanes::load_as<V>(&lim.max_speed[i])) : law;
 }
 
+// rotate_toward on V's lanes: heading h rotated toward u by the angle of
+// (cos_angle, sin_angle), as (tx, ty, tz), with the scalar code's operations
+// lane by lane (both branches computed, then selected).
+template <typename V>
+inline void rotate_toward_lanes(V hx, V hy, V hz, V ux, V uy, V uz, V cos_theta, V cos_angle,
+                                V sin_angle, V& tx, V& ty, V& tz) {
+  const V one = lanes::splat_as<V>(1.0), zero{}, tiny = lanes::splat_as<V>(1e-20);
+  V px = ux - cos_theta * hx, py = uy - cos_theta * hy, pz = uz - cos_theta * hz;
+  V pn2 = px * px + py * py + pz * pz;
+  const auto reversed = pn2 < tiny;
+  px = reversed ? -hy : px, py = reversed ? hx : py, pz = reversed ? zero : pz;
+  pn2 = reversed ? px * px + py * py : pn2;
+  const auto vertical = reversed & (pn2 < tiny);
+  px = vertical ? one : px, py = vertical ? zero : py, pz = vertical ? zero : pz;
+  pn2 = vertical ? one : pn2;
+  const V pinv = one / lanes::sqrt(pn2);
+  tx = cos_angle * hx + sin_angle * px * pinv;
+  ty = cos_angle * hy + sin_angle * py * pinv;
+  tz = cos_angle * hz + sin_angle * pz * pinv;
+  const V hinv = one / lanes::sqrt(tx * tx + ty * ty + tz * tz);
+  tx *= hinv, ty *= hinv, tz *= hinv;
+}
+
 // steer_paper on V's lanes (Lanes or Wide) for units i, i + 1, ...: each
 // branch is computed for every lane, then selected, with the scalar code's
 // operations lane by lane, so the same bits at either width.
@@ -292,7 +315,7 @@ void steer_paper_lanes(SkirmishState& s, const MotionTable& lim, const double* f
   using lanes::splat_as;
   using lanes::store;
   constexpr int kWidth = static_cast<int>(sizeof(V) / sizeof(double));
-  const V one = splat_as<V>(1.0), zero{}, tiny = splat_as<V>(1e-20);
+  const V one = splat_as<V>(1.0), zero{};
   const V inf = splat_as<V>(std::numeric_limits<double>::infinity());
   const V dt = splat_as<V>(world.dt);
   V alive_lanes{};
@@ -308,20 +331,8 @@ void steer_paper_lanes(SkirmishState& s, const MotionTable& lim, const double* f
   const V cos_theta = clamp(hx0 * ux + hy0 * uy + hz0 * uz, -one, one);
   V desired = steering ? load_as<V>(&lim.max_speed[i]) * (one + cos_theta) * 0.5 : zero;
   if constexpr (kGiven) desired = chosen_speed_lanes(desired, given_all, lim, i);
-  V px = ux - cos_theta * hx0, py = uy - cos_theta * hy0, pz = uz - cos_theta * hz0;
-  V pn2 = px * px + py * py + pz * pz;
-  const auto reversed = pn2 < tiny;
-  px = reversed ? -hy0 : px, py = reversed ? hx0 : py, pz = reversed ? zero : pz;
-  pn2 = reversed ? px * px + py * py : pn2;
-  const auto vertical = reversed & (pn2 < tiny);
-  px = vertical ? one : px, py = vertical ? zero : py, pz = vertical ? zero : pz;
-  pn2 = vertical ? one : pn2;
-  const V pinv = one / lanes::sqrt(pn2);
-  V tx = cos_turn * hx0 + sin_turn * px * pinv;
-  V ty = cos_turn * hy0 + sin_turn * py * pinv;
-  V tz = cos_turn * hz0 + sin_turn * pz * pinv;
-  const V hinv = one / lanes::sqrt(tx * tx + ty * ty + tz * tz);
-  tx *= hinv, ty *= hinv, tz *= hinv;
+  V tx, ty, tz;
+  rotate_toward_lanes(hx0, hy0, hz0, ux, uy, uz, cos_theta, cos_turn, sin_turn, tx, ty, tz);
   const auto aligned = cos_theta >= cos_turn;
   const V hx = steering ? (aligned ? ux : tx) : hx0;
   const V hy = steering ? (aligned ? uy : ty) : hy0;
@@ -378,7 +389,7 @@ void steer_general_lanes(SkirmishState& s, const MotionTable& lim, const double*
   using lanes::splat_as;
   using lanes::store;
   constexpr int kWidth = static_cast<int>(sizeof(V) / sizeof(double));
-  const V one = splat_as<V>(1.0), zero{}, tiny = splat_as<V>(1e-20);
+  const V one = splat_as<V>(1.0), zero{};
   const V inf = splat_as<V>(std::numeric_limits<double>::infinity());
   const V dt = splat_as<V>(world.dt);
   V alive_lanes{};
@@ -458,21 +469,8 @@ void steer_general_lanes(SkirmishState& s, const MotionTable& lim, const double*
     cos_angle = load_as<V>(&lim.cos_rate_angle[i]);
     sin_angle = load_as<V>(&lim.sin_rate_angle[i]);
   }
-  // rotate_toward by the rate angle, as in steer_paper_lanes.
-  V px = ux - cos_theta * hx1, py = uy - cos_theta * hy1, pz = uz - cos_theta * hz1;
-  V pn2 = px * px + py * py + pz * pz;
-  const auto reversed = pn2 < tiny;
-  px = reversed ? -hy1 : px, py = reversed ? hx1 : py, pz = reversed ? zero : pz;
-  pn2 = reversed ? px * px + py * py : pn2;
-  const auto vertical = reversed & (pn2 < tiny);
-  px = vertical ? one : px, py = vertical ? zero : py, pz = vertical ? zero : pz;
-  pn2 = vertical ? one : pn2;
-  const V pinv = one / lanes::sqrt(pn2);
-  V tx = cos_angle * hx1 + sin_angle * px * pinv;
-  V ty = cos_angle * hy1 + sin_angle * py * pinv;
-  V tz = cos_angle * hz1 + sin_angle * pz * pinv;
-  const V hinv = one / lanes::sqrt(tx * tx + ty * ty + tz * tz);
-  tx *= hinv, ty *= hinv, tz *= hinv;
+  V tx, ty, tz;
+  rotate_toward_lanes(hx1, hy1, hz1, ux, uy, uz, cos_theta, cos_angle, sin_angle, tx, ty, tz);
   const V hx = turning ? (snap ? ux : (rotating ? tx : hx1)) : hx1;
   const V hy = turning ? (snap ? uy : (rotating ? ty : hy1)) : hy1;
   const V hz = turning ? (snap ? uz : (rotating ? tz : hz1)) : hz1;
