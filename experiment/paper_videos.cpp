@@ -73,12 +73,19 @@ Stage figure_stage(const PaperContext& c, const std::string& replay, const std::
 
 // The reel shows what the member videos show, one after another (every
 // replay of index.json would make a reel several times as long): it writes
-// replays/reel.json, then renders it.
-Stage reel_stage(const PaperContext& c, double speed, const std::vector<std::string>& shown) {
+// replays/reel.json, then joins the member videos themselves between its
+// cards (`micro3d-render reel --clips`: their frames are not drawn and
+// encoded a second time).
+Stage reel_stage(const PaperContext& c, double speed, const std::vector<std::string>& shown,
+                 const std::vector<std::string>& videos) {
   const fs::path index = c.out / "replays" / "reel.json", output = c.out / "videos" / "reel.mp4";
   Stage s{StageKind::kVideo, "video reel.mp4", {}, {index, output}, {}};
   for (const auto& file : shown) s.inputs.push_back(c.out / "replays" / file);
-  const RenderJob r{"reel", {index.string()}, output.string()};
+  RenderJob r{"reel", {index.string()}, output.string()};
+  for (const auto& video : videos) {
+    s.inputs.push_back(c.out / "videos" / video);
+    r.clips.push_back(s.inputs.back().string());
+  }
   s.work = [&c, speed, shown, r](StageWork& work) {
     replay::write_replay_index(r.inputs.front(), combined_index(c, shown));
     render(c, speed, r, std::to_string(shown.size()) + " replays of replays/reel.json");
@@ -102,10 +109,11 @@ std::vector<Stage> video_stages(const PaperContext& c) {
       replay::ReplayReader((replays / groups.front().front().file).string()).metadata();
   const double speed = video_speed(meta.tick_limit * meta.dt);
   std::vector<Stage> stages;
-  std::vector<std::string> shown;
+  std::vector<std::string> shown, videos;
   for (std::size_t g = 0; g < groups.size(); ++g)
     for (const VideoChoice& v : member_videos(replay_groups()[g], groups[g])) {
       shown.push_back(v.replay);
+      videos.push_back(v.video);
       stages.push_back(render_stage(c, speed, "video", {v.replay}, v.video, v.what));
       stages.push_back(figure_stage(c, v.replay, v.figure));
     }
@@ -117,7 +125,7 @@ std::vector<Stage> video_stages(const PaperContext& c) {
                                       " members of P_last on " + compare.scenario_label));
   else
     c.say("no compare-plast.mp4: P_last has a single member");
-  stages.push_back(reel_stage(c, speed, shown));
+  stages.push_back(reel_stage(c, speed, shown, videos));
   return stages;
 }
 

@@ -98,6 +98,10 @@ std::vector<std::string> render_command(const std::string& renderer, const Rende
   std::snprintf(s, sizeof s, "%g", speed);
   args.insert(args.end(), {"--speed", s});
   if (!size.empty()) args.insert(args.end(), {"--size", size});
+  if (!job.clips.empty()) {
+    args.push_back("--clips");
+    args.insert(args.end(), job.clips.begin(), job.clips.end());
+  }
   return args;
 }
 

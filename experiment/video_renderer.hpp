@@ -19,14 +19,16 @@ std::string find_renderer(const std::string& given, const std::string& self_dir 
 void check_video_size(const std::string& size);
 
 // One job of micro3d-render ("video", "compare" or "reel") of `inputs`
-// into `output`.
+// into `output`; a reel may be joined from its replays' rendered `clips`.
 struct RenderJob {
   std::string job;
   std::vector<std::string> inputs;
   std::string output;
+  std::vector<std::string> clips = {};
 };
 
-// The command line: RENDERER JOB INPUTS -o OUTPUT --quiet --speed S [--size WxH].
+// The command line: RENDERER JOB INPUTS -o OUTPUT --quiet --speed S [--size WxH]
+// [--clips CLIPS...].
 std::vector<std::string> render_command(const std::string& renderer, const RenderJob& job,
                                         double speed, const std::string& size);
 

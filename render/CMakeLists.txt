@@ -10,7 +10,7 @@ pkg_check_modules(LIBAVFILTER REQUIRED IMPORTED_TARGET libavfilter)
 # Frame sinks: MP4, WebM, WebP, GIF (libavcodec; GIF's palette by libavfilter's
 # palettegen and paletteuse), PNG (cairo), raw; the encoding thread.
 add_library(micro3d_render_output STATIC gif_sink.cpp libav_encoder.cpp
-  png_sinks.cpp raw_sink.cpp threaded_sink.cpp video_format.cpp video_sinks.cpp)
+  png_sinks.cpp raw_sink.cpp threaded_sink.cpp video_concat.cpp video_format.cpp video_sinks.cpp)
 target_include_directories(micro3d_render_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(micro3d_render_output PUBLIC micro3d_base PkgConfig::CAIRO Threads::Threads
                       PRIVATE PkgConfig::LIBAV PkgConfig::LIBAVFILTER)

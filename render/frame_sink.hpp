@@ -40,6 +40,15 @@ struct VideoSettings {
 // the codec fails.
 std::unique_ptr<FrameSink> make_video_sink(const std::string& path, const VideoSettings& settings);
 
+// The videos `parts`, each written whole by make_video_sink with the same
+// settings, as one video at `path` (.mp4 or .webm, their format): their
+// packets copied one part after another, nothing encoded again
+// (render/video_concat.hpp). Throws BadInput for another format, or a part
+// that cannot be read or differs from the first in its stream.
+// `names[k]`, when given, is what a message calls part k.
+void join_videos(const std::vector<std::string>& parts, const std::string& path,
+                 const std::vector<std::string>& names = {});
+
 // H.264 (libx264) in MP4: yuv420p, BT.709 (limited range), +faststart.
 // Throws BadInput if `path` cannot be created, RenderFailure if the codec fails.
 // Whatever `path`'s name.

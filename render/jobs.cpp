@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <system_error>
+
+#include <unistd.h>
 
 #include "render/camera_log.hpp"
 #include "render/compositor.hpp"
@@ -322,17 +325,36 @@ Reel read_reel(const std::string& index_arg, const RenderStyle& style) {
   return reel;
 }
 
+// The closing card's second line: the back-end that really drew the frames
+// (OSMesa or EGL), and the encoding of the file being written (none for raw
+// or PNG frames).
+std::string made_with(const GlContext& gl, const OutputOptions& o) {
+  const std::string backend = std::string(gl.backend()) == "egl" ? "EGL" : "OSMesa";
+  std::string made = "rendered off-screen with " + backend;
+  if (!o.out.empty() && o.frame_time < 0 && o.png_frames.empty() && o.raw.empty())
+    made += ", encoded as " + encoding_of(video_format_of(o.out));
+  return made;
+}
+
+const std::vector<std::string> kClosingTitle = {
+    "after Louis and Liu, \"Multi-objective evolution for 3D RTS Micro\""};
+
 // Title card, each caption and clip, closing card: 2.5 s for each of the
 // two cards, 2 s for each caption.
+int title_frames(const RenderStyle& style) {
+  return static_cast<int>(std::lround(2.5 * style.fps));
+}
+int caption_frames(const RenderStyle& style) {
+  return 2 * style.fps;
+}
+
 void play_reel(const Reel& reel, const RenderStyle& style, const OutputOptions& o) {
   auto sink = open_sink(o, style);
   CameraLog log(o.camera_log);
   auto gl = open_gl(o);
   Compositor compositor(*gl, style, *reel.clips.front());
-  const int title_frames = static_cast<int>(std::lround(2.5 * style.fps));
-  const int caption_frames = 2 * style.fps;
-  int total = 2 * title_frames;
-  for (const auto& c : reel.clips) total += caption_frames + c->total();
+  int total = 2 * title_frames(style);
+  for (const auto& c : reel.clips) total += caption_frames(style) + c->total();
   Image image;
   Progress progress("reel", total, !o.quiet);
   int done = 0;
@@ -343,37 +365,113 @@ void play_reel(const Reel& reel, const RenderStyle& style, const OutputOptions& 
     }
   };
   compositor.card(reel.title.title, reel.title.lines, image);
-  emit(title_frames);
+  emit(title_frames(style));
   const Viewport full{0, 0, style.width, style.height};
   for (std::size_t c = 0; c < reel.clips.size(); ++c) {
     compositor.card(reel.captions[c].title, reel.captions[c].lines, image);
-    emit(caption_frames);
+    emit(caption_frames(style));
     for (int j = 0; j < reel.clips[c]->total(); ++j) {
       compositor.render({{reel.clips[c].get(), j, full, Label::kHud}}, image);
       log.add(static_cast<int>(c), done, *reel.clips[c], j, full, style);
       emit(1);
     }
   }
-  // The back-end that really drew the frames (OSMesa or EGL), and the
-  // encoding of the file being written (none for raw or PNG frames).
-  const std::string backend = std::string(gl->backend()) == "egl" ? "EGL" : "OSMesa";
-  std::string made = "rendered off-screen with " + backend;
-  if (!o.out.empty() && o.frame_time < 0 && o.png_frames.empty() && o.raw.empty())
-    made += ", encoded as " + encoding_of(video_format_of(o.out));
-  compositor.card("micro3d",
-                  {"after Louis and Liu, \"Multi-objective evolution for 3D RTS Micro\"", made},
-                  image);
-  emit(title_frames);
+  std::vector<std::string> closing = kClosingTitle;
+  closing.push_back(made_with(*gl, o));
+  compositor.card("micro3d", closing, image);
+  emit(title_frames(style));
   sink->finish();
   log.finish();
   progress.finish();
 }
 
+// The cards' videos while a reel is joined: beside the reel, named as
+// AtomicFile names its temporaries, and removed however the join ends.
+class CardFiles {
+ public:
+  explicit CardFiles(const std::string& out) : stem_(out + ".tmp." + std::to_string(::getpid())) {}
+  ~CardFiles() {
+    std::error_code ignored;
+    for (const std::string& f : files_) fs::remove(f, ignored);
+  }
+  CardFiles(const CardFiles&) = delete;
+  CardFiles& operator=(const CardFiles&) = delete;
+  std::string add(const std::string& extension) {
+    files_.push_back(stem_ + ".card-" + std::to_string(files_.size()) + extension);
+    return files_.back();
+  }
+
+ private:
+  std::string stem_;
+  std::vector<std::string> files_;
+};
+
+// The same reel from its replays' clips, already rendered (`micro3d-render
+// video` of each replay, in the index's order, with this style): only the
+// cards are drawn and encoded, each into a video of its own, and the reel
+// is the cards' and the clips' packets one after another (join_videos).
+void join_reel(const Reel& reel, const std::vector<std::string>& clips, const RenderStyle& style,
+               const OutputOptions& o) {
+  if (o.out.empty() || !o.png_frames.empty() || !o.raw.empty() || !o.camera_log.empty())
+    throw BadInput("--clips joins them into -o FILE (.mp4 or .webm), with no other output");
+  if (clips.size() != reel.clips.size())
+    throw BadInput("--clips: " + std::to_string(clips.size()) + " clips for the index's " +
+                   std::to_string(reel.clips.size()) + " replays");
+  const VideoFormat format = video_format_of(o.out);
+  if (format != VideoFormat::kMp4 && format != VideoFormat::kWebm)
+    throw BadInput(o.out + ": --clips joins clips into .mp4 or .webm only");
+  for (const std::string& clip : clips)
+    if (video_format_of(clip) != format)
+      throw BadInput(clip + ": a clip of another format than " + o.out + "'s");
+  auto gl = open_gl(o);
+  Compositor compositor(*gl, style, *reel.clips.front());
+  CardFiles cards(o.out);
+  const std::string extension = fs::path(o.out).extension().string();
+  Image image;
+  Progress progress("reel", static_cast<int>(2 * reel.clips.size() + 2), !o.quiet);
+  int done = 0;
+  std::vector<std::string> parts, names;
+  // The cards are encoded with this style's settings: what a clip of other
+  // settings is told it differs from.
+  const std::string settings = std::to_string(style.width) + "x" + std::to_string(style.height) +
+                               " at " + std::to_string(style.fps) + " fps";
+  auto card = [&](const std::string& title, const std::vector<std::string>& lines, int frames,
+                  const std::string& name) {
+    OutputOptions one = o;
+    one.out = cards.add(extension);
+    auto sink = open_sink(one, style);
+    compositor.card(title, lines, image);
+    for (int k = 0; k < frames; ++k) sink->consume(image);
+    sink->finish();
+    progress.update(++done);
+    parts.push_back(one.out);
+    names.push_back("the reel's " + name + " (this style's " + settings + ")");
+  };
+  card(reel.title.title, reel.title.lines, title_frames(style), "title card");
+  for (std::size_t c = 0; c < clips.size(); ++c) {
+    card(reel.captions[c].title, reel.captions[c].lines, caption_frames(style),
+         "caption card " + std::to_string(c + 1));
+    parts.push_back(clips[c]);
+    names.push_back(clips[c]);
+    progress.update(++done);
+  }
+  std::vector<std::string> closing = kClosingTitle;
+  closing.push_back(made_with(*gl, o));
+  card("micro3d", closing, title_frames(style), "closing card");
+  join_videos(parts, o.out, names);
+  progress.finish();
+}
+
 }  // namespace
 
-void run_reel(const std::string& index, const RenderStyle& style, const OutputOptions& o) {
+void run_reel(const std::string& index, const RenderStyle& style, const OutputOptions& o,
+              const std::vector<std::string>& clips) {
   if (o.frame_time >= 0) throw BadInput("--frame is for video and compare");
-  play_reel(read_reel(index, style), style, o);
+  if (clips.empty()) {
+    play_reel(read_reel(index, style), style, o);
+  } else {
+    join_reel(read_reel(index, style), clips, style, o);
+  }
 }
 
 }  // namespace micro3d::render

@@ -30,8 +30,12 @@ void run_overlay(const std::string& first, const std::string& second, const Rend
                  const OutputOptions& o);
 // `index`: an index.json (replays/replay_index.hpp) as `micro3d record` and
 // `micro3d experiment paper` write it, or the folder holding it; each
-// caption from the replay itself.
-void run_reel(const std::string& index, const RenderStyle& style, const OutputOptions& out);
+// caption from the replay itself. With `clips` (each replay's video, in the
+// index's order, rendered with the same style and format), only the cards
+// are drawn and the reel is joined from them and the clips' packets; its
+// clips are then exactly those files.
+void run_reel(const std::string& index, const RenderStyle& style, const OutputOptions& out,
+              const std::vector<std::string>& clips = {});
 
 // The reel's title card lines, from its replays (metas[k] of index entry
 // k): front members or plain skirmishes, how many, and whom the members

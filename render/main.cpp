@@ -149,6 +149,12 @@ int main(int argc, char** argv) {
       app.add_subcommand("reel", "A title card, each replay with a caption card, a closing card");
   reel->add_option("INDEX", index, "index.json of micro3d record, or its folder")->required();
   add_common(*reel, reel_opt, false);
+  std::vector<std::string> reel_clips;
+  reel->add_option("--clips", reel_clips,
+                   "Each replay's video, already rendered with the same style and format (.mp4 "
+                   "or .webm), in the index's order: only the cards are drawn, and the reel is "
+                   "joined from their packets and the clips' (nothing encoded twice)")
+      ->expected(1, -1);
 
   std::string paths_replay, paths_out, paths_style = MICRO3D_RENDER_STYLE;
   CLI::App* paths = app.add_subcommand(
@@ -172,7 +178,7 @@ int main(int argc, char** argv) {
     } else if (compare->parsed()) {
       run_compare(replays, resolve(compare_opt), compare_opt.out);
     }
-    if (reel->parsed()) run_reel(index, resolve(reel_opt), reel_opt.out);
+    if (reel->parsed()) run_reel(index, resolve(reel_opt), reel_opt.out, reel_clips);
     if (paths->parsed()) run_paths(paths_replay, load_style(paths_style), paths_out);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -20,6 +20,7 @@ extern "C" {
 #include "render/libav_encoder.hpp"
 #include "render/libav_handles.hpp"
 #include "render/render_error.hpp"
+#include "render/video_concat.hpp"
 #include "render/video_format.hpp"
 
 namespace micro3d::render {
@@ -178,6 +179,19 @@ std::unique_ptr<FrameSink> make_video_sink(const std::string& path, const VideoS
   check_size(path, settings);
   if (format == VideoFormat::kGif) return make_gif_sink(path, settings);
   return std::make_unique<EncodedSink>(path, format, settings);
+}
+
+void join_videos(const std::vector<std::string>& parts, const std::string& path,
+                 const std::vector<std::string>& names) {
+  const VideoFormat format = video_format_of(path);
+  if (format != VideoFormat::kMp4 && format != VideoFormat::kWebm)
+    throw BadInput(path + ": clips are joined into .mp4 or .webm only");
+  quiet_libav();
+  const EncoderSpec spec = spec_of(format, VideoSettings{});  // its container, not its encoder
+  std::vector<VideoPart> named;
+  for (std::size_t k = 0; k < parts.size(); ++k)
+    named.push_back({parts[k], k < names.size() ? names[k] : ""});
+  concat_videos(named, path, {spec.muxer, spec.extension, spec.muxer_options});
 }
 
 }  // namespace micro3d::render

@@ -293,6 +293,71 @@ TEST(Render, CompareLastsAsLongAsTheLongestAndReelAddsItsCards) {
   fs::remove_all(dir);
 }
 
+// `reel --clips`: the reel joined from its replays' rendered clips has the
+// drawn reel's frames, and its clip segments decode to the clips' own
+// frames (their packets, copied); clips that cannot be joined are refused.
+TEST(Render, AReelJoinedFromItsClipsHoldsTheClipsFramesBetweenItsCards) {
+  const std::string a = write_tiny("join_a.m3r", 2), b = write_tiny("join_b.m3r", 4);
+  const std::string common = " --size 320x180 --fps 10 --speed 4 --preset ultrafast --quiet";
+  const std::string dir = temp_path("join");
+  fs::create_directories(dir);
+  fs::copy_file(a, dir + "/a.m3r", fs::copy_options::overwrite_existing);
+  fs::copy_file(b, dir + "/b.m3r", fs::copy_options::overwrite_existing);
+  replay::write_replay_index(dir + "/index.json",
+                             {"test", {{"a.m3r", 0, "tiny"}, {"b.m3r", 1, "tiny"}}});
+  const std::string clip_a = temp_path("join_a.mp4"), clip_b = temp_path("join_b.mp4");
+  ASSERT_EQ(render("video " + dir + "/a.m3r -o " + clip_a + common).code, 0);
+  ASSERT_EQ(render("video " + dir + "/b.m3r -o " + clip_b + common).code, 0);
+  const std::string joined = temp_path("joined.mp4");
+  const CommandResult r =
+      render("reel " + dir + " -o " + joined + common + " --clips " + clip_a + " " + clip_b);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const long frames_a = probe_video(clip_a).frames, frames_b = probe_video(clip_b).frames;
+  EXPECT_EQ(frames_a, 6 + 15);
+  EXPECT_EQ(frames_b, 11 + 15);
+  const VideoInfo info = probe_video(joined);
+  EXPECT_EQ(info.frames, 25 + 20 + frames_a + 20 + frames_b + 25);  // the drawn reel's count
+  EXPECT_NEAR(info.duration, info.frames / 10.0, 1e-6);
+  EXPECT_TRUE(info.moov_before_mdat);
+  auto same_frame = [](const std::string& x, int i, const std::string& y, int j) {
+    int w1 = 0, h1 = 0, w2 = 0, h2 = 0;
+    std::vector<std::uint8_t> f1, f2;
+    return decode_frame_rgb(x, i, w1, h1, f1) && decode_frame_rgb(y, j, w2, h2, f2) && f1 == f2;
+  };
+  const int start_a = 25 + 20, start_b = start_a + static_cast<int>(frames_a) + 20;
+  for (int k = 0; k < frames_a; k += 5)
+    EXPECT_TRUE(same_frame(joined, start_a + k, clip_a, k)) << "clip a, frame " << k;
+  for (int k = 0; k < frames_b; k += 5)
+    EXPECT_TRUE(same_frame(joined, start_b + k, clip_b, k)) << "clip b, frame " << k;
+  EXPECT_TRUE(same_frame(joined, start_b + frames_b - 1, clip_b, frames_b - 1));
+  EXPECT_FALSE(same_frame(joined, start_a - 1, clip_a, 0));  // a caption card before it
+
+  auto bad = [&](const std::string& args, const std::string& part) {
+    fs::remove(joined);
+    const CommandResult e = render(args);
+    EXPECT_EQ(e.code, 2) << args << "\n" << e.err;
+    EXPECT_EQ(test::lines(e.err), 1) << e.err;
+    EXPECT_NE(e.err.find(part), std::string::npos) << e.err;
+    EXPECT_FALSE(fs::exists(joined)) << args;
+  };
+  bad("reel " + dir + " -o " + joined + common + " --clips " + clip_a, "1 clips for the index's 2");
+  const std::string big = temp_path("join_big.mp4");
+  ASSERT_EQ(render("video " + dir + "/b.m3r -o " + big +
+                   " --size 480x270 --fps 10 --speed 4 --preset ultrafast --quiet")
+                .code,
+            0);
+  bad("reel " + dir + " -o " + joined + common + " --clips " + clip_a + " " + big,
+      big +
+          ": cannot follow the reel's title card (this style's 320x180 at 10 fps) in one "
+          "video: its frame size (480x270 against 320x180) differs");
+  bad("reel " + dir + " --raw -" + common + " --clips " + clip_a + " " + clip_b, "--clips");
+  // No card video left beside the output, whether the join worked or not.
+  for (const auto& e : fs::directory_iterator(fs::path(joined).parent_path()))
+    EXPECT_EQ(e.path().filename().string().find("joined.mp4.tmp"), std::string::npos) << e.path();
+  for (const auto& f : {a, b, clip_a, clip_b, big, joined}) fs::remove(f);
+  fs::remove_all(dir);
+}
+
 // Both sides 3 FVulture + 10 FZealot: each side's vultures in a row at
 // altitude 300 and its zealots in a 5 x 2 block at 150, the two sides
 // closing from x = 600 and x = 1400 at 10 units/s; the player's first
