@@ -57,10 +57,15 @@ void run_coevolution_experiment(const CoevolutionExperimentOptions& o) {
   log.run_all(progress_stages(c));
   log.run(robustness_stage(c));
   log.run_all(coevolution_replay_stages(c));
-  if (!o.no_videos) log.run_all(coevolution_video_stages(c));
+  const GalleryStageOptions gallery{c.out, o.render, o.video_size, o.no_videos,
+                                    [&c](const std::string& line) { c.say(line); }};
+  if (!o.no_videos) {
+    // The arms-race clips first: the arms-race reel is joined from them.
+    log.run_all(gallery_clip_stages(gallery));
+    log.run_all(coevolution_video_stages(c));
+  }
   log.run(coevolution_report_stage(c, start));
-  log.run_all(gallery_stages({c.out, o.render, o.video_size, o.no_videos,
-                              [&c](const std::string& line) { c.say(line); }}));
+  log.run_all(gallery_stages(gallery));
   log.say_table([&c](const std::string& line) { c.say(line); });
 }
 

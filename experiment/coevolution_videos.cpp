@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "base/input_error.hpp"
+#include "experiment/gallery_videos.hpp"
 #include "experiment/paper_videos.hpp"
 #include "experiment/stage_experiment.hpp"
 #include "experiment/stage_fronts.hpp"
@@ -271,8 +272,12 @@ std::vector<Stage> coevolution_video_stages(const CoevolutionContext& c) {
   const fs::path arms = c.out / "replays" / "arms-race", fin = c.out / "replays" / "final";
   const std::vector<std::string> final_files = indexed_files(fin);
   const double speed = speed_of(final_files.front());
-  const RenderJob reel{
+  // Joined from the gallery's arms-race clips, rendered before these stages
+  // (experiment/gallery_stage.hpp): the reel's clips are those videos.
+  RenderJob reel{
       "reel", {(arms / "index.json").string()}, (c.out / "videos" / "arms-race.mp4").string()};
+  for (const auto& r : replay::read_replay_index((arms / "index.json").string()).replays)
+    reel.clips.push_back((c.out / arms_race_clip("arms-race/" + r.file)).string());
   const RenderJob compare{"compare", final_files,
                           (c.out / "videos" / "compare-final.mp4").string()};
   const fs::path mixed = c.out / "replays" / "mixed-final";
@@ -283,6 +288,7 @@ std::vector<Stage> coevolution_video_stages(const CoevolutionContext& c) {
   Stage reel_stage{
       StageKind::kVideo, "video arms-race.mp4", {arms / "index.json"}, {reel.output}, {}};
   for (const std::string& f : indexed_files(arms)) reel_stage.inputs.push_back(f);
+  for (const std::string& clip : reel.clips) reel_stage.inputs.push_back(clip);
   reel_stage.work = [&c, reel, speed](StageWork& work) { render(c, reel, speed, work); };
   Stage compare_stage{
       StageKind::kVideo, "video compare-final.mp4", {fin / "index.json"}, {compare.output}, {}};

@@ -37,9 +37,11 @@ Stage page_stage(const GalleryStageOptions& o) {
   return s;
 }
 
+}  // namespace
+
 // One micro3d-render video per arms-race replay, at the experiment's speed
 // rule and size, and its path figure.
-std::vector<Stage> clip_stages(const GalleryStageOptions& o) {
+std::vector<Stage> gallery_clip_stages(const GalleryStageOptions& o) {
   std::vector<Stage> stages;
   const fs::path index = o.dir / "replays" / "arms-race" / "index.json";
   if (o.no_videos || !fs::exists(index)) return stages;
@@ -73,8 +75,6 @@ std::vector<Stage> clip_stages(const GalleryStageOptions& o) {
   return stages;
 }
 
-}  // namespace
-
 fs::path write_gallery(const fs::path& dir) {
   GalleryOptions g;
   g.dir = dir;
@@ -89,7 +89,7 @@ fs::path write_gallery(const fs::path& dir) {
 std::vector<Stage> gallery_stages(const GalleryStageOptions& o) {
   // The page's inputs are the files present now: a clip rendered by this
   // invocation is not among them, but the page is then new anyway.
-  std::vector<Stage> stages = clip_stages(o);
+  std::vector<Stage> stages = gallery_clip_stages(o);
   stages.push_back(page_stage(o));
   return stages;
 }

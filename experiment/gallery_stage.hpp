@@ -30,4 +30,9 @@ struct GalleryStageOptions {
 // replay indexes.
 std::vector<Stage> gallery_stages(const GalleryStageOptions& options);
 
+// The clips' stages alone: the co-evolution experiment runs them before its
+// arms-race reel, which is joined from these clips (gallery_stages then
+// finds them done).
+std::vector<Stage> gallery_clip_stages(const GalleryStageOptions& options);
+
 }  // namespace micro3d

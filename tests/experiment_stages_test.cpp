@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -191,6 +193,26 @@ TEST_F(QuickExperiment, VideosShowEachMembersLiveliestReplay) {
   EXPECT_TRUE(fs::exists(d() / "videos" / "compare-plast.mp4"));
   EXPECT_EQ(replay::read_replay_index((d() / "replays" / "reel.json").string()).replays.size(),
             members());
+  // The reel is joined from the member videos (micro3d-render reel --clips):
+  // their encoded frames lie in its media data byte for byte. Eight slices
+  // of each video's frames, from its first on, are found in the reel (a
+  // reel drawn and encoded again, as before, holds at most three of them).
+  auto bytes = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string reel = bytes(d() / "videos" / "reel.mp4");
+  for (const auto& [key, chosen] : best) {
+    const std::string clip = bytes(d() / "videos" / (key + "-" + chosen.second + ".mp4"));
+    const std::size_t mdat = clip.find("mdat");
+    ASSERT_NE(mdat, std::string::npos) << key;
+    const std::size_t frames = mdat + 4, length = clip.size() - frames;
+    for (std::size_t k = 0; k < 8; ++k) {
+      const std::size_t at = frames + length * k / 8;
+      ASSERT_LT(at + 4096, clip.size()) << key;
+      EXPECT_NE(reel.find(clip.substr(at, 4096)), std::string::npos) << key << ", slice " << k;
+    }
+  }
 }
 
 // The "this run" cell of each row of report.md's table, by its quantity.

@@ -375,6 +375,9 @@ TEST(FindRenderer, VideoSizesAndTheCommandLine) {
   EXPECT_EQ(
       render_command("r", {"reel", {"a.json"}, "o.mp4"}, 4, ""),
       (std::vector<std::string>{"r", "reel", "a.json", "-o", "o.mp4", "--quiet", "--speed", "4"}));
+  EXPECT_EQ(render_command("r", {"reel", {"a.json"}, "o.mp4", {"v1.mp4", "v2.mp4"}}, 4, ""),
+            (std::vector<std::string>{"r", "reel", "a.json", "-o", "o.mp4", "--quiet", "--speed",
+                                      "4", "--clips", "v1.mp4", "v2.mp4"}));
   EXPECT_EQ(render_command("r", {"compare", {"a", "b"}, "c.mp4"}, 10.5, "128x72"),
             (std::vector<std::string>{"r", "compare", "a", "b", "-o", "c.mp4", "--quiet", "--speed",
                                       "10.5", "--size", "128x72"}));
