@@ -331,6 +331,24 @@ TEST(Render, AReelJoinedFromItsClipsHoldsTheClipsFramesBetweenItsCards) {
     EXPECT_TRUE(same_frame(joined, start_b + k, clip_b, k)) << "clip b, frame " << k;
   EXPECT_TRUE(same_frame(joined, start_b + frames_b - 1, clip_b, frames_b - 1));
   EXPECT_FALSE(same_frame(joined, start_a - 1, clip_a, 0));  // a caption card before it
+  // WebM (VP9) clips join the same way.
+  const std::string webm_a = temp_path("join_a.webm"), webm_b = temp_path("join_b.webm"),
+                    joined_webm = temp_path("joined.webm");
+  ASSERT_EQ(
+      render("video " + dir + "/a.m3r -o " + webm_a + " --size 160x90 --fps 10 --speed 4 --quiet")
+          .code,
+      0);
+  ASSERT_EQ(
+      render("video " + dir + "/b.m3r -o " + webm_b + " --size 160x90 --fps 10 --speed 4 --quiet")
+          .code,
+      0);
+  const CommandResult w =
+      render("reel " + dir + " -o " + joined_webm +
+             " --size 160x90 --fps 10 --speed 4 --quiet --clips " + webm_a + " " + webm_b);
+  ASSERT_EQ(w.code, 0) << w.err;
+  EXPECT_EQ(probe_video(joined_webm).codec, "vp9");
+  EXPECT_EQ(probe_video(joined_webm).frames, 25 + 20 + frames_a + 20 + frames_b + 25);
+  EXPECT_TRUE(same_frame(joined_webm, start_b, webm_b, 0));
 
   auto bad = [&](const std::string& args, const std::string& part) {
     fs::remove(joined);
@@ -351,10 +369,13 @@ TEST(Render, AReelJoinedFromItsClipsHoldsTheClipsFramesBetweenItsCards) {
           ": cannot follow the reel's title card (this style's 320x180 at 10 fps) in one "
           "video: its frame size (480x270 against 320x180) differs");
   bad("reel " + dir + " --raw -" + common + " --clips " + clip_a + " " + clip_b, "--clips");
+  bad("reel " + dir + " -o " + joined + common + " --clips " + clip_a + " " + webm_b,
+      "a clip of another format");
   // No card video left beside the output, whether the join worked or not.
   for (const auto& e : fs::directory_iterator(fs::path(joined).parent_path()))
     EXPECT_EQ(e.path().filename().string().find("joined.mp4.tmp"), std::string::npos) << e.path();
-  for (const auto& f : {a, b, clip_a, clip_b, big, joined}) fs::remove(f);
+  for (const auto& f : {a, b, clip_a, clip_b, big, joined, webm_a, webm_b, joined_webm})
+    fs::remove(f);
   fs::remove_all(dir);
 }
 
