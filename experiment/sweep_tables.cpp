@@ -14,6 +14,7 @@
 #include "base/text_formats.hpp"
 #include "report/effects_figure.hpp"
 #include "report/factorial_effects.hpp"
+#include "report/sweep_page.hpp"
 
 namespace micro3d {
 namespace {
@@ -66,43 +67,78 @@ std::vector<double> sweep_responses(const report::PaperClaims& claims) {
 
 namespace {
 
-// sweep.md: the finished cells as a table to read (and to paste into a
-// report): the levels other than the first, the claims met, and each
-// measured claim's figures, "**met**" where its target is.
-std::string sweep_markdown(const SweepDesign& design,
-                           const std::vector<std::optional<report::PaperClaims>>& cells,
-                           int finished) {
+// The finished cells as rows to read: the levels other than the first, the
+// claims met, and each measured claim's figures; sweep.md and sweep.html
+// are these rows. Links to a cell's gallery and report where its
+// experiment left them.
+std::vector<report::SweepPageRow> sweep_rows(
+    const std::string& dir, const SweepDesign& design,
+    const std::vector<std::optional<report::PaperClaims>>& cells) {
   const auto measured = pipeline_claims(design.pipeline);
-  std::string md = "# " + fs::path(design.file).filename().string() + ": " +
-                   std::to_string(finished) + " of " + std::to_string(cells.size()) + " cells\n\n" +
-                   std::string(name_of(kDesignKindNames, design.kind)) + " plan, scale " +
-                   design.scale + ", experiment " +
-                   std::string(name_of(kSweepPipelineNames, design.pipeline)) +
-                   "; each claim's figures as docs/SWEEP.md defines them.\n\n";
-  md += "| cell | levels other than the first | met |";
-  std::string rule = "|---|---|---|";
-  for (int k = 0; k < report::kClaimCount; ++k)
-    if (measured[k]) {
-      // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on " " + name.
-      md += ' ';
-      md += report::claim_name(k);
-      md += " |";
-      rule += "---|";
-    }
-  md += "\n" + rule + "\n";
+  std::vector<report::SweepPageRow> rows;
   for (std::size_t c = 0; c < cells.size(); ++c) {
     if (!cells[c]) continue;
+    report::SweepPageRow r;
+    r.cell = static_cast<int>(c) + 1;
     std::vector<std::string> levels;
     for (std::size_t f = 0; f < design.factors.size(); ++f)
       if (design.cells[c][f] != 0)
         levels.push_back(design.factors[f].name + "=" +
                          design.factors[f].levels[design.cells[c][f]].name);
-    md += "| " + std::to_string(c + 1) + " | " + (levels.empty() ? "none" : join(levels, ", ")) +
-          " | " + std::to_string(cells[c]->met_count()) + " |";
+    r.levels = levels.empty() ? "none" : join(levels, ", ");
+    r.met = cells[c]->met_count();
     for (int k = 0; k < report::kClaimCount; ++k)
-      if (measured[k])
-        md += std::string(" ") + (cells[c]->met[k] ? "**met** " : "") +
-              report::claim_figures_text(*cells[c], k) + " |";
+      if (measured[k]) {
+        r.figures.push_back(report::claim_figures_text(*cells[c], k));
+        r.claim_met.push_back(cells[c]->met[k]);
+      }
+    const fs::path run = fs::path("cells") / cell_name(static_cast<int>(c)) / "run";
+    if (fs::exists(fs::path(dir) / run / "gallery" / "index.html"))
+      r.gallery = (run / "gallery" / "index.html").string();
+    if (fs::exists(fs::path(dir) / run / "report.md")) r.report = (run / "report.md").string();
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+std::string sweep_title(const SweepDesign& design, int finished, std::size_t cells) {
+  return fs::path(design.file).filename().string() + ": " + std::to_string(finished) + " of " +
+         std::to_string(cells) + " cells";
+}
+
+std::string sweep_summary(const SweepDesign& design) {
+  return std::string(name_of(kDesignKindNames, design.kind)) + " plan, scale " + design.scale +
+         ", experiment " + std::string(name_of(kSweepPipelineNames, design.pipeline)) +
+         "; each claim's figures as docs/SWEEP.md defines them.";
+}
+
+std::vector<std::string> claim_columns(const SweepDesign& design) {
+  const auto measured = pipeline_claims(design.pipeline);
+  std::vector<std::string> columns;
+  for (int k = 0; k < report::kClaimCount; ++k)
+    if (measured[k]) columns.push_back(report::claim_name(k));
+  return columns;
+}
+
+// sweep.md: the rows as a markdown table (to read, and to paste into a
+// report), "**met**" where a claim's target is.
+std::string sweep_markdown(const SweepDesign& design, const std::vector<report::SweepPageRow>& rows,
+                           const std::string& title) {
+  std::string md = "# " + title + "\n\n" + sweep_summary(design) + "\n\n";
+  md += "| cell | levels other than the first | met |";
+  std::string rule = "|---|---|---|";
+  for (const std::string& claim : claim_columns(design)) {
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on " " + name.
+    md += ' ';
+    md += claim;
+    md += " |";
+    rule += "---|";
+  }
+  md += "\n" + rule + "\n";
+  for (const report::SweepPageRow& r : rows) {
+    md += "| " + std::to_string(r.cell) + " | " + r.levels + " | " + std::to_string(r.met) + " |";
+    for (std::size_t k = 0; k < r.figures.size(); ++k)
+      md += std::string(" ") + (r.claim_met[k] ? "**met** " : "") + r.figures[k] + " |";
     md += "\n";
   }
   return md;
@@ -299,8 +335,15 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
     csv += join(row, ",") + "\n";
   }
   write_file_atomically((fs::path(dir) / "sweep.csv").string(), csv);
+  const std::vector<report::SweepPageRow> rows = sweep_rows(dir, design, cells);
+  report::SweepPage page{sweep_title(design, summary.finished, cells.size()),
+                         sweep_summary(design),
+                         claim_columns(design),
+                         rows,
+                         "",
+                         ""};
   write_file_atomically((fs::path(dir) / "sweep.md").string(),
-                        sweep_markdown(design, cells, summary.finished));
+                        sweep_markdown(design, rows, page.title));
 
   std::optional<EffectsTable> table = design.kind == DesignKind::kOneAtATime
                                           ? one_at_a_time_table(design, cells)
@@ -308,6 +351,7 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
   if (!table) {
     for (const char* name : {"effects.csv", "effects.png", "effects.svg"})
       fs::remove(fs::path(dir) / name);
+    write_file_atomically((fs::path(dir) / "sweep.html").string(), report::sweep_html(page));
     return summary;
   }
   write_file_atomically((fs::path(dir) / "effects.csv").string(), table->csv);
@@ -316,6 +360,9 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
   report::write_effects_figure(table->figure, (fs::path(dir) / "effects.svg").string(),
                                report::FigureFormat::kSvg);
   summary.effects = true;
+  page.effects_figure = "effects.svg";
+  page.effects_title = table->figure.title;
+  write_file_atomically((fs::path(dir) / "sweep.html").string(), report::sweep_html(page));
   return summary;
 }
 

@@ -410,6 +410,42 @@ TEST(SweepTables, EffectsWaitForABalancedSetOfCellsAndNameWhatIsFixed) {
   EXPECT_NE(md.find("\n| 1 | none | 0 |"), std::string::npos) << md;
   EXPECT_NE(md.find("\n| 8 | a=high, b=high, c=high, d=high | 0 |"), std::string::npos) << md;
   EXPECT_NE(md.find(" 0.700 |"), std::string::npos) << md;
+  // sweep.html: the same rows, each met claim marked, a cell's gallery and
+  // report linked where its experiment left them, and the effects figure.
+  fs::create_directories(dir / "cells" / "cell-01" / "run" / "gallery");
+  std::ofstream(dir / "cells" / "cell-01" / "run" / "gallery" / "index.html") << "<html></html>";
+  std::ofstream(dir / "cells" / "cell-01" / "run" / "report.md") << "# report";
+  write_sweep_tables(dir.string(), d, cells);
+  const std::string html = read_file_text(dir / "sweep.html");
+  EXPECT_EQ(html.substr(0, 15), "<!DOCTYPE html>");
+  std::size_t rows = 0;
+  for (std::size_t at = html.find("<tr><td>"); at != std::string::npos;
+       at = html.find("<tr><td>", at + 1))
+    ++rows;
+  EXPECT_EQ(rows, 8u);
+  EXPECT_NE(html.find("<tr><td>8</td><td class=\"levels\">a=high, b=high, c=high, d=high</td>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("href=\"cells/cell-01/run/gallery/index.html\">gallery</a> · <a "
+                      "href=\"cells/cell-01/run/report.md\">report</a>"),
+            std::string::npos)
+      << html;
+  EXPECT_EQ(html.find("cells/cell-02/run"), std::string::npos) << html;
+  EXPECT_NE(html.find("<img class=\"effects\" src=\"effects.svg\""), std::string::npos);
+  const std::size_t met_cells = [&] {
+    std::size_t n = 0;
+    for (std::size_t at = html.find("class=\"met\""); at != std::string::npos;
+         at = html.find("class=\"met\"", at + 1))
+      ++n;
+    return n;
+  }();
+  std::size_t met_claims = 0;
+  for (const auto& c : cells) met_claims += static_cast<std::size_t>(c->met_count());
+  EXPECT_EQ(met_cells, met_claims);
+  // Without effects (three cells: no regular part), no figure.
+  for (int c = 3; c < 8; ++c) cells[c].reset();
+  write_sweep_tables(dir.string(), d, cells);
+  EXPECT_EQ(read_file_text(dir / "sweep.html").find("effects.svg"), std::string::npos);
   fs::remove_all(dir);
 }
 
