@@ -276,8 +276,10 @@ std::vector<Stage> coevolution_video_stages(const CoevolutionContext& c) {
   // (experiment/gallery_stage.hpp): the reel's clips are those videos.
   RenderJob reel{
       "reel", {(arms / "index.json").string()}, (c.out / "videos" / "arms-race.mp4").string()};
-  for (const auto& r : replay::read_replay_index((arms / "index.json").string()).replays)
-    reel.clips.push_back((c.out / arms_race_clip("arms-race/" + r.file)).string());
+  const std::vector<std::string> arms_files = indexed_files(arms);
+  for (const std::string& f : arms_files)
+    reel.clips.push_back(
+        (c.out / arms_race_clip("arms-race/" + fs::path(f).filename().string())).string());
   const RenderJob compare{"compare", final_files,
                           (c.out / "videos" / "compare-final.mp4").string()};
   const fs::path mixed = c.out / "replays" / "mixed-final";
@@ -287,7 +289,7 @@ std::vector<Stage> coevolution_video_stages(const CoevolutionContext& c) {
   const double mixed_speed = speed_of(mixed_files.front());
   Stage reel_stage{
       StageKind::kVideo, "video arms-race.mp4", {arms / "index.json"}, {reel.output}, {}};
-  for (const std::string& f : indexed_files(arms)) reel_stage.inputs.push_back(f);
+  for (const std::string& f : arms_files) reel_stage.inputs.push_back(f);
   for (const std::string& clip : reel.clips) reel_stage.inputs.push_back(clip);
   reel_stage.work = [&c, reel, speed](StageWork& work) { render(c, reel, speed, work); };
   Stage compare_stage{

@@ -120,14 +120,13 @@ std::vector<std::string> claim_columns(const SweepDesign& design) {
   return columns;
 }
 
-// sweep.md: the rows as a markdown table (to read, and to paste into a
-// report), "**met**" where a claim's target is.
-std::string sweep_markdown(const SweepDesign& design, const std::vector<report::SweepPageRow>& rows,
-                           const std::string& title) {
-  std::string md = "# " + title + "\n\n" + sweep_summary(design) + "\n\n";
+// sweep.md: the page's rows as a markdown table (to read, and to paste
+// into a report), "**met**" where a claim's target is.
+std::string sweep_markdown(const report::SweepPage& page) {
+  std::string md = "# " + page.title + "\n\n" + page.summary + "\n\n";
   md += "| cell | levels other than the first | met |";
   std::string rule = "|---|---|---|";
-  for (const std::string& claim : claim_columns(design)) {
+  for (const std::string& claim : page.claims) {
     // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on " " + name.
     md += ' ';
     md += claim;
@@ -135,7 +134,7 @@ std::string sweep_markdown(const SweepDesign& design, const std::vector<report::
     rule += "---|";
   }
   md += "\n" + rule + "\n";
-  for (const report::SweepPageRow& r : rows) {
+  for (const report::SweepPageRow& r : page.rows) {
     md += "| " + std::to_string(r.cell) + " | " + r.levels + " | " + std::to_string(r.met) + " |";
     for (std::size_t k = 0; k < r.figures.size(); ++k)
       md += std::string(" ") + (r.claim_met[k] ? "**met** " : "") + r.figures[k] + " |";
@@ -335,33 +334,30 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
     csv += join(row, ",") + "\n";
   }
   write_file_atomically((fs::path(dir) / "sweep.csv").string(), csv);
-  const std::vector<report::SweepPageRow> rows = sweep_rows(dir, design, cells);
   report::SweepPage page{sweep_title(design, summary.finished, cells.size()),
                          sweep_summary(design),
                          claim_columns(design),
-                         rows,
+                         sweep_rows(dir, design, cells),
                          "",
                          ""};
-  write_file_atomically((fs::path(dir) / "sweep.md").string(),
-                        sweep_markdown(design, rows, page.title));
+  write_file_atomically((fs::path(dir) / "sweep.md").string(), sweep_markdown(page));
 
   std::optional<EffectsTable> table = design.kind == DesignKind::kOneAtATime
                                           ? one_at_a_time_table(design, cells)
                                           : factorial_table(design, cells);
-  if (!table) {
+  if (table) {
+    write_file_atomically((fs::path(dir) / "effects.csv").string(), table->csv);
+    report::write_effects_figure(table->figure, (fs::path(dir) / "effects.png").string(),
+                                 report::FigureFormat::kPng);
+    report::write_effects_figure(table->figure, (fs::path(dir) / "effects.svg").string(),
+                                 report::FigureFormat::kSvg);
+    summary.effects = true;
+    page.effects_figure = "effects.svg";
+    page.effects_title = table->figure.title;
+  } else {
     for (const char* name : {"effects.csv", "effects.png", "effects.svg"})
       fs::remove(fs::path(dir) / name);
-    write_file_atomically((fs::path(dir) / "sweep.html").string(), report::sweep_html(page));
-    return summary;
   }
-  write_file_atomically((fs::path(dir) / "effects.csv").string(), table->csv);
-  report::write_effects_figure(table->figure, (fs::path(dir) / "effects.png").string(),
-                               report::FigureFormat::kPng);
-  report::write_effects_figure(table->figure, (fs::path(dir) / "effects.svg").string(),
-                               report::FigureFormat::kSvg);
-  summary.effects = true;
-  page.effects_figure = "effects.svg";
-  page.effects_title = table->figure.title;
   write_file_atomically((fs::path(dir) / "sweep.html").string(), report::sweep_html(page));
   return summary;
 }

@@ -48,6 +48,8 @@ std::unique_ptr<FrameSink> make_video_sink(const std::string& path, const VideoS
 // `names[k]`, when given, is what a message calls part k.
 void join_videos(const std::vector<std::string>& parts, const std::string& path,
                  const std::vector<std::string>& names = {});
+// Throws join_videos' BadInput unless `path`'s format can be joined into.
+void check_joinable(const std::string& path);
 
 // H.264 (libx264) in MP4: yuv420p, BT.709 (limited range), +faststart.
 // Throws BadInput if `path` cannot be created, RenderFailure if the codec fails.

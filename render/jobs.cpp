@@ -417,9 +417,8 @@ void join_reel(const Reel& reel, const std::vector<std::string>& clips, const Re
   if (clips.size() != reel.clips.size())
     throw BadInput("--clips: " + std::to_string(clips.size()) + " clips for the index's " +
                    std::to_string(reel.clips.size()) + " replays");
+  check_joinable(o.out);  // before any card is drawn
   const VideoFormat format = video_format_of(o.out);
-  if (format != VideoFormat::kMp4 && format != VideoFormat::kWebm)
-    throw BadInput(o.out + ": --clips joins clips into .mp4 or .webm only");
   for (const std::string& clip : clips)
     if (video_format_of(clip) != format)
       throw BadInput(clip + ": a clip of another format than " + o.out + "'s");

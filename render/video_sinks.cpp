@@ -181,13 +181,18 @@ std::unique_ptr<FrameSink> make_video_sink(const std::string& path, const VideoS
   return std::make_unique<EncodedSink>(path, format, settings);
 }
 
-void join_videos(const std::vector<std::string>& parts, const std::string& path,
-                 const std::vector<std::string>& names) {
+void check_joinable(const std::string& path) {
   const VideoFormat format = video_format_of(path);
   if (format != VideoFormat::kMp4 && format != VideoFormat::kWebm)
     throw BadInput(path + ": clips are joined into .mp4 or .webm only");
+}
+
+void join_videos(const std::vector<std::string>& parts, const std::string& path,
+                 const std::vector<std::string>& names) {
+  check_joinable(path);
   quiet_libav();
-  const EncoderSpec spec = spec_of(format, VideoSettings{});  // its container, not its encoder
+  // The container's muxer and options, not the encoder: nothing is encoded.
+  const EncoderSpec spec = spec_of(video_format_of(path), VideoSettings{});
   std::vector<VideoPart> named;
   for (std::size_t k = 0; k < parts.size(); ++k)
     named.push_back({parts[k], k < names.size() ? names[k] : ""});
