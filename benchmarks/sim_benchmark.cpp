@@ -254,6 +254,32 @@ void BM_FriendPairsFractional(benchmark::State& state) {
   friend_pairs(state, true);
 }
 BENCHMARK(BM_FriendPairs)->Arg(30)->Arg(100)->Arg(300);
+
+// The friend pair loop of the baseline's zealots: its law, and no felt terms
+// (the baseline has no health or cooldown field), the block most skirmishes
+// spend their pair time in.
+void BM_BaselineFriendPairs(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  Rng rng(derive_seed(5, 7));
+  auto uniform = [&] { return static_cast<double>(rng.next() >> 11) * 0x1.0p-53; };
+  FieldBlock block;
+  block.reserve(n);
+  for (int k = 0; k < n; ++k)
+    block.push(k, 5000 + 1000 * uniform(), 5000 + 1000 * uniform(), 500 + 400 * uniform(),
+               uniform(), uniform());
+  const ControllerParams& own = config().baseline;
+  block.seal(own);
+  const PairLaw law{own.fields[kFriendDistanceAttract], own.fields[kFriendDistanceRepel]};
+  std::uint64_t pairs = 0;
+  for (auto _ : state) {
+    accumulate_friend_pairs(block, law);
+    benchmark::DoNotOptimize(block.fx.data());
+    pairs += static_cast<std::uint64_t>(n) * (n - 1) / 2;
+  }
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(pairs), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BaselineFriendPairs)->Arg(30)->Arg(300);
 BENCHMARK(BM_FriendPairsFractional)->Arg(30)->Arg(300);
 
 // Movement alone: 33 units (a vulture, then zealots, alternately) steered by

@@ -343,7 +343,16 @@ namespace {
 // kSkipPadding then compiles as the loop did before there were two (inlined
 // together, or with the law passed by reference, BM_FriendPairs/30 ran 6 to
 // 20% slower).
-template <bool kSkipPadding>
+//
+// kNoTerms: every felt term of the block is +0 (a controller with no health
+// or cooldown field, as the baseline's zealots, the biggest block of most
+// skirmishes). The pair's two directions, (law + terms_j) m and
+// (law + terms_i) m, are then the same operations on the same operands, and
+// so are their products with the offsets: computed once, the same bits.
+//
+// The mask is 1 on units and 0 on padding, and 1/d is +0 or positive, so
+// mask x 1/d is 1/d or +0: a select gives those bits without the product.
+template <bool kSkipPadding, bool kNoTerms>
 [[gnu::noinline]] void friend_triangle(FieldBlock& b, const PairLaw& pair_law) {
   const LaneLaw law(pair_law);
   const int n = b.count;
@@ -364,9 +373,9 @@ template <bool kSkipPadding>
     for (int j = i + 1; j < n; j += kBlockPadding) {
       const PairGeometry g = pair_geometry(x + j, y + j, z + j, px, py, pz);
       const Wide law_d = row_law_value<kSkipPadding>(law, g, j, n);
-      const Wide m = lanes::load_wide(mask + j) * g.inv_d;
-      const Wide on_i = (law_d + lanes::load_wide(terms + j)) * m;
+      const Wide m = lanes::load_wide(mask + j) > Wide{} ? g.inv_d : Wide{};
       const Wide on_j = (law_d + terms_i) * m;
+      const Wide on_i = kNoTerms ? on_j : (law_d + lanes::load_wide(terms + j)) * m;
       row.add(on_i, g, j + kLanes < n);
       subtract_force(fx + j, fy + j, fz + j, on_j, g);
     }
@@ -374,13 +383,29 @@ template <bool kSkipPadding>
   }
 }
 
+// Whether every felt term of the block, padding included, is +0.
+bool no_felt_terms(const FieldBlock& b) {
+  const double* t = b.friend_terms.data();
+  return std::all_of(t, t + b.count + kBlockPadding,
+                     [](double v) { return std::bit_cast<std::uint64_t>(v) == 0; });
+}
+
+template <bool kSkipPadding>
+void friend_triangle_for(FieldBlock& b, const PairLaw& pair_law) {
+  if (no_felt_terms(b)) {
+    friend_triangle<kSkipPadding, true>(b, pair_law);
+  } else {
+    friend_triangle<kSkipPadding, false>(b, pair_law);
+  }
+}
+
 }  // namespace
 
 void accumulate_friend_pairs(FieldBlock& b, const PairLaw& pair_law) {
   if (LaneLaw::is_fractional(pair_law)) {
-    friend_triangle<true>(b, pair_law);
+    friend_triangle_for<true>(b, pair_law);
   } else {
-    friend_triangle<false>(b, pair_law);
+    friend_triangle_for<false>(b, pair_law);
   }
 }
 
@@ -437,7 +462,7 @@ template <bool kEnemies, bool kSkipPadding>
     for (int j = 0; j < nb; j += kBlockPadding) {
       const PairGeometry g = pair_geometry(bx + j, by + j, bz + j, px, py, pz);
       const Wide mask = lanes::load_wide(b_mask + j);
-      const Wide m = mask * g.inv_d;
+      const Wide m = mask > Wide{} ? g.inv_d : Wide{};  // as friend_triangle's
       const Wide on_i =
           (row_law_value<kSkipPadding>(law_a, g, j, nb) + lanes::load_wide(b_terms + j)) * m;
       const Wide on_j = (row_law_value<kSkipPadding>(law_b, g, j, nb) + terms_i) * m;

@@ -2,7 +2,9 @@
 // of the 13 fields: attraction moves a unit toward the other, repulsion away.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "base/rng.hpp"
@@ -128,6 +130,44 @@ TEST(PairKernels, AgreeWithAReferenceLoop) {
     };
     check(a, b, fa, ea, ba);
     check(b, a, fb, eb, bb);
+  }
+}
+
+// A block whose felt terms are all +0 (a controller without health or
+// cooldown fields, as the baseline's) takes the friend kernel's shortcut: the
+// pair's two directions computed once. Its forces must be the general
+// kernel's bit for bit: the same block with every term -0 (x + -0 is x, so
+// the same values, but not the shortcut's +0 bits) runs the general kernel.
+TEST(PairKernels, ABlockWithoutFeltTermsGivesTheGeneralKernelsBits) {
+  Rng rng(13);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int n = 1 + static_cast<int>(rng.below(40));
+    ControllerParams c = random_controller(rng, trial % 5 == 4);
+    for (Field f :
+         {kFriendHealthAttract, kFriendHealthRepel, kFriendCooldownAttract, kFriendCooldownRepel})
+      c.fields[f].c = 0;
+    FieldBlock shortcut;
+    for (int k = 0; k < n; ++k)
+      shortcut.push(k, rng.uniform(4000, 6000), rng.uniform(4000, 6000), rng.uniform(0, 1000),
+                    rng.uniform(), rng.uniform());
+    shortcut.seal(c);
+    FieldBlock general = shortcut;
+    for (double& t : general.friend_terms) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(t), 0u);
+      t = -0.0;
+    }
+    const PairLaw law{c.fields[kFriendDistanceAttract], c.fields[kFriendDistanceRepel]};
+    accumulate_friend_pairs(shortcut, law);
+    accumulate_friend_pairs(general, law);
+    for (int k = 0; k < n; ++k) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(shortcut.fx[k]),
+                std::bit_cast<std::uint64_t>(general.fx[k]))
+          << "trial " << trial << " unit " << k;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(shortcut.fy[k]),
+                std::bit_cast<std::uint64_t>(general.fy[k]));
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(shortcut.fz[k]),
+                std::bit_cast<std::uint64_t>(general.fz[k]));
+    }
   }
 }
 
