@@ -264,10 +264,12 @@ void FieldBlock::push(int unit_index, double px, double py, double pz, double he
 namespace {
 
 // Four ratio laws, attract_h - repel_h + attract_w - repel_w, on lanes of
-// health and cooldown fractions: ratio_law's arithmetic, lane by lane.
+// health and cooldown fractions: ratio_law's arithmetic, lane by lane (V is
+// Lanes or Wide: the same operations on each lane, so the same bits).
+template <typename V>
 struct LaneTerms {
-  Power pa, pb, pc, pd;
-  Lanes ca, cb, cc, cd;
+  LanePower<V> pa, pb, pc, pd;
+  V ca, cb, cc, cd;
   // A term whose coefficient is +0 contributes exactly +0 (its power is
   // finite and positive), so it is not computed; nor is a reciprocal that no
   // computed term uses. The baseline has no health or cooldown fields at all.
@@ -278,10 +280,10 @@ struct LaneTerms {
         pb(b.e),
         pc(c.e),
         pd(d.e),
-        ca(splat(a.c)),
-        cb(splat(b.c)),
-        cc(splat(c.c)),
-        cd(splat(d.c)),
+        ca(lanes::splat_as<V>(a.c)),
+        cb(lanes::splat_as<V>(b.c)),
+        cc(lanes::splat_as<V>(c.c)),
+        cd(lanes::splat_as<V>(d.c)),
         on_a(on(a)),
         on_b(on(b)),
         on_c(on(c)),
@@ -289,14 +291,14 @@ struct LaneTerms {
         any(on_a || on_b || on_c || on_d),
         inv_h((on_a && a.e < 0) || (on_b && b.e < 0)),
         inv_w((on_c && c.e < 0) || (on_d && d.e < 0)) {}
-  Lanes operator()(Lanes h, Lanes w) const {
-    const Lanes one = splat(1.0), zero{};
-    const Lanes xh = one + h, xw = one + w;
-    const Lanes ih = inv_h ? one / xh : one, iw = inv_w ? one / xw : one;
-    const Lanes ta = on_a ? ca * pa.of_repeating(xh, ih) : zero;
-    const Lanes tb = on_b ? cb * pb.of_repeating(xh, ih) : zero;
-    const Lanes tc = on_c ? cc * pc.of_repeating(xw, iw) : zero;
-    const Lanes td = on_d ? cd * pd.of_repeating(xw, iw) : zero;
+  V operator()(V h, V w) const {
+    const V one = lanes::splat_as<V>(1.0), zero{};
+    const V xh = one + h, xw = one + w;
+    const V ih = inv_h ? one / xh : one, iw = inv_w ? one / xw : one;
+    const V ta = on_a ? ca * pa.of_repeating(xh, ih) : zero;
+    const V tb = on_b ? cb * pb.of_repeating(xh, ih) : zero;
+    const V tc = on_c ? cc * pc.of_repeating(xw, iw) : zero;
+    const V td = on_d ? cd * pd.of_repeating(xw, iw) : zero;
     return ta - tb + tc - td;
   }
 };
@@ -326,14 +328,16 @@ void felt_terms(const FieldBlock& b, const ControllerParams& viewer, Relation re
   std::fill(out.begin(), out.begin() + n, 0.0);
   const auto& f = viewer.fields;
   const bool friends = relation == Relation::kFriend;
-  const LaneTerms felt(f[friends ? kFriendHealthAttract : kEnemyHealthAttract],
-                       f[friends ? kFriendHealthRepel : kEnemyHealthRepel],
-                       f[friends ? kFriendCooldownAttract : kEnemyCooldownAttract],
-                       f[friends ? kFriendCooldownRepel : kEnemyCooldownRepel]);
+  // Eight lanes a step (the blocks' padding is eight entries).
+  const LaneTerms<Wide> felt(f[friends ? kFriendHealthAttract : kEnemyHealthAttract],
+                             f[friends ? kFriendHealthRepel : kEnemyHealthRepel],
+                             f[friends ? kFriendCooldownAttract : kEnemyCooldownAttract],
+                             f[friends ? kFriendCooldownRepel : kEnemyCooldownRepel]);
   if (!felt.any) return;
-  for (int j = 0; j < b.count; j += kLanes) {
-    const Lanes h = load(&b.health[j]), w = load(&b.cooldown[j]), m = load(&b.mask[j]);
-    store(&out[j], m > Lanes{} ? felt(h, w) : Lanes{});
+  for (int j = 0; j < b.count; j += kBlockPadding) {
+    const Wide h = lanes::load_wide(&b.health[j]), w = lanes::load_wide(&b.cooldown[j]);
+    const Wide m = lanes::load_wide(&b.mask[j]);
+    lanes::store_wide(&out[j], m > Wide{} ? felt(h, w) : Wide{});
   }
 }
 
