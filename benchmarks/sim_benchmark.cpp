@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "base/rng.hpp"
@@ -217,68 +218,52 @@ void BM_FieldsOnlyTick(benchmark::State& state) {
 BENCHMARK(BM_FieldsOnlyTick);
 
 // The friend pair loop alone on one block of n units (a zealot clump of the
-// random scenario's size) under a random chromosome's friend law: nanoseconds
-// per pair, the figure the sqrt and division per pair bound from below.
-// fractional: the law's exponents replaced by two of FastEcslent's decoder
+// random scenario's size, the same placements in every benchmark) under
+// `own`'s friend law, or `law` when given: nanoseconds per pair, the figure
+// the sqrt and division per pair bound from below.
+void friend_pairs(benchmark::State& state, const ControllerParams& own,
+                  std::optional<PairLaw> law = std::nullopt) {
+  const int n = static_cast<int>(state.range(0));
+  Rng rng(derive_seed(5, 7));
+  auto uniform = [&] { return static_cast<double>(rng.next() >> 11) * 0x1.0p-53; };
+  FieldBlock block;
+  block.reserve(n);
+  for (int k = 0; k < n; ++k)
+    block.push(k, 5000 + 1000 * uniform(), 5000 + 1000 * uniform(), 500 + 400 * uniform(),
+               uniform(), uniform());
+  block.seal(own);
+  const PairLaw used =
+      law.value_or(PairLaw{own.fields[kFriendDistanceAttract], own.fields[kFriendDistanceRepel]});
+  std::uint64_t pairs = 0;
+  for (auto _ : state) {
+    accumulate_friend_pairs(block, used);
+    benchmark::DoNotOptimize(block.fx.data());
+    pairs += static_cast<std::uint64_t>(n) * (n - 1) / 2;
+  }
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(pairs), benchmark::Counter::kIsRate);
+}
+// A random chromosome's block (every felt term on).
+void BM_FriendPairs(benchmark::State& state) {
+  friend_pairs(state, random_chromosome(11));
+}
+// The same with the law's exponents replaced by two of FastEcslent's decoder
 // (-7 + 0.9375 k for k = 8 and 5: 0.5 and -2.3125), a std::pow a lane, as
 // the zealots of the screen's decoder cells have.
-void friend_pairs(benchmark::State& state, bool fractional) {
-  const int n = static_cast<int>(state.range(0));
-  Rng rng(derive_seed(5, 7));
-  auto uniform = [&] { return static_cast<double>(rng.next() >> 11) * 0x1.0p-53; };
-  FieldBlock block;
-  block.reserve(n);
-  for (int k = 0; k < n; ++k)
-    block.push(k, 5000 + 1000 * uniform(), 5000 + 1000 * uniform(), 500 + 400 * uniform(),
-               uniform(), uniform());
-  const ControllerParams own = random_chromosome(11);
-  block.seal(own);
-  PairLaw law{own.fields[kFriendDistanceAttract], own.fields[kFriendDistanceRepel]};
-  if (fractional) {
-    law.attract = {law.attract.c == 0 ? 1.0 : law.attract.c, -7 + 0.9375 * 8};
-    law.repel = {law.repel.c == 0 ? 1.0 : law.repel.c, -7 + 0.9375 * 5};
-  }
-  std::uint64_t pairs = 0;
-  for (auto _ : state) {
-    accumulate_friend_pairs(block, law);
-    benchmark::DoNotOptimize(block.fx.data());
-    pairs += static_cast<std::uint64_t>(n) * (n - 1) / 2;
-  }
-  state.counters["pairs_per_s"] =
-      benchmark::Counter(static_cast<double>(pairs), benchmark::Counter::kIsRate);
-}
-void BM_FriendPairs(benchmark::State& state) {
-  friend_pairs(state, false);
-}
 void BM_FriendPairsFractional(benchmark::State& state) {
-  friend_pairs(state, true);
+  const ControllerParams own = random_chromosome(11);
+  PairLaw law{own.fields[kFriendDistanceAttract], own.fields[kFriendDistanceRepel]};
+  law.attract = {law.attract.c == 0 ? 1.0 : law.attract.c, -7 + 0.9375 * 8};
+  law.repel = {law.repel.c == 0 ? 1.0 : law.repel.c, -7 + 0.9375 * 5};
+  friend_pairs(state, own, law);
+}
+// The baseline's zealots: its law, and no felt terms (the baseline has no
+// health or cooldown field), the block most skirmishes spend their pair time
+// in.
+void BM_BaselineFriendPairs(benchmark::State& state) {
+  friend_pairs(state, config().baseline);
 }
 BENCHMARK(BM_FriendPairs)->Arg(30)->Arg(100)->Arg(300);
-
-// The friend pair loop of the baseline's zealots: its law, and no felt terms
-// (the baseline has no health or cooldown field), the block most skirmishes
-// spend their pair time in.
-void BM_BaselineFriendPairs(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  Rng rng(derive_seed(5, 7));
-  auto uniform = [&] { return static_cast<double>(rng.next() >> 11) * 0x1.0p-53; };
-  FieldBlock block;
-  block.reserve(n);
-  for (int k = 0; k < n; ++k)
-    block.push(k, 5000 + 1000 * uniform(), 5000 + 1000 * uniform(), 500 + 400 * uniform(),
-               uniform(), uniform());
-  const ControllerParams& own = config().baseline;
-  block.seal(own);
-  const PairLaw law{own.fields[kFriendDistanceAttract], own.fields[kFriendDistanceRepel]};
-  std::uint64_t pairs = 0;
-  for (auto _ : state) {
-    accumulate_friend_pairs(block, law);
-    benchmark::DoNotOptimize(block.fx.data());
-    pairs += static_cast<std::uint64_t>(n) * (n - 1) / 2;
-  }
-  state.counters["pairs_per_s"] =
-      benchmark::Counter(static_cast<double>(pairs), benchmark::Counter::kIsRate);
-}
 BENCHMARK(BM_BaselineFriendPairs)->Arg(30)->Arg(300);
 BENCHMARK(BM_FriendPairsFractional)->Arg(30)->Arg(300);
 
