@@ -375,20 +375,47 @@ int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
   for (const Box& b : boxes_) {
     const Cell d = b.dim();
     const std::size_t size = static_cast<std::size_t>(d[0]) * d[1] * d[2];
+    // The rims of sources' cubes often share the lowest value, so many cells
+    // are candidates: their axis offsets come from a table of the box's
+    // (the same expression, so the same bits), and their coordinates are
+    // carried from the chunk's first word rather than divided out per cell.
+    double min_x_d2 = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      axis_d2_[a].resize(d[a]);
+      for (int i = 0; i < d[a]; ++i) axis_d2_[a][i] = axis_d2(a, b.lo[a] + i);
+    }
+    for (const double v : axis_d2_[0]) min_x_d2 = std::min(min_x_d2, v);
     for (std::size_t c = b.offset / kChunk; c * kChunk < b.offset + size; ++c) {
       if (chunk_lowest_[c] != lowest) continue;
-      // The chunk's cells that hold the lowest value, as bits: the rim of a
-      // source's cube is one value, so most chunks that hold the lowest
-      // hold it in few of their words.
+      const std::size_t first = c * kChunk - b.offset;  // boxes start on a chunk
+      const int x0 = static_cast<int>(first % d[0]);
+      const int y0 = static_cast<int>(first / d[0] % d[1]);
+      const int z0 = static_cast<int>(first / (static_cast<std::size_t>(d[0]) * d[1]));
+      // A chunk none of whose cells can come nearer than the best so far is
+      // skipped: every cell's d2 = x + (y + z) is at least the least x plus
+      // the least (y + z) of the chunk's rows, the same sums, and rounding is
+      // monotone, so the bound holds for the computed values. Only a
+      // strictly farther bound skips: a tie may still win on its index.
+      if (best >= 0) {
+        double min_yz = std::numeric_limits<double>::infinity();
+        int y = y0, z = z0;
+        for (int row = 0; row <= (x0 + kChunk - 1) / d[0] && z < d[2]; ++row) {
+          min_yz = std::min(min_yz, axis_d2_[1][y] + axis_d2_[2][z]);
+          if (++y == d[1]) y = 0, ++z;
+        }
+        if (min_x_d2 + min_yz > best_d2) continue;
+      }
+      // The chunk's cells that hold the lowest value, as bits.
       for (std::uint64_t bits = chunk_holding(c, lowest); bits != 0; bits &= bits - 1) {
-        const std::size_t o = c * kChunk + static_cast<std::size_t>(std::countr_zero(bits));
-        if (o >= b.offset + size) break;
-        const std::size_t local = o - b.offset;
-        const int ix = b.lo[0] + static_cast<int>(local % d[0]);
-        const int iy = b.lo[1] + static_cast<int>(local / d[0] % d[1]);
-        const int iz = b.lo[2] + static_cast<int>(local / (static_cast<std::size_t>(d[0]) * d[1]));
-        const double d2 = axis_d2(0, ix) + (axis_d2(1, iy) + axis_d2(2, iz));
-        const int linear = linear_index({ix, iy, iz});
+        const int k = std::countr_zero(bits);
+        if (first + static_cast<std::size_t>(k) >= size) break;
+        int ix = x0 + k, iy = y0, iz = z0;
+        while (ix >= d[0]) {
+          ix -= d[0];
+          if (++iy == d[1]) iy = 0, ++iz;
+        }
+        const double d2 = axis_d2_[0][ix] + (axis_d2_[1][iy] + axis_d2_[2][iz]);
+        const int linear = linear_index({b.lo[0] + ix, b.lo[1] + iy, b.lo[2] + iz});
         if (best < 0 || d2 < best_d2 || (d2 == best_d2 && linear < best))
           best = linear, best_d2 = d2;
       }

@@ -116,8 +116,9 @@ class InfluenceMap {
   static constexpr std::int64_t kNone = INT64_MAX;
   std::int64_t chunk_lowest(std::size_t chunk) const;
   std::uint64_t chunk_holding(std::size_t chunk, std::int64_t value) const;
-  mutable std::vector<std::int64_t> chunk_lowest_;  // lowest_cell scratch
-  mutable std::vector<int> box_of_;                 // lowest_cell_in_source_order scratch
+  mutable std::vector<std::int64_t> chunk_lowest_;      // lowest_cell scratch
+  mutable std::array<std::vector<double>, 3> axis_d2_;  // lowest_cell scratch, per axis
+  mutable std::vector<int> box_of_;                     // lowest_cell_in_source_order scratch
 };
 
 }  // namespace micro3d

@@ -183,6 +183,50 @@ TEST(InfluenceMap, AgreesWithBruteForceOnRandomCases) {
   }
 }
 
+// Many cells tie for the lowest value when the sources are alike (the rims
+// of their cubes share one value): the winner must be the one a scan of the
+// whole grid picks, the nearest centre to the centroid (the same sum, x
+// plus (y plus z), of squared offsets) and then the lowest index, wherever
+// the centroid is, so that lowest_cell's shortcuts (chunks it skips as too
+// far) never change the answer.
+TEST(InfluenceMap, ManyTiesGoWhereAScanOfTheWholeGridSays) {
+  Rng rng(77);
+  InfluenceMap map(world());
+  const Cell d = map.dims();
+  for (int trial = 0; trial < 24; ++trial) {
+    const int n = 1 + static_cast<int>(rng.below(30));
+    const double spread = trial % 2 == 0 ? 400 : 3000;
+    std::vector<InfluenceSource> sources;
+    for (int k = 0; k < n; ++k)
+      sources.push_back(
+          {Eigen::Vector3d(rng.uniform(5000 - spread, 5000 + spread),
+                           rng.uniform(5000 - spread, 5000 + spread), rng.uniform(0, 1000)),
+           1.0, 0.0});
+    // Positive starts with a falloff: the lowest cells are on the rims.
+    const InfluenceMapParams p{1 + static_cast<int>(rng.below(8)), 0.1, 1.0, 0.0, 0.5};
+    map.build(sources, p);
+    const Eigen::Vector3d centroid(rng.uniform(0, 10000), rng.uniform(0, 10000),
+                                   rng.uniform(0, 1000));
+    double lowest = INFINITY;
+    for (int i = 0; i < d[0] * d[1] * d[2]; ++i) {
+      const Cell c{i % d[0], i / d[0] % d[1], i / (d[0] * d[1])};
+      if (map.covered(c)) lowest = std::min(lowest, map.value(c));
+    }
+    int best = -1, ties = 0;
+    double best_d2 = 0;
+    for (int i = 0; i < d[0] * d[1] * d[2]; ++i) {
+      const Cell c{i % d[0], i / d[0] % d[1], i / (d[0] * d[1])};
+      if (!map.covered(c) || map.value(c) != lowest) continue;
+      ++ties;
+      const Eigen::Vector3d off = map.cell_center(i) - centroid;
+      const double d2 = off.x() * off.x() + (off.y() * off.y() + off.z() * off.z());
+      if (best < 0 || d2 < best_d2) best = i, best_d2 = d2;  // i ascends: ties keep the lowest
+    }
+    ASSERT_GT(ties, 1) << "trial " << trial;
+    EXPECT_EQ(map.lowest_cell(centroid), best) << "trial " << trial << ", " << ties << " ties";
+  }
+}
+
 TEST(InfluenceMap, BothWaysOfFillingGiveIdenticalValues) {
   Rng rng(99);
   InfluenceMap cells(world()), sums(world());
