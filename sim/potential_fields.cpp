@@ -439,7 +439,15 @@ struct RowNearest {
 
 // The pair loop of two blocks; kEnemies also finds nearest enemies.
 // Out of line, each with its own LaneLaws, as friend_triangle.
-template <bool kEnemies, bool kSkipPadding>
+//
+// kOnA / kOnB: whether a's / b's units feel the other block at all. A side
+// whose pair law has no term on and whose felt terms are all +0 (the
+// baseline's enemy law and fields: none) gets exactly +0 from every pair,
+// and adding or subtracting a zero leaves an accumulator as it was: it
+// starts at +0, and a sum that starts at +0 is never -0 (round to nearest
+// gives +0 for exact cancellation, and +0 + -0 is +0). So that side's
+// products and stores are left out, the same bits.
+template <bool kEnemies, bool kSkipPadding, bool kOnA, bool kOnB>
 [[gnu::noinline]] void pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw& pair_law_a,
                                      const PairLaw& pair_law_b,
                                      const std::vector<double>& b_felt_by_a,
@@ -467,12 +475,16 @@ template <bool kEnemies, bool kSkipPadding>
       const PairGeometry g = pair_geometry(bx + j, by + j, bz + j, px, py, pz);
       const Wide mask = lanes::load_wide(b_mask + j);
       const Wide m = mask > Wide{} ? g.inv_d : Wide{};  // as friend_triangle's
-      const Wide on_i =
-          (row_law_value<kSkipPadding>(law_a, g, j, nb) + lanes::load_wide(b_terms + j)) * m;
-      const Wide on_j = (row_law_value<kSkipPadding>(law_b, g, j, nb) + terms_i) * m;
       const bool second_half = j + kLanes < nb;
-      row_force.add(on_i, g, second_half);
-      subtract_force(b_fx + j, b_fy + j, b_fz + j, on_j, g);
+      if constexpr (kOnA) {
+        const Wide on_i =
+            (row_law_value<kSkipPadding>(law_a, g, j, nb) + lanes::load_wide(b_terms + j)) * m;
+        row_force.add(on_i, g, second_half);
+      }
+      if constexpr (kOnB) {
+        const Wide on_j = (row_law_value<kSkipPadding>(law_b, g, j, nb) + terms_i) * m;
+        subtract_force(b_fx + j, b_fy + j, b_fz + j, on_j, g);
+      }
       if constexpr (kEnemies) {
         // Nearest enemy of each j: strict < keeps the lowest i on ties.
         const Wide col_d2 = lanes::load_wide(b_nearest_d2 + j);
@@ -486,8 +498,36 @@ template <bool kEnemies, bool kSkipPadding>
           row.update(lanes::high_half(g.d2), lanes::high_half(lane_j), lanes::high_half(mask));
       }
     }
-    row_force.add_to(a.fx[i], a.fy[i], a.fz[i]);
+    if constexpr (kOnA) row_force.add_to(a.fx[i], a.fy[i], a.fz[i]);
     if constexpr (kEnemies) row.result(a.nearest_d2[i], a.nearest[i]);
+  }
+}
+
+// Whether a side feels nothing from the other block: no term of its pair law
+// on (LaneLaw's test) and every felt term, padding included, +0.
+bool feels_nothing(const PairLaw& law, const std::vector<double>& felt, int entries) {
+  if (law.attract.c != 0 || law.repel.c != 0) return false;
+  return std::all_of(felt.begin(), felt.begin() + entries + kBlockPadding,
+                     [](double v) { return std::bit_cast<std::uint64_t>(v) == 0; });
+}
+
+template <bool kEnemies, bool kSkipPadding>
+void pairs_between_for(FieldBlock& a, FieldBlock& b, const PairLaw& law_a, const PairLaw& law_b,
+                       const std::vector<double>& b_felt_by_a,
+                       const std::vector<double>& a_felt_by_b) {
+  const bool on_a = !feels_nothing(law_a, b_felt_by_a, b.count);
+  const bool on_b = !feels_nothing(law_b, a_felt_by_b, a.count);
+  if (on_a && on_b) {
+    pairs_between<kEnemies, kSkipPadding, true, true>(a, b, law_a, law_b, b_felt_by_a, a_felt_by_b);
+  } else if (on_a) {
+    pairs_between<kEnemies, kSkipPadding, true, false>(a, b, law_a, law_b, b_felt_by_a,
+                                                       a_felt_by_b);
+  } else if (on_b) {
+    pairs_between<kEnemies, kSkipPadding, false, true>(a, b, law_a, law_b, b_felt_by_a,
+                                                       a_felt_by_b);
+  } else {
+    pairs_between<kEnemies, kSkipPadding, false, false>(a, b, law_a, law_b, b_felt_by_a,
+                                                        a_felt_by_b);
   }
 }
 
@@ -496,9 +536,9 @@ void accumulate_pairs_between(FieldBlock& a, FieldBlock& b, const PairLaw& pair_
                               const PairLaw& pair_law_b, const std::vector<double>& b_felt_by_a,
                               const std::vector<double>& a_felt_by_b) {
   if (LaneLaw::is_fractional(pair_law_a) || LaneLaw::is_fractional(pair_law_b)) {
-    pairs_between<kEnemies, true>(a, b, pair_law_a, pair_law_b, b_felt_by_a, a_felt_by_b);
+    pairs_between_for<kEnemies, true>(a, b, pair_law_a, pair_law_b, b_felt_by_a, a_felt_by_b);
   } else {
-    pairs_between<kEnemies, false>(a, b, pair_law_a, pair_law_b, b_felt_by_a, a_felt_by_b);
+    pairs_between_for<kEnemies, false>(a, b, pair_law_a, pair_law_b, b_felt_by_a, a_felt_by_b);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "base/rng.hpp"
@@ -167,6 +168,66 @@ TEST(PairKernels, ABlockWithoutFeltTermsGivesTheGeneralKernelsBits) {
                 std::bit_cast<std::uint64_t>(general.fy[k]));
       ASSERT_EQ(std::bit_cast<std::uint64_t>(shortcut.fz[k]),
                 std::bit_cast<std::uint64_t>(general.fz[k]));
+    }
+  }
+}
+
+// A side that feels nothing from the other block (no enemy distance field
+// on, no felt term: the baseline's zealots against vultures) is left out of
+// the enemy kernel. Every force and nearest enemy must be what the general
+// kernel gives: the same blocks with that side's felt terms -0 (the same
+// values, so the kernel runs in full) must give the same bits.
+TEST(PairKernels, ASideThatFeelsNothingGivesTheGeneralKernelsBits) {
+  Rng rng(14);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int na = 1 + static_cast<int>(rng.below(9)), nb = 1 + static_cast<int>(rng.below(35));
+    ControllerParams ca = random_controller(rng, trial % 5 == 4), cb = random_controller(rng);
+    // Which side feels nothing: b (the usual case), a, or both.
+    const bool a_off = trial % 3 == 1 || trial % 3 == 2, b_off = trial % 3 != 1;
+    for (ControllerParams* c : {a_off ? &ca : nullptr, b_off ? &cb : nullptr}) {
+      if (c == nullptr) continue;
+      for (Field f : {kEnemyDistanceAttract, kEnemyDistanceRepel, kEnemyHealthAttract,
+                      kEnemyHealthRepel, kEnemyCooldownAttract, kEnemyCooldownRepel})
+        c->fields[f].c = 0;
+    }
+    FieldBlock ba, bb;
+    for (int i = 0; i < na; ++i)
+      ba.push(i, rng.uniform(4000, 6000), rng.uniform(4000, 6000), rng.uniform(0, 1000),
+              rng.uniform(), rng.uniform());
+    for (int j = 0; j < nb; ++j)
+      bb.push(100 + j, rng.uniform(4000, 6000), rng.uniform(4000, 6000), rng.uniform(0, 1000),
+              rng.uniform(), rng.uniform());
+    ba.seal(ca), bb.seal(cb);
+    // Friend forces first, as a tick has them, so the enemy kernel adds to
+    // accumulators that are not zero.
+    accumulate_friend_pairs(ba,
+                            {ca.fields[kFriendDistanceAttract], ca.fields[kFriendDistanceRepel]});
+    accumulate_friend_pairs(bb,
+                            {cb.fields[kFriendDistanceAttract], cb.fields[kFriendDistanceRepel]});
+    std::vector<double> a_felt_by_b, b_felt_by_a;
+    felt_terms(ba, cb, Relation::kEnemy, a_felt_by_b);
+    felt_terms(bb, ca, Relation::kEnemy, b_felt_by_a);
+    FieldBlock ga = ba, gb = bb;
+    std::vector<double> ga_felt = a_felt_by_b, gb_felt = b_felt_by_a;
+    if (b_off)
+      for (double& t : ga_felt) t = -0.0;  // what b feels of a's entries
+    if (a_off)
+      for (double& t : gb_felt) t = -0.0;  // what a feels of b's entries
+    const PairLaw ea{ca.fields[kEnemyDistanceAttract], ca.fields[kEnemyDistanceRepel]};
+    const PairLaw eb{cb.fields[kEnemyDistanceAttract], cb.fields[kEnemyDistanceRepel]};
+    accumulate_enemy_pairs(ba, bb, ea, eb, b_felt_by_a, a_felt_by_b);
+    accumulate_enemy_pairs(ga, gb, ea, eb, gb_felt, ga_felt);
+    auto same = [](double u, double v) {
+      return std::bit_cast<std::uint64_t>(u) == std::bit_cast<std::uint64_t>(v);
+    };
+    for (auto [shortcut, general] : {std::pair{&ba, &ga}, std::pair{&bb, &gb}}) {
+      for (int k = 0; k < shortcut->count; ++k) {
+        ASSERT_TRUE(same(shortcut->fx[k], general->fx[k])) << "trial " << trial << " entry " << k;
+        ASSERT_TRUE(same(shortcut->fy[k], general->fy[k]));
+        ASSERT_TRUE(same(shortcut->fz[k], general->fz[k]));
+        ASSERT_TRUE(same(shortcut->nearest[k], general->nearest[k]));
+        ASSERT_TRUE(same(shortcut->nearest_d2[k], general->nearest_d2[k]));
+      }
     }
   }
 }
