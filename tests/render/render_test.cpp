@@ -39,6 +39,13 @@ test::CommandResult render(const std::string& args) {
   return test::run_program(MICRO3D_RENDER_BINARY, args);
 }
 
+// A command that exited 0; otherwise its exit code and stderr, so that a
+// failure says why (a sanitizer's report, say).
+::testing::AssertionResult succeeded(const test::CommandResult& r) {
+  if (r.code == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "exit code " << r.code << ", stderr:\n" << r.err;
+}
+
 // A vulture (side 0) circling at the centre of the world and a zealot (side 1)
 // standing off to the east; `seconds` of game time at 10 Hz.
 replay::Replay tiny_replay(double seconds, double radius = 150) {
@@ -306,8 +313,8 @@ TEST(Render, AReelJoinedFromItsClipsHoldsTheClipsFramesBetweenItsCards) {
   replay::write_replay_index(dir + "/index.json",
                              {"test", {{"a.m3r", 0, "tiny"}, {"b.m3r", 1, "tiny"}}});
   const std::string clip_a = temp_path("join_a.mp4"), clip_b = temp_path("join_b.mp4");
-  ASSERT_EQ(render("video " + dir + "/a.m3r -o " + clip_a + common).code, 0);
-  ASSERT_EQ(render("video " + dir + "/b.m3r -o " + clip_b + common).code, 0);
+  ASSERT_TRUE(succeeded(render("video " + dir + "/a.m3r -o " + clip_a + common)));
+  ASSERT_TRUE(succeeded(render("video " + dir + "/b.m3r -o " + clip_b + common)));
   const std::string joined = temp_path("joined.mp4");
   const CommandResult r =
       render("reel " + dir + " -o " + joined + common + " --clips " + clip_a + " " + clip_b);
@@ -334,14 +341,10 @@ TEST(Render, AReelJoinedFromItsClipsHoldsTheClipsFramesBetweenItsCards) {
   // WebM (VP9) clips join the same way.
   const std::string webm_a = temp_path("join_a.webm"), webm_b = temp_path("join_b.webm"),
                     joined_webm = temp_path("joined.webm");
-  ASSERT_EQ(
-      render("video " + dir + "/a.m3r -o " + webm_a + " --size 160x90 --fps 10 --speed 4 --quiet")
-          .code,
-      0);
-  ASSERT_EQ(
-      render("video " + dir + "/b.m3r -o " + webm_b + " --size 160x90 --fps 10 --speed 4 --quiet")
-          .code,
-      0);
+  ASSERT_TRUE(succeeded(render("video " + dir + "/a.m3r -o " + webm_a +
+                               " --size 160x90 --fps 10 --speed 4 --quiet")));
+  ASSERT_TRUE(succeeded(render("video " + dir + "/b.m3r -o " + webm_b +
+                               " --size 160x90 --fps 10 --speed 4 --quiet")));
   const CommandResult w =
       render("reel " + dir + " -o " + joined_webm +
              " --size 160x90 --fps 10 --speed 4 --quiet --clips " + webm_a + " " + webm_b);
