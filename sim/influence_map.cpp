@@ -379,12 +379,11 @@ int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
     // are candidates: their axis offsets come from a table of the box's
     // (the same expression, so the same bits), and their coordinates are
     // carried from the chunk's first word rather than divided out per cell.
-    double min_x_d2 = std::numeric_limits<double>::infinity();
     for (int a = 0; a < 3; ++a) {
       axis_d2_[a].resize(d[a]);
       for (int i = 0; i < d[a]; ++i) axis_d2_[a][i] = axis_d2(a, b.lo[a] + i);
     }
-    for (const double v : axis_d2_[0]) min_x_d2 = std::min(min_x_d2, v);
+    const double min_x_d2 = *std::min_element(axis_d2_[0].begin(), axis_d2_[0].end());
     for (std::size_t c = b.offset / kChunk; c * kChunk < b.offset + size; ++c) {
       if (chunk_lowest_[c] != lowest) continue;
       const std::size_t first = c * kChunk - b.offset;  // boxes start on a chunk

@@ -112,6 +112,9 @@ struct LaneLaw {
            (law.repel.c != 0 && fractional_exponent(law.repel.e));
   }
 
+  // Whether no term is on: its value is then +0 for every pair.
+  static bool is_empty(const PairLaw& law) { return law.attract.c == 0 && law.repel.c == 0; }
+
   explicit LaneLaw(const PairLaw& law)
       : attract_c(lanes::splat_wide(law.attract.c)),
         repel_c(lanes::splat_wide(law.repel.c)),
@@ -387,16 +390,16 @@ template <bool kSkipPadding, bool kNoTerms>
   }
 }
 
-// Whether every felt term of the block, padding included, is +0.
-bool no_felt_terms(const FieldBlock& b) {
-  const double* t = b.friend_terms.data();
-  return std::all_of(t, t + b.count + kBlockPadding,
+// Whether the first `entries` felt terms and the padding after them are all
+// +0 (bitwise: a -0 term would change a zero force's sign).
+bool all_plus_zero(const std::vector<double>& felt, int entries) {
+  return std::all_of(felt.begin(), felt.begin() + entries + kBlockPadding,
                      [](double v) { return std::bit_cast<std::uint64_t>(v) == 0; });
 }
 
 template <bool kSkipPadding>
 void friend_triangle_for(FieldBlock& b, const PairLaw& pair_law) {
-  if (no_felt_terms(b)) {
+  if (all_plus_zero(b.friend_terms, b.count)) {
     friend_triangle<kSkipPadding, true>(b, pair_law);
   } else {
     friend_triangle<kSkipPadding, false>(b, pair_law);
@@ -504,11 +507,9 @@ template <bool kEnemies, bool kSkipPadding, bool kOnA, bool kOnB>
 }
 
 // Whether a side feels nothing from the other block: no term of its pair law
-// on (LaneLaw's test) and every felt term, padding included, +0.
+// on and every felt term +0.
 bool feels_nothing(const PairLaw& law, const std::vector<double>& felt, int entries) {
-  if (law.attract.c != 0 || law.repel.c != 0) return false;
-  return std::all_of(felt.begin(), felt.begin() + entries + kBlockPadding,
-                     [](double v) { return std::bit_cast<std::uint64_t>(v) == 0; });
+  return LaneLaw::is_empty(law) && all_plus_zero(felt, entries);
 }
 
 template <bool kEnemies, bool kSkipPadding>
