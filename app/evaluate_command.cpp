@@ -5,10 +5,6 @@
 // This file only gathers the chromosomes, the experiment and the opponent.
 #include "app/evaluate_command.hpp"
 
-#include <unistd.h>
-
-#include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -25,9 +21,11 @@
 #include "base/input_error.hpp"
 #include "experiment/recording_run.hpp"
 #include "micro/evaluation_backend.hpp"
+#include "micro/evaluation_batches.hpp"
 #include "micro/experiment_setup.hpp"
 #include "nsga2/parallel.hpp"
 #include "report/objective_stats.hpp"
+#include "rundir/progress.hpp"
 #include "rundir/run_files.hpp"
 #include "sim/chromosome.hpp"
 
@@ -136,46 +134,17 @@ std::string opponent_text(const ExperimentSpec& e) {
   return "the baseline controller";
 }
 
-// A line redrawn in place on a terminal while chromosomes are scored
-// (GenerationProgress, rundir/progress.hpp, reports generations and
-// hypervolumes, which an evaluation has not); nothing in a log.
-class EvaluationProgress {
- public:
-  explicit EvaluationProgress(std::size_t total)
-      : total_(total), on_(::isatty(::fileno(stderr)) != 0) {}
-  void update(std::size_t done) {
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if (!on_ || s < 1) return;  // short evaluations print nothing
-    std::fprintf(stderr, "\revaluate: %zu/%zu chromosomes, %.1f/s, %.0f s left   ", done, total_,
-                 done / s, (total_ - done) * s / done);
-    drawn_ = true;
-  }
-  void finish() {
-    if (drawn_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  std::size_t total_;
-  bool on_, drawn_ = false;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
-// (damage done, survival) of each genome. In batches, only for the progress
-// line: each skirmish depends on its genome and placement alone.
+// (damage done, survival) of each genome, with progress on stderr.
 std::vector<double> evaluate_genomes(MicroProblem& problem, const std::vector<Genome>& genomes,
                                      int generation) {
-  const int scenarios = static_cast<int>(problem.spec().scenarios.size());
-  const std::size_t batch =
-      std::max(1, 64 * evaluation_parallelism(problem.spec().threads) / scenarios);
   std::vector<double> values(2 * genomes.size());
-  EvaluationProgress progress(genomes.size());
-  for (std::size_t first = 0; first < genomes.size(); first += batch) {
-    const std::size_t count = std::min(batch, genomes.size() - first);
-    problem.evaluate(std::span<const Genome>(genomes).subspan(first, count), generation,
-                     std::span<double>(values).subspan(2 * first, 2 * count));
-    progress.update(first + count);
-  }
+  EvaluationProgress progress("evaluate", genomes.size());
+  evaluate_in_batches(
+      problem, genomes, values,
+      [&](std::span<const Genome> g, std::span<double> out) {
+        problem.evaluate(g, generation, out);
+      },
+      [&](std::size_t done) { progress.update(done); });
   progress.finish();
   return values;
 }

@@ -15,14 +15,14 @@ Stage statistics_stage(const PaperContext& c, const std::filesystem::path& runs_
 
 // The scale's random chromosomes (seeded by the statistics seed) against the
 // experiment's opponent: on its training maps, and on the scale's random
-// scenarios, counted into `work`. The stage's first half, and a
-// `random-chromosomes` sweep cell.
+// scenarios, counted into `work`, with progress on stderr if `show_progress`.
+// The stage's first half, and a `random-chromosomes` sweep cell.
 struct RandomChromosomeStats {
   report::ObjectiveStats training, random;
 };
 RandomChromosomeStats random_chromosome_stats(const SimConfig& sim, const ExperimentSpec& e,
                                               const PaperSettings& settings,
-                                              const PaperScale& scale, int threads,
-                                              StageWork& work);
+                                              const PaperScale& scale, int threads, StageWork& work,
+                                              bool show_progress);
 
 }  // namespace micro3d

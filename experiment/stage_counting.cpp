@@ -2,6 +2,8 @@
 
 #include <chrono>
 
+#include "micro/evaluation_batches.hpp"
+
 namespace micro3d {
 namespace {
 
@@ -21,10 +23,21 @@ class Stopwatch {
 }  // namespace
 
 void evaluate_counted(MicroProblem& problem, std::span<const Genome> genomes, int generation,
-                      std::span<double> out, Work kind, StageWork& work) {
+                      std::span<double> out, Work kind, StageWork& work,
+                      EvaluationProgress* progress) {
   {
     const Stopwatch watch(work.evaluation_seconds);
-    problem.evaluate(genomes, generation, out);
+    if (progress) {
+      evaluate_in_batches(
+          problem, genomes, out,
+          [&](std::span<const Genome> g, std::span<double> o) {
+            problem.evaluate(g, generation, o);
+          },
+          [&](std::size_t done) { progress->update(done); });
+      progress->finish();
+    } else {
+      problem.evaluate(genomes, generation, out);
+    }
   }
   work[kind] += static_cast<std::int64_t>(genomes.size() * problem.spec().scenarios.size());
 }

@@ -8,6 +8,7 @@
 #include "experiment/stage.hpp"
 #include "micro/micro_game.hpp"
 #include "micro/micro_problem.hpp"
+#include "rundir/progress.hpp"
 
 namespace micro3d {
 
@@ -54,8 +55,11 @@ class CountedGame : public TwoPlayerGame {
   StageWork& work_;
 };
 
-// problem.evaluate(genomes, generation, out), counted into `work` as `kind`.
+// problem.evaluate(genomes, generation, out), counted into `work` as `kind`;
+// in batches that report to `progress` when one is given (the same bits,
+// micro/evaluation_batches.hpp).
 void evaluate_counted(MicroProblem& problem, std::span<const Genome> genomes, int generation,
-                      std::span<double> out, Work kind, StageWork& work);
+                      std::span<double> out, Work kind, StageWork& work,
+                      EvaluationProgress* progress = nullptr);
 
 }  // namespace micro3d

@@ -153,7 +153,8 @@ report::PaperClaims random_cell_claims(const SweepOptions& o, const SweepDesign&
   const ExperimentSpec e = load_experiment(scale.experiment_file);
   StageWork uncounted;  // a cell keeps no timing record
   const RandomChromosomeStats s = random_chromosome_stats(
-      sim, e, settings, scale, o.threads > 0 ? o.threads : default_thread_count(), uncounted);
+      sim, e, settings, scale, o.threads > 0 ? o.threads : default_thread_count(), uncounted,
+      !o.quiet);
   return report::score_random_chromosome_claims(s.training, s.random);
 }
 

@@ -4,11 +4,11 @@
 // replace_fixed_controller, evaluation_problem_spec, make_micro_problem), so
 // a row is the CSV row of the command for the same chromosome, bit for bit,
 // for any thread count.
-#include <algorithm>
 #include <span>
 
 #include "base/input_error.hpp"
 #include "micro/evaluation_backend.hpp"
+#include "micro/evaluation_batches.hpp"
 #include "micro/experiment_setup.hpp"
 #include "nsga2/parallel.hpp"
 #include "python/py_common.hpp"
@@ -75,21 +75,18 @@ py::array_t<double> evaluate(const py::handle& chromosomes, const py::handle& ra
   const std::unique_ptr<MicroProblem> problem = make_micro_problem(
       *sim, evaluation_problem_spec(*sim, e, random_scenarios, seed, thread_count));
 
-  // In batches, as the command does for its progress line: between two,
-  // Python may deliver a Ctrl-C. Each skirmish depends on its genome and
-  // placement alone, so batches never change a result.
+  // In batches (micro/evaluation_batches.hpp, which never change a result):
+  // between two, Python may deliver a Ctrl-C.
   std::vector<double> values(2 * genomes.size());
-  const std::size_t batch = std::max<std::size_t>(
-      1, 64 * evaluation_parallelism(thread_count) / problem->spec().scenarios.size());
-  for (std::size_t first = 0; first < genomes.size(); first += batch) {
-    const std::size_t count = std::min(batch, genomes.size() - first);
-    {
-      py::gil_scoped_release free_python;
-      problem->evaluate(std::span<const Genome>(genomes).subspan(first, count), 0,
-                        std::span<double>(values).subspan(2 * first, 2 * count));
-    }
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
-  }
+  evaluate_in_batches(
+      *problem, genomes, values,
+      [&](std::span<const Genome> g, std::span<double> out) {
+        py::gil_scoped_release free_python;
+        problem->evaluate(g, 0, out);
+      },
+      [](std::size_t) {
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      });
   return to_numpy(std::move(values), {static_cast<py::ssize_t>(genomes.size()), 2});
 }
 

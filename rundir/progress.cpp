@@ -121,4 +121,32 @@ void CoevolutionProgress::finish() {
   drawn_ = false;
 }
 
+EvaluationProgress::EvaluationProgress(std::string label, std::size_t total, std::FILE* out,
+                                       double quiet_seconds)
+    : label_(std::move(label)),
+      total_(total),
+      out_(out),
+      quiet_seconds_(quiet_seconds),
+      terminal_(::isatty(::fileno(out)) != 0) {}
+
+void EvaluationProgress::update(std::size_t done) {
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  if (elapsed < quiet_seconds_ || done == 0 || total_ == 0) return;
+  const std::size_t tenths = 10 * done / total_;
+  if (!terminal_ && tenths <= tenths_printed_) return;
+  tenths_printed_ = tenths;
+  const double left = elapsed / static_cast<double>(done) * static_cast<double>(total_ - done);
+  std::fprintf(out_, "%s%s: %zu/%zu chromosomes, %.1f/s, left %s%s", terminal_ ? "\r" : "",
+               label_.c_str(), done, total_, static_cast<double>(done) / elapsed,
+               clock_text(left).c_str(), terminal_ ? "   " : "\n");
+  std::fflush(out_);
+  drawn_ = true;
+}
+
+void EvaluationProgress::finish() {
+  if (terminal_ && drawn_) std::fputc('\n', out_);
+  drawn_ = false;
+}
+
 }  // namespace micro3d

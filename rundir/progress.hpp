@@ -55,4 +55,28 @@ class CoevolutionProgress {
   int done_generations_;
 };
 
+// The same for chromosomes scored outside evolution (`micro3d evaluate`, the
+// experiment's statistics stage), which have no generations or
+// hypervolumes: "LABEL: DONE/TOTAL chromosomes, RATE/s, left CLOCK". On a
+// terminal the line is redrawn after each batch; otherwise (a log) a line is
+// printed as each tenth is passed. Nothing is printed in the first
+// `quiet_seconds`, so that short evaluations print nothing.
+class EvaluationProgress {
+ public:
+  EvaluationProgress(std::string label, std::size_t total, std::FILE* out = stderr,
+                     double quiet_seconds = 1);
+  void update(std::size_t done);
+  void finish();
+
+ private:
+  std::string label_;
+  std::size_t total_;
+  std::FILE* out_;
+  double quiet_seconds_;
+  bool terminal_;
+  bool drawn_ = false;
+  std::size_t tenths_printed_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
 }  // namespace micro3d

@@ -2,12 +2,15 @@
 // resume equivalence (also after a kill), and a short run that improves.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <thread>
 
 #include "base/input_error.hpp"
+#include "micro/evaluation_batches.hpp"
 #include "micro/experiment_setup.hpp"
 #include "micro/micro_problem.hpp"
 #include "micro/run_yaml.hpp"
@@ -73,6 +76,32 @@ TEST(MicroProblem, ObjectivesAreScenarioMeansFromTheEvolvingSide) {
   }
   EXPECT_DOUBLE_EQ(out[0], dd);
   EXPECT_DOUBLE_EQ(out[1], sv);
+}
+
+// Split into batches for progress, an evaluation gives one call's bits, and
+// reports after each batch the genomes done so far.
+TEST(MicroProblem, BatchedEvaluationGivesOneCallsBits) {
+  MicroProblem problem(quick_spec(1));
+  const std::size_t batch = evaluation_batch_size(problem);
+  ASSERT_EQ(batch, 64u / problem.spec().scenarios.size());
+  std::vector<Genome> genomes;
+  std::mt19937_64 rng(5);
+  for (std::size_t g = 0; g < 2 * batch + 3; ++g) {
+    Genome genome(kChromosomeBits);
+    for (auto& bit : genome) bit = static_cast<std::uint8_t>(rng() & 1);
+    genomes.push_back(genome);
+  }
+  std::vector<double> whole(2 * genomes.size()), batched(whole.size());
+  problem.evaluate(genomes, 2, whole);
+  std::vector<std::size_t> reported;
+  evaluate_in_batches(
+      problem, genomes, batched,
+      [&](std::span<const Genome> g, std::span<double> out) { problem.evaluate(g, 2, out); },
+      [&](std::size_t done) { reported.push_back(done); });
+  EXPECT_EQ(reported, (std::vector<std::size_t>{batch, 2 * batch, 2 * batch + 3}));
+  for (std::size_t k = 0; k < whole.size(); ++k)
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(whole[k]), std::bit_cast<std::uint64_t>(batched[k]))
+        << k;
 }
 
 TEST(MicroProblem, PlacementsAreFixedOrRedrawn) {

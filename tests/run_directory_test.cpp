@@ -6,11 +6,15 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <string>
+#include <vector>
 
 #include "base/input_error.hpp"
+#include "rundir/progress.hpp"
 #include "rundir/run_directory.hpp"
 
 namespace micro3d {
@@ -146,6 +150,29 @@ TEST(NondominatedSet, KeepsEachVectorOnceSortedAndDropsNaN) {
   // (0.9, 0.1) appears once, as its first member; the NaN member is left out.
   EXPECT_EQ(ids, (std::vector<std::uint64_t>{8, 6, 7}));
   EXPECT_TRUE(nondominated_set({}).empty());
+}
+
+// In a log (not a terminal), a line as each tenth of the chromosomes is
+// passed and none between; nothing at all while the work is young.
+TEST(EvaluationProgress, ALogGetsALineAtEachTenth) {
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  EvaluationProgress progress("statistics: P0", 20, log, 0);
+  for (std::size_t done = 1; done <= 20; ++done) progress.update(done);
+  progress.finish();
+  EvaluationProgress young("young", 20, log, 3600);
+  for (std::size_t done = 1; done <= 20; ++done) young.update(done);
+  std::rewind(log);
+  std::vector<std::string> lines;
+  char line[256];
+  while (std::fgets(line, sizeof line, log)) lines.emplace_back(line);
+  std::fclose(log);
+  ASSERT_EQ(lines.size(), 10u);
+  for (std::size_t k = 0; k < lines.size(); ++k) {
+    const std::string head = "statistics: P0: " + std::to_string(2 * (k + 1)) + "/20 chromosomes, ";
+    EXPECT_EQ(lines[k].rfind(head, 0), 0u) << lines[k];
+    EXPECT_NE(lines[k].find(" left "), std::string::npos) << lines[k];
+  }
 }
 
 }  // namespace
