@@ -35,6 +35,7 @@ add_library(micro3d_experiment STATIC
   stage_experiment.cpp
   stage_fronts.cpp
   stage_log.cpp
+  score_checkpoint.cpp
   sweep_config.cpp
   sweep_design.cpp
   sweep_run.cpp

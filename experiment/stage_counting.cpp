@@ -24,17 +24,16 @@ class Stopwatch {
 
 void evaluate_counted(MicroProblem& problem, std::span<const Genome> genomes, int generation,
                       std::span<double> out, Work kind, StageWork& work,
-                      EvaluationProgress* progress) {
+                      const std::function<void(std::size_t)>& after_batch) {
   {
     const Stopwatch watch(work.evaluation_seconds);
-    if (progress) {
+    if (after_batch) {
       evaluate_in_batches(
           problem, genomes, out,
           [&](std::span<const Genome> g, std::span<double> o) {
             problem.evaluate(g, generation, o);
           },
-          [&](std::size_t done) { progress->update(done); });
-      progress->finish();
+          after_batch);
     } else {
       problem.evaluate(genomes, generation, out);
     }

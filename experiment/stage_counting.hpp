@@ -3,12 +3,12 @@
 // (experiment/stage.hpp) where they are played: a problem or game that
 // forwards to the real one, so NSGA-II's cache and co-evolution's
 // deduplication (above it) keep what they save out of the counts.
+#include <functional>
 #include <span>
 
 #include "experiment/stage.hpp"
 #include "micro/micro_game.hpp"
 #include "micro/micro_problem.hpp"
-#include "rundir/progress.hpp"
 
 namespace micro3d {
 
@@ -56,10 +56,11 @@ class CountedGame : public TwoPlayerGame {
 };
 
 // problem.evaluate(genomes, generation, out), counted into `work` as `kind`;
-// in batches that report to `progress` when one is given (the same bits,
+// when `after_batch` is given, in batches, each followed by
+// after_batch(genomes done so far) (the same bits,
 // micro/evaluation_batches.hpp).
 void evaluate_counted(MicroProblem& problem, std::span<const Genome> genomes, int generation,
                       std::span<double> out, Work kind, StageWork& work,
-                      EvaluationProgress* progress = nullptr);
+                      const std::function<void(std::size_t)>& after_batch = {});
 
 }  // namespace micro3d

@@ -154,7 +154,7 @@ report::PaperClaims random_cell_claims(const SweepOptions& o, const SweepDesign&
   StageWork uncounted;  // a cell keeps no timing record
   const RandomChromosomeStats s = random_chromosome_stats(
       sim, e, settings, scale, o.threads > 0 ? o.threads : default_thread_count(), uncounted,
-      !o.quiet);
+      StatisticsOptions{!o.quiet, {}});
   return report::score_random_chromosome_claims(s.training, s.random);
 }
 

@@ -121,25 +121,29 @@ void CoevolutionProgress::finish() {
   drawn_ = false;
 }
 
-EvaluationProgress::EvaluationProgress(std::string label, std::size_t total, std::FILE* out,
+EvaluationProgress::EvaluationProgress(std::string label, std::size_t total,
+                                       std::size_t done_before, std::FILE* out,
                                        double quiet_seconds)
     : label_(std::move(label)),
       total_(total),
+      done_before_(done_before),
       out_(out),
       quiet_seconds_(quiet_seconds),
-      terminal_(::isatty(::fileno(out)) != 0) {}
+      terminal_(::isatty(::fileno(out)) != 0),
+      tenths_printed_(total > 0 ? 10 * done_before / total : 0) {}
 
 void EvaluationProgress::update(std::size_t done) {
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  if (elapsed < quiet_seconds_ || done == 0 || total_ == 0) return;
+  if (elapsed < quiet_seconds_ || done <= done_before_ || total_ == 0) return;
   const std::size_t tenths = 10 * done / total_;
   if (!terminal_ && tenths <= tenths_printed_) return;
   tenths_printed_ = tenths;
-  const double left = elapsed / static_cast<double>(done) * static_cast<double>(total_ - done);
+  const double here = static_cast<double>(done - done_before_);
+  const double left = elapsed / here * static_cast<double>(total_ - done);
   std::fprintf(out_, "%s%s: %zu/%zu chromosomes, %.1f/s, left %s%s", terminal_ ? "\r" : "",
-               label_.c_str(), done, total_, static_cast<double>(done) / elapsed,
-               clock_text(left).c_str(), terminal_ ? "   " : "\n");
+               label_.c_str(), done, total_, here / elapsed, clock_text(left).c_str(),
+               terminal_ ? "   " : "\n");
   std::fflush(out_);
   drawn_ = true;
 }

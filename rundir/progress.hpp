@@ -60,22 +60,24 @@ class CoevolutionProgress {
 // hypervolumes: "LABEL: DONE/TOTAL chromosomes, RATE/s, left CLOCK". On a
 // terminal the line is redrawn after each batch; otherwise (a log) a line is
 // printed as each tenth is passed. Nothing is printed in the first
-// `quiet_seconds`, so that short evaluations print nothing.
+// `quiet_seconds`, so that short evaluations print nothing. `done_before`:
+// chromosomes scored before this process started (a resumed evaluation),
+// so that the rate and the time left count only this process's work.
 class EvaluationProgress {
  public:
-  EvaluationProgress(std::string label, std::size_t total, std::FILE* out = stderr,
-                     double quiet_seconds = 1);
+  EvaluationProgress(std::string label, std::size_t total, std::size_t done_before = 0,
+                     std::FILE* out = stderr, double quiet_seconds = 1);
   void update(std::size_t done);
   void finish();
 
  private:
   std::string label_;
-  std::size_t total_;
+  std::size_t total_, done_before_;
   std::FILE* out_;
   double quiet_seconds_;
   bool terminal_;
   bool drawn_ = false;
-  std::size_t tenths_printed_ = 0;
+  std::size_t tenths_printed_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 

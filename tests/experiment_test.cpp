@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <time.h>
+#include <bit>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -16,6 +17,8 @@
 
 #include "base/input_error.hpp"
 #include "experiment/coevolution_videos.hpp"
+#include "experiment/paper_statistics_stage.hpp"
+#include "experiment/score_checkpoint.hpp"
 #include "experiment/stage.hpp"
 #include "experiment/stage_experiment.hpp"
 #include "experiment/stage_log.hpp"
@@ -25,6 +28,7 @@
 #include "sim/chromosome.hpp"
 #include "tests/cli_runner.hpp"
 #include "tests/test_files.hpp"
+#include "tests/test_support.hpp"
 
 namespace micro3d {
 namespace {
@@ -48,6 +52,109 @@ class TempDir {
 void touch(const fs::path& p, fs::file_time_type t) {
   if (!fs::exists(p)) std::ofstream(p) << "x";
   fs::last_write_time(p, t);
+}
+
+// --- the statistics' checkpoints -----------------------------------------
+
+std::vector<std::string> lines_of(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+void write_lines(const fs::path& p, const std::vector<std::string>& lines) {
+  std::ofstream out(p);
+  for (const std::string& line : lines) out << line << "\n";
+}
+
+void expect_same_stats(const report::ObjectiveStats& a, const report::ObjectiveStats& b) {
+  EXPECT_EQ(a.count, b.count);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.mean[k]), std::bit_cast<std::uint64_t>(b.mean[k]));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.std[k]), std::bit_cast<std::uint64_t>(b.std[k]));
+  }
+}
+
+// A statistics evaluation killed part way resumes from the scores it kept:
+// the genomes kept are not played again, and the statistics are those of a
+// run straight through, bit for bit. A checkpoint made for other inputs is
+// set aside (everything is played again); a broken one is one line naming
+// its file and line.
+TEST(StatisticsCheckpoint, AKilledEvaluationResumesFromItsScoresWithTheSameBits) {
+  TempDir dir("score_checkpoint");
+  const PaperSettings settings =
+      load_paper_settings(MICRO3D_TEST_CONFIG_DIR "/experiments/paper.yaml");
+  PaperScale scale = find_paper_scale(settings, "quick");
+  scale.random_chromosomes = 12, scale.random_scenarios = 2;
+  const ExperimentSpec e = load_experiment(scale.experiment_file);
+  const int scenarios = static_cast<int>(e.scenarios.size());
+  const StatisticsOptions kept{false, dir.path()};
+  auto played = [](const StageWork& w) { return w[Work::kRandomChromosomeSkirmishes]; };
+
+  StageWork whole;
+  const RandomChromosomeStats a =
+      random_chromosome_stats(test::paper_config(), e, settings, scale, 2, whole, kept);
+  EXPECT_EQ(played(whole), 12 * scenarios + 12 * 2);
+  const fs::path training = dir / "scores-random-chromosomes-training.csv";
+  ASSERT_TRUE(fs::exists(dir / "scores-random-chromosomes-random-2.csv"));
+  std::vector<std::string> lines = lines_of(training);
+  ASSERT_EQ(lines.size(), 4u + 12u);
+  EXPECT_EQ(lines[0], "micro3d scores");
+  EXPECT_EQ(lines[3], "index,damage_done,survival");
+
+  // As a kill after five genomes leaves it.
+  write_lines(training, std::vector<std::string>(lines.begin(), lines.begin() + 4 + 5));
+  StageWork resumed;
+  const RandomChromosomeStats b =
+      random_chromosome_stats(test::paper_config(), e, settings, scale, 2, resumed, kept);
+  EXPECT_EQ(played(resumed), 7 * scenarios);  // the random scenarios' file was whole
+  expect_same_stats(a.training, b.training);
+  expect_same_stats(a.random, b.random);
+
+  // Another fingerprint: nothing of it is used.
+  lines = lines_of(training);
+  lines[1].back() = lines[1].back() == '0' ? '1' : '0';
+  write_lines(training, lines);
+  StageWork other;
+  const RandomChromosomeStats c =
+      random_chromosome_stats(test::paper_config(), e, settings, scale, 2, other, kept);
+  EXPECT_EQ(played(other), 12 * scenarios);
+  expect_same_stats(a.training, c.training);
+
+  lines = lines_of(training);
+  lines[7] = "3,half,0.5";
+  write_lines(training, lines);
+  StageWork broken;
+  try {
+    random_chromosome_stats(test::paper_config(), e, settings, scale, 2, broken, kept);
+    ADD_FAILURE() << "a broken checkpoint was read";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find(training.string() + ":8: "), std::string::npos)
+        << error.what();
+  }
+}
+
+// Saves between the first and the last genome wait for the interval; the
+// last is always written.
+TEST(StatisticsCheckpoint, SavesWaitForTheIntervalButNotTheLast) {
+  TempDir dir("score_checkpoint_interval");
+  const fs::path file = dir / "scores.csv";
+  ScoreCheckpoint slow(file, 42, 3, 3600);
+  const std::vector<double> scores{0.25, 1.0 / 3, 0.5, 0.75, 1.0, 0.0};
+  slow.save(1, scores);
+  EXPECT_FALSE(fs::exists(file));
+  slow.save(3, scores);
+  ASSERT_TRUE(fs::exists(file));
+  std::vector<double> back(6, -1);
+  ScoreCheckpoint again(file, 42, 3);
+  EXPECT_EQ(again.restore(back, [](const std::string&) {}), 3u);
+  for (std::size_t k = 0; k < back.size(); ++k)
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(back[k]), std::bit_cast<std::uint64_t>(scores[k]));
+  std::string told;
+  ScoreCheckpoint fewer(file, 42, 2);
+  EXPECT_EQ(fewer.restore(back, [&](const std::string& line) { told = line; }), 0u);
+  EXPECT_NE(told.find(file.string()), std::string::npos);
 }
 
 // --- the stage rule ------------------------------------------------------

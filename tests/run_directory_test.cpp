@@ -152,27 +152,45 @@ TEST(NondominatedSet, KeepsEachVectorOnceSortedAndDropsNaN) {
   EXPECT_TRUE(nondominated_set({}).empty());
 }
 
-// In a log (not a terminal), a line as each tenth of the chromosomes is
-// passed and none between; nothing at all while the work is young.
-TEST(EvaluationProgress, ALogGetsALineAtEachTenth) {
-  std::FILE* log = std::tmpfile();
-  ASSERT_NE(log, nullptr);
-  EvaluationProgress progress("statistics: P0", 20, log, 0);
-  for (std::size_t done = 1; done <= 20; ++done) progress.update(done);
-  progress.finish();
-  EvaluationProgress young("young", 20, log, 3600);
-  for (std::size_t done = 1; done <= 20; ++done) young.update(done);
+// The lines written to `log`, which is closed.
+std::vector<std::string> lines_written(std::FILE* log) {
   std::rewind(log);
   std::vector<std::string> lines;
   char line[256];
   while (std::fgets(line, sizeof line, log)) lines.emplace_back(line);
   std::fclose(log);
+  return lines;
+}
+
+// In a log (not a terminal), a line as each tenth of the chromosomes is
+// passed and none between; nothing at all while the work is young.
+TEST(EvaluationProgress, ALogGetsALineAtEachTenth) {
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  EvaluationProgress progress("statistics: P0", 20, 0, log, 0);
+  for (std::size_t done = 1; done <= 20; ++done) progress.update(done);
+  progress.finish();
+  EvaluationProgress young("young", 20, 0, log, 3600);
+  for (std::size_t done = 1; done <= 20; ++done) young.update(done);
+  const std::vector<std::string> lines = lines_written(log);
   ASSERT_EQ(lines.size(), 10u);
   for (std::size_t k = 0; k < lines.size(); ++k) {
     const std::string head = "statistics: P0: " + std::to_string(2 * (k + 1)) + "/20 chromosomes, ";
     EXPECT_EQ(lines[k].rfind(head, 0), 0u) << lines[k];
     EXPECT_NE(lines[k].find(" left "), std::string::npos) << lines[k];
   }
+}
+
+// A resumed evaluation's lines pick up at the tenth after what was done
+// before it.
+TEST(EvaluationProgress, AResumedEvaluationStartsAtTheNextTenth) {
+  std::FILE* log = std::tmpfile();
+  ASSERT_NE(log, nullptr);
+  EvaluationProgress progress("resumed", 20, 10, log, 0);
+  for (std::size_t done = 11; done <= 20; ++done) progress.update(done);
+  const std::vector<std::string> lines = lines_written(log);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0].rfind("resumed: 12/20 chromosomes, ", 0), 0u) << lines[0];
 }
 
 }  // namespace
