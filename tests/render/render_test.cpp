@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -35,8 +36,21 @@ using test::temp_path;
 
 const std::string kStyle = MICRO3D_TEST_CONFIG_DIR "/render.yaml";
 
+// Under `scripts/test --sanitize` the renderers run with LeakSanitizer's
+// use_tls=0. Its scan of thread-local storage crashes in the short webm clips
+// below ("Tracer caught signal 11", then "LeakSanitizer has encountered a
+// fatal error", and no check at all). The crash depends on the output path's
+// length, so it comes from the layout of glibc's dynamic TLS; it is an LSan
+// fault (google/sanitizers#1353), not ours. Without the TLS scan, memory
+// reachable only from thread-local storage counts as leaked, which makes the
+// check stricter. Two system libraries keep such memory, glib and libsrt (by
+// way of libavformat), and tests/lsan.supp names them.
 test::CommandResult render(const std::string& args) {
-  return test::run_program(MICRO3D_RENDER_BINARY, args);
+  const char* lsan = std::getenv("LSAN_OPTIONS");
+  const std::string binary =
+      lsan ? "env 'LSAN_OPTIONS=" + std::string(lsan) + ":use_tls=0' " MICRO3D_RENDER_BINARY
+           : std::string(MICRO3D_RENDER_BINARY);
+  return test::run_program(binary, args);
 }
 
 // A command that exited 0; otherwise its exit code and stderr, so that a
