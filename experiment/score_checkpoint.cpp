@@ -3,8 +3,10 @@
 #include <charconv>
 #include <cstdio>
 #include <sstream>
+#include <vector>
 
 #include "base/atomic_file.hpp"
+#include "base/csv_table.hpp"
 #include "base/input_error.hpp"
 #include "base/text_formats.hpp"
 #include "base/yaml_reader.hpp"
@@ -13,7 +15,7 @@ namespace micro3d {
 namespace {
 
 constexpr const char* kMagic = "micro3d scores";
-constexpr const char* kHeader = "index,damage_done,survival";
+const std::vector<std::string> kColumns{"index", "damage_done", "survival"};
 
 std::string hex16(std::uint64_t v) {
   char text[17];
@@ -28,20 +30,13 @@ bool take_field(const std::string& line, const std::string& key, std::string& va
   return true;
 }
 
-template <typename T>
-bool parse_whole(const std::string& text, T& v, int base = 10) {
+// The whole of `text` as a number; for a double, what exact_decimal wrote
+// ("inf" and "nan" included) reads back to the same bits.
+template <typename T, typename... Base>
+bool parse_whole(const std::string& text, T& v, Base... base) {
   const char* end = text.data() + text.size();
-  const auto r = std::from_chars(text.data(), end, v, base);
+  const auto r = std::from_chars(text.data(), end, v, base...);
   return r.ec == std::errc() && r.ptr == end && !text.empty();
-}
-
-// A double written by exact_decimal ("inf", "nan" included): strtod reads
-// the shortest round-trip decimal back to the same bits.
-bool parse_score(const std::string& text, double& v) {
-  if (text.empty()) return false;
-  char* end = nullptr;
-  v = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size();
 }
 
 }  // namespace
@@ -75,21 +70,19 @@ std::size_t ScoreCheckpoint::restore(std::span<double> out,
   std::size_t genomes = 0;
   if (!next() || !take_field(line, "genomes", value) || !parse_whole(value, genomes))
     throw bad("expected 'genomes,<count>'");
-  if (!next() || line != kHeader) throw bad(std::string("expected '") + kHeader + "'");
+  if (!next() || line != csv_header(kColumns)) throw bad("expected '" + csv_header(kColumns) + "'");
   if (fingerprint != fingerprint_ || genomes != genomes_) {
     note(path + ": made for other chromosomes or scenarios; scoring from the start");
     return 0;
   }
   std::size_t done = 0;
   while (next()) {
-    const std::size_t c1 = line.find(','), c2 = line.find(',', c1 + 1);
+    const std::vector<std::string> cells = split_csv_line(line);
     std::size_t index = 0;
     double damage = 0, survival = 0;
-    if (c1 == std::string::npos || c2 == std::string::npos ||
-        !parse_whole(line.substr(0, c1), index) ||
-        !parse_score(line.substr(c1 + 1, c2 - c1 - 1), damage) ||
-        !parse_score(line.substr(c2 + 1), survival))
-      throw bad("expected 'index,damage_done,survival'");
+    if (cells.size() != kColumns.size() || !parse_whole(cells[0], index) ||
+        !parse_whole(cells[1], damage) || !parse_whole(cells[2], survival))
+      throw bad("expected '" + csv_header(kColumns) + "'");
     if (index != done || done >= genomes_ || 2 * done + 2 > out.size())
       throw bad("expected the row of genome " + std::to_string(done));
     out[2 * done] = damage, out[2 * done + 1] = survival;
@@ -103,7 +96,7 @@ void ScoreCheckpoint::save(std::size_t done, std::span<const double> out) {
   if (done < genomes_ && std::chrono::duration<double>(now - last_).count() < interval_) return;
   last_ = now;
   std::string text = std::string(kMagic) + "\nfingerprint," + hex16(fingerprint_) + "\ngenomes," +
-                     std::to_string(genomes_) + "\n" + kHeader + "\n";
+                     std::to_string(genomes_) + "\n" + csv_header(kColumns) + "\n";
   for (std::size_t g = 0; g < done; ++g)
     text += std::to_string(g) + "," + exact_decimal(out[2 * g]) + "," +
             exact_decimal(out[2 * g + 1]) + "\n";
