@@ -81,6 +81,11 @@ void register_sweep_command(CLI::App& parent) {
                   "The cells of another plan over the design's factors than its own: "
                   "one-at-a-time (the base configuration, then each other level alone) or full")
       ->check(CLI::IsMember({"one-at-a-time", "full"}));
+  cmd->add_option("--levels", o->levels,
+                  "Run these cells instead of the design's: each 'factor=level,factor=level' "
+                  "(unnamed factors at their first level) or 'base'; repeat for more cells. "
+                  "sweep.md of a finished screen gives the combination its main effects "
+                  "predict best in this form");
   add_config_dir_option(*cmd, o->config_dir);
   cmd->callback([o, cells, pipeline, plan] {
     if (!cells->empty()) o->cells = parse_cells(*cells);

@@ -258,6 +258,9 @@ SweepDesign parse_sweep_design(const std::string& name, const std::string& text)
       case DesignKind::kOneAtATime:
         one_at_a_time_cells(d);
         break;
+      case DesignKind::kGiven:
+        m.fail("kind",
+               "given cells come from the command line (sweep --levels), not a design file");
     }
     m.finish();
   }
@@ -280,11 +283,71 @@ void replan_sweep_design(SweepDesign& design, DesignKind kind) {
       break;
     case DesignKind::kFractional:
       throw InputError("--plan fractional: a fractional design's generators live in its file");
+    case DesignKind::kGiven:
+      throw InputError("--plan given: the cells are given with --levels");
   }
   design.kind = kind;
   design.base.clear();
   design.generators.assign(design.factors.size(), {});
   design.resolution = 0;
+}
+
+void plan_given_cells(SweepDesign& design, const std::vector<std::string>& cells) {
+  if (cells.empty()) throw InputError("--levels: no cell given");
+  std::vector<std::vector<int>> given;
+  for (const std::string& text : cells) {
+    const std::string where = "--levels '" + text + "': ";
+    std::vector<int> cell(design.factors.size(), 0);
+    std::vector<bool> named(design.factors.size(), false);
+    if (text != "base") {
+      std::size_t at = 0;
+      while (at <= text.size()) {
+        std::size_t end = text.find(',', at);
+        if (end == std::string::npos) end = text.size();
+        const std::string part = text.substr(at, end - at);
+        const std::size_t eq = part.find('=');
+        if (eq == std::string::npos)
+          throw InputError(where + "expected factor=level[,factor=level...] or base, not '" + part +
+                           "'");
+        const std::string factor = part.substr(0, eq), level = part.substr(eq + 1);
+        std::size_t f = 0;
+        while (f < design.factors.size() && design.factors[f].name != factor) ++f;
+        if (f == design.factors.size())
+          throw InputError(where + design.file + " has no factor '" + factor + "'");
+        if (named[f]) throw InputError(where + "factor '" + factor + "' is named twice");
+        named[f] = true;
+        const std::vector<FactorLevel>& levels = design.factors[f].levels;
+        std::size_t l = 0;
+        while (l < levels.size() && levels[l].name != level) ++l;
+        if (l == levels.size()) {
+          std::string known;
+          for (const FactorLevel& v : levels) known += (known.empty() ? "" : ", ") + v.name;
+          throw InputError(where + "factor '" + factor + "' has no level '" + level +
+                           "' (its levels: " + known + ")");
+        }
+        cell[f] = static_cast<int>(l);
+        at = end + 1;
+      }
+    }
+    if (std::find(given.begin(), given.end(), cell) != given.end())
+      throw InputError(where + "gives a cell given before");
+    given.push_back(std::move(cell));
+  }
+  design.cells = std::move(given);
+  design.kind = DesignKind::kGiven;
+  design.base.clear();
+  design.generators.assign(design.factors.size(), {});
+  design.resolution = 0;
+}
+
+std::string levels_of(const SweepDesign& design, const std::vector<int>& cell,
+                      const char* separator) {
+  std::string s;
+  for (std::size_t f = 0; f < design.factors.size(); ++f)
+    if (cell[f] != 0)
+      s += (s.empty() ? "" : separator) + design.factors[f].name + "=" +
+           design.factors[f].levels[cell[f]].name;
+  return s;
 }
 
 int changed_factor(const SweepDesign& design, int cell) {

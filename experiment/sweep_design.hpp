@@ -38,12 +38,16 @@ struct SweepFactor {
 // configuration); then one cell per other level of each factor, in factor
 // and level order, with every other factor at its first level. It says what
 // each reading does beside the base alone (no interaction, no averaging
-// over other readings), in 1 + sum (levels - 1) cells.
-enum class DesignKind { kFull, kFractional, kOneAtATime };
-inline constexpr EnumNames<DesignKind, 3> kDesignKindNames{
+// over other readings), in 1 + sum (levels - 1) cells. kGiven: the cells
+// named on the command line (`sweep --levels`), e.g. the combination a
+// screen's main effects predict best, to confirm it (never a design file's
+// own kind).
+enum class DesignKind { kFull, kFractional, kOneAtATime, kGiven };
+inline constexpr EnumNames<DesignKind, 4> kDesignKindNames{
     {{DesignKind::kFull, "full"},
      {DesignKind::kFractional, "fractional"},
-     {DesignKind::kOneAtATime, "one-at-a-time"}}};
+     {DesignKind::kOneAtATime, "one-at-a-time"},
+     {DesignKind::kGiven, "given"}}};
 
 // What each cell runs. `paper`: the whole `experiment paper` at the scale,
 // scored on the eight claims. `random-chromosomes`: only the scale's random
@@ -89,6 +93,18 @@ int design_resolution(int factor_count, const std::vector<int>& base,
 // plan than its own. InputError for a full factorial of more than 4096 cells
 // or for kFractional (its generators live in the file).
 void replan_sweep_design(SweepDesign& design, DesignKind kind);
+
+// Makes the design's cells the given ones (kGiven), each written as
+// "factor=level,factor=level" with every factor not named at its first
+// level, or "base" for every factor at its first level. InputError for an
+// unknown factor or level, a factor named twice in one cell, or two equal
+// cells.
+void plan_given_cells(SweepDesign& design, const std::vector<std::string>& cells);
+
+// "factor=level, factor=level" of the factors off their first level, or
+// "" when none is: how a cell's levels are shown and given to --levels.
+std::string levels_of(const SweepDesign& design, const std::vector<int>& cell,
+                      const char* separator = ", ");
 
 // The factor a one-at-a-time cell changes (-1 for the base cell).
 int changed_factor(const SweepDesign& design, int cell);

@@ -51,6 +51,7 @@ void settle_sweep_identity(const SweepOptions& o, const SweepDesign& design,
         {"experiment", std::string(name_of(kSweepPipelineNames, design.pipeline))},
         {"scale", design.scale},
         {"plan", std::string(name_of(kDesignKindNames, design.kind))},
+        {"cells", design.cells},
         {"config_dir", base_dir},
         {"config", files_json(base)}};
     fs::create_directories(o.out);
@@ -80,6 +81,11 @@ void settle_sweep_identity(const SweepOptions& o, const SweepDesign& design,
     if (plan != name_of(kDesignKindNames, design.kind))
       throw InputError(file.string() + ": this sweep's cells are a " + plan + " plan, not " +
                        std::string(name_of(kDesignKindNames, design.kind)) + "; use another --out");
+    // Sweeps made before `cells` was recorded had their plan's cells.
+    if (j.contains("cells") && j.at("cells").get<std::vector<std::vector<int>>>() != design.cells)
+      throw InputError(file.string() + ": this sweep's cells are other levels than these" +
+                       (design.kind == DesignKind::kGiven ? " --levels" : "") +
+                       "; use another --out");
     const std::string scale = j.value("scale", design.scale);
     if (scale != design.scale)
       throw InputError(file.string() + ": this sweep's cells run at scale " + scale + ", not " +
@@ -102,16 +108,14 @@ std::string plan_text(const SweepDesign& d) {
       return ", full factorial";
     case DesignKind::kOneAtATime:
       return ", one factor at a time";
+    case DesignKind::kGiven:
+      return ", given cells";
   }
   return "";
 }
 
 std::string levels_text(const SweepDesign& d, int cell) {
-  std::string s;
-  for (std::size_t f = 0; f < d.factors.size(); ++f)
-    if (d.cells[cell][f] != 0)
-      s += (s.empty() ? "" : ", ") + d.factors[f].name + "=" +
-           d.factors[f].levels[d.cells[cell][f]].name;
+  const std::string s = levels_of(d, d.cells[cell]);
   return s.empty() ? "every factor at its first level" : s;
 }
 
@@ -247,7 +251,10 @@ void run_sweep(const SweepOptions& o) {
   SweepDesign design = load_sweep_design(o.design);
   if (o.pipeline) design.pipeline = *o.pipeline;
   if (!o.scale.empty()) design.scale = o.scale;
+  if (o.plan && !o.levels.empty())
+    throw InputError("--plan and --levels: the given cells are a plan of their own");
   if (o.plan) replan_sweep_design(design, *o.plan);
+  if (!o.levels.empty()) plan_given_cells(design, o.levels);
   const std::string base_dir = resolve_config_dir(o.config_dir);
   const ConfigFiles base = read_config_files(base_dir);
   for (const int c : o.cells)

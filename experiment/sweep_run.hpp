@@ -31,6 +31,10 @@ struct SweepOptions {
   // over its factors: e.g. the fidelity design's readings one at a time
   // beside the shipped default). Identity too.
   std::optional<DesignKind> plan;
+  // The given plan's cells ("factor=level,..." or "base", each a cell):
+  // e.g. the combination a finished screen's sweep.md says its main effects
+  // predict best, to run it as a cell of its own. Identity too.
+  std::vector<std::string> levels;
   int threads = 0;
   bool quiet = false;    // no progress at all
   bool verbose = false;  // the cells' experiments' own progress too

@@ -80,12 +80,8 @@ std::vector<report::SweepPageRow> sweep_rows(
     if (!cells[c]) continue;
     report::SweepPageRow r;
     r.cell = static_cast<int>(c) + 1;
-    std::vector<std::string> levels;
-    for (std::size_t f = 0; f < design.factors.size(); ++f)
-      if (design.cells[c][f] != 0)
-        levels.push_back(design.factors[f].name + "=" +
-                         design.factors[f].levels[design.cells[c][f]].name);
-    r.levels = levels.empty() ? "none" : join(levels, ", ");
+    const std::string levels = levels_of(design, design.cells[c]);
+    r.levels = levels.empty() ? "none" : levels;
     r.met = cells[c]->met_count();
     for (int k = 0; k < report::kClaimCount; ++k)
       if (measured[k]) {
@@ -140,14 +136,52 @@ std::string sweep_markdown(const report::SweepPage& page) {
       md += std::string(" ") + (r.claim_met[k] ? "**met** " : "") + r.figures[k] + " |";
     md += "\n";
   }
+  if (!page.prediction.empty())
+    md += "\n## Predicted best\n\n" + page.prediction + "\n\n```\n" + page.prediction_command +
+          "\n```\n";
   return md;
 }
 
-// effects.csv's text and its figure.
+// The combination the main effects predict best (see predict_best).
+struct Prediction {
+  std::vector<int> levels;             // per factor
+  double claims_met = 0;               // the additive model's figure
+  double mean = 0;                     // the cells' mean claims met
+  std::vector<std::string> no_effect;  // factors whose main effect is 0
+};
+
+// effects.csv's text and its figure, and for a whole design the prediction.
 struct EffectsTable {
   std::string csv;
   report::EffectsFigure figure;
+  std::optional<Prediction> prediction;
 };
+
+// A screen's usual next step (confirmation): each factor at the level its
+// main effect on the claims met favours, ties (an effect of 0) at the
+// first level, so that a factor the screen cannot tell apart stays at the
+// base configuration's reading. The additive model's figure is the mean
+// plus half of every main effect's size. Main effects only: in a
+// resolution-IV design they are clear of two-factor interactions, which the
+// prediction leaves out, so the confirmation run is what decides.
+Prediction predict_best(const SweepDesign& design, const std::vector<report::EffectRow>& rows,
+                        double mean) {
+  Prediction p;
+  p.levels.assign(design.factors.size(), 0);
+  p.mean = p.claims_met = mean;
+  for (std::size_t f = 0; f < design.factors.size(); ++f) {
+    const std::string& name = design.factors[f].name;
+    const auto row = std::find_if(rows.begin(), rows.end(), [&](const report::EffectRow& r) {
+      return !r.interaction && r.term == name;
+    });
+    if (row == rows.end()) continue;
+    const double e = row->effects[0];
+    if (e > 0) p.levels[f] = 1;
+    if (e == 0) p.no_effect.push_back(name);
+    p.claims_met += std::abs(e) / 2;
+  }
+  return p;
+}
 
 EffectsTable start_table(const SweepDesign& design, const std::string& title) {
   EffectsTable t;
@@ -272,8 +306,14 @@ std::optional<EffectsTable> factorial_table(
       design, "Effects on the paper's claims: " + fs::path(design.file).filename().string() + ", " +
                   std::to_string(done.size()) + " of " + std::to_string(cells.size()) + " cells" +
                   (part.empty() ? "" : " (" + part + ")") + ", second level minus first");
-  for (const report::EffectRow& r : report::factorial_effects(factors, coded, values))
+  const std::vector<report::EffectRow> rows = report::factorial_effects(factors, coded, values);
+  for (const report::EffectRow& r : rows)
     add_row(t, r.term, r.interaction ? "interaction" : "main", r.aliases, r.effects);
+  if (done.size() == cells.size()) {
+    double mean = 0;
+    for (const std::vector<double>& v : values) mean += v[0];
+    t.prediction = predict_best(design, rows, mean / static_cast<double>(values.size()));
+  }
   // A factor held at one level in these cells has no effect to estimate:
   // its row names the level, with no numbers.
   const std::size_t width = 3 + sweep_response_names(design.pipeline).size();
@@ -310,6 +350,43 @@ std::optional<EffectsTable> one_at_a_time_table(
   return t;
 }
 
+std::string prediction_text(const SweepDesign& design,
+                            const std::vector<std::optional<report::PaperClaims>>& cells,
+                            const Prediction& p) {
+  const std::string levels = levels_of(design, p.levels);
+  char figures[160];
+  std::snprintf(figures, sizeof figures,
+                ": %.2f claims met by the additive model (the cells' mean, %.2f, plus half of "
+                "each main effect's size)",
+                p.claims_met, p.mean);
+  std::string text = "The main effects on the claims met predict the most at " +
+                     (levels.empty() ? std::string("every factor's first level") : levels) +
+                     figures + ".";
+  if (!p.no_effect.empty())
+    text += " No effect, so at the first level: " + join(p.no_effect, ", ") + ".";
+  const auto cell = std::find(design.cells.begin(), design.cells.end(), p.levels);
+  if (cell != design.cells.end()) {
+    const int c = static_cast<int>(cell - design.cells.begin());
+    text += " Cell " + std::to_string(c + 1) + " is that combination; it met " +
+            std::to_string(cells[c]->met_count()) + ".";
+  } else {
+    text +=
+        " No cell of the design is that combination: the command below runs it as a sweep "
+        "of one cell (with this sweep's --config-dir, if it had one), the screen's "
+        "confirmation run.";
+  }
+  return text;
+}
+
+std::string prediction_command(const SweepDesign& design, const Prediction& p) {
+  const std::string levels = levels_of(design, p.levels, ",");
+  std::string command = "micro3d sweep --design " + design.file + " --levels '" +
+                        (levels.empty() ? "base" : levels) + "' --scale " + design.scale;
+  if (design.pipeline != SweepPipeline::kPaper)
+    command += " --experiment " + std::string(name_of(kSweepPipelineNames, design.pipeline));
+  return command + " --out DIR";
+}
+
 }  // namespace
 
 SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& design,
@@ -334,17 +411,17 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
     csv += join(row, ",") + "\n";
   }
   write_file_atomically((fs::path(dir) / "sweep.csv").string(), csv);
-  report::SweepPage page{sweep_title(design, summary.finished, cells.size()),
-                         sweep_summary(design),
-                         claim_columns(design),
-                         sweep_rows(dir, design, cells),
-                         "",
-                         ""};
-  write_file_atomically((fs::path(dir) / "sweep.md").string(), sweep_markdown(page));
+  report::SweepPage page;
+  page.title = sweep_title(design, summary.finished, cells.size());
+  page.summary = sweep_summary(design);
+  page.claims = claim_columns(design);
+  page.rows = sweep_rows(dir, design, cells);
 
-  std::optional<EffectsTable> table = design.kind == DesignKind::kOneAtATime
-                                          ? one_at_a_time_table(design, cells)
-                                          : factorial_table(design, cells);
+  // Given cells are whatever a user named: no plan to estimate effects from.
+  std::optional<EffectsTable> table;
+  if (design.kind == DesignKind::kOneAtATime) table = one_at_a_time_table(design, cells);
+  if (design.kind == DesignKind::kFull || design.kind == DesignKind::kFractional)
+    table = factorial_table(design, cells);
   if (table) {
     write_file_atomically((fs::path(dir) / "effects.csv").string(), table->csv);
     report::write_effects_figure(table->figure, (fs::path(dir) / "effects.png").string(),
@@ -354,10 +431,15 @@ SweepSummary write_sweep_tables(const std::string& dir, const SweepDesign& desig
     summary.effects = true;
     page.effects_figure = "effects.svg";
     page.effects_title = table->figure.title;
+    if (table->prediction) {
+      page.prediction = prediction_text(design, cells, *table->prediction);
+      page.prediction_command = prediction_command(design, *table->prediction);
+    }
   } else {
     for (const char* name : {"effects.csv", "effects.png", "effects.svg"})
       fs::remove(fs::path(dir) / name);
   }
+  write_file_atomically((fs::path(dir) / "sweep.md").string(), sweep_markdown(page));
   write_file_atomically((fs::path(dir) / "sweep.html").string(), report::sweep_html(page));
   return summary;
 }

@@ -42,6 +42,9 @@ std::string sweep_html(const SweepPage& page) {
   if (!page.effects_figure.empty())
     h += "<h2>Effects</h2>\n<img class=\"effects\" src=\"" + e(page.effects_figure) + "\" alt=\"" +
          e(page.effects_title) + "\">\n";
+  if (!page.prediction.empty())
+    h += "<h2>Predicted best</h2>\n<p>" + e(page.prediction) + "</p>\n<pre>" +
+         e(page.prediction_command) + "</pre>\n";
   h += "</body>\n</html>\n";
   return h;
 }

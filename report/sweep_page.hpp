@@ -26,6 +26,9 @@ struct SweepPage {
   std::string effects_figure;  // relative link to effects.svg; "" when there is none
   std::string
       effects_title;  // what the figure shows (its alt text; the figure has it as its title)
+  // The combination the main effects predict best, once every cell is done:
+  // a sentence, and the command that runs it ("" when there is none).
+  std::string prediction, prediction_command;
 };
 
 // A whole HTML document.

@@ -128,7 +128,7 @@ TEST(SweepCli, ARandomChromosomeSweepScoresC4AndC5AsEvaluateDoes) {
 // The same two readings one at a time: the base and each reading alone,
 // each cell the full factorial's cell of the same levels, and effects.csv
 // each reading's cell minus the base's.
-TEST(SweepCli, OneAtATimeCellsAreTheFactorialsCellsAndTheirDifferencesFromTheBase) {
+TEST(SweepCli, OneAtATimeAndGivenCellsAreTheFactorialsOwnCells) {
   std::string text = kDesign;
   text.replace(text.find("experiment: paper"), 17, "experiment: random-chromosomes");
   const std::string design = write_design("design-oat.yaml", text);
@@ -160,8 +160,36 @@ TEST(SweepCli, OneAtATimeCellsAreTheFactorialsCellsAndTheirDifferencesFromTheBas
                                            base.at("figures").at("c4_damage").get<double>());
   // The plan is part of the sweep's identity.
   expect_bad_input("sweep --quiet --design " + design + " --out " + oat, "one-at-a-time");
+
+  // A finished factorial names the combination its main effects favour and
+  // the command that runs it; given levels run as a sweep of their own, and
+  // a cell there is the factorial's cell of the same levels.
+  const std::string md = slurp(f / "sweep.md");
+  EXPECT_NE(md.find("\n## Predicted best\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("micro3d sweep --design " + design + " --levels '"), std::string::npos) << md;
+  EXPECT_NE(md.find(" is that combination; it met "), std::string::npos) << md;  // a full factorial
+  const std::string given = temp_path("sweep-given");
+  const std::string command = "sweep --quiet --design " + design + " --out " + given;
+  const CommandResult g = run(command + " --levels zealots=twenty-five --levels base");
+  ASSERT_EQ(g.code, 0) << g.err;
+  EXPECT_EQ(rows(slurp(fs::path(given) / "sweep.csv")), 2);
+  EXPECT_FALSE(fs::exists(fs::path(given) / "effects.csv"));
+  const nlohmann::json t25_given =
+      nlohmann::json::parse(slurp(fs::path(given) / "cells/cell-01/claims.json"));
+  EXPECT_EQ(t25_given.at("figures"), t25.at("figures"));
+  const nlohmann::json base_given =
+      nlohmann::json::parse(slurp(fs::path(given) / "cells/cell-02/claims.json"));
+  EXPECT_EQ(base_given.at("figures"), base.at("figures"));
+  // The given levels are the sweep's identity; bad ones are one line each.
+  expect_bad_input(command + " --levels targeting=closest-ever", "--levels");
+  expect_bad_input(command + "-x --levels zealots=twenty", "has no level 'twenty'");
+  expect_bad_input(command + "-x --levels speed=top", "has no factor 'speed'");
+  expect_bad_input(command + "-x --levels zealots", "expected factor=level");
+  expect_bad_input(command + "-x --levels base --levels base", "given before");
+  expect_bad_input(command + "-x --plan full --levels base", "--plan and --levels");
   fs::remove_all(full);
   fs::remove_all(oat);
+  fs::remove_all(given);
 }
 
 TEST(SweepCli, CellsRunOneByOneAndTheTablesWaitForTheLast) {

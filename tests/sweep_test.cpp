@@ -449,6 +449,68 @@ TEST(SweepTables, EffectsWaitForABalancedSetOfCellsAndNameWhatIsFixed) {
   fs::remove_all(dir);
 }
 
+// A cell meeting the first `met` claims.
+report::PaperClaims claims_meeting(int met) {
+  report::PaperClaims c = claims_with(0);
+  c.met.fill(false);
+  for (int k = 0; k < met; ++k) c.met[k] = true;
+  return c;
+}
+
+TEST(SweepTables, AWholeDesignPredictsTheLevelsItsMainEffectsFavour) {
+  // 2^(4-1), d = abc. Claims met: 2 where a is high, 1 more where b is low;
+  // c and d do nothing. Main effects a +2, b -1: the prediction is a high,
+  // b low, c and d at their first level (no effect), 1.5 + 1 + 0.5 = 3,
+  // a combination (d low where a b c = -1 would make it high) that is no
+  // cell of this fraction.
+  const SweepDesign d = parse_sweep_design(
+      "d.yaml", design_text("design: {kind: fractional, base: [a, b, c], generators: {d: a*b*c}, "
+                            "resolution: 4}\n"));
+  const fs::path dir = test::temp_path("tables-predicted");
+  fs::create_directories(dir);
+  std::vector<std::optional<report::PaperClaims>> cells(8);
+  for (int c = 0; c < 8; ++c)
+    cells[c] = claims_meeting((coded_level(d, c, 0) > 0 ? 2 : 0) + (coded_level(d, c, 1) < 0));
+  for (int c = 0; c < 7; ++c) {
+    std::vector<std::optional<report::PaperClaims>> some = cells;
+    some[c].reset();
+    write_sweep_tables(dir.string(), d, some);
+    EXPECT_EQ(read_file_text(dir / "sweep.md").find("Predicted"), std::string::npos) << c;
+  }
+  write_sweep_tables(dir.string(), d, cells);
+  const std::string md = read_file_text(dir / "sweep.md");
+  EXPECT_NE(md.find("predict the most at a=high: 3.00 claims met by the additive model (the "
+                    "cells' mean, 1.50,"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("No effect, so at the first level: c, d."), std::string::npos) << md;
+  EXPECT_NE(md.find("No cell of the design is that combination"), std::string::npos) << md;
+  EXPECT_NE(md.find("micro3d sweep --design d.yaml --levels 'a=high' --scale quick --out DIR"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(read_file_text(dir / "sweep.html").find("<h2>Predicted best</h2>"), std::string::npos);
+  // The levels as --levels gives them: that combination, in a plan of its own.
+  SweepDesign given = d;
+  plan_given_cells(given, {"a=high", "base", "b=high,d=high"});
+  ASSERT_EQ(given.cells.size(), 3u);
+  EXPECT_EQ(given.cells[0], (std::vector<int>{1, 0, 0, 0}));
+  EXPECT_EQ(given.cells[1], (std::vector<int>{0, 0, 0, 0}));
+  EXPECT_EQ(given.cells[2], (std::vector<int>{0, 1, 0, 1}));
+  EXPECT_EQ(levels_of(given, given.cells[2], ","), "b=high,d=high");
+  EXPECT_EQ(given.kind, DesignKind::kGiven);
+  // Given cells estimate nothing, whatever they are.
+  write_sweep_tables(dir.string(), given, {cells[0], cells[1], cells[2]});
+  EXPECT_FALSE(fs::exists(dir / "effects.csv"));
+  EXPECT_EQ(read_file_text(dir / "sweep.md").find("Predicted"), std::string::npos);
+  for (const char* bad : {"a=top", "e=high", "a=high,a=low", "a", "a=high,"}) {
+    SweepDesign b = d;
+    EXPECT_THROW(plan_given_cells(b, {bad}), InputError) << bad;
+  }
+  EXPECT_NE(message_of("d.yaml", design_text("design: {kind: given}\n")).find("--levels"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
 // A generation file of a run directory: rank-0 rows with these objectives.
 void write_generation(const fs::path& run, const std::vector<std::pair<double, double>>& front) {
   fs::create_directories(run / "population");
