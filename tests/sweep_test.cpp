@@ -110,10 +110,15 @@ TEST(SweepDesign, OneAtATimeIsTheBaseThenEachOtherLevelAlone) {
   EXPECT_THROW(replan_sweep_design(fidelity, DesignKind::kFull), InputError);  // 65 536 cells
 }
 
-TEST(SweepDesign, FractionalCellsFollowTheirGenerators) {
-  const SweepDesign d = parse_sweep_design(
+// The 2^(4-1) fraction of a, b, c and d = abc (resolution IV), d.yaml.
+SweepDesign half_fraction_abcd() {
+  return parse_sweep_design(
       "d.yaml", design_text("design: {kind: fractional, base: [a, b, c], generators: {d: a*b*c}, "
                             "resolution: 4}\n"));
+}
+
+TEST(SweepDesign, FractionalCellsFollowTheirGenerators) {
+  const SweepDesign d = half_fraction_abcd();
   ASSERT_EQ(d.cells.size(), 8u);
   for (int c = 0; c < 8; ++c)
     EXPECT_EQ(coded_level(d, c, 3),
@@ -362,9 +367,7 @@ TEST(PaperClaims, FiguresReadAsATableCellWithTheirUnits) {
 TEST(SweepTables, EffectsWaitForABalancedSetOfCellsAndNameWhatIsFixed) {
   // 2^(4-1), d = abc, in standard order: the first half has c at its first
   // level and is a resolution III fraction of a, b and d (d = -ab there).
-  const SweepDesign d = parse_sweep_design(
-      "d.yaml", design_text("design: {kind: fractional, base: [a, b, c], generators: {d: a*b*c}, "
-                            "resolution: 4}\n"));
+  const SweepDesign d = half_fraction_abcd();
   const fs::path dir = test::temp_path("tables");
   fs::create_directories(dir);
   std::vector<std::optional<report::PaperClaims>> cells(8);
@@ -463,9 +466,7 @@ TEST(SweepTables, AWholeDesignPredictsTheLevelsItsMainEffectsFavour) {
   // b low, c and d at their first level (no effect), 1.5 + 1 + 0.5 = 3,
   // a combination (d low where a b c = -1 would make it high) that is no
   // cell of this fraction.
-  const SweepDesign d = parse_sweep_design(
-      "d.yaml", design_text("design: {kind: fractional, base: [a, b, c], generators: {d: a*b*c}, "
-                            "resolution: 4}\n"));
+  const SweepDesign d = half_fraction_abcd();
   const fs::path dir = test::temp_path("tables-predicted");
   fs::create_directories(dir);
   std::vector<std::optional<report::PaperClaims>> cells(8);
