@@ -19,6 +19,8 @@ std::string sweep_html(const SweepPage& page) {
       "td.count { text-align: right; font-weight: 600; }\n"
       "td.levels { max-width: 28em; }\n"
       "img.effects { max-width: 100%; border: 1px solid #d8dde3; margin-top: 1em; }\n"
+      "pre { white-space: pre-wrap; overflow-wrap: anywhere; background: #eef1f4;\n"
+      "  padding: 0.6em 0.8em; max-width: 60em; }\n"
       "</style>\n</head>\n<body>\n<h1>" +
       e(page.title) + "</h1>\n<p>" + e(page.summary) + "</p>\n";
   h += "<table>\n<thead><tr><th>cell</th><th>levels other than the first</th><th>met</th>";
