@@ -148,6 +148,9 @@ struct Prediction {
   double claims_met = 0;               // the additive model's figure
   double mean = 0;                     // the cells' mean claims met
   std::vector<std::string> no_effect;  // factors whose main effect is 0
+  // Each measured claim's own additive model at those levels (a linear
+  // probability of meeting it), by claim name.
+  std::vector<std::pair<std::string, double>> claims;
 };
 
 // effects.csv's text and its figure, and for a whole design the prediction.
@@ -161,14 +164,24 @@ struct EffectsTable {
 // main effect on the claims met favours, ties (an effect of 0) at the
 // first level, so that a factor the screen cannot tell apart stays at the
 // base configuration's reading. The additive model's figure is the mean
-// plus half of every main effect's size. Main effects only: in a
+// plus half of every main effect's size, and the same model of each claim
+// at those levels says which claims it expects. Main effects only: in a
 // resolution-IV design they are clear of two-factor interactions, which the
 // prediction leaves out, so the confirmation run is what decides.
+// `values[c]` are cell c's responses (sweep_responses order).
 Prediction predict_best(const SweepDesign& design, const std::vector<report::EffectRow>& rows,
-                        double mean) {
+                        const std::vector<std::vector<double>>& values) {
+  const std::vector<std::string> names = sweep_response_names(design.pipeline);
+  // Responses 1 .. claims are the measured claims (sweep_responses).
+  const auto measured = pipeline_claims(design.pipeline);
+  const auto claims = static_cast<std::size_t>(std::count(measured.begin(), measured.end(), true));
+  std::vector<double> predicted(claims + 1, 0);
+  for (const std::vector<double>& v : values)
+    for (std::size_t k = 0; k <= claims; ++k)
+      predicted[k] += v[k] / static_cast<double>(values.size());
   Prediction p;
   p.levels.assign(design.factors.size(), 0);
-  p.mean = p.claims_met = mean;
+  p.mean = predicted[0];
   for (std::size_t f = 0; f < design.factors.size(); ++f) {
     const std::string& name = design.factors[f].name;
     const auto row = std::find_if(rows.begin(), rows.end(), [&](const report::EffectRow& r) {
@@ -178,8 +191,11 @@ Prediction predict_best(const SweepDesign& design, const std::vector<report::Eff
     const double e = row->effects[0];
     if (e > 0) p.levels[f] = 1;
     if (e == 0) p.no_effect.push_back(name);
-    p.claims_met += std::abs(e) / 2;
+    const double side = p.levels[f] == 1 ? 0.5 : -0.5;
+    for (std::size_t k = 0; k <= claims; ++k) predicted[k] += side * row->effects[k];
   }
+  p.claims_met = predicted[0];
+  for (std::size_t k = 1; k <= claims; ++k) p.claims.push_back({names[k], predicted[k]});
   return p;
 }
 
@@ -309,11 +325,7 @@ std::optional<EffectsTable> factorial_table(
   const std::vector<report::EffectRow> rows = report::factorial_effects(factors, coded, values);
   for (const report::EffectRow& r : rows)
     add_row(t, r.term, r.interaction ? "interaction" : "main", r.aliases, r.effects);
-  if (done.size() == cells.size()) {
-    double mean = 0;
-    for (const std::vector<double>& v : values) mean += v[0];
-    t.prediction = predict_best(design, rows, mean / static_cast<double>(values.size()));
-  }
+  if (done.size() == cells.size()) t.prediction = predict_best(design, rows, values);
   // A factor held at one level in these cells has no effect to estimate:
   // its row names the level, with no numbers.
   const std::size_t width = 3 + sweep_response_names(design.pipeline).size();
@@ -364,6 +376,15 @@ std::string prediction_text(const SweepDesign& design,
                      figures + ".";
   if (!p.no_effect.empty())
     text += " No effect, so at the first level: " + join(p.no_effect, ", ") + ".";
+  std::vector<std::string> expected, not_expected;
+  for (const auto& [claim, probability] : p.claims)
+    (probability >= 0.5 ? expected : not_expected).push_back(claim);
+  text +=
+      " Claim by claim (each claim's own main effects at these levels, a linear probability "
+      "of meeting it): " +
+      (expected.empty() ? std::string("none") : join(expected, ", ")) +
+      " expected (one half or more)" +
+      (not_expected.empty() ? std::string("") : ", " + join(not_expected, ", ") + " not") + ".";
   const auto cell = std::find(design.cells.begin(), design.cells.end(), p.levels);
   if (cell != design.cells.end()) {
     const int c = static_cast<int>(cell - design.cells.begin());

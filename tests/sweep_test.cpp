@@ -462,7 +462,8 @@ report::PaperClaims claims_meeting(int met) {
 
 TEST(SweepTables, AWholeDesignPredictsTheLevelsItsMainEffectsFavour) {
   // 2^(4-1), d = abc. Claims met: 2 where a is high, 1 more where b is low;
-  // c and d do nothing. Main effects a +2, b -1: the prediction is a high,
+  // c and d do nothing (claims_meeting: C1 to C3 in turn). Main effects a
+  // +2, b -1: the prediction is a high,
   // b low, c and d at their first level (no effect), 1.5 + 1 + 0.5 = 3,
   // a combination (d low where a b c = -1 would make it high) that is no
   // cell of this fraction.
@@ -485,6 +486,11 @@ TEST(SweepTables, AWholeDesignPredictsTheLevelsItsMainEffectsFavour) {
             std::string::npos)
       << md;
   EXPECT_NE(md.find("No effect, so at the first level: c, d."), std::string::npos) << md;
+  // Each claim's own model at those levels: C1 (met where a is high or b
+  // low) 1.25, C2 (a high) 1, C3 (a high and b low) 0.75, the rest 0.
+  EXPECT_NE(md.find("C1, C2, C3 expected (one half or more), C4, C5, C6, C7, C8 not."),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("No cell of the design is that combination"), std::string::npos) << md;
   EXPECT_NE(md.find("micro3d sweep --design d.yaml --levels 'a=high' --scale quick --out DIR"),
             std::string::npos)
