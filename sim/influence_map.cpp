@@ -148,37 +148,57 @@ void InfluenceMap::group_sources(int r) {
       hi[i][a] = std::min(dims_[a] - 1, cell_[i][a] + r);
     }
   }
+  // The roots still standing, ascending: a pass compares root pairs only,
+  // in the order the merges have always been made (so the same boxes).
+  std::vector<int>& roots = roots_scratch_;
+  roots.resize(n);
+  for (int i = 0; i < n; ++i) roots[i] = i;
   for (bool merged = true; merged;) {
     merged = false;
-    for (int i = 0; i < n; ++i) {
-      if (find_root(group_, i) != i) continue;
-      for (int j = i + 1; j < n; ++j) {
-        if (find_root(group_, j) != j || !overlap(lo[i], hi[i], lo[j], hi[j])) continue;
+    for (std::size_t a = 0; a < roots.size(); ++a) {
+      const int i = roots[a];
+      if (i < 0) continue;
+      for (std::size_t b = a + 1; b < roots.size(); ++b) {
+        const int j = roots[b];
+        if (j < 0 || !overlap(lo[i], hi[i], lo[j], hi[j])) continue;
         group_[j] = i;
-        for (int a = 0; a < 3; ++a)
-          lo[i][a] = std::min(lo[i][a], lo[j][a]), hi[i][a] = std::max(hi[i][a], hi[j][a]);
+        for (int x = 0; x < 3; ++x)
+          lo[i][x] = std::min(lo[i][x], lo[j][x]), hi[i][x] = std::max(hi[i][x], hi[j][x]);
+        roots[b] = -1;
         merged = true;
       }
     }
+    roots.erase(std::remove(roots.begin(), roots.end(), -1), roots.end());
   }
-  boxes_.clear();
-  order_.clear();
-  std::size_t offset = 0;
+  // Boxes in root order, each with its sources ascending (a counting sort
+  // by box).
+  std::vector<int>& box_of = box_of_;
+  box_of.resize(n);
+  for (std::size_t k = 0; k < roots.size(); ++k) box_of[roots[k]] = static_cast<int>(k);
+  boxes_.assign(roots.size(), Box{});
   for (int i = 0; i < n; ++i) {
-    if (find_root(group_, i) != i) continue;
-    Box b;
-    b.lo = lo[i], b.hi = hi[i];
-    b.first = static_cast<int>(order_.size());
-    for (int j = i; j < n; ++j)
-      if (find_root(group_, j) == i) order_.push_back(j);
-    b.count = static_cast<int>(order_.size()) - b.first;
+    box_of[i] = box_of[find_root(group_, i)];
+    ++boxes_[box_of[i]].count;
+  }
+  order_.resize(n);
+  std::size_t offset = 0;
+  int first = 0;
+  for (std::size_t k = 0; k < roots.size(); ++k) {
+    Box& b = boxes_[k];
+    b.lo = lo[roots[k]], b.hi = hi[roots[k]];
+    b.first = first;
+    first += b.count;
+    b.count = 0;  // refilled below
     b.offset = offset;
     const Cell d = b.dim();
     // Boxes start on a chunk of kChunk words (lowest_cell scans by chunks);
     // the gap stays 0, which no source covers.
     offset += static_cast<std::size_t>(d[0]) * d[1] * d[2];
     offset = (offset + kChunk - 1) / kChunk * kChunk;
-    boxes_.push_back(b);
+  }
+  for (int i = 0; i < n; ++i) {
+    Box& b = boxes_[box_of[i]];
+    order_[b.first + b.count++] = i;
   }
   value_.assign(offset, 0);  // capacity is kept: no allocation once warmed up
   count_.assign(packed_ ? 0 : offset, 0);
@@ -425,11 +445,6 @@ int InfluenceMap::lowest_cell(const Eigen::Vector3d& centroid) const {
 
 int InfluenceMap::lowest_cell_in_source_order() const {
   // Every cell of a source's cube lies in the source's box (group_sources).
-  box_of_.resize(cell_.size());
-  for (std::size_t b = 0; b < boxes_.size(); ++b) {
-    for (int k = boxes_[b].first; k < boxes_[b].first + boxes_[b].count; ++k)
-      box_of_[order_[k]] = static_cast<int>(b);
-  }
   const int r = radius_;
   std::int64_t lowest = kNone;
   int best = -1;

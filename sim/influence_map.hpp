@@ -101,7 +101,9 @@ class InfluenceMap {
   std::vector<std::int64_t> start_, decrease_;  // I_s and I_d in fixed point
   std::vector<int> group_;                      // union-find parents while grouping
   std::vector<Cell3> box_lo_scratch_, box_hi_scratch_;
-  std::vector<int> order_;  // sources, box by box
+  std::vector<int> roots_scratch_;
+  std::vector<int> box_of_;  // per source of the last build: its box
+  std::vector<int> order_;   // sources, box by box
 
   std::vector<Box> boxes_;
   std::vector<std::int64_t> value_;  // all boxes' cells, box after box
@@ -118,7 +120,6 @@ class InfluenceMap {
   std::uint64_t chunk_holding(std::size_t chunk, std::int64_t value) const;
   mutable std::vector<std::int64_t> chunk_lowest_;      // lowest_cell scratch
   mutable std::array<std::vector<double>, 3> axis_d2_;  // lowest_cell scratch, per axis
-  mutable std::vector<int> box_of_;                     // lowest_cell_in_source_order scratch
 };
 
 }  // namespace micro3d
