@@ -1,12 +1,12 @@
 #include "experiment/score_checkpoint.hpp"
 
 #include <charconv>
-#include <cstdio>
 #include <sstream>
 #include <vector>
 
 #include "base/atomic_file.hpp"
 #include "base/csv_table.hpp"
+#include "base/digest.hpp"
 #include "base/input_error.hpp"
 #include "base/text_formats.hpp"
 #include "base/yaml_reader.hpp"
@@ -16,12 +16,6 @@ namespace {
 
 constexpr const char* kMagic = "micro3d scores";
 const std::vector<std::string> kColumns{"index", "damage_done", "survival"};
-
-std::string hex16(std::uint64_t v) {
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
-  return text;
-}
 
 // "KEY,VALUE" with VALUE the whole rest of the line.
 bool take_field(const std::string& line, const std::string& key, std::string& value) {
@@ -95,8 +89,8 @@ void ScoreCheckpoint::save(std::size_t done, std::span<const double> out) {
   const auto now = std::chrono::steady_clock::now();
   if (done < genomes_ && std::chrono::duration<double>(now - last_).count() < interval_) return;
   last_ = now;
-  std::string text = std::string(kMagic) + "\nfingerprint," + hex16(fingerprint_) + "\ngenomes," +
-                     std::to_string(genomes_) + "\n" + csv_header(kColumns) + "\n";
+  std::string text = std::string(kMagic) + "\nfingerprint," + digest_hex(fingerprint_) +
+                     "\ngenomes," + std::to_string(genomes_) + "\n" + csv_header(kColumns) + "\n";
   for (std::size_t g = 0; g < done; ++g)
     text += std::to_string(g) + "," + exact_decimal(out[2 * g]) + "," +
             exact_decimal(out[2 * g + 1]) + "\n";

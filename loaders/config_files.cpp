@@ -1,8 +1,6 @@
 #include "loaders/config_files.hpp"
-#include "base/digest.hpp"
 
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 
 #include "base/atomic_file.hpp"
@@ -47,10 +45,7 @@ void write_config_files(const std::string& dir, const ConfigFiles& files) {
 }
 
 std::string config_digest(const std::string& text) {
-  const std::uint64_t h = fnv1a64(text);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "fnv1a64:%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return "fnv1a64:" + digest_hex(fnv1a64(text));
 }
 
 std::string first_difference(const ConfigFiles& a, const ConfigFiles& b) {

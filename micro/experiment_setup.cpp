@@ -22,9 +22,7 @@ std::string config_digest(const SimConfig& sim) {
   for (const std::string* text :
        {&sim.world_text, &sim.units_text, &sim.scenarios_text, &sim.baseline_text})
     h = fnv1a64(*text, h);
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
-  return text;
+  return digest_hex(h);
 }
 
 const Individual& front_member(const std::vector<Individual>& front, const std::string& path,
